@@ -1,0 +1,28 @@
+# hv_core: the method itself. Eigen, LibTorch and (optionally) CUDA only, so it builds on the GPU machine.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+
+add_library(hv_core STATIC
+  src/CameraIntrinsics.cpp
+  src/DepthFrame.cpp
+  src/HandCrop.cpp
+  src/HandLocator.cpp
+  src/JointLayout.cpp
+  src/ViewBatchRenderer.cpp
+  src/ViewGeometry.cpp
+  src/ViewRenderer.cpp
+  src/VirtualCameraRig.cpp
+)
+target_include_directories(hv_core PUBLIC include PRIVATE src)
+target_link_libraries(hv_core PUBLIC Eigen3::Eigen ${TORCH_LIBRARIES} PRIVATE OpenMP::OpenMP_CXX)
+hv_target_defaults(hv_core)
+# The CPU and CUDA renderers must round the same doubles: no fused multiply-adds on either side.
+target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+
+if(HV_HAVE_CUDA)
+  target_sources(hv_core PRIVATE cuda/ViewRendererCuda.cu)
+  target_compile_definitions(hv_core PRIVATE HV_HAVE_CUDA=1)
+  target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false>)
+  target_link_libraries(hv_core PUBLIC CUDA::cudart)
+endif()
+target_compile_definitions(hv_core PUBLIC HV_VERSION="${PROJECT_VERSION}")

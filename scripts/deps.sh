@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages HandView needs; quiet, idempotent, does nothing when all are present.
+set -euo pipefail
+
+packages=(
+  build-essential cmake git pkg-config ninja-build
+  qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
+  libvtk9-dev libpcl-dev libopencv-dev
+  libtorch-dev libopenblas0-pthread libeigen3-dev
+  nlohmann-json3-dev libcli11-dev libmatio-dev libbenchmark-dev googletest libgtest-dev
+  xvfb xauth mesa-utils libgl1-mesa-dri libgl-dev fonts-dejavu-core
+  patchelf python3 python3-torch
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "deps: installing ${#missing[@]} missing package(s): ${missing[*]}" >&2
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
