@@ -1,5 +1,15 @@
 # Google Benchmark programs: speed targets live here, never in timed tests.
 find_package(benchmark QUIET)
+# Machines without Debian's package (the GPU machine) can point HV_BENCHMARK_ROOT at include/ + lib/ of a copy.
+set(HV_BENCHMARK_ROOT "" CACHE PATH "A Google Benchmark with include/ and lib/, used when find_package fails")
+if(NOT benchmark_FOUND AND HV_BENCHMARK_ROOT)
+  file(GLOB _hv_benchmark_lib ${HV_BENCHMARK_ROOT}/lib/libbenchmark.so.*)
+  list(GET _hv_benchmark_lib 0 _hv_benchmark_lib)
+  add_library(benchmark::benchmark SHARED IMPORTED)
+  set_target_properties(benchmark::benchmark PROPERTIES IMPORTED_LOCATION ${_hv_benchmark_lib}
+                        INTERFACE_INCLUDE_DIRECTORIES ${HV_BENCHMARK_ROOT}/include)
+  set(benchmark_FOUND TRUE)
+endif()
 if(NOT benchmark_FOUND)
   message(STATUS "HandView: Google Benchmark not found, bench/ skipped")
   return()

@@ -11,6 +11,7 @@ add_library(hv_core STATIC
   src/ViewBatchRenderer.cpp
   src/ViewGeometry.cpp
   src/ViewRenderer.cpp
+  src/Version.cpp
   src/VirtualCameraRig.cpp
 )
 target_include_directories(hv_core PUBLIC include PRIVATE src)

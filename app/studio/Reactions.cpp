@@ -1,0 +1,83 @@
+// The studio's menu reactions.
+#include "Reactions.h"
+
+#include "MainWindow.h"
+#include "hv/Version.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSettings>
+#include <QtGlobal>
+#include <vtkVersion.h>
+
+namespace hv::studio {
+
+OpenRecordingReaction::OpenRecordingReaction(QAction* action, MainWindow* window) : QObject(action), window_(window) {
+  connect(action, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(window_, tr("Open Recording"), QString(),
+                                                      tr("Depth images (*.png);;All files (*)"));
+    if (!path.isEmpty()) window_->openRecording(path);
+  });
+}
+
+RecentFilesReaction::RecentFilesReaction(QMenu* menu, MainWindow* window) : QObject(menu), menu_(menu), window_(window) {
+  connect(menu_, &QMenu::aboutToShow, this, &RecentFilesReaction::rebuild);
+  rebuild();
+}
+
+void RecentFilesReaction::remember(const QString& path) {
+  QSettings settings;
+  QStringList files = settings.value("recentFiles").toStringList();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  files.removeAll(absolute);
+  files.prepend(absolute);
+  while (files.size() > 10) files.removeLast();
+  settings.setValue("recentFiles", files);
+}
+
+void RecentFilesReaction::rebuild() {
+  menu_->clear();
+  const QStringList files = QSettings().value("recentFiles").toStringList();
+  for (const QString& file : files) {
+    QAction* action = menu_->addAction(QFileInfo(file).fileName());
+    action->setToolTip(file);
+    connect(action, &QAction::triggered, this, [this, file] { window_->openRecording(file); });
+  }
+  if (files.isEmpty()) menu_->addAction(tr("(none)"))->setEnabled(false);
+}
+
+ExportScreenshotReaction::ExportScreenshotReaction(QAction* action, MainWindow* window)
+    : QObject(action), window_(window) {
+  connect(action, &QAction::triggered, this, [this] {
+    bool ok = false;
+    const QStringList what = {tr("Whole window"), tr("3D view")};
+    const QString choice = QInputDialog::getItem(window_, tr("Export Screenshot"), tr("Capture:"), what, 0, false, &ok);
+    if (!ok) return;
+    QString path = QFileDialog::getSaveFileName(window_, tr("Export Screenshot"), "handview.png", tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(".png", Qt::CaseInsensitive)) path += ".png";
+    const QImage image = choice == what[0] ? window_->windowImage() : window_->sceneImage();
+    if (!image.save(path, "PNG")) window_->reportError(tr("%1: cannot write the screenshot").arg(path));
+  });
+}
+
+AboutReaction::AboutReaction(QAction* action, MainWindow* window) : QObject(action) {
+  connect(action, &QAction::triggered, window, [window] {
+    QMessageBox::about(window, tr("About HandView Studio"), versionsText());
+  });
+}
+
+QString AboutReaction::versionsText() {
+  return tr("<h3>HandView Studio %1</h3>"
+            "<p>3D hand pose from one depth image with virtual view selection "
+            "(Cheng et al., AAAI 2022).</p>"
+            "<p>Qt %2 \u00b7 VTK %3 \u00b7 LibTorch %4 \u00b7 CUDA kernels: %5</p>")
+      .arg(QString::fromStdString(handViewVersion()), qVersion(), vtkVersion::GetVTKVersion(),
+           QString::fromStdString(torchVersion()), builtWithCuda() ? tr("built") : tr("not built"));
+}
+
+}  // namespace hv::studio

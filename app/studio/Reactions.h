@@ -1,0 +1,51 @@
+// Small reaction objects, one per menu action, so that the main window stays a layout (as in ParaView).
+#pragma once
+
+#include <QObject>
+
+class QAction;
+class QMenu;
+
+namespace hv::studio {
+
+class MainWindow;
+
+// File > Open...: asks for a depth image and opens it.
+class OpenRecordingReaction : public QObject {
+  Q_OBJECT
+ public:
+  OpenRecordingReaction(QAction* action, MainWindow* window);
+ private:
+  MainWindow* window_;
+};
+
+// File > Open Recent: the recent files kept in QSettings, newest first.
+class RecentFilesReaction : public QObject {
+  Q_OBJECT
+ public:
+  RecentFilesReaction(QMenu* menu, MainWindow* window);
+  static void remember(const QString& path);
+ private:
+  void rebuild();
+  QMenu* menu_;
+  MainWindow* window_;
+};
+
+// File > Export Screenshot...: the whole window or the 3D view as PNG.
+class ExportScreenshotReaction : public QObject {
+  Q_OBJECT
+ public:
+  ExportScreenshotReaction(QAction* action, MainWindow* window);
+ private:
+  MainWindow* window_;
+};
+
+// Help > About: versions of HandView, Qt, VTK and LibTorch.
+class AboutReaction : public QObject {
+  Q_OBJECT
+ public:
+  AboutReaction(QAction* action, MainWindow* window);
+  static QString versionsText();
+};
+
+}  // namespace hv::studio

@@ -1,0 +1,55 @@
+// handview-studio: the inspection, teaching and demo GUI.
+#include "MainWindow.h"
+#include "hv/Version.h"
+#include "hv/VtkViewWidget.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  hv::VtkViewWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("HandView");
+  QApplication::setApplicationName("HandView Studio");
+  QApplication::setApplicationVersion(QString::fromStdString(hv::handViewVersion()));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("HandView Studio: inspect hand pose estimation with virtual view selection.");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  QCommandLineOption screenshot("screenshot", "Render the window once loading is done, write it to <png> and exit.",
+                                "png");
+  QCommandLineOption size("size", "Window size for --screenshot, as WIDTHxHEIGHT (default 1280x800).", "size",
+                          "1280x800");
+  parser.addOption(screenshot);
+  parser.addOption(size);
+  parser.addPositionalArgument("recording", "A depth recording or image to open.", "[recording]");
+  parser.process(app);
+
+  hv::studio::MainWindow window;
+  const bool batch = parser.isSet(screenshot);
+  window.setBatchMode(batch);
+  if (batch) {
+    const QStringList wh = parser.value(size).split('x');
+    if (wh.size() == 2 && wh[0].toInt() > 0 && wh[1].toInt() > 0) window.resize(wh[0].toInt(), wh[1].toInt());
+  }
+  window.show();
+  const QStringList files = parser.positionalArguments();
+  if (!files.isEmpty() && !window.openRecording(files.first()) && batch) return 1;
+
+  if (batch) {
+    QTimer::singleShot(0, &window, [&] {
+      const QString out = parser.value(screenshot);
+      const QImage image = window.windowImage();
+      if (image.isNull() || !image.save(out, "PNG")) {
+        std::fprintf(stderr, "handview-studio: %s: cannot write the screenshot\n", out.toLocal8Bit().constData());
+        QApplication::exit(1);
+        return;
+      }
+      QApplication::exit(0);
+    });
+  }
+  return QApplication::exec();
+}

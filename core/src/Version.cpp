@@ -1,0 +1,24 @@
+// Build and runtime versions.
+#include "hv/Version.h"
+
+#include "hv/ViewRenderer.h"
+
+#include <ATen/Context.h>
+#include <torch/version.h>
+
+namespace hv {
+
+std::string handViewVersion() { return HV_VERSION; }
+std::string torchVersion() { return TORCH_VERSION; }
+
+bool builtWithCuda() {
+#ifdef HV_HAVE_CUDA
+  return true;
+#else
+  return false;
+#endif
+}
+
+bool cudaUsable() { return ViewRenderer::cudaAvailable() && at::hasCUDA(); }
+
+}  // namespace hv

@@ -1,0 +1,15 @@
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(hv_app_studio_test StudioTest.cpp)
+set_target_properties(hv_app_studio_test PROPERTIES AUTOMOC ON)
+target_link_libraries(hv_app_studio_test PRIVATE hv_studio_lib Qt6::Test)
+target_include_directories(hv_app_studio_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+target_compile_definitions(hv_app_studio_test PRIVATE HV_STUDIO_BINARY="$<TARGET_FILE:handview-studio>"
+                           HV_SHARED_DIR="${HV_SHARED_DIR}")
+hv_program_defaults(hv_app_studio_test)
+add_dependencies(hv_app_studio_test handview-studio)
+add_test(NAME hv_app_studio_test COMMAND hv_app_studio_test)
+set_tests_properties(hv_app_studio_test PROPERTIES LABELS "app;gui" TIMEOUT 300)
+
+hv_gtest(hv_app_cli_test app CliTest.cpp)
+target_compile_definitions(hv_app_cli_test PRIVATE HV_CLI_BINARY="$<TARGET_FILE:handview>")
+add_dependencies(hv_app_cli_test handview)

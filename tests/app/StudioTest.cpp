@@ -1,0 +1,110 @@
+// The studio as users start it: its window, the --screenshot mode, and a process free of Qt 5.
+#include "../core/TestData.h"
+#include "MainWindow.h"
+#include "StudioDocument.h"
+#include "hv/DepthImageFile.h"
+#include "hv/VtkViewWidget.h"
+
+#include <QApplication>
+#include <QMenuBar>
+#include <QProcess>
+#include <QSet>
+#include <QTemporaryDir>
+#include <QTest>
+
+class StudioTest : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+
+  QString blobImage() {
+    const QString path = dir_.filePath("blob.png");
+    if (!QFile::exists(path)) {
+      hv::test::BlobScene scene;
+      scene.wall = true;
+      hv::DepthImageFile::write(path.toStdString(),
+                                hv::test::renderBlobScene(scene, hv::CameraIntrinsics::preset(hv::Dataset::Nyu)));
+    }
+    return path;
+  }
+
+  // The studio child keeps its settings (recent files, geometry) in the test's folder, not the user's.
+  QProcessEnvironment isolatedEnvironment() {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_CONFIG_HOME", dir_.filePath("config"));
+    return env;
+  }
+
+  static int distinctColours(const QImage& image) {
+    QSet<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 4) {
+      for (int x = 0; x < image.width(); x += 4) colours.insert(image.pixel(x, y));
+    }
+    return colours.size();
+  }
+
+ private slots:
+  void initTestCase() {
+    QApplication::setOrganizationName("HandViewTests");  // keep the user's settings out of it
+    QVERIFY(dir_.isValid());
+  }
+
+  void windowHasTheMenusAndOpensADepthImage() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.resize(900, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QStringList menus;
+    for (QAction* a : window.menuBar()->actions()) menus << a->text().remove('&');
+    QCOMPARE(menus, (QStringList{"File", "View", "Help"}));
+
+    QVERIFY(!window.openRecording(dir_.filePath("missing.png")));  // a clear error, nothing opened
+    QVERIFY(!window.document()->isOpen());
+    QVERIFY(window.openRecording(blobImage()));
+    QVERIFY(window.document()->handCentreUvd().has_value());
+    const QImage scene = window.sceneImage();
+    // The blob's points are coloured by depth: many colours besides the background.
+    QVERIFY2(distinctColours(scene) > 5, "the scene shows no point cloud");
+    QVERIFY(window.windowTitle().contains("blob.png"));
+  }
+
+  void screenshotModeWritesANonBlankPng() {
+    const QString out = dir_.filePath("shot.png");
+    QProcess studio;
+    studio.setProcessEnvironment(isolatedEnvironment());
+    studio.start(HV_STUDIO_BINARY, {"--screenshot", out, "--size", "1000x700", blobImage()});
+    QVERIFY(studio.waitForFinished(60000));
+    QCOMPARE(studio.exitCode(), 0);
+    const QImage image(out);
+    QVERIFY(!image.isNull());
+    QCOMPARE(image.size(), QSize(1000, 700));
+    QVERIFY2(distinctColours(image) > 20, "the screenshot is blank");
+
+    QProcess broken;
+    broken.setProcessEnvironment(isolatedEnvironment());
+    broken.start(HV_STUDIO_BINARY, {"--screenshot", dir_.filePath("x.png"), dir_.filePath("nothing.png")});
+    QVERIFY(broken.waitForFinished(60000));
+    QCOMPARE(broken.exitCode(), 1);
+    QVERIFY(broken.readAllStandardError().contains("nothing.png"));
+  }
+
+  void studioLoadsNoQt5() {
+    QProcess ldd;
+    ldd.start("ldd", {HV_STUDIO_BINARY});
+    QVERIFY(ldd.waitForFinished(30000));
+    const QByteArray libraries = ldd.readAllStandardOutput();
+    QVERIFY(libraries.contains("libQt6Widgets"));
+    QVERIFY2(!libraries.contains("libQt5"), libraries.constData());
+    QVERIFY2(!libraries.contains("not found"), libraries.constData());
+  }
+};
+
+int main(int argc, char** argv) {
+  hv::VtkViewWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  StudioTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "StudioTest.moc"

@@ -1,0 +1,2 @@
+hv_gtest(hv_io_depth_image_test io DepthImageFileTest.cpp)
+target_link_libraries(hv_io_depth_image_test PRIVATE hv_io hv_opencv)

@@ -1,0 +1,7 @@
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(hv_widgets_vtk_view_test VtkViewWidgetTest.cpp)
+set_target_properties(hv_widgets_vtk_view_test PROPERTIES AUTOMOC ON)
+target_link_libraries(hv_widgets_vtk_view_test PRIVATE hv_widgets Qt6::Test)
+hv_program_defaults(hv_widgets_vtk_view_test)
+add_test(NAME hv_widgets_vtk_view_test COMMAND hv_widgets_vtk_view_test)
+set_tests_properties(hv_widgets_vtk_view_test PROPERTIES LABELS "widgets;gui" TIMEOUT 120)
