@@ -7,7 +7,17 @@ add_library(hv_core STATIC
   src/DepthFrame.cpp
   src/HandCrop.cpp
   src/HandLocator.cpp
+  src/Json.cpp
   src/JointLayout.cpp
+  src/ModelBundle.cpp
+  src/Pipeline.cpp
+  src/SafetensorsFile.cpp
+  src/ViewSelection.cpp
+  src/nn/A2J.cpp
+  src/nn/ModuleWeights.cpp
+  src/nn/ResNet.cpp
+  src/nn/StudentConfidenceNet.cpp
+  src/nn/TeacherConfidenceNet.cpp
   src/ViewBatchRenderer.cpp
   src/ViewGeometry.cpp
   src/ViewRenderer.cpp

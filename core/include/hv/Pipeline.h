@@ -1,0 +1,45 @@
+// The whole method for one frame: render the virtual views, run A2J and both confidence nets, fuse.
+#pragma once
+
+#include "hv/DepthFrame.h"
+#include "hv/FrameAnalysis.h"
+#include "hv/ModelBundle.h"
+#include "hv/ViewSelection.h"
+
+#include <memory>
+
+namespace hv {
+
+enum class Device { Cpu, Cuda };
+std::string deviceName(Device d);
+Device deviceFromName(const std::string& name);  // "cpu", "cuda"
+Device fastestDevice();
+
+class Pipeline {
+ public:
+  // The bundle's networks are moved to `device` and put in inference mode. CPU: LibTorch uses every core.
+  explicit Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device = Device::Cpu);
+  ~Pipeline();
+
+  const ModelBundle& bundle() const { return *bundle_; }
+  Device device() const { return device_; }
+
+  // Crops the frame around centreUvd with the model's cube, then analyses the crop.
+  FrameAnalysis analyze(const DepthFrame& frame, const Eigen::Vector3d& centreUvd) const;
+  // All 25 views through A2J in one batch, the teacher over all 25 and over each uniform subset, the student.
+  FrameAnalysis analyze(const HandCrop& crop, const CameraIntrinsics& intrinsics) const;
+
+  // The efficient path: the student (or the uniform subset) first, then only the N chosen views are
+  // rendered and inferred. Gives the same pose as select(analyze(...), options). Teacher and random
+  // selection need all 25 views and take the analyze path.
+  Estimate estimate(const HandCrop& crop, const CameraIntrinsics& intrinsics, const SelectionOptions& options,
+                    StageTimings* timings = nullptr) const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const ModelBundle> bundle_;
+  Device device_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hv

@@ -1,0 +1,21 @@
+// The light student (ConfNet): a dilated ResNet-18 on the raw crop in mm, predicting the 25 view logits.
+#pragma once
+
+#include "hv/nn/ResNet.h"
+
+namespace hv::nn {
+
+class StudentConfidenceNetImpl : public torch::nn::Module {
+ public:
+  explicit StudentConfidenceNetImpl(std::int64_t views = 25, double dropout = 0.5);
+  // rawCropMm: (B, 3, 176, 176) raw depth in mm, background 0 (NOT normalised, method.md §6.2).
+  torch::Tensor forward(const torch::Tensor& rawCropMm);
+
+ private:
+  double dropout_;
+  ResNet resnet{nullptr};
+  torch::nn::Linear fc{nullptr};
+};
+TORCH_MODULE(StudentConfidenceNet);
+
+}  // namespace hv::nn

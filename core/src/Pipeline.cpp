@@ -1,0 +1,229 @@
+// The inference pipeline on LibTorch (CPU or CUDA).
+#include "hv/Pipeline.h"
+
+#include "hv/Error.h"
+#include "hv/Version.h"
+#include "hv/ViewBatchRenderer.h"
+#include "hv/ViewGeometry.h"
+#include "hv/nn/ModelNetworks.h"
+
+#include <chrono>
+#include <thread>
+#include <torch/cuda.h>
+#include <torch/torch.h>
+
+namespace hv {
+
+std::string deviceName(Device d) { return d == Device::Cuda ? "cuda" : "cpu"; }
+
+Device deviceFromName(const std::string& name) {
+  if (name == "cpu") return Device::Cpu;
+  if (name == "cuda") return Device::Cuda;
+  throw Error("unknown device '" + name + "' (known: cpu, cuda)");
+}
+
+Device fastestDevice() { return cudaUsable() ? Device::Cuda : Device::Cpu; }
+
+struct Pipeline::Impl {
+  nn::ModelNetworks& nets;
+  torch::Device device;
+  VirtualCameraRig rig = VirtualCameraRig::grid25();
+
+  // Wall time of one stage; on CUDA the stage is synchronised first so that the time is its own.
+  class Stage {
+   public:
+    Stage(const Impl& impl, double& ms) : impl_(impl), ms_(ms), start_(std::chrono::steady_clock::now()) {}
+    ~Stage() {
+      if (impl_.device.is_cuda()) torch::cuda::synchronize();
+      ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+   private:
+    const Impl& impl_;
+    double& ms_;
+    std::chrono::steady_clock::time_point start_;
+  };
+
+  torch::Tensor cropTensor(const HandCrop& crop) const {
+    return torch::from_blob(const_cast<float*>(crop.depthMm.data()), {1, HandCrop::kSize, HandCrop::kSize}, torch::kFloat)
+        .to(device);
+  }
+
+  // Renders `views` of the crop: (V, 176, 176) depth in mm as float.
+  torch::Tensor render(const HandCrop& crop, const ViewGeometry& geometry, const std::vector<int>& views,
+                       const torch::Tensor& cropOnDevice) const {
+    const torch::Tensor params = ViewBatchRenderer::renderParams({geometry}, views).to(device);
+    return ViewBatchRenderer::render(cropOnDevice, params)[0].to(torch::kFloat);
+  }
+
+  // Normalisation of §1.4 and the 3-channel copy A2J reads.
+  torch::Tensor a2jInput(const torch::Tensor& viewsMm, const HandCrop& crop) const {
+    const double zc = crop.centreUvd.z(), half = crop.cubeMm.z() / 2;
+    const torch::Tensor filled = torch::where(viewsMm < 1e-3, torch::full_like(viewsMm, zc + half), viewsMm);
+    return ((filled - zc) / half).unsqueeze(1).expand({-1, 3, -1, -1}).contiguous();
+  }
+
+  std::vector<double> logitsOf(const torch::Tensor& logits) const {
+    const torch::Tensor cpu = logits.to(torch::kCPU, torch::kDouble).contiguous();
+    return std::vector<double>(cpu.data_ptr<double>(), cpu.data_ptr<double>() + cpu.numel());
+  }
+
+  std::vector<ViewJoints> mapJoints(const torch::Tensor& joints, const ViewGeometry& geometry,
+                                    const std::vector<int>& views) const {
+    const torch::Tensor cpu = joints.to(torch::kCPU, torch::kDouble).contiguous();  // (V, J, 3)
+    const auto a = cpu.accessor<double, 3>();
+    std::vector<ViewJoints> out(views.size());
+    for (size_t k = 0; k < views.size(); ++k) {
+      const Eigen::Index j = cpu.size(1);
+      out[k].uvdCrop.resize(j, 3);
+      out[k].xyzMm.resize(j, 3);
+      for (Eigen::Index i = 0; i < j; ++i) {
+        const Eigen::Vector3d uvd(a[k][i][0], a[k][i][1], a[k][i][2]);
+        out[k].uvdCrop.row(i) = uvd.transpose();
+        out[k].xyzMm.row(i) = geometry.cropToOriginalXyz(views[k], uvd).transpose();
+      }
+    }
+    return out;
+  }
+
+  torch::Tensor studentLogits(const torch::Tensor& cropOnDevice) const {
+    return nets.student->forward(cropOnDevice.unsqueeze(1).expand({-1, 3, -1, -1}).contiguous());
+  }
+};
+
+Pipeline::Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device)
+    : bundle_(std::move(bundle)), device_(device) {
+  if (!bundle_) throw Error("the pipeline needs a model bundle");
+  if (device == Device::Cuda && !cudaUsable()) {
+    throw Error("CUDA was asked for, but this build or machine has no usable GPU (use --device cpu)");
+  }
+  if (device == Device::Cpu && torch::get_num_threads() < static_cast<int>(std::thread::hardware_concurrency())) {
+    torch::set_num_threads(static_cast<int>(std::thread::hardware_concurrency()));
+  }
+  const torch::Device torchDevice = device == Device::Cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
+  nn::ModelNetworks& nets = bundle_->networks();
+  nets.a2j->to(torchDevice);
+  nets.teacher->to(torchDevice);
+  if (nets.student) nets.student->to(torchDevice);
+  impl_ = std::unique_ptr<Impl>(new Impl{nets, torchDevice});
+}
+
+Pipeline::~Pipeline() = default;
+
+FrameAnalysis Pipeline::analyze(const DepthFrame& frame, const Eigen::Vector3d& centreUvd) const {
+  const auto start = std::chrono::steady_clock::now();
+  const HandCrop crop = HandCrop::fromFrame(frame, centreUvd, bundle_->info().cubeMm);
+  const double cropMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  FrameAnalysis analysis = analyze(crop, frame.intrinsics);
+  analysis.timings.cropMs = cropMs;
+  return analysis;
+}
+
+FrameAnalysis Pipeline::analyze(const HandCrop& crop, const CameraIntrinsics& intrinsics) const {
+  torch::InferenceMode inference;
+  const Impl& m = *impl_;
+  FrameAnalysis a;
+  a.crop = crop;
+  a.intrinsics = intrinsics;
+  const ViewGeometry geometry(crop, intrinsics, m.rig);
+  const std::vector<int> all = VirtualCameraRig::uniformSubset(25);
+  const torch::Tensor cropOnDevice = m.cropTensor(crop);
+
+  torch::Tensor viewsMm;
+  {
+    Impl::Stage stage(m, a.timings.renderMs);
+    viewsMm = m.render(crop, geometry, all, cropOnDevice);
+  }
+  nn::A2JOutput heads;
+  {
+    Impl::Stage stage(m, a.timings.a2jMs);
+    heads = m.nets.a2j->forward(m.a2jInput(viewsMm, crop));
+  }
+  {
+    Impl::Stage stage(m, a.timings.teacherMs);
+    const torch::Tensor cls = heads.classification.unsqueeze(0), reg = heads.regression.unsqueeze(0),
+                        dep = heads.depth.unsqueeze(0);
+    a.teacherLogits = m.logitsOf(m.nets.teacher->forward(cls, reg, dep).logits);
+    for (int n : {1, 3, 9, 15}) {
+      const std::vector<int> subset = VirtualCameraRig::uniformSubset(n);
+      const torch::Tensor index = torch::tensor(std::vector<std::int64_t>(subset.begin(), subset.end()),
+                                                torch::TensorOptions().dtype(torch::kLong).device(m.device));
+      a.uniformTeacherLogits[n] = m.logitsOf(
+          m.nets.teacher->forward(cls.index_select(1, index), reg.index_select(1, index), dep.index_select(1, index)).logits);
+    }
+    a.uniformTeacherLogits[25] = a.teacherLogits;
+  }
+  if (m.nets.student) {
+    Impl::Stage stage(m, a.timings.studentMs);
+    a.studentLogits = m.logitsOf(m.studentLogits(cropOnDevice));
+  }
+  {
+    Impl::Stage stage(m, a.timings.fusionMs);
+    a.views = m.mapJoints(heads.joints, geometry, all);
+    const torch::Tensor views = viewsMm.to(torch::kCPU, torch::kInt).contiguous();
+    a.renderedViewsMm.assign(views.data_ptr<int>(), views.data_ptr<int>() + views.numel());
+  }
+  return a;
+}
+
+Estimate Pipeline::estimate(const HandCrop& crop, const CameraIntrinsics& intrinsics, const SelectionOptions& options,
+                            StageTimings* timings) const {
+  options.validate();
+  if (options.selector == Selector::Teacher || options.selector == Selector::Random) {
+    const FrameAnalysis analysis = analyze(crop, intrinsics);
+    if (timings) *timings = analysis.timings;
+    return select(analysis, options);
+  }
+  if (options.selector == Selector::Student && !impl_->nets.student) {
+    throw Error("this model has no student network: use the teacher or uniform selector");
+  }
+  torch::InferenceMode inference;
+  const Impl& m = *impl_;
+  StageTimings local;
+  StageTimings& t = timings ? *timings : local;
+  t = StageTimings();
+  const ViewGeometry geometry(crop, intrinsics, m.rig);
+  const torch::Tensor cropOnDevice = m.cropTensor(crop);
+
+  Estimate estimate;
+  std::vector<double> logits;  // aligned with estimate.views
+  if (options.selector == Selector::Student) {
+    Impl::Stage stage(m, t.studentMs);
+    const std::vector<double> all = m.logitsOf(m.studentLogits(cropOnDevice));
+    estimate.views = topK(all, options.views);
+    for (int v : estimate.views) logits.push_back(all[v]);
+  } else {
+    estimate.views = VirtualCameraRig::uniformSubset(options.views);
+  }
+  torch::Tensor viewsMm;
+  {
+    Impl::Stage stage(m, t.renderMs);
+    viewsMm = m.render(crop, geometry, estimate.views, cropOnDevice);
+  }
+  nn::A2JOutput heads;
+  {
+    Impl::Stage stage(m, t.a2jMs);
+    heads = m.nets.a2j->forward(m.a2jInput(viewsMm, crop));
+  }
+  if (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence) {
+    Impl::Stage stage(m, t.teacherMs);
+    logits = m.logitsOf(m.nets.teacher
+                            ->forward(heads.classification.unsqueeze(0), heads.regression.unsqueeze(0),
+                                      heads.depth.unsqueeze(0))
+                            .logits);
+  }
+  Impl::Stage stage(m, t.fusionMs);
+  const std::vector<ViewJoints> joints = m.mapJoints(heads.joints, geometry, estimate.views);
+  if (options.fusion == Fusion::Mean) {
+    estimate.weights.assign(estimate.views.size(), 1.0 / static_cast<double>(estimate.views.size()));
+  } else {
+    std::vector<int> local(logits.size());
+    for (size_t i = 0; i < local.size(); ++i) local[i] = static_cast<int>(i);
+    estimate.weights = softmaxOver(logits, local);
+  }
+  estimate.xyzMm = Eigen::MatrixX3d::Zero(joints[0].xyzMm.rows(), 3);
+  for (size_t k = 0; k < joints.size(); ++k) estimate.xyzMm += estimate.weights[k] * joints[k].xyzMm;
+  return estimate;
+}
+
+}  // namespace hv
