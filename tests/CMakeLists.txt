@@ -11,6 +11,7 @@ function(hv_gtest name label)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(tools)
 if(HV_BUILD_APPS)
   add_subdirectory(io)
   add_subdirectory(widgets)

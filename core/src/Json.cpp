@@ -106,7 +106,7 @@ class Parser {
     in.imbue(std::locale::classic());
     double v = 0;
     in >> v;
-    if (!std::isfinite(v)) fail("number out of range");
+    if (!in || !std::isfinite(v)) fail("number out of range");
     return v;
   }
 

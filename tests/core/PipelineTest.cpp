@@ -1,0 +1,226 @@
+// The pipeline and model bundles on small random models: official parameter names, the two inference
+// paths agreeing, the fusion rules, and bundle validation.
+#include "TestData.h"
+#include "hv/Error.h"
+#include "hv/HandLocator.h"
+#include "hv/ModelBundle.h"
+#include "hv/Pipeline.h"
+#include "hv/nn/ModelNetworks.h"
+#include "hv/nn/ModuleWeights.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <torch/torch.h>
+
+using namespace hv;
+namespace fs = std::filesystem;
+
+namespace {
+
+// key -> shape text "(a, b)" of one section of shared/spec/official_state_dict_keys.txt.
+std::map<std::string, std::string> officialKeys(const std::string& sectionStart) {
+  std::ifstream in(std::string(HV_SHARED_DIR) + "/spec/official_state_dict_keys.txt");
+  std::map<std::string, std::string> keys;
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.rfind(sectionStart, 0) == 0) {
+      inside = true;
+      continue;
+    }
+    if (!inside) continue;
+    if (line.empty() || line[0] == '#') {
+      if (!keys.empty()) break;
+      continue;
+    }
+    std::istringstream fields(line);
+    std::string key, shape;
+    std::getline(fields, key, '\t');
+    std::getline(fields, shape, '\t');
+    keys[key] = shape;
+  }
+  return keys;
+}
+
+std::string shapeText(const torch::Tensor& t) {
+  std::string s = "(";
+  for (int64_t i = 0; i < t.dim(); ++i) s += (i ? ", " : "") + std::to_string(t.size(i));
+  return s + (t.dim() == 1 ? ",)" : ")");
+}
+
+std::shared_ptr<ModelBundle> smallBundle() {
+  ModelBundleInfo info;
+  info.name = "test-resnet18";
+  info.backbone = "resnet18";
+  return ModelBundle::createRandom(info, 7);
+}
+
+HandCrop blobCrop() {
+  const CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Nyu);
+  test::BlobScene scene;
+  scene.centreMm = {10, 20, 480};
+  const DepthFrame frame = test::renderBlobScene(scene, K);
+  return HandCrop::fromFrame(frame, HandLocator().locate(frame), Eigen::Vector3d::Constant(280));
+}
+
+double maxDifference(const Eigen::MatrixX3d& a, const Eigen::MatrixX3d& b) { return (a - b).cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+TEST(ModelNetworks, ParameterNamesAreTheOfficialKeys) {
+  ModelBundleInfo info;  // resnet50, NYU, as the official teacher
+  info.hasStudent = true;
+  const auto bundle = ModelBundle::createRandom(info, 1);
+  auto ours = nn::moduleState(*bundle->networks().a2j, "a2j.");
+  const auto conf = nn::moduleState(*bundle->networks().teacher, "conf_fuse_net.");
+  ours.insert(ours.end(), conf.begin(), conf.end());
+  const auto official = officialKeys("# MultiviewA2J");
+  ASSERT_GT(official.size(), 400u);
+  EXPECT_EQ(ours.size(), official.size());
+  for (const auto& [name, tensor] : ours) {
+    const auto it = official.find(name);
+    ASSERT_NE(it, official.end()) << "not an official key: " << name;
+    EXPECT_EQ(shapeText(tensor), it->second) << name;
+  }
+  const auto student = nn::moduleState(*bundle->networks().student, "");
+  const auto officialStudent = officialKeys("# ConfNet student");
+  EXPECT_EQ(student.size(), officialStudent.size());
+  for (const auto& [name, tensor] : student) {
+    const auto it = officialStudent.find(name);
+    ASSERT_NE(it, officialStudent.end()) << "not an official key: " << name;
+    EXPECT_EQ(shapeText(tensor), it->second) << name;
+  }
+  // ICVL (16 joints) differs only in the three head outputs.
+  ModelBundleInfo icvl = info;
+  icvl.jointLayout = "icvl16";
+  icvl.hasStudent = false;
+  const auto icvlBundle = ModelBundle::createRandom(icvl, 1);
+  const auto heads = icvlBundle->networks().a2j->named_parameters();
+  EXPECT_EQ(shapeText(heads["regressionModel.output.weight"]), "(512, 256, 3, 3)");
+  EXPECT_EQ(shapeText(heads["classificationModel.output.bias"]), "(256,)");
+}
+
+TEST(Pipeline, EstimateAgreesWithAnalyzeAndSelect) {
+  const Pipeline pipeline(smallBundle());
+  const HandCrop crop = blobCrop();
+  const CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Nyu);
+  const FrameAnalysis analysis = pipeline.analyze(crop, K);
+  ASSERT_EQ(analysis.views.size(), 25u);
+  ASSERT_EQ(analysis.studentLogits.size(), 25u);
+  ASSERT_EQ(analysis.renderedViewsMm.size(), 25u * 176 * 176);
+  for (Selector selector : {Selector::Student, Selector::Uniform}) {
+    for (int n : {1, 3, 9, 15, 25}) {
+      for (Fusion fusion : {Fusion::Confidence, Fusion::Mean}) {
+        SelectionOptions options;
+        options.selector = selector;
+        options.views = n;
+        options.fusion = fusion;
+        const Estimate fromAnalysis = select(analysis, options);
+        const Estimate direct = pipeline.estimate(crop, K, options);
+        EXPECT_EQ(fromAnalysis.views, direct.views);
+        EXPECT_LT(maxDifference(fromAnalysis.xyzMm, direct.xyzMm), 1e-4)
+            << selectorName(selector) << "-" << n << " " << fusionName(fusion);
+        EXPECT_NEAR(std::accumulate(direct.weights.begin(), direct.weights.end(), 0.0), 1.0, 1e-12);
+      }
+    }
+  }
+}
+
+TEST(Pipeline, FusionRules) {
+  const Pipeline pipeline(smallBundle());
+  const FrameAnalysis analysis = pipeline.analyze(blobCrop(), CameraIntrinsics::preset(Dataset::Nyu));
+  SelectionOptions options;
+  options.selector = Selector::Uniform;
+  options.views = 25;
+  options.fusion = Fusion::Mean;
+  Eigen::MatrixX3d mean = Eigen::MatrixX3d::Zero(14, 3);
+  for (const ViewJoints& v : analysis.views) mean += v.xyzMm / 25.0;
+  EXPECT_LT(maxDifference(select(analysis, options).xyzMm, mean), 1e-9);
+
+  options.views = 1;
+  options.fusion = Fusion::Confidence;
+  const Estimate single = select(analysis, options);
+  EXPECT_EQ(single.views, std::vector<int>{12});
+  EXPECT_EQ(single.weights, std::vector<double>{1.0});
+  EXPECT_LT(maxDifference(single.xyzMm, analysis.views[12].xyzMm), 1e-12);
+
+  for (Selector s : {Selector::Teacher, Selector::Student, Selector::Random}) {
+    options.selector = s;
+    options.views = 5;
+    options.randomSeed = 3;
+    const Estimate e = select(analysis, options);
+    EXPECT_EQ(e.views.size(), 5u);
+    EXPECT_NEAR(std::accumulate(e.weights.begin(), e.weights.end(), 0.0), 1.0, 1e-12);
+    if (s != Selector::Random) {
+      const auto& logits = s == Selector::Teacher ? analysis.teacherLogits : analysis.studentLogits;
+      for (size_t k = 1; k < e.views.size(); ++k) EXPECT_GE(logits[e.views[k - 1]], logits[e.views[k]]);
+      EXPECT_GE(e.weights[0], e.weights[4]);
+    }
+  }
+  options.selector = Selector::Uniform;
+  options.views = 4;
+  EXPECT_THROW(select(analysis, options), Error);
+  options.selector = Selector::Teacher;
+  options.views = 26;
+  EXPECT_THROW(select(analysis, options), Error);
+  // The uniform subsets' teacher logits are the teacher run on those views only.
+  EXPECT_EQ(analysis.uniformTeacherLogits.at(25), analysis.teacherLogits);
+  EXPECT_EQ(analysis.uniformTeacherLogits.at(3).size(), 3u);
+}
+
+TEST(ModelBundle, SaveLoadAndValidation) {
+  const fs::path dir = fs::temp_directory_path() / ("hv_bundle_" + std::to_string(::getpid()));
+  const auto bundle = smallBundle();
+  bundle->save(dir.string(), /*halfPrecision=*/false);
+  const auto loaded = ModelBundle::load(dir.string());
+  EXPECT_EQ(loaded->info().backbone, "resnet18");
+  EXPECT_TRUE(loaded->info().randomWeights);
+  const HandCrop crop = blobCrop();
+  const CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Nyu);
+  const FrameAnalysis a = Pipeline(bundle).analyze(crop, K), b = Pipeline(loaded).analyze(crop, K);
+  EXPECT_EQ(a.teacherLogits, b.teacherLogits);
+  EXPECT_EQ(a.studentLogits, b.studentLogits);
+  EXPECT_LT(maxDifference(a.views[3].xyzMm, b.views[3].xyzMm), 1e-9);
+
+  EXPECT_NO_THROW(loaded->checkLayout("nyu14", "rec"));
+  try {
+    loaded->checkLayout("icvl16", "recording.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("16 joints"), std::string::npos) << e.what();
+  }
+  // Broken bundles: unknown backbone, missing weights, unknown field.
+  std::string manifest;
+  {
+    std::ifstream in(dir / "model.json");
+    manifest.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  auto rewrite = [&](const std::string& from, const std::string& to) {
+    std::string text = manifest;
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(dir / "model.json") << text;
+  };
+  auto expectError = [&](const std::string& words) {
+    try {
+      ModelBundle::load(dir.string());
+      FAIL() << "accepted a bundle that should fail with: " << words;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  rewrite("\"resnet18\"", "\"resnet101\"");
+  expectError("unknown backbone 'resnet101'");
+  rewrite("\"name\"", "\"colour\": 1, \"name\"");
+  expectError("unknown field 'colour'");
+  rewrite("\"nyu14\"", "\"mano\"");
+  expectError("unknown joint layout");
+  std::ofstream(dir / "model.json") << manifest;
+  fs::remove(dir / "student.safetensors");
+  expectError("student.safetensors");
+  fs::remove_all(dir);
+  expectError("model.json");
+}

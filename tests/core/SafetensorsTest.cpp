@@ -1,0 +1,148 @@
+// Our JSON and safetensors code: round trips, and every kind of corrupt file rejected with a clear message.
+#include "hv/Error.h"
+#include "hv/Json.h"
+#include "hv/SafetensorsFile.h"
+#include "hv/nn/ModuleWeights.h"
+#include "hv/nn/TeacherConfidenceNet.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+using namespace hv;
+namespace fs = std::filesystem;
+
+namespace {
+
+class SafetensorsTest : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("hv_safetensors_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string file(const std::string& name) const { return (dir / name).string(); }
+
+  // A file with the given header text and `dataBytes` zero bytes of data.
+  std::string craft(const std::string& name, const std::string& header, size_t dataBytes, std::uint64_t claimed = 0) {
+    std::ofstream out(file(name), std::ios::binary);
+    std::uint64_t n = claimed ? claimed : header.size();
+    for (int i = 0; i < 8; ++i, n >>= 8) out.put(static_cast<char>(n & 0xFF));
+    out << header << std::string(dataBytes, '\0');
+    return file(name);
+  }
+};
+
+void expectRejected(const std::string& path, const std::string& words) {
+  try {
+    SafetensorsFile::read(path);
+    FAIL() << path << " was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(Json, ParsesAndDumpsStrictly) {
+  const JsonValue v = JsonValue::parse(R"({"a": [1, 2.5, -3e2, true, null], "s": "x\u00e9\n", "o": {}})");
+  EXPECT_EQ(v.at("a", "t").asArray("a").size(), 5u);
+  EXPECT_EQ(v.at("a", "t").asArray("a")[2].asNumber("n"), -300);
+  EXPECT_EQ(v.at("s", "t").asString("s"), "x\xc3\xa9\n");
+  EXPECT_EQ(JsonValue::parse(v.dump()).dump(), v.dump());
+  for (const char* bad : {"{", "[1,]", "{\"a\":1,\"a\":2}", "01", "\"\\x\"", "1 2", "nul", "{\"a\" 1}", "[1e999]"}) {
+    EXPECT_THROW(JsonValue::parse(bad, "test"), Error) << bad;
+  }
+  try {
+    JsonValue::parse("{\"views\": \"many\"}").at("views", "model.json").asInteger("model.json: views");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("model.json: views must be a number"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(SafetensorsTest, RoundTripKeepsValuesAndTypes) {
+  const torch::Tensor f = torch::randn({3, 4}), i = torch::full({}, 7, torch::kLong), h = torch::randn({5});
+  SafetensorsFile::write(file("a.safetensors"), {{"f", f}, {"count", i}, {"h", h}}, {{"seed", "1"}});
+  const SafetensorsFile a = SafetensorsFile::read(file("a.safetensors"));
+  EXPECT_TRUE(torch::equal(a.tensor("f"), f));
+  EXPECT_EQ(a.tensor("count").item<std::int64_t>(), 7);
+  EXPECT_EQ(a.tensor("count").dim(), 0);
+  EXPECT_EQ(a.metadata().at("seed"), "1");
+  EXPECT_THROW(a.tensor("nope"), Error);
+  // Header length is a multiple of 8 and every tensor aligned to its element size.
+  std::ifstream in(file("a.safetensors"), std::ios::binary);
+  std::uint64_t n = 0;
+  in.read(reinterpret_cast<char*>(&n), 8);
+  EXPECT_EQ(n % 8, 0u);
+
+  SafetensorsFile::write(file("h.safetensors"), {{"f", f}, {"count", i}}, {}, torch::kHalf);
+  const SafetensorsFile half = SafetensorsFile::read(file("h.safetensors"));
+  EXPECT_EQ(half.tensor("f").scalar_type(), torch::kHalf);
+  EXPECT_EQ(half.tensor("count").scalar_type(), torch::kLong);
+  EXPECT_TRUE(torch::allclose(half.tensor("f").to(torch::kFloat), f, 1e-2, 1e-2));
+  SafetensorsFile::write(file("b.safetensors"), {{"f", f}}, {}, torch::kBFloat16);
+  EXPECT_EQ(SafetensorsFile::read(file("b.safetensors")).tensor("f").scalar_type(), torch::kBFloat16);
+}
+
+TEST_F(SafetensorsTest, CorruptFilesAreRejected) {
+  SafetensorsFile::write(file("good.safetensors"), {{"w", torch::ones({64})}});
+  const auto size = fs::file_size(file("good.safetensors"));
+  fs::copy_file(file("good.safetensors"), file("truncated.safetensors"));
+  fs::resize_file(file("truncated.safetensors"), size - 10);
+  expectRejected(file("truncated.safetensors"), "lie outside");
+  std::ofstream(file("short.safetensors"), std::ios::binary) << "abc";
+  expectRejected(file("short.safetensors"), "too short");
+  expectRejected(craft("past.safetensors", "{}", 0, 1 << 20), "runs past the end");
+  expectRejected(craft("overlap.safetensors",
+                       R"({"a":{"dtype":"F32","shape":[4],"data_offsets":[0,16]},"b":{"dtype":"F32","shape":[4],"data_offsets":[8,24]}})",
+                       24),
+                 "overlap");
+  expectRejected(craft("dtype.safetensors", R"({"a":{"dtype":"F64","shape":[2],"data_offsets":[0,16]}})", 16),
+                 "unsupported dtype F64");
+  expectRejected(craft("shape.safetensors", R"({"a":{"dtype":"F32","shape":[5],"data_offsets":[0,16]}})", 16),
+                 "do not hold its shape");
+  expectRejected(craft("json.safetensors", R"({"a":{"dtype":"F32",)", 16), "header");
+  expectRejected(craft("field.safetensors", R"({"a":{"dtype":"F32","shape":[1],"data_offsets":[0,4],"x":1}})", 4),
+                 "unknown field");
+  EXPECT_THROW(SafetensorsFile::read(file("missing.safetensors")), Error);
+}
+
+TEST_F(SafetensorsTest, LoadingIntoAModuleIsStrict) {
+  nn::TeacherConfidenceNet teacher;
+  auto state = nn::moduleState(*teacher, "conf_fuse_net.");
+  SafetensorsFile::write(file("teacher.safetensors"), state, {}, torch::kHalf);
+  nn::TeacherConfidenceNet other;
+  EXPECT_EQ(nn::loadModuleState(*other, SafetensorsFile::read(file("teacher.safetensors")), "conf_fuse_net."),
+            static_cast<int>(state.size()));
+  EXPECT_TRUE(torch::allclose(other->named_parameters()["confidence_net.weight"],
+                              teacher->named_parameters()["confidence_net.weight"], 1e-3, 1e-3));
+
+  auto missing = state;
+  missing.pop_back();
+  SafetensorsFile::write(file("missing.safetensors"), missing);
+  EXPECT_THROW(nn::loadModuleState(*other, SafetensorsFile::read(file("missing.safetensors")), "conf_fuse_net."), Error);
+  auto extra = state;
+  extra.emplace_back("conf_fuse_net.extra.weight", torch::ones({2}));
+  SafetensorsFile::write(file("extra.safetensors"), extra);
+  try {
+    nn::loadModuleState(*other, SafetensorsFile::read(file("extra.safetensors")), "conf_fuse_net.");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unexpected tensor 'conf_fuse_net.extra.weight'"), std::string::npos);
+  }
+  auto reshaped = state;
+  reshaped[0].second = torch::ones({3, 3});
+  SafetensorsFile::write(file("reshaped.safetensors"), reshaped);
+  try {
+    nn::loadModuleState(*other, SafetensorsFile::read(file("reshaped.safetensors")), "conf_fuse_net.");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(state[0].first), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("shape"), std::string::npos) << e.what();
+  }
+  auto wrongType = state;
+  wrongType[0].second = torch::ones(state[0].second.sizes(), torch::kLong);
+  SafetensorsFile::write(file("wrongtype.safetensors"), wrongType);
+  EXPECT_THROW(nn::loadModuleState(*other, SafetensorsFile::read(file("wrongtype.safetensors")), "conf_fuse_net."), Error);
+}
