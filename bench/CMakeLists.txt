@@ -22,3 +22,7 @@ if(HV_HAVE_CUDA)
   target_link_libraries(hv_bench_render PRIVATE CUDA::cudart)
 endif()
 target_link_libraries(hv_bench_render PRIVATE OpenMP::OpenMP_CXX)
+
+add_executable(hv_bench_networks NetworkBench.cpp)
+target_link_libraries(hv_bench_networks PRIVATE hv_core benchmark::benchmark)
+hv_program_defaults(hv_bench_networks)

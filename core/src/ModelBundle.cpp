@@ -46,6 +46,19 @@ std::string readFile(const fs::path& path) {
 
 }  // namespace
 
+ModelBundle::ParameterCounts ModelBundle::parameterCounts() const {
+  auto count = [](const torch::nn::Module& m) {
+    std::int64_t n = 0;
+    for (const auto& p : m.parameters()) n += p.numel();
+    return n;
+  };
+  ParameterCounts c;
+  c.a2j = count(*networks_->a2j);
+  c.teacher = count(*networks_->teacher);
+  if (networks_->student) c.student = count(*networks_->student);
+  return c;
+}
+
 int ModelBundle::jointCount() const { return JointLayout::byName(info_.jointLayout).jointCount(); }
 
 void ModelBundle::checkLayout(const std::string& layoutName, const std::string& what) const {

@@ -86,6 +86,27 @@ struct Pipeline::Impl {
     return out;
   }
 
+  // On the CPU, A2J runs one view at a time: a 25-view batch spills the caches (2.6x slower per view on
+  // our 2-core machine) and a fixed batch shape makes every view's numbers independent of the others,
+  // so estimate() and analyze() agree exactly. On CUDA the whole batch goes at once.
+  nn::A2JOutput a2j(const torch::Tensor& input) const {
+    if (device.is_cuda() || input.size(0) == 1) return nets.a2j->forward(input);
+    std::vector<torch::Tensor> cls, reg, dep, joints;
+    for (const torch::Tensor& view : input.split(1)) {
+      nn::A2JOutput out = nets.a2j->forward(view);
+      cls.push_back(out.classification);
+      reg.push_back(out.regression);
+      dep.push_back(out.depth);
+      joints.push_back(out.joints);
+    }
+    nn::A2JOutput out;
+    out.classification = torch::cat(cls);
+    out.regression = torch::cat(reg);
+    out.depth = torch::cat(dep);
+    out.joints = torch::cat(joints);
+    return out;
+  }
+
   torch::Tensor studentLogits(const torch::Tensor& cropOnDevice) const {
     return nets.student->forward(cropOnDevice.unsqueeze(1).expand({-1, 3, -1, -1}).contiguous());
   }
@@ -137,7 +158,7 @@ FrameAnalysis Pipeline::analyze(const HandCrop& crop, const CameraIntrinsics& in
   nn::A2JOutput heads;
   {
     Impl::Stage stage(m, a.timings.a2jMs);
-    heads = m.nets.a2j->forward(m.a2jInput(viewsMm, crop));
+    heads = m.a2j(m.a2jInput(viewsMm, crop));
   }
   {
     Impl::Stage stage(m, a.timings.teacherMs);
@@ -203,7 +224,7 @@ Estimate Pipeline::estimate(const HandCrop& crop, const CameraIntrinsics& intrin
   nn::A2JOutput heads;
   {
     Impl::Stage stage(m, t.a2jMs);
-    heads = m.nets.a2j->forward(m.a2jInput(viewsMm, crop));
+    heads = m.a2j(m.a2jInput(viewsMm, crop));
   }
   if (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence) {
     Impl::Stage stage(m, t.teacherMs);

@@ -1,4 +1,7 @@
 // The handview command line's contract: --version, --help, and exit code 2 for usage errors.
+#include "hv/Json.h"
+#include "hv/ModelBundle.h"
+
 #include <gtest/gtest.h>
 #include <array>
 #include <cstdio>
@@ -37,4 +40,24 @@ TEST(Cli, HelpHasAnExample) {
 TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("--no-such-flag").code, 2);
   EXPECT_EQ(run("frobnicate").code, 2);
+}
+
+TEST(Cli, InfoDescribesABundleAndFailsClearly) {
+  const std::string dir = ::testing::TempDir() + "hv_cli_bundle";
+  hv::ModelBundleInfo info;
+  info.name = "cli-test";
+  info.backbone = "resnet18";
+  hv::ModelBundle::createRandom(info, 3)->save(dir);
+  const Result text = run("info " + dir);
+  EXPECT_EQ(text.code, 0) << text.output;
+  EXPECT_NE(text.output.find("RANDOM, UNTRAINED"), std::string::npos) << text.output;
+  const Result json = run("info " + dir + " --json");
+  EXPECT_EQ(json.code, 0) << json.output;
+  const hv::JsonValue parsed = hv::JsonValue::parse(json.output);
+  EXPECT_EQ(parsed.at("joints", "info").asInteger("joints"), 14);
+  EXPECT_EQ(parsed.at("backbone", "info").asString("backbone"), "resnet18");
+  const Result missing = run("info /nonexistent/bundle");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_NE(missing.output.find("/nonexistent/bundle"), std::string::npos);
+  EXPECT_EQ(run("info").code, 2);
 }

@@ -224,3 +224,29 @@ TEST(ModelBundle, SaveLoadAndValidation) {
   fs::remove_all(dir);
   expectError("model.json");
 }
+
+// Runs on the GPU machine: the CUDA pipeline (fp32, TF32 off) against the CPU one.
+TEST(Pipeline, CudaAgreesWithCpu) {
+  if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
+  at::globalContext().setAllowTF32CuDNN(false);
+  at::globalContext().setAllowTF32CuBLAS(false);
+  ModelBundleInfo info;  // the paper's ResNet-50
+  const auto cpuBundle = ModelBundle::createRandom(info, 11), gpuBundle = ModelBundle::createRandom(info, 11);
+  const HandCrop crop = blobCrop();
+  const CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Nyu);
+  const FrameAnalysis cpu = Pipeline(cpuBundle, Device::Cpu).analyze(crop, K);
+  const FrameAnalysis gpu = Pipeline(gpuBundle, Device::Cuda).analyze(crop, K);
+  EXPECT_EQ(cpu.renderedViewsMm, gpu.renderedViewsMm);
+  double worst = 0;
+  for (int v = 0; v < 25; ++v) worst = std::max(worst, maxDifference(cpu.views[v].xyzMm, gpu.views[v].xyzMm));
+  std::cout << "CUDA vs CPU per-view joints: largest difference " << worst << " mm\n";
+  EXPECT_LT(worst, 0.05);
+  for (Selector s : {Selector::Uniform, Selector::Teacher, Selector::Student}) {
+    SelectionOptions options;
+    options.selector = s;
+    options.views = s == Selector::Uniform ? 25 : 3;
+    const double d = maxDifference(select(cpu, options).xyzMm, select(gpu, options).xyzMm);
+    std::cout << "CUDA vs CPU fused " << selectorName(s) << ": " << d << " mm\n";
+    EXPECT_LT(d, 0.05);
+  }
+}

@@ -46,6 +46,11 @@ class ModelBundle {
   // Throws hv::Error naming `what` when a recording's joint layout does not match the model's.
   void checkLayout(const std::string& layoutName, const std::string& what) const;
 
+  struct ParameterCounts {
+    std::int64_t a2j = 0, teacher = 0, student = 0;
+  };
+  ParameterCounts parameterCounts() const;
+
   nn::ModelNetworks& networks() const { return *networks_; }
 
  private:
