@@ -5,6 +5,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(hv_core STATIC
   src/CameraIntrinsics.cpp
   src/DepthFrame.cpp
+  src/Evaluation.cpp
   src/HandCrop.cpp
   src/HandLocator.cpp
   src/Json.cpp

@@ -7,6 +7,8 @@ target_link_libraries(hv_opencv INTERFACE opencv_core opencv_imgproc opencv_imgc
 
 add_library(hv_io STATIC
   src/DepthImageFile.cpp
+  src/SuccessCurvePlot.cpp
+  src/UvdResultFile.cpp
 )
 target_include_directories(hv_io PUBLIC include)
 target_link_libraries(hv_io PUBLIC hv_core PRIVATE hv_opencv)

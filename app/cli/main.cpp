@@ -1,12 +1,17 @@
 // handview: the command line (forms follow shared/design/cli.md; subcommands arrive with their issues).
 #include "hv/DepthImageFile.h"
+#include "hv/Evaluation.h"
+#include "hv/SuccessCurvePlot.h"
+#include "hv/UvdResultFile.h"
 #include "hv/Error.h"
 #include "hv/Json.h"
 #include "hv/ModelBundle.h"
 #include "hv/Version.h"
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 namespace {
@@ -74,6 +79,65 @@ int info(const std::string& path, bool json) {
   return 0;
 }
 
+// `handview eval`: each prediction file against the ground truth, as the community toolkit computes it.
+int eval(const std::string& datasetName, const std::string& gtPath, const std::vector<std::string>& predPaths, bool json,
+         const std::string& csvPath, const std::string& plotPath) {
+  const hv::Dataset dataset = hv::datasetFromName(datasetName);
+  const hv::CameraIntrinsics K = hv::Evaluation::toolkitIntrinsics(dataset);
+  const auto gtUvd = hv::UvdResultFile::read(gtPath);
+  const auto gt = hv::Evaluation::toXyz(gtUvd, K);
+  std::vector<hv::MethodEvaluation> methods;
+  for (const std::string& path : predPaths) {
+    const auto pred = hv::Evaluation::toXyz(hv::UvdResultFile::read(path, static_cast<int>(gtUvd[0].rows())), K);
+    methods.push_back(hv::Evaluation::evaluate(fs::path(path).stem().string(), gt, pred));
+  }
+  const int thresholds[] = {10, 20, 30, 40};
+  if (json) {
+    hv::JsonValue out;
+    hv::JsonValue::Array list;
+    for (const auto& m : methods) {
+      hv::JsonValue entry;
+      entry["name"] = hv::JsonValue(m.name);
+      entry["frames"] = hv::JsonValue(m.frames);
+      entry["mean_error_mm"] = hv::JsonValue(m.meanErrorMm);
+      hv::JsonValue::Array perJoint;
+      for (double e : m.perJointErrorMm) perJoint.emplace_back(e);
+      entry["per_joint_error_mm"] = hv::JsonValue(std::move(perJoint));
+      for (int t : thresholds) entry["success_rate"][std::to_string(t)] = hv::JsonValue(m.successRate(t));
+      list.push_back(std::move(entry));
+    }
+    out["dataset"] = hv::JsonValue(datasetName);
+    out["intrinsics"] = hv::JsonValue(hv::JsonValue::Array{hv::JsonValue(K.fx), hv::JsonValue(K.fy), hv::JsonValue(K.u0),
+                                                           hv::JsonValue(K.v0)});
+    out["methods"] = hv::JsonValue(std::move(list));
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::printf("%s, %d frames, intrinsics fx %.2f fy %.2f u0 %.1f v0 %.1f\n", datasetName.c_str(), methods[0].frames,
+                K.fx, K.fy, K.u0, K.v0);
+    std::printf("%-32s %10s %8s %8s %8s %8s\n", "method", "mean (mm)", "S@10", "S@20", "S@30", "S@40");
+    for (const auto& m : methods) {
+      std::printf("%-32s %10.3f %7.2f%% %7.2f%% %7.2f%% %7.2f%%\n", m.name.c_str(), m.meanErrorMm, 100 * m.successRate(10),
+                  100 * m.successRate(20), 100 * m.successRate(30), 100 * m.successRate(40));
+    }
+  }
+  if (!csvPath.empty()) {
+    std::ofstream csv(csvPath);
+    csv << "method,frames,mean_error_mm";
+    for (size_t j = 0; j < methods[0].perJointErrorMm.size(); ++j) csv << ",joint" << j << "_mm";
+    for (int t = 0; t <= 84; ++t) csv << ",success_" << t << "mm";
+    csv << "\n";
+    for (const auto& m : methods) {
+      csv << m.name << "," << m.frames << "," << m.meanErrorMm;
+      for (double e : m.perJointErrorMm) csv << "," << e;
+      for (double s : m.successCurve) csv << "," << s;
+      csv << "\n";
+    }
+    if (!csv.flush()) throw hv::Error(csvPath + ": cannot write");
+  }
+  if (!plotPath.empty()) hv::SuccessCurvePlot::write(plotPath, methods);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -94,6 +158,21 @@ int main(int argc, char** argv) {
   infoCommand->add_option("PATH", infoPath, "A model bundle folder or a depth image")->required();
   infoCommand->add_flag("--json", infoJson, "Print one JSON document");
 
+  CLI::App* evalCommand = app.add_subcommand("eval", "Evaluate result files against ground truth (community protocol)");
+  evalCommand->footer("Example:\n  handview eval --dataset nyu --gt nyu_test_groundtruth_label.txt \\\n"
+                      "      --pred CVPR18_NYU_V2V_PoseNet.txt ours.txt --csv table.csv --plot curves.png");
+  std::string evalDataset, evalGt, evalCsv, evalPlot;
+  std::vector<std::string> evalPred;
+  bool evalJson = false;
+  evalCommand->add_option("--dataset", evalDataset, "nyu, icvl, hands2019, msra or generic (sets the toolkit camera)")
+      ->required()
+      ->check(CLI::IsMember(hv::datasetNames()));
+  evalCommand->add_option("--gt", evalGt, "Ground truth, UVD text (one frame per line)")->required();
+  evalCommand->add_option("--pred", evalPred, "One or more predictions, UVD text")->required();
+  evalCommand->add_flag("--json", evalJson, "Print one JSON document");
+  evalCommand->add_option("--csv", evalCsv, "Also write per-joint errors and the success curve as CSV");
+  evalCommand->add_option("--plot", evalPlot, "Also write the success curves as a PNG plot");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -107,6 +186,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*infoCommand) return info(infoPath, infoJson);
+    if (*evalCommand) return eval(evalDataset, evalGt, evalPred, evalJson, evalCsv, evalPlot);
   } catch (const hv::Error& e) {
     std::cerr << "handview: " << e.what() << "\n";
     return 1;

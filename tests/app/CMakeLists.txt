@@ -12,4 +12,5 @@ set_tests_properties(hv_app_studio_test PROPERTIES LABELS "app;gui" TIMEOUT 300)
 
 hv_gtest(hv_app_cli_test app CliTest.cpp)
 target_compile_definitions(hv_app_cli_test PRIVATE HV_CLI_BINARY="$<TARGET_FILE:handview>")
+target_link_libraries(hv_app_cli_test PRIVATE hv_io)
 add_dependencies(hv_app_cli_test handview)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <array>
+#include <fstream>
 #include <cstdio>
 #include <string>
 #include <sys/wait.h>
@@ -60,4 +61,24 @@ TEST(Cli, InfoDescribesABundleAndFailsClearly) {
   EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.output.find("/nonexistent/bundle"), std::string::npos);
   EXPECT_EQ(run("info").code, 2);
+}
+
+TEST(Cli, EvalPrintsTheTableAndJson) {
+  const std::string eval = std::string(HV_SHARED_DIR) + "/data/eval/";
+  const std::string plot = ::testing::TempDir() + "hv_cli_curves.png";
+  const Result r = run("eval --dataset icvl --gt " + eval + "icvl_test_groundtruth_label.txt --pred " + eval +
+                       "CVPR18_ICVL_V2V_PoseNet.txt --json --plot " + plot);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const hv::JsonValue parsed = hv::JsonValue::parse(r.output);
+  const auto& method = parsed.at("methods", "eval").asArray("methods").at(0);
+  EXPECT_EQ(method.at("frames", "m").asInteger("frames"), 1596);
+  EXPECT_EQ(method.at("per_joint_error_mm", "m").asArray("per joint").size(), 16u);
+  EXPECT_GT(method.at("success_rate", "m").at("20", "s").asNumber("s20"), 0.5);
+  EXPECT_TRUE(std::ifstream(plot).good());
+  // Predictions with another joint count: exit 1 naming the file and line; a bad dataset: usage, exit 2.
+  const Result mismatch = run("eval --dataset icvl --gt " + eval + "icvl_test_groundtruth_label.txt --pred " + eval +
+                              "CVPR18_NYU_V2V_PoseNet.txt");
+  EXPECT_EQ(mismatch.code, 1);
+  EXPECT_NE(mismatch.output.find("CVPR18_NYU_V2V_PoseNet.txt:1"), std::string::npos) << mismatch.output;
+  EXPECT_EQ(run("eval --dataset kinect --gt a --pred b").code, 2);
 }

@@ -1,2 +1,4 @@
 hv_gtest(hv_io_depth_image_test io DepthImageFileTest.cpp)
 target_link_libraries(hv_io_depth_image_test PRIVATE hv_io hv_opencv)
+hv_gtest(hv_io_evaluation_test io EvaluationTest.cpp)
+target_link_libraries(hv_io_evaluation_test PRIVATE hv_io)

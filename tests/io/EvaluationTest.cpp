@@ -1,0 +1,127 @@
+// The evaluation protocol against the published numbers, and the UVD text format's bad input.
+#include "../core/TestData.h"
+#include "hv/Error.h"
+#include "hv/Evaluation.h"
+#include "hv/UvdResultFile.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <sstream>
+
+using namespace hv;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Published {
+  double mean;
+  double success[4];  // % at 10, 20, 30, 40 mm
+};
+
+// The reference table of shared/spec/evaluation.md §6 for one dataset ("NYU" or "ICVL").
+std::map<std::string, Published> publishedTable(const std::string& dataset) {
+  std::istringstream spec(test::readText(std::string(HV_SHARED_DIR) + "/spec/evaluation.md"));
+  std::map<std::string, Published> table;
+  std::string line;
+  bool inside = false;
+  while (std::getline(spec, line)) {
+    if (line.rfind("| " + dataset + " method", 0) == 0) {
+      inside = true;
+      continue;
+    }
+    if (!inside) continue;
+    if (line.rfind("|---", 0) == 0) continue;
+    if (line.rfind("| ", 0) != 0) break;
+    std::vector<std::string> cells;
+    std::stringstream row(line.substr(1));
+    std::string cell;
+    while (std::getline(row, cell, '|')) cells.push_back(cell.substr(1, cell.size() - 2));
+    Published p{std::stod(cells[1]), {std::stod(cells[2]), std::stod(cells[3]), std::stod(cells[4]), std::stod(cells[5])}};
+    table[cells[0]] = p;
+  }
+  return table;
+}
+
+// Which file of shared/data/eval holds which method's predictions.
+std::string predictionFile(const std::string& method, const std::string& dataset) {
+  static const std::map<std::string, std::string> pattern = {
+      {"V2V-PoseNet", "CVPR18_%_V2V_PoseNet.txt"},     {"Point-to-Point", "ECCV18_%_Point-to-Point.txt"},
+      {"CrossInfoNet", "CVPR19_%_CrossInfoNet.txt"},   {"DenseReg", "CVPR18_%_denseReg.txt"},
+      {"HandPointNet", "CVPR18_%_HandPointNet.txt"},   {"DeepPrior++", "ICCVW17_%_DeepPrior++.txt"}};
+  std::string name = pattern.at(method);
+  name.replace(name.find('%'), 1, dataset);
+  return std::string(HV_SHARED_DIR) + "/data/eval/" + name;
+}
+
+void checkDataset(const std::string& dataset, Dataset id, const std::string& gtFile, int joints, int frames) {
+  const auto table = publishedTable(dataset);
+  ASSERT_GE(table.size(), 5u) << dataset;
+  const CameraIntrinsics K = Evaluation::toolkitIntrinsics(id);
+  const auto gt = Evaluation::toXyz(UvdResultFile::read(std::string(HV_SHARED_DIR) + "/data/eval/" + gtFile), K);
+  ASSERT_EQ(static_cast<int>(gt.size()), frames);
+  ASSERT_EQ(gt[0].rows(), joints);
+  for (const auto& [method, published] : table) {
+    const auto pred = Evaluation::toXyz(UvdResultFile::read(predictionFile(method, dataset), joints), K);
+    const MethodEvaluation e = Evaluation::evaluate(method, gt, pred);
+    std::cout << dataset << " " << method << ": mean " << e.meanErrorMm << " mm (published " << published.mean
+              << "), S@10/20/30/40 " << 100 * e.successRate(10) << " " << 100 * e.successRate(20) << " "
+              << 100 * e.successRate(30) << " " << 100 * e.successRate(40) << " %\n";
+    EXPECT_NEAR(e.meanErrorMm, published.mean, 0.001) << method;
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(100 * e.successRate(10 * (k + 1)), published.success[k], 0.1) << method;
+    EXPECT_EQ(e.successCurve.size(), 85u);
+    EXPECT_DOUBLE_EQ(e.successCurve[20], e.successRate(20));
+  }
+}
+
+}  // namespace
+
+TEST(Evaluation, ReproducesThePublishedNyuNumbers) { checkDataset("NYU", Dataset::Nyu, "nyu_test_groundtruth_label.txt", 14, 8252); }
+
+TEST(Evaluation, ReproducesThePublishedIcvlNumbers) {
+  checkDataset("ICVL", Dataset::Icvl, "icvl_test_groundtruth_label.txt", 16, 1596);
+  // ICVL's native label files (name + 48 numbers) hold the same ground truth.
+  auto seq1 = UvdResultFile::read(std::string(HV_SHARED_DIR) + "/data/eval/test_seq_1.txt", 16, true);
+  const auto seq2 = UvdResultFile::read(std::string(HV_SHARED_DIR) + "/data/eval/test_seq_2.txt", 16, true);
+  seq1.insert(seq1.end(), seq2.begin(), seq2.end());
+  const auto all = UvdResultFile::read(std::string(HV_SHARED_DIR) + "/data/eval/icvl_test_groundtruth_label.txt");
+  ASSERT_EQ(seq1.size(), all.size());
+  EXPECT_LT((seq1[1000] - all[1000]).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(Evaluation, SelfIsZeroAndCountsMustMatch) {
+  std::vector<Eigen::MatrixX3d> a(3, Eigen::MatrixX3d::Random(14, 3));
+  const MethodEvaluation self = Evaluation::evaluate("self", a, a);
+  EXPECT_EQ(self.meanErrorMm, 0);
+  EXPECT_EQ(self.successRate(0), 1.0);  // inclusive threshold
+  auto shorter = a;
+  shorter.pop_back();
+  EXPECT_THROW(Evaluation::evaluate("short", a, shorter), Error);
+}
+
+TEST(UvdResultFile, RoundTripAndBadLines) {
+  const fs::path dir = fs::temp_directory_path() / ("hv_uvd_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::vector<Eigen::MatrixX3d> frames(2, Eigen::MatrixX3d::Constant(14, 3, 123.4567));
+  UvdResultFile::write((dir / "a.txt").string(), frames);
+  const auto back = UvdResultFile::read((dir / "a.txt").string(), 14);
+  EXPECT_EQ(back.size(), 2u);
+  EXPECT_NEAR(back[1](13, 2), 123.457, 1e-9);
+  auto expectError = [&](const std::string& name, const std::string& text, const std::string& words) {
+    std::ofstream((dir / name).string()) << text;
+    try {
+      UvdResultFile::read((dir / name).string(), 2);
+      FAIL() << name;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  expectError("count.txt", "1 2 3 4 5 6\n1 2 3 4 5\n", ":2: 5 values, expected 6");
+  expectError("nan.txt", "1 2 3 4 nan 6\n", "NaN or infinite");
+  expectError("word.txt", "1 2 3 4 x 6\n", "'x' is not a number");
+  expectError("empty.txt", "", "no frames");
+  EXPECT_THROW(UvdResultFile::read((dir / "missing.txt").string()), Error);
+  fs::remove_all(dir);
+}
