@@ -53,7 +53,7 @@ int info(const std::string& path, bool json) {
       return 0;
     }
   } else if (fs::is_regular_file(path) && fs::path(path).extension() == ".png") {
-    const hv::DepthFrame frame = hv::DepthImageFile::read(path, hv::DepthImageFile::guessIntrinsics(path));
+    const hv::DepthFrame frame = hv::DepthImageFile::read(path);
     int measured = 0;
     float nearest = 0, farthest = 0;
     for (float d : frame.depthMm) {

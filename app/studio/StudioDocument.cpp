@@ -9,7 +9,7 @@ namespace hv::studio {
 
 void StudioDocument::open(const QString& path) {
   const std::string file = path.toStdString();
-  DepthFrame frame = DepthImageFile::read(file, DepthImageFile::guessIntrinsics(file));
+  DepthFrame frame = DepthImageFile::read(file);
   HandLocator::Options options;
   options.cubeMm = cubeMm_;
   try {

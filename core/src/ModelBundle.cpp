@@ -1,6 +1,7 @@
 // Model bundles: model.json + safetensors, validated strictly on load.
 #include "hv/ModelBundle.h"
 
+#include "hv/AtomicFile.h"
 #include "hv/Error.h"
 #include "hv/JointLayout.h"
 #include "hv/SafetensorsFile.h"
@@ -168,13 +169,13 @@ void ModelBundle::save(const std::string& directory, bool halfPrecision) const {
   json["random_weights"] = JsonValue(info_.randomWeights);
   if (!info_.source.isNull()) json["source"] = info_.source;
   if (!info_.metrics.isNull()) json["metrics"] = info_.metrics;
-  const std::string temporary = (dir / "model.json.part").string();
+  const std::string manifest = (dir / "model.json").string(), temporary = AtomicFile::temporaryPath(manifest);
   {
     std::ofstream out(temporary);
     out << json.dump(2) << "\n";
-    if (!out.flush()) throw Error(temporary + ": cannot write");
+    if (!out.flush()) AtomicFile::abandon(temporary, manifest, "cannot write");
   }
-  fs::rename(temporary, dir / "model.json");
+  AtomicFile::commit(temporary, manifest);
 }
 
 }  // namespace hv

@@ -1,6 +1,7 @@
 // safetensors: https://github.com/huggingface/safetensors format, read and written without a dependency.
 #include "hv/SafetensorsFile.h"
 
+#include "hv/AtomicFile.h"
 #include "hv/Error.h"
 #include "hv/Json.h"
 
@@ -163,7 +164,7 @@ void SafetensorsFile::write(const std::string& path, const std::vector<std::pair
   std::string text = header.dump();
   text.append((8 - text.size() % 8) % 8, ' ');
 
-  const std::string temporary = path + ".part";
+  const std::string temporary = AtomicFile::temporaryPath(path);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(path + ": cannot write");
@@ -180,17 +181,9 @@ void SafetensorsFile::write(const std::string& path, const std::vector<std::pair
       out.write(static_cast<const char*>(stored[i].data_ptr()), static_cast<std::streamsize>(bytes));
       written = starts[i] + bytes;
     }
-    if (!out.flush()) {
-      std::remove(temporary.c_str());
-      throw Error(path + ": writing failed (disk full?)");
-    }
+    if (!out.flush()) AtomicFile::abandon(temporary, path, "writing failed (disk full?)");
   }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::remove(temporary.c_str());
-    throw Error(path + ": cannot replace (" + ec.message() + ")");
-  }
+  AtomicFile::commit(temporary, path);
 }
 
 }  // namespace hv

@@ -1,6 +1,7 @@
 // Depth PNG reading and writing through OpenCV's imgcodecs.
 #include "hv/DepthImageFile.h"
 
+#include "hv/AtomicFile.h"
 #include "hv/Error.h"
 
 #include <cmath>
@@ -25,8 +26,9 @@ cv::Mat readUnchanged(const std::string& path) {
 
 }  // namespace
 
-DepthFrame DepthImageFile::read(const std::string& path, const CameraIntrinsics& intrinsics) {
+DepthFrame DepthImageFile::read(const std::string& path, const std::optional<CameraIntrinsics>& camera) {
   const cv::Mat image = readUnchanged(path);
+  const CameraIntrinsics intrinsics = camera ? *camera : cameraForSize(image.cols, image.rows);
   if (image.channels() != 1) {
     throw Error(path + ": has " + std::to_string(image.channels()) + " channels, a depth image has one");
   }
@@ -46,17 +48,16 @@ DepthFrame DepthImageFile::read(const std::string& path, const CameraIntrinsics&
   return frame;
 }
 
-CameraIntrinsics DepthImageFile::guessIntrinsics(const std::string& path) {
-  const cv::Mat image = readUnchanged(path);
+CameraIntrinsics DepthImageFile::cameraForSize(int width, int height) {
   for (Dataset d : {Dataset::Nyu, Dataset::Icvl}) {
     const CameraIntrinsics K = CameraIntrinsics::preset(d);
-    if (K.width == image.cols && K.height == image.rows) return K;
+    if (K.width == width && K.height == height) return K;
   }
   CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Generic);
-  K.width = image.cols;
-  K.height = image.rows;
-  K.u0 = image.cols / 2.0;
-  K.v0 = image.rows / 2.0;
+  K.width = width;
+  K.height = height;
+  K.u0 = width / 2.0;
+  K.v0 = height / 2.0;
   return K;
 }
 
@@ -69,20 +70,15 @@ void DepthImageFile::write(const std::string& path, const DepthFrame& frame) {
       row[u] = static_cast<std::uint16_t>(std::min(65535.0f, std::nearbyint(frame.at(u, v))));
     }
   }
-  const std::string temporary = path + ".part.png";
+  const std::string temporary = AtomicFile::temporaryPath(path, ".part.png");  // imwrite picks PNG by suffix
   bool written = false;
   try {
     written = cv::imwrite(temporary, image);
   } catch (const cv::Exception& e) {
-    throw Error(path + ": cannot write (" + e.what() + ")");
+    AtomicFile::abandon(temporary, path, std::string("cannot write (") + e.what() + ")");
   }
-  if (!written) throw Error(path + ": cannot write");
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::remove(temporary.c_str());
-    throw Error(path + ": cannot replace (" + ec.message() + ")");
-  }
+  if (!written) AtomicFile::abandon(temporary, path, "cannot write");
+  AtomicFile::commit(temporary, path);
 }
 
 }  // namespace hv

@@ -1,13 +1,13 @@
 // UVD text reading with line-exact error messages, and writing.
 #include "hv/UvdResultFile.h"
 
+#include "hv/AtomicFile.h"
 #include "hv/Error.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 
 namespace hv {
@@ -64,7 +64,7 @@ std::vector<Eigen::MatrixX3d> UvdResultFile::read(const std::string& path, int j
 }
 
 void UvdResultFile::write(const std::string& path, const std::vector<Eigen::MatrixX3d>& uvd) {
-  const std::string temporary = path + ".part";
+  const std::string temporary = AtomicFile::temporaryPath(path);
   {
     FILE* out = std::fopen(temporary.c_str(), "w");
     if (!out) throw Error(path + ": cannot write");
@@ -74,12 +74,9 @@ void UvdResultFile::write(const std::string& path, const std::vector<Eigen::Matr
       }
       std::fputc('\n', out);
     }
-    if (std::fclose(out) != 0) {
-      std::remove(temporary.c_str());
-      throw Error(path + ": writing failed (disk full?)");
-    }
+    if (std::fclose(out) != 0) AtomicFile::abandon(temporary, path, "writing failed (disk full?)");
   }
-  std::filesystem::rename(temporary, path);
+  AtomicFile::commit(temporary, path);
 }
 
 }  // namespace hv

@@ -173,7 +173,8 @@ TEST(Pipeline, FusionRules) {
 }
 
 TEST(ModelBundle, SaveLoadAndValidation) {
-  const fs::path dir = fs::temp_directory_path() / ("hv_bundle_" + std::to_string(::getpid()));
+  const test::TempDir temp("hv_bundle");
+  const fs::path dir = temp.path() / "bundle";
   const auto bundle = smallBundle();
   bundle->save(dir.string(), /*halfPrecision=*/false);
   const auto loaded = ModelBundle::load(dir.string());

@@ -1,4 +1,5 @@
 // Our JSON and safetensors code: round trips, and every kind of corrupt file rejected with a clear message.
+#include "TestData.h"
 #include "hv/Error.h"
 #include "hv/Json.h"
 #include "hv/SafetensorsFile.h"
@@ -17,10 +18,8 @@ namespace {
 
 class SafetensorsTest : public ::testing::Test {
  protected:
-  fs::path dir = fs::temp_directory_path() / ("hv_safetensors_" + std::to_string(::getpid()));
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
+  test::TempDir dir{"hv_safetensors"};
+  std::string file(const std::string& name) const { return dir.file(name); }
 
   // A file with the given header text and `dataBytes` zero bytes of data.
   std::string craft(const std::string& name, const std::string& header, size_t dataBytes, std::uint64_t claimed = 0) {

@@ -19,10 +19,8 @@ const CameraIntrinsics kNyu = CameraIntrinsics::preset(Dataset::Nyu);
 
 class DepthImageFileTest : public ::testing::Test {
  protected:
-  fs::path dir = fs::temp_directory_path() / ("hv_io_test_" + std::to_string(::getpid()));
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
+  test::TempDir dir{"hv_io_test"};
+  std::string file(const std::string& name) const { return dir.file(name); }
 };
 
 void expectErrorNaming(const std::function<void()>& f, const std::string& path, const std::string& problem) {
@@ -46,7 +44,9 @@ TEST_F(DepthImageFileTest, RoundTripKeepsMillimetres) {
   const DepthFrame back = DepthImageFile::read(file("a.png"), kNyu);
   EXPECT_EQ(back.depthMm, frame.depthMm);
   EXPECT_EQ(back.name, "a.png");
-  EXPECT_EQ(DepthImageFile::guessIntrinsics(file("a.png")).fx, kNyu.fx);
+  EXPECT_EQ(DepthImageFile::read(file("a.png")).intrinsics.fx, kNyu.fx);  // the camera of a 640x480 image
+  EXPECT_EQ(DepthImageFile::cameraForSize(320, 240).fx, CameraIntrinsics::preset(Dataset::Icvl).fx);
+  EXPECT_EQ(DepthImageFile::cameraForSize(1024, 768).u0, 512);
 }
 
 TEST_F(DepthImageFileTest, BadFilesNameTheFileAndTheProblem) {

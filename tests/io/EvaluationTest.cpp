@@ -101,8 +101,8 @@ TEST(Evaluation, SelfIsZeroAndCountsMustMatch) {
 }
 
 TEST(UvdResultFile, RoundTripAndBadLines) {
-  const fs::path dir = fs::temp_directory_path() / ("hv_uvd_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test::TempDir temp("hv_uvd");
+  const fs::path& dir = temp.path();
   std::vector<Eigen::MatrixX3d> frames(2, Eigen::MatrixX3d::Constant(14, 3, 123.4567));
   UvdResultFile::write((dir / "a.txt").string(), frames);
   const auto back = UvdResultFile::read((dir / "a.txt").string(), 14);
@@ -123,5 +123,4 @@ TEST(UvdResultFile, RoundTripAndBadLines) {
   expectError("word.txt", "1 2 3 4 x 6\n", "'x' is not a number");
   expectError("empty.txt", "", "no frames");
   EXPECT_THROW(UvdResultFile::read((dir / "missing.txt").string()), Error);
-  fs::remove_all(dir);
 }

@@ -1,4 +1,5 @@
 // tools/convert_official_checkpoint.py on checkpoints fabricated with the official keys, loaded back in C++.
+#include "../core/TestData.h"
 #include "hv/Json.h"
 #include "hv/ModelBundle.h"
 #include "hv/nn/ModelNetworks.h"
@@ -18,9 +19,8 @@ namespace {
 
 class ConverterTest : public ::testing::Test {
  protected:
-  fs::path dir = fs::temp_directory_path() / ("hv_convert_" + std::to_string(::getpid()));
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
+  test::TempDir temp{"hv_convert"};
+  const fs::path& dir = temp.path();
 
   int python(const std::string& args) const {
     const std::string command = std::string(HV_TORCH_PYTHON) + " " + args + " > " + (dir / "log.txt").string() + " 2>&1";

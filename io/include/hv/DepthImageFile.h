@@ -3,17 +3,19 @@
 
 #include "hv/DepthFrame.h"
 
+#include <optional>
 #include <string>
 
 namespace hv {
 
 class DepthImageFile {
  public:
-  // Reads a single-channel 16-bit image; its size must match `intrinsics`. Throws hv::Error naming the
-  // file and the problem (missing, unreadable, 8-bit or colour, wrong size).
-  static DepthFrame read(const std::string& path, const CameraIntrinsics& intrinsics);
-  // The camera preset whose image size matches the file, for files opened without a camera.
-  static CameraIntrinsics guessIntrinsics(const std::string& path);
+  // Reads a single-channel 16-bit image; its size must match `intrinsics`, and without them the camera
+  // preset of that image size is used (cameraForSize). Throws hv::Error naming the file and the problem
+  // (missing, unreadable, 8-bit or colour, wrong size).
+  static DepthFrame read(const std::string& path, const std::optional<CameraIntrinsics>& intrinsics = std::nullopt);
+  // NYU for 640x480, ICVL for 320x240, else the generic camera centred on the image.
+  static CameraIntrinsics cameraForSize(int width, int height);
   // Writes depth rounded to whole millimetres as a 16-bit PNG, atomically (temporary file + rename).
   static void write(const std::string& path, const DepthFrame& frame);
 };
