@@ -6,6 +6,7 @@ add_library(hv_core STATIC
   src/AtomicFile.cpp
   src/CameraIntrinsics.cpp
   src/DepthFrame.cpp
+  src/FileSystem.cpp
   src/Evaluation.cpp
   src/HandCrop.cpp
   src/HandLocator.cpp

@@ -1,6 +1,7 @@
 // handview: the command line (forms follow shared/design/cli.md; subcommands arrive with their issues).
 #include "hv/DepthImageFile.h"
 #include "hv/Evaluation.h"
+#include "hv/FileSystem.h"
 #include "hv/SuccessCurvePlot.h"
 #include "hv/UvdResultFile.h"
 #include "hv/Error.h"
@@ -10,18 +11,15 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 
 namespace {
 
-namespace fs = std::filesystem;
-
 // `handview info PATH`: what a model bundle or a depth image holds, loaded fully and strictly.
 int info(const std::string& path, bool json) {
   hv::JsonValue out;
-  if (fs::is_directory(path) && fs::exists(fs::path(path) / "model.json")) {
+  if (hv::FileSystem::isFile(hv::FileSystem::join(path, "model.json"))) {
     const auto bundle = hv::ModelBundle::load(path);
     const hv::ModelBundleInfo& i = bundle->info();
     const auto counts = bundle->parameterCounts();
@@ -52,7 +50,7 @@ int info(const std::string& path, bool json) {
       if (!i.metrics.isNull()) std::cout << "  metrics     " << i.metrics.dump() << "\n";
       return 0;
     }
-  } else if (fs::is_regular_file(path) && fs::path(path).extension() == ".png") {
+  } else if (hv::FileSystem::isFile(path) && hv::FileSystem::extension(path) == ".png") {
     const hv::DepthFrame frame = hv::DepthImageFile::read(path);
     int measured = 0;
     float nearest = 0, farthest = 0;
@@ -89,7 +87,7 @@ int eval(const std::string& datasetName, const std::string& gtPath, const std::v
   std::vector<hv::MethodEvaluation> methods;
   for (const std::string& path : predPaths) {
     const auto pred = hv::Evaluation::toXyz(hv::UvdResultFile::read(path, static_cast<int>(gtUvd[0].rows())), K);
-    methods.push_back(hv::Evaluation::evaluate(fs::path(path).stem().string(), gt, pred));
+    methods.push_back(hv::Evaluation::evaluate(hv::FileSystem::stem(path), gt, pred));
   }
   const int thresholds[] = {10, 20, 30, 40};
   if (json) {

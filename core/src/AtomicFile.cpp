@@ -2,18 +2,21 @@
 #include "hv/AtomicFile.h"
 
 #include "hv/Error.h"
+#include "hv/FileSystem.h"
 
 #include <cstdio>
-#include <filesystem>
 
 namespace hv {
 
 std::string AtomicFile::temporaryPath(const std::string& path, const std::string& suffix) { return path + suffix; }
 
 void AtomicFile::commit(const std::string& temporary, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) abandon(temporary, path, "cannot replace (" + ec.message() + ")");
+  try {
+    FileSystem::rename(temporary, path);
+  } catch (const Error&) {
+    std::remove(temporary.c_str());
+    throw;
+  }
 }
 
 void AtomicFile::abandon(const std::string& temporary, const std::string& path, const std::string& problem) {

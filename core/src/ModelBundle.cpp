@@ -3,20 +3,18 @@
 
 #include "hv/AtomicFile.h"
 #include "hv/Error.h"
+#include "hv/FileSystem.h"
 #include "hv/JointLayout.h"
 #include "hv/SafetensorsFile.h"
 #include "hv/nn/ModelNetworks.h"
 #include "hv/nn/ModuleWeights.h"
 
-#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <torch/torch.h>
 
 namespace hv {
-
-namespace fs = std::filesystem;
 
 ModelBundle::~ModelBundle() = default;
 
@@ -37,9 +35,9 @@ std::unique_ptr<nn::ModelNetworks> makeNetworks(const ModelBundleInfo& info, int
   return networks;
 }
 
-std::string readFile(const fs::path& path) {
+std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": missing or unreadable");
+  if (!in) throw Error(path + ": missing or unreadable");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -79,9 +77,9 @@ std::shared_ptr<ModelBundle> ModelBundle::createRandom(ModelBundleInfo info, std
 }
 
 std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
-  const fs::path dir(directory);
-  const fs::path manifestPath = dir / "model.json";
-  const std::string who = manifestPath.string();
+  const std::string& dir = directory;
+  const std::string manifestPath = FileSystem::join(dir, "model.json");
+  const std::string& who = manifestPath;
   const JsonValue json = JsonValue::parse(readFile(manifestPath), who);
   static const std::set<std::string> known = {"format", "version", "name", "description", "joint_layout", "camera",
                                               "cube_mm", "backbone", "views", "networks", "random_weights", "source",
@@ -124,7 +122,7 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
   bundle->directory_ = directory;
   bundle->networks_ = makeNetworks(info, JointLayout::byName(info.jointLayout).jointCount());
   nn::ModelNetworks& n = *bundle->networks_;
-  const SafetensorsFile teacher = SafetensorsFile::read((dir / teacherFile).string());
+  const SafetensorsFile teacher = SafetensorsFile::read(FileSystem::join(dir, teacherFile));
   nn::loadModuleState(*n.a2j, teacher, nn::ModelNetworks::kA2JPrefix);
   nn::loadModuleState(*n.teacher, teacher, nn::ModelNetworks::kTeacherPrefix);
   for (const auto& [name, tensor] : teacher.tensors()) {
@@ -134,22 +132,22 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
   }
   if (info.hasStudent) {
     const std::string studentFile = files.at("student", who + ": networks").asString(who + ": networks.student");
-    nn::loadModuleState(*n.student, SafetensorsFile::read((dir / studentFile).string()), "");
+    nn::loadModuleState(*n.student, SafetensorsFile::read(FileSystem::join(dir, studentFile)), "");
   }
   return bundle;
 }
 
 void ModelBundle::save(const std::string& directory, bool halfPrecision) const {
-  const fs::path dir(directory);
-  fs::create_directories(dir);
+  const std::string& dir = directory;
+  FileSystem::makeDirectories(dir);
   const at::ScalarType floatType = halfPrecision ? at::kHalf : at::kFloat;
   std::map<std::string, std::string> metadata = {{"producer", "HandView"}, {"name", info_.name}};
   auto teacher = nn::moduleState(*networks_->a2j, nn::ModelNetworks::kA2JPrefix);
   const auto conf = nn::moduleState(*networks_->teacher, nn::ModelNetworks::kTeacherPrefix);
   teacher.insert(teacher.end(), conf.begin(), conf.end());
-  SafetensorsFile::write((dir / kTeacherFile).string(), teacher, metadata, floatType);
+  SafetensorsFile::write(FileSystem::join(dir, kTeacherFile), teacher, metadata, floatType);
   if (networks_->student) {
-    SafetensorsFile::write((dir / kStudentFile).string(), nn::moduleState(*networks_->student, ""), metadata, floatType);
+    SafetensorsFile::write(FileSystem::join(dir, kStudentFile), nn::moduleState(*networks_->student, ""), metadata, floatType);
   }
 
   JsonValue json;
@@ -169,7 +167,7 @@ void ModelBundle::save(const std::string& directory, bool halfPrecision) const {
   json["random_weights"] = JsonValue(info_.randomWeights);
   if (!info_.source.isNull()) json["source"] = info_.source;
   if (!info_.metrics.isNull()) json["metrics"] = info_.metrics;
-  const std::string manifest = (dir / "model.json").string(), temporary = AtomicFile::temporaryPath(manifest);
+  const std::string manifest = FileSystem::join(dir, "model.json"), temporary = AtomicFile::temporaryPath(manifest);
   {
     std::ofstream out(temporary);
     out << json.dump(2) << "\n";

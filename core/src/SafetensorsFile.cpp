@@ -3,13 +3,13 @@
 
 #include "hv/AtomicFile.h"
 #include "hv/Error.h"
+#include "hv/FileSystem.h"
 #include "hv/Json.h"
 
 #include <ATen/ATen.h>
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 
 namespace hv {
@@ -43,7 +43,7 @@ const Dtype* dtypeByType(at::ScalarType type) {
 SafetensorsFile SafetensorsFile::read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open");
-  const std::uint64_t fileSize = std::filesystem::file_size(path);
+  const std::uint64_t fileSize = FileSystem::fileSize(path);
   if (fileSize < 8) throw Error(path + ": too short for a safetensors file (" + std::to_string(fileSize) + " bytes)");
   unsigned char lengthBytes[8];
   in.read(reinterpret_cast<char*>(lengthBytes), 8);

@@ -3,17 +3,17 @@
 
 #include "hv/AtomicFile.h"
 #include "hv/Error.h"
+#include "hv/FileSystem.h"
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
 namespace hv {
 namespace {
 
 cv::Mat readUnchanged(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+  if (!FileSystem::exists(path)) throw Error(path + ": no such file");
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_UNCHANGED);
@@ -38,7 +38,7 @@ DepthFrame DepthImageFile::read(const std::string& path, const std::optional<Cam
                 std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
   }
   DepthFrame frame;
-  frame.name = std::filesystem::path(path).filename().string();
+  frame.name = FileSystem::fileName(path);
   frame.intrinsics = intrinsics;
   frame.depthMm.resize(static_cast<size_t>(image.cols) * image.rows);
   for (int v = 0; v < image.rows; ++v) {

@@ -27,7 +27,8 @@ TEST(CameraIntrinsics, UvdXyzRoundTrip) {
 
 TEST(JointLayout, LayoutsAreConsistent) {
   for (const char* name : {"nyu14", "icvl16", "hands2019", "handview21"}) {
-    const JointLayout& l = JointLayout::byName(name);
+    const std::string layoutName = name;  // a named string: g++ 13 warns on references bound through temporaries
+    const JointLayout& l = JointLayout::byName(layoutName);
     EXPECT_EQ(l.jointFingers.size(), l.jointNames.size()) << name;
     std::set<int> children;
     for (auto [parent, child] : l.bones) {

@@ -1,6 +1,7 @@
 // The pipeline and model bundles on small random models: official parameter names, the two inference
 // paths agreeing, the fusion rules, and bundle validation.
 #include "TestData.h"
+#include "hv/FileSystem.h"
 #include "hv/Error.h"
 #include "hv/HandLocator.h"
 #include "hv/ModelBundle.h"
@@ -8,7 +9,6 @@
 #include "hv/nn/ModelNetworks.h"
 #include "hv/nn/ModuleWeights.h"
 
-#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
@@ -17,7 +17,6 @@
 #include <torch/torch.h>
 
 using namespace hv;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -174,10 +173,10 @@ TEST(Pipeline, FusionRules) {
 
 TEST(ModelBundle, SaveLoadAndValidation) {
   const test::TempDir temp("hv_bundle");
-  const fs::path dir = temp.path() / "bundle";
+  const std::string dir = temp.file("bundle");
   const auto bundle = smallBundle();
-  bundle->save(dir.string(), /*halfPrecision=*/false);
-  const auto loaded = ModelBundle::load(dir.string());
+  bundle->save(dir, /*halfPrecision=*/false);
+  const auto loaded = ModelBundle::load(dir);
   EXPECT_EQ(loaded->info().backbone, "resnet18");
   EXPECT_TRUE(loaded->info().randomWeights);
   const HandCrop crop = blobCrop();
@@ -197,17 +196,17 @@ TEST(ModelBundle, SaveLoadAndValidation) {
   // Broken bundles: unknown backbone, missing weights, unknown field.
   std::string manifest;
   {
-    std::ifstream in(dir / "model.json");
+    std::ifstream in(FileSystem::join(dir, "model.json"));
     manifest.assign(std::istreambuf_iterator<char>(in), {});
   }
   auto rewrite = [&](const std::string& from, const std::string& to) {
     std::string text = manifest;
     text.replace(text.find(from), from.size(), to);
-    std::ofstream(dir / "model.json") << text;
+    std::ofstream(FileSystem::join(dir, "model.json")) << text;
   };
   auto expectError = [&](const std::string& words) {
     try {
-      ModelBundle::load(dir.string());
+      ModelBundle::load(dir);
       FAIL() << "accepted a bundle that should fail with: " << words;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
@@ -219,10 +218,10 @@ TEST(ModelBundle, SaveLoadAndValidation) {
   expectError("unknown field 'colour'");
   rewrite("\"nyu14\"", "\"mano\"");
   expectError("unknown joint layout");
-  std::ofstream(dir / "model.json") << manifest;
-  fs::remove(dir / "student.safetensors");
+  std::ofstream(FileSystem::join(dir, "model.json")) << manifest;
+  FileSystem::remove(FileSystem::join(dir, "student.safetensors"));
   expectError("student.safetensors");
-  fs::remove_all(dir);
+  FileSystem::removeAll(dir);
   expectError("model.json");
 }
 

@@ -1,18 +1,17 @@
 // Our JSON and safetensors code: round trips, and every kind of corrupt file rejected with a clear message.
 #include "TestData.h"
+#include "hv/FileSystem.h"
 #include "hv/Error.h"
 #include "hv/Json.h"
 #include "hv/SafetensorsFile.h"
 #include "hv/nn/ModuleWeights.h"
 #include "hv/nn/TeacherConfidenceNet.h"
 
-#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 using namespace hv;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -86,9 +85,8 @@ TEST_F(SafetensorsTest, RoundTripKeepsValuesAndTypes) {
 
 TEST_F(SafetensorsTest, CorruptFilesAreRejected) {
   SafetensorsFile::write(file("good.safetensors"), {{"w", torch::ones({64})}});
-  const auto size = fs::file_size(file("good.safetensors"));
-  fs::copy_file(file("good.safetensors"), file("truncated.safetensors"));
-  fs::resize_file(file("truncated.safetensors"), size - 10);
+  const auto size = FileSystem::fileSize(file("good.safetensors"));
+  test::writeTruncatedCopy(file("good.safetensors"), file("truncated.safetensors"), size - 10);
   expectRejected(file("truncated.safetensors"), "lie outside");
   std::ofstream(file("short.safetensors"), std::ios::binary) << "abc";
   expectRejected(file("short.safetensors"), "too short");

@@ -3,15 +3,14 @@
 
 #include "hv/CameraIntrinsics.h"
 #include "hv/DepthFrame.h"
+#include "hv/FileSystem.h"
 
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -25,21 +24,20 @@ class TempDir {
  public:
   explicit TempDir(const std::string& tag) {
     static int counter = 0;
-    path_ = std::filesystem::temp_directory_path() /
-            (tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::create_directories(path_);
+    path_ = FileSystem::join(FileSystem::temporaryDirectory(),
+                             tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    FileSystem::makeDirectories(path_);
   }
   ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
+    FileSystem::removeAll(path_);
   }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  const std::string& path() const { return path_; }
+  std::string file(const std::string& name) const { return FileSystem::join(path_, name); }
 
  private:
-  std::filesystem::path path_;
+  std::string path_;
 };
 
 // HV_GOLDEN_DIR overrides the location (the GPU machine gets a copy inside the working tree).
@@ -63,17 +61,27 @@ std::vector<T> readRaw(const std::string& path) {
 }
 
 // The first `count` numbers that follow "key" in a JSON text (enough for the fixtures' flat arrays).
+// A JSON number value follows ':', '[', ',' or white space (never a letter, as the 0 of "u0" does).
 inline std::vector<double> jsonNumbers(const std::string& json, const std::string& key, int count) {
-  const size_t at = json.find("\"" + key + "\"");
+  size_t at = json.find("\"" + key + "\"");
   if (at == std::string::npos) throw std::runtime_error("key " + key + " not in fixture");
   std::vector<double> out;
-  // A JSON number value follows ':', '[', ',' or white space (never a letter, as the 0 of "u0" does).
-  std::regex number(R"([\s\[:,](-?\d+(\.\d+)?([eE][-+]?\d+)?))");
-  for (auto it = std::sregex_iterator(json.begin() + at + key.size() + 1, json.end(), number);
-       it != std::sregex_iterator() && static_cast<int>(out.size()) < count; ++it) {
-    out.push_back(std::stod((*it)[1].str()));
+  for (at += key.size() + 2; at < json.size() && static_cast<int>(out.size()) < count; ++at) {
+    const char c = json[at], before = json[at - 1];
+    const bool starts = (c == '-' || (c >= '0' && c <= '9')) &&
+                        (before == ':' || before == '[' || before == ',' || before == ' ' || before == '\n');
+    if (!starts) continue;
+    char* end = nullptr;
+    out.push_back(std::strtod(json.c_str() + at, &end));
+    at = static_cast<size_t>(end - json.c_str()) - 1;
   }
   return out;
+}
+
+// Copies the first `bytes` bytes of a file (a truncated file for the bad-input tests).
+inline void writeTruncatedCopy(const std::string& from, const std::string& to, std::uint64_t bytes) {
+  const std::string all = readText(from);
+  std::ofstream(to, std::ios::binary) << all.substr(0, bytes);
 }
 
 // A frame whose only surface is the camera-facing half of an ellipsoid (a hand-sized blob) plus optional

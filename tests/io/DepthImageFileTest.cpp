@@ -1,17 +1,16 @@
 // Depth PNG reading and writing, bad input, and the crop's resize rule checked against OpenCV itself.
 #include "../core/TestData.h"
+#include "hv/FileSystem.h"
 #include "hv/DepthImageFile.h"
 #include "hv/Error.h"
 #include "hv/HandCrop.h"
 
-#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 using namespace hv;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -40,7 +39,7 @@ TEST_F(DepthImageFileTest, RoundTripKeepsMillimetres) {
   scene.wall = true;
   const DepthFrame frame = test::renderBlobScene(scene, kNyu);
   DepthImageFile::write(file("a.png"), frame);
-  EXPECT_FALSE(fs::exists(file("a.png.part.png")));
+  EXPECT_FALSE(FileSystem::exists(file("a.png.part.png")));
   const DepthFrame back = DepthImageFile::read(file("a.png"), kNyu);
   EXPECT_EQ(back.depthMm, frame.depthMm);
   EXPECT_EQ(back.name, "a.png");
@@ -58,9 +57,7 @@ TEST_F(DepthImageFileTest, BadFilesNameTheFileAndTheProblem) {
   cv::imwrite(file("small.png"), cv::Mat(240, 320, CV_16UC1, cv::Scalar(500)));
   expectErrorNaming([&] { DepthImageFile::read(file("small.png"), kNyu); }, "small.png", "320x240");
   cv::imwrite(file("whole.png"), cv::Mat(480, 640, CV_16UC1, cv::Scalar(500)));
-  const auto size = fs::file_size(file("whole.png"));
-  fs::copy_file(file("whole.png"), file("cut.png"));
-  fs::resize_file(file("cut.png"), size / 3);
+  test::writeTruncatedCopy(file("whole.png"), file("cut.png"), FileSystem::fileSize(file("whole.png")) / 3);
   expectErrorNaming([&] { DepthImageFile::read(file("cut.png"), kNyu); }, "cut.png", "");
   std::ofstream(file("text.png")) << "not an image";
   expectErrorNaming([&] { DepthImageFile::read(file("text.png"), kNyu); }, "text.png", "not a readable image");

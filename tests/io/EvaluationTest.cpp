@@ -1,17 +1,16 @@
 // The evaluation protocol against the published numbers, and the UVD text format's bad input.
 #include "../core/TestData.h"
+#include "hv/FileSystem.h"
 #include "hv/Error.h"
 #include "hv/Evaluation.h"
 #include "hv/UvdResultFile.h"
 
-#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
 #include <sstream>
 
 using namespace hv;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -102,16 +101,16 @@ TEST(Evaluation, SelfIsZeroAndCountsMustMatch) {
 
 TEST(UvdResultFile, RoundTripAndBadLines) {
   const test::TempDir temp("hv_uvd");
-  const fs::path& dir = temp.path();
+  const std::string& dir = temp.path();
   std::vector<Eigen::MatrixX3d> frames(2, Eigen::MatrixX3d::Constant(14, 3, 123.4567));
-  UvdResultFile::write((dir / "a.txt").string(), frames);
-  const auto back = UvdResultFile::read((dir / "a.txt").string(), 14);
+  UvdResultFile::write(FileSystem::join(dir, "a.txt"), frames);
+  const auto back = UvdResultFile::read(FileSystem::join(dir, "a.txt"), 14);
   EXPECT_EQ(back.size(), 2u);
   EXPECT_NEAR(back[1](13, 2), 123.457, 1e-9);
   auto expectError = [&](const std::string& name, const std::string& text, const std::string& words) {
-    std::ofstream((dir / name).string()) << text;
+    std::ofstream(FileSystem::join(dir, name)) << text;
     try {
-      UvdResultFile::read((dir / name).string(), 2);
+      UvdResultFile::read(FileSystem::join(dir, name), 2);
       FAIL() << name;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
@@ -122,5 +121,5 @@ TEST(UvdResultFile, RoundTripAndBadLines) {
   expectError("nan.txt", "1 2 3 4 nan 6\n", "NaN or infinite");
   expectError("word.txt", "1 2 3 4 x 6\n", "'x' is not a number");
   expectError("empty.txt", "", "no frames");
-  EXPECT_THROW(UvdResultFile::read((dir / "missing.txt").string()), Error);
+  EXPECT_THROW(UvdResultFile::read(FileSystem::join(dir, "missing.txt")), Error);
 }
