@@ -9,6 +9,7 @@ add_library(hv_widgets STATIC
   include/hv/VtkViewWidget.h
   src/VtkViewWidget.cpp
   src/PointCloudLayer.cpp
+  src/CameraRigLayer.cpp
 )
 set_target_properties(hv_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(hv_widgets PUBLIC include)

@@ -3,6 +3,7 @@
 
 #include "Reactions.h"
 #include "StudioDocument.h"
+#include "hv/CameraRigLayer.h"
 #include "hv/Error.h"
 #include "hv/PointCloudLayer.h"
 #include "hv/Version.h"
@@ -30,7 +31,9 @@
 namespace hv::studio {
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), document_(new StudioDocument(this)), cloud_(std::make_unique<PointCloudLayer>()) {
+    : QMainWindow(parent), document_(new StudioDocument(this)),
+      cloud_(std::make_unique<PointCloudLayer>()),
+      rig_(std::make_unique<CameraRigLayer>()) {
   setWindowTitle(tr("HandView Studio"));
   setAcceptDrops(false);
 
@@ -44,6 +47,8 @@ MainWindow::MainWindow(QWidget* parent)
   sceneView_->setObjectName("sceneView");
   sceneView_->renderer()->SetBackground(0.12, 0.13, 0.15);
   cloud_->addTo(sceneView_->renderer());
+  rig_->addTo(sceneView_->renderer());
+  rig_->setVisible(false);
   vtkNew<vtkOutlineSource> outline;
   vtkNew<vtkPolyDataMapper> outlineMapper;
   outlineMapper->SetInputConnection(outline->GetOutputPort());
@@ -140,8 +145,15 @@ void MainWindow::showDocument() {
     const double h = document_->cubeMm() / 2;
     cubeOutline_->SetBounds(c.x() - h, c.x() + h, c.y() - h, c.y() + h, c.z() - h, c.z() + h);
     cubeActor_->VisibilityOn();
+    // The 25 virtual cameras around the hand; the original camera's view (12) in white. Confidences
+    // colour them once a model analyses the frame.
+    std::vector<std::array<unsigned char, 3>> colours(VirtualCameraRig::kGridViews, {120, 170, 230});
+    colours[VirtualCameraRig::kOriginalView] = {255, 255, 255};
+    rig_->setRig(VirtualCameraRig::grid25(), c, colours, 0.12 * c.norm());
+    rig_->setVisible(true);
   } else {
     cubeActor_->VisibilityOff();
+    rig_->setVisible(false);
   }
   // The original camera: at the origin, looking along +z with y pointing down the image.
   vtkCamera* camera = sceneView_->renderer()->GetActiveCamera();
@@ -149,6 +161,14 @@ void MainWindow::showDocument() {
   camera->SetFocalPoint(0, 0, 1);
   camera->SetViewUp(0, -1, 0);
   sceneView_->resetCamera();
+  if (centre) {
+    // A three-quarter view of the hand and its cameras: straight from the original camera they hide it.
+    camera->SetFocalPoint(frame.intrinsics.uvdToXyz(*centre).data());
+    camera->Azimuth(40);
+    camera->Elevation(-25);
+    camera->OrthogonalizeViewUp();
+    sceneView_->renderer()->ResetCameraClippingRange();
+  }
   centre_->setCurrentWidget(sceneView_);
   setWindowTitle(tr("%1 \u2014 HandView Studio").arg(QString::fromStdString(frame.name)));
   frameInfo_->setText(tr("<b>%1</b><br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>%6 points<br>%7")

@@ -11,6 +11,7 @@ class vtkActor;
 class vtkOutlineSource;
 
 namespace hv {
+class CameraRigLayer;
 class PointCloudLayer;
 class VtkViewWidget;
 }
@@ -51,6 +52,7 @@ class MainWindow : public QMainWindow {
   QLabel* frameInfo_;
   QLabel* deviceLabel_;
   std::unique_ptr<PointCloudLayer> cloud_;
+  std::unique_ptr<CameraRigLayer> rig_;
   vtkActor* cubeActor_ = nullptr;
   vtkOutlineSource* cubeOutline_ = nullptr;
   bool batch_ = false;

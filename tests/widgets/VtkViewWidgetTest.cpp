@@ -1,4 +1,5 @@
 // The Qt 6 <-> VTK host under Xvfb: real pixels of a known point cloud, and mouse interaction.
+#include "hv/CameraRigLayer.h"
 #include "hv/PointCloudLayer.h"
 #include "hv/VtkViewWidget.h"
 
@@ -46,6 +47,37 @@ class VtkViewWidgetTest : public QObject {
   }
 
  private slots:
+  void cameraRigFrustumsShowTheirColours() {
+    VtkViewWidget view;
+    view.resize(400, 300);
+    view.renderer()->SetBackground(0, 0, 0);
+    hv::CameraRigLayer rig;
+    rig.addTo(view.renderer());
+    const hv::VirtualCameraRig grid = hv::VirtualCameraRig::grid25();
+    const Eigen::Vector3d centre(0, 0, 500);
+    std::vector<std::array<unsigned char, 3>> colours(25, {0, 0, 255});
+    colours[7] = {255, 0, 0};
+    rig.setRig(grid, centre, colours, 60);
+    vtkCamera* camera = view.renderer()->GetActiveCamera();
+    camera->SetPosition(0, 0, -1500);  // behind the original camera, looking at the hand
+    camera->SetFocalPoint(0, 0, 500);
+    camera->SetViewUp(0, -1, 0);
+    view.renderer()->ResetCameraClippingRange();
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    const QImage image = view.grabImage();
+    // The middle of view 7's frustum, a third of the way from its apex towards the hand.
+    const Eigen::Vector3d apex = hv::CameraRigLayer::cameraCentre(grid, 7, centre);
+    const Eigen::Vector3d inside = apex + 20 * grid.rotation(7).transpose().col(2);
+    view.renderer()->SetWorldPoint(inside.x(), inside.y(), inside.z(), 1);
+    view.renderer()->WorldToDisplay();
+    const double* d = view.renderer()->GetDisplayPoint();
+    const QPoint p(int(std::lround(d[0])), image.height() - 1 - int(std::lround(d[1])));
+    qInfo() << "view 7's frustum at" << p << image.pixelColor(p);
+    QVERIFY2(near(image.pixelColor(p), 255, 0, 0), "view 7's frustum is not drawn in its colour");
+    QVERIFY2(near(image.pixelColor(3, 3), 0, 0, 0), "background expected in the corner");
+  }
+
   void pointColoursReachThePixels() {
     Scene scene;
     const QImage image = scene.view.grabImage();
