@@ -136,24 +136,26 @@ void VtkViewWidget::setEventPosition(const QPointF& position, Qt::KeyboardModifi
                                         (modifiers & Qt::ShiftModifier) ? 1 : 0);
 }
 
+namespace {
+// The interactor event for a Qt button going down or up; 0 for buttons VTK does not handle.
+unsigned long buttonEvent(Qt::MouseButton button, bool press) {
+  switch (button) {
+    case Qt::LeftButton: return press ? vtkCommand::LeftButtonPressEvent : vtkCommand::LeftButtonReleaseEvent;
+    case Qt::MiddleButton: return press ? vtkCommand::MiddleButtonPressEvent : vtkCommand::MiddleButtonReleaseEvent;
+    case Qt::RightButton: return press ? vtkCommand::RightButtonPressEvent : vtkCommand::RightButtonReleaseEvent;
+    default: return 0;
+  }
+}
+}  // namespace
+
 void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
   setEventPosition(event->position(), event->modifiers());
-  switch (event->button()) {
-    case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
-    case Qt::MiddleButton: interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent); break;
-    case Qt::RightButton: interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent); break;
-    default: break;
-  }
+  if (const unsigned long id = buttonEvent(event->button(), true)) interactor_->InvokeEvent(id);
 }
 
 void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
   setEventPosition(event->position(), event->modifiers());
-  switch (event->button()) {
-    case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent); break;
-    case Qt::MiddleButton: interactor_->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent); break;
-    case Qt::RightButton: interactor_->InvokeEvent(vtkCommand::RightButtonReleaseEvent); break;
-    default: break;
-  }
+  if (const unsigned long id = buttonEvent(event->button(), false)) interactor_->InvokeEvent(id);
 }
 
 void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
