@@ -9,6 +9,7 @@ add_library(hv_io STATIC
   src/DepthImageFile.cpp
   src/SuccessCurvePlot.cpp
   src/UvdResultFile.cpp
+  src/ViewImageWriter.cpp
 )
 target_include_directories(hv_io PUBLIC include)
 target_link_libraries(hv_io PUBLIC hv_core PRIVATE hv_opencv)

@@ -2,6 +2,11 @@
 #include "hv/DepthImageFile.h"
 #include "hv/Evaluation.h"
 #include "hv/FileSystem.h"
+#include "hv/HandCrop.h"
+#include "hv/HandLocator.h"
+#include "hv/ViewGeometry.h"
+#include "hv/ViewImageWriter.h"
+#include "hv/ViewRenderer.h"
 #include "hv/SuccessCurvePlot.h"
 #include "hv/UvdResultFile.h"
 #include "hv/Error.h"
@@ -13,6 +18,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 namespace {
 
@@ -136,6 +142,52 @@ int eval(const std::string& datasetName, const std::string& gtPath, const std::v
   return 0;
 }
 
+// `handview render`: the 25 virtual views of a depth image, as the method renders them.
+int render(const std::string& path, int frameIndex, const std::string& outDir, const std::string& cameraName,
+           double cubeMm, bool json) {
+  if (frameIndex != 0) throw hv::Error(path + ": a depth image has one frame (0), not frame " + std::to_string(frameIndex));
+  std::optional<hv::CameraIntrinsics> camera;
+  if (!cameraName.empty()) camera = hv::CameraIntrinsics::preset(hv::datasetFromName(cameraName));
+  const hv::DepthFrame frame = hv::DepthImageFile::read(path, camera);
+  hv::HandLocator::Options options;
+  options.cubeMm = cubeMm;
+  const Eigen::Vector3d centre = hv::HandLocator(options).locate(frame);
+  const hv::HandCrop crop = hv::HandCrop::fromFrame(frame, centre, Eigen::Vector3d::Constant(cubeMm));
+  const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
+  const hv::ViewGeometry geometry(crop, frame.intrinsics, rig);
+  std::vector<hv::ViewRenderParams> params;
+  for (int n = 0; n < rig.size(); ++n) params.push_back(geometry.renderParams(n));
+  constexpr int kSize = hv::ViewRenderer::kSize;
+  std::vector<std::int32_t> views(static_cast<size_t>(rig.size()) * kSize * kSize);
+  hv::ViewRenderer::renderCpu(crop.depthMm.data(), 1, params.data(), rig.size(), views.data());
+
+  hv::FileSystem::makeDirectories(outDir);
+  const float nearMm = static_cast<float>(centre.z() - cubeMm / 2), farMm = static_cast<float>(centre.z() + cubeMm / 2);
+  for (int n = 0; n < rig.size(); ++n) {
+    const std::int32_t* view = views.data() + static_cast<size_t>(n) * kSize * kSize;
+    char name[32];
+    std::snprintf(name, sizeof name, "view%02d", n);
+    hv::ViewImageWriter::writeDepth16(hv::FileSystem::join(outDir, std::string(name) + "_depth.png"), view, kSize, kSize);
+    hv::ViewImageWriter::writeColour(hv::FileSystem::join(outDir, std::string(name) + "_colour.png"), view, kSize, kSize,
+                                     nearMm, farMm);
+  }
+  hv::ViewImageWriter::writeContactSheet(hv::FileSystem::join(outDir, "views.png"), views, rig.size(), kSize, 5, nearMm,
+                                         farMm);
+  if (json) {
+    hv::JsonValue out;
+    out["image"] = hv::JsonValue(path);
+    out["hand_centre_uvd"] = hv::JsonValue(hv::JsonValue::Array{hv::JsonValue(centre.x()), hv::JsonValue(centre.y()),
+                                                                hv::JsonValue(centre.z())});
+    out["views"] = hv::JsonValue(rig.size());
+    out["out"] = hv::JsonValue(outDir);
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << "hand at u " << centre.x() << ", v " << centre.y() << ", " << centre.z() << " mm; wrote " << rig.size()
+              << " views (view00..view24 _depth.png, _colour.png) and views.png to " << outDir << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -171,6 +223,20 @@ int main(int argc, char** argv) {
   evalCommand->add_option("--csv", evalCsv, "Also write per-joint errors and the success curve as CSV");
   evalCommand->add_option("--plot", evalPlot, "Also write the success curves as a PNG plot");
 
+  CLI::App* renderCommand = app.add_subcommand("render", "Write the 25 virtual views of a frame as PNG images");
+  renderCommand->footer("Example:\n  handview render frame.png --out views/   # views/view00_depth.png ... views/views.png");
+  std::string renderPath, renderOut, renderCamera;
+  int renderFrame = 0;
+  double renderCube = 250;
+  bool renderJson = false;
+  renderCommand->add_option("RECORDING", renderPath, "A 16-bit depth PNG (mm)")->required();
+  renderCommand->add_option("--frame", renderFrame, "Frame index (a depth image has frame 0)");
+  renderCommand->add_option("--out", renderOut, "Folder for the images")->required();
+  renderCommand->add_option("--camera", renderCamera, "Camera preset (default: from the image size)")
+      ->check(CLI::IsMember(hv::datasetNames()));
+  renderCommand->add_option("--cube", renderCube, "Crop cube edge in mm")->check(CLI::Range(50.0, 1000.0));
+  renderCommand->add_flag("--json", renderJson, "Print one JSON document");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -185,6 +251,7 @@ int main(int argc, char** argv) {
     }
     if (*infoCommand) return info(infoPath, infoJson);
     if (*evalCommand) return eval(evalDataset, evalGt, evalPred, evalJson, evalCsv, evalPlot);
+    if (*renderCommand) return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson);
   } catch (const hv::Error& e) {
     std::cerr << "handview: " << e.what() << "\n";
     return 1;

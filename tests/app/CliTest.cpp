@@ -1,8 +1,12 @@
 // The handview command line's contract: --version, --help, and exit code 2 for usage errors.
+#include "../core/TestData.h"
+#include "hv/DepthImageFile.h"
+#include "hv/FileSystem.h"
 #include "hv/Json.h"
 #include "hv/ModelBundle.h"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <cstdio>
@@ -81,4 +85,34 @@ TEST(Cli, EvalPrintsTheTableAndJson) {
   EXPECT_EQ(mismatch.code, 1);
   EXPECT_NE(mismatch.output.find("CVPR18_NYU_V2V_PoseNet.txt:1"), std::string::npos) << mismatch.output;
   EXPECT_EQ(run("eval --dataset kinect --gt a --pred b").code, 2);
+}
+
+TEST(Cli, RenderWritesTheTwentyFiveViews) {
+  const std::string dir = ::testing::TempDir() + "hv_cli_render";
+  const std::string image = ::testing::TempDir() + "hv_cli_scene.png";
+  hv::test::BlobScene scene;
+  scene.table = true;
+  scene.tableNearMm = 460;
+  const hv::CameraIntrinsics K = hv::CameraIntrinsics::preset(hv::Dataset::Nyu);
+  hv::DepthImageFile::write(image, hv::test::renderBlobScene(scene, K));
+  const Result r = run("render " + image + " --out " + dir + " --cube 280 --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(hv::JsonValue::parse(r.output).at("views", "render").asInteger("views"), 25);
+  for (int n = 0; n < 25; ++n) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/view%02d_", n);
+    EXPECT_TRUE(hv::FileSystem::isFile(dir + name + "depth.png")) << name;
+    EXPECT_TRUE(hv::FileSystem::isFile(dir + name + "colour.png")) << name;
+  }
+  EXPECT_TRUE(hv::FileSystem::isFile(dir + "/views.png"));
+  // View 12 is the original camera: the crop itself, in whole millimetres.
+  hv::CameraIntrinsics crop{1, 1, 0, 0, 176, 176};
+  const hv::DepthFrame original = hv::DepthImageFile::read(dir + "/view12_depth.png", crop);
+  const hv::DepthFrame tilted = hv::DepthImageFile::read(dir + "/view02_depth.png", crop);
+  const auto measured = [](const hv::DepthFrame& f) { return std::count_if(f.depthMm.begin(), f.depthMm.end(), [](float d) { return d > 0; }); };
+  EXPECT_GT(measured(original), 2000);
+  EXPECT_GT(measured(tilted), 500);
+  EXPECT_NE(original.depthMm, tilted.depthMm);
+  EXPECT_EQ(run("render " + dir + "/missing.png --out " + dir).code, 1);
+  EXPECT_EQ(run("render " + image).code, 2);  // --out is required
 }
