@@ -7,6 +7,8 @@ target_link_libraries(hv_opencv INTERFACE opencv_core opencv_imgproc opencv_imgc
 
 add_library(hv_io STATIC
   src/DepthImageFile.cpp
+  src/HandViewRecording.cpp
+  src/PngSequenceRecording.cpp
   src/SuccessCurvePlot.cpp
   src/UvdResultFile.cpp
   src/ViewImageWriter.cpp

@@ -6,7 +6,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
+#include <dirent.h>
 #include <ftw.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -81,6 +83,22 @@ std::string FileSystem::extension(const std::string& path) {
   const std::string name = fileName(path);
   const size_t dot = name.find_last_of('.');
   return dot == std::string::npos || dot == 0 ? std::string() : name.substr(dot);
+}
+
+std::vector<std::string> FileSystem::listFiles(const std::string& folder, const std::string& extension) {
+  DIR* dir = ::opendir(folder.c_str());
+  if (!dir) throw Error(folder + ": cannot list the folder (" + std::strerror(errno) + ")");
+  std::vector<std::string> names;
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name.size() > extension.size() && name.compare(name.size() - extension.size(), extension.size(), extension) == 0 &&
+        isFile(join(folder, name))) {
+      names.push_back(name);
+    }
+  }
+  ::closedir(dir);
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 std::string FileSystem::temporaryDirectory() {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace hv {
 
@@ -23,6 +24,8 @@ class FileSystem {
   static std::string stem(const std::string& path);          // "a/b.png" -> "b"
   static std::string extension(const std::string& path);     // "a/b.png" -> ".png"
   static std::string temporaryDirectory();                   // $TMPDIR or /tmp
+  // Names (not paths) of the regular files in `folder` ending in `extension`, sorted; throws hv::Error.
+  static std::vector<std::string> listFiles(const std::string& folder, const std::string& extension);
 };
 
 }  // namespace hv

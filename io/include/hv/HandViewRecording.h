@@ -1,0 +1,42 @@
+// Our recording format (docs/formats.md): recording.json + 16-bit depth PNGs + optional ground truth.
+#pragma once
+
+#include "hv/RecordingSource.h"
+
+#include <Eigen/Core>
+#include <map>
+#include <mutex>
+#include <vector>
+
+namespace hv {
+
+class HandViewRecording : public RecordingSource {
+ public:
+  static constexpr const char* kManifest = "recording.json";
+
+  // Reads and validates DIR/recording.json (unknown fields, wrong types, missing frame files, ground
+  // truth of the wrong size or with NaN are errors naming the file and the frame).
+  explicit HandViewRecording(const std::string& directory);
+
+  std::string name() const override { return name_; }
+  int frameCount() const override { return static_cast<int>(frames_.size()); }
+  DepthFrame frame(int index) const override;
+  CameraIntrinsics intrinsics() const override { return intrinsics_; }
+  std::string jointLayout() const override { return layout_; }
+
+  // Writes a recording of `frames` (all with the same camera; ground truth optional but all-or-none).
+  static void write(const std::string& directory, const std::string& name, const std::vector<DepthFrame>& frames);
+
+ private:
+  struct Frame {
+    std::string depthFile;
+    std::optional<Eigen::MatrixX3d> joints;
+  };
+  std::string directory_, name_, layout_;
+  CameraIntrinsics intrinsics_;
+  std::vector<Frame> frames_;
+  mutable std::mutex cacheMutex_;
+  mutable std::map<int, DepthFrame> cache_;  // the last few frames read, for scrubbing back and forth
+};
+
+}  // namespace hv

@@ -1,0 +1,107 @@
+// Recordings: the HandView format round trip, PNG folders and images, and bad manifests named clearly.
+#include "../core/TestData.h"
+#include "hv/DepthImageFile.h"
+#include "hv/Error.h"
+#include "hv/FileSystem.h"
+#include "hv/HandViewRecording.h"
+#include "hv/RecordingSource.h"
+
+#include <fstream>
+#include <gtest/gtest.h>
+
+using namespace hv;
+
+namespace {
+
+const CameraIntrinsics kNyu = CameraIntrinsics::preset(Dataset::Nyu);
+
+std::vector<DepthFrame> threeFrames() {
+  std::vector<DepthFrame> frames;
+  for (int i = 0; i < 3; ++i) {
+    test::BlobScene scene;
+    scene.centreMm = {-40.0 + 40 * i, 10, 450.0 + 30 * i};
+    DepthFrame f = test::renderBlobScene(scene, kNyu);
+    Eigen::MatrixX3d joints(21, 3);
+    for (int j = 0; j < 21; ++j) joints.row(j) = scene.centreMm.transpose() + Eigen::RowVector3d(j, -j, 0.5 * j);
+    f.groundTruthXyzMm = joints;
+    f.layoutName = "handview21";
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+void expectError(const std::function<void()>& f, const std::string& words) {
+  try {
+    f();
+    FAIL() << "expected an error with: " << words;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(HandViewRecording, RoundTrip) {
+  const test::TempDir dir("hv_recording");
+  const auto frames = threeFrames();
+  HandViewRecording::write(dir.file("rec"), "three blobs", frames);
+  const auto recording = openRecording(dir.file("rec"));
+  ASSERT_EQ(recording->frameCount(), 3);
+  EXPECT_EQ(recording->name(), "three blobs");
+  EXPECT_EQ(recording->jointLayout(), "handview21");
+  EXPECT_DOUBLE_EQ(recording->intrinsics().fx, kNyu.fx);
+  for (int i : {2, 0, 1, 2}) {  // out of order and again: read lazily, cached
+    const DepthFrame f = recording->frame(i);
+    EXPECT_EQ(f.depthMm, frames[i].depthMm);
+    ASSERT_TRUE(f.groundTruthXyzMm.has_value());
+    EXPECT_LT((*f.groundTruthXyzMm - *frames[i].groundTruthXyzMm).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  expectError([&] { recording->frame(3); }, "no frame 3");
+}
+
+TEST(HandViewRecording, BadManifestsNameTheProblem) {
+  const test::TempDir dir("hv_recording_bad");
+  HandViewRecording::write(dir.file("rec"), "r", threeFrames());
+  const std::string manifest = dir.file("rec/recording.json");
+  const std::string good = test::readText(manifest);
+  auto rewrite = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(manifest) << text;
+  };
+  rewrite("\"version\"", "\"colour\": 3, \"version\"");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "unknown field 'colour'");
+  rewrite("\"handview21\"", "21");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "joint_layout must be a string");
+  rewrite("\"handview21\"", "\"nyu14\"");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "21 joints, nyu14 has 14");
+  rewrite("depth/000001.png", "depth/000099.png");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "000099.png is missing");
+  rewrite("\"frames\"", "\"frames\": [], \"x\"");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "recording.json");
+  std::ofstream(manifest) << "{ not json";
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "recording.json");
+  expectError([&] { openRecording(dir.file("nothing")); }, "no such file or folder");
+}
+
+TEST(PngSequenceRecording, FoldersAndImages) {
+  const test::TempDir dir("hv_pngs");
+  const auto frames = threeFrames();
+  FileSystem::makeDirectories(dir.file("seq"));
+  DepthImageFile::write(dir.file("seq/b.png"), frames[1]);
+  DepthImageFile::write(dir.file("seq/a.png"), frames[0]);
+  std::ofstream(dir.file("seq/notes.txt")) << "ignored";
+  const auto sequence = openRecording(dir.file("seq"));
+  ASSERT_EQ(sequence->frameCount(), 2);
+  EXPECT_EQ(sequence->frame(0).depthMm, frames[0].depthMm);  // name order
+  EXPECT_EQ(sequence->frame(1).depthMm, frames[1].depthMm);
+  EXPECT_EQ(sequence->frame(0).intrinsics.width, 640);
+  const auto single = openRecording(dir.file("seq/b.png"));
+  EXPECT_EQ(single->frameCount(), 1);
+  FileSystem::makeDirectories(dir.file("empty"));
+  expectError([&] { openRecording(dir.file("empty")); }, "neither a HandView recording");
+  CameraIntrinsics icvl = CameraIntrinsics::preset(Dataset::Icvl);
+  expectError([&] { openRecording(dir.file("seq"), icvl)->frame(0); }, "320x240");
+}
