@@ -4,6 +4,7 @@
 #include "hv/FileSystem.h"
 #include "hv/HandCrop.h"
 #include "hv/HandLocator.h"
+#include "hv/RecordingSource.h"
 #include "hv/ViewGeometry.h"
 #include "hv/ViewImageWriter.h"
 #include "hv/ViewRenderer.h"
@@ -56,6 +57,24 @@ int info(const std::string& path, bool json) {
       if (!i.metrics.isNull()) std::cout << "  metrics     " << i.metrics.dump() << "\n";
       return 0;
     }
+  } else if (hv::FileSystem::isDirectory(path)) {
+    const auto recording = hv::openRecording(path);
+    const hv::CameraIntrinsics K = recording->intrinsics();
+    out["kind"] = hv::JsonValue("recording");
+    out["name"] = hv::JsonValue(recording->name());
+    out["frames"] = hv::JsonValue(recording->frameCount());
+    out["width"] = hv::JsonValue(K.width);
+    out["height"] = hv::JsonValue(K.height);
+    out["camera"] = hv::JsonValue(hv::JsonValue::Array{hv::JsonValue(K.fx), hv::JsonValue(K.fy), hv::JsonValue(K.u0),
+                                                       hv::JsonValue(K.v0)});
+    out["joint_layout"] = hv::JsonValue(recording->jointLayout());
+    for (int i = 0; i < recording->frameCount(); ++i) recording->frame(i).validate();  // strict: every frame
+    if (!json) {
+      std::cout << "recording " << recording->name() << ": " << recording->frameCount() << " frames, " << K.width << "x"
+                << K.height << ", fx " << K.fx << ", ground truth "
+                << (recording->jointLayout().empty() ? std::string("none") : recording->jointLayout()) << "\n";
+      return 0;
+    }
   } else if (hv::FileSystem::isFile(path) && hv::FileSystem::extension(path) == ".png") {
     const hv::DepthFrame frame = hv::DepthImageFile::read(path);
     int measured = 0;
@@ -77,7 +96,7 @@ int info(const std::string& path, bool json) {
       return 0;
     }
   } else {
-    throw hv::Error(path + ": neither a model bundle (a folder with model.json) nor a depth image (.png)");
+    throw hv::Error(path + ": neither a model bundle, a recording nor a depth image (.png)");
   }
   std::cout << out.dump(2) << "\n";
   return 0;
@@ -145,10 +164,9 @@ int eval(const std::string& datasetName, const std::string& gtPath, const std::v
 // `handview render`: the 25 virtual views of a depth image, as the method renders them.
 int render(const std::string& path, int frameIndex, const std::string& outDir, const std::string& cameraName,
            double cubeMm, bool json) {
-  if (frameIndex != 0) throw hv::Error(path + ": a depth image has one frame (0), not frame " + std::to_string(frameIndex));
   std::optional<hv::CameraIntrinsics> camera;
   if (!cameraName.empty()) camera = hv::CameraIntrinsics::preset(hv::datasetFromName(cameraName));
-  const hv::DepthFrame frame = hv::DepthImageFile::read(path, camera);
+  const hv::DepthFrame frame = hv::openRecording(path, camera)->frame(frameIndex);
   hv::HandLocator::Options options;
   options.cubeMm = cubeMm;
   const Eigen::Vector3d centre = hv::HandLocator(options).locate(frame);
@@ -201,7 +219,7 @@ int main(int argc, char** argv) {
   app.add_flag("--version", version, "Print the versions of HandView and its libraries");
   app.require_subcommand(0, 1);
 
-  CLI::App* infoCommand = app.add_subcommand("info", "What a model bundle or depth image holds (loads it strictly)");
+  CLI::App* infoCommand = app.add_subcommand("info", "What a model bundle, recording or depth image holds (loads it strictly)");
   infoCommand->footer("Example:\n  handview info models/official-nyu --json");
   std::string infoPath;
   bool infoJson = false;
@@ -229,8 +247,8 @@ int main(int argc, char** argv) {
   int renderFrame = 0;
   double renderCube = 250;
   bool renderJson = false;
-  renderCommand->add_option("RECORDING", renderPath, "A 16-bit depth PNG (mm)")->required();
-  renderCommand->add_option("--frame", renderFrame, "Frame index (a depth image has frame 0)");
+  renderCommand->add_option("RECORDING", renderPath, "A recording folder, a folder of depth PNGs or one PNG")->required();
+  renderCommand->add_option("--frame", renderFrame, "Frame index, from 0");
   renderCommand->add_option("--out", renderOut, "Folder for the images")->required();
   renderCommand->add_option("--camera", renderCamera, "Camera preset (default: from the image size)")
       ->check(CLI::IsMember(hv::datasetNames()));

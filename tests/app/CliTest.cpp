@@ -2,6 +2,7 @@
 #include "../core/TestData.h"
 #include "hv/DepthImageFile.h"
 #include "hv/FileSystem.h"
+#include "hv/HandViewRecording.h"
 #include "hv/Json.h"
 #include "hv/ModelBundle.h"
 
@@ -113,6 +114,14 @@ TEST(Cli, RenderWritesTheTwentyFiveViews) {
   EXPECT_GT(measured(original), 2000);
   EXPECT_GT(measured(tilted), 500);
   EXPECT_NE(original.depthMm, tilted.depthMm);
+  // A recording folder works the same, by frame index; `info` reads it strictly.
+  const std::string recording = ::testing::TempDir() + "hv_cli_recording";
+  hv::HandViewRecording::write(recording, "cli", {hv::test::renderBlobScene(scene, K), hv::test::renderBlobScene(scene, K)});
+  EXPECT_EQ(run("render " + recording + " --frame 1 --out " + dir + "2").code, 0);
+  EXPECT_EQ(run("render " + recording + " --frame 2 --out " + dir + "2").code, 1);
+  const Result info = run("info " + recording + " --json");
+  ASSERT_EQ(info.code, 0) << info.output;
+  EXPECT_EQ(hv::JsonValue::parse(info.output).at("frames", "info").asInteger("frames"), 2);
   EXPECT_EQ(run("render " + dir + "/missing.png --out " + dir).code, 1);
   EXPECT_EQ(run("render " + image).code, 2);  // --out is required
 }
