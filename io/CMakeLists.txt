@@ -9,10 +9,11 @@ add_library(hv_io STATIC
   src/DepthImageFile.cpp
   src/HandViewRecording.cpp
   src/PngSequenceRecording.cpp
+  src/PngWriter.cpp
   src/SuccessCurvePlot.cpp
   src/UvdResultFile.cpp
   src/ViewImageWriter.cpp
 )
-target_include_directories(hv_io PUBLIC include)
+target_include_directories(hv_io PUBLIC include PRIVATE src)
 target_link_libraries(hv_io PUBLIC hv_core PRIVATE hv_opencv)
 hv_target_defaults(hv_io)

@@ -1,7 +1,7 @@
 // Depth PNG reading and writing through OpenCV's imgcodecs.
 #include "hv/DepthImageFile.h"
 
-#include "hv/AtomicFile.h"
+#include "PngWriter.h"
 #include "hv/Error.h"
 #include "hv/FileSystem.h"
 
@@ -70,15 +70,7 @@ void DepthImageFile::write(const std::string& path, const DepthFrame& frame) {
       row[u] = static_cast<std::uint16_t>(std::min(65535.0f, std::nearbyint(frame.at(u, v))));
     }
   }
-  const std::string temporary = AtomicFile::temporaryPath(path, ".part.png");  // imwrite picks PNG by suffix
-  bool written = false;
-  try {
-    written = cv::imwrite(temporary, image);
-  } catch (const cv::Exception& e) {
-    AtomicFile::abandon(temporary, path, std::string("cannot write (") + e.what() + ")");
-  }
-  if (!written) AtomicFile::abandon(temporary, path, "cannot write");
-  AtomicFile::commit(temporary, path);
+  io::writePngAtomically(path, image);
 }
 
 }  // namespace hv

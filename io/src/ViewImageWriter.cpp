@@ -1,11 +1,9 @@
 // Writing depth views as PNG with OpenCV.
 #include "hv/ViewImageWriter.h"
 
-#include "hv/AtomicFile.h"
-#include "hv/Error.h"
+#include "PngWriter.h"
 
 #include <algorithm>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace hv {
@@ -31,18 +29,6 @@ cv::Mat colourMap(const std::int32_t* depthMm, int width, int height, float near
   return image;
 }
 
-void save(const std::string& path, const cv::Mat& image) {
-  const std::string temporary = AtomicFile::temporaryPath(path, ".part.png");
-  bool written = false;
-  try {
-    written = cv::imwrite(temporary, image);
-  } catch (const cv::Exception& e) {
-    AtomicFile::abandon(temporary, path, std::string("cannot write (") + e.what() + ")");
-  }
-  if (!written) AtomicFile::abandon(temporary, path, "cannot write");
-  AtomicFile::commit(temporary, path);
-}
-
 }  // namespace
 
 void ViewImageWriter::writeDepth16(const std::string& path, const std::int32_t* depthMm, int width, int height) {
@@ -50,12 +36,12 @@ void ViewImageWriter::writeDepth16(const std::string& path, const std::int32_t* 
   for (int i = 0; i < width * height; ++i) {
     image.at<std::uint16_t>(i / width, i % width) = static_cast<std::uint16_t>(std::clamp(depthMm[i], 0, 65535));
   }
-  save(path, image);
+  io::writePngAtomically(path, image);
 }
 
 void ViewImageWriter::writeColour(const std::string& path, const std::int32_t* depthMm, int width, int height,
                                   float nearMm, float farMm) {
-  save(path, colourMap(depthMm, width, height, nearMm, farMm));
+  io::writePngAtomically(path, colourMap(depthMm, width, height, nearMm, farMm));
 }
 
 void ViewImageWriter::writeContactSheet(const std::string& path, const std::vector<std::int32_t>& viewsMm, int views,
@@ -69,7 +55,7 @@ void ViewImageWriter::writeContactSheet(const std::string& path, const std::vect
     cv::putText(sheet, std::to_string(n), origin + cv::Point(5, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5,
                 cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
   }
-  save(path, sheet);
+  io::writePngAtomically(path, sheet);
 }
 
 }  // namespace hv
