@@ -119,8 +119,11 @@ DepthFrame HandViewRecording::frame(int index) const {
     f.layoutName = layout_;
   }
   std::lock_guard<std::mutex> lock(cacheMutex_);
-  if (cache_.size() >= kCachedFrames) cache_.erase(cache_.begin());
-  cache_.emplace(index, f);
+  if (cache_.emplace(index, f).second) cacheOrder_.push_back(index);
+  if (cacheOrder_.size() > kCachedFrames) {
+    cache_.erase(cacheOrder_.front());
+    cacheOrder_.pop_front();
+  }
   return f;
 }
 

@@ -4,6 +4,7 @@
 #include "hv/RecordingSource.h"
 
 #include <Eigen/Core>
+#include <deque>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -37,6 +38,7 @@ class HandViewRecording : public RecordingSource {
   std::vector<Frame> frames_;
   mutable std::mutex cacheMutex_;
   mutable std::map<int, DepthFrame> cache_;  // the last few frames read, for scrubbing back and forth
+  mutable std::deque<int> cacheOrder_;       // oldest first
 };
 
 }  // namespace hv
