@@ -15,6 +15,7 @@ add_library(hv_core STATIC
   src/ModelBundle.cpp
   src/Pipeline.cpp
   src/SafetensorsFile.cpp
+  src/SyntheticHand.cpp
   src/ViewSelection.cpp
   src/nn/A2J.cpp
   src/nn/ModuleWeights.cpp

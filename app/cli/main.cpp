@@ -4,7 +4,10 @@
 #include "hv/FileSystem.h"
 #include "hv/HandCrop.h"
 #include "hv/HandLocator.h"
+#include "hv/JointLayout.h"
+#include "hv/HandViewRecording.h"
 #include "hv/RecordingSource.h"
+#include "hv/SyntheticHand.h"
 #include "hv/ViewGeometry.h"
 #include "hv/ViewImageWriter.h"
 #include "hv/ViewRenderer.h"
@@ -20,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <random>
 
 namespace {
 
@@ -169,7 +173,10 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
   const hv::DepthFrame frame = hv::openRecording(path, camera)->frame(frameIndex);
   hv::HandLocator::Options options;
   options.cubeMm = cubeMm;
-  const Eigen::Vector3d centre = hv::HandLocator(options).locate(frame);
+  // The ground truth's centre when the recording has it (as the official code crops), else found from depth.
+  const Eigen::Vector3d centre = frame.groundTruthXyzMm
+                                     ? hv::HandLocator::fromGroundTruth(frame, hv::JointLayout::byName(frame.layoutName))
+                                     : hv::HandLocator(options).locate(frame);
   const hv::HandCrop crop = hv::HandCrop::fromFrame(frame, centre, Eigen::Vector3d::Constant(cubeMm));
   const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
   const hv::ViewGeometry geometry(crop, frame.intrinsics, rig);
@@ -203,6 +210,52 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
     std::cout << "hand at u " << centre.x() << ", v " << centre.y() << ", " << centre.z() << " mm; wrote " << rig.size()
               << " views (view00..view24 _depth.png, _colour.png) and views.png to " << outDir << "\n";
   }
+  return 0;
+}
+
+// `handview synth`: a recording of the procedural hand with exact ground truth.
+int synth(const std::string& outDir, int frames, std::uint64_t seed, bool sequence, const std::string& cameraName,
+          bool quiet) {
+  const hv::CameraIntrinsics K = hv::CameraIntrinsics::preset(hv::datasetFromName(cameraName));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0, 1);
+  auto randomCentre = [&] {
+    return Eigen::Vector3d(unit(rng) * 160 - 80, unit(rng) * 100 - 50, 380 + unit(rng) * 220);
+  };
+  const hv::SyntheticHand hand(hv::SyntheticHand::sampleShape(rng));
+  // --sequence: key poses every 30 frames, blended smoothly, so that the hand moves and slowly turns.
+  std::vector<hv::HandPose> keys;
+  if (sequence) {
+    for (int k = 0; k <= frames / 30 + 1; ++k) keys.push_back(hv::SyntheticHand::samplePose(rng, randomCentre()));
+  }
+  auto blend = [](const hv::HandPose& a, const hv::HandPose& b, double t) {
+    const double s = t * t * (3 - 2 * t);  // ease in and out
+    hv::HandPose p = a;
+    for (int f = 0; f < 4; ++f) {
+      p.mcpFlex[f] += s * (b.mcpFlex[f] - a.mcpFlex[f]);
+      p.mcpAbduct[f] += s * (b.mcpAbduct[f] - a.mcpAbduct[f]);
+      p.pipFlex[f] += s * (b.pipFlex[f] - a.pipFlex[f]);
+      p.dipFlex[f] += s * (b.dipFlex[f] - a.dipFlex[f]);
+    }
+    p.thumbCmcFlex += s * (b.thumbCmcFlex - a.thumbCmcFlex);
+    p.thumbCmcAbduct += s * (b.thumbCmcAbduct - a.thumbCmcAbduct);
+    p.thumbMcpFlex += s * (b.thumbMcpFlex - a.thumbMcpFlex);
+    p.thumbIpFlex += s * (b.thumbIpFlex - a.thumbIpFlex);
+    p.wristFlex += s * (b.wristFlex - a.wristFlex);
+    p.wristDeviation += s * (b.wristDeviation - a.wristDeviation);
+    p.rotation = a.rotation.slerp(s, b.rotation);
+    p.centreMm = a.centreMm + s * (b.centreMm - a.centreMm);
+    return p;
+  };
+  hv::SensorModel sensor;
+  const std::string name = (sequence ? "synthetic sequence, seed " : "synthetic poses, seed ") + std::to_string(seed);
+  hv::HandViewRecording::write(outDir, name, frames, [&](int i) {
+    const hv::HandPose pose = sequence ? blend(keys[i / 30], keys[i / 30 + 1], (i % 30) / 30.0)
+                                       : hv::SyntheticHand::samplePose(rng, randomCentre());
+    if (!quiet && (i % 25 == 0 || i + 1 == frames)) std::cerr << "synth: frame " << i + 1 << " of " << frames << "\n";
+    return hand.render(pose, K, sensor, seed * 100003u + static_cast<std::uint64_t>(i));
+  });
+  if (!quiet) std::cerr << "synth: wrote " << frames << " frames to " << outDir << "\n";
   return 0;
 }
 
@@ -255,6 +308,19 @@ int main(int argc, char** argv) {
   renderCommand->add_option("--cube", renderCube, "Crop cube edge in mm")->check(CLI::Range(50.0, 1000.0));
   renderCommand->add_flag("--json", renderJson, "Print one JSON document");
 
+  CLI::App* synthCommand = app.add_subcommand("synth", "Write a recording of the procedural hand with ground truth");
+  synthCommand->footer("Example:\n  handview synth --out demo --frames 150 --seed 1 --sequence");
+  std::string synthOut, synthCamera = "nyu";
+  int synthFrames = 100;
+  std::uint64_t synthSeed = 0;
+  bool synthSequence = false, synthQuiet = false;
+  synthCommand->add_option("--out", synthOut, "Recording folder to write")->required();
+  synthCommand->add_option("--frames", synthFrames, "Number of frames")->check(CLI::Range(1, 10000000));
+  synthCommand->add_option("--seed", synthSeed, "Random seed: the same seed gives the same recording");
+  synthCommand->add_flag("--sequence", synthSequence, "Smooth motion (for demos) instead of independent poses");
+  synthCommand->add_option("--camera", synthCamera, "Camera preset")->check(CLI::IsMember(hv::datasetNames()));
+  synthCommand->add_flag("--quiet", synthQuiet, "No progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -269,6 +335,7 @@ int main(int argc, char** argv) {
     }
     if (*infoCommand) return info(infoPath, infoJson);
     if (*evalCommand) return eval(evalDataset, evalGt, evalPred, evalJson, evalCsv, evalPlot);
+    if (*synthCommand) return synth(synthOut, synthFrames, synthSeed, synthSequence, synthCamera, synthQuiet);
     if (*renderCommand) return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson);
   } catch (const hv::Error& e) {
     std::cerr << "handview: " << e.what() << "\n";

@@ -128,10 +128,16 @@ DepthFrame HandViewRecording::frame(int index) const {
 }
 
 void HandViewRecording::write(const std::string& directory, const std::string& name, const std::vector<DepthFrame>& frames) {
-  if (frames.empty()) throw Error(directory + ": a recording needs at least one frame");
+  write(directory, name, static_cast<int>(frames.size()), [&](int i) { return frames[i]; });
+}
+
+void HandViewRecording::write(const std::string& directory, const std::string& name, int count,
+                              const std::function<DepthFrame(int)>& frameAt) {
+  if (count <= 0) throw Error(directory + ": a recording needs at least one frame");
   FileSystem::makeDirectories(FileSystem::join(directory, "depth"));
-  const CameraIntrinsics& K = frames[0].intrinsics;
-  const bool withJoints = frames[0].groundTruthXyzMm.has_value();
+  const DepthFrame first = frameAt(0);
+  const CameraIntrinsics K = first.intrinsics;
+  const bool withJoints = first.groundTruthXyzMm.has_value();
   JsonValue json;
   json["format"] = JsonValue("handview-recording");
   json["version"] = JsonValue(1);
@@ -143,14 +149,14 @@ void HandViewRecording::write(const std::string& directory, const std::string& n
   json["camera"]["width"] = JsonValue(K.width);
   json["camera"]["height"] = JsonValue(K.height);
   json["depth_unit_mm"] = JsonValue(1);
-  if (withJoints) json["joint_layout"] = JsonValue(frames[0].layoutName);
+  if (withJoints) json["joint_layout"] = JsonValue(first.layoutName);
   JsonValue::Array list;
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const DepthFrame& f = frames[i];
+  for (int i = 0; i < count; ++i) {
+    const DepthFrame f = i == 0 ? first : frameAt(i);
     if (f.width() != K.width || f.height() != K.height) throw Error(directory + ": frame " + std::to_string(i) + " has another image size");
     if (f.groundTruthXyzMm.has_value() != withJoints) throw Error(directory + ": ground truth must be given for all frames or none");
     char file[32];
-    std::snprintf(file, sizeof file, "depth/%06zu.png", i);
+    std::snprintf(file, sizeof file, "depth/%06d.png", i);
     DepthImageFile::write(FileSystem::join(directory, file), f);
     JsonValue entry;
     entry["depth"] = JsonValue(std::string(file));

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -27,6 +28,10 @@ class HandViewRecording : public RecordingSource {
 
   // Writes a recording of `frames` (all with the same camera; ground truth optional but all-or-none).
   static void write(const std::string& directory, const std::string& name, const std::vector<DepthFrame>& frames);
+  // The same, one frame at a time: frameAt(i) is asked for i = 0 .. count-1 and each is written at once,
+  // so that long synthetic recordings never sit in memory whole.
+  static void write(const std::string& directory, const std::string& name, int count,
+                    const std::function<DepthFrame(int)>& frameAt);
 
  private:
   struct Frame {
