@@ -39,7 +39,8 @@ MainWindow::MainWindow(QWidget* parent)
 
   centre_ = new QStackedWidget(this);
   auto* empty = new QLabel(tr("<h2>HandView Studio</h2><p>Open a recording or a depth image (File \u203a Open\u2026).</p>"
-                              "<p style='color:gray'>Depth images: 16-bit PNG in millimetres.</p>"),
+                              "<p style='color:gray'>HandView recordings, folders of 16-bit depth PNGs (mm) or single PNGs.<br>"
+                              "The demo recording: resources/demo.</p>"),
                            centre_);
   empty->setAlignment(Qt::AlignCenter);
   empty->setObjectName("emptyState");
@@ -82,7 +83,10 @@ void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open\u2026"));
   open->setShortcut(QKeySequence::Open);
-  new OpenRecordingReaction(open, this);
+  new OpenRecordingReaction(open, this, false);
+  QAction* openFolder = file->addAction(tr("Open &Folder\u2026"));
+  openFolder->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
+  new OpenRecordingReaction(openFolder, this, true);
   new RecentFilesReaction(file->addMenu(tr("Open &Recent")), this);
   file->addSeparator();
   QAction* screenshot = file->addAction(tr("Export &Screenshot\u2026"));
@@ -98,6 +102,21 @@ void MainWindow::createMenus() {
   QAction* reset = view->addAction(tr("&Reset Camera"));
   reset->setShortcut(QKeySequence(tr("Ctrl+R")));
   connect(reset, &QAction::triggered, sceneView_, &VtkViewWidget::resetCamera);
+  view->addSeparator();
+  QAction* next = view->addAction(tr("&Next Frame"));
+  next->setShortcut(QKeySequence(Qt::Key_PageDown));
+  QAction* previous = view->addAction(tr("&Previous Frame"));
+  previous->setShortcut(QKeySequence(Qt::Key_PageUp));
+  auto step = [this](int delta) {
+    if (!document_->isOpen()) return;
+    try {
+      document_->showFrame(document_->frameIndex() + delta);
+    } catch (const Error& e) {
+      reportError(QString::fromStdString(e.what()));
+    }
+  };
+  connect(next, &QAction::triggered, this, [step] { step(1); });
+  connect(previous, &QAction::triggered, this, [step] { step(-1); });
   view->addSeparator();
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -149,7 +168,7 @@ void MainWindow::showDocument() {
     // colour them once a model analyses the frame.
     std::vector<std::array<unsigned char, 3>> colours(VirtualCameraRig::kGridViews, {120, 170, 230});
     colours[VirtualCameraRig::kOriginalView] = {255, 255, 255};
-    rig_->setRig(VirtualCameraRig::grid25(), c, colours, 0.12 * c.norm());
+    rig_->setRig(VirtualCameraRig::grid25(), c, colours, 0.07 * c.norm());
     rig_->setVisible(true);
   } else {
     cubeActor_->VisibilityOff();
@@ -171,14 +190,17 @@ void MainWindow::showDocument() {
   }
   centre_->setCurrentWidget(sceneView_);
   setWindowTitle(tr("%1 \u2014 HandView Studio").arg(QString::fromStdString(frame.name)));
-  frameInfo_->setText(tr("<b>%1</b><br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>%6 points<br>%7")
+  frameInfo_->setText(tr("<b>%1</b><br>frame %8 of %9 (PgUp/PgDn)<br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>"
+                          "%6 points<br>%7")
                           .arg(QString::fromStdString(frame.name))
                           .arg(frame.width())
                           .arg(frame.height())
                           .arg(frame.intrinsics.fx)
                           .arg(frame.intrinsics.fy)
                           .arg(cloud_->pointCount())
-                          .arg(document_->handStatus()));
+                          .arg(document_->handStatus())
+                          .arg(document_->frameIndex() + 1)
+                          .arg(document_->frameCount()));
   statusBar()->showMessage(tr("Opened %1").arg(document_->path()));
 }
 

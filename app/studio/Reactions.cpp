@@ -16,10 +16,12 @@
 
 namespace hv::studio {
 
-OpenRecordingReaction::OpenRecordingReaction(QAction* action, MainWindow* window) : QObject(action), window_(window) {
-  connect(action, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(window_, tr("Open Recording"), QString(),
-                                                      tr("Depth images (*.png);;All files (*)"));
+OpenRecordingReaction::OpenRecordingReaction(QAction* action, MainWindow* window, bool folder)
+    : QObject(action), window_(window) {
+  connect(action, &QAction::triggered, this, [this, folder] {
+    const QString path = folder ? QFileDialog::getExistingDirectory(window_, tr("Open Recording Folder"))
+                                : QFileDialog::getOpenFileName(window_, tr("Open Depth Image"), QString(),
+                                                               tr("Depth images (*.png);;All files (*)"));
     if (!path.isEmpty()) window_->openRecording(path);
   });
 }

@@ -10,11 +10,11 @@ namespace hv::studio {
 
 class MainWindow;
 
-// File > Open...: asks for a depth image and opens it.
+// File > Open... (a depth image) and File > Open Folder... (a recording or a folder of depth PNGs).
 class OpenRecordingReaction : public QObject {
   Q_OBJECT
  public:
-  OpenRecordingReaction(QAction* action, MainWindow* window);
+  OpenRecordingReaction(QAction* action, MainWindow* window, bool folder);
  private:
   MainWindow* window_;
 };

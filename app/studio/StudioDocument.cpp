@@ -1,19 +1,42 @@
 // Opening a depth image and locating its hand.
 #include "StudioDocument.h"
 
-#include "hv/DepthImageFile.h"
+#include "hv/JointLayout.h"
 #include "hv/Error.h"
 #include "hv/HandLocator.h"
+
+#include <algorithm>
 
 namespace hv::studio {
 
 void StudioDocument::open(const QString& path) {
-  const std::string file = path.toStdString();
-  DepthFrame frame = DepthImageFile::read(file);
+  std::unique_ptr<RecordingSource> recording = openRecording(path.toStdString());
+  DepthFrame first = recording->frame(0);
+  recording_ = std::move(recording);
+  frame_ = std::move(first);
+  frameIndex_ = 0;
+  path_ = path;
+  locate();
+  emit opened();
+}
+
+void StudioDocument::showFrame(int index) {
+  if (!recording_) return;
+  index = std::clamp(index, 0, recording_->frameCount() - 1);
+  frame_ = recording_->frame(index);
+  frameIndex_ = index;
+  locate();
+  emit opened();
+}
+
+// The ground truth's centre when the frame has it (as the official code crops), else found from depth.
+void StudioDocument::locate() {
+  const DepthFrame& frame = *frame_;
   HandLocator::Options options;
   options.cubeMm = cubeMm_;
   try {
-    handCentreUvd_ = HandLocator(options).locate(frame);
+    handCentreUvd_ = frame.groundTruthXyzMm ? HandLocator::fromGroundTruth(frame, JointLayout::byName(frame.layoutName))
+                                            : HandLocator(options).locate(frame);
     handStatus_ = tr("hand at u %1, v %2, %3 mm")
                       .arg(handCentreUvd_->x(), 0, 'f', 1)
                       .arg(handCentreUvd_->y(), 0, 'f', 1)
@@ -22,9 +45,6 @@ void StudioDocument::open(const QString& path) {
     handCentreUvd_.reset();
     handStatus_ = QString::fromStdString(e.what());
   }
-  frame_ = std::move(frame);
-  path_ = path;
-  emit opened();
 }
 
 }  // namespace hv::studio

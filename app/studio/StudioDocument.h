@@ -2,10 +2,12 @@
 #pragma once
 
 #include "hv/DepthFrame.h"
+#include "hv/RecordingSource.h"
 
 #include <Eigen/Core>
 #include <QObject>
 #include <QString>
+#include <memory>
 #include <optional>
 
 namespace hv::studio {
@@ -16,9 +18,13 @@ class StudioDocument : public QObject {
  public:
   using QObject::QObject;
 
-  // Opens a 16-bit depth PNG (recordings of several frames arrive with the recordings work).
+  // Opens a recording (HandView folder, folder of depth PNGs, or one PNG) at its first frame.
   // Throws hv::Error naming the file on failure; the previous document stays open then.
   void open(const QString& path);
+  // Shows frame `index` of the open recording (clamped to its range); throws hv::Error for a bad frame.
+  void showFrame(int index);
+  int frameIndex() const { return frameIndex_; }
+  int frameCount() const { return recording_ ? recording_->frameCount() : 0; }
   bool isOpen() const { return frame_.has_value(); }
   const DepthFrame& frame() const { return *frame_; }
   QString path() const { return path_; }
@@ -31,6 +37,9 @@ class StudioDocument : public QObject {
   void opened();
 
  private:
+  void locate();
+  std::unique_ptr<RecordingSource> recording_;
+  int frameIndex_ = 0;
   std::optional<DepthFrame> frame_;
   QString path_;
   std::optional<Eigen::Vector3d> handCentreUvd_;

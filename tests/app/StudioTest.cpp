@@ -6,6 +6,7 @@
 #include "hv/VtkViewWidget.h"
 
 #include <QApplication>
+#include <QAction>
 #include <QMenuBar>
 #include <QProcess>
 #include <QSet>
@@ -67,6 +68,32 @@ class StudioTest : public QObject {
     // The blob's points are coloured by depth: many colours besides the background.
     QVERIFY2(distinctColours(scene) > 5, "the scene shows no point cloud");
     QVERIFY(window.windowTitle().contains("blob.png"));
+  }
+
+  void stepsThroughTheDemoRecording() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
+    QCOMPARE(window.document()->frameCount(), 150);
+    QVERIFY(window.document()->frame().groundTruthXyzMm.has_value());
+    const QImage first = window.sceneImage();
+    // The View menu's actions by their shortcuts (Xvfb has no window manager to make the window active,
+    // which keyboard shortcuts need).
+    auto action = [&](Qt::Key key) {
+      for (QAction* a : window.findChildren<QAction*>()) {
+        if (a->shortcut() == QKeySequence(key)) return a;
+      }
+      return static_cast<QAction*>(nullptr);
+    };
+    QVERIFY(action(Qt::Key_PageDown) && action(Qt::Key_PageUp));
+    action(Qt::Key_PageDown)->trigger();
+    action(Qt::Key_PageDown)->trigger();
+    QCOMPARE(window.document()->frameIndex(), 2);
+    action(Qt::Key_PageUp)->trigger();
+    QCOMPARE(window.document()->frameIndex(), 1);
+    QVERIFY(window.sceneImage() != first);  // the hand moved
   }
 
   void screenshotModeWritesANonBlankPng() {
