@@ -185,6 +185,7 @@ void MainWindow::showDocument() {
     camera->SetFocalPoint(frame.intrinsics.uvdToXyz(*centre).data());
     camera->Azimuth(40);
     camera->Elevation(-25);
+    camera->Dolly(1.8);  // the rig spans the sphere; the hand is what the eye should land on
     camera->OrthogonalizeViewUp();
     sceneView_->renderer()->ResetCameraClippingRange();
   }
