@@ -94,16 +94,16 @@ Eigen::Vector3d HandLocator::refineFromSeed(const DepthFrame& frame, int seed, s
   std::vector<Eigen::Vector3d> points;
   points.reserve(surface.pixels.size());
   for (int i : surface.pixels) points.push_back(pixelXyz(frame, i));
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& p : points) centre += p;
-  centre /= static_cast<double>(points.size());
-
-  const double half = options_.cubeMm / 2;
+  // Mean shift with a palm-sized flat kernel, started at the seed (the nearest point, usually on the
+  // fingers): it climbs to the densest hand-sized part of the surface, the palm, and is not pulled
+  // along a forearm the way the mean of the whole surface is.
+  Eigen::Vector3d centre = pixelXyz(frame, seed);
+  const double radius = options_.palmRadiusMm;
   for (int iteration = 0; iteration < options_.maxIterations; ++iteration) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int count = 0;
     for (const auto& p : points) {
-      if ((p - centre).cwiseAbs().maxCoeff() <= half) {
+      if ((p - centre).squaredNorm() <= radius * radius) {
         sum += p;
         ++count;
       }

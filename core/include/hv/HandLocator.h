@@ -18,7 +18,8 @@ class HandLocator {
     double continuityMm = 20;      // neighbour pixels closer than this in depth belong to one surface
     double minHandAreaMm2 = 2500;  // a surface smaller than this (50 x 50 mm) is noise, not a hand
     double surfaceToCentreMm = 10; // the visible surface lies about this far in front of the joints' mean
-    int maxIterations = 20;
+    double palmRadiusMm = 60;      // the mean-shift kernel: about the palm's half width plus the knuckles
+    int maxIterations = 30;
   };
 
   HandLocator() = default;
