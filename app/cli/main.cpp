@@ -4,7 +4,6 @@
 #include "hv/FileSystem.h"
 #include "hv/HandCrop.h"
 #include "hv/HandLocator.h"
-#include "hv/JointLayout.h"
 #include "hv/HandViewRecording.h"
 #include "hv/RecordingSource.h"
 #include "hv/SyntheticHand.h"
@@ -173,10 +172,7 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
   const hv::DepthFrame frame = hv::openRecording(path, camera)->frame(frameIndex);
   hv::HandLocator::Options options;
   options.cubeMm = cubeMm;
-  // The ground truth's centre when the recording has it (as the official code crops), else found from depth.
-  const Eigen::Vector3d centre = frame.groundTruthXyzMm
-                                     ? hv::HandLocator::fromGroundTruth(frame, hv::JointLayout::byName(frame.layoutName))
-                                     : hv::HandLocator(options).locate(frame);
+  const Eigen::Vector3d centre = hv::HandLocator(options).find(frame);
   const hv::HandCrop crop = hv::HandCrop::fromFrame(frame, centre, Eigen::Vector3d::Constant(cubeMm));
   const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
   const hv::ViewGeometry geometry(crop, frame.intrinsics, rig);

@@ -1,7 +1,6 @@
 // Opening a depth image and locating its hand.
 #include "StudioDocument.h"
 
-#include "hv/JointLayout.h"
 #include "hv/Error.h"
 #include "hv/HandLocator.h"
 
@@ -29,14 +28,12 @@ void StudioDocument::showFrame(int index) {
   emit opened();
 }
 
-// The ground truth's centre when the frame has it (as the official code crops), else found from depth.
 void StudioDocument::locate() {
   const DepthFrame& frame = *frame_;
   HandLocator::Options options;
   options.cubeMm = cubeMm_;
   try {
-    handCentreUvd_ = frame.groundTruthXyzMm ? HandLocator::fromGroundTruth(frame, JointLayout::byName(frame.layoutName))
-                                            : HandLocator(options).locate(frame);
+    handCentreUvd_ = HandLocator(options).find(frame);
     handStatus_ = tr("hand at u %1, v %2, %3 mm")
                       .arg(handCentreUvd_->x(), 0, 'f', 1)
                       .arg(handCentreUvd_->y(), 0, 'f', 1)

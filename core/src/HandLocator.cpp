@@ -119,6 +119,13 @@ Eigen::Vector3d HandLocator::refineFromSeed(const DepthFrame& frame, int seed, s
   return uvd;
 }
 
+Eigen::Vector3d HandLocator::find(const DepthFrame& frame) const {
+  if (frame.groundTruthXyzMm && !frame.layoutName.empty()) {
+    return fromGroundTruth(frame, JointLayout::byName(frame.layoutName));
+  }
+  return locate(frame);
+}
+
 Eigen::Vector3d HandLocator::fromSeedPixel(const DepthFrame& frame, int u, int v) const {
   const int w = frame.width(), h = frame.height();
   if (u < 0 || v < 0 || u >= w || v >= h) {

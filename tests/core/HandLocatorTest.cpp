@@ -77,3 +77,14 @@ TEST(HandLocator, NoHandIsAClearError) {
   EXPECT_THROW(HandLocator().fromSeedPixel(frame, 10, 10), Error);
   EXPECT_THROW(HandLocator().fromSeedPixel(frame, 1000, 10), Error);
 }
+
+TEST(HandLocator, FindPrefersGroundTruth) {
+  const Eigen::Vector3d c(10, 20, 600);
+  DepthFrame frame = test::renderBlobScene(clutteredScene(c), kNyu);
+  EXPECT_LT(errorMm(HandLocator().find(frame), c), 10.0);  // no ground truth: from depth
+  Eigen::MatrixX3d joints = Eigen::MatrixX3d::Zero(14, 3);
+  joints.col(2).setConstant(700);  // a ground truth that disagrees with the depth on purpose
+  frame.groundTruthXyzMm = joints;
+  frame.layoutName = "nyu14";
+  EXPECT_LT(errorMm(HandLocator().find(frame), Eigen::Vector3d(0, 0, 700)), 1e-9);
+}

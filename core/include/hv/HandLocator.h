@@ -28,6 +28,10 @@ class HandLocator {
   // The official rule (method.md §1.1): mean of the layout's centre joints, projected.
   static Eigen::Vector3d fromGroundTruth(const DepthFrame& frame, const JointLayout& layout);
 
+  // What the tools use: the ground-truth rule when the frame has ground truth (as the official code
+  // crops), otherwise locate() from depth alone.
+  Eigen::Vector3d find(const DepthFrame& frame) const;
+
   // The surface under pixel (u, v) (or the nearest measured pixel to it), refined inside the cube.
   Eigen::Vector3d fromSeedPixel(const DepthFrame& frame, int u, int v) const;
 
