@@ -90,24 +90,18 @@ void FullAnalysis(benchmark::State& state) {
 }
 BENCHMARK(FullAnalysis)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void Uniform25(benchmark::State& state) {
+// One frame through Pipeline::estimate with the given selector and range(0) views.
+void EstimateFrames(benchmark::State& state, hv::Selector selector) {
   Fixture& f = Fixture::get();
   hv::SelectionOptions options;
-  options.selector = hv::Selector::Uniform;
-  options.views = 25;
-  for (auto _ : state) benchmark::DoNotOptimize(f.pipeline->estimate(f.crop, f.intrinsics, options).xyzMm.data());
-  state.counters["frames/s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
-}
-BENCHMARK(Uniform25)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-void Light(benchmark::State& state) {
-  Fixture& f = Fixture::get();
-  hv::SelectionOptions options;
-  options.selector = hv::Selector::Student;
+  options.selector = selector;
   options.views = static_cast<int>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(f.pipeline->estimate(f.crop, f.intrinsics, options).xyzMm.data());
   state.counters["frames/s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
+void Uniform(benchmark::State& state) { EstimateFrames(state, hv::Selector::Uniform); }
+void Light(benchmark::State& state) { EstimateFrames(state, hv::Selector::Student); }
+BENCHMARK(Uniform)->Arg(25)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Light)->Arg(1)->Arg(3)->Arg(9)->Arg(15)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
