@@ -50,7 +50,7 @@ struct Pipeline::Impl {
   }
 
   // Renders `views` of the crop: (V, 176, 176) depth in mm as float.
-  torch::Tensor render(const HandCrop& crop, const ViewGeometry& geometry, const std::vector<int>& views,
+  torch::Tensor render(const ViewGeometry& geometry, const std::vector<int>& views,
                        const torch::Tensor& cropOnDevice) const {
     const torch::Tensor params = ViewBatchRenderer::renderParams({geometry}, views).to(device);
     return ViewBatchRenderer::render(cropOnDevice, params)[0].to(torch::kFloat);
@@ -153,7 +153,7 @@ FrameAnalysis Pipeline::analyze(const HandCrop& crop, const CameraIntrinsics& in
   torch::Tensor viewsMm;
   {
     Impl::Stage stage(m, a.timings.renderMs);
-    viewsMm = m.render(crop, geometry, all, cropOnDevice);
+    viewsMm = m.render(geometry, all, cropOnDevice);
   }
   nn::A2JOutput heads;
   {
@@ -219,7 +219,7 @@ Estimate Pipeline::estimate(const HandCrop& crop, const CameraIntrinsics& intrin
   torch::Tensor viewsMm;
   {
     Impl::Stage stage(m, t.renderMs);
-    viewsMm = m.render(crop, geometry, estimate.views, cropOnDevice);
+    viewsMm = m.render(geometry, estimate.views, cropOnDevice);
   }
   nn::A2JOutput heads;
   {

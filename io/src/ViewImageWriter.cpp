@@ -2,6 +2,7 @@
 #include "hv/ViewImageWriter.h"
 
 #include "PngWriter.h"
+#include "hv/DepthColourMap.h"
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
@@ -11,14 +12,8 @@ namespace {
 
 cv::Vec3b colourOf(std::int32_t d, float nearMm, float farMm) {
   if (d <= 0) return {40, 36, 34};  // BGR dark grey: nothing was drawn here
-  // The studio's near-to-far ramp: yellow, orange, magenta, blue (stored as BGR).
-  static const float stops[4][3] = {{37, 231, 253}, {40, 120, 245}, {130, 40, 190}, {200, 60, 60}};
-  float t = std::clamp((d - nearMm) / std::max(1.0f, farMm - nearMm), 0.0f, 1.0f) * 3;
-  const int i = std::min(2, static_cast<int>(t));
-  t -= i;
-  cv::Vec3b c;
-  for (int k = 0; k < 3; ++k) c[k] = cv::saturate_cast<unsigned char>(stops[i][k] * (1 - t) + stops[i + 1][k] * t);
-  return c;
+  const auto rgb = depthColour((d - nearMm) / std::max(1.0f, farMm - nearMm));  // the studio's ramp
+  return {rgb[2], rgb[1], rgb[0]};                                                 // OpenCV stores BGR
 }
 
 cv::Mat colourMap(const std::int32_t* depthMm, int width, int height, float nearMm, float farMm) {

@@ -173,12 +173,13 @@ TEST(ViewRenderer, TensorBatchEqualsPerFrameRendering) {
 TEST(ViewRenderer, CudaGivesTheSameIntegersAsTheCpu) {
   if (!ViewRenderer::cudaAvailable() || !at::hasCUDA()) GTEST_SKIP() << "no CUDA renderer or GPU in this build";
   const CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Nyu);
+  const GoldenRender g = loadGolden();
   std::vector<HandCrop> crops = randomCrops(63, K, 23);
-  crops.push_back(loadGolden().crop);
+  crops.push_back(g.crop);
   std::vector<ViewGeometry> geometries;
   at::Tensor batch = at::empty({64, 176, 176}, at::kFloat);
   for (int f = 0; f < 64; ++f) {
-    geometries.emplace_back(crops[f], f == 63 ? loadGolden().intrinsics : K, VirtualCameraRig::grid25());
+    geometries.emplace_back(crops[f], f == 63 ? g.intrinsics : K, VirtualCameraRig::grid25());
     std::memcpy(batch[f].data_ptr<float>(), crops[f].depthMm.data(), kPixels * sizeof(float));
   }
   const at::Tensor params = ViewBatchRenderer::renderParams(geometries, VirtualCameraRig::uniformSubset(25));
@@ -187,7 +188,6 @@ TEST(ViewRenderer, CudaGivesTheSameIntegersAsTheCpu) {
   const long long differing = cpu.ne(gpu).sum().item<int64_t>();
   std::cout << "CUDA vs CPU renderer: " << differing << " differing pixels of " << cpu.numel() << " (64 frames x 25 views)\n";
   EXPECT_EQ(differing, 0);
-  const GoldenRender g = loadGolden();
   const long long goldenDiff =
       gpu[63].flatten().ne(at::from_blob(const_cast<std::int32_t*>(g.views.data()), {25 * kPixels}, at::kInt)).sum().item<int64_t>();
   std::cout << "CUDA vs official views: " << goldenDiff << " differing pixels\n";

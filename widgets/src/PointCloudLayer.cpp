@@ -1,6 +1,7 @@
 // Point cloud actor: vertices with per-point RGB, drawn unlit so that colours are exact on screen.
 #include "hv/PointCloudLayer.h"
 
+#include "hv/DepthColourMap.h"
 #include "hv/DepthFrame.h"
 
 #include <algorithm>
@@ -76,16 +77,5 @@ void PointCloudLayer::setDepthFrame(const DepthFrame& frame, float nearMm, float
 void PointCloudLayer::setPointSize(float pixels) { actor_->GetProperty()->SetPointSize(pixels); }
 int PointCloudLayer::pointCount() const { return static_cast<int>(cloud_->GetNumberOfPoints()); }
 vtkActor* PointCloudLayer::actor() const { return actor_; }
-
-std::array<unsigned char, 3> depthColour(float t) {
-  // A perceptually ordered warm-to-cool ramp (yellow, orange, magenta, blue) that stays readable on dark grey.
-  static const float stops[4][3] = {{253, 231, 37}, {245, 120, 40}, {190, 40, 130}, {60, 60, 200}};
-  t = std::clamp(t, 0.0f, 1.0f) * 3;
-  const int i = std::min(2, static_cast<int>(t));
-  const float f = t - i;
-  std::array<unsigned char, 3> c{};
-  for (int k = 0; k < 3; ++k) c[k] = static_cast<unsigned char>(std::lround(stops[i][k] * (1 - f) + stops[i + 1][k] * f));
-  return c;
-}
 
 }  // namespace hv

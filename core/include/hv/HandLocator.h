@@ -12,7 +12,7 @@ namespace hv {
 class HandLocator {
  public:
   struct Options {
-    double cubeMm = 250;           // the crop cube; bounds the refinement and the expected hand size
+    double cubeMm = 250;           // the crop cube: bounds the depth band and the largest hand-sized surface
     double nearMm = 150;           // depth range searched for the hand
     double farMm = 1500;
     double continuityMm = 20;      // neighbour pixels closer than this in depth belong to one surface

@@ -33,7 +33,4 @@ class PointCloudLayer {
   vtkNew<vtkActor> actor_;
 };
 
-// The colour map used for depth everywhere in the studio (t in [0, 1], near to far).
-std::array<unsigned char, 3> depthColour(float t);
-
 }  // namespace hv
