@@ -17,8 +17,12 @@ add_library(hv_core STATIC
   src/Pipeline.cpp
   src/SafetensorsFile.cpp
   src/SyntheticHand.cpp
+  src/SyntheticRecording.cpp
+  src/Trainer.cpp
+  src/TrainingSet.cpp
   src/ViewSelection.cpp
   src/nn/A2J.cpp
+  src/nn/Adam.cpp
   src/nn/ModuleWeights.cpp
   src/nn/ResNet.cpp
   src/nn/StudentConfidenceNet.cpp

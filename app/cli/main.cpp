@@ -6,7 +6,7 @@
 #include "hv/HandLocator.h"
 #include "hv/HandViewRecording.h"
 #include "hv/RecordingSource.h"
-#include "hv/SyntheticHand.h"
+#include "hv/SyntheticRecording.h"
 #include "hv/ViewGeometry.h"
 #include "hv/ViewImageWriter.h"
 #include "hv/ViewRenderer.h"
@@ -16,6 +16,8 @@
 #include "hv/Json.h"
 #include "hv/ModelBundle.h"
 #include "hv/Version.h"
+
+#include "TrainCommand.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -212,44 +214,15 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
 // `handview synth`: a recording of the procedural hand with exact ground truth.
 int synth(const std::string& outDir, int frames, std::uint64_t seed, bool sequence, const std::string& cameraName,
           bool quiet) {
-  const hv::CameraIntrinsics K = hv::CameraIntrinsics::preset(hv::datasetFromName(cameraName));
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> unit(0, 1);
-  auto randomCentre = [&] {
-    return Eigen::Vector3d(unit(rng) * 160 - 80, unit(rng) * 100 - 50, 380 + unit(rng) * 220);
-  };
-  const hv::SyntheticHand hand(hv::SyntheticHand::sampleShape(rng));
-  // --sequence: key poses every 30 frames, blended smoothly, so that the hand moves and slowly turns.
-  std::vector<hv::HandPose> keys;
-  if (sequence) {
-    for (int k = 0; k <= frames / 30 + 1; ++k) keys.push_back(hv::SyntheticHand::samplePose(rng, randomCentre()));
-  }
-  auto blend = [](const hv::HandPose& a, const hv::HandPose& b, double t) {
-    const double s = t * t * (3 - 2 * t);  // ease in and out
-    hv::HandPose p = a;
-    for (int f = 0; f < 4; ++f) {
-      p.mcpFlex[f] += s * (b.mcpFlex[f] - a.mcpFlex[f]);
-      p.mcpAbduct[f] += s * (b.mcpAbduct[f] - a.mcpAbduct[f]);
-      p.pipFlex[f] += s * (b.pipFlex[f] - a.pipFlex[f]);
-      p.dipFlex[f] += s * (b.dipFlex[f] - a.dipFlex[f]);
-    }
-    p.thumbCmcFlex += s * (b.thumbCmcFlex - a.thumbCmcFlex);
-    p.thumbCmcAbduct += s * (b.thumbCmcAbduct - a.thumbCmcAbduct);
-    p.thumbMcpFlex += s * (b.thumbMcpFlex - a.thumbMcpFlex);
-    p.thumbIpFlex += s * (b.thumbIpFlex - a.thumbIpFlex);
-    p.wristFlex += s * (b.wristFlex - a.wristFlex);
-    p.wristDeviation += s * (b.wristDeviation - a.wristDeviation);
-    p.rotation = a.rotation.slerp(s, b.rotation);
-    p.centreMm = a.centreMm + s * (b.centreMm - a.centreMm);
-    return p;
-  };
-  hv::SensorModel sensor;
-  const std::string name = (sequence ? "synthetic sequence, seed " : "synthetic poses, seed ") + std::to_string(seed);
-  hv::HandViewRecording::write(outDir, name, frames, [&](int i) {
-    const hv::HandPose pose = sequence ? blend(keys[i / 30], keys[i / 30 + 1], (i % 30) / 30.0)
-                                       : hv::SyntheticHand::samplePose(rng, randomCentre());
+  hv::SyntheticRecordingOptions options;
+  options.frames = frames;
+  options.seed = seed;
+  options.sequence = sequence;
+  options.camera = hv::datasetFromName(cameraName);
+  const hv::SyntheticRecording recording(options);
+  hv::HandViewRecording::write(outDir, recording.name(), frames, [&](int i) {
     if (!quiet && (i % 25 == 0 || i + 1 == frames)) std::cerr << "synth: frame " << i + 1 << " of " << frames << "\n";
-    return hand.render(pose, K, sensor, seed * 100003u + static_cast<std::uint64_t>(i));
+    return recording.frame(i);
   });
   if (!quiet) std::cerr << "synth: wrote " << frames << " frames to " << outDir << "\n";
   return 0;
@@ -317,6 +290,8 @@ int main(int argc, char** argv) {
   synthCommand->add_option("--camera", synthCamera, "Camera preset")->check(CLI::IsMember(hv::datasetNames()));
   synthCommand->add_flag("--quiet", synthQuiet, "No progress on stderr");
 
+  TrainCommand train(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -332,7 +307,11 @@ int main(int argc, char** argv) {
     if (*infoCommand) return info(infoPath, infoJson);
     if (*evalCommand) return eval(evalDataset, evalGt, evalPred, evalJson, evalCsv, evalPlot);
     if (*synthCommand) return synth(synthOut, synthFrames, synthSeed, synthSequence, synthCamera, synthQuiet);
+    if (train.chosen()) return train.run();
     if (*renderCommand) return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson);
+  } catch (const CLI::ParseError& e) {  // a combination of options only the command itself can judge
+    std::cerr << "handview: " << e.what() << "\n";
+    return 2;
   } catch (const hv::Error& e) {
     std::cerr << "handview: " << e.what() << "\n";
     return 1;

@@ -76,6 +76,22 @@ std::shared_ptr<ModelBundle> ModelBundle::createRandom(ModelBundleInfo info, std
   return bundle;
 }
 
+void ModelBundle::setInfo(const ModelBundleInfo& info) {
+  if (info.jointLayout != info_.jointLayout || info.backbone != info_.backbone || info.views != info_.views ||
+      info.hasStudent != info_.hasStudent) {
+    throw Error("a bundle's joint layout, backbone, views and student are fixed by its networks");
+  }
+  info_ = info;
+}
+
+void ModelBundle::addRandomStudent(std::uint64_t seed) {
+  if (networks_->student) return;
+  torch::manual_seed(seed);
+  networks_->student = nn::StudentConfidenceNet(info_.views);
+  networks_->student->eval();
+  info_.hasStudent = true;
+}
+
 std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
   const std::string& dir = directory;
   const std::string manifestPath = FileSystem::join(dir, "model.json");

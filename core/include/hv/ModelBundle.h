@@ -41,6 +41,11 @@ class ModelBundle {
   void save(const std::string& directory, bool halfPrecision = true) const;
 
   const ModelBundleInfo& info() const { return info_; }
+  // The trainer's record of what the weights now are (source, metrics, no longer random). The networks
+  // stay as they are, so the layout, backbone and views must not change: hv::Error if they do.
+  void setInfo(const ModelBundleInfo& info);
+  // Gives a bundle without a student (a teacher-stage result) a freshly initialised one to distill.
+  void addRandomStudent(std::uint64_t seed);
   const std::string& directory() const { return directory_; }
   int jointCount() const;
   // Throws hv::Error naming `what` when a recording's joint layout does not match the model's.

@@ -9,21 +9,21 @@ namespace hv::nn {
 
 namespace F = torch::nn::functional;
 
-A2JHeadImpl::A2JHeadImpl(std::int64_t inChannels, std::int64_t outChannels) {
+A2JHeadImpl::A2JHeadImpl(std::int64_t inChannels, std::int64_t outChannels, std::int64_t width) {
   auto conv = [](std::int64_t in, std::int64_t out) {
     torch::nn::Conv2d c(torch::nn::Conv2dOptions(in, out, 3).padding(1).bias(true));
     torch::nn::init::xavier_normal_(c->weight);  // the official head initialisation
     return c;
   };
-  conv1 = register_module("conv1", conv(inChannels, 256));
-  bn1 = register_module("bn1", torch::nn::BatchNorm2d(256));
-  conv2 = register_module("conv2", conv(256, 256));
-  bn2 = register_module("bn2", torch::nn::BatchNorm2d(256));
-  conv3 = register_module("conv3", conv(256, 256));
-  bn3 = register_module("bn3", torch::nn::BatchNorm2d(256));
-  conv4 = register_module("conv4", conv(256, 256));
-  bn4 = register_module("bn4", torch::nn::BatchNorm2d(256));
-  output = register_module("output", conv(256, outChannels));
+  conv1 = register_module("conv1", conv(inChannels, width));
+  bn1 = register_module("bn1", torch::nn::BatchNorm2d(width));
+  conv2 = register_module("conv2", conv(width, width));
+  bn2 = register_module("bn2", torch::nn::BatchNorm2d(width));
+  conv3 = register_module("conv3", conv(width, width));
+  bn3 = register_module("bn3", torch::nn::BatchNorm2d(width));
+  conv4 = register_module("conv4", conv(width, width));
+  bn4 = register_module("bn4", torch::nn::BatchNorm2d(width));
+  output = register_module("output", conv(width, outChannels));
 }
 
 torch::Tensor A2JHeadImpl::forward(torch::Tensor x) { return forwardWithActivations(std::move(x), nullptr, nullptr); }
@@ -42,10 +42,11 @@ A2JImpl::A2JImpl(std::int64_t joints, BackboneKind backbone, double dropout)
     : joints_(joints), dropout_(dropout), anchors_(makeAnchors()) {
   Backbone = register_module("Backbone", A2JBackbone(backbone));
   const std::int64_t x3 = Backbone->model->x3Channels(), x4 = Backbone->model->x4Channels();
+  const std::int64_t width = backbone == BackboneKind::ResNet18Tiny ? 32 : 256;
   // Registration order = the official state-dict order: Backbone, regression, classification, depth.
-  regressionModel = register_module("regressionModel", A2JHead(x4, kAnchorsPerCell * joints * 2));
-  classificationModel = register_module("classificationModel", A2JHead(x3, kAnchorsPerCell * joints));
-  DepthRegressionModel = register_module("DepthRegressionModel", A2JHead(x4, kAnchorsPerCell * joints));
+  regressionModel = register_module("regressionModel", A2JHead(x4, kAnchorsPerCell * joints * 2, width));
+  classificationModel = register_module("classificationModel", A2JHead(x3, kAnchorsPerCell * joints, width));
+  DepthRegressionModel = register_module("DepthRegressionModel", A2JHead(x4, kAnchorsPerCell * joints, width));
 }
 
 torch::Tensor A2JImpl::makeAnchors() {
@@ -73,6 +74,13 @@ torch::Tensor A2JImpl::flattenHead(const torch::Tensor& raw, std::int64_t joints
 }
 
 A2JOutput A2JImpl::decode(torch::Tensor classification, torch::Tensor regression, torch::Tensor depth) const {
+  // Heads run in bf16/fp16 under mixed precision; the sums run in fp32, where anchor + offset near 170 px
+  // keeps sub-pixel resolution (bf16 would round it to whole pixels).
+  if (classification.scalar_type() != torch::kDouble) {
+    classification = classification.to(torch::kFloat);
+    regression = regression.to(torch::kFloat);
+    depth = depth.to(torch::kFloat);
+  }
   A2JOutput out;
   const torch::Tensor anchors = anchors_.to(classification.device(), classification.scalar_type()).view({1, -1, 1, 2});
   const torch::Tensor p = torch::softmax(classification, 1);                 // over the 1936 anchors

@@ -14,7 +14,8 @@ BackboneKind backboneFromName(const std::string& name) {
   if (name == "resnet18") return BackboneKind::ResNet18;
   if (name == "resnet34") return BackboneKind::ResNet34;
   if (name == "resnet50") return BackboneKind::ResNet50;
-  throw Error("unknown backbone '" + name + "' (known: resnet18, resnet34, resnet50)");
+  if (name == "resnet18-tiny") return BackboneKind::ResNet18Tiny;
+  throw Error("unknown backbone '" + name + "' (known: resnet18, resnet34, resnet50, resnet18-tiny)");
 }
 
 std::string backboneName(BackboneKind kind) {
@@ -22,6 +23,7 @@ std::string backboneName(BackboneKind kind) {
     case BackboneKind::ResNet18: return "resnet18";
     case BackboneKind::ResNet34: return "resnet34";
     case BackboneKind::ResNet50: return "resnet50";
+    case BackboneKind::ResNet18Tiny: return "resnet18-tiny";
   }
   return "resnet50";
 }
@@ -71,17 +73,20 @@ torch::Tensor ResNetBlockImpl::forward(torch::Tensor x) {
 
 ResNetImpl::ResNetImpl(BackboneKind kind) {
   const bool bottleneck = kind == BackboneKind::ResNet50;
-  const std::array<int, 4> blocks =
-      kind == BackboneKind::ResNet18 ? std::array<int, 4>{2, 2, 2, 2} : std::array<int, 4>{3, 4, 6, 3};
-  conv1 = register_module("conv1", conv(3, 64, 7, 2, 3));
-  bn1 = register_module("bn1", torch::nn::BatchNorm2d(64));
-  std::int64_t inPlanes = 64;
-  layer1 = register_module("layer1", makeLayer(bottleneck, inPlanes, 64, blocks[0], 1, false));
-  layer2 = register_module("layer2", makeLayer(bottleneck, inPlanes, 128, blocks[1], 2, false));
-  layer3 = register_module("layer3", makeLayer(bottleneck, inPlanes, 256, blocks[2], 2, false));
+  const bool tiny = kind == BackboneKind::ResNet18Tiny;
+  const std::array<int, 4> blocks = tiny                           ? std::array<int, 4>{1, 1, 1, 1}
+                                    : kind == BackboneKind::ResNet18 ? std::array<int, 4>{2, 2, 2, 2}
+                                                                     : std::array<int, 4>{3, 4, 6, 3};
+  const std::int64_t w = tiny ? 8 : 64;
+  conv1 = register_module("conv1", conv(3, w, 7, 2, 3));
+  bn1 = register_module("bn1", torch::nn::BatchNorm2d(w));
+  std::int64_t inPlanes = w;
+  layer1 = register_module("layer1", makeLayer(bottleneck, inPlanes, w, blocks[0], 1, false));
+  layer2 = register_module("layer2", makeLayer(bottleneck, inPlanes, 2 * w, blocks[1], 2, false));
+  layer3 = register_module("layer3", makeLayer(bottleneck, inPlanes, 4 * w, blocks[2], 2, false));
   x3Channels_ = inPlanes;
   // Stride 1 keeps layer4 at 11x11 for the 176x176 crop; its later blocks dilate their 3x3 conv by 2.
-  layer4 = register_module("layer4", makeLayer(bottleneck, inPlanes, 512, blocks[3], 1, true));
+  layer4 = register_module("layer4", makeLayer(bottleneck, inPlanes, 8 * w, blocks[3], 1, true));
   x4Channels_ = inPlanes;
   fc = register_module("fc", torch::nn::Linear(inPlanes, 1000));
 }

@@ -14,7 +14,7 @@ constexpr int kAnchorCount = kFeatureSize * kFeatureSize * kAnchorsPerCell;  // 
 // One head: 4 x [conv3x3 (256) -> BN -> ReLU] then an output conv3x3, all convs with bias.
 class A2JHeadImpl : public torch::nn::Module {
  public:
-  A2JHeadImpl(std::int64_t inChannels, std::int64_t outChannels);
+  A2JHeadImpl(std::int64_t inChannels, std::int64_t outChannels, std::int64_t width = 256);
   torch::Tensor forward(torch::Tensor x);
   // Also returns the activations after the first and the last conv-BN-ReLU block (for parity tests).
   torch::Tensor forwardWithActivations(torch::Tensor x, torch::Tensor* act1, torch::Tensor* act4);
@@ -55,6 +55,8 @@ class A2JImpl : public torch::nn::Module {
   static torch::Tensor makeAnchors();
 
   std::int64_t jointCount() const { return joints_; }
+  // Dropout on x3 and x4 while training (0.5 for the teacher stage, method.md §4); inference ignores it.
+  void setDropout(double p) { dropout_ = p; }
   A2JHead classificationHead() const { return classificationModel; }
   A2JHead regressionHead() const { return regressionModel; }
   A2JHead depthHead() const { return DepthRegressionModel; }

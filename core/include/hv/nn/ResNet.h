@@ -10,8 +10,10 @@
 
 namespace hv::nn {
 
-enum class BackboneKind { ResNet18, ResNet34, ResNet50 };
-BackboneKind backboneFromName(const std::string& name);  // "resnet18", "resnet34", "resnet50"
+// ResNet18Tiny ("resnet18-tiny": one BasicBlock per layer at 1/8 width, A2J heads 32 wide) exists only so
+// that tests and CPU smoke runs can train in seconds; it reproduces nothing official.
+enum class BackboneKind { ResNet18, ResNet34, ResNet50, ResNet18Tiny };
+BackboneKind backboneFromName(const std::string& name);  // "resnet18", "resnet34", "resnet50", "resnet18-tiny"
 std::string backboneName(BackboneKind kind);
 
 // A BasicBlock (two 3x3 convs) or a Bottleneck (1x1, 3x3, 1x1; stride in the 3x3) with torchvision's names.

@@ -10,6 +10,7 @@ class StudentConfidenceNetImpl : public torch::nn::Module {
   explicit StudentConfidenceNetImpl(std::int64_t views = 25, double dropout = 0.5);
   // rawCropMm: (B, 3, 176, 176) raw depth in mm, background 0 (NOT normalised, method.md §6.2).
   torch::Tensor forward(const torch::Tensor& rawCropMm);
+  void setDropout(double p) { dropout_ = p; }  // before the last fc, while training (0.5 officially)
 
  private:
   double dropout_;

@@ -14,6 +14,7 @@ class ViewAttentionImpl : public torch::nn::Module {
  public:
   explicit ViewAttentionImpl(double dropout);
   torch::Tensor forward(const torch::Tensor& v);  // (B, N, 256)
+  void setDropout(double p) { dropout_ = p; }
 
  private:
   double dropout_;
@@ -27,6 +28,7 @@ class PositionwiseFeedForwardImpl : public torch::nn::Module {
  public:
   explicit PositionwiseFeedForwardImpl(double dropout);
   torch::Tensor forward(const torch::Tensor& x);
+  void setDropout(double p) { dropout_ = p; }
 
  private:
   double dropout_;
@@ -50,6 +52,11 @@ class TeacherConfidenceNetImpl : public torch::nn::Module {
   TeacherOutput forward(const torch::Tensor& classification, const torch::Tensor& regression, const torch::Tensor& depth);
   // The (B*N*J, 64, 11, 11) encoder input: channel 4a+t (t: cls, offset 0, offset 1, depth) of anchor a,
   // spatially transposed: map[c][p][q] = head_t[anchor (p*11 + q)*16 + a].
+  // Every dropout inside the attention and the feed-forward block (0.5 while training, method.md §5.2).
+  void setDropout(double p) {
+    attention->setDropout(p);
+    pos_ffn->setDropout(p);
+  }
   static torch::Tensor encoderInput(const torch::Tensor& classification, const torch::Tensor& regression,
                                     const torch::Tensor& depth);
 

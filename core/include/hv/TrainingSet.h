@@ -1,0 +1,53 @@
+// The trainer's data: hand crops at the ground-truth centre with their joints, held in memory (a crop is
+// 124 KB, so even 20 000 frames fit comfortably), built from any frames that carry ground truth.
+#pragma once
+
+#include "hv/CameraIntrinsics.h"
+#include "hv/DepthFrame.h"
+#include "hv/HandCrop.h"
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hv {
+
+class SyntheticRecording;
+
+struct TrainingSample {
+  HandCrop crop;
+  CameraIntrinsics intrinsics;
+  Eigen::MatrixX3d xyzMm;  // ground-truth joints, original camera (mm), in the set's layout
+};
+
+class TrainingSet {
+ public:
+  TrainingSet(std::string layoutName, Eigen::Vector3d cubeMm);
+
+  // Crops `frame` at its ground-truth centre (the official rule). Throws hv::Error naming the frame when it
+  // has no ground truth or another layout; returns false (and counts it) when no valid hand is in the cube,
+  // which the official feeders skip as well.
+  bool add(const DepthFrame& frame);
+  // Frames [first, first + count) of a synthetic recording, generated on every core.
+  static TrainingSet fromSynthetic(const SyntheticRecording& recording, const Eigen::Vector3d& cubeMm, int first,
+                                   int count);
+  // `count` frames from `frameAt` (any source; called from one thread at a time in index order).
+  static TrainingSet fromFrames(int count, const std::function<DepthFrame(int)>& frameAt, const std::string& layoutName,
+                                const Eigen::Vector3d& cubeMm);
+
+  size_t size() const { return samples_.size(); }
+  bool empty() const { return samples_.empty(); }
+  const TrainingSample& operator[](size_t i) const { return samples_[i]; }
+  int skipped() const { return skipped_; }
+  const std::string& layoutName() const { return layoutName_; }
+  const Eigen::Vector3d& cubeMm() const { return cubeMm_; }
+
+ private:
+  std::string layoutName_;
+  Eigen::Vector3d cubeMm_;
+  std::vector<TrainingSample> samples_;
+  int skipped_ = 0;
+};
+
+}  // namespace hv

@@ -1,0 +1,73 @@
+// Building training sets: crops at the ground-truth centre, frames without a valid hand skipped.
+#include "hv/TrainingSet.h"
+
+#include "hv/Error.h"
+#include "hv/HandLocator.h"
+#include "hv/JointLayout.h"
+#include "hv/SyntheticRecording.h"
+
+#include <optional>
+
+namespace hv {
+namespace {
+
+std::optional<TrainingSample> sampleOf(const DepthFrame& frame, const std::string& layoutName, const Eigen::Vector3d& cubeMm) {
+  if (!frame.groundTruthXyzMm) throw Error(frame.name + ": training needs ground-truth joints, and this frame has none");
+  if (frame.layoutName != layoutName) {
+    throw Error(frame.name + ": its joints are in the " + frame.layoutName + " layout, but the model predicts " + layoutName);
+  }
+  const Eigen::Vector3d centre = HandLocator::fromGroundTruth(frame, JointLayout::byName(layoutName));
+  try {
+    return TrainingSample{HandCrop::fromFrame(frame, centre, cubeMm), frame.intrinsics, *frame.groundTruthXyzMm};
+  } catch (const Error&) {
+    return std::nullopt;  // no valid hand inside the cube
+  }
+}
+
+}  // namespace
+
+TrainingSet::TrainingSet(std::string layoutName, Eigen::Vector3d cubeMm)
+    : layoutName_(std::move(layoutName)), cubeMm_(cubeMm) {
+  JointLayout::byName(layoutName_);
+}
+
+bool TrainingSet::add(const DepthFrame& frame) {
+  std::optional<TrainingSample> s = sampleOf(frame, layoutName_, cubeMm_);
+  if (!s) {
+    ++skipped_;
+    return false;
+  }
+  samples_.push_back(std::move(*s));
+  return true;
+}
+
+TrainingSet TrainingSet::fromSynthetic(const SyntheticRecording& recording, const Eigen::Vector3d& cubeMm, int first,
+                                       int count) {
+  if (first < 0 || count < 0 || first + count > recording.frameCount()) {
+    throw Error("synthetic frames " + std::to_string(first) + ".." + std::to_string(first + count) + " exceed the " +
+                std::to_string(recording.frameCount()) + "-frame recording");
+  }
+  const std::string layout = JointLayout::handView21().name;
+  std::vector<std::optional<TrainingSample>> made(static_cast<size_t>(count));
+  // One frame per thread: the renderer's own row loop then runs serially inside each.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int i = 0; i < count; ++i) made[static_cast<size_t>(i)] = sampleOf(recording.frame(first + i), layout, cubeMm);
+  TrainingSet set(layout, cubeMm);
+  for (std::optional<TrainingSample>& s : made) {
+    if (s) {
+      set.samples_.push_back(std::move(*s));
+    } else {
+      ++set.skipped_;
+    }
+  }
+  return set;
+}
+
+TrainingSet TrainingSet::fromFrames(int count, const std::function<DepthFrame(int)>& frameAt,
+                                    const std::string& layoutName, const Eigen::Vector3d& cubeMm) {
+  TrainingSet set(layoutName, cubeMm);
+  for (int i = 0; i < count; ++i) set.add(frameAt(i));
+  return set;
+}
+
+}  // namespace hv

@@ -1,0 +1,159 @@
+// The trainer on the CPU with the tiny backbone: it learns, it resumes exactly, the student distills.
+#include "TestData.h"
+
+#include "hv/Error.h"
+#include "hv/FileSystem.h"
+#include "hv/JointLayout.h"
+#include "hv/SyntheticRecording.h"
+#include "hv/Trainer.h"
+#include "hv/nn/ModelNetworks.h"
+#include "hv/nn/ModuleWeights.h"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+namespace hv {
+namespace {
+
+ModelBundleInfo tinyInfo() {
+  ModelBundleInfo info;
+  info.name = "tiny";
+  info.jointLayout = JointLayout::handView21().name;
+  info.backbone = "resnet18-tiny";
+  info.hasStudent = false;
+  return info;
+}
+
+const TrainingSet& frames() {
+  static const TrainingSet set = [] {
+    SyntheticRecordingOptions o;
+    o.frames = 4;
+    o.seed = 7;
+    return TrainingSet::fromSynthetic(SyntheticRecording(o), Eigen::Vector3d::Constant(280), 0, 4);
+  }();
+  return set;
+}
+
+TrainingOptions cpuOptions(int steps) {
+  TrainingOptions o;
+  o.steps = steps;
+  o.batchFrames = 1;
+  o.dropout = 0;
+  o.evalEvery = 0;
+  o.checkpointEvery = 0;
+  o.device = Device::Cpu;
+  return o;
+}
+
+std::vector<std::pair<std::string, torch::Tensor>> weights(const ModelBundle& bundle) {
+  auto w = nn::moduleState(*bundle.networks().a2j, "a2j.");
+  for (auto& t : nn::moduleState(*bundle.networks().teacher, "conf.")) w.push_back(t);
+  return w;
+}
+
+TEST(Trainer, OverfitsOneFixedFrame) {
+  ASSERT_EQ(frames().size(), 4u);
+  test::TempDir dir("hv_trainer_overfit");
+  TrainingOptions o = cpuOptions(30);
+  o.learningRate = 1e-3;
+  Trainer trainer(ModelBundle::createRandom(tinyInfo(), 1), o, dir.path());
+  const double first = trainer.trainStep(frames(), {0}).loss;
+  double last = first;
+  for (int i = 1; i < 30; ++i) last = trainer.trainStep(frames(), {0}).loss;
+  EXPECT_LT(last, 0.5 * first) << "first " << first << ", last " << last;
+  EXPECT_EQ(trainer.step(), 30);
+}
+
+TEST(Trainer, ResumedRunContinuesFromTheSameStepAndOptimizerState) {
+  test::TempDir straightDir("hv_trainer_straight"), resumedDir("hv_trainer_resumed");
+  auto straight = ModelBundle::createRandom(tinyInfo(), 3);
+  Trainer(straight, cpuOptions(4), straightDir.path()).run(frames(), nullptr);
+
+  auto firstHalf = ModelBundle::createRandom(tinyInfo(), 3);
+  Trainer(firstHalf, cpuOptions(2), resumedDir.path()).run(frames(), nullptr);
+  auto resumed = ModelBundle::createRandom(tinyInfo(), 99);  // other initial weights: the checkpoint must replace them
+  Trainer trainer(resumed, cpuOptions(4), resumedDir.path());
+  EXPECT_EQ(trainer.resume(), 2);
+  trainer.run(frames(), nullptr);
+  EXPECT_EQ(trainer.step(), 4);
+
+  const auto a = weights(*straight), b = weights(*resumed);
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (!a[i].second.is_floating_point()) {
+      EXPECT_TRUE(torch::equal(a[i].second, b[i].second)) << a[i].first;
+      continue;
+    }
+    worst = std::max(worst, (a[i].second - b[i].second).abs().max().item<double>());
+  }
+  EXPECT_LT(worst, 1e-6);
+  // The log holds each step once, the resumed half after the first.
+  std::ifstream log(FileSystem::join(resumedDir.path(), "training_log.csv"));
+  std::string line;
+  std::vector<std::string> steps;
+  while (std::getline(log, line)) steps.push_back(line.substr(0, line.find(',')));
+  EXPECT_EQ(steps, (std::vector<std::string>{"step", "1", "2", "3", "4"}));
+}
+
+TEST(Trainer, ResumeRefusesACheckpointOfTheOtherStage) {
+  test::TempDir dir("hv_trainer_stage");
+  auto bundle = ModelBundle::createRandom(tinyInfo(), 3);
+  Trainer(bundle, cpuOptions(1), dir.path()).run(frames(), nullptr);
+  bundle->addRandomStudent(5);
+  TrainingOptions o = cpuOptions(1);
+  o.stage = TrainingStage::Student;
+  Trainer student(bundle, o, dir.path());
+  try {
+    student.resume();
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("teacher stage"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Trainer, StudentLearnsTheFrozenTeachersLogits) {
+  test::TempDir dir("hv_trainer_student");
+  auto bundle = ModelBundle::createRandom(tinyInfo(), 4);
+  bundle->addRandomStudent(6);
+  const torch::Tensor teacherBefore = nn::moduleState(*bundle->networks().teacher, "").front().second.clone();
+  TrainingOptions o = cpuOptions(12);
+  o.stage = TrainingStage::Student;
+  o.batchFrames = 2;
+  o.learningRate = 1e-3;
+  Trainer trainer(bundle, o, dir.path());
+  const double first = trainer.trainStep(frames(), {0, 1}).loss;
+  double last = first;
+  for (int i = 1; i < 12; ++i) last = trainer.trainStep(frames(), {0, 1}).loss;
+  EXPECT_LT(last, 0.5 * first) << "first " << first << ", last " << last;
+  EXPECT_TRUE(torch::equal(teacherBefore, nn::moduleState(*bundle->networks().teacher, "").front().second));
+  const HeldOutErrors e = trainer.evaluate(frames(), 4);
+  EXPECT_EQ(e.frames, 4);
+  EXPECT_TRUE(std::isfinite(e.lightMm));
+  EXPECT_GT(e.selectMm, 0);
+}
+
+TEST(Trainer, WritesALoadableBundleThatSaysHowItWasTrained) {
+  test::TempDir dir("hv_trainer_bundle");
+  auto bundle = ModelBundle::createRandom(tinyInfo(), 8);
+  TrainingOptions o = cpuOptions(2);
+  o.evalEvery = 1;
+  o.evalFrames = 2;
+  Trainer(bundle, o, dir.path()).run(frames(), &frames());
+  const auto loaded = ModelBundle::load(dir.path());
+  EXPECT_FALSE(loaded->info().randomWeights);
+  EXPECT_EQ(loaded->info().source.at("teacher", "source").at("steps", "steps").asInteger("steps"), 2);
+  EXPECT_TRUE(loaded->info().metrics.contains("heldout_select3_mm"));
+}
+
+TEST(Trainer, RejectsFramesOfAnotherLayout) {
+  test::TempDir dir("hv_trainer_layout");
+  ModelBundleInfo info = tinyInfo();
+  info.jointLayout = JointLayout::nyu14().name;
+  Trainer trainer(ModelBundle::createRandom(info, 1), cpuOptions(1), dir.path());
+  EXPECT_THROW(trainer.run(frames(), nullptr), Error);
+}
+
+}  // namespace
+}  // namespace hv
