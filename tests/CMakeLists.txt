@@ -12,6 +12,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(tools)
+# The io and application tests write and read PNG fixtures.
 if(HV_BUILD_APPS)
   add_subdirectory(io)
   add_subdirectory(widgets)

@@ -22,7 +22,7 @@ constexpr std::uint64_t kHeldOutSeed = 1000003;
 
 hv::TrainingSet loadSet(const std::string& what, int frames, std::uint64_t seed, const std::string& camera,
                         const std::string& layout, const Eigen::Vector3d& cube) {
-  if (what == "synth") {
+  if (what == "synth") {  // generated on every core at once; synth:SEED:FRAMES goes through openRecording
     hv::SyntheticRecordingOptions o;
     o.frames = frames;
     o.seed = seed;
@@ -75,6 +75,7 @@ TrainCommand::TrainCommand(CLI::App& app) {
   command_->add_option("--eval-every", evalEvery_, "Held-out evaluation every N steps (0: only at the end)");
   command_->add_option("--eval-frames", evalFrames_, "Held-out frames per evaluation")->check(CLI::PositiveNumber);
   command_->add_option("--checkpoint-every", checkpointEvery_, "Checkpoint every N steps (and at the end)");
+  command_->add_option("--max-time", maxTime_, "Stop after this many seconds of training (checkpointed; --resume continues)");
   command_->add_flag("--fp32", fp32_, "No bf16 mixed precision on CUDA");
   command_->add_option("--rotate", rotate_, "Augmentation: in-plane rotation up to +-DEG (off by default, as officially)");
   command_->add_option("--scale", scale_, "Augmentation: scale range A:B (default 1:1, off)");
@@ -101,6 +102,7 @@ int TrainCommand::run() const {
   options.evalFrames = evalFrames_;
   options.checkpointEvery = checkpointEvery_;
   options.seed = seed_;
+  options.maxSeconds = maxTime_;
   options.augmentation.rotationDeg = rotate_;
   options.augmentation.depthSigmaMm = depthNoise_;
   const size_t colon = scale_.find(':');

@@ -7,6 +7,7 @@
 #include "hv/HandViewRecording.h"
 #include "hv/RecordingSource.h"
 #include "hv/SyntheticRecording.h"
+#include "hv/SyntheticRecordingSource.h"
 #include "hv/ViewGeometry.h"
 #include "hv/ViewImageWriter.h"
 #include "hv/ViewRenderer.h"
@@ -17,6 +18,7 @@
 #include "hv/ModelBundle.h"
 #include "hv/Version.h"
 
+#include "AnalyzeCommand.h"
 #include "TrainCommand.h"
 
 #include <CLI/CLI.hpp>
@@ -62,7 +64,7 @@ int info(const std::string& path, bool json) {
       if (!i.metrics.isNull()) std::cout << "  metrics     " << i.metrics.dump() << "\n";
       return 0;
     }
-  } else if (hv::FileSystem::isDirectory(path)) {
+  } else if (hv::FileSystem::isDirectory(path) || hv::SyntheticRecordingSource::isUri(path)) {
     const auto recording = hv::openRecording(path);
     const hv::CameraIntrinsics K = recording->intrinsics();
     out["kind"] = hv::JsonValue("recording");
@@ -290,6 +292,8 @@ int main(int argc, char** argv) {
   synthCommand->add_option("--camera", synthCamera, "Camera preset")->check(CLI::IsMember(hv::datasetNames()));
   synthCommand->add_flag("--quiet", synthQuiet, "No progress on stderr");
 
+  AnalyzeCommand analyze(app);
+  MergeCommand merge(app);
   TrainCommand train(app);
 
   try {
@@ -307,6 +311,8 @@ int main(int argc, char** argv) {
     if (*infoCommand) return info(infoPath, infoJson);
     if (*evalCommand) return eval(evalDataset, evalGt, evalPred, evalJson, evalCsv, evalPlot);
     if (*synthCommand) return synth(synthOut, synthFrames, synthSeed, synthSequence, synthCamera, synthQuiet);
+    if (analyze.chosen()) return analyze.run();
+    if (merge.chosen()) return merge.run();
     if (train.chosen()) return train.run();
     if (*renderCommand) return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson);
   } catch (const CLI::ParseError& e) {  // a combination of options only the command itself can judge

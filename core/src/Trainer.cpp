@@ -160,6 +160,7 @@ void TrainingOptions::validate() const {
   if (decayEverySteps < 1) throw Error("the decay interval must be at least one step");
   if (selectViews < 1 || selectViews > kViews) throw Error("the selected views must number 1 to 25");
   if (!(dropout >= 0 && dropout < 1)) throw Error("dropout must lie in [0, 1)");
+  if (maxSeconds < 0) throw Error("the time limit must not be negative");
   if (augmentation.scaleMin <= 0 || augmentation.scaleMax < augmentation.scaleMin) throw Error("invalid scale range");
 }
 
@@ -549,7 +550,8 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
     TrainingProgress p = trainStep(train, m.framesForStep(m.step, train.size()));
     p.elapsedS = elapsed();
     p.framesPerS = (p.step - firstStep) * static_cast<double>(m.batch) / std::max(1e-9, p.elapsedS - m.elapsedBefore);
-    const bool finalStep = m.step == m.options.steps;
+    const bool outOfTime = m.options.maxSeconds > 0 && p.elapsedS - m.elapsedBefore >= m.options.maxSeconds;
+    const bool finalStep = m.step == m.options.steps || outOfTime;
     if (heldOut && !heldOut->empty() && (finalStep || (m.options.evalEvery > 0 && m.step % m.options.evalEvery == 0))) {
       last = evaluate(*heldOut, m.options.evalFrames);
       haveHeldOut = true;
@@ -564,6 +566,7 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
       m.elapsedBefore = before;
     }
     if (progress) progress(p);
+    if (outOfTime) break;
   }
   m.setModes(false);
   ModelBundleInfo info = m.bundle->info();

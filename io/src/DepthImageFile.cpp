@@ -48,19 +48,6 @@ DepthFrame DepthImageFile::read(const std::string& path, const std::optional<Cam
   return frame;
 }
 
-CameraIntrinsics DepthImageFile::cameraForSize(int width, int height) {
-  for (Dataset d : {Dataset::Nyu, Dataset::Icvl}) {
-    const CameraIntrinsics K = CameraIntrinsics::preset(d);
-    if (K.width == width && K.height == height) return K;
-  }
-  CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Generic);
-  K.width = width;
-  K.height = height;
-  K.u0 = width / 2.0;
-  K.v0 = height / 2.0;
-  return K;
-}
-
 void DepthImageFile::write(const std::string& path, const DepthFrame& frame) {
   frame.validate();
   cv::Mat image(frame.height(), frame.width(), CV_16UC1);

@@ -5,6 +5,7 @@
 #include "hv/Error.h"
 #include "hv/FileSystem.h"
 #include "hv/HandViewRecording.h"
+#include "hv/SyntheticRecordingSource.h"
 
 namespace hv {
 
@@ -23,6 +24,7 @@ DepthFrame PngSequenceRecording::frame(int index) const {
 }
 
 std::unique_ptr<RecordingSource> openRecording(const std::string& path, const std::optional<CameraIntrinsics>& camera) {
+  if (SyntheticRecordingSource::isUri(path)) return SyntheticRecordingSource::fromUri(path);
   if (FileSystem::isDirectory(path)) {
     if (FileSystem::isFile(FileSystem::join(path, HandViewRecording::kManifest))) {
       return std::make_unique<HandViewRecording>(path);

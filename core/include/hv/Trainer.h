@@ -43,6 +43,7 @@ struct TrainingOptions {
   int evalEvery = 100;         // held-out errors every N steps (and at the end)
   int evalFrames = 256;        // held-out frames per evaluation
   int checkpointEvery = 200;   // and at the end
+  double maxSeconds = 0;       // > 0: stop (checkpoint, evaluate, save) once this run has trained so long
   std::uint64_t seed = 0;
   void validate() const;       // hv::Error with the reason
 };

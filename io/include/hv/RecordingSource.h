@@ -21,7 +21,8 @@ class RecordingSource {
   virtual std::string jointLayout() const { return {}; }  // empty without ground truth
 };
 
-// A HandView recording folder (recording.json), a folder of 16-bit depth PNGs, or one depth PNG.
+// A HandView recording folder (recording.json), a folder of 16-bit depth PNGs, one depth PNG, or the
+// procedural hand as synth:SEED:FRAMES[:sequence].
 // `camera` overrides the camera of PNG folders and images (default: the preset of their image size).
 std::unique_ptr<RecordingSource> openRecording(const std::string& path,
                                                const std::optional<CameraIntrinsics>& camera = std::nullopt);

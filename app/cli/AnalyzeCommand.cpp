@@ -1,0 +1,242 @@
+#include "AnalyzeCommand.h"
+
+#include "ProgressLine.h"
+#include "hv/CameraIntrinsics.h"
+#include "hv/Error.h"
+#include "hv/FileSystem.h"
+#include "hv/FrameResultsFile.h"
+#include "hv/Json.h"
+#include "hv/ModelBundle.h"
+#include "hv/Pipeline.h"
+#include "hv/RecordingAnalyzer.h"
+#include "hv/VirtualCameraRig.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace {
+
+const int kTableViews[] = {1, 3, 9, 15, 25};
+const hv::Selector kTableSelectors[] = {hv::Selector::Uniform, hv::Selector::Teacher, hv::Selector::Student};
+
+std::string paperName(hv::Selector s) {
+  return s == hv::Selector::Uniform ? "UNIFORM" : s == hv::Selector::Teacher ? "SELECT" : "LIGHT";
+}
+
+// "A:B" (B exclusive, either side may be empty) within [0, count).
+std::pair<int, int> frameRange(const std::string& text, int count) {
+  if (text.empty()) return {0, count};
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) throw CLI::ValidationError("--frames", "expects A:B, for example 0:100");
+  try {
+    const int a = colon == 0 ? 0 : std::stoi(text.substr(0, colon));
+    const int b = colon + 1 == text.size() ? count : std::stoi(text.substr(colon + 1));
+    if (a < 0 || b > count || a >= b) {
+      throw CLI::ValidationError("--frames", text + " is not a range inside the recording's " + std::to_string(count) + " frames");
+    }
+    return {a, b};
+  } catch (const std::logic_error&) {
+    throw CLI::ValidationError("--frames", "expects whole numbers A:B, got " + text);
+  }
+}
+
+std::pair<int, int> shardOf(const std::string& text) {
+  if (text.empty()) return {0, 1};
+  const size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    const int i = std::stoi(text.substr(0, slash)), n = std::stoi(text.substr(slash + 1));
+    if (n < 1 || i < 0 || i >= n) throw std::invalid_argument("range");
+    return {i, n};
+  } catch (const std::logic_error&) {
+    throw CLI::ValidationError("--shard", "expects i/n with 0 <= i < n, for example 0/4, got " + text);
+  }
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::string defaultModelDirectory() {
+  if (const char* env = std::getenv("HANDVIEW_MODEL")) return env;
+  return HV_DEFAULT_MODEL_DIR;
+}
+
+AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
+  command_ = app.add_subcommand("analyze", "Estimate the pose in every frame of a recording");
+  command_->footer(
+      "Examples:\n"
+      "  handview analyze resources/demo --json                        # summary: frames, mean error, timings\n"
+      "  handview analyze rec --selector teacher --views 9 --out rec.json\n"
+      "  handview analyze rec --shard 0/4 --out part0.json             # every 4th frame, from frame 0\n"
+      "  handview analyze test2000 --table --json                      # UNIFORM/SELECT/LIGHT x N = 1..25");
+  command_->add_option("RECORDING", recording_, "A recording folder, a folder of depth PNGs or one PNG")->required();
+  command_->add_option("--frames", frames_, "Frames A:B (B exclusive)");
+  command_->add_option("--model", model_, "Model bundle (default: the bundled one)");
+  command_->add_option("--device", device_, "cpu or cuda (default: the fastest available)")->check(CLI::IsMember({"cpu", "cuda"}));
+  command_->add_option("--selector", selector_, "uniform, teacher, student or random")
+      ->check(CLI::IsMember({"uniform", "teacher", "student", "random"}));
+  command_->add_option("--views", views_, "N, the views fused")->check(CLI::Range(1, 25));
+  command_->add_option("--fusion", fusion_, "confidence or mean")->check(CLI::IsMember({"confidence", "mean"}));
+  command_->add_option("--random-seed", randomSeed_, "Seed of the random selector");
+  command_->add_option("--locator", locator_, "gt (ground-truth centre, the official rule) or auto (default: gt when present)")
+      ->check(CLI::IsMember({"default", "gt", "auto"}));
+  command_->add_option("--camera", camera_, "Camera preset for PNG folders")->check(CLI::IsMember(hv::datasetNames()));
+  command_->add_option("--out", out_, "Per-frame results: .json, .csv or .txt (UVD)");
+  command_->add_option("--format", format_, "json, csv or uvd (default: from the --out extension)")
+      ->check(CLI::IsMember({"json", "csv", "uvd"}));
+  command_->add_flag("--full", full_, "Put both nets' logits and all 25 views' joints into the JSON results");
+  command_->add_option("--shard", shard_, "i/n: only frames A+i, A+i+n, ... (merge the parts with handview merge)");
+  command_->add_flag("--table", table_, "Mean error of UNIFORM, SELECT and LIGHT for N = 1, 3, 9, 15, 25 (needs ground truth)");
+  command_->add_flag("--json", json_, "Print one JSON document");
+  command_->add_flag("--quiet", quiet_, "No progress on stderr");
+}
+
+int AnalyzeCommand::run() const {
+  hv::RecordingAnalyzerOptions options;
+  options.selection.selector = hv::selectorFromName(selector_);
+  options.selection.views = views_;
+  options.selection.fusion = hv::fusionFromName(fusion_);
+  options.selection.randomSeed = randomSeed_;
+  options.locator = hv::locatorModeFromName(locator_);
+  options.fullAnalysis = full_ || table_;
+  try {
+    options.selection.validate();
+  } catch (const hv::Error& e) {
+    throw CLI::ValidationError("--views", e.what());
+  }
+  std::string format = format_;
+  if (!out_.empty() && format.empty()) {
+    const std::string ext = hv::FileSystem::extension(out_);
+    format = ext == ".csv" ? "csv" : ext == ".txt" ? "uvd" : ext == ".json" ? "json" : "";
+    if (format.empty()) throw CLI::ValidationError("--out", out_ + ": use .json, .csv or .txt, or say --format");
+  }
+  if (!format.empty() && out_.empty()) throw CLI::ValidationError("--format", "needs --out FILE");
+
+  const auto bundle = hv::ModelBundle::load(model_.empty() ? defaultModelDirectory() : model_);
+  std::optional<hv::CameraIntrinsics> camera;
+  if (!camera_.empty()) camera = hv::CameraIntrinsics::preset(hv::datasetFromName(camera_));
+  const auto recording = hv::openRecording(recording_, camera);
+  const hv::Device device = device_.empty() ? hv::fastestDevice() : hv::deviceFromName(device_);
+  const hv::Pipeline pipeline(bundle, device);
+  hv::RecordingAnalyzer analyzer(pipeline, *recording, options);
+
+  const auto [first, last] = frameRange(frames_, recording->frameCount());
+  const auto [shard, shards] = shardOf(shard_);
+  hv::FrameResults results = analyzer.header();
+  if (shards > 1) results.shard = shard_;
+  std::vector<int> indices;
+  for (int i = first + shard; i < last; i += shards) indices.push_back(i);
+
+  // Table: the mean error of each (selector, N) over the frames with ground truth.
+  std::map<std::pair<hv::Selector, int>, double> tableSum;
+  int tableFrames = 0;
+  const bool hasStudent = bundle->info().hasStudent;
+  ProgressLine progress("analyze", static_cast<long>(indices.size()), quiet_);
+  int failed = 0;
+  for (size_t k = 0; k < indices.size(); ++k) {
+    hv::FrameAnalysis analysis;
+    hv::FrameResult r = analyzer.analyze(indices[k], table_ ? &analysis : nullptr);
+    if (!r.ok()) {
+      ++failed;
+      progress.note("no estimate for " + r.error);
+    } else if (table_) {
+      const auto truth = recording->frame(indices[k]).groundTruthXyzMm;
+      if (truth && r.errorMm) {
+        ++tableFrames;
+        for (hv::Selector s : kTableSelectors) {
+          if (s == hv::Selector::Student && !hasStudent) continue;
+          for (int n : kTableViews) {
+            hv::SelectionOptions o;
+            o.selector = s;
+            o.views = n;
+            o.fusion = options.selection.fusion;
+            tableSum[{s, n}] += (hv::select(analysis, o).xyzMm - *truth).rowwise().norm().mean();
+          }
+        }
+      }
+    }
+    results.frames.push_back(std::move(r));
+    const double mean = results.meanErrorMm();
+    progress.update(static_cast<long>(k + 1), std::isfinite(mean) ? "mean error " + fixed(mean, 2) + " mm" : "");
+  }
+  if (!out_.empty()) {
+    if (format == "json") hv::FrameResults::writeJson(out_, results);
+    if (format == "csv") hv::FrameResults::writeCsv(out_, results);
+    if (format == "uvd") hv::FrameResults::writeUvd(out_, results);
+  }
+  const double mean = results.meanErrorMm();
+  progress.finish(std::to_string(results.frames.size() - failed) + " of " + std::to_string(results.frames.size()) +
+                  " frames estimated" + (std::isfinite(mean) ? ", mean error " + fixed(mean, 2) + " mm" : ""));
+  if (table_ && tableFrames == 0) throw hv::Error(recording_ + ": --table needs frames with ground truth in the model's layout");
+
+  const int analyzed = std::max(1, analyzer.analyzedFrames());
+  const hv::StageTimings& t = analyzer.totalTimings();
+  if (json_) {
+    hv::JsonValue out;
+    out["recording"] = hv::JsonValue(recording->name());
+    out["model"] = hv::JsonValue(bundle->info().name);
+    out["device"] = hv::JsonValue(hv::deviceName(device));
+    out["options"] = results.options;
+    out["frames"] = hv::JsonValue(static_cast<int>(results.frames.size()));
+    out["failed_frames"] = hv::JsonValue(failed);
+    if (std::isfinite(mean)) out["mean_error_mm"] = hv::JsonValue(mean);
+    out["timings_ms"]["crop"] = hv::JsonValue(t.cropMs / analyzed);
+    out["timings_ms"]["render"] = hv::JsonValue(t.renderMs / analyzed);
+    out["timings_ms"]["a2j"] = hv::JsonValue(t.a2jMs / analyzed);
+    out["timings_ms"]["teacher"] = hv::JsonValue(t.teacherMs / analyzed);
+    out["timings_ms"]["student"] = hv::JsonValue(t.studentMs / analyzed);
+    out["timings_ms"]["fusion"] = hv::JsonValue(t.fusionMs / analyzed);
+    out["timings_ms"]["total"] = hv::JsonValue(t.totalMs() / analyzed);
+    if (table_) {
+      out["table"]["frames"] = hv::JsonValue(tableFrames);
+      for (const auto& [key, sum] : tableSum) {
+        out["table"][paperName(key.first)][std::to_string(key.second)] = hv::JsonValue(sum / tableFrames);
+      }
+    }
+    if (!out_.empty()) out["out"] = hv::JsonValue(out_);
+    std::cout << out.dump(2) << "\n";
+  } else if (table_) {
+    std::cout << "mean joint error (mm) over " << tableFrames << " frames, " << bundle->info().name << "\n";
+    std::cout << std::left << std::setw(10) << "N";
+    for (int n : kTableViews) std::cout << std::right << std::setw(9) << n;
+    std::cout << "\n";
+    for (hv::Selector s : kTableSelectors) {
+      if (s == hv::Selector::Student && !hasStudent) continue;
+      std::cout << std::left << std::setw(10) << paperName(s);
+      for (int n : kTableViews) std::cout << std::right << std::setw(9) << fixed(tableSum[{s, n}] / tableFrames, 2);
+      std::cout << "\n";
+    }
+  } else {
+    std::cout << results.frames.size() - failed << " of " << results.frames.size() << " frames estimated";
+    if (std::isfinite(mean)) std::cout << ", mean joint error " << fixed(mean, 2) << " mm";
+    std::cout << ", " << fixed(t.totalMs() / analyzed, 1) << " ms per frame on " << hv::deviceName(device);
+    if (!out_.empty()) std::cout << "; results in " << out_;
+    std::cout << "\n";
+  }
+  return failed == static_cast<int>(results.frames.size()) && !results.frames.empty() ? 1 : 0;
+}
+
+MergeCommand::MergeCommand(CLI::App& app) {
+  command_ = app.add_subcommand("merge", "Join the JSON results of analyze --shard runs into one file, in frame order");
+  command_->footer("Example:\n  handview merge part0.json part1.json part2.json part3.json --out all.json   # or all.csv, all.txt");
+  command_->add_option("SHARD_FILES", shards_, "JSON results of analyze --shard i/n")->required();
+  command_->add_option("--out", out_, "The merged results: .json, .csv or .txt (UVD)")->required();
+}
+
+int MergeCommand::run() const {
+  std::vector<hv::FrameResults> parts;
+  for (const std::string& path : shards_) parts.push_back(hv::FrameResults::readJson(path));
+  const hv::FrameResults merged = hv::FrameResults::merge(parts, shards_);
+  merged.write(out_);
+  std::cerr << "merge: " << merged.frames.size() << " frames from " << parts.size() << " files into " << out_ << "\n";
+  return 0;
+}

@@ -1,0 +1,50 @@
+// Frame after frame of a recording through the pipeline into FrameResults: the one loop behind
+// `handview analyze` and the studio's result export, so that both give the same joints.
+#pragma once
+
+#include "hv/FrameAnalysis.h"
+#include "hv/FrameResultsFile.h"
+#include "hv/HandLocator.h"
+#include "hv/Pipeline.h"
+#include "hv/RecordingSource.h"
+#include "hv/ViewSelection.h"
+
+#include <optional>
+#include <string>
+
+namespace hv {
+
+enum class LocatorMode { Default, GroundTruth, Automatic };  // Default: ground truth when the frame has it
+LocatorMode locatorModeFromName(const std::string& name);   // "default", "gt", "auto"
+std::string locatorModeName(LocatorMode mode);
+
+struct RecordingAnalyzerOptions {
+  SelectionOptions selection;
+  LocatorMode locator = LocatorMode::Default;
+  bool fullAnalysis = false;  // all 25 views, both nets' logits and per-view joints in every result
+};
+
+class RecordingAnalyzer {
+ public:
+  RecordingAnalyzer(const Pipeline& pipeline, const RecordingSource& recording, RecordingAnalyzerOptions options);
+
+  // Frame `index`; a frame that cannot be read or has no hand in view gets a result with `error` set
+  // (the message names the frame). `analysis` receives the full analysis when it ran.
+  FrameResult analyze(int index, FrameAnalysis* analysis = nullptr);
+  // An empty FrameResults with this run's header (recording, model, layout, camera, options).
+  FrameResults header() const;
+  const StageTimings& totalTimings() const { return timings_; }
+  int analyzedFrames() const { return analyzed_; }
+
+ private:
+  const Pipeline& pipeline_;
+  const RecordingSource& recording_;
+  RecordingAnalyzerOptions options_;
+  HandLocator locator_;
+  std::optional<Eigen::Vector3d> previousCentre_;  // automatic locator: follow the hand
+  int previousIndex_ = -2;
+  StageTimings timings_;
+  int analyzed_ = 0;
+};
+
+}  // namespace hv

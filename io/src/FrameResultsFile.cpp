@@ -1,0 +1,256 @@
+// Writing, reading and merging per-frame results.
+#include "hv/FrameResultsFile.h"
+
+#include "hv/AtomicFile.h"
+#include "hv/Error.h"
+#include "hv/FileSystem.h"
+#include "hv/UvdResultFile.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace hv {
+namespace {
+
+constexpr const char* kFormat = "handview-results";
+
+JsonValue numbers(const std::vector<double>& v) {
+  JsonValue::Array a;
+  for (double x : v) a.emplace_back(x);
+  return JsonValue(a);
+}
+
+JsonValue joints(const Eigen::MatrixX3d& m) {
+  JsonValue::Array rows;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(numbers({m(i, 0), m(i, 1), m(i, 2)}));
+  return JsonValue(rows);
+}
+
+std::vector<double> readNumbers(const JsonValue& v, const std::string& what) {
+  std::vector<double> out;
+  for (const JsonValue& x : v.asArray(what)) out.push_back(x.asNumber(what));
+  return out;
+}
+
+Eigen::MatrixX3d readJoints(const JsonValue& v, const std::string& what) {
+  const auto& rows = v.asArray(what);
+  Eigen::MatrixX3d m(static_cast<Eigen::Index>(rows.size()), 3);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::vector<double> r = readNumbers(rows[i], what);
+    if (r.size() != 3) throw Error(what + ": joint " + std::to_string(i) + " must hold 3 numbers");
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(r[k])) throw Error(what + ": joint " + std::to_string(i) + " is not finite");
+      m(static_cast<Eigen::Index>(i), k) = r[k];
+    }
+  }
+  return m;
+}
+
+void checkKeys(const JsonValue& v, const std::set<std::string>& known, const std::string& what) {
+  for (const auto& [key, value] : v.asObject(what)) {
+    if (!known.count(key)) throw Error(what + ": unknown field '" + key + "'");
+  }
+}
+
+// Names and messages are free text: quoted, with inner quotes doubled (RFC 4180).
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  const std::string temporary = AtomicFile::temporaryPath(path);
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path + ": cannot write");
+    out << text;
+    out.flush();
+    if (!out) AtomicFile::abandon(temporary, path, "writing failed (disk full?)");
+  }
+  AtomicFile::commit(temporary, path);
+}
+
+}  // namespace
+
+void FrameResults::write(const std::string& path) const {
+  const std::string ext = FileSystem::extension(path);
+  if (ext == ".json") return writeJson(path, *this);
+  if (ext == ".csv") return writeCsv(path, *this);
+  if (ext == ".txt") return writeUvd(path, *this);
+  throw Error(path + ": unknown result format '" + ext + "' (use .json, .csv or .txt for UVD text)");
+}
+
+void FrameResults::writeJson(const std::string& path, const FrameResults& r) {
+  JsonValue root;
+  root["format"] = JsonValue(kFormat);
+  root["version"] = JsonValue(1);
+  root["recording"] = JsonValue(r.recording);
+  root["model"] = JsonValue(r.model);
+  root["joint_layout"] = JsonValue(r.jointLayout);
+  root["camera"] = numbers({r.camera.fx, r.camera.fy, r.camera.u0, r.camera.v0, double(r.camera.width), double(r.camera.height)});
+  root["options"] = r.options.isNull() ? JsonValue(JsonValue::Object()) : r.options;
+  if (!r.shard.empty()) root["shard"] = JsonValue(r.shard);
+  JsonValue::Array frames;
+  for (const FrameResult& f : r.frames) {
+    JsonValue j;
+    j["frame"] = JsonValue(f.frame);
+    j["name"] = JsonValue(f.name);
+    if (!f.ok()) {
+      j["error"] = JsonValue(f.error);
+      frames.push_back(j);
+      continue;
+    }
+    j["centre_uvd"] = numbers({f.centreUvd.x(), f.centreUvd.y(), f.centreUvd.z()});
+    JsonValue::Array views;
+    for (int v : f.views) views.emplace_back(v);
+    j["views"] = JsonValue(views);
+    j["weights"] = numbers(f.weights);
+    j["xyz_mm"] = joints(f.xyzMm);
+    j["uvd"] = joints([&] {
+      Eigen::MatrixX3d uvd(f.xyzMm.rows(), 3);
+      for (Eigen::Index i = 0; i < uvd.rows(); ++i) uvd.row(i) = r.camera.xyzToUvd(f.xyzMm.row(i).transpose()).transpose();
+      return uvd;
+    }());
+    if (f.errorMm) j["error_mm"] = JsonValue(*f.errorMm);
+    if (!f.teacherLogits.empty()) j["teacher_logits"] = numbers(f.teacherLogits);
+    if (!f.studentLogits.empty()) j["student_logits"] = numbers(f.studentLogits);
+    if (!f.viewXyzMm.empty()) {
+      JsonValue::Array perView;
+      for (const Eigen::MatrixX3d& m : f.viewXyzMm) perView.push_back(joints(m));
+      j["view_xyz_mm"] = JsonValue(perView);
+    }
+    frames.push_back(j);
+  }
+  root["frames"] = JsonValue(frames);
+  writeText(path, root.dump(1) + "\n");
+}
+
+void FrameResults::writeCsv(const std::string& path, const FrameResults& r) {
+  std::ostringstream out;
+  out << std::setprecision(9);
+  Eigen::Index joints = 0;
+  for (const FrameResult& f : r.frames) {
+    if (f.ok()) joints = f.xyzMm.rows();
+  }
+  out << "frame,name,problem,error_mm,views,weights";
+  for (Eigen::Index i = 0; i < joints; ++i) out << ",x" << i << ",y" << i << ",z" << i;
+  out << "\n";
+  for (const FrameResult& f : r.frames) {
+    out << f.frame << "," << csvField(f.name) << "," << csvField(f.error) << ",";
+    if (f.errorMm) out << *f.errorMm;
+    out << ",";
+    for (size_t k = 0; k < f.views.size(); ++k) out << (k ? ";" : "") << f.views[k];
+    out << ",";
+    for (size_t k = 0; k < f.weights.size(); ++k) out << (k ? ";" : "") << f.weights[k];
+    for (Eigen::Index i = 0; i < joints; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        out << ",";
+        if (f.ok()) out << f.xyzMm(i, k);
+      }
+    }
+    out << "\n";
+  }
+  writeText(path, out.str());
+}
+
+void FrameResults::writeUvd(const std::string& path, const FrameResults& r) {
+  std::vector<Eigen::MatrixX3d> uvd;
+  for (const FrameResult& f : r.frames) {
+    if (!f.ok()) throw Error(path + ": frame " + std::to_string(f.frame) + " has no estimate (" + f.error + "); UVD text needs one per frame");
+    Eigen::MatrixX3d m(f.xyzMm.rows(), 3);
+    for (Eigen::Index i = 0; i < m.rows(); ++i) m.row(i) = r.camera.xyzToUvd(f.xyzMm.row(i).transpose()).transpose();
+    uvd.push_back(m);
+  }
+  UvdResultFile::write(path, uvd);
+}
+
+FrameResults FrameResults::readJson(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": missing or unreadable");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const JsonValue root = JsonValue::parse(text.str(), path);
+  const std::string& who = path;
+  checkKeys(root, {"format", "version", "recording", "model", "joint_layout", "camera", "options", "shard", "frames"}, who);
+  if (root.at("format", who).asString(who + ": format") != kFormat) throw Error(who + ": not a HandView results file");
+  if (root.at("version", who).asInteger(who + ": version") != 1) throw Error(who + ": unsupported results version");
+  FrameResults r;
+  r.recording = root.at("recording", who).asString(who + ": recording");
+  r.model = root.at("model", who).asString(who + ": model");
+  r.jointLayout = root.at("joint_layout", who).asString(who + ": joint_layout");
+  const std::vector<double> cam = readNumbers(root.at("camera", who), who + ": camera");
+  if (cam.size() != 6) throw Error(who + ": camera must hold fx, fy, u0, v0, width, height");
+  r.camera = {cam[0], cam[1], cam[2], cam[3], static_cast<int>(cam[4]), static_cast<int>(cam[5])};
+  r.options = root.at("options", who);
+  r.options.asObject(who + ": options");
+  if (root.contains("shard")) r.shard = root.at("shard", who).asString(who + ": shard");
+  for (const JsonValue& j : root.at("frames", who).asArray(who + ": frames")) {
+    FrameResult f;
+    const std::string what = who + ": frame";
+    checkKeys(j, {"frame", "name", "error", "centre_uvd", "views", "weights", "xyz_mm", "uvd", "error_mm",
+                  "teacher_logits", "student_logits", "view_xyz_mm"},
+              what);
+    f.frame = static_cast<int>(j.at("frame", what).asInteger(what + " index"));
+    const std::string at = who + ": frame " + std::to_string(f.frame);
+    f.name = j.at("name", at).asString(at + ": name");
+    if (j.contains("error")) {
+      f.error = j.at("error", at).asString(at + ": error");
+      r.frames.push_back(f);
+      continue;
+    }
+    const std::vector<double> c = readNumbers(j.at("centre_uvd", at), at + ": centre_uvd");
+    if (c.size() != 3) throw Error(at + ": centre_uvd must hold 3 numbers");
+    f.centreUvd = {c[0], c[1], c[2]};
+    for (double v : readNumbers(j.at("views", at), at + ": views")) f.views.push_back(static_cast<int>(v));
+    f.weights = readNumbers(j.at("weights", at), at + ": weights");
+    if (f.weights.size() != f.views.size()) throw Error(at + ": views and weights differ in length");
+    f.xyzMm = readJoints(j.at("xyz_mm", at), at + ": xyz_mm");
+    if (j.contains("error_mm")) f.errorMm = j.at("error_mm", at).asNumber(at + ": error_mm");
+    if (j.contains("teacher_logits")) f.teacherLogits = readNumbers(j.at("teacher_logits", at), at + ": teacher_logits");
+    if (j.contains("student_logits")) f.studentLogits = readNumbers(j.at("student_logits", at), at + ": student_logits");
+    if (j.contains("view_xyz_mm")) {
+      for (const JsonValue& m : j.at("view_xyz_mm", at).asArray(at + ": view_xyz_mm")) f.viewXyzMm.push_back(readJoints(m, at + ": view_xyz_mm"));
+    }
+    r.frames.push_back(std::move(f));
+  }
+  return r;
+}
+
+FrameResults FrameResults::merge(const std::vector<FrameResults>& shards, const std::vector<std::string>& names) {
+  if (shards.empty()) throw Error("nothing to merge");
+  FrameResults out = shards.front();
+  out.shard.clear();
+  out.frames.clear();
+  std::map<int, FrameResult> byFrame;
+  for (size_t s = 0; s < shards.size(); ++s) {
+    const FrameResults& r = shards[s];
+    const std::string& who = names.at(s);
+    if (r.recording != out.recording || r.model != out.model || r.jointLayout != out.jointLayout ||
+        r.options.dump() != out.options.dump()) {
+      throw Error(who + ": was made from another recording, model or options than " + names.front());
+    }
+    for (const FrameResult& f : r.frames) {
+      if (!byFrame.emplace(f.frame, f).second) throw Error(who + ": frame " + std::to_string(f.frame) + " is in two shards");
+    }
+  }
+  for (auto& [index, f] : byFrame) out.frames.push_back(std::move(f));
+  return out;
+}
+
+double FrameResults::meanErrorMm() const {
+  double sum = 0;
+  int n = 0;
+  for (const FrameResult& f : frames) {
+    if (f.ok() && f.errorMm) sum += *f.errorMm, ++n;
+  }
+  return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace hv

@@ -1,0 +1,119 @@
+#include "hv/RecordingAnalyzer.h"
+
+#include "hv/Error.h"
+#include "hv/HandCrop.h"
+#include "hv/JointLayout.h"
+
+#include <chrono>
+
+namespace hv {
+
+LocatorMode locatorModeFromName(const std::string& name) {
+  if (name == "default") return LocatorMode::Default;
+  if (name == "gt") return LocatorMode::GroundTruth;
+  if (name == "auto") return LocatorMode::Automatic;
+  throw Error("unknown hand locator '" + name + "' (known: gt, auto)");
+}
+
+std::string locatorModeName(LocatorMode mode) {
+  switch (mode) {
+    case LocatorMode::GroundTruth: return "gt";
+    case LocatorMode::Automatic: return "auto";
+    case LocatorMode::Default: break;
+  }
+  return "default";
+}
+
+namespace {
+HandLocator::Options locatorOptions(const ModelBundle& bundle) {
+  HandLocator::Options o;
+  o.cubeMm = bundle.info().cubeMm.x();
+  return o;
+}
+}  // namespace
+
+RecordingAnalyzer::RecordingAnalyzer(const Pipeline& pipeline, const RecordingSource& recording,
+                                     RecordingAnalyzerOptions options)
+    : pipeline_(pipeline), recording_(recording), options_(options), locator_(locatorOptions(pipeline.bundle())) {
+  options_.selection.validate();
+  if (!recording_.jointLayout().empty() && options_.locator != LocatorMode::Automatic) {
+    // The ground-truth centre rule needs the recording's own layout; comparing needs the model's.
+    JointLayout::byName(recording_.jointLayout());
+  }
+  if (options_.locator == LocatorMode::GroundTruth && recording_.jointLayout().empty()) {
+    throw Error(recording_.name() + ": has no ground truth, so --locator gt cannot centre the crops (use auto)");
+  }
+}
+
+FrameResults RecordingAnalyzer::header() const {
+  FrameResults r;
+  r.recording = recording_.name();
+  r.model = pipeline_.bundle().info().name;
+  r.jointLayout = pipeline_.bundle().info().jointLayout;
+  r.camera = recording_.intrinsics();
+  r.options["selector"] = JsonValue(selectorName(options_.selection.selector));
+  r.options["views"] = JsonValue(options_.selection.views);
+  r.options["fusion"] = JsonValue(fusionName(options_.selection.fusion));
+  r.options["locator"] = JsonValue(locatorModeName(options_.locator));
+  if (options_.selection.selector == Selector::Random) {
+    r.options["random_seed"] = JsonValue(static_cast<std::int64_t>(options_.selection.randomSeed));
+  }
+  return r;
+}
+
+FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
+  FrameResult result;
+  result.frame = index;
+  result.name = "frame " + std::to_string(index);
+  try {
+    const DepthFrame frame = recording_.frame(index);
+    frame.validate();
+    result.name = frame.name;
+    Eigen::Vector3d centre;
+    const bool useTruth = options_.locator != LocatorMode::Automatic && frame.groundTruthXyzMm;
+    if (useTruth) {
+      centre = HandLocator::fromGroundTruth(frame, JointLayout::byName(frame.layoutName));
+    } else {
+      if (options_.locator == LocatorMode::GroundTruth) throw Error(frame.name + ": has no ground truth to centre on");
+      const bool follow = previousCentre_ && previousIndex_ == index - 1;
+      centre = locator_.locate(frame, follow ? previousCentre_ : std::nullopt);
+    }
+    previousCentre_ = centre;
+    previousIndex_ = index;
+    const auto cropStart = std::chrono::steady_clock::now();
+    const HandCrop crop = HandCrop::fromFrame(frame, centre, pipeline_.bundle().info().cubeMm);
+    timings_.cropMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cropStart).count();
+    Estimate estimate;
+    if (options_.fullAnalysis || analysisOut) {
+      FrameAnalysis a = pipeline_.analyze(crop, frame.intrinsics);
+      estimate = select(a, options_.selection);
+      timings_.renderMs += a.timings.renderMs, timings_.a2jMs += a.timings.a2jMs, timings_.teacherMs += a.timings.teacherMs;
+      timings_.studentMs += a.timings.studentMs, timings_.fusionMs += a.timings.fusionMs;
+      if (options_.fullAnalysis) {
+        result.teacherLogits = a.teacherLogits;
+        result.studentLogits = a.studentLogits;
+        for (const ViewJoints& v : a.views) result.viewXyzMm.push_back(v.xyzMm);
+      }
+      if (analysisOut) *analysisOut = std::move(a);
+    } else {
+      StageTimings t;
+      estimate = pipeline_.estimate(crop, frame.intrinsics, options_.selection, &t);
+      timings_.renderMs += t.renderMs, timings_.a2jMs += t.a2jMs, timings_.teacherMs += t.teacherMs;
+      timings_.studentMs += t.studentMs, timings_.fusionMs += t.fusionMs;
+    }
+    result.centreUvd = centre;
+    result.views = estimate.views;
+    result.weights = estimate.weights;
+    result.xyzMm = estimate.xyzMm;
+    if (frame.groundTruthXyzMm && frame.layoutName == pipeline_.bundle().info().jointLayout) {
+      result.errorMm = (estimate.xyzMm - *frame.groundTruthXyzMm).rowwise().norm().mean();
+    }
+    ++analyzed_;
+  } catch (const Error& e) {
+    result.error = e.what();
+    previousCentre_.reset();
+  }
+  return result;
+}
+
+}  // namespace hv
