@@ -18,6 +18,7 @@ add_library(hv_core STATIC
   src/SafetensorsFile.cpp
   src/SyntheticHand.cpp
   src/SyntheticRecording.cpp
+  src/AutocastScope.cpp
   src/Trainer.cpp
   src/TrainingSet.cpp
   src/ViewSelection.cpp
@@ -27,6 +28,7 @@ add_library(hv_core STATIC
   src/nn/ResNet.cpp
   src/nn/StudentConfidenceNet.cpp
   src/nn/TeacherConfidenceNet.cpp
+  src/ViewBatchMath.cpp
   src/ViewBatchRenderer.cpp
   src/ViewGeometry.cpp
   src/ViewRenderer.cpp

@@ -13,7 +13,9 @@
 #include "hv/nn/ModelNetworks.h"
 #include "hv/nn/ModuleWeights.h"
 
-#include <ATen/autocast_mode.h>
+#include "AutocastScope.h"
+#include "ViewBatchMath.h"
+
 #include <Eigen/Geometry>
 #include <cstring>
 #include <chrono>
@@ -24,7 +26,6 @@
 #include <random>
 #include <sstream>
 #include <torch/torch.h>
-#include <torch/version.h>
 
 namespace hv {
 namespace {
@@ -35,33 +36,6 @@ constexpr const char* kLogFile = "training_log.csv";
 constexpr const char* kLogHeader =
     "step,stage,learning_rate,loss,loss_a2j,loss_joint,frames_per_s,elapsed_s,heldout_frames,heldout_select_mm,"
     "heldout_light_mm,heldout_centre_mm,heldout_uniform_mm";
-
-// bf16 autocast for a forward pass on CUDA (bf16 needs no loss scaling, unlike fp16).
-class AutocastScope {
- public:
-  explicit AutocastScope(bool on) : on_(on) {
-    if (on_) set(true);
-  }
-  ~AutocastScope() {
-    if (!on_) return;
-    set(false);
-    at::autocast::clear_cache();
-  }
-  AutocastScope(const AutocastScope&) = delete;
-  AutocastScope& operator=(const AutocastScope&) = delete;
-
- private:
-  static void set(bool enabled) {
-#if TORCH_VERSION_MAJOR > 2 || (TORCH_VERSION_MAJOR == 2 && TORCH_VERSION_MINOR >= 4)
-    at::autocast::set_autocast_dtype(at::kCUDA, at::kBFloat16);
-    at::autocast::set_autocast_enabled(at::kCUDA, enabled);
-#else
-    at::autocast::set_autocast_gpu_dtype(at::kBFloat16);
-    at::autocast::set_enabled(enabled);
-#endif
-  }
-  bool on_;
-};
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   std::uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
@@ -76,14 +50,13 @@ std::vector<std::pair<std::string, torch::Tensor>> parametersOf(const torch::nn:
   return out;
 }
 
-// One batch on the device. `geometry` holds each (frame, view)'s ViewRenderParams as floats for the
-// differentiable mappings; `renderParams` the same in doubles, with any augmentation folded into the rotation.
+// One batch on the device. `geometry` maps joints between the views and the camera; `renderParams` are
+// the same parameters in doubles, with any augmentation folded into the rotation.
 struct Batch {
   std::int64_t frames = 0;
   torch::Tensor crops;         // (B, 176, 176) mm
-  torch::Tensor geometry;      // (B, V, 19) float
+  batch::ViewBatchGeometry geometry;
   torch::Tensor renderParams;  // (B, V, 19) double
-  torch::Tensor zc, half;      // (B) float: crop centre depth and half the cube's z edge
   torch::Tensor gtXyz;         // (B, J, 3) float, original camera (augmented)
 };
 
@@ -93,46 +66,6 @@ struct Forward {
   torch::Tensor joints;  // (B, V, J, 3) crop u, v, normalised depth
   torch::Tensor xyz;     // (B, V, J, 3) original camera (mm)
 };
-
-torch::Tensor field(const torch::Tensor& g, int index) { return g.select(-1, index).unsqueeze(-1); }  // (B, V, 1)
-
-// Crop-space predictions of each view -> original camera xyz (method.md §1.5), differentiable.
-torch::Tensor cropToOriginal(const torch::Tensor& joints, const Batch& b) {
-  const torch::Tensor& g = b.geometry;
-  const torch::Tensor r = g.slice(-1, 0, 9).view({b.frames, kViews, 3, 3}), c = g.slice(-1, 9, 12).unsqueeze(2);
-  const torch::Tensor s = field(g, 16), tx = field(g, 17), ty = field(g, 18);
-  const torch::Tensor u = (joints.select(-1, 0) - tx) / s, v = (joints.select(-1, 1) - ty) / s;
-  const torch::Tensor z = joints.select(-1, 2) * b.half.view({-1, 1, 1}) + b.zc.view({-1, 1, 1});
-  const torch::Tensor x = (u - field(g, 14)) * z / field(g, 12), y = (v - field(g, 15)) * z / field(g, 13);
-  const torch::Tensor p = torch::stack({x, y, z}, -1);  // virtual camera
-  return torch::matmul(p - c, r) + c;                   // R^T (p - c) + c, as row vectors
-}
-
-// Original camera joints -> each view's crop u, v and normalised depth: the A2J targets.
-torch::Tensor originalToCrop(const torch::Tensor& xyz, const Batch& b) {
-  const torch::Tensor& g = b.geometry;
-  const torch::Tensor r = g.slice(-1, 0, 9).view({b.frames, kViews, 3, 3}), c = g.slice(-1, 9, 12).unsqueeze(2);
-  const torch::Tensor p = torch::matmul(xyz.unsqueeze(1) - c, r.transpose(-1, -2)) + c;  // (B, V, J, 3)
-  const torch::Tensor z = p.select(-1, 2);
-  const torch::Tensor u = field(g, 12) * p.select(-1, 0) / z + field(g, 14);
-  const torch::Tensor v = field(g, 13) * p.select(-1, 1) / z + field(g, 15);
-  return torch::stack({field(g, 16) * u + field(g, 17), field(g, 16) * v + field(g, 18),
-                       (z - b.zc.view({-1, 1, 1})) / b.half.view({-1, 1, 1})},
-                      -1);
-}
-
-// Softmax over the top-k logits, weighting those views' joints (method.md §5.3): (B, J, 3).
-torch::Tensor fuseTopK(const torch::Tensor& logits, const torch::Tensor& xyz, int k) {
-  const auto [values, index] = logits.topk(k, 1);
-  const torch::Tensor w = torch::softmax(values, 1);
-  const std::int64_t b = xyz.size(0), j = xyz.size(2);
-  const torch::Tensor chosen = xyz.gather(1, index.view({b, k, 1, 1}).expand({b, k, j, 3}));
-  return (w.view({b, k, 1, 1}) * chosen).sum(1);
-}
-
-torch::Tensor meanJointErrorPerFrame(const torch::Tensor& xyz, const torch::Tensor& gt) {
-  return (xyz - gt).norm(2, -1).mean(-1);  // (B)
-}
 
 std::string number(double v) {
   if (!std::isfinite(v)) return "";
@@ -247,10 +180,8 @@ struct Trainer::Impl {
       crops = torch::where(crops > 0, crops + torch::randn(crops.sizes(), gen) * aug.depthSigmaMm, crops).clamp_min(0);
     }
     b.crops = crops.to(device);
-    b.geometry = params.to(device, torch::kFloat);
+    b.geometry = {params.to(device, torch::kFloat), zc.to(device), half.to(device)};
     b.renderParams = renderParams.to(device);
-    b.zc = zc.to(device);
-    b.half = half.to(device);
     b.gtXyz = gt.to(device, torch::kFloat);
     return b;
   }
@@ -259,15 +190,10 @@ struct Trainer::Impl {
   Forward forward(const Batch& b) const {
     Forward out;
     const torch::Tensor views = ViewBatchRenderer::render(b.crops, b.renderParams).to(torch::kFloat);  // (B, V, H, W)
-    const torch::Tensor zc = b.zc.view({-1, 1, 1, 1}), half = b.half.view({-1, 1, 1, 1});
-    const torch::Tensor filled = torch::where(views < 1e-3, (zc + half).expand_as(views), views);
-    const torch::Tensor input = ((filled - zc) / half)
-                                    .view({b.frames * kViews, 1, HandCrop::kSize, HandCrop::kSize})
-                                    .expand({-1, 3, -1, -1})
-                                    .contiguous();
+    const torch::Tensor input = batch::normalisedViews(views, b.geometry);
     const std::int64_t j = joints();
     {
-      AutocastScope scope(autocast());
+      AutocastScope scope(autocast(), torch::kBFloat16);
       out.heads = nets.a2j->forward(input);
       out.logits = nets.teacher
                        ->forward(out.heads.classification.view({b.frames, kViews, -1, j}),
@@ -276,12 +202,12 @@ struct Trainer::Impl {
                        .logits.to(torch::kFloat);
     }
     out.joints = out.heads.joints.to(torch::kFloat).view({b.frames, kViews, j, 3});
-    out.xyz = cropToOriginal(out.joints, b);
+    out.xyz = batch::cropToOriginal(out.joints, b.geometry);
     return out;
   }
 
   torch::Tensor studentLogits(const torch::Tensor& crops) const {
-    AutocastScope scope(autocast());
+    AutocastScope scope(autocast(), torch::kBFloat16);
     return nets.student->forward(crops.unsqueeze(1).expand({-1, 3, -1, -1}).contiguous()).to(torch::kFloat);
   }
 
@@ -475,14 +401,14 @@ TrainingProgress Trainer::trainStep(const TrainingSet& set, const std::vector<in
   if (m.teacherStage()) {
     const Batch b = m.makeBatch(set, frames, m.options.augmentation.any(), seed);
     const Forward fw = m.forward(b);
-    const torch::Tensor targets = originalToCrop(b.gtXyz, b);  // (B, V, J, 3)
+    const torch::Tensor targets = batch::originalToCrop(b.gtXyz, b.geometry);  // (B, V, J, 3)
     const torch::Tensor targetUv = targets.slice(-1, 0, 2);
     const torch::Tensor anchorJoints = fw.heads.anchorJoints.to(torch::kFloat).view({b.frames, kViews, -1, 2});
     const torch::Tensor lossAnchor = torch::smooth_l1_loss(anchorJoints, targetUv);
     const torch::Tensor lossReg = 0.5 * torch::smooth_l1_loss(fw.joints.slice(-1, 0, 2), targetUv) +
                                   torch::smooth_l1_loss(fw.joints.select(-1, 2), targets.select(-1, 2));
     const torch::Tensor lossA2J = lossAnchor + 3 * lossReg;
-    const torch::Tensor lossJoint = torch::smooth_l1_loss(fuseTopK(fw.logits, fw.xyz, m.options.selectViews), b.gtXyz);
+    const torch::Tensor lossJoint = torch::smooth_l1_loss(batch::fuseTopK(fw.logits, fw.xyz, m.options.selectViews), b.gtXyz);
     loss = lossA2J + 0.1 * lossJoint;
     p.lossA2J = lossA2J.item<double>();
     p.lossJoint = lossJoint.item<double>();
@@ -518,11 +444,11 @@ HeldOutErrors Trainer::evaluate(const TrainingSet& set, int maxFrames) const {
     for (int f = first; f < std::min(e.frames, first + chunk); ++f) frames.push_back(f);
     const Batch b = m.makeBatch(set, frames, false, 0);
     const Forward fw = m.forward(b);
-    select += meanJointErrorPerFrame(fuseTopK(fw.logits, fw.xyz, m.options.selectViews), b.gtXyz).sum().item<double>();
-    centre += meanJointErrorPerFrame(fw.xyz.select(1, VirtualCameraRig::kOriginalView), b.gtXyz).sum().item<double>();
-    uniform += meanJointErrorPerFrame(fw.xyz.mean(1), b.gtXyz).sum().item<double>();
+    select += batch::meanJointError(batch::fuseTopK(fw.logits, fw.xyz, m.options.selectViews), b.gtXyz).sum().item<double>();
+    centre += batch::meanJointError(fw.xyz.select(1, VirtualCameraRig::kOriginalView), b.gtXyz).sum().item<double>();
+    uniform += batch::meanJointError(fw.xyz.mean(1), b.gtXyz).sum().item<double>();
     if (m.nets.student) {
-      light += meanJointErrorPerFrame(fuseTopK(m.studentLogits(b.crops), fw.xyz, m.options.selectViews), b.gtXyz)
+      light += batch::meanJointError(batch::fuseTopK(m.studentLogits(b.crops), fw.xyz, m.options.selectViews), b.gtXyz)
                    .sum()
                    .item<double>();
     }
