@@ -19,6 +19,7 @@
 #include "hv/Version.h"
 
 #include "AnalyzeCommand.h"
+#include "BenchCommand.h"
 #include "TrainCommand.h"
 
 #include <CLI/CLI.hpp>
@@ -294,6 +295,7 @@ int main(int argc, char** argv) {
 
   AnalyzeCommand analyze(app);
   MergeCommand merge(app);
+  BenchCommand bench(app);
   TrainCommand train(app);
 
   try {
@@ -313,6 +315,7 @@ int main(int argc, char** argv) {
     if (*synthCommand) return synth(synthOut, synthFrames, synthSeed, synthSequence, synthCamera, synthQuiet);
     if (analyze.chosen()) return analyze.run();
     if (merge.chosen()) return merge.run();
+    if (bench.chosen()) return bench.run();
     if (train.chosen()) return train.run();
     if (*renderCommand) return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson);
   } catch (const CLI::ParseError& e) {  // a combination of options only the command itself can judge

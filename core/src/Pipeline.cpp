@@ -7,7 +7,12 @@
 #include "hv/ViewGeometry.h"
 #include "hv/nn/ModelNetworks.h"
 
+#include "AutocastScope.h"
+#include "ViewBatchMath.h"
+
 #include <chrono>
+#include <cstring>
+#include <tuple>
 #include <thread>
 #include <torch/cuda.h>
 #include <torch/torch.h>
@@ -23,6 +28,17 @@ Device deviceFromName(const std::string& name) {
 }
 
 Device fastestDevice() { return cudaUsable() ? Device::Cuda : Device::Cpu; }
+
+std::string precisionName(Precision p) {
+  return p == Precision::BFloat16 ? "bf16" : p == Precision::Float16 ? "fp16" : "fp32";
+}
+
+Precision precisionFromName(const std::string& name) {
+  if (name == "fp32") return Precision::Float32;
+  if (name == "bf16") return Precision::BFloat16;
+  if (name == "fp16") return Precision::Float16;
+  throw Error("unknown precision '" + name + "' (known: fp32, bf16, fp16)");
+}
 
 struct Pipeline::Impl {
   nn::ModelNetworks& nets;
@@ -112,8 +128,8 @@ struct Pipeline::Impl {
   }
 };
 
-Pipeline::Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device)
-    : bundle_(std::move(bundle)), device_(device) {
+Pipeline::Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device, Precision batchPrecision)
+    : bundle_(std::move(bundle)), device_(device), precision_(batchPrecision) {
   if (!bundle_) throw Error("the pipeline needs a model bundle");
   if (device == Device::Cuda && !cudaUsable()) {
     throw Error("CUDA was asked for, but this build or machine has no usable GPU (use --device cpu)");
@@ -245,6 +261,108 @@ Estimate Pipeline::estimate(const HandCrop& crop, const CameraIntrinsics& intrin
   estimate.xyzMm = Eigen::MatrixX3d::Zero(joints[0].xyzMm.rows(), 3);
   for (size_t k = 0; k < joints.size(); ++k) estimate.xyzMm += estimate.weights[k] * joints[k].xyzMm;
   return estimate;
+}
+
+std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops,
+                                              const std::vector<CameraIntrinsics>& intrinsics,
+                                              const SelectionOptions& options) const {
+  options.validate();
+  if (crops.size() != intrinsics.size()) throw Error("estimateBatch: one camera per crop is needed");
+  std::vector<Estimate> out;
+  if (crops.empty()) return out;
+  if (!impl_->device.is_cuda() || options.selector == Selector::Random) {
+    for (size_t f = 0; f < crops.size(); ++f) out.push_back(estimate(crops[f], intrinsics[f], options));
+    return out;
+  }
+  if (options.selector == Selector::Student && !impl_->nets.student) {
+    throw Error("this model has no student network: use the teacher or uniform selector");
+  }
+  torch::InferenceMode inference;
+  const Impl& m = *impl_;
+  const std::int64_t frames = static_cast<std::int64_t>(crops.size()), size = HandCrop::kSize;
+  const std::int64_t joints = m.nets.a2j->jointCount();
+  const c10::ScalarType half = precision_ == Precision::BFloat16 ? torch::kBFloat16
+                               : precision_ == Precision::Float16 ? torch::kHalf
+                                                                  : torch::kFloat;
+
+  // Host side: crops into pinned memory, every view's render parameters; one asynchronous upload each.
+  torch::Tensor hostCrops = torch::empty({frames, size, size}, torch::TensorOptions().dtype(torch::kFloat).pinned_memory(true));
+  torch::Tensor hostDepth = torch::empty({2, frames}, torch::kFloat);
+  std::vector<ViewGeometry> geometries;
+  for (std::int64_t f = 0; f < frames; ++f) {
+    const HandCrop& c = crops[static_cast<size_t>(f)];
+    std::memcpy(hostCrops[f].data_ptr<float>(), c.depthMm.data(), sizeof(float) * c.depthMm.size());
+    hostDepth[0][f] = static_cast<float>(c.centreUvd.z());
+    hostDepth[1][f] = static_cast<float>(c.cubeMm.z() / 2);
+    geometries.emplace_back(c, intrinsics[static_cast<size_t>(f)], m.rig);
+  }
+  const torch::Tensor allParams =
+      ViewBatchRenderer::renderParams(geometries, VirtualCameraRig::uniformSubset(25)).pin_memory().to(m.device, true);
+  const torch::Tensor cropsMm = hostCrops.to(m.device, true);
+  const torch::Tensor depth = hostDepth.to(m.device);
+
+  // The views to render, chosen on the GPU.
+  torch::Tensor index, studentTop;
+  const auto longs = torch::TensorOptions().dtype(torch::kLong).device(m.device);
+  if (options.selector == Selector::Student) {
+    AutocastScope scope(true, half);
+    const torch::Tensor logits = m.studentLogits(cropsMm).to(torch::kFloat);
+    std::tie(studentTop, index) = logits.topk(options.views, 1);
+  } else {
+    const std::vector<int> subset = VirtualCameraRig::uniformSubset(options.selector == Selector::Uniform ? options.views : 25);
+    index = torch::tensor(std::vector<std::int64_t>(subset.begin(), subset.end()), longs).unsqueeze(0).expand({frames, -1});
+  }
+  const std::int64_t n = index.size(1);
+  const torch::Tensor params = allParams.gather(1, index.unsqueeze(-1).expand({frames, n, allParams.size(2)}));
+  const batch::ViewBatchGeometry geometry{params.to(torch::kFloat), depth[0], depth[1]};
+  const torch::Tensor viewsMm = ViewBatchRenderer::render(cropsMm, params).to(torch::kFloat);
+  nn::A2JOutput heads;
+  torch::Tensor teacherLogits;
+  {
+    AutocastScope scope(true, half);
+    heads = m.nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
+    const bool needTeacher = options.selector == Selector::Teacher ||
+                             (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence);
+    if (needTeacher) {
+      teacherLogits = m.nets.teacher
+                          ->forward(heads.classification.view({frames, n, -1, joints}),
+                                    heads.regression.view({frames, n, -1, joints, 2}), heads.depth.view({frames, n, -1, joints}))
+                          .logits.to(torch::kFloat);
+    }
+  }
+  torch::Tensor xyz = batch::cropToOriginal(heads.joints.to(torch::kFloat).view({frames, n, joints, 3}), geometry);
+
+  // Fusion: the weights of the N fused views and those views' joints.
+  torch::Tensor chosenLogits;
+  if (options.selector == Selector::Teacher) {
+    torch::Tensor pick;
+    std::tie(chosenLogits, pick) = teacherLogits.topk(options.views, 1);
+    xyz = xyz.gather(1, pick.view({frames, options.views, 1, 1}).expand({frames, options.views, joints, 3}));
+    index = index.gather(1, pick);
+  } else {
+    chosenLogits = options.selector == Selector::Student ? studentTop : teacherLogits;
+  }
+  const torch::Tensor weights = options.fusion == Fusion::Mean
+                                    ? torch::full({frames, options.views}, 1.0 / options.views, xyz.options())
+                                    : torch::softmax(chosenLogits, 1);
+  const torch::Tensor fused = (weights.view({frames, options.views, 1, 1}) * xyz).sum(1);
+
+  const torch::Tensor fusedCpu = fused.to(torch::kCPU, torch::kDouble).contiguous();
+  const torch::Tensor weightsCpu = weights.to(torch::kCPU, torch::kDouble).contiguous();
+  const torch::Tensor indexCpu = index.to(torch::kCPU).contiguous();
+  for (std::int64_t f = 0; f < frames; ++f) {
+    Estimate e;
+    const std::int64_t* v = indexCpu[f].data_ptr<std::int64_t>();
+    const double* w = weightsCpu[f].data_ptr<double>();
+    for (int k = 0; k < options.views; ++k) {
+      e.views.push_back(static_cast<int>(v[k]));
+      e.weights.push_back(w[k]);
+    }
+    e.xyzMm = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(fusedCpu[f].data_ptr<double>(),
+                                                                                           joints, 3);
+    out.push_back(std::move(e));
+  }
+  return out;
 }
 
 }  // namespace hv

@@ -4,6 +4,9 @@
 #include "hv/FileSystem.h"
 #include "hv/Error.h"
 #include "hv/HandLocator.h"
+#include "hv/JointLayout.h"
+#include "hv/SyntheticRecording.h"
+#include "hv/TrainingSet.h"
 #include "hv/ModelBundle.h"
 #include "hv/Pipeline.h"
 #include "hv/nn/ModelNetworks.h"
@@ -250,3 +253,59 @@ TEST(Pipeline, CudaAgreesWithCpu) {
     EXPECT_LT(d, 0.05);
   }
 }
+
+namespace hv {
+namespace {
+
+std::vector<HandCrop> syntheticCrops(int count, std::vector<CameraIntrinsics>& cameras) {
+  SyntheticRecordingOptions o;
+  o.frames = count;
+  o.seed = 21;
+  const TrainingSet set = TrainingSet::fromSynthetic(SyntheticRecording(o), Eigen::Vector3d::Constant(280), 0, count);
+  std::vector<HandCrop> crops;
+  for (size_t i = 0; i < set.size(); ++i) {
+    crops.push_back(set[i].crop);
+    cameras.push_back(set[i].intrinsics);
+  }
+  return crops;
+}
+
+}  // namespace
+
+// Runs on the GPU machine: the batched path (one render launch, one A2J batch, selection and fusion on
+// the GPU) against estimate() frame by frame, fp32; and what bf16 changes.
+TEST(Pipeline, BatchedCudaPathAgreesWithPerFrameEstimates) {
+  if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
+  at::globalContext().setAllowTF32CuDNN(false);
+  at::globalContext().setAllowTF32CuBLAS(false);
+  ModelBundleInfo info;
+  info.jointLayout = JointLayout::handView21().name;
+  const auto bundle = ModelBundle::createRandom(info, 5);
+  std::vector<CameraIntrinsics> cameras;
+  const std::vector<HandCrop> crops = syntheticCrops(6, cameras);
+  ASSERT_GE(crops.size(), 4u);
+  const Pipeline fp32(bundle, Device::Cuda);
+  const Pipeline bf16(bundle, Device::Cuda, Precision::BFloat16);
+  for (auto [selector, views] : {std::pair{Selector::Uniform, 3}, std::pair{Selector::Uniform, 25},
+                                 std::pair{Selector::Teacher, 3}, std::pair{Selector::Student, 3},
+                                 std::pair{Selector::Student, 15}}) {
+    SelectionOptions options;
+    options.selector = selector;
+    options.views = views;
+    const std::vector<Estimate> batched = fp32.estimateBatch(crops, cameras, options);
+    const std::vector<Estimate> half = bf16.estimateBatch(crops, cameras, options);
+    ASSERT_EQ(batched.size(), crops.size());
+    double worst = 0, halfMean = 0;
+    for (size_t f = 0; f < crops.size(); ++f) {
+      const Estimate single = fp32.estimate(crops[f], cameras[f], options);
+      EXPECT_EQ(batched[f].views, single.views) << selectorName(selector) << " frame " << f;
+      worst = std::max(worst, maxDifference(batched[f].xyzMm, single.xyzMm));
+      halfMean += (half[f].xyzMm - batched[f].xyzMm).rowwise().norm().mean() / crops.size();
+    }
+    std::cout << "batched vs per-frame " << selectorName(selector) << "-" << views << ": " << worst
+              << " mm; bf16 vs fp32 (random weights): " << halfMean << " mm mean\n";
+    EXPECT_LT(worst, 0.05);
+  }
+}
+
+}  // namespace hv

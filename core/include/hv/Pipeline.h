@@ -15,10 +15,17 @@ std::string deviceName(Device d);
 Device deviceFromName(const std::string& name);  // "cpu", "cuda"
 Device fastestDevice();
 
+// Arithmetic of the batched CUDA path: fp32, or bf16/fp16 autocast (convolutions and matrix products in
+// half precision, decoding, fusion and the view mappings in fp32).
+enum class Precision { Float32, BFloat16, Float16 };
+std::string precisionName(Precision p);               // "fp32", "bf16", "fp16"
+Precision precisionFromName(const std::string& name);
+
 class Pipeline {
  public:
   // The bundle's networks are moved to `device` and put in inference mode. CPU: LibTorch uses every core.
-  explicit Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device = Device::Cpu);
+  explicit Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device = Device::Cpu,
+                    Precision batchPrecision = Precision::Float32);
   ~Pipeline();
 
   const ModelBundle& bundle() const { return *bundle_; }
@@ -35,10 +42,18 @@ class Pipeline {
   Estimate estimate(const HandCrop& crop, const CameraIntrinsics& intrinsics, const SelectionOptions& options,
                     StageTimings* timings = nullptr) const;
 
+  // Many frames at once. On CUDA: one upload, the selector on the GPU (the student's top-N picks the views
+  // to render without a host round trip), one render launch for all frames x views, one A2J batch, the
+  // fusion on the GPU, one download; in the pipeline's batch precision. On the CPU: estimate() per frame.
+  std::vector<Estimate> estimateBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
+                                      const SelectionOptions& options) const;
+  Precision batchPrecision() const { return precision_; }
+
  private:
   struct Impl;
   std::shared_ptr<const ModelBundle> bundle_;
   Device device_;
+  Precision precision_;
   std::unique_ptr<Impl> impl_;
 };
 

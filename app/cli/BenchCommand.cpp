@@ -1,0 +1,139 @@
+#include "BenchCommand.h"
+
+#include "AnalyzeCommand.h"
+#include "hv/Error.h"
+#include "hv/JointLayout.h"
+#include "hv/Json.h"
+#include "hv/ModelBundle.h"
+#include "hv/Pipeline.h"
+#include "hv/SyntheticRecording.h"
+#include "hv/TrainingSet.h"
+#include "hv/Version.h"
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <thread>
+
+namespace {
+
+struct Column {
+  const char* name;
+  hv::Selector selector;
+  int views;
+  hv::Fusion fusion;
+};
+
+// The official table's columns; "single view" is A2J on the original view alone.
+const Column kColumns[] = {
+    {"UNIFORM-25", hv::Selector::Uniform, 25, hv::Fusion::Confidence},
+    {"SELECT-3", hv::Selector::Teacher, 3, hv::Fusion::Confidence},
+    {"LIGHT-1", hv::Selector::Student, 1, hv::Fusion::Confidence},
+    {"LIGHT-3", hv::Selector::Student, 3, hv::Fusion::Confidence},
+    {"LIGHT-15", hv::Selector::Student, 15, hv::Fusion::Confidence},
+    {"single view", hv::Selector::Uniform, 1, hv::Fusion::Mean},
+};
+
+}  // namespace
+
+BenchCommand::BenchCommand(CLI::App& app) {
+  command_ = app.add_subcommand("bench", "Frames per second of the pipeline (the official table's columns)");
+  command_->footer(
+      "Examples:\n"
+      "  handview bench --device cuda --precision bf16      # random ResNet-50 weights, as the official figures\n"
+      "  handview bench --device cpu --model models/handview-synth-r18 --batch 8 --json\n"
+      "Frames are synthetic hand crops in host memory; a frame's time runs from its crop to its fused joints.");
+  command_->add_option("--device", device_, "cpu or cuda (default: the fastest available)")->check(CLI::IsMember({"cpu", "cuda"}));
+  command_->add_option("--model", model_, "A model bundle (default: random weights with --backbone, as the official figures)");
+  command_->add_option("--backbone", backbone_, "Backbone of the random-weight model")
+      ->check(CLI::IsMember({"resnet18", "resnet34", "resnet50"}));
+  command_->add_option("--precision", precision_, "fp32, bf16 or fp16 (CUDA batches)")->check(CLI::IsMember({"fp32", "bf16", "fp16"}));
+  command_->add_option("--batch", batch_, "Largest batch tried: 1, 8, then doubling up to it")->check(CLI::PositiveNumber);
+  command_->add_option("--frames", frames_, "Distinct frames cycled through")->check(CLI::PositiveNumber);
+  command_->add_option("--seconds", seconds_, "Time per measurement (at least one batch)")->check(CLI::PositiveNumber);
+  command_->add_flag("--json", json_, "Print one JSON document");
+}
+
+int BenchCommand::run() const {
+  const hv::Device device = device_.empty() ? hv::fastestDevice() : hv::deviceFromName(device_);
+  std::shared_ptr<hv::ModelBundle> bundle;
+  if (!model_.empty()) {
+    bundle = hv::ModelBundle::load(model_);
+  } else {
+    hv::ModelBundleInfo info;  // the official NYU model's shape: 14 joints
+    info.backbone = backbone_;
+    bundle = hv::ModelBundle::createRandom(info, 0);
+  }
+  if (!bundle->info().hasStudent) throw hv::Error(model_ + ": the benchmark needs a bundle with a student (LIGHT columns)");
+  const hv::Pipeline pipeline(bundle, device, hv::precisionFromName(precision_));
+
+  hv::SyntheticRecordingOptions o;
+  o.frames = frames_;
+  o.seed = 1000003;
+  const hv::TrainingSet set = hv::TrainingSet::fromSynthetic(hv::SyntheticRecording(o), bundle->info().cubeMm, 0, frames_);
+  if (set.empty()) throw hv::Error("no synthetic frame had a hand in the cube");
+
+  std::vector<int> batches = {1};
+  for (int b = 8; b <= batch_; b *= 2) batches.push_back(b);
+  if (device == hv::Device::Cpu) batches.resize(std::min<size_t>(batches.size(), 2));  // the CPU runs frame by frame
+
+  hv::JsonValue::Array rows;
+  std::cerr << "bench: " << bundle->info().backbone << " (" << (bundle->info().randomWeights ? "random weights" : bundle->info().name)
+            << "), " << hv::deviceName(device) << ", " << precision_ << ", " << set.size() << " frames\n";
+  if (!json_) {
+    std::cout << std::left << std::setw(7) << "batch";
+    for (const Column& c : kColumns) std::cout << std::right << std::setw(13) << c.name;
+    std::cout << "   (frames/s)\n";
+  }
+  size_t next = 0;
+  for (int b : batches) {
+    hv::JsonValue row;
+    row["batch"] = hv::JsonValue(b);
+    if (!json_) std::cout << std::left << std::setw(7) << b << std::flush;
+    for (const Column& c : kColumns) {
+      hv::SelectionOptions options;
+      options.selector = c.selector;
+      options.views = c.views;
+      options.fusion = c.fusion;
+      auto batchOf = [&] {
+        std::vector<hv::HandCrop> crops;
+        std::vector<hv::CameraIntrinsics> cameras;
+        for (int k = 0; k < b; ++k, ++next) {
+          crops.push_back(set[next % set.size()].crop);
+          cameras.push_back(set[next % set.size()].intrinsics);
+        }
+        return std::pair{crops, cameras};
+      };
+      for (int warm = 0; warm < (device == hv::Device::Cuda ? 3 : 1); ++warm) {
+        const auto [crops, cameras] = batchOf();
+        pipeline.estimateBatch(crops, cameras, options);
+      }
+      long done = 0;
+      const auto start = std::chrono::steady_clock::now();
+      double elapsed = 0;
+      while (elapsed < seconds_ || done == 0) {
+        const auto [crops, cameras] = batchOf();
+        pipeline.estimateBatch(crops, cameras, options);  // returns host results: the GPU has finished
+        done += b;
+        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
+      const double fps = done / elapsed;
+      row[c.name] = hv::JsonValue(fps);
+      if (!json_) std::cout << std::right << std::setw(13) << std::fixed << std::setprecision(fps < 100 ? 1 : 0) << fps << std::flush;
+    }
+    if (!json_) std::cout << "\n";
+    rows.push_back(row);
+  }
+  if (json_) {
+    hv::JsonValue out;
+    out["device"] = hv::JsonValue(hv::deviceName(device));
+    out["precision"] = hv::JsonValue(precision_);
+    out["backbone"] = hv::JsonValue(bundle->info().backbone);
+    out["random_weights"] = hv::JsonValue(bundle->info().randomWeights);
+    out["threads"] = hv::JsonValue(static_cast<int>(std::thread::hardware_concurrency()));
+    out["libtorch"] = hv::JsonValue(hv::torchVersion());
+    out["rows"] = hv::JsonValue(rows);
+    std::cout << out.dump(2) << "\n";
+  }
+  return 0;
+}

@@ -1,0 +1,19 @@
+// `handview bench`: frames per second of the pipeline, in the layout of the official table.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+class BenchCommand {
+ public:
+  explicit BenchCommand(CLI::App& app);
+  bool chosen() const { return command_->parsed(); }
+  int run() const;
+
+ private:
+  CLI::App* command_;
+  std::string device_, model_, backbone_ = "resnet50", precision_ = "fp32";
+  int batch_ = 64, frames_ = 64;
+  double seconds_ = 1.0;
+  bool json_ = false;
+};
