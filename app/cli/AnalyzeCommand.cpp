@@ -121,16 +121,18 @@ int AnalyzeCommand::run() const {
   }
   if (!format.empty() && out_.empty()) throw CLI::ValidationError("--format", "needs --out FILE");
 
-  const auto bundle = hv::ModelBundle::load(model_.empty() ? defaultModelDirectory() : model_);
+  const auto [shard, shards] = shardOf(shard_);
   std::optional<hv::CameraIntrinsics> camera;
   if (!camera_.empty()) camera = hv::CameraIntrinsics::preset(hv::datasetFromName(camera_));
   const auto recording = hv::openRecording(recording_, camera);
+  const auto [first, last] = frameRange(frames_, recording->frameCount());
+  const auto bundle = hv::ModelBundle::load(model_.empty() ? defaultModelDirectory() : model_);
+  if (options.selection.selector == hv::Selector::Student && !bundle->info().hasStudent) {
+    throw hv::Error(bundle->directory() + ": this model has no student network; use --selector teacher or uniform");
+  }
   const hv::Device device = device_.empty() ? hv::fastestDevice() : hv::deviceFromName(device_);
   const hv::Pipeline pipeline(bundle, device);
   hv::RecordingAnalyzer analyzer(pipeline, *recording, options);
-
-  const auto [first, last] = frameRange(frames_, recording->frameCount());
-  const auto [shard, shards] = shardOf(shard_);
   hv::FrameResults results = analyzer.header();
   if (shards > 1) results.shard = shard_;
   std::vector<int> indices;

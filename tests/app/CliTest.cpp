@@ -11,6 +11,7 @@
 #include <array>
 #include <fstream>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -124,4 +125,67 @@ TEST(Cli, RenderWritesTheTwentyFiveViews) {
   EXPECT_EQ(hv::JsonValue::parse(info.output).at("frames", "info").asInteger("frames"), 2);
   EXPECT_EQ(run("render " + dir + "/missing.png --out " + dir).code, 1);
   EXPECT_EQ(run("render " + image).code, 2);  // --out is required
+}
+
+TEST(Cli, NewSubcommandsHaveExamplesAndRejectBadUsage) {
+  for (const char* sub : {"analyze", "merge", "train", "bench"}) {
+    const Result help = run(std::string(sub) + " --help");
+    EXPECT_EQ(help.code, 0) << sub;
+    EXPECT_NE(help.output.find("Example"), std::string::npos) << sub << ": " << help.output;
+  }
+  EXPECT_EQ(run("analyze").code, 2);                                       // RECORDING missing
+  EXPECT_EQ(run("analyze synth:1:2 --views 40").code, 2);                   // out of range
+  EXPECT_EQ(run("analyze synth:1:2 --selector uniform --views 4").code, 2);  // no uniform subset of 4
+  EXPECT_EQ(run("analyze synth:1:2 --shard 3/2").code, 2);
+  EXPECT_EQ(run("analyze synth:1:2 --frames 5:1").code, 2);
+  EXPECT_EQ(run("train --stage student --out /tmp/x").code, 2);            // needs --model
+  EXPECT_EQ(run("merge --out x.json").code, 2);
+  const Result missing = run("analyze synth:1:2 --model /no/such/model");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_NE(missing.output.find("/no/such/model"), std::string::npos) << missing.output;
+}
+
+// The whole loop at toy scale: train a tiny teacher, distill its student, analyze sharded and merged,
+// the table, and a resumed run that refuses to overwrite silently.
+TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
+  hv::test::TempDir dir("hv_cli_train");
+  const std::string teacher = dir.file("teacher"), bundle = dir.file("bundle");
+  const std::string common = " --backbone resnet18-tiny --frames 6 --batch 2 --eval-frames 2 --device cpu --quiet";
+  ASSERT_EQ(run("train --stage teacher --steps 2 --out " + teacher + common).code, 0);
+  const Result again = run("train --stage teacher --steps 2 --out " + teacher + common);
+  EXPECT_EQ(again.code, 1);
+  EXPECT_NE(again.output.find("--resume"), std::string::npos) << again.output;
+  const Result resumed = run("train --stage teacher --steps 3 --resume --json --out " + teacher + common);
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(hv::JsonValue::parse(resumed.output.substr(resumed.output.find('{'))).at("steps", "json").asInteger("steps"), 3);
+  ASSERT_EQ(run("train --stage student --steps 2 --model " + teacher + " --out " + bundle + common).code, 0);
+
+  const std::string recording = "synth:1000003:4";
+  const std::string opts = " --model " + bundle + " --device cpu --selector student --views 3 --quiet";
+  ASSERT_EQ(run("analyze " + recording + opts + " --shard 0/2 --out " + dir.file("p0.json")).code, 0);
+  ASSERT_EQ(run("analyze " + recording + opts + " --shard 1/2 --out " + dir.file("p1.json")).code, 0);
+  ASSERT_EQ(run("merge " + dir.file("p0.json") + " " + dir.file("p1.json") + " --out " + dir.file("m.json")).code, 0);
+  const Result whole = run("analyze " + recording + opts + " --json --out " + dir.file("all.json"));
+  ASSERT_EQ(whole.code, 0) << whole.output;
+  auto framesOf = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return hv::JsonValue::parse(s.str()).at("frames", path).dump();
+  };
+  EXPECT_EQ(framesOf(dir.file("m.json")), framesOf(dir.file("all.json")));
+  const hv::JsonValue summary = hv::JsonValue::parse(whole.output.substr(whole.output.find('{')));
+  EXPECT_EQ(summary.at("frames", "json").asInteger("frames"), 4);
+  EXPECT_GT(summary.at("mean_error_mm", "json").asNumber("mean"), 0);
+  EXPECT_GT(summary.at("timings_ms", "json").at("total", "json").asNumber("total"), 0);
+
+  const Result table = run("analyze " + recording + opts + " --table --json");
+  ASSERT_EQ(table.code, 0) << table.output;
+  const hv::JsonValue t = hv::JsonValue::parse(table.output.substr(table.output.find('{'))).at("table", "json");
+  for (const char* row : {"UNIFORM", "SELECT", "LIGHT"}) {
+    for (const char* n : {"1", "3", "9", "15", "25"}) EXPECT_GT(t.at(row, "table").at(n, row).asNumber(n), 0) << row << n;
+  }
+  // UVD text and CSV of the same run.
+  EXPECT_EQ(run("merge " + dir.file("p0.json") + " " + dir.file("p1.json") + " --out " + dir.file("m.txt")).code, 0);
+  EXPECT_EQ(run("analyze " + recording + opts + " --out " + dir.file("all.csv")).code, 0);
 }
