@@ -20,16 +20,15 @@ $H train --stage student --model runs/teacher --data synth --frames ${FRAMES:-60
   --device cuda --out runs/bundle --name handview-synth-r18 --json 2>&1 | grep -v "ETA"
 stamp "student trained"
 $H analyze synth:1000003:2000 --model runs/bundle --device cuda --table --quiet
-$H analyze synth:1000003:2000 --model runs/bundle --device cuda --table --json --quiet > "$OUT/table.json"
+$H analyze synth:1000003:2000 --model runs/bundle --device cuda --table --json --quiet
 stamp "table"
 $H bench --device cuda --precision bf16 --batch 32 --seconds 0.5 --frames 32
 stamp "bench"
 wait
 grep -E "tests passed|Failed|Passed|batched vs|CUDA vs|bf16" ctest.log | head -40
 tail -5 ctest.log
-cp runs/bundle/model.json "$OUT/model.json"
 cp runs/teacher/training_log.csv "$OUT/teacher_log.csv"
 cat runs/bundle/training_log.csv >> "$OUT/teacher_log.csv"
-tar -C runs/bundle -cf - teacher.safetensors student.safetensors | gzip -1 | split -b 15M -d - "$OUT/bundle.tar.gz.part"
+tar -C runs/bundle -cf - model.json teacher.safetensors student.safetensors | gzip -1 | split -b 15M -d - "$OUT/bundle.tar.gz.part"
 ls -la "$OUT"
 stamp "done"
