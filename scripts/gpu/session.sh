@@ -19,7 +19,6 @@ $H train --stage student --model runs/teacher --data synth --frames ${FRAMES:-60
   --max-time ${STUDENT_S:-60} --batch 32 --decay-every 250 --eval-every 250 --eval-frames 256 --checkpoint-every 100000 \
   --device cuda --out runs/bundle --name handview-synth-r18 --json 2>&1 | grep -v "ETA"
 stamp "student trained"
-$H analyze synth:1000003:2000 --model runs/bundle --device cuda --table --quiet
 $H analyze synth:1000003:2000 --model runs/bundle --device cuda --table --json --quiet
 stamp "table"
 $H bench --device cuda --precision bf16 --batch 32 --seconds 0.5 --frames 32
