@@ -10,6 +10,7 @@ add_library(hv_widgets STATIC
   src/VtkViewWidget.cpp
   src/PointCloudLayer.cpp
   src/CameraRigLayer.cpp
+  src/SkeletonLayer.cpp
 )
 set_target_properties(hv_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(hv_widgets PUBLIC include)

@@ -1,8 +1,11 @@
 # handview-studio: a thin application over hv_core, hv_io and hv_widgets.
-add_library(hv_studio_lib STATIC MainWindow.cpp Reactions.cpp StudioDocument.cpp MainWindow.h Reactions.h StudioDocument.h)
+add_library(hv_studio_lib STATIC AnalysisController.cpp MainWindow.cpp Reactions.cpp SelectionPanel.cpp StudioDocument.cpp
+            ViewGallery.cpp AnalysisController.h MainWindow.h Reactions.h SelectionPanel.h StudioDocument.h ViewGallery.h)
 set_target_properties(hv_studio_lib PROPERTIES AUTOMOC ON)
 target_include_directories(hv_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hv_studio_lib PUBLIC hv_widgets)
+find_package(Qt6 REQUIRED COMPONENTS Concurrent)
+target_link_libraries(hv_studio_lib PUBLIC hv_widgets Qt6::Concurrent)
+target_compile_definitions(hv_studio_lib PRIVATE HV_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/handview-synth-r18")
 hv_target_defaults(hv_studio_lib)
 
 add_executable(handview-studio main.cpp)

@@ -1,11 +1,16 @@
 // Main window layout and the scene it shows for the open document.
 #include "MainWindow.h"
 
+#include "AnalysisController.h"
 #include "Reactions.h"
+#include "SelectionPanel.h"
 #include "StudioDocument.h"
+#include "ViewGallery.h"
 #include "hv/CameraRigLayer.h"
 #include "hv/Error.h"
+#include "hv/JointLayout.h"
 #include "hv/PointCloudLayer.h"
+#include "hv/SkeletonLayer.h"
 #include "hv/Version.h"
 #include "hv/VtkViewWidget.h"
 
@@ -20,7 +25,9 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkOutlineSource.h>
@@ -33,7 +40,11 @@ namespace hv::studio {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), document_(new StudioDocument(this)),
       cloud_(std::make_unique<PointCloudLayer>()),
-      rig_(std::make_unique<CameraRigLayer>()) {
+      rig_(std::make_unique<CameraRigLayer>()),
+      truthSkeleton_(std::make_unique<SkeletonLayer>(2, 0.55)),
+      fusedSkeleton_(std::make_unique<SkeletonLayer>(4, 1.0)),
+      pickedSkeleton_(std::make_unique<SkeletonLayer>(3, 0.8)),
+      analysis_(new AnalysisController(this)) {
   setWindowTitle(tr("HandView Studio"));
   setAcceptDrops(false);
 
@@ -50,6 +61,9 @@ MainWindow::MainWindow(QWidget* parent)
   cloud_->addTo(sceneView_->renderer());
   rig_->addTo(sceneView_->renderer());
   rig_->setVisible(false);
+  truthSkeleton_->addTo(sceneView_->renderer());
+  fusedSkeleton_->addTo(sceneView_->renderer());
+  pickedSkeleton_->addTo(sceneView_->renderer());
   vtkNew<vtkOutlineSource> outline;
   vtkNew<vtkPolyDataMapper> outlineMapper;
   outlineMapper->SetInputConnection(outline->GetOutputPort());
@@ -75,6 +89,33 @@ MainWindow::MainWindow(QWidget* parent)
   if (!restoreGeometry(settings.value("window/geometry").toByteArray())) resize(1200, 800);
   restoreState(settings.value("window/state").toByteArray());
   connect(document_, &StudioDocument::opened, this, &MainWindow::showDocument);
+  connect(analysis_, &AnalysisController::analysisReady, this, [this](int index) {
+    if (document_->isOpen() && index == document_->frameIndex()) showAnalysis();
+  });
+  connect(analysis_, &AnalysisController::analysisFailed, this, [this](int index, const QString& message) {
+    if (document_->isOpen() && index == document_->frameIndex()) selection_->setResult(tr("<b>No estimate:</b> %1").arg(message));
+  });
+  connect(analysis_, &AnalysisController::busyChanged, this, [this](bool busy) {
+    if (busy) statusBar()->showMessage(tr("Analysing frame %1\u2026").arg(document_->frameIndex() + 1));
+    else statusBar()->clearMessage();
+  });
+  connect(analysis_, &AnalysisController::modelChanged, this, [this] {
+    selection_->setModel(analysis_->modelDescription());
+    if (document_->isOpen()) showDocument();
+  });
+  connect(selection_, &SelectionPanel::optionsChanged, this, &MainWindow::showAnalysis);
+  connect(gallery_, &ViewGallery::viewClicked, this, &MainWindow::showAnalysis);
+  analysis_->loadDefaultModel();
+}
+
+bool MainWindow::openModel(const QString& directory) {
+  try {
+    analysis_->loadModel(directory);
+  } catch (const Error& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
 }
 
 MainWindow::~MainWindow() = default;
@@ -88,6 +129,7 @@ void MainWindow::createMenus() {
   openFolder->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
   new OpenRecordingReaction(openFolder, this, true);
   new RecentFilesReaction(file->addMenu(tr("Open &Recent")), this);
+  new OpenModelReaction(file->addAction(tr("Open &Model\u2026")), this);
   file->addSeparator();
   QAction* screenshot = file->addAction(tr("Export &Screenshot\u2026"));
   screenshot->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
@@ -132,7 +174,22 @@ void MainWindow::createDocks() {
   frameInfo_->setWordWrap(true);
   dock->setWidget(frameInfo_);
   addDockWidget(Qt::RightDockWidgetArea, dock);
-  menuBar()->findChild<QMenu*>("viewMenu")->addAction(dock->toggleViewAction());
+  QMenu* viewMenu = menuBar()->findChild<QMenu*>("viewMenu");
+  viewMenu->addAction(dock->toggleViewAction());
+
+  auto* selectionDock = new QDockWidget(tr("Selection"), this);
+  selectionDock->setObjectName("selectionDock");
+  selection_ = new SelectionPanel(selectionDock);
+  selectionDock->setWidget(selection_);
+  addDockWidget(Qt::RightDockWidgetArea, selectionDock);
+  viewMenu->addAction(selectionDock->toggleViewAction());
+
+  auto* galleryDock = new QDockWidget(tr("Virtual Views"), this);
+  galleryDock->setObjectName("galleryDock");
+  gallery_ = new ViewGallery(galleryDock);
+  galleryDock->setWidget(gallery_);
+  addDockWidget(Qt::LeftDockWidgetArea, galleryDock);
+  viewMenu->addAction(galleryDock->toggleViewAction());
 }
 
 bool MainWindow::openRecording(const QString& path) {
@@ -170,10 +227,20 @@ void MainWindow::showDocument() {
     colours[VirtualCameraRig::kOriginalView] = {255, 255, 255};
     rig_->setRig(VirtualCameraRig::grid25(), c, colours, 0.07 * c.norm());
     rig_->setVisible(true);
+    analysis_->request(document_->frameIndex(), frame, *centre);
   } else {
     cubeActor_->VisibilityOff();
     rig_->setVisible(false);
   }
+  if (frame.groundTruthXyzMm) {
+    truthSkeleton_->setJoints(JointLayout::byName(frame.layoutName), *frame.groundTruthXyzMm);
+  } else {
+    truthSkeleton_->setJoints(JointLayout::handView21(), Eigen::MatrixX3d());
+  }
+  fusedSkeleton_->setJoints(JointLayout::handView21(), Eigen::MatrixX3d());
+  pickedSkeleton_->setJoints(JointLayout::handView21(), Eigen::MatrixX3d());
+  gallery_->clear();
+  if (!analysis_->analysis(document_->frameIndex())) selection_->setResult(centre ? tr("Analysing\u2026") : tr("No hand to analyse."));
   // The original camera: at the origin, looking along +z with y pointing down the image.
   vtkCamera* camera = sceneView_->renderer()->GetActiveCamera();
   camera->SetPosition(0, 0, 0);
@@ -203,6 +270,79 @@ void MainWindow::showDocument() {
                           .arg(document_->frameIndex() + 1)
                           .arg(document_->frameCount()));
   statusBar()->showMessage(tr("Opened %1").arg(document_->path()));
+}
+
+namespace {
+// Confidence (0..1 of the largest) -> a ramp from dim blue to warm yellow; unselected views darkened.
+std::array<unsigned char, 3> confidenceColour(double t, bool selected) {
+  t = std::clamp(t, 0.0, 1.0);
+  const double r = 40 + t * 215, g = 70 + t * 150, b = 140 - t * 90;
+  const double k = selected ? 1.0 : 0.45;
+  return {static_cast<unsigned char>(r * k), static_cast<unsigned char>(g * k), static_cast<unsigned char>(b * k)};
+}
+}  // namespace
+
+void MainWindow::showAnalysis() {
+  if (!document_->isOpen()) return;
+  const FrameAnalysis* a = analysis_->analysis(document_->frameIndex());
+  if (!a) return;
+  const ModelBundle& bundle = *analysis_->bundle();
+  const JointLayout& layout = JointLayout::byName(bundle.info().jointLayout);
+  const SelectionOptions options = selection_->options();
+  Estimate estimate;
+  try {
+    estimate = select(*a, options);
+  } catch (const Error& e) {
+    selection_->setResult(tr("<b>%1</b>").arg(QString::fromStdString(e.what())));
+    return;
+  }
+  // The active confidences: the student's when it selects, the teacher's otherwise, softmax over all 25.
+  const std::vector<double>& logits =
+      options.selector == Selector::Student && !a->studentLogits.empty() ? a->studentLogits : a->teacherLogits;
+  std::vector<int> all(logits.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  const std::vector<double> confidence = softmaxOver(logits, all);
+  const double best = *std::max_element(confidence.begin(), confidence.end());
+  std::vector<std::array<unsigned char, 3>> colours;
+  for (size_t v = 0; v < confidence.size(); ++v) {
+    const bool selected = std::find(estimate.views.begin(), estimate.views.end(), static_cast<int>(v)) != estimate.views.end();
+    colours.push_back(confidenceColour(confidence[v] / best, selected));
+  }
+  rig_->setRig(VirtualCameraRig::grid25(), a->crop.centreXyzMm, colours, 0.07 * a->crop.centreXyzMm.norm());
+  fusedSkeleton_->setJoints(layout, estimate.xyzMm);
+  const int picked = gallery_->pickedView();
+  pickedSkeleton_->setJoints(layout, picked >= 0 ? a->views[static_cast<size_t>(picked)].xyzMm : Eigen::MatrixX3d());
+
+  const DepthFrame& frame = document_->frame();
+  std::optional<Eigen::MatrixX3d> truth;
+  if (frame.groundTruthXyzMm && frame.layoutName == bundle.info().jointLayout) truth = *frame.groundTruthXyzMm;
+  gallery_->setAnalysis(*a, layout, estimate, confidence, truth);
+
+  QStringList chosen;
+  for (size_t k = 0; k < estimate.views.size(); ++k) {
+    chosen << tr("%1 (%2%)").arg(estimate.views[k]).arg(100 * estimate.weights[k], 0, 'f', 0);
+  }
+  QString text = tr("<b>%1-%2</b>: views %3").arg(QString::fromStdString(selectorName(options.selector)).toUpper())
+                     .arg(options.views).arg(chosen.join(", "));
+  if (truth) text += tr("<br>Fused error: <b>%1 mm</b>").arg((estimate.xyzMm - *truth).rowwise().norm().mean(), 0, 'f', 1);
+  if (!a->studentLogits.empty()) {
+    // Compare teacher and student at the same N: how many views they share, and both errors.
+    SelectionOptions teacher = options, student = options;
+    teacher.selector = Selector::Teacher;
+    student.selector = Selector::Student;
+    const Estimate t = select(*a, teacher), s = select(*a, student);
+    int overlap = 0;
+    for (int v : t.views) overlap += std::count(s.views.begin(), s.views.end(), v) > 0;
+    text += tr("<br>Teacher vs student: %1 of %2 views shared").arg(overlap).arg(options.views);
+    if (truth) {
+      text += tr(" (errors %1 / %2 mm)")
+                  .arg((t.xyzMm - *truth).rowwise().norm().mean(), 0, 'f', 1)
+                  .arg((s.xyzMm - *truth).rowwise().norm().mean(), 0, 'f', 1);
+    }
+  }
+  if (picked >= 0) text += tr("<br>Picked view %1 shown in 3D").arg(picked);
+  selection_->setResult(text);
+  sceneView_->update();
 }
 
 QImage MainWindow::windowImage() { return grab().toImage(); }

@@ -13,12 +13,16 @@ class vtkOutlineSource;
 namespace hv {
 class CameraRigLayer;
 class PointCloudLayer;
+class SkeletonLayer;
 class VtkViewWidget;
 }
 
 namespace hv::studio {
 
+class AnalysisController;
+class SelectionPanel;
 class StudioDocument;
+class ViewGallery;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -29,6 +33,8 @@ class MainWindow : public QMainWindow {
 
   // Opens a file; on failure shows the message (a dialog, or stderr in batch mode) and keeps what was open.
   bool openRecording(const QString& path);
+  // Loads a model bundle; on failure shows why and keeps the current model.
+  bool openModel(const QString& directory);
   // Batch mode (--screenshot): no dialogs, errors go to stderr.
   void setBatchMode(bool batch) { batch_ = batch; }
   void reportError(const QString& message);
@@ -37,6 +43,9 @@ class MainWindow : public QMainWindow {
   QImage sceneImage();
   VtkViewWidget* sceneView() const { return sceneView_; }
   StudioDocument* document() const { return document_; }
+  AnalysisController* analysis() const { return analysis_; }
+  SelectionPanel* selectionPanel() const { return selection_; }
+  ViewGallery* gallery() const { return gallery_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -45,6 +54,7 @@ class MainWindow : public QMainWindow {
   void createMenus();
   void createDocks();
   void showDocument();
+  void showAnalysis();
 
   StudioDocument* document_;
   QStackedWidget* centre_;
@@ -53,6 +63,10 @@ class MainWindow : public QMainWindow {
   QLabel* deviceLabel_;
   std::unique_ptr<PointCloudLayer> cloud_;
   std::unique_ptr<CameraRigLayer> rig_;
+  std::unique_ptr<SkeletonLayer> truthSkeleton_, fusedSkeleton_, pickedSkeleton_;
+  AnalysisController* analysis_;
+  SelectionPanel* selection_ = nullptr;
+  ViewGallery* gallery_ = nullptr;
   vtkActor* cubeActor_ = nullptr;
   vtkOutlineSource* cubeOutline_ = nullptr;
   bool batch_ = false;

@@ -26,6 +26,13 @@ OpenRecordingReaction::OpenRecordingReaction(QAction* action, MainWindow* window
   });
 }
 
+OpenModelReaction::OpenModelReaction(QAction* action, MainWindow* window) : QObject(action), window_(window) {
+  connect(action, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getExistingDirectory(window_, tr("Open Model Bundle"));
+    if (!path.isEmpty()) window_->openModel(path);
+  });
+}
+
 RecentFilesReaction::RecentFilesReaction(QMenu* menu, MainWindow* window) : QObject(menu), menu_(menu), window_(window) {
   connect(menu_, &QMenu::aboutToShow, this, &RecentFilesReaction::rebuild);
   rebuild();

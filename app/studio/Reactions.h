@@ -19,6 +19,15 @@ class OpenRecordingReaction : public QObject {
   MainWindow* window_;
 };
 
+// File > Open Model...: a model bundle folder (model.json and its weights).
+class OpenModelReaction : public QObject {
+  Q_OBJECT
+ public:
+  OpenModelReaction(QAction* action, MainWindow* window);
+ private:
+  MainWindow* window_;
+};
+
 // File > Open Recent: the recent files kept in QSettings, newest first.
 class RecentFilesReaction : public QObject {
   Q_OBJECT

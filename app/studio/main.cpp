@@ -1,4 +1,5 @@
 // handview-studio: the inspection, teaching and demo GUI.
+#include "AnalysisController.h"
 #include "MainWindow.h"
 #include "hv/Version.h"
 #include "hv/VtkViewWidget.h"
@@ -6,6 +7,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
+#include <chrono>
 #include <cstdio>
 
 int main(int argc, char** argv) {
@@ -40,7 +42,14 @@ int main(int argc, char** argv) {
   if (!files.isEmpty() && !window.openRecording(files.first()) && batch) return 1;
 
   if (batch) {
-    QTimer::singleShot(0, &window, [&] {
+    // Wait for the frame's analysis (on a CPU it takes a second or two) so that the picture shows it.
+    auto* poll = new QTimer(&window);
+    auto started = std::chrono::steady_clock::now();
+    QObject::connect(poll, &QTimer::timeout, &window, [&window, &parser, &screenshot, poll, started] {
+      const bool waiting = window.analysis()->busy() && std::chrono::steady_clock::now() - started < std::chrono::minutes(3);
+      if (waiting) return;
+      poll->stop();
+      QApplication::processEvents();
       const QString out = parser.value(screenshot);
       const QImage image = window.windowImage();
       if (image.isNull() || !image.save(out, "PNG")) {
@@ -50,6 +59,7 @@ int main(int argc, char** argv) {
       }
       QApplication::exit(0);
     });
+    poll->start(100);
   }
   return QApplication::exec();
 }

@@ -1,12 +1,17 @@
 // The studio as users start it: its window, the --screenshot mode, and a process free of Qt 5.
 #include "../core/TestData.h"
+#include "AnalysisController.h"
 #include "MainWindow.h"
+#include "ViewGallery.h"
 #include "StudioDocument.h"
 #include "hv/DepthImageFile.h"
 #include "hv/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QSpinBox>
 #include <QMenuBar>
 #include <QProcess>
 #include <QSet>
@@ -94,6 +99,46 @@ class StudioTest : public QObject {
     action(Qt::Key_PageUp)->trigger();
     QCOMPARE(window.document()->frameIndex(), 1);
     QVERIFY(window.sceneImage() != first);  // the hand moved
+  }
+
+  // The networks run off the GUI thread; changing N or the selector then re-selects from the cached
+  // analysis at once, and the gallery's gold "selected" frames follow.
+  void analysesTheFrameAndReselectsFromTheCache() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
+    QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
+    auto* views = window.findChild<QSpinBox*>("views");
+    auto* selector = window.findChild<QComboBox*>("selector");
+    auto* result = window.findChild<QLabel*>("selectionResult");
+    QVERIFY(views && selector && result);
+    selector->setCurrentIndex(selector->findData("teacher"));
+    views->setValue(3);
+    QVERIFY2(result->text().contains("TEACHER-3"), qPrintable(result->text()));
+    QVERIFY(result->text().contains("Fused error"));  // the demo has ground truth
+    auto gold = [&] {
+      const QImage g = window.gallery()->grab().toImage();
+      int n = 0;
+      for (int y = 0; y < g.height(); ++y) {
+        for (int x = 0; x < g.width(); ++x) n += g.pixel(x, y) == qRgb(255, 200, 40);
+      }
+      return n;
+    };
+    QVERIFY2(distinctColours(window.gallery()->grab().toImage()) > 20, "the gallery shows no views");
+    const int three = gold();
+    QVERIFY(three > 0);
+    views->setValue(9);
+    QVERIFY(!window.analysis()->busy());  // nothing recomputed
+    QVERIFY2(result->text().contains("TEACHER-9"), qPrintable(result->text()));
+    QVERIFY2(gold() > 2 * three, "nine selected views should carry three times the gold frames of three");
+    selector->setCurrentIndex(selector->findData("uniform"));
+    views->setValue(4);  // UNIFORM has no 4-view subset: the panel snaps to 3
+    QCOMPARE(views->value(), 3);
+    QVERIFY2(result->text().contains("UNIFORM-3"), qPrintable(result->text()));
+    QVERIFY(window.findChild<QLabel*>("modelLabel")->text().contains("Model"));
   }
 
   void screenshotModeWritesANonBlankPng() {

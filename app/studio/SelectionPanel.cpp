@@ -1,0 +1,113 @@
+#include "SelectionPanel.h"
+
+#include "hv/VirtualCameraRig.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <cstdlib>
+
+namespace hv::studio {
+namespace {
+// UNIFORM exists for 1, 3, 9, 15 and 25 views only: the nearest of those.
+int nearestUniform(int n) {
+  int best = 1;
+  for (int u : {1, 3, 9, 15, 25}) {
+    if (std::abs(u - n) < std::abs(best - n)) best = u;
+  }
+  return best;
+}
+}  // namespace
+
+SelectionPanel::SelectionPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout();
+  selector_ = new QComboBox(this);
+  selector_->setObjectName("selector");
+  selector_->addItem(tr("Student (LIGHT)"), "student");
+  selector_->addItem(tr("Teacher (SELECT)"), "teacher");
+  selector_->addItem(tr("Uniform"), "uniform");
+  selector_->addItem(tr("Random"), "random");
+  form->addRow(tr("Selector"), selector_);
+  auto* row = new QHBoxLayout();
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setRange(1, VirtualCameraRig::kGridViews);
+  views_ = new QSpinBox(this);
+  views_->setObjectName("views");
+  views_->setRange(1, VirtualCameraRig::kGridViews);
+  row->addWidget(slider_);
+  row->addWidget(views_);
+  form->addRow(tr("Views N"), row);
+  fusion_ = new QComboBox(this);
+  fusion_->setObjectName("fusion");
+  fusion_->addItem(tr("Confidence-weighted"), "confidence");
+  fusion_->addItem(tr("Plain mean"), "mean");
+  form->addRow(tr("Fusion"), fusion_);
+  layout->addLayout(form);
+  result_ = new QLabel(this);
+  result_->setObjectName("selectionResult");
+  result_->setWordWrap(true);
+  result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(result_);
+  model_ = new QLabel(this);
+  model_->setObjectName("modelLabel");
+  model_->setWordWrap(true);
+  layout->addWidget(model_);
+  layout->addStretch();
+
+  QSettings settings;
+  SelectionOptions saved;
+  saved.selector = selectorFromName(settings.value("selection/selector", "student").toString().toStdString());
+  saved.views = settings.value("selection/views", 3).toInt();
+  saved.fusion = fusionFromName(settings.value("selection/fusion", "confidence").toString().toStdString());
+  setOptions(saved);
+
+  connect(slider_, &QSlider::valueChanged, views_, &QSpinBox::setValue);
+  connect(views_, qOverload<int>(&QSpinBox::valueChanged), this, &SelectionPanel::changed);
+  connect(selector_, qOverload<int>(&QComboBox::currentIndexChanged), this, &SelectionPanel::changed);
+  connect(fusion_, qOverload<int>(&QComboBox::currentIndexChanged), this, &SelectionPanel::changed);
+}
+
+SelectionOptions SelectionPanel::options() const {
+  SelectionOptions o;
+  o.selector = selectorFromName(selector_->currentData().toString().toStdString());
+  o.views = views_->value();
+  o.fusion = fusionFromName(fusion_->currentData().toString().toStdString());
+  if (o.selector == Selector::Uniform) o.views = nearestUniform(o.views);
+  return o;
+}
+
+void SelectionPanel::setOptions(const SelectionOptions& o) {
+  updating_ = true;
+  selector_->setCurrentIndex(selector_->findData(QString::fromStdString(selectorName(o.selector))));
+  views_->setValue(o.views);
+  slider_->setValue(o.views);
+  fusion_->setCurrentIndex(fusion_->findData(QString::fromStdString(fusionName(o.fusion))));
+  updating_ = false;
+}
+
+void SelectionPanel::changed() {
+  if (updating_) return;
+  const SelectionOptions o = options();
+  if (o.views != views_->value()) {  // uniform snapped N: show the N that is used
+    setOptions(o);
+  }
+  slider_->blockSignals(true);
+  slider_->setValue(views_->value());
+  slider_->blockSignals(false);
+  QSettings settings;
+  settings.setValue("selection/selector", QString::fromStdString(selectorName(o.selector)));
+  settings.setValue("selection/views", o.views);
+  settings.setValue("selection/fusion", QString::fromStdString(fusionName(o.fusion)));
+  emit optionsChanged();
+}
+
+void SelectionPanel::setResult(const QString& text) { result_->setText(text); }
+void SelectionPanel::setModel(const QString& text) { model_->setText(tr("<small>Model: %1</small>").arg(text)); }
+
+}  // namespace hv::studio

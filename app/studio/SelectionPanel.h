@@ -1,0 +1,40 @@
+// The selection dock: N (slider and spin box), selector, fusion, and what the current choice gives.
+#pragma once
+
+#include "hv/ViewSelection.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QLabel;
+class QSlider;
+class QSpinBox;
+
+namespace hv::studio {
+
+class SelectionPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit SelectionPanel(QWidget* parent = nullptr);
+  SelectionOptions options() const;
+  void setOptions(const SelectionOptions& options);
+  // What the selection gave for the current frame (rich text), and the model in use.
+  void setResult(const QString& text);
+  void setModel(const QString& text);
+
+ signals:
+  void optionsChanged();
+
+ private:
+  void changed();
+  QSpinBox* views_;
+  QSlider* slider_;
+  QComboBox* selector_;
+  QComboBox* fusion_;
+  QLabel* result_;
+  QLabel* model_;
+  bool updating_ = false;
+};
+
+}  // namespace hv::studio

@@ -1,0 +1,141 @@
+#include "ViewGallery.h"
+
+#include "hv/DepthColourMap.h"
+#include "hv/HandCrop.h"
+#include "hv/ViewGeometry.h"
+#include "hv/VirtualCameraRig.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <algorithm>
+
+namespace hv::studio {
+namespace {
+constexpr int kColumns = 5;
+}
+
+ViewGallery::ViewGallery(QWidget* parent) : QWidget(parent) {
+  setObjectName("viewGallery");
+  setMouseTracking(false);
+}
+
+void ViewGallery::clear() {
+  views_.clear();
+  update();
+}
+
+void ViewGallery::setPickedView(int view) {
+  picked_ = view;
+  update();
+}
+
+void ViewGallery::setAnalysis(const FrameAnalysis& a, const JointLayout& layout, const Estimate& estimate,
+                              const std::vector<double>& confidence, const std::optional<Eigen::MatrixX3d>& truth) {
+  const int size = HandCrop::kSize, count = static_cast<int>(a.views.size());
+  const ViewGeometry geometry(a.crop, a.intrinsics, VirtualCameraRig::grid25());
+  const float nearMm = static_cast<float>(a.crop.centreUvd.z() - a.crop.cubeMm.z() / 2);
+  const float farMm = static_cast<float>(a.crop.centreUvd.z() + a.crop.cubeMm.z() / 2);
+  views_.assign(static_cast<size_t>(count), View());
+  for (int v = 0; v < count; ++v) {
+    View& out = views_[static_cast<size_t>(v)];
+    out.image = QImage(size, size, QImage::Format_RGB32);
+    const std::int32_t* depth = a.renderedViewsMm.data() + static_cast<size_t>(v) * size * size;
+    for (int y = 0; y < size; ++y) {
+      auto* row = reinterpret_cast<QRgb*>(out.image.scanLine(y));
+      for (int x = 0; x < size; ++x) {
+        const std::int32_t d = depth[y * size + x];
+        if (d <= 0) {
+          row[x] = qRgb(38, 40, 44);
+          continue;
+        }
+        const auto c = depthColour((static_cast<float>(d) - nearMm) / (farMm - nearMm));
+        row[x] = qRgb(c[0], c[1], c[2]);
+      }
+    }
+    const Eigen::MatrixX3d& uvd = a.views[static_cast<size_t>(v)].uvdCrop;
+    for (Eigen::Index j = 0; j < uvd.rows(); ++j) out.joints.emplace_back(uvd(j, 0), uvd(j, 1));
+    if (truth) {
+      for (Eigen::Index j = 0; j < truth->rows(); ++j) {
+        const Eigen::Vector3d p = geometry.originalXyzToCrop(v, truth->row(j).transpose());
+        out.truth.emplace_back(p.x(), p.y());
+      }
+      out.errorMm = (a.views[static_cast<size_t>(v)].xyzMm - *truth).rowwise().norm().mean();
+    }
+    out.confidence = v < static_cast<int>(confidence.size()) ? confidence[static_cast<size_t>(v)] : 0;
+  }
+  for (size_t k = 0; k < estimate.views.size(); ++k) {
+    if (estimate.views[k] >= 0 && estimate.views[k] < count) views_[static_cast<size_t>(estimate.views[k])].rank = static_cast<int>(k);
+  }
+  bones_ = layout.bones;
+  jointColours_.clear();
+  for (Finger f : layout.jointFingers) {
+    const auto c = fingerColour(f);
+    jointColours_.emplace_back(c[0], c[1], c[2]);
+  }
+  update();
+}
+
+QRect ViewGallery::cell(int view) const {
+  const int side = std::max(1, std::min(width(), height()) / kColumns);
+  return {(view % kColumns) * side, (view / kColumns) * side, side, side};
+}
+
+void ViewGallery::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), QColor(24, 25, 28));
+  if (views_.empty()) {
+    p.setPen(QColor(160, 160, 160));
+    p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, tr("The 25 virtual views appear here once the frame is analysed."));
+    return;
+  }
+  p.setRenderHint(QPainter::Antialiasing);
+  double best = 1e-12;
+  for (const View& v : views_) best = std::max(best, v.confidence);
+  for (int i = 0; i < static_cast<int>(views_.size()); ++i) {
+    const View& v = views_[static_cast<size_t>(i)];
+    const QRect r = cell(i).adjusted(2, 2, -2, -2);
+    p.drawImage(r, v.image);
+    const double s = r.width() / static_cast<double>(HandCrop::kSize);
+    auto at = [&](const QPointF& c) { return QPointF(r.left() + c.x() * s, r.top() + c.y() * s); };
+    if (!v.truth.empty()) {
+      p.setPen(QPen(QColor(255, 255, 255, 150), 1));
+      for (const auto& [a, b] : bones_) p.drawLine(at(v.truth[static_cast<size_t>(a)]), at(v.truth[static_cast<size_t>(b)]));
+    }
+    for (const auto& [a, b] : bones_) {
+      p.setPen(QPen(jointColours_[static_cast<size_t>(b)], std::max(1.0, 1.6 * s)));
+      p.drawLine(at(v.joints[static_cast<size_t>(a)]), at(v.joints[static_cast<size_t>(b)]));
+    }
+    // Confidence: a bar along the bottom edge and the number (per cent of the softmax over 25).
+    const int bar = std::max(3, r.height() / 28);
+    p.fillRect(QRect(r.left(), r.bottom() - bar, r.width(), bar), QColor(0, 0, 0, 160));
+    p.fillRect(QRect(r.left(), r.bottom() - bar, static_cast<int>(r.width() * v.confidence / best), bar), QColor(90, 200, 255));
+    p.setPen(Qt::white);
+    QFont f = p.font();
+    f.setPixelSize(std::max(8, r.height() / 11));
+    p.setFont(f);
+    QString label = QString::number(i) + "  " + QString::number(100 * v.confidence, 'f', 1) + "%";
+    if (v.errorMm >= 0) label += "  " + QString::number(v.errorMm, 'f', 1) + " mm";
+    p.drawText(r.adjusted(3, 1, -2, -bar), Qt::AlignLeft | Qt::AlignTop, label);
+    if (v.rank >= 0) {  // selected: a gold frame and its rank
+      p.setPen(QPen(QColor(255, 200, 40), 3));
+      p.drawRect(r.adjusted(1, 1, -1, -1));
+      p.drawText(r.adjusted(2, 1, -4, -bar), Qt::AlignRight | Qt::AlignTop, "#" + QString::number(v.rank + 1));
+    }
+    if (i == picked_) {
+      p.setPen(QPen(Qt::white, 2, Qt::DashLine));
+      p.drawRect(r.adjusted(4, 4, -4, -4));
+    }
+  }
+}
+
+void ViewGallery::mousePressEvent(QMouseEvent* event) {
+  for (int i = 0; i < static_cast<int>(views_.size()); ++i) {
+    if (cell(i).contains(event->position().toPoint())) {
+      setPickedView(picked_ == i ? -1 : i);
+      emit viewClicked(picked_);
+      return;
+    }
+  }
+}
+
+}  // namespace hv::studio

@@ -1,0 +1,72 @@
+#include "hv/SkeletonLayer.h"
+
+#include <algorithm>
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+namespace hv {
+
+SkeletonLayer::SkeletonLayer(double lineWidth, double brightness) : brightness_(brightness) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(lines_);
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarModeToUseCellData();
+  actor_->SetMapper(mapper);
+  actor_->GetProperty()->LightingOff();
+  actor_->GetProperty()->SetLineWidth(static_cast<float>(lineWidth));
+  actor_->GetProperty()->SetPointSize(static_cast<float>(lineWidth * 2));
+  actor_->GetProperty()->SetRenderLinesAsTubes(true);
+  actor_->GetProperty()->SetRenderPointsAsSpheres(true);
+  actor_->VisibilityOff();
+}
+
+SkeletonLayer::~SkeletonLayer() = default;
+
+void SkeletonLayer::addTo(vtkRenderer* renderer) { renderer->AddActor(actor_); }
+
+void SkeletonLayer::setVisible(bool visible) {
+  wanted_ = visible;
+  actor_->SetVisibility(wanted_ && hasJoints_);
+}
+
+bool SkeletonLayer::isVisible() const { return actor_->GetVisibility() != 0; }
+
+void SkeletonLayer::setJoints(const JointLayout& layout, const Eigen::MatrixX3d& joints) {
+  hasJoints_ = joints.rows() == layout.jointCount() && joints.rows() > 0;
+  actor_->SetVisibility(wanted_ && hasJoints_);
+  if (!hasJoints_) return;
+  vtkNew<vtkPoints> points;
+  for (Eigen::Index i = 0; i < joints.rows(); ++i) points->InsertNextPoint(joints(i, 0), joints(i, 1), joints(i, 2));
+  vtkNew<vtkCellArray> lines, vertices;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  auto colourOf = [&](int joint) {
+    std::array<unsigned char, 3> c = fingerColour(layout.jointFingers[static_cast<size_t>(joint)]);
+    for (unsigned char& v : c) v = static_cast<unsigned char>(std::min(255.0, v * brightness_));
+    return c;
+  };
+  // Cell data is ordered vertices first, then lines, whatever order they are inserted in.
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {
+    vertices->InsertNextCell(1, &i);
+    colours->InsertNextTypedTuple(colourOf(static_cast<int>(i)).data());
+  }
+  for (const auto& [a, b] : layout.bones) {
+    const vtkIdType ids[2] = {a, b};
+    lines->InsertNextCell(2, ids);
+    colours->InsertNextTypedTuple(colourOf(b).data());
+  }
+  lines_->SetPoints(points);
+  lines_->SetVerts(vertices);
+  lines_->SetLines(lines);
+  lines_->GetCellData()->SetScalars(colours);
+  lines_->Modified();
+}
+
+}  // namespace hv
