@@ -29,6 +29,7 @@ class AnalysisController : public QObject {
   // Throws hv::Error naming the folder; the previous model stays then.
   void loadModel(const QString& directory);
   const ModelBundle* bundle() const { return bundle_.get(); }
+  std::shared_ptr<const Pipeline> pipeline() const { return pipeline_; }
   QString modelDescription() const;
 
   // Analyses `frame` around `centreUvd` unless frame `index` is cached; analysisReady(index) follows.

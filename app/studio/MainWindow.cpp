@@ -10,11 +10,15 @@
 #include "hv/Error.h"
 #include "hv/JointLayout.h"
 #include "hv/PointCloudLayer.h"
+#include "hv/RecordingAnalyzer.h"
 #include "hv/SkeletonLayer.h"
 #include "hv/Version.h"
 #include "hv/VtkViewWidget.h"
 
 #include <QAction>
+#include <QProgressDialog>
+#include <QThread>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -26,6 +30,7 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <optional>
 #include <vtkActor.h>
@@ -131,6 +136,9 @@ void MainWindow::createMenus() {
   new RecentFilesReaction(file->addMenu(tr("Open &Recent")), this);
   new OpenModelReaction(file->addAction(tr("Open &Model\u2026")), this);
   file->addSeparator();
+  new ExportResultsReaction(file->addAction(tr("Export Results of This &Frame\u2026")), this, false);
+  new ExportResultsReaction(file->addAction(tr("Export Results of &All Frames\u2026")), this, true);
+  file->addSeparator();
   QAction* screenshot = file->addAction(tr("Export &Screenshot\u2026"));
   screenshot->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
   new ExportScreenshotReaction(screenshot, this);
@@ -200,6 +208,53 @@ bool MainWindow::openRecording(const QString& path) {
     return false;
   }
   RecentFilesReaction::remember(path);
+  return true;
+}
+
+bool MainWindow::exportResults(const QString& path, bool allFrames) {
+  if (!document_->isOpen()) {
+    reportError(tr("Open a recording first."));
+    return false;
+  }
+  RecordingAnalyzerOptions options;
+  options.selection = selection_->options();
+  options.fullAnalysis = true;
+  const std::shared_ptr<const Pipeline> pipeline = analysis_->pipeline();
+  const RecordingSource& recording = *document_->recording();
+  const int first = allFrames ? 0 : document_->frameIndex();
+  const int last = allFrames ? recording.frameCount() : first + 1;
+  std::atomic<bool> cancel{false};
+  std::atomic<int> done{0};
+  QString failure;
+  QFuture<void> work = QtConcurrent::run([&] {
+    try {
+      RecordingAnalyzer analyzer(*pipeline, recording, options);
+      FrameResults results = analyzer.header();
+      for (int i = first; i < last && !cancel; ++i, ++done) results.frames.push_back(analyzer.analyze(i));
+      if (!cancel) results.write(path.toStdString());
+    } catch (const std::exception& e) {
+      failure = QString::fromStdString(e.what());
+    }
+  });
+  QProgressDialog progress(tr("Exporting results\u2026"), tr("Cancel"), 0, last - first, this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(batch_ ? 1000000 : 500);
+  while (!work.isFinished()) {
+    progress.setValue(done);
+    if (progress.wasCanceled()) cancel = true;
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+    QThread::msleep(20);
+  }
+  progress.setValue(last - first);
+  if (!failure.isEmpty()) {
+    reportError(failure);
+    return false;
+  }
+  if (cancel) {
+    statusBar()->showMessage(tr("Export cancelled; nothing written."));
+    return false;
+  }
+  statusBar()->showMessage(tr("Wrote %1 frame(s) of results to %2").arg(last - first).arg(path));
   return true;
 }
 

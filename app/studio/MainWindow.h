@@ -35,6 +35,10 @@ class MainWindow : public QMainWindow {
   bool openRecording(const QString& path);
   // Loads a model bundle; on failure shows why and keeps the current model.
   bool openModel(const QString& directory);
+  // Per-frame results (.json, .csv or UVD .txt) of the current frame or of all frames with the current
+  // selection options, through the same RecordingAnalyzer as `handview analyze`; a cancellable progress
+  // dialog unless in batch mode. Returns false (having said why) on failure or cancel.
+  bool exportResults(const QString& path, bool allFrames);
   // Batch mode (--screenshot): no dialogs, errors go to stderr.
   void setBatchMode(bool batch) { batch_ = batch; }
   void reportError(const QString& message);

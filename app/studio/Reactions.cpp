@@ -33,6 +33,16 @@ OpenModelReaction::OpenModelReaction(QAction* action, MainWindow* window) : QObj
   });
 }
 
+ExportResultsReaction::ExportResultsReaction(QAction* action, MainWindow* window, bool allFrames)
+    : QObject(action), window_(window) {
+  connect(action, &QAction::triggered, this, [this, allFrames] {
+    const QString path = QFileDialog::getSaveFileName(
+        window_, allFrames ? tr("Export Results of All Frames") : tr("Export Results of This Frame"), "results.json",
+        tr("HandView results (*.json);;CSV (*.csv);;UVD text (*.txt)"));
+    if (!path.isEmpty()) window_->exportResults(path, allFrames);
+  });
+}
+
 RecentFilesReaction::RecentFilesReaction(QMenu* menu, MainWindow* window) : QObject(menu), menu_(menu), window_(window) {
   connect(menu_, &QMenu::aboutToShow, this, &RecentFilesReaction::rebuild);
   rebuild();

@@ -28,6 +28,15 @@ class OpenModelReaction : public QObject {
   MainWindow* window_;
 };
 
+// File > Export Results...: per-frame results of the current frame or of every frame.
+class ExportResultsReaction : public QObject {
+  Q_OBJECT
+ public:
+  ExportResultsReaction(QAction* action, MainWindow* window, bool allFrames);
+ private:
+  MainWindow* window_;
+};
+
 // File > Open Recent: the recent files kept in QSettings, newest first.
 class RecentFilesReaction : public QObject {
   Q_OBJECT

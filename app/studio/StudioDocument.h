@@ -25,6 +25,7 @@ class StudioDocument : public QObject {
   void showFrame(int index);
   int frameIndex() const { return frameIndex_; }
   int frameCount() const { return recording_ ? recording_->frameCount() : 0; }
+  const RecordingSource* recording() const { return recording_.get(); }
   bool isOpen() const { return frame_.has_value(); }
   const DepthFrame& frame() const { return *frame_; }
   QString path() const { return path_; }

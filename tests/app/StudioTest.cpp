@@ -5,6 +5,8 @@
 #include "ViewGallery.h"
 #include "StudioDocument.h"
 #include "hv/DepthImageFile.h"
+#include "hv/FrameResultsFile.h"
+#include "hv/ModelBundle.h"
 #include "hv/VtkViewWidget.h"
 
 #include <QApplication>
@@ -139,6 +141,38 @@ class StudioTest : public QObject {
     QCOMPARE(views->value(), 3);
     QVERIFY2(result->text().contains("UNIFORM-3"), qPrintable(result->text()));
     QVERIFY(window.findChild<QLabel*>("modelLabel")->text().contains("Model"));
+  }
+
+  // The studio's export and `handview analyze` run the same loop: the same fused joints for the same options.
+  void exportMatchesTheCommandLine() {
+    const QString model = dir_.filePath("model");
+    hv::ModelBundleInfo info;
+    info.name = "export-test";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18";
+    hv::ModelBundle::createRandom(info, 3)->save(model.toStdString());
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openModel(model));
+    QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
+    auto* selector = window.findChild<QComboBox*>("selector");
+    selector->setCurrentIndex(selector->findData("teacher"));
+    window.findChild<QSpinBox*>("views")->setValue(3);
+    const QString studioOut = dir_.filePath("studio.json"), cliOut = dir_.filePath("cli.json");
+    QVERIFY(window.exportResults(studioOut, false));
+    QProcess cli;
+    cli.start(HV_CLI_BINARY, {"analyze", QString(HV_SOURCE_DIR) + "/resources/demo", "--frames", "0:1", "--model", model,
+                              "--device", "cpu", "--selector", "teacher", "--views", "3", "--full", "--quiet", "--out", cliOut});
+    QVERIFY(cli.waitForFinished(120000));
+    QCOMPARE(cli.exitCode(), 0);
+    const hv::FrameResults a = hv::FrameResults::readJson(studioOut.toStdString());
+    const hv::FrameResults b = hv::FrameResults::readJson(cliOut.toStdString());
+    QCOMPARE(a.frames.size(), size_t(1));
+    QCOMPARE(b.frames.size(), size_t(1));
+    QCOMPARE(a.frames[0].views, b.frames[0].views);
+    QVERIFY((a.frames[0].xyzMm - b.frames[0].xyzMm).cwiseAbs().maxCoeff() < 1e-6);
   }
 
   void screenshotModeWritesANonBlankPng() {
