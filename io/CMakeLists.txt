@@ -4,6 +4,7 @@ add_library(hv_io STATIC
   src/DepthImageCamera.cpp
   src/FrameResultsFile.cpp
   src/HandViewRecording.cpp
+  src/IcvlRecording.cpp
   src/PngSequenceRecording.cpp
   src/RecordingAnalyzer.cpp
   src/SyntheticRecordingSource.cpp
@@ -12,6 +13,18 @@ add_library(hv_io STATIC
 target_include_directories(hv_io PUBLIC include PRIVATE src)
 target_link_libraries(hv_io PUBLIC hv_core)
 hv_target_defaults(hv_io)
+
+# NYU's joint_data.mat needs libmatio; without it (the GPU machine) the NYU reader says so.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(MATIO IMPORTED_TARGET matio)
+endif()
+if(MATIO_FOUND)
+  target_sources(hv_io PRIVATE src/NyuRecording.cpp)
+  target_link_libraries(hv_io PRIVATE PkgConfig::MATIO)
+else()
+  target_sources(hv_io PRIVATE src/NyuRecordingUnavailable.cpp)
+endif()
 
 if(HV_WITH_OPENCV)
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)

@@ -48,6 +48,28 @@ DepthFrame DepthImageFile::read(const std::string& path, const std::optional<Cam
   return frame;
 }
 
+DepthFrame DepthImageFile::readPackedRgb(const std::string& path, const CameraIntrinsics& intrinsics) {
+  const cv::Mat image = readUnchanged(path);
+  if (image.channels() != 3 || image.depth() != CV_8U) {
+    throw Error(path + ": NYU depth images are 8-bit RGB with depth = (G << 8) | B; this one is not");
+  }
+  if (image.cols != intrinsics.width || image.rows != intrinsics.height) {
+    throw Error(path + ": is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + ", the camera expects " +
+                std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
+  }
+  DepthFrame frame;
+  frame.name = FileSystem::fileName(path);
+  frame.intrinsics = intrinsics;
+  frame.depthMm.resize(static_cast<size_t>(image.cols) * image.rows);
+  for (int v = 0; v < image.rows; ++v) {
+    const auto* row = image.ptr<cv::Vec3b>(v);  // OpenCV's order: B, G, R
+    for (int u = 0; u < image.cols; ++u) {
+      frame.depthMm[static_cast<size_t>(v) * image.cols + u] = static_cast<float>((row[u][1] << 8) | row[u][0]);
+    }
+  }
+  return frame;
+}
+
 void DepthImageFile::write(const std::string& path, const DepthFrame& frame) {
   frame.validate();
   cv::Mat image(frame.height(), frame.width(), CV_16UC1);

@@ -13,6 +13,7 @@ namespace {
 }  // namespace
 
 DepthFrame DepthImageFile::read(const std::string& path, const std::optional<CameraIntrinsics>&) { unavailable(path); }
+DepthFrame DepthImageFile::readPackedRgb(const std::string& path, const CameraIntrinsics&) { unavailable(path); }
 void DepthImageFile::write(const std::string& path, const DepthFrame&) { unavailable(path); }
 void SuccessCurvePlot::write(const std::string& path, const std::vector<MethodEvaluation>&) { unavailable(path); }
 void ViewImageWriter::writeDepth16(const std::string& path, const std::int32_t*, int, int) { unavailable(path); }

@@ -5,6 +5,8 @@
 #include "hv/Error.h"
 #include "hv/FileSystem.h"
 #include "hv/HandViewRecording.h"
+#include "hv/IcvlRecording.h"
+#include "hv/NyuRecording.h"
 #include "hv/SyntheticRecordingSource.h"
 
 namespace hv {
@@ -25,10 +27,12 @@ DepthFrame PngSequenceRecording::frame(int index) const {
 
 std::unique_ptr<RecordingSource> openRecording(const std::string& path, const std::optional<CameraIntrinsics>& camera) {
   if (SyntheticRecordingSource::isUri(path)) return SyntheticRecordingSource::fromUri(path);
+  if (IcvlRecording::looksLikeIcvl(path)) return std::make_unique<IcvlRecording>(path);
   if (FileSystem::isDirectory(path)) {
     if (FileSystem::isFile(FileSystem::join(path, HandViewRecording::kManifest))) {
       return std::make_unique<HandViewRecording>(path);
     }
+    if (NyuRecording::looksLikeNyu(path)) return std::make_unique<NyuRecording>(path);
     std::vector<std::string> files;
     for (const std::string& name : FileSystem::listFiles(path, ".png")) files.push_back(FileSystem::join(path, name));
     if (files.empty()) throw Error(path + ": neither a HandView recording (recording.json) nor a folder of depth PNGs");

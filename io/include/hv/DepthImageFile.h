@@ -16,6 +16,8 @@ class DepthImageFile {
   static DepthFrame read(const std::string& path, const std::optional<CameraIntrinsics>& intrinsics = std::nullopt);
   // NYU for 640x480, ICVL for 320x240, else the generic camera centred on the image.
   static CameraIntrinsics cameraForSize(int width, int height);
+  // NYU's packing: an 8-bit RGB PNG with depth (mm) = (G << 8) | B; R is ignored.
+  static DepthFrame readPackedRgb(const std::string& path, const CameraIntrinsics& intrinsics);
   // Writes depth rounded to whole millimetres as a 16-bit PNG, atomically (temporary file + rename).
   static void write(const std::string& path, const DepthFrame& frame);
 };

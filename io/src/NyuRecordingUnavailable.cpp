@@ -1,0 +1,22 @@
+// hv_io built without libmatio: NYU folders are recognised but cannot be read.
+#include "hv/Error.h"
+#include "hv/FileSystem.h"
+#include "hv/NyuRecording.h"
+
+namespace hv {
+
+const std::vector<int>& NyuRecording::evaluatedJoints() {
+  static const std::vector<int> joints = {0, 3, 6, 9, 12, 15, 18, 21, 24, 25, 27, 30, 31, 32};
+  return joints;
+}
+bool NyuRecording::looksLikeNyu(const std::string& folder) {
+  return FileSystem::isFile(FileSystem::join(folder, "joint_data.mat"));
+}
+NyuRecording::NyuRecording(const std::string& folder) {
+  throw Error(folder + ": this build of HandView reads no NYU labels (built without libmatio)");
+}
+DepthFrame NyuRecording::frame(int) const { throw Error(name_ + ": unavailable"); }
+CameraIntrinsics NyuRecording::intrinsics() const { return CameraIntrinsics::preset(Dataset::Nyu); }
+std::string NyuRecording::jointLayout() const { return "nyu14"; }
+
+}  // namespace hv

@@ -1,0 +1,144 @@
+// NYU and ICVL folders as recordings: small fixtures written in their formats, and their failures.
+#include "../core/TestData.h"
+
+#include "hv/DepthImageFile.h"
+#include "hv/Error.h"
+#include "hv/FileSystem.h"
+#include "hv/IcvlRecording.h"
+#include "hv/NyuRecording.h"
+#include "hv/RecordingSource.h"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <matio.h>
+#include <opencv2/imgcodecs.hpp>
+
+namespace hv {
+namespace {
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// joint_xyz(kinect, frame, joint, c) = 1000 k + 100 c + joint + frame / 10, in MATLAB's column-major layout.
+void writeJointData(const std::string& path, size_t kinects, size_t frames) {
+  std::vector<double> data(kinects * frames * 36 * 3);
+  for (size_t k = 0; k < kinects; ++k)
+    for (size_t n = 0; n < frames; ++n)
+      for (size_t j = 0; j < 36; ++j)
+        for (size_t c = 0; c < 3; ++c) data[k + kinects * (n + frames * (j + 36 * c))] = 1000.0 * k + 100.0 * c + j + n / 10.0;
+  mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
+  ASSERT_NE(mat, nullptr);
+  size_t dims[4] = {kinects, frames, 36, 3};
+  matvar_t* var = Mat_VarCreate("joint_xyz", MAT_C_DOUBLE, MAT_T_DOUBLE, 4, dims, data.data(), 0);
+  Mat_VarWrite(mat, var, MAT_COMPRESSION_NONE);
+  Mat_VarFree(var);
+  Mat_Close(mat);
+}
+
+void writeNyuDepth(const std::string& path, int depthMm) {
+  cv::Mat image(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
+  image(cv::Rect(300, 200, 40, 40)).setTo(cv::Scalar(depthMm & 0xff, depthMm >> 8, 77));  // B, G, R
+  ASSERT_TRUE(cv::imwrite(path, image));
+}
+
+TEST(NyuRecording, ReadsPackedDepthAndTheFourteenJoints) {
+  test::TempDir dir("hv_nyu");
+  for (int i = 0; i < 3; ++i) writeNyuDepth(dir.file("depth_1_000000" + std::to_string(i + 1) + ".png"), 700 + i);
+  writeJointData(dir.file("joint_data.mat"), 2, 3);
+  const auto recording = openRecording(dir.path());
+  ASSERT_EQ(recording->frameCount(), 3);
+  EXPECT_EQ(recording->jointLayout(), "nyu14");
+  const DepthFrame f = recording->frame(2);
+  EXPECT_FLOAT_EQ(f.at(310, 210), 702.0f);  // (G << 8) | B, R ignored
+  EXPECT_FLOAT_EQ(f.at(10, 10), 0.0f);
+  ASSERT_TRUE(f.groundTruthXyzMm);
+  ASSERT_EQ(f.groundTruthXyzMm->rows(), 14);
+  // Joint 13 of ours is NYU's 32, Kinect 1, frame 2; y negated.
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(13, 0), 32 + 0.2);
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(13, 1), -(100 + 32 + 0.2));
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(13, 2), 200 + 32 + 0.2);
+}
+
+TEST(NyuRecording, NamesTheFileWhenLabelsOrImagesAreWrong) {
+  test::TempDir dir("hv_nyu_bad");
+  for (int i = 0; i < 3; ++i) writeNyuDepth(dir.file("depth_1_000000" + std::to_string(i + 1) + ".png"), 700);
+  writeJointData(dir.file("joint_data.mat"), 1, 2);  // one frame short
+  std::string e = errorOf([&] { openRecording(dir.path()); });
+  EXPECT_NE(e.find("joint_data.mat"), std::string::npos) << e;
+  EXPECT_NE(e.find("2 frames"), std::string::npos) << e;
+
+  writeJointData(dir.file("joint_data.mat"), 1, 3);
+  DepthFrame sixteen;
+  sixteen.intrinsics = CameraIntrinsics::preset(Dataset::Nyu);
+  sixteen.depthMm.assign(640 * 480, 500);
+  DepthImageFile::write(dir.file("depth_1_0000002.png"), sixteen);  // 16-bit where RGB is expected
+  const auto recording = openRecording(dir.path());
+  e = errorOf([&] { recording->frame(1); });
+  EXPECT_NE(e.find("depth_1_0000002.png"), std::string::npos) << e;
+  EXPECT_NE(e.find("RGB"), std::string::npos) << e;
+
+  std::ofstream(dir.file("joint_data.mat"), std::ios::trunc) << "not a mat file";
+  e = errorOf([&] { openRecording(dir.path()); });
+  EXPECT_NE(e.find("joint_data.mat"), std::string::npos) << e;
+}
+
+void writeIcvlFixture(const test::TempDir& dir, const std::string& badLine = "") {
+  FileSystem::makeDirectories(dir.file("Testing/Depth/seq"));
+  std::ofstream labels(dir.file("Testing/test_seq_1.txt"));
+  for (int i = 0; i < 2; ++i) {
+    DepthFrame f;
+    f.intrinsics = CameraIntrinsics::preset(Dataset::Icvl);
+    f.depthMm.assign(320 * 240, 0);
+    for (int v = 100; v < 140; ++v)
+      for (int u = 140; u < 180; ++u) f.depthMm[v * 320 + u] = 300.0f + i;
+    const std::string name = "seq/image_000" + std::to_string(i) + ".png";
+    DepthImageFile::write(dir.file("Testing/Depth/" + name), f);
+    labels << name;
+    for (int j = 0; j < 16; ++j) labels << " " << 160 + j << " " << 120 - j << " " << 300 + i;
+    labels << "\n";
+  }
+  if (!badLine.empty()) labels << badLine << "\n";
+}
+
+TEST(IcvlRecording, BackProjectsTheUvdLabels) {
+  test::TempDir dir("hv_icvl");
+  writeIcvlFixture(dir);
+  const auto recording = openRecording(dir.path());
+  ASSERT_EQ(recording->frameCount(), 2);
+  EXPECT_EQ(recording->jointLayout(), "icvl16");
+  const DepthFrame f = recording->frame(1);
+  EXPECT_FLOAT_EQ(f.at(150, 110), 301.0f);
+  const CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Icvl);
+  const Eigen::Vector3d expected = K.uvdToXyz({165, 115, 301});
+  EXPECT_NEAR(((*f.groundTruthXyzMm).row(5).transpose() - expected).norm(), 0, 1e-9);
+  EXPECT_EQ(openRecording(dir.file("Testing/test_seq_1.txt"))->frameCount(), 2);  // the label file itself
+}
+
+TEST(IcvlRecording, NamesTheFileAndLineOfABadLabel) {
+  test::TempDir a("hv_icvl_short"), b("hv_icvl_nan");
+  writeIcvlFixture(a, "seq/x.png 1 2 3");
+  std::string e = errorOf([&] { openRecording(a.path()); });
+  EXPECT_NE(e.find("test_seq_1.txt: line 3"), std::string::npos) << e;
+  std::string nanLine = "seq/x.png";
+  for (int j = 0; j < 48; ++j) nanLine += j == 7 ? " nan" : " 1";
+  writeIcvlFixture(b, nanLine);
+  e = errorOf([&] { openRecording(b.path()); });
+  EXPECT_NE(e.find("line 3"), std::string::npos) << e;
+  EXPECT_NE(e.find("nan"), std::string::npos) << e;
+  // A listed image that does not exist fails when its frame is read, naming it.
+  test::TempDir c("hv_icvl_missing");
+  writeIcvlFixture(c);
+  FileSystem::remove(c.file("Testing/Depth/seq/image_0001.png"));
+  const auto recording = openRecording(c.path());
+  e = errorOf([&] { recording->frame(1); });
+  EXPECT_NE(e.find("image_0001.png"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace hv
