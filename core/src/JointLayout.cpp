@@ -102,6 +102,11 @@ Eigen::Vector3d JointLayout::centreFromJoints(const Eigen::MatrixX3d& jointsMm) 
   return sum / static_cast<double>(centreJoints.size());
 }
 
+const std::vector<int>& JointLayout::nyu36ToNyu14() {
+  static const std::vector<int> joints = {0, 3, 6, 9, 12, 15, 18, 21, 24, 25, 27, 30, 31, 32};
+  return joints;
+}
+
 const JointLayout& JointLayout::nyu14() {
   static const JointLayout l = makeNyu14();
   return l;

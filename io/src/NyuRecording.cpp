@@ -40,7 +40,7 @@ std::vector<Eigen::MatrixX3d> readJoints(const std::string& path, size_t frames)
                                            : static_cast<double>(static_cast<const float*>(var->data)[i]);
   };
   std::vector<Eigen::MatrixX3d> out;
-  const std::vector<int>& keep = NyuRecording::evaluatedJoints();
+  const std::vector<int>& keep = JointLayout::nyu36ToNyu14();
   for (size_t n = 0; n < frames; ++n) {
     Eigen::MatrixX3d m(static_cast<Eigen::Index>(keep.size()), 3);
     for (size_t k = 0; k < keep.size(); ++k) {
@@ -56,11 +56,6 @@ std::vector<Eigen::MatrixX3d> readJoints(const std::string& path, size_t frames)
 }
 
 }  // namespace
-
-const std::vector<int>& NyuRecording::evaluatedJoints() {
-  static const std::vector<int> joints = {0, 3, 6, 9, 12, 15, 18, 21, 24, 25, 27, 30, 31, 32};
-  return joints;
-}
 
 bool NyuRecording::looksLikeNyu(const std::string& folder) {
   return FileSystem::isFile(FileSystem::join(folder, "joint_data.mat")) && !depthFiles(folder).empty();

@@ -1,14 +1,11 @@
 // hv_io built without libmatio: NYU folders are recognised but cannot be read.
 #include "hv/Error.h"
 #include "hv/FileSystem.h"
+#include "hv/JointLayout.h"
 #include "hv/NyuRecording.h"
 
 namespace hv {
 
-const std::vector<int>& NyuRecording::evaluatedJoints() {
-  static const std::vector<int> joints = {0, 3, 6, 9, 12, 15, 18, 21, 24, 25, 27, 30, 31, 32};
-  return joints;
-}
 bool NyuRecording::looksLikeNyu(const std::string& folder) {
   return FileSystem::isFile(FileSystem::join(folder, "joint_data.mat"));
 }

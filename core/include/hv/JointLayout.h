@@ -28,6 +28,8 @@ struct JointLayout {
   static const JointLayout& handView21();  // our synthetic data: wrist, then thumb..little from base to tip
   static const JointLayout& byName(const std::string& name);
 
+  // Which of the 36 joints in NYU's joint_data.mat the 14 evaluated ones are, in nyu14() order.
+  static const std::vector<int>& nyu36ToNyu14();
   // Maps a Hands2019 file row (21 joints) to HandView-21 order: handView[i] = file[hands2019ToHandView21()[i]].
   static const std::array<int, 21>& hands2019ToHandView21();
 };

@@ -23,9 +23,6 @@ class NyuRecording : public RecordingSource {
   CameraIntrinsics intrinsics() const override;
   std::string jointLayout() const override;
 
-  // The 14 evaluated joints of NYU's 36 (method.md §1.1).
-  static const std::vector<int>& evaluatedJoints();
-
  private:
   std::string name_;
   std::vector<std::string> files_;
