@@ -124,15 +124,34 @@ std::vector<SyntheticHand::Capsule> SyntheticHand::capsules(const HandPose& pose
   return c;
 }
 
+namespace {
+thread_local bool serialRows = false;
+}
+SyntheticHand::SerialScope::SerialScope() { serialRows = true; }
+SyntheticHand::SerialScope::~SerialScope() { serialRows = false; }
+
 DepthFrame SyntheticHand::render(const HandPose& pose, const CameraIntrinsics& K, const SensorModel& sensor,
                                  std::uint64_t noiseSeed, double tablePlaneY, double wallZ) const {
   const Eigen::MatrixX3d j = joints(pose);
   const std::vector<Capsule> parts = capsules(pose, j);
-  auto sdf = [&](const Eigen::Vector3d& p) {
+  const double blend = 6.0 * scale();
+  // The distance to the capsules a ray can come near: `near` lists them (indices into parts). Capsules
+  // whose bounding sphere (grown by the blend radius) the ray misses cannot change the surface it hits.
+  auto sdf = [&](const Eigen::Vector3d& p, const int* near, int count) {
     double d = 1e9;
-    for (const Capsule& c : parts) d = smoothMin(d, capsuleDistance(p, c.a, c.b, c.radius), 6.0 * scale());
+    for (int k = 0; k < count; ++k) {
+      const Capsule& c = parts[static_cast<size_t>(near[k])];
+      d = smoothMin(d, capsuleDistance(p, c.a, c.b, c.radius), blend);
+    }
     return d;
   };
+  struct Bound {
+    Eigen::Vector3d centre;
+    double radius;
+  };
+  std::vector<Bound> bounds;
+  for (const Capsule& c : parts) bounds.push_back({(c.a + c.b) / 2, (c.a - c.b).norm() / 2 + c.radius + blend + 1});
+  constexpr int kMaxParts = 64;
   DepthFrame frame;
   frame.intrinsics = K;
   frame.depthMm.assign(static_cast<size_t>(K.width) * K.height, 0.0f);
@@ -141,11 +160,10 @@ DepthFrame SyntheticHand::render(const HandPose& pose, const CameraIntrinsics& K
   frame.name = "synthetic hand";
 
   // Only rays through the projected bounds of the hand can hit it.
-  double zNear = 1e9, zFar = 0;
+  double zFar = 0;
   int u0 = K.width, u1 = -1, v0 = K.height, v1 = -1;
   for (const Capsule& c : parts) {
     for (const Eigen::Vector3d& p : {c.a, c.b}) {
-      zNear = std::min(zNear, p.z() - c.radius);
       zFar = std::max(zFar, p.z() + c.radius);
       if (p.z() <= 1) continue;
       const double pad = c.radius * K.fx / p.z() + 2;
@@ -157,7 +175,7 @@ DepthFrame SyntheticHand::render(const HandPose& pose, const CameraIntrinsics& K
   u0 = std::max(0, u0), v0 = std::max(0, v0), u1 = std::min(K.width - 1, u1), v1 = std::min(K.height - 1, v1);
   const double cosGrazing = std::cos(sensor.grazingLimitDeg * kDeg);
 
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, 4) if (!serialRows)
   for (int v = 0; v < K.height; ++v) {
     std::mt19937_64 rng(noiseSeed * 1000003u + static_cast<std::uint64_t>(v));  // per row: same result on any thread count
     std::normal_distribution<double> gauss(0, 1);
@@ -166,11 +184,23 @@ DepthFrame SyntheticHand::render(const HandPose& pose, const CameraIntrinsics& K
       double depth = 0;
       bool hand = false;
       Eigen::Vector3d hit = Eigen::Vector3d::Zero();
+      int near[kMaxParts];
+      int nearCount = 0;
+      double tStart = 1e9, tEnd = 0;
       if (u >= u0 && u <= u1 && v >= v0 && v <= v1 && zFar > 10) {
-        double t = std::max(10.0, zNear - 30) / ray.z();
-        const double tEnd = (zFar + 30) / ray.z();
+        for (size_t k = 0; k < bounds.size() && nearCount < kMaxParts; ++k) {
+          const double along = bounds[k].centre.dot(ray);
+          const double off2 = bounds[k].centre.squaredNorm() - along * along;
+          if (along <= 0 || off2 > bounds[k].radius * bounds[k].radius) continue;
+          near[nearCount++] = static_cast<int>(k);
+          tStart = std::min(tStart, along - bounds[k].radius);
+          tEnd = std::max(tEnd, along + bounds[k].radius);
+        }
+      }
+      if (nearCount > 0) {
+        double t = std::max(10.0, tStart);
         for (int step = 0; step < 96 && t < tEnd; ++step) {
-          const double d = sdf(t * ray);
+          const double d = sdf(t * ray, near, nearCount);
           if (d < 0.05) {
             hand = true;
             break;
@@ -191,9 +221,10 @@ DepthFrame SyntheticHand::render(const HandPose& pose, const CameraIntrinsics& K
       if (sensor.enabled) {
         if (hand) {
           const double h = 0.5;
-          const Eigen::Vector3d n = Eigen::Vector3d(sdf(hit + Eigen::Vector3d(h, 0, 0)) - sdf(hit - Eigen::Vector3d(h, 0, 0)),
-                                                    sdf(hit + Eigen::Vector3d(0, h, 0)) - sdf(hit - Eigen::Vector3d(0, h, 0)),
-                                                    sdf(hit + Eigen::Vector3d(0, 0, h)) - sdf(hit - Eigen::Vector3d(0, 0, h)))
+          auto f = [&](const Eigen::Vector3d& p) { return sdf(p, near, nearCount); };
+          const Eigen::Vector3d n = Eigen::Vector3d(f(hit + Eigen::Vector3d(h, 0, 0)) - f(hit - Eigen::Vector3d(h, 0, 0)),
+                                                    f(hit + Eigen::Vector3d(0, h, 0)) - f(hit - Eigen::Vector3d(0, h, 0)),
+                                                    f(hit + Eigen::Vector3d(0, 0, h)) - f(hit - Eigen::Vector3d(0, 0, h)))
                                         .normalized();
           if (std::abs(n.dot(ray)) < cosGrazing) continue;  // grazing angle and silhouette: no return
         }

@@ -6,7 +6,12 @@
 #include "hv/JointLayout.h"
 #include "hv/SyntheticRecording.h"
 
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 namespace hv {
 namespace {
@@ -49,9 +54,28 @@ TrainingSet TrainingSet::fromSynthetic(const SyntheticRecording& recording, cons
   }
   const std::string layout = JointLayout::handView21().name;
   std::vector<std::optional<TrainingSample>> made(static_cast<size_t>(count));
-  // One frame per thread: the renderer's own row loop then runs serially inside each.
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int i = 0; i < count; ++i) made[static_cast<size_t>(i)] = sampleOf(recording.frame(first + i), layout, cubeMm);
+  // One frame per thread on plain threads, each tracing its rows serially: OpenMP here ran at a third of
+  // the cores on the GPU machine, whose PyTorch brings its own OpenMP runtime.
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failureLock;
+  auto work = [&] {
+    SyntheticHand::SerialScope serial;
+    for (int i = next++; i < count; i = next++) {
+      try {
+        made[static_cast<size_t>(i)] = sampleOf(recording.frame(first + i), layout, cubeMm);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failureLock);
+        failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const unsigned workers = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), static_cast<unsigned>(count)));
+  for (unsigned t = 1; t < workers; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
   TrainingSet set(layout, cubeMm);
   for (std::optional<TrainingSample>& s : made) {
     if (s) {

@@ -43,7 +43,16 @@ class SyntheticHand {
   // Segment length (mm) of bone `bone` of JointLayout::handView21().bones, for this hand.
   double boneLengthMm(int bone) const;
 
-  // Depth image (mm) of the hand, its forearm and optional clutter; ground truth joints attached.
+  // Depth image (mm) of the hand, its forearm and optional clutter; ground truth joints attached. Its rows
+  // are traced on every core, unless the calling thread holds a SerialScope (callers that already keep
+  // every core busy with one frame each).
+  class SerialScope {
+   public:
+    SerialScope();
+    ~SerialScope();
+    SerialScope(const SerialScope&) = delete;
+    SerialScope& operator=(const SerialScope&) = delete;
+  };
   DepthFrame render(const HandPose& pose, const CameraIntrinsics& camera, const SensorModel& sensor,
                     std::uint64_t noiseSeed, double tablePlaneY = 0, double wallZ = 0) const;
 
