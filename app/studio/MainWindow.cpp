@@ -2,6 +2,9 @@
 #include "MainWindow.h"
 
 #include "AnalysisController.h"
+#include "MetricsWidget.h"
+#include "RecordingSweep.h"
+#include "TimelineWidget.h"
 #include "Reactions.h"
 #include "SelectionPanel.h"
 #include "StudioDocument.h"
@@ -16,6 +19,12 @@
 #include "hv/VtkViewWidget.h"
 
 #include <QAction>
+#include <QCheckBox>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTimer>
+#include <QToolButton>
 #include <QProgressDialog>
 #include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
@@ -49,7 +58,8 @@ MainWindow::MainWindow(QWidget* parent)
       truthSkeleton_(std::make_unique<SkeletonLayer>(2, 0.55)),
       fusedSkeleton_(std::make_unique<SkeletonLayer>(4, 1.0)),
       pickedSkeleton_(std::make_unique<SkeletonLayer>(3, 0.8)),
-      analysis_(new AnalysisController(this)) {
+      analysis_(new AnalysisController(this)),
+      sweep_(new RecordingSweep(this)) {
   setWindowTitle(tr("HandView Studio"));
   setAcceptDrops(false);
 
@@ -86,6 +96,7 @@ MainWindow::MainWindow(QWidget* parent)
 
   createMenus();
   createDocks();
+  createTimeline();
   deviceLabel_ = new QLabel(cudaUsable() ? tr("Device: CUDA") : tr("Device: CPU"), this);
   statusBar()->addPermanentWidget(deviceLabel_);
   statusBar()->showMessage(tr("Ready"));
@@ -106,11 +117,126 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(analysis_, &AnalysisController::modelChanged, this, [this] {
     selection_->setModel(analysis_->modelDescription());
+    sweep_->clear();
+    updateMetrics();
     if (document_->isOpen()) showDocument();
   });
   connect(selection_, &SelectionPanel::optionsChanged, this, &MainWindow::showAnalysis);
+  connect(selection_, &SelectionPanel::optionsChanged, this, &MainWindow::updateMetrics);
   connect(gallery_, &ViewGallery::viewClicked, this, &MainWindow::showAnalysis);
   analysis_->loadDefaultModel();
+}
+
+void MainWindow::createTimeline() {
+  auto* dock = new QDockWidget(tr("Timeline"), this);
+  dock->setObjectName("timelineDock");
+  auto* panel = new QWidget(dock);
+  auto* row = new QHBoxLayout(panel);
+  row->setContentsMargins(6, 2, 6, 2);
+  auto* play = new QToolButton(panel);
+  play->setObjectName("play");
+  play->setText(tr("Play"));
+  play->setCheckable(true);
+  play->setShortcut(QKeySequence(Qt::Key_Space));
+  auto* loop = new QCheckBox(tr("Loop"), panel);
+  loop->setChecked(true);
+  frameSpin_ = new QSpinBox(panel);
+  frameSpin_->setObjectName("frameSpin");
+  frameSpin_->setPrefix(tr("frame "));
+  frameSpin_->setRange(1, 1);
+  timeline_ = new TimelineWidget(panel);
+  auto* analyse = new QPushButton(tr("Analyse All"), panel);
+  analyse->setObjectName("analyseAll");
+  auto* worst = new QPushButton(tr("Next Worst"), panel);
+  worst->setObjectName("nextWorst");
+  worst->setShortcut(QKeySequence(tr("Ctrl+W")));
+  sweepLabel_ = new QLabel(panel);
+  row->addWidget(play);
+  row->addWidget(loop);
+  row->addWidget(frameSpin_);
+  row->addWidget(timeline_, 1);
+  row->addWidget(worst);
+  row->addWidget(analyse);
+  row->addWidget(sweepLabel_);
+  dock->setWidget(panel);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  QMenu* viewMenu = menuBar()->findChild<QMenu*>("viewMenu");
+  viewMenu->addAction(dock->toggleViewAction());
+
+  auto* metricsDock = new QDockWidget(tr("Metrics"), this);
+  metricsDock->setObjectName("metricsDock");
+  metrics_ = new MetricsWidget(metricsDock);
+  metricsDock->setWidget(metrics_);
+  addDockWidget(Qt::RightDockWidgetArea, metricsDock);
+  viewMenu->addAction(metricsDock->toggleViewAction());
+
+  playTimer_ = new QTimer(this);
+  playTimer_->setInterval(100);  // 10 frames/s; a frame waits for its analysis before the next
+  connect(play, &QToolButton::toggled, this, [this, play](bool on) {
+    play->setText(on ? tr("Pause") : tr("Play"));
+    on ? playTimer_->start() : playTimer_->stop();
+  });
+  connect(playTimer_, &QTimer::timeout, this, [this, loop, play] {
+    if (!document_->isOpen() || analysis_->busy()) return;
+    int next = document_->frameIndex() + 1;
+    if (next >= document_->frameCount()) {
+      if (!loop->isChecked()) {
+        play->setChecked(false);
+        return;
+      }
+      next = 0;
+    }
+    jumpToFrame(next);
+  });
+  connect(frameSpin_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int value) {
+    if (document_->isOpen() && value - 1 != document_->frameIndex()) jumpToFrame(value - 1);
+  });
+  connect(timeline_, &TimelineWidget::frameRequested, this, &MainWindow::jumpToFrame);
+  connect(worst, &QPushButton::clicked, this, [this] {
+    const int next = timeline_->nextWorst(document_->frameIndex());
+    if (next >= 0) jumpToFrame(next);
+    else statusBar()->showMessage(tr("Analyse All first: the worst frames need every frame's error."));
+  });
+  connect(analyse, &QPushButton::clicked, this, &MainWindow::analyseAllFrames);
+  connect(sweep_, &RecordingSweep::progress, this, [this](int done, int total) {
+    sweepLabel_->setText(tr("%1/%2").arg(done).arg(total));
+  });
+  connect(sweep_, &RecordingSweep::finished, this, [this] {
+    sweepLabel_->setText(tr("%1 analysed").arg(sweep_->done()));
+    updateMetrics();
+  });
+}
+
+void MainWindow::analyseAllFrames() {
+  if (!document_->isOpen()) return;
+  sweepLabel_->setText(tr("starting\u2026"));
+  sweep_->start(analysis_->pipeline(), document_->recording());
+}
+
+void MainWindow::jumpToFrame(int index) {
+  if (!document_->isOpen()) return;
+  try {
+    document_->showFrame(index);
+  } catch (const Error& e) {
+    reportError(QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::updateMetrics() {
+  const SelectionOptions options = selection_->options();
+  timeline_->setErrors(sweep_->frameErrors(options));
+  std::vector<double> frameMax;
+  const std::vector<double> joints = sweep_->jointErrors(options, &frameMax);
+  const JointLayout& layout = JointLayout::byName(analysis_->bundle()->info().jointLayout);
+  double mean = 0;
+  for (double e : joints) mean += e / std::max<size_t>(1, joints.size());
+  metrics_->setMetrics(layout, joints, frameMax,
+                       joints.empty() ? QString()
+                                      : tr("%1-%2 over %3 frames: mean %4 mm")
+                                            .arg(QString::fromStdString(selectorName(options.selector)).toUpper())
+                                            .arg(options.views)
+                                            .arg(frameMax.size())
+                                            .arg(mean, 0, 'f', 1));
 }
 
 bool MainWindow::openModel(const QString& directory) {
@@ -312,6 +438,17 @@ void MainWindow::showDocument() {
     sceneView_->renderer()->ResetCameraClippingRange();
   }
   centre_->setCurrentWidget(sceneView_);
+  if (timelinePath_ != document_->path()) {  // another recording: a fresh timeline
+    timelinePath_ = document_->path();
+    sweep_->clear();
+    timeline_->setFrameCount(document_->frameCount());
+    frameSpin_->setRange(1, std::max(1, document_->frameCount()));
+    updateMetrics();
+  }
+  timeline_->setCurrent(document_->frameIndex());
+  frameSpin_->blockSignals(true);
+  frameSpin_->setValue(document_->frameIndex() + 1);
+  frameSpin_->blockSignals(false);
   setWindowTitle(tr("%1 \u2014 HandView Studio").arg(QString::fromStdString(frame.name)));
   frameInfo_->setText(tr("<b>%1</b><br>frame %8 of %9 (PgUp/PgDn)<br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>"
                           "%6 points<br>%7")

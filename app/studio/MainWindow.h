@@ -6,6 +6,8 @@
 #include <memory>
 
 class QLabel;
+class QSpinBox;
+class QTimer;
 class QStackedWidget;
 class vtkActor;
 class vtkOutlineSource;
@@ -20,7 +22,10 @@ class VtkViewWidget;
 namespace hv::studio {
 
 class AnalysisController;
+class MetricsWidget;
+class RecordingSweep;
 class SelectionPanel;
+class TimelineWidget;
 class StudioDocument;
 class ViewGallery;
 
@@ -50,6 +55,11 @@ class MainWindow : public QMainWindow {
   AnalysisController* analysis() const { return analysis_; }
   SelectionPanel* selectionPanel() const { return selection_; }
   ViewGallery* gallery() const { return gallery_; }
+  RecordingSweep* sweep() const { return sweep_; }
+  TimelineWidget* timeline() const { return timeline_; }
+  // Timeline > Analyse All: every frame in the background, for the error strip and the metrics.
+  void analyseAllFrames();
+  void jumpToFrame(int index);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -59,6 +69,8 @@ class MainWindow : public QMainWindow {
   void createDocks();
   void showDocument();
   void showAnalysis();
+  void createTimeline();
+  void updateMetrics();
 
   StudioDocument* document_;
   QStackedWidget* centre_;
@@ -71,6 +83,13 @@ class MainWindow : public QMainWindow {
   AnalysisController* analysis_;
   SelectionPanel* selection_ = nullptr;
   ViewGallery* gallery_ = nullptr;
+  RecordingSweep* sweep_;
+  TimelineWidget* timeline_ = nullptr;
+  MetricsWidget* metrics_ = nullptr;
+  QSpinBox* frameSpin_ = nullptr;
+  QLabel* sweepLabel_ = nullptr;
+  QTimer* playTimer_ = nullptr;
+  QString timelinePath_;  // the recording the timeline was built for
   vtkActor* cubeActor_ = nullptr;
   vtkOutlineSource* cubeOutline_ = nullptr;
   bool batch_ = false;

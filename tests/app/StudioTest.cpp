@@ -2,6 +2,8 @@
 #include "../core/TestData.h"
 #include "AnalysisController.h"
 #include "MainWindow.h"
+#include "RecordingSweep.h"
+#include "TimelineWidget.h"
 #include "ViewGallery.h"
 #include "StudioDocument.h"
 #include "hv/DepthImageFile.h"
@@ -12,6 +14,8 @@
 #include <QApplication>
 #include <QAction>
 #include <QComboBox>
+#include <QPushButton>
+#include <cmath>
 #include <QLabel>
 #include <QSpinBox>
 #include <QMenuBar>
@@ -173,6 +177,49 @@ class StudioTest : public QObject {
     QCOMPARE(b.frames.size(), size_t(1));
     QCOMPARE(a.frames[0].views, b.frames[0].views);
     QVERIFY((a.frames[0].xyzMm - b.frames[0].xyzMm).cwiseAbs().maxCoeff() < 1e-6);
+  }
+
+  // Analyse All fills the timeline's error strip and the metrics; Next Worst goes to the largest error;
+  // the strip follows a change of N without analysing again.
+  void timelineShowsEveryFramesErrorAndFindsTheWorst() {
+    const QString model = dir_.filePath("tiny-model");
+    hv::ModelBundleInfo info;
+    info.name = "tiny";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18-tiny";
+    hv::ModelBundle::createRandom(info, 4)->save(model.toStdString());
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openModel(model));
+    QVERIFY(window.openRecording("synth:1000003:12"));  // the procedural hand, generated on demand
+    auto* selector = window.findChild<QComboBox*>("selector");
+    selector->setCurrentIndex(selector->findData("teacher"));
+    window.findChild<QSpinBox*>("views")->setValue(3);
+    window.findChild<QPushButton*>("analyseAll")->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!window.sweep()->running() && window.sweep()->done() == 12, 120000);
+    hv::SelectionOptions three;
+    three.selector = hv::Selector::Teacher;
+    three.views = 3;
+    const std::vector<double> errors = window.sweep()->frameErrors(three);
+    QCOMPARE(errors.size(), size_t(12));
+    for (double e : errors) QVERIFY(std::isfinite(e) && e > 0);
+    const int worst = int(std::max_element(errors.begin(), errors.end()) - errors.begin());
+    window.jumpToFrame(worst == 0 ? 1 : 0);
+    window.findChild<QPushButton*>("nextWorst")->click();
+    QCOMPARE(window.document()->frameIndex(), worst);
+    std::vector<double> sorted = errors;
+    std::sort(sorted.rbegin(), sorted.rend());
+    window.findChild<QPushButton*>("nextWorst")->click();  // then the second worst
+    QCOMPARE(errors[size_t(window.document()->frameIndex())], sorted[1]);
+    QVERIFY2(distinctColours(window.timeline()->grab().toImage()) > 5, "the error strip is not coloured");
+    QVERIFY2(distinctColours(window.findChild<QWidget*>("metrics")->grab().toImage()) > 5, "no metrics drawn");
+    window.findChild<QSpinBox*>("views")->setValue(9);
+    three.views = 9;
+    QVERIFY(window.sweep()->frameErrors(three) != errors);
+    QVERIFY(!window.sweep()->running());
   }
 
   void screenshotModeWritesANonBlankPng() {
