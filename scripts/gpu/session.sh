@@ -9,6 +9,10 @@ exec > >(tee "$OUT/report.txt") 2>&1
 T0=$(date +%s)
 stamp() { echo "== $1 at $(( $(date +%s) - T0 )) s"; }
 left() { echo $(( ${CALL_S:-560} - ($(date +%s) - T0) - ${1:-0} )); }
+bounded() {  # bounded RESERVE COMMAND...: run it if more than RESERVE + 10 s are left, killed RESERVE s before the end
+  local t; t=$(left "$1"); shift
+  if [ "$t" -gt 10 ]; then timeout "$t" "$@"; else echo "skipped (no time left): $*"; fi
+}
 pack() {  # pack NAME DIR FILES...: a gzip'ed tar in 15 MiB parts under $OUT
   local name=$1 dir=$2; shift 2
   tar -C "$dir" -cf - "$@" | gzip -1 | split -b 15M -d - "$OUT/$name.tar.gz.part"
@@ -20,21 +24,21 @@ H=${HANDVIEW:-build/gpu/app/cli/handview}
 DEVICE=${DEVICE:-cuda}  # DEVICE=cpu BACKBONE=resnet18-tiny SKIP_BUILD=1 ...: a dry run of this script anywhere
 (sleep 30; HV_GOLDEN_DIR=$PWD/.carry/golden timeout 240 nice -n 19 ctest --test-dir build/gpu -E network_golden \
    --output-on-failure > ctest.log 2>&1; grep -E "tests passed|Failed|\(Failed\)|batched vs|CUDA vs|bf16" ctest.log | head -40) &
-timeout $(( ${TEACHER_S:-200} + 90 )) $H train --stage teacher --data synth --frames ${FRAMES:-6000} --seed 0 \
+timeout $(( ${TEACHER_S:-200} + 120 )) $H train --stage teacher --data synth --frames ${FRAMES:-6000} --seed 0 \
   --steps 100000 --max-time ${TEACHER_S:-200} --batch ${BATCH:-16} --decay-every 250 --eval-every 250 --eval-frames 256 \
   --checkpoint-every 100000 --backbone ${BACKBONE:-resnet18} --device $DEVICE --out runs/teacher --name handview-synth-r18 --json 2>&1 | grep -v "ETA"
 stamp "teacher trained"
 cp runs/teacher/training_log.csv "$OUT/teacher_log.csv"
 pack teacher runs/teacher model.json teacher.safetensors
 stamp "teacher packed"
-timeout $(( ${STUDENT_S:-45} + 60 )) $H train --stage student --model runs/teacher --data synth --frames ${FRAMES:-6000} \
+timeout $(( ${STUDENT_S:-45} + 90 )) $H train --stage student --model runs/teacher --data synth --frames ${FRAMES:-6000} \
   --seed 0 --steps 100000 --max-time ${STUDENT_S:-45} --batch 32 --decay-every 250 --eval-every 250 --eval-frames 256 \
   --checkpoint-every 100000 --device $DEVICE --out runs/bundle --name handview-synth-r18 --json 2>&1 | grep -v "ETA"
 stamp "student trained"
-pack student runs/bundle model.json student.safetensors
-timeout $(left 60) $H analyze synth:1000003:${TABLE_FRAMES:-2000} --model runs/bundle --device $DEVICE --table --json --quiet
+[ -f runs/bundle/student.safetensors ] && pack student runs/bundle model.json student.safetensors
+bounded 60 $H analyze synth:1000003:${TABLE_FRAMES:-2000} --model runs/bundle --device $DEVICE --table --json --quiet
 stamp "table"
-timeout $(left 20) $H bench --device $DEVICE --precision bf16 --batch 32 --seconds 0.3 --frames 32
+bounded 20 $H bench --device $DEVICE --precision bf16 --batch 32 --seconds 0.3 --frames 32
 stamp "bench"
 wait
 ls -la "$OUT"
