@@ -26,6 +26,26 @@ else()
   target_sources(hv_io PRIVATE src/NyuRecordingUnavailable.cpp)
 endif()
 
+# Point clouds with PCL (PCD/PLY export, outlier removal). PCL's config adds VTK's Qt 5 module and
+# Qt5 targets to its targets' interfaces: strip them (the libraries carry their own VTK dependencies).
+find_package(PCL 1.13 QUIET COMPONENTS common io filters search kdtree)
+if(PCL_FOUND)
+  foreach(_hv_pcl pcl_common pcl_io pcl_filters pcl_search pcl_kdtree)
+    if(TARGET ${_hv_pcl})
+      get_target_property(_hv_links ${_hv_pcl} INTERFACE_LINK_LIBRARIES)
+      if(_hv_links)
+        list(FILTER _hv_links EXCLUDE REGEX "^VTK::|Qt5")
+        set_target_properties(${_hv_pcl} PROPERTIES INTERFACE_LINK_LIBRARIES "${_hv_links}")
+      endif()
+    endif()
+  endforeach()
+  target_sources(hv_io PRIVATE src/CropOutlierFilter.cpp src/PointCloudFile.cpp)
+  target_link_libraries(hv_io PRIVATE pcl_common pcl_io pcl_filters pcl_search pcl_kdtree)
+  target_compile_definitions(hv_io PUBLIC HV_HAVE_PCL=1)
+else()
+  target_sources(hv_io PRIVATE src/PointCloudsUnavailable.cpp)
+endif()
+
 if(HV_WITH_OPENCV)
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
   # Debian's OpenCV targets carry no include directories: one interface target for us and the io tests.

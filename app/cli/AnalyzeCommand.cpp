@@ -89,6 +89,8 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
   command_->add_option("--random-seed", randomSeed_, "Seed of the random selector");
   command_->add_option("--locator", locator_, "gt (ground-truth centre, the official rule) or auto (default: gt when present)")
       ->check(CLI::IsMember({"default", "gt", "auto"}));
+  command_->add_option("--prefilter", prefilter_, "Flying-pixel removal on the crop: none, statistical or radius (PCL)")
+      ->check(CLI::IsMember({"none", "statistical", "radius"}));
   command_->add_option("--camera", camera_, "Camera preset for PNG folders")->check(CLI::IsMember(hv::datasetNames()));
   command_->add_option("--out", out_, "Per-frame results: .json, .csv or .txt (UVD)");
   command_->add_option("--format", format_, "json, csv or uvd (default: from the --out extension)")
@@ -108,6 +110,7 @@ int AnalyzeCommand::run() const {
   options.selection.randomSeed = randomSeed_;
   options.locator = hv::locatorModeFromName(locator_);
   options.fullAnalysis = full_ || table_;
+  options.prefilter.method = hv::CropOutlierFilterOptions::methodFromName(prefilter_);
   try {
     options.selection.validate();
   } catch (const hv::Error& e) {

@@ -1,10 +1,12 @@
 // handview: the command line (forms follow shared/design/cli.md; subcommands arrive with their issues).
+#include "hv/CropOutlierFilter.h"
 #include "hv/DepthImageFile.h"
 #include "hv/Evaluation.h"
 #include "hv/FileSystem.h"
 #include "hv/HandCrop.h"
 #include "hv/HandLocator.h"
 #include "hv/HandViewRecording.h"
+#include "hv/PointCloudFile.h"
 #include "hv/RecordingSource.h"
 #include "hv/SyntheticRecording.h"
 #include "hv/SyntheticRecordingSource.h"
@@ -171,14 +173,17 @@ int eval(const std::string& datasetName, const std::string& gtPath, const std::v
 
 // `handview render`: the 25 virtual views of a depth image, as the method renders them.
 int render(const std::string& path, int frameIndex, const std::string& outDir, const std::string& cameraName,
-           double cubeMm, bool json) {
+           double cubeMm, bool json, const std::string& prefilter, const std::string& cloudPath) {
   std::optional<hv::CameraIntrinsics> camera;
   if (!cameraName.empty()) camera = hv::CameraIntrinsics::preset(hv::datasetFromName(cameraName));
   const hv::DepthFrame frame = hv::openRecording(path, camera)->frame(frameIndex);
   hv::HandLocator::Options options;
   options.cubeMm = cubeMm;
   const Eigen::Vector3d centre = hv::HandLocator(options).find(frame);
-  const hv::HandCrop crop = hv::HandCrop::fromFrame(frame, centre, Eigen::Vector3d::Constant(cubeMm));
+  hv::HandCrop crop = hv::HandCrop::fromFrame(frame, centre, Eigen::Vector3d::Constant(cubeMm));
+  hv::CropOutlierFilterOptions filter;
+  filter.method = hv::CropOutlierFilterOptions::methodFromName(prefilter);
+  const int removed = hv::CropOutlierFilter::apply(crop, frame.intrinsics, filter);
   const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
   const hv::ViewGeometry geometry(crop, frame.intrinsics, rig);
   std::vector<hv::ViewRenderParams> params;
@@ -188,6 +193,7 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
   hv::ViewRenderer::renderCpu(crop.depthMm.data(), 1, params.data(), rig.size(), views.data());
 
   hv::FileSystem::makeDirectories(outDir);
+  if (!cloudPath.empty()) hv::PointCloudFile::write(cloudPath, hv::PointCloudFile::fromCrop(crop, frame.intrinsics));
   const float nearMm = static_cast<float>(centre.z() - cubeMm / 2), farMm = static_cast<float>(centre.z() + cubeMm / 2);
   for (int n = 0; n < rig.size(); ++n) {
     const std::int32_t* view = views.data() + static_cast<size_t>(n) * kSize * kSize;
@@ -205,6 +211,8 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
     out["hand_centre_uvd"] = hv::JsonValue(hv::JsonValue::Array{hv::JsonValue(centre.x()), hv::JsonValue(centre.y()),
                                                                 hv::JsonValue(centre.z())});
     out["views"] = hv::JsonValue(rig.size());
+    out["prefilter_removed_pixels"] = hv::JsonValue(removed);
+    if (!cloudPath.empty()) out["cloud"] = hv::JsonValue(cloudPath);
     out["out"] = hv::JsonValue(outDir);
     std::cout << out.dump(2) << "\n";
   } else {
@@ -273,6 +281,10 @@ int main(int argc, char** argv) {
   double renderCube = 250;
   bool renderJson = false;
   renderCommand->add_option("RECORDING", renderPath, "A recording folder, a folder of depth PNGs or one PNG")->required();
+  std::string renderPrefilter = "none", renderCloud;
+  renderCommand->add_option("--prefilter", renderPrefilter, "Flying-pixel removal before rendering: none, statistical, radius")
+      ->check(CLI::IsMember({"none", "statistical", "radius"}));
+  renderCommand->add_option("--cloud", renderCloud, "Also write the crop's point cloud (.pcd or .ply, original camera, mm)");
   renderCommand->add_option("--frame", renderFrame, "Frame index, from 0");
   renderCommand->add_option("--out", renderOut, "Folder for the images")->required();
   renderCommand->add_option("--camera", renderCamera, "Camera preset (default: from the image size)")
@@ -317,7 +329,9 @@ int main(int argc, char** argv) {
     if (merge.chosen()) return merge.run();
     if (bench.chosen()) return bench.run();
     if (train.chosen()) return train.run();
-    if (*renderCommand) return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson);
+    if (*renderCommand) {
+      return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson, renderPrefilter, renderCloud);
+    }
   } catch (const CLI::ParseError& e) {  // a combination of options only the command itself can judge
     std::cerr << "handview: " << e.what() << "\n";
     return 2;

@@ -55,6 +55,9 @@ FrameResults RecordingAnalyzer::header() const {
   r.options["views"] = JsonValue(options_.selection.views);
   r.options["fusion"] = JsonValue(fusionName(options_.selection.fusion));
   r.options["locator"] = JsonValue(locatorModeName(options_.locator));
+  if (options_.prefilter.method != CropOutlierFilterOptions::Method::None) {
+    r.options["prefilter"] = JsonValue(options_.prefilter.method == CropOutlierFilterOptions::Method::Statistical ? "statistical" : "radius");
+  }
   if (options_.selection.selector == Selector::Random) {
     r.options["random_seed"] = JsonValue(static_cast<std::int64_t>(options_.selection.randomSeed));
   }
@@ -81,7 +84,8 @@ FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
     previousCentre_ = centre;
     previousIndex_ = index;
     const auto cropStart = std::chrono::steady_clock::now();
-    const HandCrop crop = HandCrop::fromFrame(frame, centre, pipeline_.bundle().info().cubeMm);
+    HandCrop crop = HandCrop::fromFrame(frame, centre, pipeline_.bundle().info().cubeMm);
+    CropOutlierFilter::apply(crop, frame.intrinsics, options_.prefilter);
     timings_.cropMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cropStart).count();
     Estimate estimate;
     if (options_.fullAnalysis || analysisOut) {

@@ -2,6 +2,7 @@
 // `handview analyze` and the studio's result export, so that both give the same joints.
 #pragma once
 
+#include "hv/CropOutlierFilter.h"
 #include "hv/FrameAnalysis.h"
 #include "hv/FrameResultsFile.h"
 #include "hv/HandLocator.h"
@@ -22,6 +23,7 @@ struct RecordingAnalyzerOptions {
   SelectionOptions selection;
   LocatorMode locator = LocatorMode::Default;
   bool fullAnalysis = false;  // all 25 views, both nets' logits and per-view joints in every result
+  CropOutlierFilterOptions prefilter;  // flying-pixel removal on the crop before its views are rendered
 };
 
 class RecordingAnalyzer {
