@@ -4,7 +4,9 @@ add_library(hv_io STATIC
   src/DepthImageCamera.cpp
   src/FrameResultsFile.cpp
   src/HandViewRecording.cpp
+  src/Hands2019Recording.cpp
   src/IcvlRecording.cpp
+  src/MsraRecording.cpp
   src/PngSequenceRecording.cpp
   src/RecordingAnalyzer.cpp
   src/SyntheticRecordingSource.cpp

@@ -5,7 +5,9 @@
 #include "hv/Error.h"
 #include "hv/FileSystem.h"
 #include "hv/HandViewRecording.h"
+#include "hv/Hands2019Recording.h"
 #include "hv/IcvlRecording.h"
+#include "hv/MsraRecording.h"
 #include "hv/NyuRecording.h"
 #include "hv/SyntheticRecordingSource.h"
 
@@ -28,11 +30,13 @@ DepthFrame PngSequenceRecording::frame(int index) const {
 std::unique_ptr<RecordingSource> openRecording(const std::string& path, const std::optional<CameraIntrinsics>& camera) {
   if (SyntheticRecordingSource::isUri(path)) return SyntheticRecordingSource::fromUri(path);
   if (IcvlRecording::looksLikeIcvl(path)) return std::make_unique<IcvlRecording>(path);
+  if (Hands2019Recording::looksLikeHands2019(path)) return std::make_unique<Hands2019Recording>(path);
   if (FileSystem::isDirectory(path)) {
     if (FileSystem::isFile(FileSystem::join(path, HandViewRecording::kManifest))) {
       return std::make_unique<HandViewRecording>(path);
     }
     if (NyuRecording::looksLikeNyu(path)) return std::make_unique<NyuRecording>(path);
+    if (MsraRecording::looksLikeMsra(path)) return std::make_unique<MsraRecording>(path);
     std::vector<std::string> files;
     for (const std::string& name : FileSystem::listFiles(path, ".png")) files.push_back(FileSystem::join(path, name));
     if (files.empty()) throw Error(path + ": neither a HandView recording (recording.json) nor a folder of depth PNGs");

@@ -4,7 +4,9 @@
 #include "hv/DepthImageFile.h"
 #include "hv/Error.h"
 #include "hv/FileSystem.h"
+#include "hv/Hands2019Recording.h"
 #include "hv/IcvlRecording.h"
+#include "hv/MsraRecording.h"
 #include "hv/NyuRecording.h"
 #include "hv/RecordingSource.h"
 
@@ -138,6 +140,76 @@ TEST(IcvlRecording, NamesTheFileAndLineOfABadLabel) {
   const auto recording = openRecording(c.path());
   e = errorOf([&] { recording->frame(1); });
   EXPECT_NE(e.find("image_0001.png"), std::string::npos) << e;
+}
+
+TEST(Hands2019Recording, ReadsTheAnnotationInFileOrder) {
+  test::TempDir dir("hv_h2019");
+  FileSystem::makeDirectories(dir.file("training_images"));
+  std::ofstream labels(dir.file("training_joint_annotation.txt"));
+  for (int i = 0; i < 2; ++i) {
+    DepthFrame f;
+    f.intrinsics = CameraIntrinsics::preset(Dataset::Hands2019);
+    f.depthMm.assign(640 * 480, 0);
+    f.depthMm[240 * 640 + 320] = 400.0f + i;
+    const std::string name = "image_D0000000" + std::to_string(i + 1) + ".png";
+    DepthImageFile::write(dir.file("training_images/" + name), f);
+    labels << name;
+    for (int j = 0; j < 21; ++j) labels << " " << j << " " << -j << " " << 400 + i;
+    labels << "\n";
+  }
+  labels.close();
+  const auto recording = openRecording(dir.path());
+  ASSERT_EQ(recording->frameCount(), 2);
+  EXPECT_EQ(recording->jointLayout(), "hands2019");
+  const DepthFrame f = recording->frame(1);
+  EXPECT_FLOAT_EQ(f.at(320, 240), 401.0f);
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(7, 0), 7);
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(7, 1), -7);
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(7, 2), 401);
+  std::ofstream(dir.file("training_joint_annotation.txt"), std::ios::app) << "image_x.png 1 2 3\n";
+  const std::string e = errorOf([&] { openRecording(dir.path()); });
+  EXPECT_NE(e.find("training_joint_annotation.txt: line 3"), std::string::npos) << e;
+}
+
+void writeMsraBin(const std::string& path, float depth, bool truncate = false) {
+  std::ofstream out(path, std::ios::binary);
+  const std::int32_t header[6] = {320, 240, 100, 80, 140, 120};
+  out.write(reinterpret_cast<const char*>(header), sizeof header);
+  std::vector<float> box(40 * 40, depth);
+  out.write(reinterpret_cast<const char*>(box.data()), static_cast<std::streamsize>((truncate ? 100 : box.size()) * sizeof(float)));
+}
+
+TEST(MsraRecording, ReadsTheBoxAndTurnsTheJointsIntoOurFrame) {
+  test::TempDir dir("hv_msra");
+  writeMsraBin(dir.file("000000_depth.bin"), 350);
+  writeMsraBin(dir.file("000001_depth.bin"), 360);
+  {
+    std::ofstream labels(dir.file("joint.txt"));
+    labels << 2 << "\n";
+    for (int n = 0; n < 2; ++n) {
+      for (int j = 0; j < 21; ++j) labels << j << " " << 10 + j << " " << -(300 + n) << " ";
+      labels << "\n";
+    }
+  }
+  const auto recording = openRecording(dir.path());
+  ASSERT_EQ(recording->frameCount(), 2);
+  EXPECT_EQ(recording->jointLayout(), "handview21");
+  const DepthFrame f = recording->frame(1);
+  EXPECT_FLOAT_EQ(f.at(100, 80), 360.0f);
+  EXPECT_FLOAT_EQ(f.at(139, 119), 360.0f);
+  EXPECT_FLOAT_EQ(f.at(140, 80), 0.0f);
+  // HandView-21 joint 1 (thumb base) is MSRA's 17; y and z flip sign.
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(1, 0), 17);
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(1, 1), -27);
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(1, 2), 301);
+  EXPECT_DOUBLE_EQ((*f.groundTruthXyzMm)(5, 0), 1);  // index base = MSRA's 1
+
+  writeMsraBin(dir.file("000001_depth.bin"), 360, true);
+  std::string e = errorOf([&] { openRecording(dir.path())->frame(1); });
+  EXPECT_NE(e.find("000001_depth.bin: truncated"), std::string::npos) << e;
+  writeMsraBin(dir.file("000002_depth.bin"), 360);
+  e = errorOf([&] { openRecording(dir.path()); });
+  EXPECT_NE(e.find("joint.txt: lists 2 frames"), std::string::npos) << e;
 }
 
 }  // namespace

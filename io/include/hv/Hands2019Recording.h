@@ -1,0 +1,35 @@
+// Hands2019 Task 1 / BigHand: an annotation text (training_joint_annotation.txt: one line per frame,
+// "image_name x1 y1 z1 ... x21 y21 z21", camera frame, mm) and its 16-bit depth PNGs in a folder beside it
+// (training_images/ or images/). Joints stay in the file order (the hands2019 layout); the camera is the
+// challenge's (475.07, 475.07, 315.94, 245.29).
+#pragma once
+
+#include "hv/RecordingSource.h"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace hv {
+
+class Hands2019Recording : public RecordingSource {
+ public:
+  // `path`: the annotation file or the folder holding it; errors name the file and the line.
+  explicit Hands2019Recording(const std::string& path);
+  static bool looksLikeHands2019(const std::string& path);
+
+  std::string name() const override { return name_; }
+  int frameCount() const override { return static_cast<int>(frames_.size()); }
+  DepthFrame frame(int index) const override;
+  CameraIntrinsics intrinsics() const override;
+  std::string jointLayout() const override;
+
+ private:
+  struct Frame {
+    std::string image;
+    Eigen::MatrixX3d xyzMm;
+  };
+  std::string name_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace hv

@@ -1,0 +1,98 @@
+#include "hv/MsraRecording.h"
+
+#include "hv/Error.h"
+#include "hv/FileSystem.h"
+#include "hv/JointLayout.h"
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+
+namespace hv {
+namespace {
+std::vector<std::string> binFiles(const std::string& folder) {
+  std::vector<std::string> files;
+  for (const std::string& name : FileSystem::listFiles(folder, "_depth.bin")) files.push_back(FileSystem::join(folder, name));
+  return files;
+}
+}  // namespace
+
+const std::array<int, 21>& MsraRecording::msraToHandView21() {
+  static const std::array<int, 21> map = {0, 17, 18, 19, 20, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  return map;
+}
+
+bool MsraRecording::looksLikeMsra(const std::string& folder) {
+  return FileSystem::isFile(FileSystem::join(folder, "joint.txt")) && !binFiles(folder).empty();
+}
+
+MsraRecording::MsraRecording(const std::string& folder) : name_("MSRA " + FileSystem::fileName(folder)), files_(binFiles(folder)) {
+  const std::string labels = FileSystem::join(folder, "joint.txt");
+  std::ifstream in(labels);
+  if (!in) throw Error(labels + ": missing or unreadable");
+  long count = 0;
+  if (!(in >> count) || count < 0) throw Error(labels + ": the first value must be the frame count");
+  if (count != static_cast<long>(files_.size())) {
+    throw Error(labels + ": lists " + std::to_string(count) + " frames, the folder holds " + std::to_string(files_.size()) +
+                " depth files");
+  }
+  for (long n = 0; n < count; ++n) {
+    Eigen::MatrixX3d raw(21, 3);
+    for (int j = 0; j < 21; ++j) {
+      for (int c = 0; c < 3; ++c) {
+        if (!(in >> raw(j, c)) || !std::isfinite(raw(j, c))) {
+          throw Error(labels + ": frame " + std::to_string(n) + " needs 63 finite numbers");
+        }
+      }
+    }
+    Eigen::MatrixX3d xyz(21, 3);
+    for (int i = 0; i < 21; ++i) {
+      const int j = msraToHandView21()[static_cast<size_t>(i)];
+      xyz.row(i) << raw(j, 0), -raw(j, 1), -raw(j, 2);  // y up, z negative -> y down, z forward
+    }
+    joints_.push_back(xyz);
+  }
+}
+
+CameraIntrinsics MsraRecording::intrinsics() const { return CameraIntrinsics::preset(Dataset::Msra); }
+std::string MsraRecording::jointLayout() const { return JointLayout::handView21().name; }
+
+DepthFrame MsraRecording::frame(int index) const {
+  if (index < 0 || index >= frameCount()) {
+    throw Error(name_ + ": no frame " + std::to_string(index) + " (it has " + std::to_string(frameCount()) + ")");
+  }
+  const std::string& path = files_[static_cast<size_t>(index)];
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": missing or unreadable");
+  std::int32_t header[6];
+  if (!in.read(reinterpret_cast<char*>(header), sizeof header)) throw Error(path + ": shorter than its 24-byte header");
+  const CameraIntrinsics K = intrinsics();
+  const int width = header[0], height = header[1], left = header[2], top = header[3], right = header[4], bottom = header[5];
+  if (width != K.width || height != K.height) {
+    throw Error(path + ": says " + std::to_string(width) + "x" + std::to_string(height) + ", MSRA frames are 320x240");
+  }
+  if (left < 0 || top < 0 || right > width || bottom > height || left >= right || top >= bottom) {
+    throw Error(path + ": its hand box lies outside the image");
+  }
+  const size_t boxWidth = static_cast<size_t>(right - left), boxHeight = static_cast<size_t>(bottom - top);
+  std::vector<float> box(boxWidth * boxHeight);
+  if (!in.read(reinterpret_cast<char*>(box.data()), static_cast<std::streamsize>(box.size() * sizeof(float)))) {
+    throw Error(path + ": truncated (the hand box needs " + std::to_string(box.size() * 4) + " bytes of depth)");
+  }
+  DepthFrame f;
+  f.name = FileSystem::fileName(path);
+  f.intrinsics = K;
+  f.depthMm.assign(static_cast<size_t>(width) * height, 0.0f);
+  for (size_t v = 0; v < boxHeight; ++v) {
+    for (size_t u = 0; u < boxWidth; ++u) {
+      const float d = box[v * boxWidth + u];
+      if (!std::isfinite(d) || d < 0) throw Error(path + ": depth at box pixel (" + std::to_string(u) + ", " + std::to_string(v) + ") is invalid");
+      f.depthMm[(v + static_cast<size_t>(top)) * static_cast<size_t>(width) + u + static_cast<size_t>(left)] = d;
+    }
+  }
+  f.groundTruthXyzMm = joints_[static_cast<size_t>(index)];
+  f.layoutName = jointLayout();
+  return f;
+}
+
+}  // namespace hv
