@@ -6,6 +6,7 @@ add_library(hv_io STATIC
   src/HandViewRecording.cpp
   src/Hands2019Recording.cpp
   src/IcvlRecording.cpp
+  src/LabelledImageRecording.cpp
   src/MsraRecording.cpp
   src/PngSequenceRecording.cpp
   src/RecordingAnalyzer.cpp

@@ -68,6 +68,12 @@ std::string FileSystem::join(const std::string& folder, const std::string& name)
   return folder.back() == '/' ? folder + name : folder + "/" + name;
 }
 
+std::string FileSystem::parent(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
 std::string FileSystem::fileName(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);

@@ -24,6 +24,13 @@ cv::Mat readUnchanged(const std::string& path) {
   return image;
 }
 
+void checkSize(const std::string& path, const cv::Mat& image, const CameraIntrinsics& intrinsics) {
+  if (image.cols != intrinsics.width || image.rows != intrinsics.height) {
+    throw Error(path + ": is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + ", the camera expects " +
+                std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
+  }
+}
+
 }  // namespace
 
 DepthFrame DepthImageFile::read(const std::string& path, const std::optional<CameraIntrinsics>& camera) {
@@ -33,10 +40,7 @@ DepthFrame DepthImageFile::read(const std::string& path, const std::optional<Cam
     throw Error(path + ": has " + std::to_string(image.channels()) + " channels, a depth image has one");
   }
   if (image.depth() != CV_16U) throw Error(path + ": is not a 16-bit image (depth must be 16-bit millimetres)");
-  if (image.cols != intrinsics.width || image.rows != intrinsics.height) {
-    throw Error(path + ": is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + ", the camera expects " +
-                std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
-  }
+  checkSize(path, image, intrinsics);
   DepthFrame frame;
   frame.name = FileSystem::fileName(path);
   frame.intrinsics = intrinsics;
@@ -53,10 +57,7 @@ DepthFrame DepthImageFile::readPackedRgb(const std::string& path, const CameraIn
   if (image.channels() != 3 || image.depth() != CV_8U) {
     throw Error(path + ": NYU depth images are 8-bit RGB with depth = (G << 8) | B; this one is not");
   }
-  if (image.cols != intrinsics.width || image.rows != intrinsics.height) {
-    throw Error(path + ": is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + ", the camera expects " +
-                std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
-  }
+  checkSize(path, image, intrinsics);
   DepthFrame frame;
   frame.name = FileSystem::fileName(path);
   frame.intrinsics = intrinsics;

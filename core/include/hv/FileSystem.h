@@ -21,6 +21,7 @@ class FileSystem {
   static void removeAll(const std::string& path);            // a folder and everything in it
   static std::string join(const std::string& folder, const std::string& name);
   static std::string fileName(const std::string& path);      // "a/b.png" -> "b.png"
+  static std::string parent(const std::string& path);        // "a/b.png" -> "a", "b.png" -> "."
   static std::string stem(const std::string& path);          // "a/b.png" -> "b"
   static std::string extension(const std::string& path);     // "a/b.png" -> ".png"
   static std::string temporaryDirectory();                   // $TMPDIR or /tmp

@@ -4,32 +4,18 @@
 // challenge's (475.07, 475.07, 315.94, 245.29).
 #pragma once
 
-#include "hv/RecordingSource.h"
-
-#include <Eigen/Core>
-#include <vector>
+#include "hv/LabelledImageRecording.h"
 
 namespace hv {
 
-class Hands2019Recording : public RecordingSource {
+class Hands2019Recording : public LabelledImageRecording {
  public:
   // `path`: the annotation file or the folder holding it; errors name the file and the line.
   explicit Hands2019Recording(const std::string& path);
   static bool looksLikeHands2019(const std::string& path);
 
-  std::string name() const override { return name_; }
-  int frameCount() const override { return static_cast<int>(frames_.size()); }
-  DepthFrame frame(int index) const override;
   CameraIntrinsics intrinsics() const override;
   std::string jointLayout() const override;
-
- private:
-  struct Frame {
-    std::string image;
-    Eigen::MatrixX3d xyzMm;
-  };
-  std::string name_;
-  std::vector<Frame> frames_;
 };
 
 }  // namespace hv

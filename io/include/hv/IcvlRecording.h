@@ -3,14 +3,11 @@
 // UVD labels back-projected with the official camera (241.42, 241.42, 160, 120).
 #pragma once
 
-#include "hv/RecordingSource.h"
-
-#include <Eigen/Core>
-#include <vector>
+#include "hv/LabelledImageRecording.h"
 
 namespace hv {
 
-class IcvlRecording : public RecordingSource {
+class IcvlRecording : public LabelledImageRecording {
  public:
   // `path`: a label file, or an ICVL folder (its Testing/test_seq_1.txt + test_seq_2.txt, the official
   // test set, or a labels.txt in it). Every label line is checked (48 finite numbers after the image
@@ -18,20 +15,8 @@ class IcvlRecording : public RecordingSource {
   explicit IcvlRecording(const std::string& path);
   static bool looksLikeIcvl(const std::string& path);
 
-  std::string name() const override { return name_; }
-  int frameCount() const override { return static_cast<int>(frames_.size()); }
-  DepthFrame frame(int index) const override;
   CameraIntrinsics intrinsics() const override;
   std::string jointLayout() const override;
-
- private:
-  void readLabels(const std::string& labelFile);
-  struct Frame {
-    std::string image;
-    Eigen::MatrixX3d xyzMm;
-  };
-  std::string name_;
-  std::vector<Frame> frames_;
 };
 
 }  // namespace hv
