@@ -57,12 +57,6 @@ std::pair<int, int> shardOf(const std::string& text) {
   }
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
-
 }  // namespace
 
 std::string defaultModelDirectory() {
@@ -171,7 +165,7 @@ int AnalyzeCommand::run() const {
     }
     results.frames.push_back(std::move(r));
     const double mean = results.meanErrorMm();
-    progress.update(static_cast<long>(k + 1), std::isfinite(mean) ? "mean error " + fixed(mean, 2) + " mm" : "");
+    progress.update(static_cast<long>(k + 1), std::isfinite(mean) ? "mean error " + ProgressLine::fixed(mean, 2) + " mm" : "");
   }
   if (!out_.empty()) {
     if (format == "json") hv::FrameResults::writeJson(out_, results);
@@ -180,7 +174,7 @@ int AnalyzeCommand::run() const {
   }
   const double mean = results.meanErrorMm();
   progress.finish(std::to_string(results.frames.size() - failed) + " of " + std::to_string(results.frames.size()) +
-                  " frames estimated" + (std::isfinite(mean) ? ", mean error " + fixed(mean, 2) + " mm" : ""));
+                  " frames estimated" + (std::isfinite(mean) ? ", mean error " + ProgressLine::fixed(mean, 2) + " mm" : ""));
   if (table_ && tableFrames == 0) throw hv::Error(recording_ + ": --table needs frames with ground truth in the model's layout");
 
   const int analyzed = std::max(1, analyzer.analyzedFrames());
@@ -217,13 +211,13 @@ int AnalyzeCommand::run() const {
     for (hv::Selector s : kTableSelectors) {
       if (s == hv::Selector::Student && !hasStudent) continue;
       std::cout << std::left << std::setw(10) << paperName(s);
-      for (int n : kTableViews) std::cout << std::right << std::setw(9) << fixed(tableSum[{s, n}] / tableFrames, 2);
+      for (int n : kTableViews) std::cout << std::right << std::setw(9) << ProgressLine::fixed(tableSum[{s, n}] / tableFrames, 2);
       std::cout << "\n";
     }
   } else {
     std::cout << results.frames.size() - failed << " of " << results.frames.size() << " frames estimated";
-    if (std::isfinite(mean)) std::cout << ", mean joint error " << fixed(mean, 2) << " mm";
-    std::cout << ", " << fixed(t.totalMs() / analyzed, 1) << " ms per frame on " << hv::deviceName(device);
+    if (std::isfinite(mean)) std::cout << ", mean joint error " << ProgressLine::fixed(mean, 2) << " mm";
+    std::cout << ", " << ProgressLine::fixed(t.totalMs() / analyzed, 1) << " ms per frame on " << hv::deviceName(device);
     if (!out_.empty()) std::cout << "; results in " << out_;
     std::cout << "\n";
   }

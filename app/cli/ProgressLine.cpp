@@ -1,6 +1,7 @@
 #include "ProgressLine.h"
 
 #include <cstdio>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <unistd.h>
@@ -58,4 +59,10 @@ void ProgressLine::finish(const std::string& summary) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::cerr << label_ << ": " << summary << " in " << duration(elapsed) << "\n";
   open_ = false;
+}
+
+std::string ProgressLine::fixed(double value, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << value;
+  return s.str();
 }

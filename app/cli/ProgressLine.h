@@ -13,6 +13,8 @@ class ProgressLine {
   // A line that must be kept (an evaluation result): printed on its own line.
   void note(const std::string& text);
   void finish(const std::string& summary);
+  // A number with `digits` decimals, for the details of progress and summary lines.
+  static std::string fixed(double value, int digits);
 
  private:
   std::string label_;

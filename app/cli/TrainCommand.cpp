@@ -38,12 +38,6 @@ hv::TrainingSet loadSet(const std::string& what, int frames, std::uint64_t seed,
   return hv::TrainingSet::fromFrames(count, [&](int i) { return recording->frame(i); }, layout, cube);
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
-
 }  // namespace
 
 TrainCommand::TrainCommand(CLI::App& app) {
@@ -162,15 +156,15 @@ int TrainCommand::run() const {
   hv::TrainingProgress last;
   trainer.run(train, heldOut ? &*heldOut : nullptr, [&](const hv::TrainingProgress& p) {
     last = p;
-    std::string detail = "loss " + fixed(p.loss, 4);
-    if (options.stage == hv::TrainingStage::Teacher) detail += " (a2j " + fixed(p.lossA2J, 4) + ", joint " + fixed(p.lossJoint, 3) + ")";
-    detail += ", " + fixed(p.framesPerS, 0) + " frames/s";
+    std::string detail = "loss " + ProgressLine::fixed(p.loss, 4);
+    if (options.stage == hv::TrainingStage::Teacher) detail += " (a2j " + ProgressLine::fixed(p.lossA2J, 4) + ", joint " + ProgressLine::fixed(p.lossJoint, 3) + ")";
+    detail += ", " + ProgressLine::fixed(p.framesPerS, 0) + " frames/s";
     if (p.evaluated) {
       const hv::HeldOutErrors& h = p.heldOut;
       std::string text = "step " + std::to_string(p.step) + ": held-out select-" + std::to_string(select_) + " " +
-                         fixed(h.selectMm, 2) + " mm, centre view " + fixed(h.centreMm, 2) + " mm, mean of 25 " +
-                         fixed(h.uniformMm, 2) + " mm";
-      if (std::isfinite(h.lightMm)) text += ", light-" + std::to_string(select_) + " " + fixed(h.lightMm, 2) + " mm";
+                         ProgressLine::fixed(h.selectMm, 2) + " mm, centre view " + ProgressLine::fixed(h.centreMm, 2) + " mm, mean of 25 " +
+                         ProgressLine::fixed(h.uniformMm, 2) + " mm";
+      if (std::isfinite(h.lightMm)) text += ", light-" + std::to_string(select_) + " " + ProgressLine::fixed(h.lightMm, 2) + " mm";
       progress.note(text);
     }
     progress.update(p.step, detail);
