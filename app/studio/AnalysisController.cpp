@@ -6,6 +6,7 @@
 
 #include <QtConcurrent/QtConcurrentRun>
 #include <cstdlib>
+#include <thread>
 
 namespace hv::studio {
 
@@ -39,6 +40,8 @@ void AnalysisController::setBundle(std::shared_ptr<ModelBundle> bundle) {
   watcher_.waitForFinished();
   bundle_ = std::move(bundle);
   pipeline_ = std::make_shared<Pipeline>(bundle_, fastestDevice());
+  // The networks take all cores but one: the GUI thread keeps one, so the window stays responsive.
+  Pipeline::setCpuThreads(static_cast<int>(std::thread::hardware_concurrency()) - 1);
   clear();
   emit modelChanged();
 }

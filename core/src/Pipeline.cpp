@@ -10,6 +10,7 @@
 #include "AutocastScope.h"
 #include "ViewBatchMath.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <tuple>
@@ -146,6 +147,8 @@ Pipeline::Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device, Pre
 }
 
 Pipeline::~Pipeline() = default;
+
+void Pipeline::setCpuThreads(int threads) { torch::set_num_threads(std::max(1, threads)); }
 
 FrameAnalysis Pipeline::analyze(const DepthFrame& frame, const Eigen::Vector3d& centreUvd) const {
   const auto start = std::chrono::steady_clock::now();

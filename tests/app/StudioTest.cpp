@@ -12,6 +12,9 @@
 #include "hv/VtkViewWidget.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
+#include <QTimer>
+#include <cstdio>
 #include <QAction>
 #include <QComboBox>
 #include <QPushButton>
@@ -220,6 +223,30 @@ class StudioTest : public QObject {
     three.views = 9;
     QVERIFY(window.sweep()->frameErrors(three) != errors);
     QVERIFY(!window.sweep()->running());
+  }
+
+  // While a frame is analysed the event loop keeps turning: a 10 ms timer's largest gap is the latency.
+  void guiStaysResponsiveDuringAnalysis() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QElapsedTimer clock;
+    qint64 last = 0, worst = 0;
+    QTimer tick;
+    QObject::connect(&tick, &QTimer::timeout, [&] {
+      const qint64 now = clock.elapsed();
+      worst = std::max(worst, now - last);
+      last = now;
+    });
+    QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
+    QVERIFY(window.analysis()->busy());  // the analysis runs on a worker thread
+    clock.start();
+    tick.start(10);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.analysis()->busy(), 120000);
+    tick.stop();
+    std::printf("event-loop latency during one analysis: max %lld ms\n", static_cast<long long>(worst));
+    QVERIFY2(worst < 500, qPrintable(QString("the GUI thread stalled for %1 ms").arg(worst)));
   }
 
   void screenshotModeWritesANonBlankPng() {

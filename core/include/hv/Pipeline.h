@@ -28,6 +28,9 @@ class Pipeline {
                     Precision batchPrecision = Precision::Float32);
   ~Pipeline();
 
+  // LibTorch's CPU threads for every pipeline of the process (a GUI keeps one core for itself).
+  static void setCpuThreads(int threads);
+
   const ModelBundle& bundle() const { return *bundle_; }
   Device device() const { return device_; }
 
