@@ -24,6 +24,7 @@
 #include <QMenuBar>
 #include <QProcess>
 #include <QSet>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -201,8 +202,11 @@ class StudioTest : public QObject {
     auto* selector = window.findChild<QComboBox*>("selector");
     selector->setCurrentIndex(selector->findData("teacher"));
     window.findChild<QSpinBox*>("views")->setValue(3);
+    // The window updates its timeline on the sweep's finished signal, connected before this spy.
+    QSignalSpy finished(window.sweep(), &hv::studio::RecordingSweep::finished);
     window.findChild<QPushButton*>("analyseAll")->click();
-    QTRY_VERIFY_WITH_TIMEOUT(!window.sweep()->running() && window.sweep()->done() == 12, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 120000);
+    QCOMPARE(window.sweep()->done(), 12);
     hv::SelectionOptions three;
     three.selector = hv::Selector::Teacher;
     three.views = 3;

@@ -1,0 +1,28 @@
+// Shared by the fuzz targets: the input as a file in a private folder (the parsers read files).
+#pragma once
+
+#include "hv/FileSystem.h"
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace hv::fuzz {
+
+inline std::string folder() {
+  static const std::string dir = [] {
+    const std::string d = FileSystem::join(FileSystem::temporaryDirectory(), "hv_fuzz_" + std::to_string(::getpid()));
+    FileSystem::makeDirectories(d);
+    return d;
+  }();
+  return dir;
+}
+
+inline std::string writeInput(const std::string& name, const std::uint8_t* data, size_t size) {
+  const std::string path = FileSystem::join(folder(), name);
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  return path;
+}
+
+}  // namespace hv::fuzz

@@ -1,0 +1,15 @@
+// Our JSON parser (model.json, recording.json, results files): any input either parses or is an hv::Error.
+#include "hv/Error.h"
+#include "hv/Json.h"
+
+#include <cstdint>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
+  try {
+    const hv::JsonValue v = hv::JsonValue::parse(std::string(reinterpret_cast<const char*>(data), size), "fuzz");
+    hv::JsonValue::parse(v.dump(), "fuzz round trip");  // what we write we must read back
+  } catch (const hv::Error&) {
+  }
+  return 0;
+}
