@@ -19,16 +19,17 @@ AnalysisController::~AnalysisController() { watcher_.waitForFinished(); }
 void AnalysisController::loadDefaultModel() {
   const char* env = std::getenv("HANDVIEW_MODEL");
   const std::string directory = env ? env : HV_DEFAULT_MODEL_DIR;
+  std::string why = "no trained model in " + directory;
   if (FileSystem::isFile(FileSystem::join(directory, "model.json"))) {
     try {
       setBundle(ModelBundle::load(directory));
       return;
-    } catch (const Error&) {
-      // fall through to random weights; the studio's model label says so
+    } catch (const Error& e) {
+      why = e.what();  // the model label shows why the studio runs random weights
     }
   }
   ModelBundleInfo info;
-  info.name = "random weights (no trained model found)";
+  info.name = "random weights (" + why + ")";
   info.jointLayout = JointLayout::handView21().name;
   info.backbone = "resnet18";
   setBundle(ModelBundle::createRandom(info, 0));
