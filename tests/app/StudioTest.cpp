@@ -180,7 +180,10 @@ class StudioTest : public QObject {
     QCOMPARE(a.frames.size(), size_t(1));
     QCOMPARE(b.frames.size(), size_t(1));
     QCOMPARE(a.frames[0].views, b.frames[0].views);
-    QVERIFY((a.frames[0].xyzMm - b.frames[0].xyzMm).cwiseAbs().maxCoeff() < 1e-6);
+    // The studio leaves a core to its GUI, so LibTorch sums in another order than the CLI: equal to a micrometre.
+    const double difference = (a.frames[0].xyzMm - b.frames[0].xyzMm).cwiseAbs().maxCoeff();
+    std::printf("studio export vs handview analyze: largest joint difference %.2g mm\n", difference);
+    QVERIFY2(difference < 1e-3, qPrintable(QString("joints differ by %1 mm").arg(difference)));
   }
 
   // Analyse All fills the timeline's error strip and the metrics; Next Worst goes to the largest error;
