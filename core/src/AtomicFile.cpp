@@ -5,6 +5,7 @@
 #include "hv/FileSystem.h"
 
 #include <cstdio>
+#include <fstream>
 
 namespace hv {
 
@@ -17,6 +18,17 @@ void AtomicFile::commit(const std::string& temporary, const std::string& path) {
     std::remove(temporary.c_str());
     throw;
   }
+}
+
+void AtomicFile::writeText(const std::string& path, const std::string& text) {
+  const std::string temporary = temporaryPath(path);
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) abandon(temporary, path, "cannot write");
+    out << text;
+    if (!out.flush()) abandon(temporary, path, "writing failed (disk full?)");
+  }
+  commit(temporary, path);
 }
 
 void AtomicFile::abandon(const std::string& temporary, const std::string& path, const std::string& problem) {

@@ -183,13 +183,7 @@ void ModelBundle::save(const std::string& directory, bool halfPrecision) const {
   json["random_weights"] = JsonValue(info_.randomWeights);
   if (!info_.source.isNull()) json["source"] = info_.source;
   if (!info_.metrics.isNull()) json["metrics"] = info_.metrics;
-  const std::string manifest = FileSystem::join(dir, "model.json"), temporary = AtomicFile::temporaryPath(manifest);
-  {
-    std::ofstream out(temporary);
-    out << json.dump(2) << "\n";
-    if (!out.flush()) AtomicFile::abandon(temporary, manifest, "cannot write");
-  }
-  AtomicFile::commit(temporary, manifest);
+  AtomicFile::writeText(FileSystem::join(dir, "model.json"), json.dump(2) + "\n");
 }
 
 }  // namespace hv

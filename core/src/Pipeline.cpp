@@ -125,7 +125,7 @@ struct Pipeline::Impl {
   }
 
   torch::Tensor studentLogits(const torch::Tensor& cropOnDevice) const {
-    return nets.student->forward(cropOnDevice.unsqueeze(1).expand({-1, 3, -1, -1}).contiguous());
+    return nets.student->forwardCrops(cropOnDevice);
   }
 };
 

@@ -3,6 +3,8 @@
 
 #include "hv/Error.h"
 
+#include "SeedMix.h"
+
 #include <random>
 
 namespace hv {
@@ -13,14 +15,6 @@ Eigen::Vector3d randomCentre(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0, 1);
   const double x = unit(rng) * 160 - 80, y = unit(rng) * 100 - 50, z = 380 + unit(rng) * 220;
   return {x, y, z};
-}
-
-// A distinct, well-mixed stream per (seed, index) (splitmix64), so frame i never depends on frame i-1.
-std::uint64_t mix(std::uint64_t seed, std::uint64_t index) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + index + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
 }
 
 HandPose blend(const HandPose& a, const HandPose& b, double t) {
@@ -63,7 +57,7 @@ std::string SyntheticRecording::name() const {
 HandPose SyntheticRecording::pose(int index) const {
   if (index < 0 || index >= options_.frames) throw Error("synthetic frame " + std::to_string(index) + " out of range");
   if (options_.sequence) return blend(keys_[index / 30], keys_[index / 30 + 1], (index % 30) / 30.0);
-  std::mt19937_64 rng(mix(options_.seed, static_cast<std::uint64_t>(index)));
+  std::mt19937_64 rng(mixSeed(options_.seed, static_cast<std::uint64_t>(index)));
   const Eigen::Vector3d centre = randomCentre(rng);
   return SyntheticHand::samplePose(rng, centre);
 }
@@ -72,7 +66,7 @@ DepthFrame SyntheticRecording::frame(int index) const {
   const HandPose p = pose(index);
   HandShape shape = sequenceShape_;
   if (!options_.sequence) {
-    std::mt19937_64 rng(mix(options_.seed ^ 0x5eedull, static_cast<std::uint64_t>(index)));
+    std::mt19937_64 rng(mixSeed(options_.seed ^ 0x5eedull, static_cast<std::uint64_t>(index)));
     shape = SyntheticHand::sampleShape(rng);
   }
   DepthFrame f = SyntheticHand(shape).render(p, camera_, options_.sensor,

@@ -14,6 +14,7 @@
 #include "hv/nn/ModuleWeights.h"
 
 #include "AutocastScope.h"
+#include "SeedMix.h"
 #include "ViewBatchMath.h"
 
 #include <Eigen/Geometry>
@@ -36,13 +37,6 @@ constexpr const char* kLogFile = "training_log.csv";
 constexpr const char* kLogHeader =
     "step,stage,learning_rate,loss,loss_a2j,loss_joint,frames_per_s,elapsed_s,heldout_frames,heldout_select_mm,"
     "heldout_light_mm,heldout_centre_mm,heldout_uniform_mm";
-
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 std::vector<std::pair<std::string, torch::Tensor>> parametersOf(const torch::nn::Module& module, const std::string& prefix) {
   std::vector<std::pair<std::string, torch::Tensor>> out;
@@ -208,7 +202,7 @@ struct Trainer::Impl {
 
   torch::Tensor studentLogits(const torch::Tensor& crops) const {
     AutocastScope scope(autocast(), torch::kBFloat16);
-    return nets.student->forward(crops.unsqueeze(1).expand({-1, 3, -1, -1}).contiguous()).to(torch::kFloat);
+    return nets.student->forwardCrops(crops).to(torch::kFloat);
   }
 
   // The frozen teacher's 25 logits for each frame of the batch, computed once per frame (no augmentation
@@ -247,7 +241,7 @@ struct Trainer::Impl {
     const int epoch = s / perEpoch, position = s % perEpoch;
     std::vector<int> order(setSize);
     std::iota(order.begin(), order.end(), 0);
-    std::mt19937_64 rng(mix(options.seed, static_cast<std::uint64_t>(epoch)));
+    std::mt19937_64 rng(mixSeed(options.seed, static_cast<std::uint64_t>(epoch)));
     std::shuffle(order.begin(), order.end(), rng);
     std::vector<int> frames;
     for (int k = 0; k < batch; ++k) frames.push_back(order[(static_cast<size_t>(position) * batch + k) % setSize]);
@@ -272,12 +266,7 @@ struct Trainer::Impl {
       }
     }
     in.close();
-    const std::string tmp = AtomicFile::temporaryPath(logPath());
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << kept.str();
-    out.close();
-    if (!out) AtomicFile::abandon(tmp, logPath(), "could not be written");
-    AtomicFile::commit(tmp, logPath());
+    AtomicFile::writeText(logPath(), kept.str());
   }
 
   void appendLog(const TrainingProgress& p) const {
@@ -391,7 +380,7 @@ int Trainer::resume() {
 TrainingProgress Trainer::trainStep(const TrainingSet& set, const std::vector<int>& frames) {
   Impl& m = *impl_;
   if (frames.empty()) throw Error("a training step needs at least one frame");
-  const std::uint64_t seed = mix(m.options.seed, 0x100000000ull + static_cast<std::uint64_t>(m.step));
+  const std::uint64_t seed = mixSeed(m.options.seed, 0x100000000ull + static_cast<std::uint64_t>(m.step));
   torch::manual_seed(seed);  // dropout: the same masks when a resumed run replays a step
   m.setModes(true);
   m.adam->setLearningRate(m.learningRateAt(m.step));

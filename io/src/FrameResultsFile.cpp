@@ -65,18 +65,6 @@ std::string csvField(const std::string& text) {
   return out + "\"";
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  const std::string temporary = AtomicFile::temporaryPath(path);
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot write");
-    out << text;
-    out.flush();
-    if (!out) AtomicFile::abandon(temporary, path, "writing failed (disk full?)");
-  }
-  AtomicFile::commit(temporary, path);
-}
-
 }  // namespace
 
 void FrameResults::write(const std::string& path) const {
@@ -129,7 +117,7 @@ void FrameResults::writeJson(const std::string& path, const FrameResults& r) {
     frames.push_back(j);
   }
   root["frames"] = JsonValue(frames);
-  writeText(path, root.dump(1) + "\n");
+  AtomicFile::writeText(path, root.dump(1) + "\n");
 }
 
 void FrameResults::writeCsv(const std::string& path, const FrameResults& r) {
@@ -157,7 +145,7 @@ void FrameResults::writeCsv(const std::string& path, const FrameResults& r) {
     }
     out << "\n";
   }
-  writeText(path, out.str());
+  AtomicFile::writeText(path, out.str());
 }
 
 void FrameResults::writeUvd(const std::string& path, const FrameResults& r) {

@@ -171,13 +171,7 @@ void HandViewRecording::write(const std::string& directory, const std::string& n
     list.push_back(std::move(entry));
   }
   json["frames"] = JsonValue(std::move(list));
-  const std::string manifest = FileSystem::join(directory, kManifest), temporary = AtomicFile::temporaryPath(manifest);
-  {
-    std::ofstream out(temporary);
-    out << json.dump(1) << "\n";
-    if (!out.flush()) AtomicFile::abandon(temporary, manifest, "cannot write");
-  }
-  AtomicFile::commit(temporary, manifest);
+  AtomicFile::writeText(FileSystem::join(directory, kManifest), json.dump(1) + "\n");
 }
 
 }  // namespace hv

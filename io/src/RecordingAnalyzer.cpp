@@ -91,8 +91,7 @@ FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
     if (options_.fullAnalysis || analysisOut) {
       FrameAnalysis a = pipeline_.analyze(crop, frame.intrinsics);
       estimate = select(a, options_.selection);
-      timings_.renderMs += a.timings.renderMs, timings_.a2jMs += a.timings.a2jMs, timings_.teacherMs += a.timings.teacherMs;
-      timings_.studentMs += a.timings.studentMs, timings_.fusionMs += a.timings.fusionMs;
+      timings_ += a.timings;  // its crop time is 0: the crop was made above
       if (options_.fullAnalysis) {
         result.teacherLogits = a.teacherLogits;
         result.studentLogits = a.studentLogits;
@@ -102,8 +101,7 @@ FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
     } else {
       StageTimings t;
       estimate = pipeline_.estimate(crop, frame.intrinsics, options_.selection, &t);
-      timings_.renderMs += t.renderMs, timings_.a2jMs += t.a2jMs, timings_.teacherMs += t.teacherMs;
-      timings_.studentMs += t.studentMs, timings_.fusionMs += t.fusionMs;
+      timings_ += t;
     }
     result.centreUvd = centre;
     result.views = estimate.views;

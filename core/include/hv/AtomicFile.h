@@ -13,6 +13,9 @@ class AtomicFile {
   // Renames the written temporary file over `path`; on failure removes it and throws hv::Error naming `path`.
   static void commit(const std::string& temporary, const std::string& path);
   // Removes the temporary file and throws hv::Error("<path>: <problem>").
+  // The whole of `text` into `path` through a temporary file; hv::Error naming `path` on failure, with
+  // the previous file left as it was.
+  static void writeText(const std::string& path, const std::string& text);
   [[noreturn]] static void abandon(const std::string& temporary, const std::string& path, const std::string& problem);
 };
 

@@ -14,6 +14,11 @@ namespace hv {
 struct StageTimings {
   double cropMs = 0, renderMs = 0, a2jMs = 0, teacherMs = 0, studentMs = 0, fusionMs = 0;
   double totalMs() const { return cropMs + renderMs + a2jMs + teacherMs + studentMs + fusionMs; }
+  StageTimings& operator+=(const StageTimings& o) {
+    cropMs += o.cropMs, renderMs += o.renderMs, a2jMs += o.a2jMs, teacherMs += o.teacherMs;
+    studentMs += o.studentMs, fusionMs += o.fusionMs;
+    return *this;
+  }
 };
 
 struct ViewJoints {

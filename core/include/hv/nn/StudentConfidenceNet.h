@@ -10,6 +10,10 @@ class StudentConfidenceNetImpl : public torch::nn::Module {
   explicit StudentConfidenceNetImpl(std::int64_t views = 25, double dropout = 0.5);
   // rawCropMm: (B, 3, 176, 176) raw depth in mm, background 0 (NOT normalised, method.md §6.2).
   torch::Tensor forward(const torch::Tensor& rawCropMm);
+  // The same from crops (B, 176, 176) in mm: the three identical input channels made here.
+  torch::Tensor forwardCrops(const torch::Tensor& cropsMm) {
+    return forward(cropsMm.unsqueeze(1).expand({-1, 3, -1, -1}).contiguous());
+  }
   void setDropout(double p) { dropout_ = p; }  // before the last fc, while training (0.5 officially)
 
  private:
