@@ -15,6 +15,7 @@ add_library(hv_core STATIC
   src/JointLayout.cpp
   src/ModelBundle.cpp
   src/Pipeline.cpp
+  src/RayTriangulation.cpp
   src/SafetensorsFile.cpp
   src/SyntheticHand.cpp
   src/SyntheticRecording.cpp

@@ -126,6 +126,14 @@ const at::Tensor& SafetensorsFile::tensor(const std::string& name) const {
   return it->second;
 }
 
+namespace {
+// F16 tops out at 65504. A batch-norm variance over raw mm depth (the student's first layer) passes that, and
+// as F16 it would read back as infinity and silence those channels: such tensors stay F32.
+bool exceedsHalfRange(const at::Tensor& t) {
+  return t.numel() > 0 && t.abs().max().item<double>() > 65504.0;
+}
+}  // namespace
+
 void SafetensorsFile::write(const std::string& path, const std::vector<std::pair<std::string, at::Tensor>>& tensors,
                             const std::map<std::string, std::string>& metadata, at::ScalarType floatType) {
   if (floatType != at::kFloat && floatType != at::kHalf && floatType != at::kBFloat16) {
@@ -142,7 +150,7 @@ void SafetensorsFile::write(const std::string& path, const std::vector<std::pair
   std::uint64_t offset = 0;
   for (const auto& [name, tensor] : tensors) {
     at::Tensor t = tensor.detach().to(at::kCPU);
-    if (at::isFloatingType(t.scalar_type())) t = t.to(floatType);
+    if (at::isFloatingType(t.scalar_type()) && !(floatType == at::kHalf && exceedsHalfRange(t))) t = t.to(floatType);
     const Dtype* dtype = dtypeByType(t.scalar_type());
     if (!dtype) throw Error(path + ": tensor '" + name + "' has a type safetensors files here cannot hold");
     t = t.contiguous();

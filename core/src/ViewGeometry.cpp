@@ -45,4 +45,11 @@ Eigen::Vector3d ViewGeometry::originalXyzToCrop(int view, const Eigen::Vector3d&
   return {cropScale_ * uvd.x() + cropTx_, cropScale_ * uvd.y() + cropTy_, (uvd.z() - centreDepthMm_) / halfCubeZMm_};
 }
 
+Ray ViewGeometry::viewRay(int view, const Eigen::Vector2d& uvCrop) const {
+  // Two points at different depths along the pixel; the virtual camera is a pinhole, so they span its ray.
+  const Eigen::Vector3d nearPoint = cropToOriginalXyz(view, {uvCrop.x(), uvCrop.y(), -1.0});
+  const Eigen::Vector3d farPoint = cropToOriginalXyz(view, {uvCrop.x(), uvCrop.y(), 1.0});
+  return {nearPoint, (farPoint - nearPoint).normalized()};
+}
+
 }  // namespace hv

@@ -107,6 +107,34 @@ TEST(VirtualCameraRig, GridOrderSubsetsAndInverse) {
   EXPECT_NE(a.elevationRad(0), other.elevationRad(0));
 }
 
+TEST(RayTriangulation, TwoViewClicksRecoverAPoint) {
+  const CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Nyu);
+  test::BlobScene scene;
+  scene.centreMm = {30, -15, 520};
+  const DepthFrame frame = test::renderBlobScene(scene, K);
+  const HandCrop crop = HandCrop::fromFrame(frame, K.xyzToUvd(scene.centreMm), Eigen::Vector3d::Constant(280));
+  const ViewGeometry geometry(crop, K, VirtualCameraRig::grid25());
+  const Eigen::Vector3d joint(52, -41, 497);
+  for (auto [a, b] : {std::pair{6, 18}, std::pair{12, 14}, std::pair{0, 24}}) {
+    // A click lands on a gallery pixel: a quarter of a crop pixel at the gallery's usual size.
+    auto click = [&](int view, double quantum) {
+      const Eigen::Vector3d uvd = geometry.originalXyzToCrop(view, joint);
+      Eigen::Vector2d uv = uvd.head<2>();
+      if (quantum > 0) uv = (uv / quantum).array().round().matrix() * quantum;
+      return geometry.viewRay(view, uv);
+    };
+    const Eigen::Vector3d exact = RayTriangulation::closestPoint({click(a, 0), click(b, 0)});
+    EXPECT_LT((exact - joint).norm(), 1e-6) << a << "," << b;
+    EXPECT_LT(RayTriangulation::distance(click(a, 0), joint), 1e-6);
+    const Eigen::Vector3d clicked = RayTriangulation::closestPoint({click(a, 0.25), click(b, 0.25)});
+    EXPECT_LT((clicked - joint).norm(), 1.0) << a << "," << b;
+  }
+  // One view twice says nothing about depth.
+  const Ray ray = geometry.viewRay(7, {88, 88});
+  EXPECT_THROW(RayTriangulation::closestPoint({ray, ray}), Error);
+  EXPECT_THROW(RayTriangulation::closestPoint({ray}), Error);
+}
+
 TEST(ViewGeometry, JointRoundTripThroughEveryView) {
   const CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Nyu);
   test::BlobScene scene;

@@ -79,6 +79,13 @@ TEST_F(SafetensorsTest, RoundTripKeepsValuesAndTypes) {
   EXPECT_EQ(half.tensor("f").scalar_type(), torch::kHalf);
   EXPECT_EQ(half.tensor("count").scalar_type(), torch::kLong);
   EXPECT_TRUE(torch::allclose(half.tensor("f").to(torch::kFloat), f, 1e-2, 1e-2));
+  // A variance over raw mm depth (the student's first batch norm) does not fit F16: it stays F32, exactly.
+  const torch::Tensor variance = torch::tensor({2.5e5f, 3.0f, 7.0e4f});
+  SafetensorsFile::write(file("v.safetensors"), {{"running_var", variance}, {"f", f}}, {}, torch::kHalf);
+  const SafetensorsFile v = SafetensorsFile::read(file("v.safetensors"));
+  EXPECT_EQ(v.tensor("running_var").scalar_type(), torch::kFloat);
+  EXPECT_TRUE(torch::equal(v.tensor("running_var"), variance));
+  EXPECT_EQ(v.tensor("f").scalar_type(), torch::kHalf);
   SafetensorsFile::write(file("b.safetensors"), {{"f", f}}, {}, torch::kBFloat16);
   EXPECT_EQ(SafetensorsFile::read(file("b.safetensors")).tensor("f").scalar_type(), torch::kBFloat16);
 }

@@ -15,7 +15,8 @@ class SafetensorsFile {
   // inside the data and not overlapping. Any problem is an hv::Error naming the file and the tensor.
   static SafetensorsFile read(const std::string& path);
 
-  // Writes tensors in the given order (float tensors as `floatType`: F32, F16 or BF16), each aligned to
+  // Writes tensors in the given order (float tensors as `floatType`: F32, F16 or BF16, except that a tensor
+  // with values beyond F16's range stays F32 rather than turn to infinity), each aligned to
   // its element size, the header padded to 8 bytes; atomically (temporary file, then rename).
   static void write(const std::string& path, const std::vector<std::pair<std::string, at::Tensor>>& tensors,
                     const std::map<std::string, std::string>& metadata = {}, at::ScalarType floatType = at::kFloat);

@@ -3,6 +3,7 @@
 
 #include "hv/CameraIntrinsics.h"
 #include "hv/HandCrop.h"
+#include "hv/RayTriangulation.h"
 #include "hv/ViewRenderParams.h"
 #include "hv/VirtualCameraRig.h"
 
@@ -25,6 +26,8 @@ class ViewGeometry {
   Eigen::Vector3d cropToOriginalXyz(int view, const Eigen::Vector3d& uvdCropNormalized) const;
   // Original camera xyz (mm) -> that view's crop pixels and normalised depth (the A2J training target).
   Eigen::Vector3d originalXyzToCrop(int view, const Eigen::Vector3d& xyzMm) const;
+  // The ray (original camera, mm) of everything that `view` shows at crop pixel `uvCrop`.
+  Ray viewRay(int view, const Eigen::Vector2d& uvCrop) const;
 
  private:
   double cropScale_, cropTx_, cropTy_;  // from the float32 crop_trans, as the official code uses it
