@@ -24,6 +24,7 @@ H=${HANDVIEW:-build/gpu/app/cli/handview}
 DEVICE=${DEVICE:-cuda}  # DEVICE=cpu BACKBONE=resnet18-tiny SKIP_BUILD=1 ...: a dry run of this script anywhere
 (sleep 30; HV_GOLDEN_DIR=$PWD/.carry/golden timeout 240 nice -n 19 ctest --test-dir build/gpu -E network_golden \
    --output-on-failure > ctest.log 2>&1; grep -E "tests passed|Failed|\(Failed\)|batched vs|CUDA vs|bf16" ctest.log | head -40) &
+TESTS=$!  # waited for by its pid: a bare `wait` would also wait for the tee behind `exec >`, forever
 timeout $(( ${TEACHER_S:-200} + 120 )) $H train --stage teacher --data synth --frames ${FRAMES:-6000} --seed 0 \
   --steps 100000 --max-time ${TEACHER_S:-200} --batch ${BATCH:-16} --decay-every 250 --eval-every 250 --eval-frames 256 \
   --checkpoint-every 100000 --backbone ${BACKBONE:-resnet18} --device $DEVICE --out runs/teacher --name handview-synth-r18 --json 2>&1 | grep -v "ETA"
@@ -40,6 +41,6 @@ bounded 60 $H analyze synth:1000003:${TABLE_FRAMES:-2000} --model runs/bundle --
 stamp "table"
 bounded 20 $H bench --device $DEVICE --precision bf16 --batch 32 --seconds 0.3 --frames 32
 stamp "bench"
-wait
+wait $TESTS
 ls -la "$OUT"
 stamp "done"
