@@ -21,6 +21,7 @@
 #include "hv/Version.h"
 
 #include "AnalyzeCommand.h"
+#include "AnnotationsCommand.h"
 #include "BenchCommand.h"
 #include "TrainCommand.h"
 
@@ -116,12 +117,24 @@ int info(const std::string& path, bool json) {
 int eval(const std::string& datasetName, const std::string& gtPath, const std::vector<std::string>& predPaths, bool json,
          const std::string& csvPath, const std::string& plotPath) {
   const hv::Dataset dataset = hv::datasetFromName(datasetName);
-  const hv::CameraIntrinsics K = hv::Evaluation::toolkitIntrinsics(dataset);
-  const auto gtUvd = hv::UvdResultFile::read(gtPath);
-  const auto gt = hv::Evaluation::toXyz(gtUvd, K);
+  hv::CameraIntrinsics K = hv::Evaluation::toolkitIntrinsics(dataset);
+  std::vector<Eigen::MatrixX3d> gt;
+  if (hv::FileSystem::isDirectory(gtPath) || gtPath.rfind("synth:", 0) == 0) {
+    // A recording's own ground truth (xyz, mm) and camera: predictions in its UVD are read with that camera.
+    const auto recording = hv::openRecording(gtPath);
+    K = recording->intrinsics();
+    for (int i = 0; i < recording->frameCount(); ++i) {
+      const hv::DepthFrame frame = recording->frame(i);
+      if (!frame.groundTruthXyzMm) throw hv::Error(gtPath + ": frame " + std::to_string(i) + " has no ground truth");
+      gt.push_back(*frame.groundTruthXyzMm);
+    }
+    if (gt.empty()) throw hv::Error(gtPath + ": the recording has no frames");
+  } else {
+    gt = hv::Evaluation::toXyz(hv::UvdResultFile::read(gtPath), K);
+  }
   std::vector<hv::MethodEvaluation> methods;
   for (const std::string& path : predPaths) {
-    const auto pred = hv::Evaluation::toXyz(hv::UvdResultFile::read(path, static_cast<int>(gtUvd[0].rows())), K);
+    const auto pred = hv::Evaluation::toXyz(hv::UvdResultFile::read(path, static_cast<int>(gt[0].rows())), K);
     methods.push_back(hv::Evaluation::evaluate(hv::FileSystem::stem(path), gt, pred));
   }
   const int thresholds[] = {10, 20, 30, 40};
@@ -268,7 +281,8 @@ int main(int argc, char** argv) {
   evalCommand->add_option("--dataset", evalDataset, "nyu, icvl, hands2019, msra or generic (sets the toolkit camera)")
       ->required()
       ->check(CLI::IsMember(hv::datasetNames()));
-  evalCommand->add_option("--gt", evalGt, "Ground truth, UVD text (one frame per line)")->required();
+  evalCommand->add_option("--gt", evalGt, "Ground truth: UVD text (one frame per line), or a recording with ground truth "
+                                          "(its own camera then reads the predictions)")->required();
   evalCommand->add_option("--pred", evalPred, "One or more predictions, UVD text")->required();
   evalCommand->add_flag("--json", evalJson, "Print one JSON document");
   evalCommand->add_option("--csv", evalCsv, "Also write per-joint errors and the success curve as CSV");
@@ -309,6 +323,7 @@ int main(int argc, char** argv) {
   MergeCommand merge(app);
   BenchCommand bench(app);
   TrainCommand train(app);
+  AnnotationsCommand annotations(app);
 
   try {
     app.parse(argc, argv);
@@ -329,6 +344,7 @@ int main(int argc, char** argv) {
     if (merge.chosen()) return merge.run();
     if (bench.chosen()) return bench.run();
     if (train.chosen()) return train.run();
+    if (annotations.chosen()) return annotations.run();
     if (*renderCommand) {
       return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson, renderPrefilter, renderCloud);
     }

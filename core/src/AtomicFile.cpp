@@ -4,8 +4,11 @@
 #include "hv/Error.h"
 #include "hv/FileSystem.h"
 
+#include <cerrno>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace hv {
 
@@ -22,12 +25,23 @@ void AtomicFile::commit(const std::string& temporary, const std::string& path) {
 
 void AtomicFile::writeText(const std::string& path, const std::string& text) {
   const std::string temporary = temporaryPath(path);
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) abandon(temporary, path, "cannot write");
-    out << text;
-    if (!out.flush()) abandon(temporary, path, "writing failed (disk full?)");
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) abandon(temporary, path, std::string("cannot write: ") + std::strerror(errno));
+  const char* data = text.data();
+  size_t left = text.size();
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      abandon(temporary, path, "writing failed (" + why + ")");
+    }
+    data += written;
+    left -= static_cast<size_t>(written);
   }
+  // On disk before the rename: otherwise a power cut can leave the new name pointing at no data.
+  if (::fsync(fd) != 0 || ::close(fd) != 0) abandon(temporary, path, std::string("writing failed (") + std::strerror(errno) + ")");
   commit(temporary, path);
 }
 

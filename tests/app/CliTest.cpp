@@ -1,5 +1,6 @@
 // The handview command line's contract: --version, --help, and exit code 2 for usage errors.
 #include "../core/TestData.h"
+#include "hv/AnnotationSet.h"
 #include "hv/DepthImageFile.h"
 #include "hv/FileSystem.h"
 #include "hv/HandViewRecording.h"
@@ -188,4 +189,61 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
   // UVD text and CSV of the same run.
   EXPECT_EQ(run("merge " + dir.file("p0.json") + " " + dir.file("p1.json") + " --out " + dir.file("m.txt")).code, 0);
   EXPECT_EQ(run("analyze " + recording + opts + " --out " + dir.file("all.csv")).code, 0);
+}
+
+TEST(Cli, CorrectedJointsExportedAsGroundTruthEvaluateToZero) {
+  const hv::test::TempDir dir("hv_cli_annotations");
+  const std::string recording = dir.file("rec");
+  ASSERT_EQ(run("synth --out " + recording + " --frames 5 --seed 3 --quiet").code, 0);
+  const hv::HandViewRecording source(recording);
+  hv::AnnotationSet set;
+  set.recording = recording;
+  set.frameCount = 5;
+  set.jointLayout = source.jointLayout();
+  for (int i : {1, 3}) {
+    hv::FrameAnnotation a;
+    a.tags = {"occlusion"};
+    a.jointsXyzMm = *source.frame(i).groundTruthXyzMm;
+    a.jointsXyzMm->row(8) += Eigen::RowVector3d(6, -4, 9);  // a corrected fingertip
+    a.visible.assign(21, true);
+    a.jointsFrom = "truth";
+    set.setFrame(i, a);
+  }
+  hv::FrameAnnotation flag;
+  flag.flagged = true;
+  set.setFrame(4, flag);
+  set.write(hv::AnnotationSet::sidecarPath(recording));
+
+  const Result summary = run("annotations " + recording + " --tag occlusion --uvd " + dir.file("fixed.txt") +
+                             " --recording-out " + dir.file("fixed") + " --json");
+  ASSERT_EQ(summary.code, 0) << summary.output;
+  const hv::JsonValue json = hv::JsonValue::parse(summary.output.substr(summary.output.find('{')));
+  EXPECT_EQ(json.at("annotated_frames", "").asInteger(""), 3);
+  EXPECT_EQ(json.at("flagged_frames", "").asInteger(""), 1);
+  EXPECT_EQ(json.at("corrected_frames", "").asArray("").size(), 2u);
+  EXPECT_EQ(json.at("frames_with_tag", "").asArray("")[1].asInteger(""), 3);
+
+  // Re-imported as ground truth (the exported recording), the corrections are 0 mm from themselves...
+  const Result self = run("eval --dataset generic --gt " + dir.file("fixed") + " --pred " + dir.file("fixed.txt") + " --json");
+  ASSERT_EQ(self.code, 0) << self.output;
+  const hv::JsonValue m = hv::JsonValue::parse(self.output).at("methods", "").asArray("")[0];
+  EXPECT_EQ(m.at("frames", "").asInteger(""), 2);
+  EXPECT_LT(m.at("mean_error_mm", "").asNumber(""), 0.002);  // UVD text keeps 3 decimals
+  // ...and the original ground truth is off by the correction of one joint in 21.
+  hv::AnnotationSet uncorrected = set;
+  for (int i : {1, 3}) {
+    hv::FrameAnnotation a = uncorrected.frame(i);
+    a.jointsXyzMm = *source.frame(i).groundTruthXyzMm;
+    uncorrected.setFrame(i, a);
+  }
+  uncorrected.writeUvd(dir.file("original.txt"), source.intrinsics());
+  const Result against = run("eval --dataset generic --gt " + dir.file("fixed") + " --pred " + dir.file("original.txt") + " --json");
+  ASSERT_EQ(against.code, 0) << against.output;
+  const double expected = Eigen::Vector3d(6, -4, 9).norm() / 21;
+  EXPECT_NEAR(hv::JsonValue::parse(against.output).at("methods", "").asArray("")[0].at("mean_error_mm", "").asNumber(""),
+              expected, 0.01);
+  // A recording with other frames than the predictions is refused, naming the problem.
+  const Result mismatch = run("eval --dataset generic --gt " + recording + " --pred " + dir.file("fixed.txt"));
+  EXPECT_EQ(mismatch.code, 1) << mismatch.output;
+  EXPECT_EQ(run("annotations " + dir.file("nowhere")).code, 1);
 }

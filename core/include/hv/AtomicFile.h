@@ -12,10 +12,10 @@ class AtomicFile {
   static std::string temporaryPath(const std::string& path, const std::string& suffix = ".part");
   // Renames the written temporary file over `path`; on failure removes it and throws hv::Error naming `path`.
   static void commit(const std::string& temporary, const std::string& path);
-  // Removes the temporary file and throws hv::Error("<path>: <problem>").
-  // The whole of `text` into `path` through a temporary file; hv::Error naming `path` on failure, with
-  // the previous file left as it was.
+  // The whole of `text` into `path` through a temporary file flushed to disk; hv::Error naming `path`
+  // on failure, with the previous file left as it was.
   static void writeText(const std::string& path, const std::string& text);
+  // Removes the temporary file and throws hv::Error("<path>: <problem>").
   [[noreturn]] static void abandon(const std::string& temporary, const std::string& path, const std::string& problem);
 };
 

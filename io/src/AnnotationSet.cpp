@@ -1,0 +1,215 @@
+// The annotation sidecar: strict JSON, atomic saves, and the corrections exported as ground truth.
+#include "hv/AnnotationSet.h"
+
+#include "hv/AtomicFile.h"
+#include "hv/Error.h"
+#include "hv/FileSystem.h"
+#include "hv/HandViewRecording.h"
+#include "hv/JointLayout.h"
+#include "hv/Json.h"
+#include "hv/RecordingSource.h"
+#include "hv/UvdResultFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace hv {
+
+bool FrameAnnotation::operator==(const FrameAnnotation& o) const {
+  if (tags != o.tags || note != o.note || flagged != o.flagged || visible != o.visible || jointsFrom != o.jointsFrom) return false;
+  if (jointsXyzMm.has_value() != o.jointsXyzMm.has_value()) return false;
+  return !jointsXyzMm || (jointsXyzMm->rows() == o.jointsXyzMm->rows() && *jointsXyzMm == *o.jointsXyzMm);
+}
+
+const std::vector<std::string>& AnnotationSet::defaultTags() {
+  static const std::vector<std::string> tags = {"occlusion",    "missing depth", "wrong crop", "self-contact",
+                                                "sensor noise", "bad label",     "object in hand"};
+  return tags;
+}
+
+const FrameAnnotation& AnnotationSet::frame(int index) const {
+  static const FrameAnnotation none;
+  const auto it = frames_.find(index);
+  return it == frames_.end() ? none : it->second;
+}
+
+void AnnotationSet::check(int index, const FrameAnnotation& a, const std::string& what) const {
+  const std::string where = what + ": frame " + std::to_string(index);
+  if (index < 0 || (frameCount > 0 && index >= frameCount)) {
+    throw Error(where + " is outside the recording (" + std::to_string(frameCount) + " frames)");
+  }
+  if (!a.jointsXyzMm) return;
+  if (jointLayout.empty()) throw Error(where + ": corrected joints need the set's joint layout");
+  const int joints = JointLayout::byName(jointLayout).jointCount();
+  if (a.jointsXyzMm->rows() != joints) {
+    throw Error(where + ": " + std::to_string(a.jointsXyzMm->rows()) + " corrected joints, the " + jointLayout + " layout has " +
+                std::to_string(joints));
+  }
+  if (!a.jointsXyzMm->allFinite()) throw Error(where + ": a corrected joint is not a finite number");
+  if (static_cast<int>(a.visible.size()) != joints) throw Error(where + ": the visibility list must have one entry per joint");
+}
+
+void AnnotationSet::setFrame(int index, const FrameAnnotation& annotation) {
+  check(index, annotation, "annotations");
+  if (annotation.empty()) frames_.erase(index);
+  else frames_[index] = annotation;
+}
+
+std::vector<int> AnnotationSet::correctedFrames() const {
+  std::vector<int> out;
+  for (const auto& [index, a] : frames_) {
+    if (a.jointsXyzMm) out.push_back(index);
+  }
+  return out;
+}
+
+std::string AnnotationSet::toJson() const {
+  JsonValue root;
+  root["format"] = JsonValue(kFormat);
+  root["version"] = JsonValue(1);
+  root["recording"] = JsonValue(recording);
+  root["frame_count"] = JsonValue(frameCount);
+  root["joint_layout"] = JsonValue(jointLayout);
+  JsonValue::Array vocabulary;
+  for (const std::string& t : tagList) vocabulary.emplace_back(t);
+  root["tags"] = JsonValue(std::move(vocabulary));
+  JsonValue::Array list;
+  for (const auto& [index, a] : frames_) {
+    JsonValue f;
+    f["frame"] = JsonValue(index);
+    JsonValue::Array tags;
+    for (const std::string& t : a.tags) tags.emplace_back(t);
+    f["tags"] = JsonValue(std::move(tags));
+    f["note"] = JsonValue(a.note);
+    f["flagged"] = JsonValue(a.flagged);
+    if (a.jointsXyzMm) {
+      JsonValue::Array joints, visible;
+      for (Eigen::Index j = 0; j < a.jointsXyzMm->rows(); ++j) {
+        const auto row = a.jointsXyzMm->row(j);
+        joints.emplace_back(JsonValue::Array{JsonValue(row.x()), JsonValue(row.y()), JsonValue(row.z())});
+        visible.emplace_back(static_cast<bool>(a.visible[static_cast<size_t>(j)]));
+      }
+      f["joints_xyz_mm"] = JsonValue(std::move(joints));
+      f["visible"] = JsonValue(std::move(visible));
+      f["joints_from"] = JsonValue(a.jointsFrom);
+    }
+    list.push_back(std::move(f));
+  }
+  root["frames"] = JsonValue(std::move(list));
+  return root.dump(1) + "\n";
+}
+
+namespace {
+void onlyKeys(const JsonValue& object, const std::vector<std::string>& allowed, const std::string& what) {
+  for (const auto& [key, value] : object.asObject(what)) {
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) throw Error(what + ": unknown field '" + key + "'");
+  }
+}
+}  // namespace
+
+AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string& what) {
+  const JsonValue root = JsonValue::parse(text, what);
+  onlyKeys(root, {"format", "version", "recording", "frame_count", "joint_layout", "tags", "frames"}, what);
+  if (root.at("format", what).asString(what + ": format") != kFormat) throw Error(what + ": not a HandView annotation file");
+  if (root.at("version", what).asInteger(what + ": version") != 1) throw Error(what + ": unsupported version (this HandView reads 1)");
+  AnnotationSet set;
+  set.recording = root.at("recording", what).asString(what + ": recording");
+  set.frameCount = static_cast<int>(root.at("frame_count", what).asInteger(what + ": frame_count"));
+  if (set.frameCount < 0) throw Error(what + ": frame_count is negative");
+  set.jointLayout = root.at("joint_layout", what).asString(what + ": joint_layout");
+  if (!set.jointLayout.empty()) JointLayout::byName(set.jointLayout);  // throws for an unknown layout
+  set.tagList.clear();
+  for (const JsonValue& t : root.at("tags", what).asArray(what + ": tags")) set.tagList.push_back(t.asString(what + ": tags"));
+  for (const JsonValue& f : root.at("frames", what).asArray(what + ": frames")) {
+    const std::string fw = what + ": frames[]";
+    onlyKeys(f, {"frame", "tags", "note", "flagged", "joints_xyz_mm", "visible", "joints_from"}, fw);
+    const int index = static_cast<int>(f.at("frame", fw).asInteger(fw + ".frame"));
+    const std::string where = what + ": frame " + std::to_string(index);
+    if (set.frames_.count(index)) throw Error(where + " is annotated twice");
+    FrameAnnotation a;
+    for (const JsonValue& t : f.at("tags", where).asArray(where + ": tags")) a.tags.insert(t.asString(where + ": tags"));
+    a.note = f.at("note", where).asString(where + ": note");
+    a.flagged = f.at("flagged", where).asBool(where + ": flagged");
+    if (f.contains("joints_xyz_mm")) {
+      const JsonValue::Array& rows = f.at("joints_xyz_mm", where).asArray(where + ": joints_xyz_mm");
+      Eigen::MatrixX3d joints(static_cast<Eigen::Index>(rows.size()), 3);
+      for (size_t j = 0; j < rows.size(); ++j) {
+        const JsonValue::Array& xyz = rows[j].asArray(where + ": joints_xyz_mm row");
+        if (xyz.size() != 3) throw Error(where + ": joint " + std::to_string(j) + " needs x, y, z");
+        for (int c = 0; c < 3; ++c) joints(static_cast<Eigen::Index>(j), c) = xyz[static_cast<size_t>(c)].asNumber(where + ": joints_xyz_mm");
+      }
+      a.jointsXyzMm = joints;
+      for (const JsonValue& v : f.at("visible", where).asArray(where + ": visible")) a.visible.push_back(v.asBool(where + ": visible"));
+      a.jointsFrom = f.at("joints_from", where).asString(where + ": joints_from");
+    } else if (f.contains("visible") || f.contains("joints_from")) {
+      throw Error(where + ": visible and joints_from belong to corrected joints (joints_xyz_mm)");
+    }
+    set.check(index, a, what);
+    if (!a.empty()) set.frames_[index] = std::move(a);
+  }
+  return set;
+}
+
+AnnotationSet AnnotationSet::read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": missing or unreadable");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return fromJson(text.str(), path);
+}
+
+void AnnotationSet::write(const std::string& path) const { AtomicFile::writeText(path, toJson()); }
+
+std::string AnnotationSet::sidecarPath(const std::string& recordingPath) {
+  std::string base = recordingPath;
+  if (base.rfind("synth:", 0) == 0) std::replace(base.begin(), base.end(), ':', '-');
+  while (base.size() > 1 && base.back() == '/') base.pop_back();
+  return base + ".annotations.json";
+}
+
+std::string AnnotationSet::fingerprint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::uint64_t hash = 1469598103934665603ull, size = 0;  // FNV-1a, 64 bit
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) hash = (hash ^ static_cast<unsigned char>(buffer[i])) * 1099511628211ull;
+    size += static_cast<std::uint64_t>(in.gcount());
+  }
+  char text[48];
+  std::snprintf(text, sizeof text, "%llu:%016llx", static_cast<unsigned long long>(size), static_cast<unsigned long long>(hash));
+  return text;
+}
+
+void AnnotationSet::writeUvd(const std::string& path, const CameraIntrinsics& camera) const {
+  const std::vector<int> corrected = correctedFrames();
+  if (corrected.empty()) throw Error(path + ": no frame has corrected joints to export");
+  std::vector<Eigen::MatrixX3d> uvd;
+  for (int index : corrected) {
+    const Eigen::MatrixX3d& xyz = *frame(index).jointsXyzMm;
+    Eigen::MatrixX3d m(xyz.rows(), 3);
+    for (Eigen::Index j = 0; j < xyz.rows(); ++j) m.row(j) = camera.xyzToUvd(xyz.row(j).transpose()).transpose();
+    uvd.push_back(m);
+  }
+  UvdResultFile::write(path, uvd);
+}
+
+void AnnotationSet::writeRecording(const std::string& directory, const RecordingSource& source) const {
+  const std::vector<int> corrected = correctedFrames();
+  if (corrected.empty()) throw Error(directory + ": no frame has corrected joints to export");
+  if (frameCount > 0 && source.frameCount() != frameCount) {
+    throw Error(directory + ": the annotations are for " + std::to_string(frameCount) + " frames, the recording has " +
+                std::to_string(source.frameCount()));
+  }
+  HandViewRecording::write(directory, source.name() + " (corrected)", static_cast<int>(corrected.size()), [&](int i) {
+    DepthFrame f = source.frame(corrected[static_cast<size_t>(i)]);
+    f.groundTruthXyzMm = *frame(corrected[static_cast<size_t>(i)]).jointsXyzMm;
+    f.layoutName = jointLayout;
+    return f;
+  });
+}
+
+}  // namespace hv
