@@ -2,6 +2,8 @@
 #include "MainWindow.h"
 
 #include "AnalysisController.h"
+#include "AnnotationDocument.h"
+#include "AnnotationPanel.h"
 #include "MetricsWidget.h"
 #include "RecordingSweep.h"
 #include "TimelineWidget.h"
@@ -15,10 +17,15 @@
 #include "hv/PointCloudLayer.h"
 #include "hv/RecordingAnalyzer.h"
 #include "hv/SkeletonLayer.h"
+#include "hv/SyntheticHand.h"
+#include "hv/ViewGeometry.h"
 #include "hv/Version.h"
 #include "hv/VtkViewWidget.h"
 
 #include <QAction>
+#include <QComboBox>
+#include <QScrollArea>
+#include <QUndoStack>
 #include <QCheckBox>
 #include <QHBoxLayout>
 #include <QPushButton>
@@ -58,9 +65,11 @@ MainWindow::MainWindow(QWidget* parent)
       truthSkeleton_(std::make_unique<SkeletonLayer>(2, 0.55)),
       fusedSkeleton_(std::make_unique<SkeletonLayer>(4, 1.0)),
       pickedSkeleton_(std::make_unique<SkeletonLayer>(3, 0.8)),
+      correctedSkeleton_(std::make_unique<SkeletonLayer>(5, 1.0)),
+      annotations_(new AnnotationDocument(this)),
       analysis_(new AnalysisController(this)),
       sweep_(new RecordingSweep(this)) {
-  setWindowTitle(tr("HandView Studio"));
+  setWindowTitle(tr("HandView Studio[*]"));
   setAcceptDrops(false);
 
   centre_ = new QStackedWidget(this);
@@ -79,6 +88,8 @@ MainWindow::MainWindow(QWidget* parent)
   truthSkeleton_->addTo(sceneView_->renderer());
   fusedSkeleton_->addTo(sceneView_->renderer());
   pickedSkeleton_->addTo(sceneView_->renderer());
+  correctedSkeleton_->setUniformColour({255, 80, 220});
+  correctedSkeleton_->addTo(sceneView_->renderer());
   vtkNew<vtkOutlineSource> outline;
   vtkNew<vtkPolyDataMapper> outlineMapper;
   outlineMapper->SetInputConnection(outline->GetOutputPort());
@@ -97,6 +108,7 @@ MainWindow::MainWindow(QWidget* parent)
   createMenus();
   createDocks();
   createTimeline();
+  createAnnotationDock();
   deviceLabel_ = new QLabel(cudaUsable() ? tr("Device: CUDA") : tr("Device: CPU"), this);
   statusBar()->addPermanentWidget(deviceLabel_);
   statusBar()->showMessage(tr("Ready"));
@@ -151,10 +163,18 @@ void MainWindow::createTimeline() {
   worst->setObjectName("nextWorst");
   worst->setShortcut(QKeySequence(tr("Ctrl+W")));
   sweepLabel_ = new QLabel(panel);
+  frameFilter_ = new QComboBox(panel);
+  frameFilter_->setObjectName("frameFilter");
+  frameFilter_->setToolTip(tr("Which frames the magenta ticks mark and Next Match visits"));
+  auto* nextMatch = new QPushButton(tr("Next Match"), panel);
+  nextMatch->setObjectName("nextMatch");
+  nextMatch->setShortcut(QKeySequence(tr("Ctrl+J")));
   row->addWidget(play);
   row->addWidget(loop);
   row->addWidget(frameSpin_);
   row->addWidget(timeline_, 1);
+  row->addWidget(frameFilter_);
+  row->addWidget(nextMatch);
   row->addWidget(worst);
   row->addWidget(analyse);
   row->addWidget(sweepLabel_);
@@ -198,6 +218,12 @@ void MainWindow::createTimeline() {
     else statusBar()->showMessage(tr("Analyse All first: the worst frames need every frame's error."));
   });
   connect(analyse, &QPushButton::clicked, this, &MainWindow::analyseAllFrames);
+  connect(frameFilter_, qOverload<int>(&QComboBox::currentIndexChanged), this, &MainWindow::updateTimelineMarks);
+  connect(nextMatch, &QPushButton::clicked, this, [this] {
+    const int next = timeline_->nextMarked(document_->frameIndex());
+    if (next >= 0) jumpToFrame(next);
+    else statusBar()->showMessage(tr("No frame matches \u201c%1\u201d.").arg(frameFilter_->currentText()));
+  });
   connect(sweep_, &RecordingSweep::progress, this, [this](int done, int total) {
     sweepLabel_->setText(tr("%1/%2").arg(done).arg(total));
   });
@@ -239,6 +265,287 @@ void MainWindow::updateMetrics() {
                                             .arg(mean, 0, 'f', 1));
 }
 
+void MainWindow::createAnnotationDock() {
+  auto* dock = new QDockWidget(tr("Annotation"), this);
+  dock->setObjectName("annotationDock");
+  auto* scroll = new QScrollArea(dock);  // the panel is tall: scrolled rather than forcing a tall window
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  annotationPanel_ = new AnnotationPanel(annotations_, scroll);
+  scroll->setWidget(annotationPanel_);
+  dock->setWidget(scroll);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  // A tab beside the metrics: the right column stays short enough for small screens.
+  tabifyDockWidget(findChild<QDockWidget*>("metricsDock"), dock);
+  findChild<QDockWidget*>("metricsDock")->raise();
+  menuBar()->findChild<QMenu*>("viewMenu")->addAction(dock->toggleViewAction());
+  auto rebuildFilter = [this] {
+    const QString current = frameFilter_->currentData().toString();
+    frameFilter_->blockSignals(true);
+    frameFilter_->clear();
+    frameFilter_->addItem(tr("All frames"), "all");
+    frameFilter_->addItem(tr("Annotated"), "annotated");
+    frameFilter_->addItem(tr("Flagged"), "flagged");
+    frameFilter_->addItem(tr("Corrected"), "corrected");
+    for (const std::string& t : annotations_->set().tagList) frameFilter_->addItem(tr("Tag: %1").arg(QString::fromStdString(t)), "tag:" + QString::fromStdString(t));
+    frameFilter_->setCurrentIndex(std::max(0, frameFilter_->findData(current)));
+    frameFilter_->blockSignals(false);
+    updateTimelineMarks();
+  };
+  rebuildFilter();
+  connect(annotations_, &AnnotationDocument::tagListChanged, this, rebuildFilter);
+  connect(annotations_, &AnnotationDocument::frameChanged, this, [this](int frame) {
+    if (frame < 0 || frame == document_->frameIndex()) updateAnnotationView();
+    updateTimelineMarks();
+  });
+  connect(annotations_, &AnnotationDocument::modifiedChanged, this, [this](bool modified) {
+    setWindowModified(modified);
+  });
+  connect(annotationPanel_, &AnnotationPanel::startRequested, this, &MainWindow::startCorrection);
+  connect(annotationPanel_, &AnnotationPanel::placingToggled, this, [this](bool on) {
+    gallery_->setPicking(on);
+    firstPick_.reset();
+    firstPickView_ = -1;
+    if (on) annotationPanel_->setStatus(tr("Click the selected joint in one virtual view, then in another."));
+  });
+  connect(gallery_, &ViewGallery::jointDragged, this, &MainWindow::dragJoint);
+  connect(gallery_, &ViewGallery::pointPicked, this, &MainWindow::pickPoint);
+}
+
+void MainWindow::openAnnotations() {
+  const std::string layout = analysis_->bundle()->info().jointLayout;
+  try {
+    annotations_->open(document_->path(), document_->frameCount(), layout);
+  } catch (const Error& e) {
+    reportError(tr("The annotations could not be read (they start empty; the file is kept): %1").arg(QString::fromStdString(e.what())));
+  }
+  if (!annotations_->relocation().isEmpty()) statusBar()->showMessage(annotations_->relocation());
+  if (!annotations_->set().frames().empty()) findChild<QDockWidget*>("annotationDock")->raise();  // there is something to see
+  if (annotations_->recoveryAvailable()) {
+    const bool recover = batch_ || QMessageBox::question(this, tr("HandView Studio"),
+                                                         tr("Annotations of this recording were not saved when the studio last "
+                                                            "closed. Recover them?")) == QMessageBox::Yes;
+    try {
+      if (recover) annotations_->recover();
+      else annotations_->discardRecovery();
+    } catch (const Error& e) {
+      reportError(QString::fromStdString(e.what()));
+    }
+    if (recover) statusBar()->showMessage(tr("Recovered unsaved annotations from %1 (not saved yet)").arg(annotations_->autosavePath()));
+  }
+}
+
+void MainWindow::updateTimelineMarks() {
+  if (!frameFilter_ || !timeline_) return;
+  const QString filter = frameFilter_->currentData().toString();
+  std::vector<bool> marks(static_cast<size_t>(std::max(0, document_->frameCount())), false);
+  if (filter != "all") {
+    for (const auto& [index, a] : annotations_->set().frames()) {
+      if (index >= static_cast<int>(marks.size())) continue;
+      const bool match = filter == "annotated" || (filter == "flagged" && a.flagged) ||
+                         (filter == "corrected" && a.jointsXyzMm) ||
+                         (filter.startsWith("tag:") && a.tags.count(filter.mid(4).toStdString()));
+      marks[static_cast<size_t>(index)] = match;
+    }
+  }
+  timeline_->setMarks(marks);
+}
+
+QString MainWindow::boneWarnings(const Eigen::MatrixX3d& joints) const {
+  // Against the frame's own ground truth when it has one in this layout, else the layout's typical hand.
+  const JointLayout& layout = JointLayout::byName(annotations_->set().jointLayout);
+  const DepthFrame& frame = document_->frame();
+  std::vector<double> reference;
+  QString against;
+  if (frame.groundTruthXyzMm && frame.layoutName == layout.name) {
+    for (const auto& [a, b] : layout.bones) reference.push_back((frame.groundTruthXyzMm->row(a) - frame.groundTruthXyzMm->row(b)).norm());
+    against = tr("this frame's ground truth");
+  } else if (layout.name == JointLayout::handView21().name) {
+    const SyntheticHand typical;
+    for (size_t b = 0; b < layout.bones.size(); ++b) reference.push_back(typical.boneLengthMm(static_cast<int>(b)));
+    against = tr("a typical adult hand");
+  } else {
+    return {};
+  }
+  QStringList odd;
+  for (size_t b = 0; b < layout.bones.size(); ++b) {
+    const auto [i, j] = layout.bones[b];
+    const double length = (joints.row(i) - joints.row(j)).norm();
+    if (reference[b] > 1 && std::abs(length - reference[b]) > 0.25 * reference[b]) {
+      odd << tr("%1\u2013%2 %3 mm (%4)")
+                 .arg(QString::fromStdString(layout.jointNames[static_cast<size_t>(i)]),
+                      QString::fromStdString(layout.jointNames[static_cast<size_t>(j)]))
+                 .arg(length, 0, 'f', 0)
+                 .arg(reference[b], 0, 'f', 0);
+    }
+  }
+  if (odd.isEmpty()) return {};
+  return tr("<b>Bone lengths off by more than 25 %</b> from %1: %2").arg(against, odd.join(", "));
+}
+
+void MainWindow::updateAnnotationView() {
+  if (!annotationPanel_) return;
+  if (!document_->isOpen() || !annotations_->isOpen()) {
+    annotationPanel_->setFrame(-1, JointLayout::handView21());
+    return;
+  }
+  const JointLayout& layout = JointLayout::byName(annotations_->set().jointLayout);
+  const int index = document_->frameIndex();
+  if (annotationPanel_->frame() != index) annotationPanel_->setFrame(index, layout);
+  const FrameAnnotation& a = annotations_->frame(index);
+  gallery_->setAnnotationJoints(a.jointsXyzMm);
+  correctedSkeleton_->setJoints(layout, a.jointsXyzMm ? *a.jointsXyzMm : Eigen::MatrixX3d());
+  if (!annotationPanel_->placing()) annotationPanel_->setStatus(a.jointsXyzMm ? boneWarnings(*a.jointsXyzMm) : QString());
+  sceneView_->update();
+}
+
+void MainWindow::startCorrection(const QString& source) {
+  if (!document_->isOpen()) return;
+  const int index = document_->frameIndex();
+  const JointLayout& layout = JointLayout::byName(annotations_->set().jointLayout);
+  std::optional<Eigen::MatrixX3d> joints;
+  if (source == "fused") {
+    const FrameAnalysis* a = analysis_->analysis(index);
+    if (!a) {
+      reportError(tr("Frame %1 has no estimate yet to start from.").arg(index + 1));
+      return;
+    }
+    joints = select(*a, selection_->options()).xyzMm;
+  } else if (source == "truth") {
+    const DepthFrame& frame = document_->frame();
+    if (!frame.groundTruthXyzMm || frame.layoutName != layout.name) {
+      reportError(tr("Frame %1 has no ground truth in the %2 layout.").arg(index + 1).arg(QString::fromStdString(layout.name)));
+      return;
+    }
+    joints = *frame.groundTruthXyzMm;
+  } else {
+    if (index == 0 || !annotations_->frame(index - 1).jointsXyzMm) {
+      reportError(tr("The previous frame has no corrected joints to copy."));
+      return;
+    }
+    joints = annotations_->frame(index - 1).jointsXyzMm;
+  }
+  FrameAnnotation a = annotations_->frame(index);
+  a.jointsXyzMm = joints;
+  a.visible.assign(static_cast<size_t>(layout.jointCount()), true);
+  if (source == "previous") a.visible = annotations_->frame(index - 1).visible;
+  a.jointsFrom = source.toStdString();
+  annotations_->change(index, a, tr("Start Correction from %1").arg(source));
+}
+
+void MainWindow::dragJoint(int view, int joint, const Eigen::Vector2d& uvCrop, bool finished) {
+  const int index = document_->frameIndex();
+  const FrameAnalysis* analysis = analysis_->analysis(index);
+  FrameAnnotation a = annotations_->frame(index);
+  if (!analysis || !a.jointsXyzMm || !gallery_->geometry()) return;
+  const ViewGeometry& geometry = *gallery_->geometry();
+  Eigen::Vector3d uvd = geometry.originalXyzToCrop(view, a.jointsXyzMm->row(joint).transpose());
+  uvd.head<2>() = uvCrop;
+  if (annotationPanel_->snapToSurface()) {
+    // The view's own z-buffer holds the surface along each pixel's ray: take the nearest measured pixel.
+    const int size = HandCrop::kSize;
+    const std::int32_t* depth = analysis->renderedViewsMm.data() + static_cast<size_t>(view) * size * size;
+    const int u0 = static_cast<int>(std::lround(uvCrop.x())), v0 = static_cast<int>(std::lround(uvCrop.y()));
+    double best = 1e9;
+    for (int dv = -4; dv <= 4; ++dv) {
+      for (int du = -4; du <= 4; ++du) {
+        const int u = u0 + du, v = v0 + dv;
+        if (u < 0 || v < 0 || u >= size || v >= size || depth[v * size + u] <= 0 || du * du + dv * dv >= best) continue;
+        best = du * du + dv * dv;
+        uvd.z() = analysis->crop.normalizedDepth(static_cast<float>(depth[v * size + u]));
+      }
+    }
+  }
+  a.jointsXyzMm->row(joint) = geometry.cropToOriginalXyz(view, uvd).transpose();
+  const JointLayout& layout = JointLayout::byName(annotations_->set().jointLayout);
+  annotations_->change(index, a, tr("Move %1").arg(QString::fromStdString(layout.jointNames[static_cast<size_t>(joint)])),
+                       QString("drag:%1").arg(dragSerial_));
+  annotationPanel_->selectJoint(joint);
+  if (finished) ++dragSerial_;  // the next drag is its own undo step
+}
+
+void MainWindow::pickPoint(int view, const Eigen::Vector2d& uvCrop) {
+  const int joint = annotationPanel_->selectedJoint();
+  if (!gallery_->geometry() || joint < 0) {
+    annotationPanel_->setStatus(tr("Select the joint to place in the table first."));
+    return;
+  }
+  const Ray ray = gallery_->geometry()->viewRay(view, uvCrop);
+  if (!firstPick_ || firstPickView_ == view) {
+    firstPick_ = ray;
+    firstPickView_ = view;
+    annotationPanel_->setStatus(tr("View %1 picked. Now click the same joint in another view.").arg(view));
+    return;
+  }
+  Eigen::Vector3d point;
+  try {
+    point = RayTriangulation::closestPoint({*firstPick_, ray});
+  } catch (const Error& e) {
+    annotationPanel_->setStatus(QString::fromStdString(e.what()));
+    firstPick_.reset();
+    return;
+  }
+  const double gap = 2 * RayTriangulation::distance(ray, point);
+  const int index = document_->frameIndex();
+  FrameAnnotation a = annotations_->frame(index);
+  const JointLayout& layout = JointLayout::byName(annotations_->set().jointLayout);
+  if (!a.jointsXyzMm) {  // placing the first joint of a frame: the others start at the estimate
+    startCorrection("fused");
+    a = annotations_->frame(index);
+    if (!a.jointsXyzMm) return;
+  }
+  a.jointsXyzMm->row(joint) = point.transpose();
+  annotations_->change(index, a, tr("Place %1 from Views %2 and %3")
+                                     .arg(QString::fromStdString(layout.jointNames[static_cast<size_t>(joint)]))
+                                     .arg(firstPickView_)
+                                     .arg(view));
+  firstPick_.reset();
+  annotationPanel_->setPlacing(false);
+  annotationPanel_->setStatus(tr("Placed %1 where the rays of views %2 and %3 meet (%4 mm apart).")
+                                  .arg(QString::fromStdString(layout.jointNames[static_cast<size_t>(joint)]))
+                                  .arg(firstPickView_)
+                                  .arg(view)
+                                  .arg(gap, 0, 'f', 1));
+}
+
+bool MainWindow::saveAnnotations() {
+  if (!annotations_->isOpen()) {
+    reportError(tr("Open a recording first."));
+    return false;
+  }
+  try {
+    if (annotations_->save() == AnnotationDocument::SaveResult::ChangedOnDisk) {
+      const QString question = tr("%1 changed on disk since it was read. Overwrite it with these annotations?").arg(annotations_->path());
+      if (batch_ || QMessageBox::question(this, tr("HandView Studio"), question) != QMessageBox::Yes) {
+        reportError(tr("%1 changed on disk: not overwritten. Your edits are kept (and autosaved).").arg(annotations_->path()));
+        return false;
+      }
+      annotations_->save(true);
+    }
+  } catch (const Error& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Saved annotations to %1").arg(annotations_->path()));
+  return true;
+}
+
+bool MainWindow::exportCorrections(const QString& path) {
+  if (!document_->isOpen()) {
+    reportError(tr("Open a recording first."));
+    return false;
+  }
+  try {
+    if (path.endsWith(".txt")) annotations_->set().writeUvd(path.toStdString(), document_->recording()->intrinsics());
+    else annotations_->set().writeRecording(path.toStdString(), *document_->recording());
+  } catch (const Error& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported %1 corrected frame(s) to %2").arg(annotations_->set().correctedFrames().size()).arg(path));
+  return true;
+}
+
 bool MainWindow::openModel(const QString& directory) {
   try {
     analysis_->loadModel(directory);
@@ -265,6 +572,11 @@ void MainWindow::createMenus() {
   new ExportResultsReaction(file->addAction(tr("Export Results of This &Frame\u2026")), this, false);
   new ExportResultsReaction(file->addAction(tr("Export Results of &All Frames\u2026")), this, true);
   file->addSeparator();
+  QAction* saveAnnotations = file->addAction(tr("Save &Annotations"));
+  saveAnnotations->setShortcut(QKeySequence::Save);
+  new SaveAnnotationsReaction(saveAnnotations, this);
+  new ExportCorrectionsReaction(file->addAction(tr("Export &Corrected Joints\u2026")), this);
+  file->addSeparator();
   QAction* screenshot = file->addAction(tr("Export &Screenshot\u2026"));
   screenshot->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
   new ExportScreenshotReaction(screenshot, this);
@@ -272,6 +584,14 @@ void MainWindow::createMenus() {
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = annotations_->undoStack()->createUndoAction(edit, tr("&Undo"));
+  undo->setShortcuts(QKeySequence::Undo);
+  QAction* redo = annotations_->undoStack()->createRedoAction(edit, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
+  edit->addAction(undo);
+  edit->addAction(redo);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setObjectName("viewMenu");
@@ -444,12 +764,14 @@ void MainWindow::showDocument() {
     timeline_->setFrameCount(document_->frameCount());
     frameSpin_->setRange(1, std::max(1, document_->frameCount()));
     updateMetrics();
+    openAnnotations();
   }
+  updateAnnotationView();
   timeline_->setCurrent(document_->frameIndex());
   frameSpin_->blockSignals(true);
   frameSpin_->setValue(document_->frameIndex() + 1);
   frameSpin_->blockSignals(false);
-  setWindowTitle(tr("%1 \u2014 HandView Studio").arg(QString::fromStdString(frame.name)));
+  setWindowTitle(tr("%1[*] \u2014 HandView Studio").arg(QString::fromStdString(frame.name)));
   frameInfo_->setText(tr("<b>%1</b><br>frame %8 of %9 (PgUp/PgDn)<br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>"
                           "%6 points<br>%7")
                           .arg(QString::fromStdString(frame.name))
@@ -534,6 +856,7 @@ void MainWindow::showAnalysis() {
   }
   if (picked >= 0) text += tr("<br>Picked view %1 shown in 3D").arg(picked);
   selection_->setResult(text);
+  updateAnnotationView();
   sceneView_->update();
 }
 
@@ -542,6 +865,24 @@ QImage MainWindow::windowImage() { return grab().toImage(); }
 QImage MainWindow::sceneImage() { return sceneView_->grabImage(); }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (annotations_->isModified()) {
+    if (batch_) {
+      std::fprintf(stderr, "handview-studio: unsaved annotations kept in %s\n", annotations_->autosavePath().toLocal8Bit().constData());
+      try {
+        annotations_->set().write(annotations_->autosavePath().toStdString());
+      } catch (const Error& e) {
+        std::fprintf(stderr, "handview-studio: %s\n", e.what());
+      }
+    } else {
+      const auto answer = QMessageBox::question(this, tr("HandView Studio"), tr("Save the changed annotations?"),
+                                                QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+      if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveAnnotations())) {
+        event->ignore();
+        return;
+      }
+      if (answer == QMessageBox::Discard) annotations_->discardRecovery();
+    }
+  }
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());

@@ -1,10 +1,15 @@
 // The studio's main window: menus, the central 3D view, docks and the status bar; logic lives in reactions.
 #pragma once
 
+#include "hv/RayTriangulation.h"
+
+#include <Eigen/Core>
 #include <QImage>
 #include <QMainWindow>
 #include <memory>
+#include <optional>
 
+class QComboBox;
 class QLabel;
 class QSpinBox;
 class QTimer;
@@ -22,6 +27,8 @@ class VtkViewWidget;
 namespace hv::studio {
 
 class AnalysisController;
+class AnnotationDocument;
+class AnnotationPanel;
 class MetricsWidget;
 class RecordingSweep;
 class SelectionPanel;
@@ -44,6 +51,13 @@ class MainWindow : public QMainWindow {
   // selection options, through the same RecordingAnalyzer as `handview analyze`; a cancellable progress
   // dialog unless in batch mode. Returns false (having said why) on failure or cancel.
   bool exportResults(const QString& path, bool allFrames);
+  // Writes the annotation sidecar; asks before overwriting one changed on disk (batch mode: refuses).
+  // False (having said why) when nothing was saved.
+  bool saveAnnotations();
+  // The corrected joints as ground truth: UVD text for a .txt path, otherwise a HandView recording folder.
+  bool exportCorrections(const QString& path);
+  AnnotationDocument* annotations() const { return annotations_; }
+  AnnotationPanel* annotationPanel() const { return annotationPanel_; }
   // Batch mode (--screenshot): no dialogs, errors go to stderr.
   void setBatchMode(bool batch) { batch_ = batch; }
   void reportError(const QString& message);
@@ -71,6 +85,14 @@ class MainWindow : public QMainWindow {
   void showAnalysis();
   void createTimeline();
   void updateMetrics();
+  void createAnnotationDock();
+  void openAnnotations();
+  void updateAnnotationView();
+  void updateTimelineMarks();
+  void startCorrection(const QString& source);
+  void dragJoint(int view, int joint, const Eigen::Vector2d& uvCrop, bool finished);
+  void pickPoint(int view, const Eigen::Vector2d& uvCrop);
+  QString boneWarnings(const Eigen::MatrixX3d& joints) const;
 
   StudioDocument* document_;
   QStackedWidget* centre_;
@@ -79,7 +101,13 @@ class MainWindow : public QMainWindow {
   QLabel* deviceLabel_;
   std::unique_ptr<PointCloudLayer> cloud_;
   std::unique_ptr<CameraRigLayer> rig_;
-  std::unique_ptr<SkeletonLayer> truthSkeleton_, fusedSkeleton_, pickedSkeleton_;
+  std::unique_ptr<SkeletonLayer> truthSkeleton_, fusedSkeleton_, pickedSkeleton_, correctedSkeleton_;
+  AnnotationDocument* annotations_;
+  AnnotationPanel* annotationPanel_ = nullptr;
+  QComboBox* frameFilter_ = nullptr;
+  std::optional<Ray> firstPick_;  // placing a joint: the ray of the first click
+  int firstPickView_ = -1;
+  int dragSerial_ = 0;            // one undo step per drag
   AnalysisController* analysis_;
   SelectionPanel* selection_ = nullptr;
   ViewGallery* gallery_ = nullptr;

@@ -43,6 +43,19 @@ ExportResultsReaction::ExportResultsReaction(QAction* action, MainWindow* window
   });
 }
 
+SaveAnnotationsReaction::SaveAnnotationsReaction(QAction* action, MainWindow* window) : QObject(action) {
+  connect(action, &QAction::triggered, window, [window] { window->saveAnnotations(); });
+}
+
+ExportCorrectionsReaction::ExportCorrectionsReaction(QAction* action, MainWindow* window) : QObject(action) {
+  connect(action, &QAction::triggered, window, [window] {
+    QString filter;
+    const QString path = QFileDialog::getSaveFileName(window, tr("Export Corrected Joints"), "corrected.txt",
+                                                      tr("UVD text (*.txt);;HandView recording (folder)"), &filter);
+    if (!path.isEmpty()) window->exportCorrections(path);
+  });
+}
+
 RecentFilesReaction::RecentFilesReaction(QMenu* menu, MainWindow* window) : QObject(menu), menu_(menu), window_(window) {
   connect(menu_, &QMenu::aboutToShow, this, &RecentFilesReaction::rebuild);
   rebuild();

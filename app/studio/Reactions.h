@@ -37,6 +37,20 @@ class ExportResultsReaction : public QObject {
   MainWindow* window_;
 };
 
+// File > Save Annotations (Ctrl+S): the sidecar, asking before overwriting one changed on disk.
+class SaveAnnotationsReaction : public QObject {
+  Q_OBJECT
+ public:
+  SaveAnnotationsReaction(QAction* action, MainWindow* window);
+};
+
+// File > Export Corrected Joints...: as UVD text (.txt) or as a HandView recording (a folder).
+class ExportCorrectionsReaction : public QObject {
+  Q_OBJECT
+ public:
+  ExportCorrectionsReaction(QAction* action, MainWindow* window);
+};
+
 // File > Open Recent: the recent files kept in QSettings, newest first.
 class RecentFilesReaction : public QObject {
   Q_OBJECT

@@ -17,6 +17,7 @@ TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent) {
 void TimelineWidget::setFrameCount(int count) {
   count_ = count;
   errors_.assign(static_cast<size_t>(count), std::nan(""));
+  marks_.assign(static_cast<size_t>(count), false);
   update();
 }
 
@@ -44,6 +45,20 @@ int TimelineWidget::nextWorst(int from) {
   return lastWorst_;
 }
 
+void TimelineWidget::setMarks(const std::vector<bool>& marks) {
+  marks_ = marks;
+  marks_.resize(static_cast<size_t>(count_), false);
+  update();
+}
+
+int TimelineWidget::nextMarked(int from) const {
+  for (int k = 1; k <= count_; ++k) {
+    const int i = ((from + k) % count_ + count_) % count_;
+    if (i < static_cast<int>(marks_.size()) && marks_[static_cast<size_t>(i)]) return i;
+  }
+  return -1;
+}
+
 int TimelineWidget::frameAt(int x) const {
   if (count_ <= 0) return -1;
   return std::clamp(static_cast<int>(x / std::max(1.0, width() / static_cast<double>(count_))), 0, count_ - 1);
@@ -66,6 +81,9 @@ void TimelineWidget::paintEvent(QPaintEvent*) {
       c = QColor::fromHsvF(static_cast<float>((1 - t) * 0.33), 0.85f, 0.9f);  // green -> red
     }
     p.fillRect(QRectF(i * w, 4, std::max(1.0, w), height() - 8), c);
+  }
+  for (int i = 0; i < static_cast<int>(marks_.size()); ++i) {
+    if (marks_[static_cast<size_t>(i)]) p.fillRect(QRectF(i * w, 0, std::max(2.0, w), 5), QColor(255, 80, 220));
   }
   p.setPen(QPen(Qt::white, 2));
   const double x = (current_ + 0.5) * w;

@@ -18,6 +18,10 @@ class TimelineWidget : public QWidget {
   // Repeated calls walk the frames from the largest error down: the worst frame, unless `from` is where
   // the last call led, then the next in descending-error order (wrapping). -1 without errors.
   int nextWorst(int from);
+  // Frames the timeline's filter matches (tagged, flagged, corrected...): a magenta tick above each.
+  void setMarks(const std::vector<bool>& marks);
+  // The next marked frame after `from` (wrapping); -1 when none is marked.
+  int nextMarked(int from) const;
   QSize sizeHint() const override { return {600, 36}; }
 
  signals:
@@ -32,6 +36,7 @@ class TimelineWidget : public QWidget {
   int frameAt(int x) const;
   int count_ = 0, current_ = 0, lastWorst_ = -1;
   std::vector<double> errors_;
+  std::vector<bool> marks_;
 };
 
 }  // namespace hv::studio

@@ -8,6 +8,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <algorithm>
+#include <cmath>
 
 namespace hv::studio {
 namespace {
@@ -21,7 +22,36 @@ ViewGallery::ViewGallery(QWidget* parent) : QWidget(parent) {
 
 void ViewGallery::clear() {
   views_.clear();
+  geometry_.reset();
+  annotation_.reset();
+  dragView_ = dragJoint_ = -1;
   update();
+}
+
+void ViewGallery::setAnnotationJoints(const std::optional<Eigen::MatrixX3d>& xyzMm) {
+  annotation_ = xyzMm;
+  update();
+}
+
+QPointF ViewGallery::widgetPosition(int view, const Eigen::Vector2d& uvCrop) const {
+  const QRect r = cell(view).adjusted(2, 2, -2, -2);
+  const double s = r.width() / static_cast<double>(HandCrop::kSize);
+  return {r.left() + uvCrop.x() * s, r.top() + uvCrop.y() * s};
+}
+
+std::optional<std::pair<int, Eigen::Vector2d>> ViewGallery::cropPosition(const QPointF& point) const {
+  for (int i = 0; i < static_cast<int>(views_.size()); ++i) {
+    const QRect r = cell(i).adjusted(2, 2, -2, -2);
+    if (!QRectF(r).contains(point)) continue;
+    const double s = r.width() / static_cast<double>(HandCrop::kSize);
+    return std::pair{i, Eigen::Vector2d((point.x() - r.left()) / s, (point.y() - r.top()) / s)};
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::Vector2d> ViewGallery::annotationJointInView(int view, int joint) const {
+  if (!annotation_ || !geometry_ || joint < 0 || joint >= annotation_->rows()) return std::nullopt;
+  return geometry_->originalXyzToCrop(view, annotation_->row(joint).transpose()).head<2>();
 }
 
 void ViewGallery::setPickedView(int view) {
@@ -33,6 +63,7 @@ void ViewGallery::setAnalysis(const FrameAnalysis& a, const JointLayout& layout,
                               const std::vector<double>& confidence, const std::optional<Eigen::MatrixX3d>& truth) {
   const int size = HandCrop::kSize, count = static_cast<int>(a.views.size());
   const ViewGeometry geometry(a.crop, a.intrinsics, VirtualCameraRig::grid25());
+  geometry_ = geometry;
   const float nearMm = static_cast<float>(a.crop.centreUvd.z() - a.crop.cubeMm.z() / 2);
   const float farMm = static_cast<float>(a.crop.centreUvd.z() + a.crop.cubeMm.z() / 2);
   views_.assign(static_cast<size_t>(count), View());
@@ -105,6 +136,22 @@ void ViewGallery::paintEvent(QPaintEvent*) {
       p.setPen(QPen(jointColours_[static_cast<size_t>(b)], std::max(1.0, 1.6 * s)));
       p.drawLine(at(v.joints[static_cast<size_t>(a)]), at(v.joints[static_cast<size_t>(b)]));
     }
+    if (annotation_ && geometry_) {  // corrected joints: white-rimmed magenta, drawn over the estimate
+      std::vector<QPointF> points;
+      for (int j = 0; j < static_cast<int>(annotation_->rows()); ++j) {
+        const Eigen::Vector2d c = *annotationJointInView(i, j);
+        points.push_back(at(QPointF(c.x(), c.y())));
+      }
+      p.setPen(QPen(QColor(255, 80, 220), std::max(1.0, 1.2 * s)));
+      for (const auto& [a, b] : bones_) {
+        if (a < static_cast<int>(points.size()) && b < static_cast<int>(points.size())) p.drawLine(points[static_cast<size_t>(a)], points[static_cast<size_t>(b)]);
+      }
+      p.setPen(QPen(Qt::white, 1));
+      p.setBrush(QColor(255, 80, 220));
+      const double radius = std::max(2.5, 1.5 * s);
+      for (const QPointF& q : points) p.drawEllipse(q, radius, radius);
+      p.setBrush(Qt::NoBrush);
+    }
     // Confidence: a bar along the bottom edge and the number (per cent of the softmax over 25).
     const int bar = std::max(3, r.height() / 28);
     p.fillRect(QRect(r.left(), r.bottom() - bar, r.width(), bar), QColor(0, 0, 0, 160));
@@ -129,13 +176,44 @@ void ViewGallery::paintEvent(QPaintEvent*) {
 }
 
 void ViewGallery::mousePressEvent(QMouseEvent* event) {
-  for (int i = 0; i < static_cast<int>(views_.size()); ++i) {
-    if (cell(i).contains(event->position().toPoint())) {
-      setPickedView(picked_ == i ? -1 : i);
-      emit viewClicked(picked_);
+  const auto at = cropPosition(event->position());
+  if (!at) return;
+  const auto [view, uv] = *at;
+  if (picking_) {
+    emit pointPicked(view, uv);
+    return;
+  }
+  if (annotation_) {  // a corrected joint under the pointer (within a few screen pixels) starts a drag
+    const double grab = 7.0;
+    double best = grab;
+    for (int j = 0; j < annotation_->rows(); ++j) {
+      const QPointF q = widgetPosition(view, *annotationJointInView(view, j));
+      const double d = std::hypot(q.x() - event->position().x(), q.y() - event->position().y());
+      if (d < best) best = d, dragJoint_ = j;
+    }
+    if (dragJoint_ >= 0) {
+      dragView_ = view;
       return;
     }
   }
+  setPickedView(picked_ == view ? -1 : view);
+  emit viewClicked(picked_);
+}
+
+void ViewGallery::mouseMoveEvent(QMouseEvent* event) {
+  if (dragJoint_ < 0) return;
+  const QRect r = cell(dragView_).adjusted(2, 2, -2, -2);
+  const double s = r.width() / static_cast<double>(HandCrop::kSize);
+  emit jointDragged(dragView_, dragJoint_, {(event->position().x() - r.left()) / s, (event->position().y() - r.top()) / s}, false);
+}
+
+void ViewGallery::mouseReleaseEvent(QMouseEvent* event) {
+  if (dragJoint_ < 0) return;
+  const QRect r = cell(dragView_).adjusted(2, 2, -2, -2);
+  const double s = r.width() / static_cast<double>(HandCrop::kSize);
+  const int view = dragView_, joint = dragJoint_;
+  dragView_ = dragJoint_ = -1;
+  emit jointDragged(view, joint, {(event->position().x() - r.left()) / s, (event->position().y() - r.top()) / s}, true);
 }
 
 }  // namespace hv::studio

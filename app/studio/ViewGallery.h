@@ -1,9 +1,12 @@
 // The 5x5 gallery of rendered virtual views in rig order: each colour-mapped, with that view's 2D joints
 // (and the ground truth's), its confidence as a bar and a number, a badge when selected, its error.
+// With corrected joints (annotation) it draws them too and lets the user drag them, or pick points for
+// placing a joint from two views.
 #pragma once
 
 #include "hv/FrameAnalysis.h"
 #include "hv/JointLayout.h"
+#include "hv/ViewGeometry.h"
 #include "hv/ViewSelection.h"
 
 #include <QImage>
@@ -22,6 +25,17 @@ class ViewGallery : public QWidget {
   void setAnalysis(const FrameAnalysis& analysis, const JointLayout& layout, const Estimate& estimate,
                    const std::vector<double>& confidence, const std::optional<Eigen::MatrixX3d>& truthXyzMm);
   void clear();
+  // The corrected joints to draw over every view (nothing: none); they can be dragged.
+  void setAnnotationJoints(const std::optional<Eigen::MatrixX3d>& xyzMm);
+  // Picking mode: a click reports the view and crop pixel (pointPicked) instead of picking the view.
+  void setPicking(bool on) { picking_ = on; }
+  // The geometry of the views shown (from the last analysis), for mapping crop pixels to 3D.
+  const std::optional<ViewGeometry>& geometry() const { return geometry_; }
+  // Widget position of crop pixel `uvCrop` of `view`, and back (nothing outside every view).
+  QPointF widgetPosition(int view, const Eigen::Vector2d& uvCrop) const;
+  std::optional<std::pair<int, Eigen::Vector2d>> cropPosition(const QPointF& widgetPoint) const;
+  // Where corrected joint `joint` is drawn in `view` (crop pixels); nothing without corrected joints.
+  std::optional<Eigen::Vector2d> annotationJointInView(int view, int joint) const;
   void setPickedView(int view);
   int pickedView() const { return picked_; }
   QSize sizeHint() const override { return {420, 420}; }
@@ -29,10 +43,15 @@ class ViewGallery : public QWidget {
 
  signals:
   void viewClicked(int view);
+  // A corrected joint dragged to crop pixel `uvCrop` of `view`; `finished` on release.
+  void jointDragged(int view, int joint, const Eigen::Vector2d& uvCrop, bool finished);
+  void pointPicked(int view, const Eigen::Vector2d& uvCrop);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
 
  private:
   QRect cell(int view) const;
@@ -47,6 +66,10 @@ class ViewGallery : public QWidget {
   std::vector<std::pair<int, int>> bones_;
   std::vector<QColor> jointColours_;
   int picked_ = -1;
+  std::optional<ViewGeometry> geometry_;
+  std::optional<Eigen::MatrixX3d> annotation_;
+  bool picking_ = false;
+  int dragView_ = -1, dragJoint_ = -1;
 };
 
 }  // namespace hv::studio

@@ -25,8 +25,10 @@ int main(int argc, char** argv) {
                                 "png");
   QCommandLineOption size("size", "Window size for --screenshot, as WIDTHxHEIGHT (default 1280x800).", "size",
                           "1280x800");
+  QCommandLineOption frame("frame", "Open the recording at frame <index> (from 0).", "index", "0");
   parser.addOption(screenshot);
   parser.addOption(size);
+  parser.addOption(frame);
   parser.addPositionalArgument("recording", "A depth recording or image to open.", "[recording]");
   parser.process(app);
 
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
   window.show();
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty() && !window.openRecording(files.first()) && batch) return 1;
+  if (!files.isEmpty() && parser.value(frame).toInt() > 0) window.jumpToFrame(parser.value(frame).toInt());
 
   if (batch) {
     // Wait for the frame's analysis (on a CPU it takes a second or two) so that the picture shows it.

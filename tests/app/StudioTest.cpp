@@ -1,12 +1,16 @@
 // The studio as users start it: its window, the --screenshot mode, and a process free of Qt 5.
 #include "../core/TestData.h"
 #include "AnalysisController.h"
+#include "AnnotationDocument.h"
+#include "AnnotationPanel.h"
 #include "MainWindow.h"
 #include "RecordingSweep.h"
 #include "TimelineWidget.h"
 #include "ViewGallery.h"
 #include "StudioDocument.h"
+#include "hv/AnnotationSet.h"
 #include "hv/DepthImageFile.h"
+#include "hv/HandViewRecording.h"
 #include "hv/FrameResultsFile.h"
 #include "hv/ModelBundle.h"
 #include "hv/VtkViewWidget.h"
@@ -17,6 +21,11 @@
 #include <cstdio>
 #include <QAction>
 #include <QComboBox>
+#include <QCheckBox>
+#include <QListWidget>
+#include <QPlainTextEdit>
+#include <QUndoStack>
+#include <QFile>
 #include <QPushButton>
 #include <cmath>
 #include <QLabel>
@@ -73,7 +82,7 @@ class StudioTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QStringList menus;
     for (QAction* a : window.menuBar()->actions()) menus << a->text().remove('&');
-    QCOMPARE(menus, (QStringList{"File", "View", "Help"}));
+    QCOMPARE(menus, (QStringList{"File", "Edit", "View", "Help"}));
 
     QVERIFY(!window.openRecording(dir_.filePath("missing.png")));  // a clear error, nothing opened
     QVERIFY(!window.document()->isOpen());
@@ -230,6 +239,188 @@ class StudioTest : public QObject {
     three.views = 9;
     QVERIFY(window.sweep()->frameErrors(three) != errors);
     QVERIFY(!window.sweep()->running());
+  }
+
+  // A small recording of the procedural hand, with a tiny model: the annotation tests need analyses, not accuracy.
+  QString annotationRecording(const QString& name) {
+    const QString path = dir_.filePath(name);
+    const auto source = hv::openRecording("synth:7:3");
+    hv::HandViewRecording::write(path.toStdString(), "annotation test", 3, [&](int i) { return source->frame(i); });
+    return path;
+  }
+  QString tinyModel() {
+    const QString model = dir_.filePath("tiny-model");
+    if (!QFile::exists(model + "/model.json")) {
+      hv::ModelBundleInfo info;
+      info.name = "tiny";
+      info.jointLayout = "handview21";
+      info.backbone = "resnet18-tiny";
+      hv::ModelBundle::createRandom(info, 4)->save(model.toStdString());
+    }
+    return model;
+  }
+  static QAction* actionWithShortcut(QWidget& window, const QKeySequence& key) {
+    for (QAction* a : window.findChildren<QAction*>()) {
+      if (a->shortcuts().contains(key)) return a;
+    }
+    return nullptr;
+  }
+  // Drags corrected joint `joint` in gallery view `view` by (dx, dy) widget pixels with the mouse.
+  static void dragJoint(hv::studio::MainWindow& window, int view, int joint, int dx, int dy) {
+    hv::studio::ViewGallery* gallery = window.gallery();
+    const QPoint from = gallery->widgetPosition(view, *gallery->annotationJointInView(view, joint)).toPoint();
+    const QPoint to = from + QPoint(dx, dy);
+    QTest::mousePress(gallery, Qt::LeftButton, {}, from);
+    QTest::mouseMove(gallery, from + QPoint(dx / 2, dy / 2));
+    QTest::mouseMove(gallery, to);
+    QTest::mouseRelease(gallery, Qt::LeftButton, {}, to);
+  }
+
+  // Tag, note, flag, three dragged joints, one undone, saved, reopened: the same state; then an unsaved
+  // edit survives a "crash" through the autosave, and a sidecar changed on disk is not overwritten.
+  void annotatesUndoesSavesAndReopens() {
+    const QString recording = annotationRecording("annotated");
+    const QString sidecar = QString::fromStdString(hv::AnnotationSet::sidecarPath(recording.toStdString()));
+    std::string saved;
+    {
+      hv::studio::MainWindow window;
+      window.setBatchMode(true);
+      window.resize(1500, 1000);
+      window.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      QVERIFY(window.openModel(tinyModel()));
+      QVERIFY(window.openRecording(recording));
+      QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
+      QTRY_VERIFY(window.gallery()->geometry().has_value());
+      QCOMPARE(window.annotations()->path(), sidecar);
+
+      auto* tags = window.findChild<QListWidget*>("annotationTags");
+      QVERIFY(tags && tags->count() >= 6);
+      tags->setCurrentRow(0);  // "occlusion"
+      QTest::keyClick(tags, Qt::Key_Space);
+      QCOMPARE(window.annotations()->frame(0).tags, std::set<std::string>{"occlusion"});
+      auto* note = window.findChild<QPlainTextEdit*>("annotationNote");
+      QTest::keyClicks(note, "thumb hidden");
+      QCOMPARE(window.annotations()->frame(0).note, std::string("thumb hidden"));
+      auto* flag = window.findChild<QCheckBox*>("annotationFlag");
+      QTest::mouseClick(flag, Qt::LeftButton, {}, QPoint(8, flag->height() / 2));
+      QVERIFY(window.annotations()->frame(0).flagged);
+      window.findChild<QPushButton*>("startFromTruth")->click();
+      const Eigen::MatrixX3d truth = *window.document()->frame().groundTruthXyzMm;
+      QVERIFY(window.annotations()->frame(0).jointsXyzMm == truth);
+      QCOMPARE(window.annotations()->undoStack()->count(), 4);  // the typed note is one step
+
+      // Three joints dragged in three views: each lands under the mouse in its view, keeping its depth there.
+      const hv::ViewGeometry geometry = *window.gallery()->geometry();
+      const std::array<std::array<int, 4>, 3> drags = {{{12, 8, 9, -6}, {6, 12, -7, 5}, {18, 16, 6, 8}}};
+      for (const auto& [view, joint, dx, dy] : drags) {
+        const Eigen::Vector3d before = geometry.originalXyzToCrop(view, window.annotations()->frame(0).jointsXyzMm->row(joint).transpose());
+        const QPointF target = window.gallery()->widgetPosition(view, before.head<2>()).toPoint() + QPoint(dx, dy);
+        dragJoint(window, view, joint, dx, dy);
+        const Eigen::Vector3d after = geometry.originalXyzToCrop(view, window.annotations()->frame(0).jointsXyzMm->row(joint).transpose());
+        const Eigen::Vector2d expected = window.gallery()->cropPosition(target)->second;
+        QVERIFY2((after.head<2>() - expected).norm() < 1e-6, qPrintable(QString("joint %1 is not under the mouse").arg(joint)));
+        QVERIFY(std::abs(after.z() - before.z()) < 1e-9);
+        QVERIFY((window.annotations()->frame(0).jointsXyzMm->row(joint) - truth.row(joint)).norm() > 1);
+      }
+      QCOMPARE(window.annotations()->undoStack()->count(), 7);  // one step per drag
+      QVERIFY(window.isWindowModified());
+      QAction* undo = actionWithShortcut(window, QKeySequence(QKeySequence::Undo));
+      QVERIFY(undo && actionWithShortcut(window, QKeySequence("Ctrl+Shift+Z")));
+      undo->trigger();  // the third drag
+      QVERIFY(window.annotations()->frame(0).jointsXyzMm->row(16) == truth.row(16));
+      QVERIFY(window.annotations()->frame(0).jointsXyzMm->row(12) != truth.row(12));
+      {
+        const QImage gallery = window.gallery()->grab().toImage();
+        const QPoint at = window.gallery()->widgetPosition(12, *window.gallery()->annotationJointInView(12, 8)).toPoint();
+        int magenta = 0;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) magenta += gallery.pixelColor(at + QPoint(dx, dy)) == QColor(255, 80, 220);
+        }
+        QVERIFY2(magenta > 0, "the corrected joint is not drawn where it is");
+      }
+      QAction* save = actionWithShortcut(window, QKeySequence(QKeySequence::Save));
+      QVERIFY(save);
+      save->trigger();
+      QVERIFY(QFile::exists(sidecar));
+      QVERIFY(!window.annotations()->isModified());
+      saved = window.annotations()->set().toJson();
+      QCOMPARE(hv::AnnotationSet::read(sidecar.toStdString()).toJson(), saved);
+    }
+    std::string edited;
+    {
+      hv::studio::MainWindow window;
+      window.setBatchMode(true);
+      window.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      QVERIFY(window.openModel(tinyModel()));
+      QVERIFY(window.openRecording(recording));
+      QCOMPARE(window.annotations()->set().toJson(), saved);  // reopened: identical
+      QCOMPARE(window.findChild<QPlainTextEdit*>("annotationNote")->toPlainText(), QString("thumb hidden"));
+      QVERIFY(window.findChild<QCheckBox*>("annotationFlag")->isChecked());
+      QCOMPARE(window.findChild<QListWidget*>("annotationTags")->item(0)->checkState(), Qt::Checked);
+      // The timeline's filter marks the tagged frame and Next Match goes there.
+      auto* filter = window.findChild<QComboBox*>("frameFilter");
+      filter->setCurrentIndex(filter->findData("tag:occlusion"));
+      QCOMPARE(window.timeline()->nextMarked(2), 0);
+      window.jumpToFrame(2);
+      window.findChild<QPushButton*>("nextMatch")->click();
+      QCOMPARE(window.document()->frameIndex(), 0);
+      // An unsaved edit, then the window goes away without closing (a crash): the autosave keeps it.
+      QTest::mouseClick(window.findChild<QCheckBox*>("annotationFlag"), Qt::LeftButton, {}, QPoint(8, 8));
+      QVERIFY(!window.annotations()->frame(0).flagged);
+      edited = window.annotations()->set().toJson();
+      QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(window.annotations()->autosavePath()), 10000);
+      window.hide();
+    }
+    {
+      hv::studio::MainWindow window;
+      window.setBatchMode(true);  // batch mode recovers without asking
+      QVERIFY(window.openModel(tinyModel()));
+      QVERIFY(window.openRecording(recording));
+      QCOMPARE(window.annotations()->set().toJson(), edited);
+      QVERIFY(window.annotations()->isModified());  // recovered, not yet saved
+      QCOMPARE(hv::AnnotationSet::read(sidecar.toStdString()).toJson(), saved);
+      // Someone else rewrites the sidecar: saving refuses to overwrite it, and nothing is lost.
+      hv::AnnotationSet theirs = hv::AnnotationSet::read(sidecar.toStdString());
+      hv::FrameAnnotation note;
+      note.note = "written by someone else";
+      theirs.setFrame(2, note);
+      theirs.write(sidecar.toStdString());
+      QVERIFY(!window.saveAnnotations());
+      QCOMPARE(hv::AnnotationSet::read(sidecar.toStdString()).toJson(), theirs.toJson());
+      QVERIFY(window.annotations()->isModified());
+      window.annotations()->undoStack()->undo();  // undoing the recovery gives the saved state back
+      QCOMPARE(window.annotations()->set().toJson(), saved);
+    }
+  }
+
+  // Placing a joint by clicking it in two views puts it where the two rays meet.
+  void placesAJointFromTwoViews() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.resize(1500, 1000);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openModel(tinyModel()));
+    QVERIFY(window.openRecording(annotationRecording("placed")));
+    QTRY_VERIFY_WITH_TIMEOUT(window.gallery()->geometry().has_value(), 120000);
+    window.findChild<QPushButton*>("startFromTruth")->click();
+    const Eigen::Vector3d target = window.document()->frame().groundTruthXyzMm->row(8).transpose() + Eigen::Vector3d(6, -5, 8);
+    const hv::ViewGeometry geometry = *window.gallery()->geometry();
+    window.annotationPanel()->selectJoint(8);
+    window.findChild<QPushButton*>("placeInTwoViews")->click();
+    for (int view : {6, 18}) {
+      const QPoint click = window.gallery()->widgetPosition(view, geometry.originalXyzToCrop(view, target).head<2>()).toPoint();
+      QTest::mouseClick(window.gallery(), Qt::LeftButton, {}, click);
+    }
+    const Eigen::Vector3d placed = window.annotations()->frame(0).jointsXyzMm->row(8).transpose();
+    // A click is one screen pixel: about two crop pixels here, so a few millimetres.
+    const double pixelMm = 280.0 / window.gallery()->widgetPosition(0, {176, 0}).x();
+    std::printf("joint placed from two clicks: %.2f mm from the target (screen pixel = %.2f mm)\n", (placed - target).norm(), pixelMm);
+    QVERIFY((placed - target).norm() < 2 * pixelMm);
+    QVERIFY(window.findChild<QLabel*>("annotationStatus")->text().contains("Placed"));
+    QVERIFY(!window.findChild<QPushButton*>("placeInTwoViews")->isChecked());
   }
 
   // While a frame is analysed the event loop keeps turning: a 10 ms timer's largest gap is the latency.

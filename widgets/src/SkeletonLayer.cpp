@@ -48,7 +48,7 @@ void SkeletonLayer::setJoints(const JointLayout& layout, const Eigen::MatrixX3d&
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetNumberOfComponents(3);
   auto colourOf = [&](int joint) {
-    std::array<unsigned char, 3> c = fingerColour(layout.jointFingers[static_cast<size_t>(joint)]);
+    std::array<unsigned char, 3> c = uniform_ ? *uniform_ : fingerColour(layout.jointFingers[static_cast<size_t>(joint)]);
     for (unsigned char& v : c) v = static_cast<unsigned char>(std::min(255.0, v * brightness_));
     return c;
   };

@@ -1,6 +1,9 @@
 // A hand skeleton in the 3D scene: one line per bone, coloured by finger, and a ball per joint.
 #pragma once
 
+#include <array>
+#include <optional>
+
 #include "hv/JointLayout.h"
 
 #include <Eigen/Core>
@@ -23,9 +26,12 @@ class SkeletonLayer {
   void setJoints(const JointLayout& layout, const Eigen::MatrixX3d& jointsMm);
   void setVisible(bool visible);
   bool isVisible() const;
+  // One colour for every bone instead of the finger colours (the annotator's corrected skeleton).
+  void setUniformColour(const std::array<unsigned char, 3>& rgb) { uniform_ = rgb; }
 
  private:
   double brightness_;
+  std::optional<std::array<unsigned char, 3>> uniform_;
   vtkNew<vtkPolyData> lines_;
   vtkNew<vtkActor> actor_;
   bool wanted_ = true, hasJoints_ = false;
