@@ -37,6 +37,13 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileInfo>
+#include <QMimeData>
+#include <QPainter>
+#include <QPixmap>
+#include <QUrl>
 #include <QDockWidget>
 #include <QLabel>
 #include <QMenuBar>
@@ -46,6 +53,7 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <cstdio>
 #include <optional>
@@ -57,6 +65,35 @@
 #include <vtkRenderer.h>
 
 namespace hv::studio {
+
+namespace {
+// Confidence (0..1 of the largest) -> a ramp from dim blue to warm yellow; unselected views darkened.
+std::array<unsigned char, 3> confidenceColour(double t, bool selected) {
+  t = std::clamp(t, 0.0, 1.0);
+  const double r = 40 + t * 215, g = 70 + t * 150, b = 140 - t * 90;
+  const double k = selected ? 1.0 : 0.45;
+  return {static_cast<unsigned char>(r * k), static_cast<unsigned char>(g * k), static_cast<unsigned char>(b * k)};
+}
+
+// The legend of the camera colours: the ramp from low to high confidence, for the scene's corner.
+QPixmap confidenceLegend() {
+  QPixmap pixmap(150, 34);
+  pixmap.fill(QColor(20, 21, 24, 200));
+  QPainter p(&pixmap);
+  for (int x = 0; x < 130; ++x) {
+    const auto c = confidenceColour(x / 129.0, true);
+    p.fillRect(10 + x, 4, 1, 12, QColor(c[0], c[1], c[2]));
+  }
+  p.setPen(QColor(220, 220, 220));
+  QFont f = p.font();
+  f.setPixelSize(10);
+  p.setFont(f);
+  p.drawText(QRect(6, 17, 140, 14), Qt::AlignLeft, QObject::tr("low"));
+  p.drawText(QRect(6, 17, 140, 14), Qt::AlignHCenter, QObject::tr("view confidence"));
+  p.drawText(QRect(6, 17, 140, 14), Qt::AlignRight, QObject::tr("high"));
+  return pixmap;
+}
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), document_(new StudioDocument(this)),
@@ -70,7 +107,7 @@ MainWindow::MainWindow(QWidget* parent)
       analysis_(new AnalysisController(this)),
       sweep_(new RecordingSweep(this)) {
   setWindowTitle(tr("HandView Studio[*]"));
-  setAcceptDrops(false);
+  setAcceptDrops(true);
 
   centre_ = new QStackedWidget(this);
   auto* empty = new QLabel(tr("<h2>HandView Studio</h2><p>Open a recording or a depth image (File \u203a Open\u2026).</p>"
@@ -101,6 +138,10 @@ MainWindow::MainWindow(QWidget* parent)
   sceneView_->renderer()->AddActor(cube);
   cubeActor_ = cube;
   cubeOutline_ = outline;
+  auto* legend = new QLabel(sceneView_);
+  legend->setObjectName("confidenceLegend");
+  legend->setPixmap(confidenceLegend());
+  legend->move(8, 8);
   centre_->addWidget(empty);
   centre_->addWidget(sceneView_);
   setCentralWidget(centre_);
@@ -598,6 +639,16 @@ void MainWindow::createMenus() {
   QAction* reset = view->addAction(tr("&Reset Camera"));
   reset->setShortcut(QKeySequence(tr("Ctrl+R")));
   connect(reset, &QAction::triggered, sceneView_, &VtkViewWidget::resetCamera);
+  QAction* original = view->addAction(tr("&Original Camera"));
+  original->setShortcut(QKeySequence(tr("Ctrl+0")));
+  connect(original, &QAction::triggered, this, &MainWindow::lookThroughOriginalCamera);
+  QAction* through = view->addAction(tr("Look &Through Picked View"));
+  through->setShortcut(QKeySequence(tr("Ctrl+L")));
+  through->setToolTip(tr("Click a view in the gallery first"));
+  connect(through, &QAction::triggered, this, [this] {
+    if (gallery_->pickedView() >= 0) lookThroughVirtualCamera(gallery_->pickedView());
+    else statusBar()->showMessage(tr("Pick a view in the Virtual Views gallery first."));
+  });
   view->addSeparator();
   QAction* next = view->addAction(tr("&Next Frame"));
   next->setShortcut(QKeySequence(Qt::Key_PageDown));
@@ -786,15 +837,6 @@ void MainWindow::showDocument() {
   statusBar()->showMessage(tr("Opened %1").arg(document_->path()));
 }
 
-namespace {
-// Confidence (0..1 of the largest) -> a ramp from dim blue to warm yellow; unselected views darkened.
-std::array<unsigned char, 3> confidenceColour(double t, bool selected) {
-  t = std::clamp(t, 0.0, 1.0);
-  const double r = 40 + t * 215, g = 70 + t * 150, b = 140 - t * 90;
-  const double k = selected ? 1.0 : 0.45;
-  return {static_cast<unsigned char>(r * k), static_cast<unsigned char>(g * k), static_cast<unsigned char>(b * k)};
-}
-}  // namespace
 
 void MainWindow::showAnalysis() {
   if (!document_->isOpen()) return;
@@ -827,6 +869,7 @@ void MainWindow::showAnalysis() {
   const int picked = gallery_->pickedView();
   pickedSkeleton_->setJoints(layout, picked >= 0 ? a->views[static_cast<size_t>(picked)].xyzMm : Eigen::MatrixX3d());
 
+  deviceLabel_->setText(tr("Device: %1 \u00b7 analysis %2 ms").arg(cudaUsable() ? "CUDA" : "CPU").arg(a->timings.totalMs(), 0, 'f', 0));
   const DepthFrame& frame = document_->frame();
   std::optional<Eigen::MatrixX3d> truth;
   if (frame.groundTruthXyzMm && frame.layoutName == bundle.info().jointLayout) truth = *frame.groundTruthXyzMm;
@@ -863,6 +906,40 @@ void MainWindow::showAnalysis() {
 QImage MainWindow::windowImage() { return grab().toImage(); }
 
 QImage MainWindow::sceneImage() { return sceneView_->grabImage(); }
+
+void MainWindow::lookThroughOriginalCamera() { lookThroughVirtualCamera(VirtualCameraRig::kOriginalView); }
+
+void MainWindow::lookThroughVirtualCamera(int view) {
+  if (!document_->isOpen() || !document_->handCentreUvd()) return;
+  // p_virtual = R (p - c) + c, so the virtual camera's centre, forward (+z) and up (-y) axes in the
+  // original camera are R^T (0 - c) + c, R^T e_z and R^T (-e_y).
+  const Eigen::Vector3d c = document_->frame().intrinsics.uvdToXyz(*document_->handCentreUvd());
+  const Eigen::Matrix3d rt = VirtualCameraRig::grid25().rotation(view).transpose();
+  const Eigen::Vector3d position = rt * (-c) + c, up = rt * Eigen::Vector3d(0, -1, 0);
+  vtkCamera* camera = sceneView_->renderer()->GetActiveCamera();
+  camera->SetPosition(position.data());
+  camera->SetFocalPoint(c.data());
+  camera->SetViewUp(up.data());
+  // The original camera's vertical field of view, so that the scene looks as the depth image does.
+  camera->SetViewAngle(2 * std::atan(document_->frame().height() / (2 * document_->frame().intrinsics.fy)) * 180 / 3.14159265358979);
+  sceneView_->renderer()->ResetCameraClippingRange();
+  sceneView_->update();
+  statusBar()->showMessage(view == VirtualCameraRig::kOriginalView ? tr("Looking through the original camera")
+                                                                   : tr("Looking through virtual camera %1").arg(view));
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls() && !event->mimeData()->urls().isEmpty() && event->mimeData()->urls().first().isLocalFile()) {
+    event->acceptProposedAction();
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QString path = event->mimeData()->urls().first().toLocalFile();
+  event->acceptProposedAction();
+  if (QFileInfo(path).isDir() && QFileInfo::exists(path + "/model.json")) openModel(path);
+  else openRecording(path);
+}
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (annotations_->isModified()) {

@@ -74,9 +74,16 @@ class MainWindow : public QMainWindow {
   // Timeline > Analyse All: every frame in the background, for the error strip and the metrics.
   void analyseAllFrames();
   void jumpToFrame(int index);
+  // Scene camera presets: the original camera, or looking through virtual camera `view` of the rig
+  // (from its position on the sphere towards the hand centre, as that view was rendered).
+  void lookThroughOriginalCamera();
+  void lookThroughVirtualCamera(int view);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  // A dropped folder or file opens: a model bundle (model.json inside) as the model, anything else as a recording.
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void createMenus();

@@ -26,6 +26,10 @@
 #include <QPlainTextEdit>
 #include <QUndoStack>
 #include <QFile>
+#include <QMimeData>
+#include <QUrl>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 #include <QPushButton>
 #include <cmath>
 #include <QLabel>
@@ -421,6 +425,39 @@ class StudioTest : public QObject {
     QVERIFY((placed - target).norm() < 2 * pixelMm);
     QVERIFY(window.findChild<QLabel*>("annotationStatus")->text().contains("Placed"));
     QVERIFY(!window.findChild<QPushButton*>("placeInTwoViews")->isChecked());
+  }
+
+  // A folder dropped on the window opens (a model bundle as the model); the scene can look through any camera.
+  void dropsARecordingAndLooksThroughCameras() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto drop = [&](const QString& path) {
+      QMimeData data;
+      data.setUrls({QUrl::fromLocalFile(path)});
+      QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(&window, &enter);
+      QVERIFY(enter.isAccepted());
+      QDropEvent dropped(QPointF(50, 50), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(&window, &dropped);
+    };
+    drop(tinyModel());
+    QCOMPARE(window.analysis()->bundle()->info().name, std::string("tiny"));
+    drop(QString(HV_SOURCE_DIR) + "/resources/demo");
+    QVERIFY(window.document()->isOpen());
+    QCOMPARE(window.document()->frameCount(), 150);
+
+    vtkCamera* camera = window.sceneView()->renderer()->GetActiveCamera();
+    const Eigen::Vector3d c = window.document()->frame().intrinsics.uvdToXyz(*window.document()->handCentreUvd());
+    window.lookThroughOriginalCamera();
+    QVERIFY(Eigen::Map<const Eigen::Vector3d>(camera->GetPosition()).norm() < 1e-6);
+    window.lookThroughVirtualCamera(0);  // elevation and azimuth -60: on the sphere around the hand, tilted
+    const Eigen::Vector3d position = Eigen::Map<const Eigen::Vector3d>(camera->GetPosition());
+    QVERIFY(std::abs((position - c).norm() - c.norm()) < 1e-6);
+    QVERIFY(position.norm() > 100);
+    QVERIFY((Eigen::Map<const Eigen::Vector3d>(camera->GetFocalPoint()) - c).norm() < 1e-6);
+    QVERIFY(window.findChild<QLabel*>("confidenceLegend") != nullptr);
   }
 
   // While a frame is analysed the event loop keeps turning: a 10 ms timer's largest gap is the latency.
