@@ -21,13 +21,13 @@ namespace {
 constexpr std::uint64_t kHeldOutSeed = 1000003;
 
 hv::TrainingSet loadSet(const std::string& what, int frames, std::uint64_t seed, const std::string& camera,
-                        const std::string& layout, const Eigen::Vector3d& cube) {
+                        const std::string& layout, const Eigen::Vector3d& cube, double jitterMm = 0) {
   if (what == "synth") {  // generated on every core at once; synth:SEED:FRAMES goes through openRecording
     hv::SyntheticRecordingOptions o;
     o.frames = frames;
     o.seed = seed;
     o.camera = hv::datasetFromName(camera);
-    return hv::TrainingSet::fromSynthetic(hv::SyntheticRecording(o), cube, 0, frames);
+    return hv::TrainingSet::fromSynthetic(hv::SyntheticRecording(o), cube, 0, frames, jitterMm);
   }
   const auto recording = hv::openRecording(what);
   if (recording->jointLayout().empty()) throw hv::Error(what + ": has no ground truth to train on");
@@ -35,7 +35,7 @@ hv::TrainingSet loadSet(const std::string& what, int frames, std::uint64_t seed,
     throw hv::Error(what + ": its joints are in the " + recording->jointLayout() + " layout, the model predicts " + layout);
   }
   const int count = frames > 0 ? std::min(frames, recording->frameCount()) : recording->frameCount();
-  return hv::TrainingSet::fromFrames(count, [&](int i) { return recording->frame(i); }, layout, cube);
+  return hv::TrainingSet::fromFrames(count, [&](int i) { return recording->frame(i); }, layout, cube, jitterMm);
 }
 
 }  // namespace
@@ -74,6 +74,8 @@ TrainCommand::TrainCommand(CLI::App& app) {
   command_->add_option("--rotate", rotate_, "Augmentation: in-plane rotation up to +-DEG (off by default, as officially)");
   command_->add_option("--scale", scale_, "Augmentation: scale range A:B (default 1:1, off)");
   command_->add_option("--depth-noise", depthNoise_, "Augmentation: Gaussian depth noise (mm) on the hand");
+  command_->add_option("--jitter", jitter_, "Augmentation: crop centres moved up to this far (mm) from the ground truth's, fixed per frame")
+      ->check(CLI::Range(0.0, 100.0));
   command_->add_option("--name", name_, "Name of the bundle written");
   command_->add_option("--camera", camera_, "Synthetic data: camera preset")->check(CLI::IsMember(hv::datasetNames()));
   command_->add_option("--cube", cube_, "Crop cube edge (mm) of a new model")->check(CLI::PositiveNumber);
@@ -139,7 +141,7 @@ int TrainCommand::run() const {
   ProgressLine progress("train", steps_, quiet_);
   const Eigen::Vector3d cube = bundle->info().cubeMm;
   progress.note("preparing " + (data_ == "synth" ? std::to_string(frames_) + " synthetic frames" : data_));
-  const hv::TrainingSet train = loadSet(data_, frames_, seed_, camera_, bundle->info().jointLayout, cube);
+  const hv::TrainingSet train = loadSet(data_, frames_, seed_, camera_, bundle->info().jointLayout, cube, jitter_);
   std::string heldOutSource = heldOut_.empty() && data_ == "synth" ? "synth" : heldOut_;
   std::optional<hv::TrainingSet> heldOut;
   if (!heldOutSource.empty()) {

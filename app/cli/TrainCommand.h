@@ -18,6 +18,6 @@ class TrainCommand {
   int steps_ = 1000, batch_ = 0, decayEvery_ = 500, select_ = 3, frames_ = 10000, evalEvery_ = 100, evalFrames_ = 256,
       checkpointEvery_ = 200;
   double maxTime_ = 0;
-  double lr_ = 5e-4, gamma_ = 0.95, cube_ = 280, rotate_ = 0, depthNoise_ = 0;
+  double lr_ = 5e-4, gamma_ = 0.95, cube_ = 280, rotate_ = 0, depthNoise_ = 0, jitter_ = 0;
   std::uint64_t seed_ = 0;
 };

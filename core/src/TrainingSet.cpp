@@ -5,23 +5,27 @@
 #include "hv/HandLocator.h"
 #include "hv/JointLayout.h"
 #include "hv/SyntheticRecording.h"
+#include "SeedMix.h"
 
 #include <algorithm>
 #include <atomic>
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <thread>
 
 namespace hv {
 namespace {
 
-std::optional<TrainingSample> sampleOf(const DepthFrame& frame, const std::string& layoutName, const Eigen::Vector3d& cubeMm) {
+std::optional<TrainingSample> sampleOf(const DepthFrame& frame, const std::string& layoutName, const Eigen::Vector3d& cubeMm,
+                                       const Eigen::Vector3d& jitterMm = Eigen::Vector3d::Zero()) {
   if (!frame.groundTruthXyzMm) throw Error(frame.name + ": training needs ground-truth joints, and this frame has none");
   if (frame.layoutName != layoutName) {
     throw Error(frame.name + ": its joints are in the " + frame.layoutName + " layout, but the model predicts " + layoutName);
   }
-  const Eigen::Vector3d centre = HandLocator::fromGroundTruth(frame, JointLayout::byName(layoutName));
+  Eigen::Vector3d centre = HandLocator::fromGroundTruth(frame, JointLayout::byName(layoutName));
+  if (!jitterMm.isZero()) centre = frame.intrinsics.xyzToUvd(frame.intrinsics.uvdToXyz(centre) + jitterMm);
   try {
     return TrainingSample{HandCrop::fromFrame(frame, centre, cubeMm), frame.intrinsics, *frame.groundTruthXyzMm};
   } catch (const Error&) {
@@ -31,13 +35,23 @@ std::optional<TrainingSample> sampleOf(const DepthFrame& frame, const std::strin
 
 }  // namespace
 
+Eigen::Vector3d TrainingSet::centreJitter(int index, double centreJitterMm) {
+  if (centreJitterMm <= 0) return Eigen::Vector3d::Zero();
+  std::mt19937_64 rng(mixSeed(0x6A177E5ull, static_cast<std::uint64_t>(index)));
+  std::uniform_real_distribution<double> unit(-1, 1);
+  Eigen::Vector3d d;
+  do d = {unit(rng), unit(rng), unit(rng)};
+  while (d.squaredNorm() > 1);
+  return centreJitterMm * d;
+}
+
 TrainingSet::TrainingSet(std::string layoutName, Eigen::Vector3d cubeMm)
     : layoutName_(std::move(layoutName)), cubeMm_(cubeMm) {
   JointLayout::byName(layoutName_);
 }
 
-bool TrainingSet::add(const DepthFrame& frame) {
-  std::optional<TrainingSample> s = sampleOf(frame, layoutName_, cubeMm_);
+bool TrainingSet::add(const DepthFrame& frame, const Eigen::Vector3d& centreOffsetMm) {
+  std::optional<TrainingSample> s = sampleOf(frame, layoutName_, cubeMm_, centreOffsetMm);
   if (!s) {
     ++skipped_;
     return false;
@@ -47,7 +61,7 @@ bool TrainingSet::add(const DepthFrame& frame) {
 }
 
 TrainingSet TrainingSet::fromSynthetic(const SyntheticRecording& recording, const Eigen::Vector3d& cubeMm, int first,
-                                       int count) {
+                                       int count, double centreJitterMm) {
   if (first < 0 || count < 0 || first + count > recording.frameCount()) {
     throw Error("synthetic frames " + std::to_string(first) + ".." + std::to_string(first + count) + " exceed the " +
                 std::to_string(recording.frameCount()) + "-frame recording");
@@ -63,7 +77,7 @@ TrainingSet TrainingSet::fromSynthetic(const SyntheticRecording& recording, cons
     SyntheticHand::SerialScope serial;
     for (int i = next++; i < count; i = next++) {
       try {
-        made[static_cast<size_t>(i)] = sampleOf(recording.frame(first + i), layout, cubeMm);
+        made[static_cast<size_t>(i)] = sampleOf(recording.frame(first + i), layout, cubeMm, centreJitter(first + i, centreJitterMm));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failureLock);
         failure = std::current_exception();
@@ -88,9 +102,9 @@ TrainingSet TrainingSet::fromSynthetic(const SyntheticRecording& recording, cons
 }
 
 TrainingSet TrainingSet::fromFrames(int count, const std::function<DepthFrame(int)>& frameAt,
-                                    const std::string& layoutName, const Eigen::Vector3d& cubeMm) {
+                                    const std::string& layoutName, const Eigen::Vector3d& cubeMm, double centreJitterMm) {
   TrainingSet set(layoutName, cubeMm);
-  for (int i = 0; i < count; ++i) set.add(frameAt(i));
+  for (int i = 0; i < count; ++i) set.add(frameAt(i), centreJitter(i, centreJitterMm));
   return set;
 }
 

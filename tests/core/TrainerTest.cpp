@@ -155,5 +155,27 @@ TEST(Trainer, RejectsFramesOfAnotherLayout) {
   EXPECT_THROW(trainer.run(frames(), nullptr), Error);
 }
 
+// Centre jitter moves each crop's centre by a fixed, bounded offset per frame; the joints stay the truth's.
+TEST(TrainingSet, CentreJitterMovesCropsWithinItsRadius) {
+  SyntheticRecordingOptions o;
+  o.frames = 4;
+  o.seed = 7;
+  const SyntheticRecording recording(o);
+  const TrainingSet jittered = TrainingSet::fromSynthetic(recording, Eigen::Vector3d::Constant(280), 0, 4, 15);
+  const TrainingSet again = TrainingSet::fromSynthetic(recording, Eigen::Vector3d::Constant(280), 0, 4, 15);
+  ASSERT_EQ(jittered.size(), frames().size());
+  double largest = 0;
+  for (size_t i = 0; i < jittered.size(); ++i) {
+    const Eigen::Vector3d moved = jittered[i].crop.centreXyzMm - frames()[i].crop.centreXyzMm;
+    EXPECT_LE(moved.norm(), 15 + 1e-6) << i;
+    EXPECT_LT((moved - TrainingSet::centreJitter(static_cast<int>(i), 15)).norm(), 1e-6) << i;
+    largest = std::max(largest, moved.norm());
+    EXPECT_EQ(jittered[i].crop.depthMm, again[i].crop.depthMm) << "not reproducible";
+    EXPECT_TRUE(jittered[i].xyzMm == frames()[i].xyzMm);
+  }
+  EXPECT_GT(largest, 1.0);
+  EXPECT_TRUE(TrainingSet::centreJitter(3, 0).isZero());
+}
+
 }  // namespace
 }  // namespace hv

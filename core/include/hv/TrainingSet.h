@@ -27,14 +27,19 @@ class TrainingSet {
 
   // Crops `frame` at its ground-truth centre (the official rule). Throws hv::Error naming the frame when it
   // has no ground truth or another layout; returns false (and counts it) when no valid hand is in the cube,
-  // which the official feeders skip as well.
-  bool add(const DepthFrame& frame);
+  // which the official feeders skip as well. `centreOffsetMm` moves the crop centre (centre jitter).
+  bool add(const DepthFrame& frame, const Eigen::Vector3d& centreOffsetMm = Eigen::Vector3d::Zero());
   // Frames [first, first + count) of a synthetic recording, generated on every core.
+  // `centreJitterMm` > 0 (augmentation): each crop's centre moves by an offset drawn uniformly from a
+  // ball of that radius, fixed per frame index, so the networks learn to cope with a located centre
+  // that is not the ground truth's.
   static TrainingSet fromSynthetic(const SyntheticRecording& recording, const Eigen::Vector3d& cubeMm, int first,
-                                   int count);
+                                   int count, double centreJitterMm = 0);
   // `count` frames from `frameAt` (any source; called from one thread at a time in index order).
   static TrainingSet fromFrames(int count, const std::function<DepthFrame(int)>& frameAt, const std::string& layoutName,
-                                const Eigen::Vector3d& cubeMm);
+                                const Eigen::Vector3d& cubeMm, double centreJitterMm = 0);
+  // The crop-centre offset (mm) frame `index` gets with `centreJitterMm`.
+  static Eigen::Vector3d centreJitter(int index, double centreJitterMm);
 
   size_t size() const { return samples_.size(); }
   bool empty() const { return samples_.empty(); }
