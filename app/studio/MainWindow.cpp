@@ -18,6 +18,7 @@
 #include "hv/RecordingAnalyzer.h"
 #include "hv/SkeletonLayer.h"
 #include "hv/SyntheticHand.h"
+#include "hv/UvdResultFile.h"
 #include "hv/ViewGeometry.h"
 #include "hv/Version.h"
 #include "hv/VtkViewWidget.h"
@@ -571,6 +572,59 @@ bool MainWindow::saveAnnotations() {
   return true;
 }
 
+bool MainWindow::importComparison(const QString& path) {
+  if (!document_->isOpen()) {
+    reportError(tr("Open a recording first."));
+    return false;
+  }
+  const RecordingSource& recording = *document_->recording();
+  MetricsWidget::Comparison comparison;
+  comparison.name = QFileInfo(path).completeBaseName();
+  QString failure;
+  // Every frame's ground truth is read (depth images included): off the GUI thread.
+  QFuture<void> work = QtConcurrent::run([&] {
+    try {
+      const std::vector<Eigen::MatrixX3d> uvd = UvdResultFile::read(path.toStdString());
+      if (static_cast<int>(uvd.size()) != recording.frameCount()) {
+        throw Error(path.toStdString() + ": " + std::to_string(uvd.size()) + " lines, the recording has " +
+                    std::to_string(recording.frameCount()) + " frames");
+      }
+      double sum = 0;
+      for (int i = 0; i < recording.frameCount(); ++i) {
+        const DepthFrame frame = recording.frame(i);
+        if (!frame.groundTruthXyzMm) throw Error(recording.name() + ": frame " + std::to_string(i) + " has no ground truth to compare with");
+        const Eigen::MatrixX3d& truth = *frame.groundTruthXyzMm;
+        if (uvd[static_cast<size_t>(i)].rows() != truth.rows()) {
+          throw Error(path.toStdString() + ": " + std::to_string(uvd[static_cast<size_t>(i)].rows()) + " joints per line, the ground truth has " +
+                      std::to_string(truth.rows()));
+        }
+        Eigen::VectorXd errors(truth.rows());
+        for (Eigen::Index j = 0; j < truth.rows(); ++j) {
+          errors(j) = (frame.intrinsics.uvdToXyz(uvd[static_cast<size_t>(i)].row(j).transpose()) - truth.row(j).transpose()).norm();
+        }
+        comparison.frameMaxErrorsMm.push_back(errors.maxCoeff());
+        sum += errors.mean();
+      }
+      comparison.meanErrorMm = sum / recording.frameCount();
+    } catch (const std::exception& e) {
+      failure = QString::fromStdString(e.what());
+    }
+  });
+  while (!work.isFinished()) {
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+    QThread::msleep(10);
+  }
+  if (!failure.isEmpty()) {
+    reportError(failure);
+    return false;
+  }
+  std::vector<MetricsWidget::Comparison> all = metrics_->comparisons();
+  all.push_back(std::move(comparison));
+  metrics_->setComparisons(all);
+  statusBar()->showMessage(tr("Imported %1: mean error %2 mm over %3 frames").arg(all.back().name).arg(all.back().meanErrorMm, 0, 'f', 2).arg(recording.frameCount()));
+  return true;
+}
+
 bool MainWindow::exportCorrections(const QString& path) {
   if (!document_->isOpen()) {
     reportError(tr("Open a recording first."));
@@ -612,6 +666,7 @@ void MainWindow::createMenus() {
   file->addSeparator();
   new ExportResultsReaction(file->addAction(tr("Export Results of This &Frame\u2026")), this, false);
   new ExportResultsReaction(file->addAction(tr("Export Results of &All Frames\u2026")), this, true);
+  new ImportComparisonReaction(file->addAction(tr("&Import Results for Comparison\u2026")), this);
   file->addSeparator();
   QAction* saveAnnotations = file->addAction(tr("Save &Annotations"));
   saveAnnotations->setShortcut(QKeySequence::Save);
@@ -814,6 +869,7 @@ void MainWindow::showDocument() {
     sweep_->clear();
     timeline_->setFrameCount(document_->frameCount());
     frameSpin_->setRange(1, std::max(1, document_->frameCount()));
+    metrics_->setComparisons({});  // they were another recording's
     updateMetrics();
     openAnnotations();
   }

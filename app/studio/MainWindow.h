@@ -56,6 +56,10 @@ class MainWindow : public QMainWindow {
   bool saveAnnotations();
   // The corrected joints as ground truth: UVD text for a .txt path, otherwise a HandView recording folder.
   bool exportCorrections(const QString& path);
+  // Another method's UVD result file for the open recording (one line per frame, its camera), drawn on
+  // the metrics' success curve beside ours. False (having said why) when it does not fit the recording.
+  bool importComparison(const QString& path);
+  MetricsWidget* metrics() const { return metrics_; }
   AnnotationDocument* annotations() const { return annotations_; }
   AnnotationPanel* annotationPanel() const { return annotationPanel_; }
   // Batch mode (--screenshot): no dialogs, errors go to stderr.

@@ -17,6 +17,16 @@ class MetricsWidget : public QWidget {
   // Empty vectors: nothing analysed yet.
   void setMetrics(const JointLayout& layout, const std::vector<double>& jointErrorsMm,
                   const std::vector<double>& frameMaxErrorsMm, const QString& title);
+  // Other methods' results (imported UVD files) drawn beside ours on the success curve: a name and each
+  // frame's largest joint error (mm).
+  struct Comparison {
+    QString name;
+    std::vector<double> frameMaxErrorsMm;
+    double meanErrorMm = 0;
+  };
+  void setComparisons(const std::vector<Comparison>& comparisons);
+  const std::vector<Comparison>& comparisons() const { return comparisons_; }
+  static QColor comparisonColour(int index);
   QSize sizeHint() const override { return {360, 380}; }
 
  protected:
@@ -27,6 +37,7 @@ class MetricsWidget : public QWidget {
   std::vector<QColor> colours_;
   std::vector<std::string> names_;
   QString title_;
+  std::vector<Comparison> comparisons_;
 };
 
 }  // namespace hv::studio

@@ -56,6 +56,14 @@ ExportCorrectionsReaction::ExportCorrectionsReaction(QAction* action, MainWindow
   });
 }
 
+ImportComparisonReaction::ImportComparisonReaction(QAction* action, MainWindow* window) : QObject(action) {
+  connect(action, &QAction::triggered, window, [window] {
+    const QStringList paths = QFileDialog::getOpenFileNames(window, tr("Import Results for Comparison"), QString(),
+                                                            tr("UVD text (*.txt);;All files (*)"));
+    for (const QString& path : paths) window->importComparison(path);
+  });
+}
+
 RecentFilesReaction::RecentFilesReaction(QMenu* menu, MainWindow* window) : QObject(menu), menu_(menu), window_(window) {
   connect(menu_, &QMenu::aboutToShow, this, &RecentFilesReaction::rebuild);
   rebuild();

@@ -51,6 +51,13 @@ class ExportCorrectionsReaction : public QObject {
   ExportCorrectionsReaction(QAction* action, MainWindow* window);
 };
 
+// File > Import Results for Comparison...: other methods' UVD files on the metrics' success curve.
+class ImportComparisonReaction : public QObject {
+  Q_OBJECT
+ public:
+  ImportComparisonReaction(QAction* action, MainWindow* window);
+};
+
 // File > Open Recent: the recent files kept in QSettings, newest first.
 class RecentFilesReaction : public QObject {
   Q_OBJECT

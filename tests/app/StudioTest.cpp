@@ -3,6 +3,7 @@
 #include "AnalysisController.h"
 #include "AnnotationDocument.h"
 #include "AnnotationPanel.h"
+#include "MetricsWidget.h"
 #include "MainWindow.h"
 #include "RecordingSweep.h"
 #include "TimelineWidget.h"
@@ -11,6 +12,7 @@
 #include "hv/AnnotationSet.h"
 #include "hv/DepthImageFile.h"
 #include "hv/HandViewRecording.h"
+#include "hv/UvdResultFile.h"
 #include "hv/FrameResultsFile.h"
 #include "hv/ModelBundle.h"
 #include "hv/VtkViewWidget.h"
@@ -458,6 +460,47 @@ class StudioTest : public QObject {
     QVERIFY(position.norm() > 100);
     QVERIFY((Eigen::Map<const Eigen::Vector3d>(camera->GetFocalPoint()) - c).norm() < 1e-6);
     QVERIFY(window.findChild<QLabel*>("confidenceLegend") != nullptr);
+  }
+
+  // Other methods' UVD files join the metrics' success curve, scored against the recording's ground truth.
+  void importsOtherMethodsResultsForComparison() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openModel(tinyModel()));
+    const QString recording = annotationRecording("compared");
+    QVERIFY(window.openRecording(recording));
+    const hv::HandViewRecording source(recording.toStdString());
+    std::vector<Eigen::MatrixX3d> perfect, shifted;
+    for (int i = 0; i < source.frameCount(); ++i) {
+      const Eigen::MatrixX3d truth = *source.frame(i).groundTruthXyzMm;
+      Eigen::MatrixX3d a(truth.rows(), 3), b(truth.rows(), 3);
+      for (Eigen::Index j = 0; j < truth.rows(); ++j) {
+        a.row(j) = source.intrinsics().xyzToUvd(truth.row(j).transpose()).transpose();
+        b.row(j) = source.intrinsics().xyzToUvd(truth.row(j).transpose() + Eigen::Vector3d(3, 4, 0)).transpose();
+      }
+      perfect.push_back(a);
+      shifted.push_back(b);
+    }
+    hv::UvdResultFile::write(dir_.filePath("perfect.txt").toStdString(), perfect);
+    hv::UvdResultFile::write(dir_.filePath("shifted.txt").toStdString(), shifted);
+    hv::UvdResultFile::write(dir_.filePath("short.txt").toStdString(), {perfect[0]});
+    QVERIFY(window.importComparison(dir_.filePath("perfect.txt")));
+    QVERIFY(window.importComparison(dir_.filePath("shifted.txt")));
+    QVERIFY(!window.importComparison(dir_.filePath("short.txt")));  // one line for three frames: refused
+    const auto& comparisons = window.metrics()->comparisons();
+    QCOMPARE(comparisons.size(), size_t(2));
+    QCOMPARE(comparisons[0].name, QString("perfect"));
+    QVERIFY(comparisons[0].meanErrorMm < 0.01);                 // UVD text keeps 3 decimals
+    QVERIFY(std::abs(comparisons[1].meanErrorMm - 5) < 0.01);   // |(3, 4, 0)| = 5 mm
+    const QImage metrics = window.metrics()->grab().toImage();
+    int coloured = 0;
+    for (int y = 0; y < metrics.height(); ++y) {
+      for (int x = 0; x < metrics.width(); ++x) coloured += metrics.pixelColor(x, y) == hv::studio::MetricsWidget::comparisonColour(1);
+    }
+    QVERIFY2(coloured > 20, "the imported curve is not drawn");
   }
 
   // While a frame is analysed the event loop keeps turning: a 10 ms timer's largest gap is the latency.
