@@ -54,6 +54,7 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <atomic>
 #include <cstdio>
@@ -74,6 +75,26 @@ std::array<unsigned char, 3> confidenceColour(double t, bool selected) {
   const double r = 40 + t * 215, g = 70 + t * 150, b = 140 - t * 90;
   const double k = selected ? 1.0 : 0.45;
   return {static_cast<unsigned char>(r * k), static_cast<unsigned char>(g * k), static_cast<unsigned char>(b * k)};
+}
+
+// Spearman's rank correlation of two score lists (no ties among real-valued logits): how alike the
+// teacher's and the student's orderings of the views are.
+double rankCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
+  const size_t n = std::min(a.size(), b.size());
+  if (n < 2) return 0;
+  auto ranks = [n](const std::vector<double>& v) {
+    std::vector<size_t> order(n);
+    std::iota(order.begin(), order.end(), size_t{0});
+    std::sort(order.begin(), order.end(), [&](size_t i, size_t j) { return v[i] < v[j]; });
+    std::vector<double> r(n);
+    for (size_t k = 0; k < n; ++k) r[order[k]] = static_cast<double>(k);
+    return r;
+  };
+  const std::vector<double> ra = ranks(a), rb = ranks(b);
+  double d2 = 0;
+  for (size_t i = 0; i < n; ++i) d2 += (ra[i] - rb[i]) * (ra[i] - rb[i]);
+  const double nn = static_cast<double>(n);
+  return 1 - 6 * d2 / (nn * (nn * nn - 1));
 }
 
 // The legend of the camera colours: the ramp from low to high confidence, for the scene's corner.
@@ -946,7 +967,10 @@ void MainWindow::showAnalysis() {
     const Estimate t = select(*a, teacher), s = select(*a, student);
     int overlap = 0;
     for (int v : t.views) overlap += std::count(s.views.begin(), s.views.end(), v) > 0;
-    text += tr("<br>Teacher vs student: %1 of %2 views shared").arg(overlap).arg(options.views);
+    text += tr("<br>Teacher vs student: %1 of %2 views shared, rank correlation of the 25 confidences %3")
+                .arg(overlap)
+                .arg(options.views)
+                .arg(rankCorrelation(a->teacherLogits, a->studentLogits), 0, 'f', 2);
     if (truth) {
       text += tr(" (errors %1 / %2 mm)")
                   .arg((t.xyzMm - *truth).rowwise().norm().mean(), 0, 'f', 1)

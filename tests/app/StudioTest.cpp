@@ -144,6 +144,7 @@ class StudioTest : public QObject {
     views->setValue(3);
     QVERIFY2(result->text().contains("TEACHER-3"), qPrintable(result->text()));
     QVERIFY(result->text().contains("Fused error"));  // the demo has ground truth
+    QVERIFY2(result->text().contains("rank correlation of the 25 confidences"), qPrintable(result->text()));
     auto gold = [&] {
       const QImage g = window.gallery()->grab().toImage();
       int n = 0;
