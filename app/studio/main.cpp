@@ -9,8 +9,15 @@
 #include <QTimer>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 int main(int argc, char** argv) {
+  // --scale K (screenshots K times the resolution, everything drawn sharp, VTK included) must reach Qt
+  // before the application exists, as its scale factor.
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--scale" && std::atof(argv[i + 1]) > 0) qputenv("QT_SCALE_FACTOR", argv[i + 1]);
+  }
   hv::VtkViewWidget::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setOrganizationName("HandView");
@@ -25,6 +32,9 @@ int main(int argc, char** argv) {
                                 "png");
   QCommandLineOption size("size", "Window size for --screenshot, as WIDTHxHEIGHT (default 1280x800).", "size",
                           "1280x800");
+  QCommandLineOption scale("scale", "Draw everything <factor> times larger (a --screenshot of WIDTHxHEIGHT then has "
+                           "factor times as many pixels each way).", "factor", "1");
+  parser.addOption(scale);
   QCommandLineOption frame("frame", "Open the recording at frame <index> (from 0).", "index", "0");
   parser.addOption(screenshot);
   parser.addOption(size);

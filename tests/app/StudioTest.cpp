@@ -540,6 +540,13 @@ class StudioTest : public QObject {
     QCOMPARE(image.size(), QSize(1000, 700));
     QVERIFY2(distinctColours(image) > 20, "the screenshot is blank");
 
+    QProcess sharp;  // --scale: the same window at twice the resolution
+    sharp.setProcessEnvironment(isolatedEnvironment());
+    sharp.start(HV_STUDIO_BINARY, {"--screenshot", dir_.filePath("shot2.png"), "--size", "1000x700", "--scale", "2", blobImage()});
+    QVERIFY(sharp.waitForFinished(60000));
+    QCOMPARE(sharp.exitCode(), 0);
+    QCOMPARE(QImage(dir_.filePath("shot2.png")).size(), QSize(2000, 1400));
+
     QProcess broken;
     broken.setProcessEnvironment(isolatedEnvironment());
     broken.start(HV_STUDIO_BINARY, {"--screenshot", dir_.filePath("x.png"), dir_.filePath("nothing.png")});
