@@ -51,12 +51,13 @@ else()
 endif()
 
 if(HV_WITH_OPENCV)
-  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
   # Debian's OpenCV targets carry no include directories: one interface target for us and the io tests.
   add_library(hv_opencv INTERFACE)
   target_include_directories(hv_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
-  target_link_libraries(hv_opencv INTERFACE opencv_core opencv_imgproc opencv_imgcodecs)
-  target_sources(hv_io PRIVATE src/DepthImageFile.cpp src/PngWriter.cpp src/SuccessCurvePlot.cpp src/ViewImageWriter.cpp)
+  target_link_libraries(hv_opencv INTERFACE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+  target_sources(hv_io PRIVATE src/DepthImageFile.cpp src/PngWriter.cpp src/SuccessCurvePlot.cpp src/VideoFile.cpp
+              src/ViewImageWriter.cpp)
   target_link_libraries(hv_io PRIVATE hv_opencv)
 else()
   target_sources(hv_io PRIVATE src/ImageCodecsUnavailable.cpp)

@@ -19,12 +19,14 @@
 #include "hv/SkeletonLayer.h"
 #include "hv/SyntheticHand.h"
 #include "hv/UvdResultFile.h"
+#include "hv/VideoFile.h"
 #include "hv/ViewGeometry.h"
 #include "hv/Version.h"
 #include "hv/VtkViewWidget.h"
 
 #include <QAction>
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QScrollArea>
 #include <QUndoStack>
 #include <QCheckBox>
@@ -593,6 +595,47 @@ bool MainWindow::saveAnnotations() {
   return true;
 }
 
+bool MainWindow::exportVideo(const QString& path, int first, int last, double framesPerSecond) {
+  if (!document_->isOpen()) {
+    reportError(tr("Open a recording first."));
+    return false;
+  }
+  first = std::clamp(first, 0, document_->frameCount() - 1);
+  last = std::clamp(last, first + 1, document_->frameCount());
+  QProgressDialog progress(tr("Exporting video\u2026"), tr("Cancel"), first, last, this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(batch_ ? 1000000 : 500);
+  std::unique_ptr<VideoFile> video;
+  try {
+    for (int i = first; i < last; ++i) {
+      progress.setValue(i);
+      if (progress.wasCanceled()) {
+        statusBar()->showMessage(tr("Video export cancelled; nothing written."));
+        return false;  // the unfinished file goes with `video`
+      }
+      jumpToFrame(i);
+      // Each frame is filmed once its analysis is on screen (or it has no hand to analyse).
+      QElapsedTimer waited;
+      waited.start();
+      while ((analysis_->busy() || (document_->handCentreUvd() && !analysis_->analysis(i))) && waited.elapsed() < 180000) {
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+        QThread::msleep(10);
+      }
+      QApplication::processEvents();
+      const QImage image = windowImage().convertToFormat(QImage::Format_RGB32);
+      if (!video) video = std::make_unique<VideoFile>(path.toStdString(), image.width(), image.height(), framesPerSecond);
+      video->add(image.constBits(), static_cast<int>(image.bytesPerLine()));
+    }
+    video->close();
+  } catch (const Error& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  progress.setValue(last);
+  statusBar()->showMessage(tr("Wrote %1 frames of video to %2").arg(last - first).arg(path));
+  return true;
+}
+
 bool MainWindow::importComparison(const QString& path) {
   if (!document_->isOpen()) {
     reportError(tr("Open a recording first."));
@@ -697,6 +740,7 @@ void MainWindow::createMenus() {
   QAction* screenshot = file->addAction(tr("Export &Screenshot\u2026"));
   screenshot->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
   new ExportScreenshotReaction(screenshot, this);
+  new ExportVideoReaction(file->addAction(tr("Export &Video\u2026")), this);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);

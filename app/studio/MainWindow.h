@@ -51,6 +51,9 @@ class MainWindow : public QMainWindow {
   // selection options, through the same RecordingAnalyzer as `handview analyze`; a cancellable progress
   // dialog unless in batch mode. Returns false (having said why) on failure or cancel.
   bool exportResults(const QString& path, bool allFrames);
+  // Plays frames [first, last) into a video of the whole window (.avi MJPG or .mp4), each frame once its
+  // analysis is shown; cancellable, and a cancelled or failed export leaves no file.
+  bool exportVideo(const QString& path, int first, int last, double framesPerSecond = 10);
   // Writes the annotation sidecar; asks before overwriting one changed on disk (batch mode: refuses).
   // False (having said why) when nothing was saved.
   bool saveAnnotations();

@@ -2,6 +2,7 @@
 #include "Reactions.h"
 
 #include "MainWindow.h"
+#include "StudioDocument.h"
 #include "hv/Version.h"
 
 #include <QAction>
@@ -61,6 +62,14 @@ ImportComparisonReaction::ImportComparisonReaction(QAction* action, MainWindow* 
     const QStringList paths = QFileDialog::getOpenFileNames(window, tr("Import Results for Comparison"), QString(),
                                                             tr("UVD text (*.txt);;All files (*)"));
     for (const QString& path : paths) window->importComparison(path);
+  });
+}
+
+ExportVideoReaction::ExportVideoReaction(QAction* action, MainWindow* window) : QObject(action) {
+  connect(action, &QAction::triggered, window, [window] {
+    const QString path = QFileDialog::getSaveFileName(window, tr("Export Video"), "playback.avi",
+                                                      tr("AVI, Motion JPEG (*.avi);;MPEG-4 (*.mp4)"));
+    if (!path.isEmpty()) window->exportVideo(path, 0, window->document()->frameCount());
   });
 }
 

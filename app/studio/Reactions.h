@@ -58,6 +58,13 @@ class ImportComparisonReaction : public QObject {
   ImportComparisonReaction(QAction* action, MainWindow* window);
 };
 
+// File > Export Video...: playback of every frame of the recording as .avi or .mp4.
+class ExportVideoReaction : public QObject {
+  Q_OBJECT
+ public:
+  ExportVideoReaction(QAction* action, MainWindow* window);
+};
+
 // File > Open Recent: the recent files kept in QSettings, newest first.
 class RecentFilesReaction : public QObject {
   Q_OBJECT

@@ -3,6 +3,7 @@
 #include "hv/DepthImageFile.h"
 #include "hv/Error.h"
 #include "hv/SuccessCurvePlot.h"
+#include "hv/VideoFile.h"
 #include "hv/ViewImageWriter.h"
 
 namespace hv {
@@ -22,5 +23,12 @@ void ViewImageWriter::writeContactSheet(const std::string& path, const std::vect
                                         float) {
   unavailable(path);
 }
+
+struct VideoFile::Impl {};
+VideoFile::VideoFile(const std::string& path, int, int, double) { unavailable(path); }
+VideoFile::~VideoFile() = default;
+void VideoFile::add(const std::uint8_t*, int) {}
+void VideoFile::close() {}
+int VideoFile::frameCount(const std::string& path) { unavailable(path); }
 
 }  // namespace hv

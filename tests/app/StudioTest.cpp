@@ -13,6 +13,7 @@
 #include "hv/DepthImageFile.h"
 #include "hv/HandViewRecording.h"
 #include "hv/UvdResultFile.h"
+#include "hv/VideoFile.h"
 #include "hv/FrameResultsFile.h"
 #include "hv/ModelBundle.h"
 #include "hv/VtkViewWidget.h"
@@ -502,6 +503,24 @@ class StudioTest : public QObject {
       for (int x = 0; x < metrics.width(); ++x) coloured += metrics.pixelColor(x, y) == hv::studio::MetricsWidget::comparisonColour(1);
     }
     QVERIFY2(coloured > 20, "the imported curve is not drawn");
+  }
+
+  // File > Export Video: one video frame per recording frame, each filmed with its analysis shown.
+  void exportsPlaybackAsVideo() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.resize(1000, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openModel(tinyModel()));
+    QVERIFY(window.openRecording(annotationRecording("filmed")));
+    const QString out = dir_.filePath("playback.avi");
+    QVERIFY(window.exportVideo(out, 0, 3));
+    QCOMPARE(hv::VideoFile::frameCount(out.toStdString()), 3);
+    QVERIFY(window.analysis()->analysis(2) != nullptr);  // the last frame was analysed before it was filmed
+    QVERIFY(!QFile::exists(out + ".part.avi"));
+    QVERIFY(!window.exportVideo(dir_.filePath("playback.gif"), 0, 1));  // an unknown format, said so
+    QVERIFY(!QFile::exists(dir_.filePath("playback.gif")));
   }
 
   // While a frame is analysed the event loop keeps turning: a 10 ms timer's largest gap is the latency.
