@@ -63,6 +63,7 @@
 #include <optional>
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkOutlineSource.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -146,11 +147,19 @@ MainWindow::MainWindow(QWidget* parent)
   cloud_->addTo(sceneView_->renderer());
   rig_->addTo(sceneView_->renderer());
   rig_->setVisible(false);
-  truthSkeleton_->addTo(sceneView_->renderer());
-  fusedSkeleton_->addTo(sceneView_->renderer());
-  pickedSkeleton_->addTo(sceneView_->renderer());
+  // Skeletons lie inside the hand, behind the surface points the sensor saw: they are drawn in an overlay
+  // layer with its own depth buffer, over the cloud, from the same camera.
+  vtkNew<vtkRenderer> overlay;
+  overlay->SetLayer(1);
+  overlay->InteractiveOff();
+  overlay->SetActiveCamera(sceneView_->renderer()->GetActiveCamera());
+  sceneView_->renderWindow()->SetNumberOfLayers(2);
+  sceneView_->renderWindow()->AddRenderer(overlay);
+  truthSkeleton_->addTo(overlay);
+  fusedSkeleton_->addTo(overlay);
+  pickedSkeleton_->addTo(overlay);
   correctedSkeleton_->setUniformColour({255, 80, 220});
-  correctedSkeleton_->addTo(sceneView_->renderer());
+  correctedSkeleton_->addTo(overlay);
   vtkNew<vtkOutlineSource> outline;
   vtkNew<vtkPolyDataMapper> outlineMapper;
   outlineMapper->SetInputConnection(outline->GetOutputPort());
@@ -770,6 +779,27 @@ void MainWindow::createMenus() {
     else statusBar()->showMessage(tr("Pick a view in the Virtual Views gallery first."));
   });
   view->addSeparator();
+  // Which skeletons the scene draws; remembered between sessions.
+  QMenu* skeletons = view->addMenu(tr("&Skeletons"));
+  const std::array<std::pair<QString, SkeletonLayer*>, 4> layers = {{{tr("&Ground Truth"), truthSkeleton_.get()},
+                                                                     {tr("&Fused Estimate"), fusedSkeleton_.get()},
+                                                                     {tr("&Picked View's Estimate"), pickedSkeleton_.get()},
+                                                                     {tr("&Corrected Joints"), correctedSkeleton_.get()}}};
+  const char* keys[] = {"truth", "fused", "picked", "corrected"};
+  for (size_t i = 0; i < layers.size(); ++i) {
+    QAction* toggle = skeletons->addAction(layers[i].first);
+    toggle->setObjectName(QString("show_%1").arg(keys[i]));
+    toggle->setCheckable(true);
+    const QString key = QString("scene/show_%1").arg(keys[i]);
+    toggle->setChecked(QSettings().value(key, true).toBool());
+    layers[i].second->setVisible(toggle->isChecked());
+    connect(toggle, &QAction::toggled, this, [this, layer = layers[i].second, key](bool on) {
+      layer->setVisible(on);
+      QSettings().setValue(key, on);
+      sceneView_->update();
+    });
+  }
+  view->addSeparator();
   QAction* next = view->addAction(tr("&Next Frame"));
   next->setShortcut(QKeySequence(Qt::Key_PageDown));
   QAction* previous = view->addAction(tr("&Previous Frame"));
@@ -924,7 +954,7 @@ void MainWindow::showDocument() {
     camera->SetFocalPoint(frame.intrinsics.uvdToXyz(*centre).data());
     camera->Azimuth(40);
     camera->Elevation(-25);
-    camera->Dolly(1.8);  // the rig spans the sphere; the hand is what the eye should land on
+    camera->Dolly(2.4);  // the rig spans the sphere; the hand is what the eye should land on
     camera->OrthogonalizeViewUp();
     sceneView_->renderer()->ResetCameraClippingRange();
   }

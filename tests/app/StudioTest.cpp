@@ -166,6 +166,22 @@ class StudioTest : public QObject {
     QCOMPARE(views->value(), 3);
     QVERIFY2(result->text().contains("UNIFORM-3"), qPrintable(result->text()));
     QVERIFY(window.findChild<QLabel*>("modelLabel")->text().contains("Model"));
+    // The skeletons draw over the cloud (an overlay layer) and each can be hidden from View > Skeletons.
+    auto* showFused = window.findChild<QAction*>("show_fused");
+    auto* showTruth = window.findChild<QAction*>("show_truth");
+    QVERIFY(showFused && showTruth && showFused->isChecked());
+    const QImage both = window.sceneImage();
+    showFused->setChecked(false);
+    showTruth->setChecked(false);
+    const QImage neither = window.sceneImage();
+    int differing = 0;
+    for (int y = 0; y < both.height(); ++y) {
+      for (int x = 0; x < both.width(); ++x) differing += both.pixel(x, y) != neither.pixel(x, y);
+    }
+    QVERIFY2(differing > 200, qPrintable(QString("hiding the skeletons changed only %1 pixels").arg(differing)));
+    showFused->setChecked(true);
+    showTruth->setChecked(true);
+    QCOMPARE(window.sceneImage(), both);
   }
 
   // The studio's export and `handview analyze` run the same loop: the same fused joints for the same options.
