@@ -44,6 +44,8 @@
 #include <QDropEvent>
 #include <QFileInfo>
 #include <QMimeData>
+#include <QMouseEvent>
+#include <QToolTip>
 #include <QPainter>
 #include <QPixmap>
 #include <QUrl>
@@ -143,6 +145,8 @@ MainWindow::MainWindow(QWidget* parent)
   empty->setObjectName("emptyState");
   sceneView_ = new VtkViewWidget(centre_);
   sceneView_->setObjectName("sceneView");
+  sceneView_->setMouseTracking(true);  // hovering the cameras
+  sceneView_->installEventFilter(this);
   sceneView_->renderer()->SetBackground(0.12, 0.13, 0.15);
   cloud_->addTo(sceneView_->renderer());
   rig_->addTo(sceneView_->renderer());
@@ -1080,6 +1084,70 @@ void MainWindow::lookThroughVirtualCamera(int view) {
   sceneView_->update();
   statusBar()->showMessage(view == VirtualCameraRig::kOriginalView ? tr("Looking through the original camera")
                                                                    : tr("Looking through virtual camera %1").arg(view));
+}
+
+int MainWindow::sceneCameraAt(const QPoint& point) const {
+  if (!document_->isOpen() || !document_->handCentreUvd()) return -1;
+  const Eigen::Vector3d c = document_->frame().intrinsics.uvdToXyz(*document_->handCentreUvd());
+  const VirtualCameraRig rig = VirtualCameraRig::grid25();
+  vtkRenderer* renderer = sceneView_->renderer();
+  const double ratio = sceneView_->devicePixelRatioF();
+  int best = -1;
+  double bestDistance = 14;  // screen pixels
+  for (int v = 0; v < rig.size(); ++v) {
+    const Eigen::Vector3d position = rig.rotation(v).transpose() * (-c) + c;
+    renderer->SetWorldPoint(position.x(), position.y(), position.z(), 1.0);
+    renderer->WorldToDisplay();
+    double display[3];
+    renderer->GetDisplayPoint(display);
+    if (display[2] < 0 || display[2] > 1) continue;  // behind the eye or clipped
+    const double x = display[0] / ratio, y = sceneView_->height() - display[1] / ratio;
+    const double d = std::hypot(x - point.x(), y - point.y());
+    if (d < bestDistance) bestDistance = d, best = v;
+  }
+  return best;
+}
+
+QString MainWindow::cameraDescription(int view) const {
+  const VirtualCameraRig rig = VirtualCameraRig::grid25();
+  QString text = tr("<b>View %1</b>: elevation %2\u00b0, azimuth %3\u00b0")
+                     .arg(view)
+                     .arg(rig.elevationRad(view) * 180 / 3.14159265358979, 0, 'f', 0)
+                     .arg(rig.azimuthRad(view) * 180 / 3.14159265358979, 0, 'f', 0);
+  if (const FrameAnalysis* a = analysis_->analysis(document_->frameIndex())) {
+    const SelectionOptions options = selection_->options();
+    const std::vector<double>& logits =
+        options.selector == Selector::Student && !a->studentLogits.empty() ? a->studentLogits : a->teacherLogits;
+    std::vector<int> all(logits.size());
+    std::iota(all.begin(), all.end(), 0);
+    text += tr("<br>confidence %1%").arg(100 * softmaxOver(logits, all)[static_cast<size_t>(view)], 0, 'f', 1);
+    const DepthFrame& frame = document_->frame();
+    if (frame.groundTruthXyzMm && frame.layoutName == analysis_->bundle()->info().jointLayout) {
+      text += tr(", error %1 mm").arg((a->views[static_cast<size_t>(view)].xyzMm - *frame.groundTruthXyzMm).rowwise().norm().mean(), 0, 'f', 1);
+    }
+  }
+  return text;
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == sceneView_) {
+    if (event->type() == QEvent::MouseButtonPress) {
+      scenePress_ = static_cast<QMouseEvent*>(event)->position().toPoint();
+    } else if (event->type() == QEvent::MouseButtonRelease) {
+      const QPoint at = static_cast<QMouseEvent*>(event)->position().toPoint();
+      const int view = (at - scenePress_).manhattanLength() <= 3 ? sceneCameraAt(at) : -1;
+      if (view >= 0) {  // a click, not a drag, on a camera: pick it as a click in the gallery would
+        gallery_->setPickedView(view);
+        showAnalysis();
+      }
+    } else if (event->type() == QEvent::MouseMove && static_cast<QMouseEvent*>(event)->buttons() == Qt::NoButton) {
+      const QPoint at = static_cast<QMouseEvent*>(event)->position().toPoint();
+      const int view = sceneCameraAt(at);
+      if (view >= 0) QToolTip::showText(sceneView_->mapToGlobal(at), cameraDescription(view), sceneView_);
+      else QToolTip::hideText();
+    }
+  }
+  return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

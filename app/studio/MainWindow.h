@@ -91,6 +91,15 @@ class MainWindow : public QMainWindow {
   // A dropped folder or file opens: a model bundle (model.json inside) as the model, anything else as a recording.
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
+  // The scene's cameras: hovering one shows its angles, confidence and error; a click picks it everywhere.
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ public:
+  // The rig camera drawn nearest to widget point `point` of the scene (within a few pixels), or -1.
+  int sceneCameraAt(const QPoint& point) const;
+  QString cameraDescription(int view) const;
+
+ protected:
 
  private:
   void createMenus();
@@ -122,6 +131,7 @@ class MainWindow : public QMainWindow {
   std::optional<Ray> firstPick_;  // placing a joint: the ray of the first click
   int firstPickView_ = -1;
   int dragSerial_ = 0;            // one undo step per drag
+  QPoint scenePress_;             // where a click on the scene began (a drag rotates instead of picking)
   AnalysisController* analysis_;
   SelectionPanel* selection_ = nullptr;
   ViewGallery* gallery_ = nullptr;

@@ -16,6 +16,7 @@
 #include "hv/VideoFile.h"
 #include "hv/FrameResultsFile.h"
 #include "hv/ModelBundle.h"
+#include "hv/VirtualCameraRig.h"
 #include "hv/VtkViewWidget.h"
 
 #include <QApplication>
@@ -478,6 +479,31 @@ class StudioTest : public QObject {
     QVERIFY(position.norm() > 100);
     QVERIFY((Eigen::Map<const Eigen::Vector3d>(camera->GetFocalPoint()) - c).norm() < 1e-6);
     QVERIFY(window.findChild<QLabel*>("confidenceLegend") != nullptr);
+
+    // A click on a camera in the scene picks that view in the gallery; hovering describes it.
+    window.openModel(tinyModel());
+    QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
+    // Where VTK draws each camera centre; the first on screen is clicked.
+    vtkRenderer* renderer = window.sceneView()->renderer();
+    const double ratio = window.sceneView()->devicePixelRatioF();
+    int view = -1;
+    QPoint at;
+    for (int v = 0; v < 25 && view < 0; ++v) {
+      const Eigen::Vector3d p = hv::VirtualCameraRig::grid25().rotation(v).transpose() * (-c) + c;
+      renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+      renderer->WorldToDisplay();
+      double display[3];
+      renderer->GetDisplayPoint(display);
+      at = QPoint(int(std::lround(display[0] / ratio)), int(std::lround(window.sceneView()->height() - display[1] / ratio)));
+      if (display[2] > 0 && display[2] < 1 && window.sceneView()->rect().adjusted(20, 20, -20, -20).contains(at)) view = v;
+    }
+    QVERIFY2(view >= 0, "no camera on screen");
+    QCOMPARE(window.sceneCameraAt(at), view);
+    QCOMPARE(window.sceneCameraAt(at + QPoint(40, 40)) == view, false);
+    QTest::mouseClick(window.sceneView(), Qt::LeftButton, {}, at);
+    QCOMPARE(window.gallery()->pickedView(), view);
+    const QString described = window.cameraDescription(view);
+    QVERIFY2(described.contains(QString("View %1").arg(view)) && described.contains("confidence"), qPrintable(described));
   }
 
   // Other methods' UVD files join the metrics' success curve, scored against the recording's ground truth.
