@@ -1,8 +1,8 @@
 # handview-studio: a thin application over hv_core, hv_io and hv_widgets.
-add_library(hv_studio_lib STATIC AnalysisController.cpp AnnotationDocument.cpp AnnotationEditCommand.cpp AnnotationPanel.cpp MainWindow.cpp MetricsWidget.cpp Reactions.cpp RecordingSweep.cpp
+add_library(hv_studio_lib STATIC AnalysisController.cpp AnnotationDocument.cpp AnnotationEditCommand.cpp AnnotationPanel.cpp MainWindow.cpp MetricsWidget.cpp PipelineStrip.cpp Reactions.cpp RecordingSweep.cpp
             SelectionPanel.cpp StudioDocument.cpp TimelineWidget.cpp ViewGallery.cpp AnalysisController.h AnnotationDocument.h
             AnnotationEditCommand.h AnnotationPanel.h MainWindow.h
-            MetricsWidget.h Reactions.h RecordingSweep.h SelectionPanel.h StudioDocument.h TimelineWidget.h ViewGallery.h)
+            MetricsWidget.h PipelineStrip.h Reactions.h RecordingSweep.h SelectionPanel.h StudioDocument.h TimelineWidget.h ViewGallery.h)
 set_target_properties(hv_studio_lib PROPERTIES AUTOMOC ON)
 target_include_directories(hv_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt6 REQUIRED COMPONENTS Concurrent)

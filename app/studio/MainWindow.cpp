@@ -5,6 +5,7 @@
 #include "AnnotationDocument.h"
 #include "AnnotationPanel.h"
 #include "MetricsWidget.h"
+#include "PipelineStrip.h"
 #include "RecordingSweep.h"
 #include "TimelineWidget.h"
 #include "Reactions.h"
@@ -187,6 +188,23 @@ MainWindow::MainWindow(QWidget* parent)
   createDocks();
   createTimeline();
   createAnnotationDock();
+  {
+    // Teaching mode: the method's stages as a strip under the scene, off until asked for.
+    auto* dock = new QDockWidget(tr("Pipeline (Teaching Mode)"), this);
+    dock->setObjectName("pipelineDock");
+    pipelineStrip_ = new PipelineStrip(dock);
+    dock->setWidget(pipelineStrip_);
+    addDockWidget(Qt::BottomDockWidgetArea, dock);
+    splitDockWidget(findChild<QDockWidget*>("timelineDock"), dock, Qt::Vertical);  // under the timeline, full width
+    dock->hide();
+    QAction* teaching = dock->toggleViewAction();
+    teaching->setText(tr("&Teaching Mode"));
+    teaching->setShortcut(QKeySequence(tr("Ctrl+T")));
+    menuBar()->findChild<QMenu*>("viewMenu")->addAction(teaching);
+    connect(pipelineStrip_, &PipelineStrip::stageChosen, this, [this](int stage) {
+      if (stage == PipelineStrip::Views || stage == PipelineStrip::Poses) findChild<QDockWidget*>("galleryDock")->raise();
+    });
+  }
   deviceLabel_ = new QLabel(cudaUsable() ? tr("Device: CUDA") : tr("Device: CPU"), this);
   statusBar()->addPermanentWidget(deviceLabel_);
   statusBar()->showMessage(tr("Ready"));
@@ -649,6 +667,11 @@ bool MainWindow::exportVideo(const QString& path, int first, int last, double fr
   return true;
 }
 
+void MainWindow::showTeachingMode(int stage) {
+  findChild<QDockWidget*>("pipelineDock")->show();
+  pipelineStrip_->showStage(stage);
+}
+
 bool MainWindow::importComparison(const QString& path) {
   if (!document_->isOpen()) {
     reportError(tr("Open a recording first."));
@@ -946,6 +969,7 @@ void MainWindow::showDocument() {
   fusedSkeleton_->setJoints(JointLayout::handView21(), Eigen::MatrixX3d());
   pickedSkeleton_->setJoints(JointLayout::handView21(), Eigen::MatrixX3d());
   gallery_->clear();
+  pipelineStrip_->setFrame(&frame, nullptr, nullptr, {});
   if (!analysis_->analysis(document_->frameIndex())) selection_->setResult(centre ? tr("Analysing\u2026") : tr("No hand to analyse."));
   // The original camera: at the origin, looking along +z with y pointing down the image.
   vtkCamera* camera = sceneView_->renderer()->GetActiveCamera();
@@ -1029,6 +1053,7 @@ void MainWindow::showAnalysis() {
   std::optional<Eigen::MatrixX3d> truth;
   if (frame.groundTruthXyzMm && frame.layoutName == bundle.info().jointLayout) truth = *frame.groundTruthXyzMm;
   gallery_->setAnalysis(*a, layout, estimate, confidence, truth);
+  pipelineStrip_->setFrame(&frame, a, &estimate, confidence);
 
   QStringList chosen;
   for (size_t k = 0; k < estimate.views.size(); ++k) {

@@ -30,6 +30,7 @@ class AnalysisController;
 class AnnotationDocument;
 class AnnotationPanel;
 class MetricsWidget;
+class PipelineStrip;
 class RecordingSweep;
 class SelectionPanel;
 class TimelineWidget;
@@ -63,6 +64,9 @@ class MainWindow : public QMainWindow {
   // the metrics' success curve beside ours. False (having said why) when it does not fit the recording.
   bool importComparison(const QString& path);
   MetricsWidget* metrics() const { return metrics_; }
+  PipelineStrip* pipelineStrip() const { return pipelineStrip_; }
+  // View > Teaching Mode at pipeline stage `stage`.
+  void showTeachingMode(int stage);
   AnnotationDocument* annotations() const { return annotations_; }
   AnnotationPanel* annotationPanel() const { return annotationPanel_; }
   // Batch mode (--screenshot): no dialogs, errors go to stderr.
@@ -138,6 +142,7 @@ class MainWindow : public QMainWindow {
   RecordingSweep* sweep_;
   TimelineWidget* timeline_ = nullptr;
   MetricsWidget* metrics_ = nullptr;
+  PipelineStrip* pipelineStrip_ = nullptr;
   QSpinBox* frameSpin_ = nullptr;
   QLabel* sweepLabel_ = nullptr;
   QTimer* playTimer_ = nullptr;

@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   QCommandLineOption scale("scale", "Draw everything <factor> times larger (a --screenshot of WIDTHxHEIGHT then has "
                            "factor times as many pixels each way).", "factor", "1");
   parser.addOption(scale);
+  QCommandLineOption teaching("teaching", "Start in teaching mode, showing pipeline stage <stage> (0 = depth ... 8 = fused pose).",
+                              "stage");
+  parser.addOption(teaching);
   QCommandLineOption frame("frame", "Open the recording at frame <index> (from 0).", "index", "0");
   parser.addOption(screenshot);
   parser.addOption(size);
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty() && !window.openRecording(files.first()) && batch) return 1;
   if (!files.isEmpty() && parser.value(frame).toInt() > 0) window.jumpToFrame(parser.value(frame).toInt());
+  if (parser.isSet(teaching)) window.showTeachingMode(parser.value(teaching).toInt());
 
   if (batch) {
     // Wait for the frame's analysis (on a CPU it takes a second or two) so that the picture shows it.

@@ -4,6 +4,7 @@
 #include "AnnotationDocument.h"
 #include "AnnotationPanel.h"
 #include "MetricsWidget.h"
+#include "PipelineStrip.h"
 #include "MainWindow.h"
 #include "RecordingSweep.h"
 #include "TimelineWidget.h"
@@ -31,6 +32,8 @@
 #include <QUndoStack>
 #include <QFile>
 #include <QMimeData>
+#include <QDockWidget>
+#include <QToolButton>
 #include <QUrl>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
@@ -563,6 +566,36 @@ class StudioTest : public QObject {
     QVERIFY(!QFile::exists(out + ".part.avi"));
     QVERIFY(!window.exportVideo(dir_.filePath("playback.gif"), 0, 1));  // an unknown format, said so
     QVERIFY(!QFile::exists(dir_.filePath("playback.gif")));
+  }
+
+  // Teaching mode: every stage of the strip shows its product for the frame and says what it does.
+  void teachingModeWalksThroughThePipeline() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openModel(tinyModel()));
+    QVERIFY(window.openRecording(annotationRecording("taught")));
+    QTRY_VERIFY_WITH_TIMEOUT(window.gallery()->geometry().has_value(), 120000);
+    auto* dock = window.findChild<QDockWidget*>("pipelineDock");
+    QVERIFY(dock && !dock->isVisible());
+    QAction* teaching = actionWithShortcut(window, QKeySequence("Ctrl+T"));
+    QVERIFY(teaching);
+    teaching->trigger();
+    QVERIFY(dock->isVisible());
+    auto* text = window.findChild<QLabel*>("stageText");
+    for (int stage = 0; stage < hv::studio::PipelineStrip::StageCount; ++stage) {
+      window.findChild<QToolButton*>(QString("stage%1").arg(stage))->click();
+      QCOMPARE(window.pipelineStrip()->stage(), stage);
+      QVERIFY2(text->text().contains(hv::studio::PipelineStrip::explanation(stage).left(30)), qPrintable(text->text()));
+      QVERIFY2(!text->text().contains("not analysed"), qPrintable(text->text()));
+      if (stage == hv::studio::PipelineStrip::Depth || stage == hv::studio::PipelineStrip::Crop ||
+          stage == hv::studio::PipelineStrip::Confidences) {
+        QVERIFY2(distinctColours(window.pipelineStrip()->picture()) > 3, qPrintable(QString("stage %1 shows no picture").arg(stage)));
+      }
+    }
+    QVERIFY(text->text().contains("joints from views"));
   }
 
   // While a frame is analysed the event loop keeps turning: a 10 ms timer's largest gap is the latency.
