@@ -103,6 +103,8 @@ double rankCorrelation(const std::vector<double>& a, const std::vector<double>& 
   return 1 - 6 * d2 / (nn * (nn * nn - 1));
 }
 
+constexpr std::array<unsigned char, 3> kBothPicked{255, 255, 255}, kTeacherPicked{60, 220, 255}, kStudentPicked{255, 150, 40};
+
 // The legend of the camera colours: the ramp from low to high confidence, for the scene's corner.
 QPixmap confidenceLegend() {
   QPixmap pixmap(150, 34);
@@ -1043,6 +1045,21 @@ void MainWindow::showAnalysis() {
     const bool selected = std::find(estimate.views.begin(), estimate.views.end(), static_cast<int>(v)) != estimate.views.end();
     colours.push_back(confidenceColour(confidence[v] / best, selected));
   }
+  if (selection_->compareMode() && !a->studentLogits.empty()) {
+    // Both top-N on the rig at once: the cameras both pick white, the teacher's alone cyan, the student's orange.
+    SelectionOptions teacher = options, student = options;
+    teacher.selector = Selector::Teacher;
+    student.selector = Selector::Student;
+    const std::vector<int> t = select(*a, teacher).views, s = select(*a, student).views;
+    for (size_t v = 0; v < colours.size(); ++v) {
+      const bool byTeacher = std::count(t.begin(), t.end(), static_cast<int>(v)) > 0;
+      const bool byStudent = std::count(s.begin(), s.end(), static_cast<int>(v)) > 0;
+      if (byTeacher && byStudent) colours[v] = kBothPicked;
+      else if (byTeacher) colours[v] = kTeacherPicked;
+      else if (byStudent) colours[v] = kStudentPicked;
+      else colours[v] = confidenceColour(confidence[v] / best, false);
+    }
+  }
   rig_->setRig(VirtualCameraRig::grid25(), a->crop.centreXyzMm, colours, 0.07 * a->crop.centreXyzMm.norm());
   fusedSkeleton_->setJoints(layout, estimate.xyzMm);
   const int picked = gallery_->pickedView();
@@ -1094,11 +1111,11 @@ void MainWindow::lookThroughOriginalCamera() { lookThroughVirtualCamera(VirtualC
 
 void MainWindow::lookThroughVirtualCamera(int view) {
   if (!document_->isOpen() || !document_->handCentreUvd()) return;
-  // p_virtual = R (p - c) + c, so the virtual camera's centre, forward (+z) and up (-y) axes in the
-  // original camera are R^T (0 - c) + c, R^T e_z and R^T (-e_y).
+  // p_virtual = R (p - c) + c: the virtual camera sits at R^T (0 - c) + c with up R^T (-e_y).
   const Eigen::Vector3d c = document_->frame().intrinsics.uvdToXyz(*document_->handCentreUvd());
-  const Eigen::Matrix3d rt = VirtualCameraRig::grid25().rotation(view).transpose();
-  const Eigen::Vector3d position = rt * (-c) + c, up = rt * Eigen::Vector3d(0, -1, 0);
+  const VirtualCameraRig rig = VirtualCameraRig::grid25();
+  const Eigen::Vector3d position = CameraRigLayer::cameraCentre(rig, view, c);
+  const Eigen::Vector3d up = rig.rotation(view).transpose() * Eigen::Vector3d(0, -1, 0);
   vtkCamera* camera = sceneView_->renderer()->GetActiveCamera();
   camera->SetPosition(position.data());
   camera->SetFocalPoint(c.data());
@@ -1120,7 +1137,7 @@ int MainWindow::sceneCameraAt(const QPoint& point) const {
   int best = -1;
   double bestDistance = 14;  // screen pixels
   for (int v = 0; v < rig.size(); ++v) {
-    const Eigen::Vector3d position = rig.rotation(v).transpose() * (-c) + c;
+    const Eigen::Vector3d position = CameraRigLayer::cameraCentre(rig, v, c);
     renderer->SetWorldPoint(position.x(), position.y(), position.z(), 1.0);
     renderer->WorldToDisplay();
     double display[3];

@@ -2,6 +2,7 @@
 
 #include "hv/VirtualCameraRig.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -48,6 +49,10 @@ SelectionPanel::SelectionPanel(QWidget* parent) : QWidget(parent) {
   fusion_->addItem(tr("Confidence-weighted"), "confidence");
   fusion_->addItem(tr("Plain mean"), "mean");
   form->addRow(tr("Fusion"), fusion_);
+  compare_ = new QCheckBox(tr("Compare teacher and student on the rig"), this);
+  compare_->setObjectName("compareMode");
+  compare_->setToolTip(tr("Cameras both pick: white; only the teacher: cyan; only the student: orange"));
+  form->addRow(compare_);
   layout->addLayout(form);
   result_ = new QLabel(this);
   result_->setObjectName("selectionResult");
@@ -71,6 +76,7 @@ SelectionPanel::SelectionPanel(QWidget* parent) : QWidget(parent) {
   connect(views_, qOverload<int>(&QSpinBox::valueChanged), this, &SelectionPanel::changed);
   connect(selector_, qOverload<int>(&QComboBox::currentIndexChanged), this, &SelectionPanel::changed);
   connect(fusion_, qOverload<int>(&QComboBox::currentIndexChanged), this, &SelectionPanel::changed);
+  connect(compare_, &QCheckBox::toggled, this, &SelectionPanel::optionsChanged);
 }
 
 SelectionOptions SelectionPanel::options() const {
@@ -108,6 +114,8 @@ void SelectionPanel::changed() {
 }
 
 void SelectionPanel::setResult(const QString& text) { result_->setText(text); }
+bool SelectionPanel::compareMode() const { return compare_->isChecked(); }
+
 void SelectionPanel::setModel(const QString& text) { model_->setText(tr("<small>Model: %1</small>").arg(text)); }
 
 }  // namespace hv::studio

@@ -5,6 +5,7 @@
 
 #include <QWidget>
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QSlider;
@@ -22,6 +23,8 @@ class SelectionPanel : public QWidget {
   // What the selection gave for the current frame (rich text), and the model in use.
   void setResult(const QString& text);
   void setModel(const QString& text);
+  // Compare mode: the rig marks the teacher's and the student's top-N at once.
+  bool compareMode() const;
 
  signals:
   void optionsChanged();
@@ -32,6 +35,7 @@ class SelectionPanel : public QWidget {
   QSlider* slider_;
   QComboBox* selector_;
   QComboBox* fusion_;
+  QCheckBox* compare_;
   QLabel* result_;
   QLabel* model_;
   bool updating_ = false;

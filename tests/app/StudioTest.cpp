@@ -7,10 +7,12 @@
 #include "PipelineStrip.h"
 #include "MainWindow.h"
 #include "RecordingSweep.h"
+#include "SelectionPanel.h"
 #include "TimelineWidget.h"
 #include "ViewGallery.h"
 #include "StudioDocument.h"
 #include "hv/AnnotationSet.h"
+#include "hv/CameraRigLayer.h"
 #include "hv/DepthImageFile.h"
 #include "hv/HandViewRecording.h"
 #include "hv/UvdResultFile.h"
@@ -596,6 +598,50 @@ class StudioTest : public QObject {
       }
     }
     QVERIFY(text->text().contains("joints from views"));
+  }
+
+  // Compare mode marks both top-N on the rig: the scene's pixels inside a camera have its marker colour.
+  void compareModeMarksBothSelectionsOnTheRig() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openModel(tinyModel()));
+    QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
+    QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
+    window.findChild<QSpinBox*>("views")->setValue(9);
+    window.findChild<QCheckBox*>("compareMode")->click();
+    const hv::FrameAnalysis& a = *window.analysis()->analysis(0);
+    hv::SelectionOptions teacher = window.selectionPanel()->options(), student = teacher;
+    teacher.selector = hv::Selector::Teacher;
+    student.selector = hv::Selector::Student;
+    const std::vector<int> t = hv::select(a, teacher).views, s = hv::select(a, student).views;
+    const QImage scene = window.sceneImage();
+    vtkRenderer* renderer = window.sceneView()->renderer();
+    const Eigen::Vector3d c = a.crop.centreXyzMm;
+    const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
+    int checked = 0;
+    for (int v = 0; v < 25; ++v) {
+      const bool byT = std::count(t.begin(), t.end(), v) > 0, byS = std::count(s.begin(), s.end(), v) > 0;
+      if (!byT && !byS) continue;
+      const QColor expected = byT && byS ? QColor(255, 255, 255) : byT ? QColor(60, 220, 255) : QColor(255, 150, 40);
+      // A point inside the camera's frustum, most of the way from its apex to its base.
+      const Eigen::Vector3d inside = hv::CameraRigLayer::cameraCentre(rig, v, c) + 0.07 * c.norm() * 0.8 * rig.rotation(v).transpose().col(2);
+      renderer->SetWorldPoint(inside.x(), inside.y(), inside.z(), 1.0);
+      renderer->WorldToDisplay();
+      double d[3];
+      renderer->GetDisplayPoint(d);
+      const QPoint at{static_cast<int>(d[0]), static_cast<int>(scene.height() - d[1])};
+      if (!scene.rect().adjusted(3, 3, -3, -3).contains(at)) continue;
+      int matching = 0;
+      for (int dy = -2; dy <= 2; ++dy) {
+        for (int dx = -2; dx <= 2; ++dx) matching += scene.pixelColor(at + QPoint(dx, dy)) == expected;
+      }
+      QVERIFY2(matching > 0, qPrintable(QString("camera %1 is not drawn in %2").arg(v).arg(expected.name())));
+      ++checked;
+    }
+    QVERIFY(checked >= 3);
   }
 
   // While a frame is analysed the event loop keeps turning: a 10 ms timer's largest gap is the latency.
