@@ -2,13 +2,14 @@
 # Installs the Debian 12 packages HandView needs; quiet, idempotent, does nothing when all are present.
 set -euo pipefail
 
+# fonts-wqy-microhei: the glyphs of the studio's zh_CN translation (DejaVu has no Chinese).
 packages=(
   build-essential cmake git pkg-config ninja-build
   qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   libvtk9-dev libpcl-dev libopencv-dev
   libtorch-dev libopenblas0-pthread libeigen3-dev
   nlohmann-json3-dev libcli11-dev libmatio-dev libbenchmark-dev googletest libgtest-dev
-  xvfb xauth mesa-utils libgl1-mesa-dri libgl-dev fonts-dejavu-core
+  xvfb xauth mesa-utils libgl1-mesa-dri libgl-dev fonts-dejavu-core fonts-wqy-microhei
   patchelf python3 python3-torch
 )
 

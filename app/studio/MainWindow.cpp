@@ -844,6 +844,8 @@ void MainWindow::createMenus() {
   connect(next, &QAction::triggered, this, [step] { step(1); });
   connect(previous, &QAction::triggered, this, [step] { step(-1); });
   view->addSeparator();
+  new LanguageMenuReaction(view->addMenu(tr("&Language")), this);
+  view->addSeparator();
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   new AboutReaction(help->addAction(tr("&About HandView Studio")), this);

@@ -93,7 +93,7 @@ void MetricsWidget::paintEvent(QPaintEvent*) {
   p.setPen(QColor(200, 200, 200));
   p.drawText(QRect(0, curve.top() - 4, 32, 14), Qt::AlignRight, "100%");
   p.drawText(QRect(curve.left(), curve.bottom() + 2, curve.width(), 14), Qt::AlignCenter,
-             tr("frames with every joint within t (t = 0\u202680 mm)"));
+             tr("frames with every joint within t (t = 0…80 mm)"));
 }
 
 }  // namespace hv::studio

@@ -41,7 +41,7 @@ QString PipelineStrip::explanation(int stage) {
     case Depth: return tr("The sensor's depth image: every pixel is a distance in millimetres (dark: no measurement).");
     case Crop: return tr("A cube around the hand centre is cut out and resized to 176 \u00d7 176 pixels: the only input the rest sees.");
     case PointCloud: return tr("The crop's pixels become 3D points in the camera's space (shown in the scene).");
-    case Cameras: return tr("25 virtual cameras on a sphere around the hand, \u00b160\u00b0 in elevation and azimuth, look at it from other sides.");
+    case Cameras: return tr("25 virtual cameras on a sphere around the hand, ±60° in elevation and azimuth, look at it from other sides.");
     case Views: return tr("The points are re-rendered from each virtual camera with a z-buffer: 25 new depth images (the gallery).");
     case Poses: return tr("The A2J network estimates the 3D joints in every view; each view's joints are rotated back to the camera.");
     case Confidences: return tr("A confidence network scores the views: the teacher from all 25 views' features, the light student from the crop alone.");
@@ -135,7 +135,7 @@ void PipelineStrip::refresh() {
       p.fillRect(QRectF(7 + v * w, 185 - h, std::max(1.0, w - 2), h), kept ? QColor(255, 200, 40) : QColor(90, 200, 255));
     }
     p.setPen(QColor(200, 200, 200));
-    p.drawText(QRect(0, 186, 264, 12), Qt::AlignCenter, tr("views 0\u202624 (gold: kept)"));
+    p.drawText(QRect(0, 186, 264, 12), Qt::AlignCenter, tr("views 0…24 (gold: kept)"));
     detail = tr("highest: view %1 with %2%").arg(std::max_element(confidence_.begin(), confidence_.end()) - confidence_.begin())
                  .arg(100 * best, 0, 'f', 1);
   } else if ((stage_ == TopN || stage_ == Fused) && analysed) {

@@ -3,15 +3,18 @@
 
 #include "MainWindow.h"
 #include "StudioDocument.h"
+#include "StudioTranslator.h"
 #include "hv/Version.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStatusBar>
 #include <QtGlobal>
 #include <vtkVersion.h>
 
@@ -112,6 +115,28 @@ ExportScreenshotReaction::ExportScreenshotReaction(QAction* action, MainWindow* 
     const QImage image = choice == what[0] ? window_->windowImage() : window_->sceneImage();
     if (!image.save(path, "PNG")) window_->reportError(tr("%1: cannot write the screenshot").arg(path));
   });
+}
+
+LanguageMenuReaction::LanguageMenuReaction(QMenu* menu, MainWindow* window) : QObject(menu) {
+  auto* group = new QActionGroup(menu);
+  const QString current = StudioTranslator::rememberedLanguage();
+  auto add = [&](const QString& label, const QString& code) {
+    QAction* action = menu->addAction(label);
+    action->setObjectName("language_" + (code.isEmpty() ? QString("system") : code));
+    action->setCheckable(true);
+    action->setChecked(code == current);
+    group->addAction(action);
+    connect(action, &QAction::triggered, window, [window, code] {
+      StudioTranslator::rememberLanguage(code);
+      window->statusBar()->showMessage(tr("The language changes when HandView Studio is started again."));
+    });
+  };
+  add(tr("&System Default"), {});
+  add(QStringLiteral("English"), "en");
+  // Each language under its own name, so that a user who cannot read the current one still finds it.
+  for (const QString& code : StudioTranslator::availableLanguages()) {
+    add(QString("%1 (%2)").arg(QLocale(code).nativeLanguageName(), code), code);
+  }
 }
 
 AboutReaction::AboutReaction(QAction* action, MainWindow* window) : QObject(action) {

@@ -86,6 +86,14 @@ class ExportScreenshotReaction : public QObject {
   MainWindow* window_;
 };
 
+// View > Language: the system's language, English or a shipped translation, for the next start (Qt's
+// widgets cannot be re-translated in place without rebuilding every string the window made).
+class LanguageMenuReaction : public QObject {
+  Q_OBJECT
+ public:
+  LanguageMenuReaction(QMenu* menu, MainWindow* window);
+};
+
 // Help > About: versions of HandView, Qt, VTK and LibTorch.
 class AboutReaction : public QObject {
   Q_OBJECT

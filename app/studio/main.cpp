@@ -1,6 +1,7 @@
 // handview-studio: the inspection, teaching and demo GUI.
 #include "AnalysisController.h"
 #include "MainWindow.h"
+#include "StudioTranslator.h"
 #include "hv/Version.h"
 #include "hv/VtkViewWidget.h"
 
@@ -42,8 +43,12 @@ int main(int argc, char** argv) {
   parser.addOption(screenshot);
   parser.addOption(size);
   parser.addOption(frame);
+  QCommandLineOption language("language", "Show the studio in <code> (en, zh_CN) instead of the language chosen in "
+                              "View > Language or the system's.", "code");
+  parser.addOption(language);
   parser.addPositionalArgument("recording", "A depth recording or image to open.", "[recording]");
   parser.process(app);
+  hv::studio::StudioTranslator::install(app, hv::studio::StudioTranslator::chosenLocale(parser.value(language)));
 
   hv::studio::MainWindow window;
   const bool batch = parser.isSet(screenshot);

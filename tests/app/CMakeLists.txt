@@ -1,11 +1,12 @@
-find_package(Qt6 REQUIRED COMPONENTS Test)
+find_package(Qt6 REQUIRED COMPONENTS Test LinguistTools)
 add_executable(hv_app_studio_test StudioTest.cpp)
 set_target_properties(hv_app_studio_test PROPERTIES AUTOMOC ON)
 target_link_libraries(hv_app_studio_test PRIVATE hv_studio_lib Qt6::Test)
 target_include_directories(hv_app_studio_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_compile_definitions(hv_app_studio_test PRIVATE HV_STUDIO_BINARY="$<TARGET_FILE:handview-studio>"
                            HV_SHARED_DIR="${HV_SHARED_DIR}" HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           HV_CLI_BINARY="$<TARGET_FILE:handview>")
+                           HV_CLI_BINARY="$<TARGET_FILE:handview>" HV_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
+                           HV_STUDIO_TS="${PROJECT_SOURCE_DIR}/app/studio/translations/handview_zh_CN.ts")
 hv_program_defaults(hv_app_studio_test)
 add_dependencies(hv_app_studio_test handview-studio handview)
 add_test(NAME hv_app_studio_test COMMAND hv_app_studio_test)

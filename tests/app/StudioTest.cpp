@@ -11,6 +11,7 @@
 #include "TimelineWidget.h"
 #include "ViewGallery.h"
 #include "StudioDocument.h"
+#include "StudioTranslator.h"
 #include "hv/AnnotationSet.h"
 #include "hv/CameraRigLayer.h"
 #include "hv/DepthImageFile.h"
@@ -45,7 +46,10 @@
 #include <QSpinBox>
 #include <QMenuBar>
 #include <QProcess>
+#include <QRegularExpression>
+#include <QDir>
 #include <QSet>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -693,6 +697,84 @@ class StudioTest : public QObject {
     QVERIFY(broken.waitForFinished(60000));
     QCOMPARE(broken.exitCode(), 1);
     QVERIFY(broken.readAllStandardError().contains("nothing.png"));
+  }
+
+  // Every string a menu shows, sub-menus included, with the menu path for failure messages.
+  static void collectMenuTexts(const QList<QAction*>& actions, const QString& path, QStringList& out) {
+    for (QAction* action : actions) {
+      if (action->isSeparator() || action->text().isEmpty()) continue;
+      out << path + action->text();
+      if (action->menu()) collectMenuTexts(action->menu()->actions(), path + action->text() + " > ", out);
+    }
+  }
+
+  void speaksChineseWhereTheLocaleIsChinese() {
+    QVERIFY(hv::studio::StudioTranslator::availableLanguages().contains("zh_CN"));
+    auto& app = *qApp;
+    struct BackToEnglish {  // also when a check fails, so that later tests see the source strings
+      ~BackToEnglish() { hv::studio::StudioTranslator::uninstall(*qApp); }
+    } guard;
+    QSettings().remove("recentFiles");  // file names in File > Open Recent are not for translating
+    QCOMPARE(hv::studio::StudioTranslator::install(app, QLocale("zh_CN")), QString("zh_CN"));
+    {
+      hv::studio::MainWindow window;
+      window.setBatchMode(true);
+      window.show();
+      QStringList menus;
+      for (QAction* a : window.menuBar()->actions()) menus << a->text();
+      QCOMPARE(menus, (QStringList{"文件(&F)", "编辑(&E)", "视图(&V)", "帮助(&H)"}));
+      // No English left anywhere in the menus, dock toggles included; only the English choice of
+      // View > Language keeps its own name.
+      QStringList texts;
+      collectMenuTexts(window.menuBar()->actions(), {}, texts);
+      const QRegularExpression han("[\\x{4e00}-\\x{9fff}]");
+      for (const QString& text : texts) {
+        if (text.endsWith("> English")) continue;
+        QVERIFY2(text.contains(han), qPrintable("untranslated: " + text));
+      }
+      QVERIFY(texts.size() > 30);
+    }
+    // A language we do not ship and English itself leave the source strings.
+    QCOMPARE(hv::studio::StudioTranslator::install(app, QLocale("de_DE")), QString());
+    QCOMPARE(hv::studio::StudioTranslator::install(app, QLocale("en_GB")), QString());
+    hv::studio::MainWindow english;
+    QCOMPARE(english.menuBar()->actions().first()->text(), QString("&File"));
+  }
+
+  void languageMenuRemembersTheChoiceAndTheCommandLineWins() {
+    hv::studio::MainWindow window;
+    window.setBatchMode(true);
+    auto* chinese = window.findChild<QAction*>("language_zh_CN");
+    QVERIFY(chinese);
+    QCOMPARE(chinese->text(), QString("简体中文 (zh_CN)"));  // each language under its own name
+    chinese->trigger();
+    QCOMPARE(hv::studio::StudioTranslator::chosenLocale().name(), QString("zh_CN"));
+    QCOMPARE(hv::studio::StudioTranslator::chosenLocale("en").language(), QLocale::English);
+    window.findChild<QAction*>("language_system")->trigger();
+    QCOMPARE(hv::studio::StudioTranslator::chosenLocale(), QLocale());
+  }
+
+  // The .ts file holds every string the sources mark for translation, each one translated: lupdate run on
+  // today's sources adds nothing unfinished to a copy of it.
+  void chineseTranslationIsCompleteAndCurrent() {
+    const QString ts = dir_.filePath("handview_zh_CN.ts");
+    QFile::remove(ts);
+    QVERIFY(QFile::copy(HV_STUDIO_TS, ts));
+    QFile::setPermissions(ts, QFile::ReadOwner | QFile::WriteOwner);
+    QStringList arguments;
+    const QDir sources(HV_SOURCE_DIR "/app/studio");
+    for (const QString& file : sources.entryList({"*.cpp", "*.h"}, QDir::Files)) arguments << sources.filePath(file);
+    arguments << "-ts" << ts << "-target-language" << "zh_CN" << "-no-obsolete" << "-locations" << "none";
+    QProcess lupdate;
+    lupdate.start(HV_LUPDATE, arguments);
+    QVERIFY(lupdate.waitForFinished(120000));
+    QCOMPARE(lupdate.exitCode(), 0);
+    QFile file(ts);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(file.readAll());
+    QVERIFY(text.count("<message>") > 200);
+    QVERIFY2(!text.contains("type=\"unfinished\""), "strings without a zh_CN translation: run the "
+             "update_translations target and translate the new entries in app/studio/translations");
   }
 
   void studioLoadsNoQt5() {

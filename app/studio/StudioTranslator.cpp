@@ -1,0 +1,67 @@
+#include "StudioTranslator.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QLibraryInfo>
+#include <QSettings>
+#include <QTranslator>
+
+namespace hv::studio {
+
+namespace {
+const char* const kResourceDir = ":/i18n";
+const char* const kTranslatorTag = "hvStudioTranslator";
+const char* const kLanguageKey = "language";
+}  // namespace
+
+QLocale StudioTranslator::chosenLocale(const QString& requested) {
+  const QString code = requested.isEmpty() ? rememberedLanguage() : requested;
+  return code.isEmpty() ? QLocale() : QLocale(code);
+}
+
+void StudioTranslator::rememberLanguage(const QString& code) {
+  if (code.isEmpty()) QSettings().remove(kLanguageKey);
+  else QSettings().setValue(kLanguageKey, code);
+}
+
+QString StudioTranslator::rememberedLanguage() { return QSettings().value(kLanguageKey).toString(); }
+
+QStringList StudioTranslator::availableLanguages() {
+  QStringList languages;
+  for (const QString& file : QDir(kResourceDir).entryList({"handview_*.qm"}, QDir::Files, QDir::Name)) {
+    languages << file.mid(int(qstrlen("handview_")), file.size() - int(qstrlen("handview_")) - 3);
+  }
+  return languages;
+}
+
+QString StudioTranslator::install(QCoreApplication& app, const QLocale& locale) {
+  uninstall(app);
+  // QTranslator::load(locale, ...) walks the locale's UI languages (zh-Hans-CN, zh-CN, zh, ...) and takes
+  // the first file shipped; English is the source text and needs none.
+  auto* studio = new QTranslator(&app);
+  studio->setObjectName(kTranslatorTag);
+  if (locale.language() == QLocale::English || !studio->load(locale, "handview", "_", kResourceDir)) {
+    delete studio;
+    return {};
+  }
+  QCoreApplication::installTranslator(studio);
+  // Qt's own strings (Cancel, Open in file dialogs) come from qtbase_*.qm when the distribution has them
+  // (Debian: qt6-translations-l10n); without them those few buttons stay English, which is harmless.
+  auto* qt = new QTranslator(&app);
+  qt->setObjectName(kTranslatorTag);
+  if (qt->load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+    QCoreApplication::installTranslator(qt);
+  } else {
+    delete qt;
+  }
+  return studio->language();
+}
+
+void StudioTranslator::uninstall(QCoreApplication& app) {
+  for (QTranslator* translator : app.findChildren<QTranslator*>(kTranslatorTag, Qt::FindDirectChildrenOnly)) {
+    QCoreApplication::removeTranslator(translator);
+    delete translator;
+  }
+}
+
+}  // namespace hv::studio
