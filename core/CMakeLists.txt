@@ -20,6 +20,7 @@ add_library(hv_core STATIC
   src/SyntheticHand.cpp
   src/SyntheticRecording.cpp
   src/AutocastScope.cpp
+  src/CudaGraphCache.cpp
   src/Trainer.cpp
   src/TrainingSet.cpp
   src/ViewSelection.cpp
@@ -47,5 +48,14 @@ if(HV_HAVE_CUDA)
   target_compile_definitions(hv_core PRIVATE HV_HAVE_CUDA=1)
   target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false>)
   target_link_libraries(hv_core PUBLIC CUDA::cudart)
+  # LibTorch built with CUDA (PyTorch's, on the GPU machine) also gives us its streams and CUDA graphs;
+  # Debian's CPU LibTorch does not, and then the batched path runs without graphs.
+  find_library(HV_C10_CUDA_LIBRARY c10_cuda HINTS ${TORCH_INSTALL_PREFIX}/lib NO_CACHE NO_DEFAULT_PATH)
+  find_library(HV_TORCH_CUDA_LIBRARY torch_cuda HINTS ${TORCH_INSTALL_PREFIX}/lib NO_CACHE NO_DEFAULT_PATH)
+  if(HV_C10_CUDA_LIBRARY AND HV_TORCH_CUDA_LIBRARY)
+    target_compile_definitions(hv_core PRIVATE HV_TORCH_CUDA=1)
+    target_link_libraries(hv_core PUBLIC ${HV_TORCH_CUDA_LIBRARY} ${HV_C10_CUDA_LIBRARY})
+  endif()
+  message(STATUS "HandView: LibTorch CUDA runtime (streams, CUDA graphs): ${HV_C10_CUDA_LIBRARY}")
 endif()
 target_compile_definitions(hv_core PUBLIC HV_VERSION="${PROJECT_VERSION}")

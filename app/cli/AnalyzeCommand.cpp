@@ -71,7 +71,8 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
       "  handview analyze resources/demo --json                        # summary: frames, mean error, timings\n"
       "  handview analyze rec --selector teacher --views 9 --out rec.json\n"
       "  handview analyze rec --shard 0/4 --out part0.json             # every 4th frame, from frame 0\n"
-      "  handview analyze test2000 --table --json                      # UNIFORM/SELECT/LIGHT x N = 1..25");
+      "  handview analyze test2000 --table --json                      # UNIFORM/SELECT/LIGHT x N = 1..25\n"
+      "  handview analyze test2000 --device cuda --batch 64 --precision bf16 --out bf16.json");
   command_->add_option("RECORDING", recording_, "A recording folder, a folder of depth PNGs or one PNG")->required();
   command_->add_option("--frames", frames_, "Frames A:B (B exclusive)");
   command_->add_option("--model", model_, "Model bundle (default: the bundled one)");
@@ -89,6 +90,10 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
   command_->add_option("--out", out_, "Per-frame results: .json, .csv or .txt (UVD)");
   command_->add_option("--format", format_, "json, csv or uvd (default: from the --out extension)")
       ->check(CLI::IsMember({"json", "csv", "uvd"}));
+  command_->add_option("--batch", batch_, "CUDA: frames per GPU batch (one CUDA graph each; default 32); the CPU goes frame by frame")
+      ->check(CLI::PositiveNumber);
+  command_->add_option("--precision", precision_, "CUDA batches: fp32 (default), bf16 or fp16")
+      ->check(CLI::IsMember({"fp32", "bf16", "fp16"}));
   command_->add_flag("--full", full_, "Put both nets' logits and all 25 views' joints into the JSON results");
   command_->add_option("--shard", shard_, "i/n: only frames A+i, A+i+n, ... (merge the parts with handview merge)");
   command_->add_flag("--table", table_, "Mean error of UNIFORM, SELECT and LIGHT for N = 1, 3, 9, 15, 25 (needs ground truth)");
@@ -128,7 +133,7 @@ int AnalyzeCommand::run() const {
     throw hv::Error(bundle->directory() + ": this model has no student network; use --selector teacher or uniform");
   }
   const hv::Device device = device_.empty() ? hv::fastestDevice() : hv::deviceFromName(device_);
-  const hv::Pipeline pipeline(bundle, device);
+  const hv::Pipeline pipeline(bundle, device, hv::precisionFromName(precision_));
   hv::RecordingAnalyzer analyzer(pipeline, *recording, options);
   hv::FrameResults results = analyzer.header();
   if (shards > 1) results.shard = shard_;
@@ -141,31 +146,39 @@ int AnalyzeCommand::run() const {
   const bool hasStudent = bundle->info().hasStudent;
   ProgressLine progress("analyze", static_cast<long>(indices.size()), quiet_);
   int failed = 0;
-  for (size_t k = 0; k < indices.size(); ++k) {
+  // The table needs every frame's full analysis; otherwise frames go in batches (on CUDA, one graph each).
+  const size_t batch = table_ || full_ ? 1 : static_cast<size_t>(batch_);
+  for (size_t k = 0; k < indices.size(); k += batch) {
+    const std::vector<int> chunk(indices.begin() + static_cast<long>(k),
+                                 indices.begin() + static_cast<long>(std::min(indices.size(), k + batch)));
+    std::vector<hv::FrameResult> chunkResults;
     hv::FrameAnalysis analysis;
-    hv::FrameResult r = analyzer.analyze(indices[k], table_ ? &analysis : nullptr);
-    if (!r.ok()) {
-      ++failed;
-      progress.note("no estimate for " + r.error);
-    } else if (table_) {
-      const auto truth = recording->frame(indices[k]).groundTruthXyzMm;
-      if (truth && r.errorMm) {
-        ++tableFrames;
-        for (hv::Selector s : kTableSelectors) {
-          if (s == hv::Selector::Student && !hasStudent) continue;
-          for (int n : kTableViews) {
-            hv::SelectionOptions o;
-            o.selector = s;
-            o.views = n;
-            o.fusion = options.selection.fusion;
-            tableSum[{s, n}] += (hv::select(analysis, o).xyzMm - *truth).rowwise().norm().mean();
+    if (table_) chunkResults.push_back(analyzer.analyze(chunk[0], &analysis));
+    else chunkResults = analyzer.analyzeBatch(chunk);
+    for (hv::FrameResult& r : chunkResults) {
+      if (!r.ok()) {
+        ++failed;
+        progress.note("no estimate for " + r.error);
+      } else if (table_) {
+        const auto truth = recording->frame(r.frame).groundTruthXyzMm;
+        if (truth && r.errorMm) {
+          ++tableFrames;
+          for (hv::Selector s : kTableSelectors) {
+            if (s == hv::Selector::Student && !hasStudent) continue;
+            for (int n : kTableViews) {
+              hv::SelectionOptions o;
+              o.selector = s;
+              o.views = n;
+              o.fusion = options.selection.fusion;
+              tableSum[{s, n}] += (hv::select(analysis, o).xyzMm - *truth).rowwise().norm().mean();
+            }
           }
         }
       }
+      results.frames.push_back(std::move(r));
     }
-    results.frames.push_back(std::move(r));
     const double mean = results.meanErrorMm();
-    progress.update(static_cast<long>(k + 1), std::isfinite(mean) ? "mean error " + ProgressLine::fixed(mean, 2) + " mm" : "");
+    progress.update(static_cast<long>(results.frames.size()), std::isfinite(mean) ? "mean error " + ProgressLine::fixed(mean, 2) + " mm" : "");
   }
   if (!out_.empty()) {
     if (format == "json") hv::FrameResults::writeJson(out_, results);
@@ -194,6 +207,8 @@ int AnalyzeCommand::run() const {
     out["timings_ms"]["teacher"] = hv::JsonValue(t.teacherMs / analyzed);
     out["timings_ms"]["student"] = hv::JsonValue(t.studentMs / analyzed);
     out["timings_ms"]["fusion"] = hv::JsonValue(t.fusionMs / analyzed);
+    out["timings_ms"]["gpu_batch"] = hv::JsonValue(t.batchMs / analyzed);
+    out["precision"] = hv::JsonValue(precision_);
     out["timings_ms"]["total"] = hv::JsonValue(t.totalMs() / analyzed);
     if (table_) {
       out["table"]["frames"] = hv::JsonValue(tableFrames);

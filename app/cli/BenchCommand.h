@@ -12,7 +12,7 @@ class BenchCommand {
 
  private:
   CLI::App* command_;
-  std::string device_, model_, backbone_ = "resnet50", precision_ = "fp32";
+  std::string device_, model_, backbone_ = "resnet50", precision_ = "fp32", graphs_ = "off", channelsLast_ = "off";
   int batch_ = 64, frames_ = 64;
   double seconds_ = 1.0;
   bool json_ = false;

@@ -8,6 +8,7 @@
 #include "hv/nn/ModelNetworks.h"
 
 #include "AutocastScope.h"
+#include "CudaGraphCache.h"
 #include "ViewBatchMath.h"
 
 #include <algorithm>
@@ -42,9 +43,11 @@ Precision precisionFromName(const std::string& name) {
 }
 
 struct Pipeline::Impl {
+  Impl(nn::ModelNetworks& networks, torch::Device onDevice) : nets(networks), device(onDevice) {}
   nn::ModelNetworks& nets;
   torch::Device device;
   VirtualCameraRig rig = VirtualCameraRig::grid25();
+  mutable CudaGraphCache graphs;
 
   // Wall time of one stage; on CUDA the stage is synchronised first so that the time is its own.
   class Stage {
@@ -124,6 +127,23 @@ struct Pipeline::Impl {
     return out;
   }
 
+  // A captured graph reads the weights where they were: a key that changes whenever any of them moves
+  // (another device, another memory layout, new weights loaded) makes the next batch capture afresh.
+  std::string weightsAddress() const {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const torch::Tensor& t) {
+      h = (h ^ reinterpret_cast<std::uintptr_t>(t.data_ptr())) * 1099511628211ull;
+    };
+    for (const torch::nn::Module* net : {static_cast<const torch::nn::Module*>(nets.a2j.get()),
+                                         static_cast<const torch::nn::Module*>(nets.teacher.get()),
+                                         static_cast<const torch::nn::Module*>(nets.student ? nets.student.get() : nullptr)}) {
+      if (!net) continue;
+      for (const torch::Tensor& t : net->parameters()) mix(t);
+      for (const torch::Tensor& t : net->buffers()) mix(t);
+    }
+    return std::to_string(h);
+  }
+
   torch::Tensor studentLogits(const torch::Tensor& cropOnDevice) const {
     return nets.student->forwardCrops(cropOnDevice);
   }
@@ -143,7 +163,30 @@ Pipeline::Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device, Pre
   nets.a2j->to(torchDevice);
   nets.teacher->to(torchDevice);
   if (nets.student) nets.student->to(torchDevice);
-  impl_ = std::unique_ptr<Impl>(new Impl{nets, torchDevice});
+  impl_ = std::unique_ptr<Impl>(new Impl(nets, torchDevice));
+  impl_->graphs.setEnabled(false);
+}
+
+void Pipeline::setCudaGraphs(bool on) {
+  impl_->graphs.setEnabled(on);
+  // Graphs mean fixed shapes, for which cuDNN's one-off search for the fastest algorithm pays back.
+  if (on && device_ == Device::Cuda) at::globalContext().setBenchmarkCuDNN(true);
+}
+
+bool Pipeline::cudaGraphs() const { return impl_->graphs.enabled() && device_ == Device::Cuda; }
+
+void Pipeline::setChannelsLast(bool on) {
+  if (device_ != Device::Cuda) return;
+  const nn::ModelNetworks& nets = impl_->nets;
+  std::vector<torch::Tensor> params = nets.a2j->parameters();
+  if (nets.student) {
+    for (const torch::Tensor& p : nets.student->parameters()) params.push_back(p);
+  }
+  torch::NoGradGuard noGrad;
+  for (torch::Tensor& p : params) {
+    if (p.dim() == 4) p.set_data(p.contiguous(on ? torch::MemoryFormat::ChannelsLast : torch::MemoryFormat::Contiguous));
+  }
+  channelsLast_ = on;
 }
 
 Pipeline::~Pipeline() = default;
@@ -288,9 +331,12 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
                                : precision_ == Precision::Float16 ? torch::kHalf
                                                                   : torch::kFloat;
 
-  // Host side: crops into pinned memory, every view's render parameters; one asynchronous upload each.
-  torch::Tensor hostCrops = torch::empty({frames, size, size}, torch::TensorOptions().dtype(torch::kFloat).pinned_memory(true));
-  torch::Tensor hostDepth = torch::empty({2, frames}, torch::kFloat);
+  // Host side, in pinned memory: the crops, their depth normalisation, every view's render parameters and,
+  // for uniform selection, the views. Everything after the upload runs on the GPU without a host round
+  // trip, which is what lets the whole batch be one CUDA graph.
+  const auto pinned = [](torch::ScalarType type) { return torch::TensorOptions().dtype(type).pinned_memory(true); };
+  torch::Tensor hostCrops = torch::empty({frames, size, size}, pinned(torch::kFloat));
+  torch::Tensor hostDepth = torch::empty({2, frames}, pinned(torch::kFloat));
   std::vector<ViewGeometry> geometries;
   for (std::int64_t f = 0; f < frames; ++f) {
     const HandCrop& c = crops[static_cast<size_t>(f)];
@@ -299,60 +345,72 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
     hostDepth[1][f] = static_cast<float>(c.cubeMm.z() / 2);
     geometries.emplace_back(c, intrinsics[static_cast<size_t>(f)], m.rig);
   }
-  const torch::Tensor allParams =
-      ViewBatchRenderer::renderParams(geometries, VirtualCameraRig::uniformSubset(25)).pin_memory().to(m.device, true);
-  const torch::Tensor cropsMm = hostCrops.to(m.device, true);
-  const torch::Tensor depth = hostDepth.to(m.device);
-
-  // The views to render, chosen on the GPU.
-  torch::Tensor index, studentTop;
-  const auto longs = torch::TensorOptions().dtype(torch::kLong).device(m.device);
-  if (options.selector == Selector::Student) {
-    AutocastScope scope(true, half);
-    const torch::Tensor logits = m.studentLogits(cropsMm).to(torch::kFloat);
-    std::tie(studentTop, index) = logits.topk(options.views, 1);
-  } else {
+  std::vector<torch::Tensor> inputs = {
+      hostCrops, hostDepth, ViewBatchRenderer::renderParams(geometries, VirtualCameraRig::uniformSubset(25)).pin_memory()};
+  const bool student = options.selector == Selector::Student;
+  if (!student) {
     const std::vector<int> subset = VirtualCameraRig::uniformSubset(options.selector == Selector::Uniform ? options.views : 25);
-    index = torch::tensor(std::vector<std::int64_t>(subset.begin(), subset.end()), longs).unsqueeze(0).expand({frames, -1});
+    inputs.push_back(torch::tensor(std::vector<std::int64_t>(subset.begin(), subset.end()), torch::kLong)
+                         .unsqueeze(0)
+                         .expand({frames, -1})
+                         .contiguous()
+                         .pin_memory());
   }
-  const std::int64_t n = index.size(1);
-  const torch::Tensor params = allParams.gather(1, index.unsqueeze(-1).expand({frames, n, allParams.size(2)}));
-  const batch::ViewBatchGeometry geometry{params.to(torch::kFloat), depth[0], depth[1]};
-  const torch::Tensor viewsMm = ViewBatchRenderer::render(cropsMm, params).to(torch::kFloat);
-  nn::A2JOutput heads;
-  torch::Tensor teacherLogits;
-  {
-    AutocastScope scope(true, half);
-    heads = m.nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
-    const bool needTeacher = options.selector == Selector::Teacher ||
-                             (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence);
-    if (needTeacher) {
-      teacherLogits = m.nets.teacher
-                          ->forward(heads.classification.view({frames, n, -1, joints}),
-                                    heads.regression.view({frames, n, -1, joints, 2}), heads.depth.view({frames, n, -1, joints}))
-                          .logits.to(torch::kFloat);
+
+  // Device side: views chosen, rendered, A2J, teacher, fusion. Returns (fused joints, weights, views).
+  const CudaGraphCache::Computation compute = [&](const std::vector<torch::Tensor>& in) -> std::vector<torch::Tensor> {
+    const torch::Tensor &cropsMm = in[0], &depth = in[1], &allParams = in[2];
+    torch::Tensor index, studentTop;
+    if (student) {
+      AutocastScope scope(true, half);
+      const torch::Tensor logits = m.studentLogits(cropsMm).to(torch::kFloat);
+      std::tie(studentTop, index) = logits.topk(options.views, 1);
+    } else {
+      index = in[3];
     }
-  }
-  torch::Tensor xyz = batch::cropToOriginal(heads.joints.to(torch::kFloat).view({frames, n, joints, 3}), geometry);
+    const std::int64_t n = index.size(1);
+    const torch::Tensor params = allParams.gather(1, index.unsqueeze(-1).expand({frames, n, allParams.size(2)}));
+    const batch::ViewBatchGeometry geometry{params.to(torch::kFloat), depth[0], depth[1]};
+    const torch::Tensor viewsMm = ViewBatchRenderer::render(cropsMm, params).to(torch::kFloat);
+    nn::A2JOutput heads;
+    torch::Tensor teacherLogits;
+    {
+      AutocastScope scope(true, half);
+      heads = m.nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
+      const bool needTeacher = options.selector == Selector::Teacher ||
+                               (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence);
+      if (needTeacher) {
+        teacherLogits = m.nets.teacher
+                            ->forward(heads.classification.view({frames, n, -1, joints}),
+                                      heads.regression.view({frames, n, -1, joints, 2}),
+                                      heads.depth.view({frames, n, -1, joints}))
+                            .logits.to(torch::kFloat);
+      }
+    }
+    torch::Tensor xyz = batch::cropToOriginal(heads.joints.to(torch::kFloat).view({frames, n, joints, 3}), geometry);
 
-  // Fusion: the weights of the N fused views and those views' joints.
-  torch::Tensor chosenLogits;
-  if (options.selector == Selector::Teacher) {
-    torch::Tensor pick;
-    std::tie(chosenLogits, pick) = teacherLogits.topk(options.views, 1);
-    xyz = xyz.gather(1, pick.view({frames, options.views, 1, 1}).expand({frames, options.views, joints, 3}));
-    index = index.gather(1, pick);
-  } else {
-    chosenLogits = options.selector == Selector::Student ? studentTop : teacherLogits;
-  }
-  const torch::Tensor weights = options.fusion == Fusion::Mean
-                                    ? torch::full({frames, options.views}, 1.0 / options.views, xyz.options())
-                                    : torch::softmax(chosenLogits, 1);
-  const torch::Tensor fused = (weights.view({frames, options.views, 1, 1}) * xyz).sum(1);
+    // Fusion: the weights of the N fused views and those views' joints.
+    torch::Tensor chosenLogits;
+    if (options.selector == Selector::Teacher) {
+      torch::Tensor pick;
+      std::tie(chosenLogits, pick) = teacherLogits.topk(options.views, 1);
+      xyz = xyz.gather(1, pick.view({frames, options.views, 1, 1}).expand({frames, options.views, joints, 3}));
+      index = index.gather(1, pick);
+    } else {
+      chosenLogits = student ? studentTop : teacherLogits;
+    }
+    const torch::Tensor weights = options.fusion == Fusion::Mean
+                                      ? torch::full({frames, options.views}, 1.0 / options.views, xyz.options())
+                                      : torch::softmax(chosenLogits, 1);
+    return {(weights.view({frames, options.views, 1, 1}) * xyz).sum(1), weights, index};
+  };
+  const std::string key = selectorName(options.selector) + "/" + std::to_string(options.views) + "/" +
+                          fusionName(options.fusion) + "/" + m.weightsAddress();
+  const std::vector<torch::Tensor> results = m.graphs.run(key, inputs, m.device, compute);
 
-  const torch::Tensor fusedCpu = fused.to(torch::kCPU, torch::kDouble).contiguous();
-  const torch::Tensor weightsCpu = weights.to(torch::kCPU, torch::kDouble).contiguous();
-  const torch::Tensor indexCpu = index.to(torch::kCPU).contiguous();
+  const torch::Tensor fusedCpu = results[0].to(torch::kDouble).contiguous();
+  const torch::Tensor weightsCpu = results[1].to(torch::kDouble).contiguous();
+  const torch::Tensor indexCpu = results[2].contiguous();
   for (std::int64_t f = 0; f < frames; ++f) {
     Estimate e;
     const std::int64_t* v = indexCpu[f].data_ptr<std::int64_t>();

@@ -8,6 +8,9 @@
 
 #ifdef HV_HAVE_CUDA
 #include <cuda_runtime.h>
+#ifdef HV_TORCH_CUDA
+#include <c10/cuda/CUDAStream.h>
+#endif
 namespace hv {
 cudaError_t renderViewsCuda(const float* crops, int frames, const ViewRenderParams* params, int views,
                             std::int32_t* out, cudaStream_t stream);
@@ -34,8 +37,13 @@ at::Tensor ViewBatchRenderer::render(const at::Tensor& cropsMm, const at::Tensor
   const auto* p = reinterpret_cast<const ViewRenderParams*>(packed.data_ptr<double>());
   if (crops.is_cuda()) {
 #ifdef HV_HAVE_CUDA
-    // The legacy default stream, which is LibTorch's current stream unless a caller changed it.
-    const cudaError_t status = renderViewsCuda(crops.data_ptr<float>(), frames, p, views, out.data_ptr<int>(), nullptr);
+#ifdef HV_TORCH_CUDA
+    // LibTorch's current stream, so that the launches order with its kernels and join a CUDA graph capture.
+    const cudaStream_t stream = c10::cuda::getCurrentCUDAStream(crops.device().index()).stream();
+#else
+    const cudaStream_t stream = nullptr;  // the legacy default stream, LibTorch's unless a caller changed it
+#endif
+    const cudaError_t status = renderViewsCuda(crops.data_ptr<float>(), frames, p, views, out.data_ptr<int>(), stream);
     if (status != cudaSuccess) throw Error(std::string("renderer: CUDA launch failed: ") + cudaGetErrorString(status));
 #else
     throw Error("renderer: this build of HandView has no CUDA kernels");

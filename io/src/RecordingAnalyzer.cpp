@@ -64,29 +64,46 @@ FrameResults RecordingAnalyzer::header() const {
   return r;
 }
 
-FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
-  FrameResult result;
+HandCrop RecordingAnalyzer::prepare(int index, FrameResult& result, DepthFrame& frame) {
   result.frame = index;
   result.name = "frame " + std::to_string(index);
+  frame = recording_.frame(index);
+  frame.validate();
+  result.name = frame.name;
+  Eigen::Vector3d centre;
+  const bool useTruth = options_.locator != LocatorMode::Automatic && frame.groundTruthXyzMm;
+  if (useTruth) {
+    centre = HandLocator::fromGroundTruth(frame, JointLayout::byName(frame.layoutName));
+  } else {
+    if (options_.locator == LocatorMode::GroundTruth) throw Error(frame.name + ": has no ground truth to centre on");
+    const bool follow = previousCentre_ && previousIndex_ == index - 1;
+    centre = locator_.locate(frame, follow ? previousCentre_ : std::nullopt);
+  }
+  previousCentre_ = centre;
+  previousIndex_ = index;
+  result.centreUvd = centre;
+  const auto cropStart = std::chrono::steady_clock::now();
+  HandCrop crop = HandCrop::fromFrame(frame, centre, pipeline_.bundle().info().cubeMm);
+  CropOutlierFilter::apply(crop, frame.intrinsics, options_.prefilter);
+  timings_.cropMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cropStart).count();
+  return crop;
+}
+
+void RecordingAnalyzer::finish(FrameResult& result, const DepthFrame& frame, const Estimate& estimate) {
+  result.views = estimate.views;
+  result.weights = estimate.weights;
+  result.xyzMm = estimate.xyzMm;
+  if (frame.groundTruthXyzMm && frame.layoutName == pipeline_.bundle().info().jointLayout) {
+    result.errorMm = (estimate.xyzMm - *frame.groundTruthXyzMm).rowwise().norm().mean();
+  }
+  ++analyzed_;
+}
+
+FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
+  FrameResult result;
   try {
-    const DepthFrame frame = recording_.frame(index);
-    frame.validate();
-    result.name = frame.name;
-    Eigen::Vector3d centre;
-    const bool useTruth = options_.locator != LocatorMode::Automatic && frame.groundTruthXyzMm;
-    if (useTruth) {
-      centre = HandLocator::fromGroundTruth(frame, JointLayout::byName(frame.layoutName));
-    } else {
-      if (options_.locator == LocatorMode::GroundTruth) throw Error(frame.name + ": has no ground truth to centre on");
-      const bool follow = previousCentre_ && previousIndex_ == index - 1;
-      centre = locator_.locate(frame, follow ? previousCentre_ : std::nullopt);
-    }
-    previousCentre_ = centre;
-    previousIndex_ = index;
-    const auto cropStart = std::chrono::steady_clock::now();
-    HandCrop crop = HandCrop::fromFrame(frame, centre, pipeline_.bundle().info().cubeMm);
-    CropOutlierFilter::apply(crop, frame.intrinsics, options_.prefilter);
-    timings_.cropMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cropStart).count();
+    DepthFrame frame;
+    const HandCrop crop = prepare(index, result, frame);
     Estimate estimate;
     if (options_.fullAnalysis || analysisOut) {
       FrameAnalysis a = pipeline_.analyze(crop, frame.intrinsics);
@@ -103,19 +120,45 @@ FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
       estimate = pipeline_.estimate(crop, frame.intrinsics, options_.selection, &t);
       timings_ += t;
     }
-    result.centreUvd = centre;
-    result.views = estimate.views;
-    result.weights = estimate.weights;
-    result.xyzMm = estimate.xyzMm;
-    if (frame.groundTruthXyzMm && frame.layoutName == pipeline_.bundle().info().jointLayout) {
-      result.errorMm = (estimate.xyzMm - *frame.groundTruthXyzMm).rowwise().norm().mean();
-    }
-    ++analyzed_;
+    finish(result, frame, estimate);
   } catch (const Error& e) {
     result.error = e.what();
     previousCentre_.reset();
   }
   return result;
+}
+
+std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>& indices) {
+  std::vector<FrameResult> results;
+  if (options_.fullAnalysis || pipeline_.device() != Device::Cuda || options_.selection.selector == Selector::Random) {
+    for (int index : indices) results.push_back(analyze(index));
+    return results;
+  }
+  results.resize(indices.size());
+  std::vector<DepthFrame> frames(indices.size());
+  std::vector<HandCrop> crops;
+  std::vector<CameraIntrinsics> cameras;
+  std::vector<size_t> slots;  // results[slots[j]] is crops[j]'s frame
+  for (size_t k = 0; k < indices.size(); ++k) {
+    try {
+      crops.push_back(prepare(indices[k], results[k], frames[k]));
+      cameras.push_back(frames[k].intrinsics);
+      slots.push_back(k);
+    } catch (const Error& e) {
+      results[k].error = e.what();
+      previousCentre_.reset();
+    }
+  }
+  if (crops.empty()) return results;
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<Estimate> estimates = pipeline_.estimateBatch(crops, cameras, options_.selection);
+    timings_.batchMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    for (size_t j = 0; j < slots.size(); ++j) finish(results[slots[j]], frames[slots[j]], estimates[j]);
+  } catch (const Error& e) {
+    for (size_t k : slots) results[k].error = results[k].name + ": " + e.what();
+  }
+  return results;
 }
 
 }  // namespace hv

@@ -139,6 +139,9 @@ TEST(Cli, NewSubcommandsHaveExamplesAndRejectBadUsage) {
   EXPECT_EQ(run("analyze synth:1:2 --selector uniform --views 4").code, 2);  // no uniform subset of 4
   EXPECT_EQ(run("analyze synth:1:2 --shard 3/2").code, 2);
   EXPECT_EQ(run("analyze synth:1:2 --frames 5:1").code, 2);
+  EXPECT_EQ(run("analyze synth:1:2 --batch 0").code, 2);
+  EXPECT_EQ(run("analyze synth:1:2 --precision fp64").code, 2);
+  EXPECT_EQ(run("bench --graphs maybe").code, 2);
   EXPECT_EQ(run("train --stage student --out /tmp/x").code, 2);            // needs --model
   EXPECT_EQ(run("merge --out x.json").code, 2);
   const Result missing = run("analyze synth:1:2 --model /no/such/model");
@@ -175,6 +178,9 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
     return hv::JsonValue::parse(s.str()).at("frames", path).dump();
   };
   EXPECT_EQ(framesOf(dir.file("m.json")), framesOf(dir.file("all.json")));
+  // Batches of 3 (3 + 1 frames: the last one short) give the same frames in the same order.
+  ASSERT_EQ(run("analyze " + recording + opts + " --batch 3 --out " + dir.file("b.json")).code, 0);
+  EXPECT_EQ(framesOf(dir.file("b.json")), framesOf(dir.file("all.json")));
   const hv::JsonValue summary = hv::JsonValue::parse(whole.output.substr(whole.output.find('{')));
   EXPECT_EQ(summary.at("frames", "json").asInteger("frames"), 4);
   EXPECT_GT(summary.at("mean_error_mm", "json").asNumber("mean"), 0);

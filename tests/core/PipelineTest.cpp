@@ -309,3 +309,54 @@ TEST(Pipeline, BatchedCudaPathAgreesWithPerFrameEstimates) {
 }
 
 }  // namespace hv
+
+namespace hv {
+
+// Runs on the GPU machine: estimateBatch captures each batch shape as a CUDA graph and replays it. A
+// replay must see new inputs (a second batch of the same shape), give back exactly what the first
+// replay of a batch gave, and agree with the same kernels run eagerly.
+TEST(Pipeline, CudaGraphReplaysAgreeWithEagerKernels) {
+  if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
+  ModelBundleInfo info;
+  info.jointLayout = JointLayout::handView21().name;
+  const auto bundle = ModelBundle::createRandom(info, 7);
+  std::vector<CameraIntrinsics> cameras;
+  const std::vector<HandCrop> crops = syntheticCrops(6, cameras);
+  ASSERT_GE(crops.size(), 6u);
+  const std::vector<HandCrop> a(crops.begin(), crops.begin() + 3), b(crops.begin() + 3, crops.begin() + 6);
+  const std::vector<CameraIntrinsics> ka(cameras.begin(), cameras.begin() + 3), kb(cameras.begin() + 3, cameras.begin() + 6);
+  Pipeline graphs(bundle, Device::Cuda, Precision::BFloat16);
+  graphs.setCudaGraphs(true);
+  graphs.setChannelsLast(true);
+  ASSERT_TRUE(graphs.cudaGraphs());
+  Pipeline eager(bundle, Device::Cuda, Precision::BFloat16);  // graphs off: the default
+  for (auto [selector, views] : {std::pair{Selector::Uniform, 25}, std::pair{Selector::Teacher, 3},
+                                 std::pair{Selector::Student, 3}}) {
+    SelectionOptions options;
+    options.selector = selector;
+    options.views = views;
+    const std::vector<Estimate> first = graphs.estimateBatch(a, ka, options);  // captures
+    const std::vector<Estimate> other = graphs.estimateBatch(b, kb, options);  // replays on new inputs
+    const std::vector<Estimate> again = graphs.estimateBatch(a, ka, options);
+    const std::vector<Estimate> reference = eager.estimateBatch(b, kb, options);
+    double worst = 0, moved = 0;
+    for (size_t f = 0; f < a.size(); ++f) {
+      EXPECT_EQ(maxDifference(first[f].xyzMm, again[f].xyzMm), 0.0) << selectorName(selector) << " frame " << f;
+      EXPECT_EQ(other[f].views, reference[f].views);
+      worst = std::max(worst, maxDifference(other[f].xyzMm, reference[f].xyzMm));
+      moved = std::max(moved, maxDifference(other[f].xyzMm, first[f].xyzMm));
+    }
+    std::cout << "CUDA graph vs eager " << selectorName(selector) << "-" << views << ": " << worst << " mm\n";
+    EXPECT_LT(worst, 0.01);
+    EXPECT_GT(moved, 1.0);  // the second batch's own hands, not the captured first batch replayed
+  }
+  // Moving the weights (back to NCHW order here) must not leave a graph reading their old memory: the
+  // next batch is captured afresh and gives the same pose up to the kernels' rounding.
+  const std::vector<Estimate> nhwc = eager.estimateBatch(b, kb, SelectionOptions());
+  graphs.setChannelsLast(false);
+  const std::vector<Estimate> nchw = graphs.estimateBatch(b, kb, SelectionOptions());
+  graphs.setChannelsLast(true);
+  for (size_t f = 0; f < b.size(); ++f) EXPECT_LT(maxDifference(nchw[f].xyzMm, nhwc[f].xyzMm), 0.05);
+}
+
+}  // namespace hv

@@ -13,10 +13,12 @@ namespace hv {
 
 struct StageTimings {
   double cropMs = 0, renderMs = 0, a2jMs = 0, teacherMs = 0, studentMs = 0, fusionMs = 0;
-  double totalMs() const { return cropMs + renderMs + a2jMs + teacherMs + studentMs + fusionMs; }
+  // Pipeline::estimateBatch on CUDA: every stage after the crop at once (one graph, no split).
+  double batchMs = 0;
+  double totalMs() const { return cropMs + renderMs + a2jMs + teacherMs + studentMs + fusionMs + batchMs; }
   StageTimings& operator+=(const StageTimings& o) {
     cropMs += o.cropMs, renderMs += o.renderMs, a2jMs += o.a2jMs, teacherMs += o.teacherMs;
-    studentMs += o.studentMs, fusionMs += o.fusionMs;
+    studentMs += o.studentMs, fusionMs += o.fusionMs, batchMs += o.batchMs;
     return *this;
   }
 };

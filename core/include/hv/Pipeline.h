@@ -48,15 +48,27 @@ class Pipeline {
   // Many frames at once. On CUDA: one upload, the selector on the GPU (the student's top-N picks the views
   // to render without a host round trip), one render launch for all frames x views, one A2J batch, the
   // fusion on the GPU, one download; in the pipeline's batch precision. On the CPU: estimate() per frame.
+  // With setCudaGraphs(true), each batch shape (frames, selector, N, fusion) is captured once as a CUDA graph
+  // and replayed after that.
   std::vector<Estimate> estimateBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
                                       const SelectionOptions& options) const;
   Precision batchPrecision() const { return precision_; }
+
+  // CUDA graphs for estimateBatch, where the build's LibTorch has CUDA (PyTorch's does, Debian's does not).
+  // Off by default until measured on a GPU (docs/performance.md): off runs every kernel eagerly.
+  void setCudaGraphs(bool on);
+  bool cudaGraphs() const;
+  // Convolution weights in channels-last (NHWC) order on CUDA, which cuDNN's tensor-core kernels read; off
+  // (the default) keeps NCHW. It changes the bundle's networks, so every pipeline sharing them.
+  void setChannelsLast(bool on);
+  bool channelsLast() const { return channelsLast_; }
 
  private:
   struct Impl;
   std::shared_ptr<const ModelBundle> bundle_;
   Device device_;
   Precision precision_;
+  bool channelsLast_ = false;
   std::unique_ptr<Impl> impl_;
 };
 

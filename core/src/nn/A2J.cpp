@@ -73,6 +73,16 @@ torch::Tensor A2JImpl::flattenHead(const torch::Tensor& raw, std::int64_t joints
   return components == 1 ? t.view({b, -1, joints}) : t.view({b, -1, joints, components});
 }
 
+void A2JImpl::to(torch::Device device, torch::Dtype dtype, bool nonBlocking) {
+  torch::nn::Module::to(device, dtype, nonBlocking);
+  anchors_ = anchors_.to(device);
+}
+
+void A2JImpl::to(torch::Device device, bool nonBlocking) {
+  torch::nn::Module::to(device, nonBlocking);
+  anchors_ = anchors_.to(device);
+}
+
 A2JOutput A2JImpl::decode(torch::Tensor classification, torch::Tensor regression, torch::Tensor depth) const {
   // Heads run in bf16/fp16 under mixed precision; the sums run in fp32, where anchor + offset near 170 px
   // keeps sub-pixel resolution (bf16 would round it to whole pixels).

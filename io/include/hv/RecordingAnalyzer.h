@@ -33,12 +33,20 @@ class RecordingAnalyzer {
   // Frame `index`; a frame that cannot be read or has no hand in view gets a result with `error` set
   // (the message names the frame). `analysis` receives the full analysis when it ran.
   FrameResult analyze(int index, FrameAnalysis* analysis = nullptr);
+  // Frames `indices` in order, as analyze() gives them one by one. With the pipeline on CUDA (and no full
+  // analysis asked for) their crops go through Pipeline::estimateBatch together, in its batch precision;
+  // the automatic locator still follows the hand from frame to frame.
+  std::vector<FrameResult> analyzeBatch(const std::vector<int>& indices);
   // An empty FrameResults with this run's header (recording, model, layout, camera, options).
   FrameResults header() const;
   const StageTimings& totalTimings() const { return timings_; }
   int analyzedFrames() const { return analyzed_; }
 
  private:
+  // Reads frame `index`, validates, centres and crops it (result gets its name); throws hv::Error.
+  HandCrop prepare(int index, FrameResult& result, DepthFrame& frame);
+  void finish(FrameResult& result, const DepthFrame& frame, const Estimate& estimate);
+
   const Pipeline& pipeline_;
   const RecordingSource& recording_;
   RecordingAnalyzerOptions options_;

@@ -55,6 +55,11 @@ class A2JImpl : public torch::nn::Module {
   static torch::Tensor makeAnchors();
 
   std::int64_t jointCount() const { return joints_; }
+  // The anchors move with the weights: a copy from the host in every forward pass would synchronise with
+  // it and could not be captured in a CUDA graph.
+  using torch::nn::Module::to;
+  void to(torch::Device device, torch::Dtype dtype, bool nonBlocking = false) override;
+  void to(torch::Device device, bool nonBlocking = false) override;
   // Dropout on x3 and x4 while training (0.5 for the teacher stage, method.md §4); inference ignores it.
   void setDropout(double p) { dropout_ = p; }
   A2JHead classificationHead() const { return classificationModel; }

@@ -1,0 +1,134 @@
+#include "CudaGraphCache.h"
+
+#include <ATen/ATen.h>
+#include <ATen/autocast_mode.h>
+
+#include <cstdio>
+
+#ifdef HV_TORCH_CUDA
+#include <ATen/cuda/CUDAGraph.h>
+#include <c10/cuda/CUDAGuard.h>
+#include <c10/cuda/CUDAStream.h>
+#include <cuda_runtime_api.h>
+#endif
+
+namespace hv {
+
+namespace {
+// Graphs share one memory pool: replays are serialised on one stream, so one graph's intermediates may
+// live where another's did. Past this many shapes the cache starts afresh rather than grow without end.
+constexpr std::size_t kMaxGraphs = 48;
+
+std::vector<at::Tensor> upload(const std::vector<at::Tensor>& host, const c10::Device& device) {
+  std::vector<at::Tensor> out;
+  for (const at::Tensor& t : host) out.push_back(t.to(device, /*non_blocking=*/true));
+  return out;
+}
+
+std::vector<at::Tensor> download(const std::vector<at::Tensor>& device) {
+  std::vector<at::Tensor> out;
+  for (const at::Tensor& t : device) out.push_back(t.to(at::kCPU));
+  return out;
+}
+}  // namespace
+
+struct CudaGraphCache::Graph {
+#ifdef HV_TORCH_CUDA
+  at::cuda::CUDAGraph graph;
+#endif
+  bool captured = false;
+  std::vector<at::Tensor> inputs;   // on the device, at the addresses the graph reads
+  std::vector<at::Tensor> outputs;  // on the device, rewritten by every replay
+};
+
+CudaGraphCache::CudaGraphCache() : enabled_(supported()) {}
+CudaGraphCache::~CudaGraphCache() = default;
+
+bool CudaGraphCache::supported() {
+#ifdef HV_TORCH_CUDA
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::size_t CudaGraphCache::graphCount() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::size_t n = 0;
+  for (const auto& [key, graph] : graphs_) n += graph->captured ? 1 : 0;
+  return n;
+}
+
+std::string CudaGraphCache::lastCaptureError() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return lastCaptureError_;
+}
+
+std::vector<at::Tensor> CudaGraphCache::runEagerly(const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
+                                                   const Computation& compute) const {
+  return download(compute(upload(hostInputs, device)));
+}
+
+std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::vector<at::Tensor>& hostInputs,
+                                            const c10::Device& device, const Computation& compute) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!enabled_ || !device.is_cuda()) return runEagerly(hostInputs, device, compute);
+#ifdef HV_TORCH_CUDA
+  std::string shapes = key;
+  for (const at::Tensor& t : hostInputs) {
+    shapes += "|" + std::string(c10::toString(t.scalar_type()));
+    for (std::int64_t size : t.sizes()) shapes += "," + std::to_string(size);
+  }
+  auto found = graphs_.find(shapes);
+  if (found == graphs_.end()) {
+    if (graphs_.size() >= kMaxGraphs) graphs_.clear();
+    auto graph = std::make_unique<Graph>();
+    graph->inputs = upload(hostInputs, device);
+    const bool cacheWas = at::autocast::is_autocast_cache_enabled();
+    // Lazy set-up (cuBLAS and cuDNN handles, cuDNN's algorithm search) must happen before the capture, and
+    // autocast must not keep weight casts made inside it.
+    at::autocast::set_autocast_cache_enabled(false);
+    const c10::cuda::CUDAStream side = c10::cuda::getStreamFromPool(false, device.index());
+    cudaDeviceSynchronize();
+    {
+      c10::cuda::CUDAStreamGuard onSide(side);
+      try {
+        for (int warm = 0; warm < 2; ++warm) compute(graph->inputs);
+        side.synchronize();
+        static const auto pool = at::cuda::graph_pool_handle();
+        graph->graph.capture_begin(pool);
+        try {
+          graph->outputs = compute(graph->inputs);
+          graph->graph.capture_end();
+          graph->captured = true;
+        } catch (...) {
+          try {
+            graph->graph.capture_end();  // gives the allocator back its normal pools, then reports the break
+          } catch (...) {
+          }
+          throw;
+        }
+      } catch (const std::exception& e) {
+        lastCaptureError_ = e.what();
+        graph->outputs.clear();
+        cudaGetLastError();
+        std::fprintf(stderr, "handview: CUDA graph capture failed, running this batch shape eagerly: %s\n",
+                     lastCaptureError_.substr(0, 300).c_str());
+      }
+    }
+    at::autocast::set_autocast_cache_enabled(cacheWas);
+    cudaDeviceSynchronize();
+    found = graphs_.emplace(shapes, std::move(graph)).first;
+  }
+  Graph& graph = *found->second;
+  if (!graph.captured) return runEagerly(hostInputs, device, compute);
+  for (size_t i = 0; i < hostInputs.size(); ++i) graph.inputs[i].copy_(hostInputs[i], /*non_blocking=*/true);
+  graph.graph.replay();
+  return download(graph.outputs);  // a blocking copy: the replay is done when it returns
+#else
+  (void)key;
+  return runEagerly(hostInputs, device, compute);
+#endif
+}
+
+}  // namespace hv

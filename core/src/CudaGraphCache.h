@@ -1,0 +1,53 @@
+// Internal to hv_core: GPU computations of fixed shapes, captured once as CUDA graphs and then replayed.
+#pragma once
+
+#include <ATen/core/Tensor.h>
+#include <c10/core/Device.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace hv {
+
+class CudaGraphCache {
+ public:
+  using Computation = std::function<std::vector<at::Tensor>(const std::vector<at::Tensor>& deviceInputs)>;
+
+  CudaGraphCache();
+  ~CudaGraphCache();
+  CudaGraphCache(const CudaGraphCache&) = delete;
+  CudaGraphCache& operator=(const CudaGraphCache&) = delete;
+
+  // Whether this build can capture graphs (LibTorch with its CUDA runtime; Debian's CPU LibTorch cannot).
+  static bool supported();
+  void setEnabled(bool on) { enabled_ = on && supported(); }  // on where supported, to begin with
+  bool enabled() const { return enabled_; }
+
+  // Uploads `hostInputs` (CPU tensors, pinned for speed) to `device`, runs `compute` on them and returns its
+  // outputs on the host. With graphs enabled, the first call for `key` warms `compute` up and captures it;
+  // later calls for the key with inputs of the same shapes and types replay it: one launch instead of
+  // hundreds, which is most of the time of a small batch. `compute` must not synchronise with the host.
+  // Calls are serialised. If a capture fails, the key runs eagerly from then on and lastCaptureError()
+  // says why.
+  std::vector<at::Tensor> run(const std::string& key, const std::vector<at::Tensor>& hostInputs,
+                              const c10::Device& device, const Computation& compute);
+
+  std::size_t graphCount() const;
+  std::string lastCaptureError() const;
+
+ private:
+  struct Graph;
+  std::vector<at::Tensor> runEagerly(const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
+                                     const Computation& compute) const;
+
+  bool enabled_;
+  mutable std::mutex mutex_;
+  std::map<std::string, std::unique_ptr<Graph>> graphs_;
+  std::string lastCaptureError_;
+};
+
+}  // namespace hv

@@ -1,0 +1,47 @@
+#!/bin/bash
+# One device call for the fast CUDA path (issue 9): build; the CUDA pipeline tests; `handview bench` with
+# CUDA graphs on and off, channels-last on and off, bf16 and fp32 (random ResNet-50 weights, as the
+# official figures); the accuracy cost of bf16 with the trained model on the held-out synthetic set.
+# MODEL=DIR names a bundle (default .carry/model-teacher: the shipped A2J + teacher without the student,
+# which does not fit in the same call); every step is time-boxed so that the report comes back.
+set -u
+exec > >(tee "$OUT/report.txt") 2>&1
+T0=$(date +%s)
+stamp() { echo "== $1 at $(( $(date +%s) - T0 )) s"; }
+nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
+[ -n "${SKIP_BUILD:-}" ] || bash scripts/gpu/build.sh || exit 1
+stamp "built"
+H=build/gpu/app/cli/handview
+MODEL=${MODEL:-.carry/model-teacher}
+HV_GOLDEN_DIR=$PWD/.carry/golden timeout 150 build/gpu/tests/core/hv_core_pipeline_test 2>&1 \
+  | grep -E "CUDA|batched|bf16|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -60
+HV_GOLDEN_DIR=$PWD/.carry/golden timeout 60 build/gpu/tests/core/hv_core_view_renderer_test 2>&1 | tail -3
+stamp "tests"
+for args in "--precision bf16 --batch 64 --graphs on --channels-last on" "--precision bf16 --batch 8" \
+            "--precision bf16 --batch 8 --graphs on" "--precision bf16 --batch 8 --channels-last on" \
+            "--precision fp32 --batch 8 --graphs on --channels-last on" "--precision fp32 --batch 8"; do
+  timeout 150 $H bench --device cuda $args --seconds 0.3 --frames 64
+done
+stamp "bench"
+# bf16 against fp32 with trained weights: the same frames, the same crops, only the precision differs.
+for sel in "uniform 25" "teacher 3" ${EXTRA_SELECTORS:-}; do
+  set -- $sel
+  for p in fp32 bf16; do
+    timeout 120 $H analyze synth:1000003:${FRAMES:-2000} --model $MODEL --device cuda --selector $1 --views $2 \
+      --precision $p --batch 64 --out $1$2_$p.json --json --quiet | grep -E '"mean_error_mm"|"gpu_batch"|"total"'
+  done
+  timeout 120 $H analyze synth:1000003:256 --model $MODEL --device cuda --selector $1 --views $2 --batch 1 \
+    --out $1$2_single.json --quiet
+  python3 - "$1$2" <<'PY'
+import json, sys, math
+name = sys.argv[1]
+def load(p): return {f["frame"]: f for f in json.load(open(p))["frames"] if "xyz_mm" in f}
+a, b, s = load(name + "_fp32.json"), load(name + "_bf16.json"), load(name + "_single.json")
+def diff(x, y):
+    d = [sum(math.dist(p, q) for p, q in zip(x[k]["xyz_mm"], y[k]["xyz_mm"])) / len(x[k]["xyz_mm"]) for k in x if k in y]
+    return sum(d) / len(d), max(d), len(d)
+print(name, "bf16 vs fp32 (mean, worst frame, frames):", diff(a, b))
+print(name, "batch 64 vs per-frame fp32 (mean, worst frame, frames):", diff(a, s))
+PY
+done
+stamp "accuracy"
