@@ -47,6 +47,23 @@ class VtkViewWidgetTest : public QObject {
   }
 
  private slots:
+  // An idle view draws nothing: each frame it paints must not ask for the next one (it once did, through
+  // VTK's end-of-frame event, redrawing without end and taking a core from the analysis).
+  void anIdleViewStopsRepainting() {
+    Scene scene;
+    int frames = 0;
+    QObject::connect(&scene.view, &QOpenGLWidget::frameSwapped, [&frames] { ++frames; });
+    QTest::qWait(300);  // the first frames after showing
+    frames = 0;
+    QTest::qWait(500);
+    QVERIFY2(frames <= 1, qPrintable(QString("%1 frames drawn in 0.5 s with nothing changing").arg(frames)));
+    scene.view.update();
+    QTRY_VERIFY_WITH_TIMEOUT(frames >= 1, 2000);  // an update still reaches the screen
+    const int afterUpdate = frames;
+    QTest::qWait(300);
+    QVERIFY(frames - afterUpdate <= 1);
+  }
+
   void cameraRigFrustumsShowTheirColours() {
     VtkViewWidget view;
     view.resize(400, 300);

@@ -86,9 +86,14 @@ void VtkViewWidget::onWindowEvent(vtkObject*, unsigned long eventId, void* clien
           self->context() != nullptr && QOpenGLContext::currentContext() == self->context();
       break;
     case vtkCommand::WindowFrameEvent:
+      // A frame VTK rendered on its own (outside paintGL) still has to reach the screen. The frames paintGL
+      // renders end with this event too; asking for another paint there would repaint forever, a core
+      // and most of the GUI thread's time spent redrawing an unchanged scene.
+      if (!self->painting_) self->update();
+      break;
     case vtkCommand::RenderEvent:
       self->update();
-      if (eventId == vtkCommand::RenderEvent) emit self->cameraChanged();
+      emit self->cameraChanged();
       break;
     default: break;
   }
@@ -118,7 +123,9 @@ void VtkViewWidget::paintGL() {
   state->Reset();
   state->Push();
   state->vtkglDepthFunc(GL_LEQUAL);
+  painting_ = true;
   window_->Render();
+  painting_ = false;
   state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
   const int* size = window_->GetSize();
   window_->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, size[0], size[1], GL_COLOR_BUFFER_BIT, GL_NEAREST);

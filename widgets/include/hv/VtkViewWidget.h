@@ -55,6 +55,7 @@ class VtkViewWidget : public QOpenGLWidget {
   vtkNew<vtkInteractorStyleTrackballCamera> style_;
   vtkNew<vtkCallbackCommand> callback_;
   bool initialised_ = false;
+  bool painting_ = false;  // inside paintGL: VTK's end-of-frame event must not ask for yet another paint
 };
 
 }  // namespace hv
