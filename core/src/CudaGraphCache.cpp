@@ -15,10 +15,6 @@
 namespace hv {
 
 namespace {
-// Graphs share one memory pool: replays are serialised on one stream, so one graph's intermediates may
-// live where another's did. Past this many shapes the cache starts afresh rather than grow without end.
-constexpr std::size_t kMaxGraphs = 48;
-
 std::vector<at::Tensor> upload(const std::vector<at::Tensor>& host, const c10::Device& device) {
   std::vector<at::Tensor> out;
   for (const at::Tensor& t : host) out.push_back(t.to(device, /*non_blocking=*/true));
@@ -41,7 +37,7 @@ struct CudaGraphCache::Graph {
   std::vector<at::Tensor> outputs;  // on the device, rewritten by every replay
 };
 
-CudaGraphCache::CudaGraphCache() : enabled_(supported()) {}
+CudaGraphCache::CudaGraphCache() = default;
 CudaGraphCache::~CudaGraphCache() = default;
 
 bool CudaGraphCache::supported() {
@@ -81,6 +77,7 @@ std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::v
   }
   auto found = graphs_.find(shapes);
   if (found == graphs_.end()) {
+    constexpr std::size_t kMaxGraphs = 48;  // then start afresh rather than grow without end
     if (graphs_.size() >= kMaxGraphs) graphs_.clear();
     auto graph = std::make_unique<Graph>();
     graph->inputs = upload(hostInputs, device);
@@ -95,7 +92,15 @@ std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::v
       try {
         for (int warm = 0; warm < 2; ++warm) compute(graph->inputs);
         side.synchronize();
-        static const auto pool = at::cuda::graph_pool_handle();
+        // The cache's graphs share one memory pool: its replays are serialised on one stream, so one graph's
+        // intermediates may live where another's did.
+        decltype(graph->graph.pool()) pool = {0, 0};  // a new pool, unless a graph of this cache has one
+        for (auto& [other, captured] : graphs_) {
+          if (captured->captured) {
+            pool = captured->graph.pool();
+            break;
+          }
+        }
         graph->graph.capture_begin(pool);
         try {
           graph->outputs = compute(graph->inputs);

@@ -24,7 +24,7 @@ class CudaGraphCache {
 
   // Whether this build can capture graphs (LibTorch with its CUDA runtime; Debian's CPU LibTorch cannot).
   static bool supported();
-  void setEnabled(bool on) { enabled_ = on && supported(); }  // on where supported, to begin with
+  void setEnabled(bool on) { enabled_ = on && supported(); }  // off to begin with
   bool enabled() const { return enabled_; }
 
   // Uploads `hostInputs` (CPU tensors, pinned for speed) to `device`, runs `compute` on them and returns its
@@ -44,7 +44,7 @@ class CudaGraphCache {
   std::vector<at::Tensor> runEagerly(const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
                                      const Computation& compute) const;
 
-  bool enabled_;
+  bool enabled_ = false;
   mutable std::mutex mutex_;
   std::map<std::string, std::unique_ptr<Graph>> graphs_;
   std::string lastCaptureError_;

@@ -164,7 +164,6 @@ Pipeline::Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device, Pre
   nets.teacher->to(torchDevice);
   if (nets.student) nets.student->to(torchDevice);
   impl_ = std::unique_ptr<Impl>(new Impl(nets, torchDevice));
-  impl_->graphs.setEnabled(false);
 }
 
 void Pipeline::setCudaGraphs(bool on) {
