@@ -19,6 +19,9 @@ namespace {
 // The synthetic held-out set: a seed no training run uses by default, so its frames are never trained on.
 // `handview synth --seed 1000003 --frames 2000` writes the same frames as a recording.
 constexpr std::uint64_t kHeldOutSeed = 1000003;
+// --keep-best picks the model by its held-out error, so the synthetic frames it judges by must not be the
+// test frames: a validation seed of their own.
+constexpr std::uint64_t kValidationSeed = 1000004;
 
 hv::TrainingSet loadSet(const std::string& what, int frames, std::uint64_t seed, const std::string& camera,
                         const std::string& layout, const Eigen::Vector3d& cube, double jitterMm = 0) {
@@ -65,7 +68,10 @@ TrainCommand::TrainCommand(CLI::App& app) {
   command_->add_option("--select", select_, "Teacher stage: L_J fuses the top-N views (official default 3)")->check(CLI::Range(1, 25));
   command_->add_option("--frames", frames_, "Training frames (synth: generated; a recording: the first N, 0 = all)");
   command_->add_option("--seed", seed_, "Seed of the synthetic training frames, the batch order and the initial weights");
-  command_->add_option("--heldout", heldOut_, "Held-out frames: synth (seed 1000003, the default with --data synth) or a recording");
+  command_->add_option("--heldout", heldOut_, "Held-out frames: synth (seed 1000003, the default with --data synth; with "
+                       "--keep-best the validation seed 1000004) or a recording");
+  command_->add_flag("--keep-best", keepBest_, "Ship the weights of the best held-out evaluation (SELECT-N, LIGHT-N for "
+                     "the student), kept in best.safetensors, not the last step's");
   command_->add_option("--eval-every", evalEvery_, "Held-out evaluation every N steps (0: only at the end)");
   command_->add_option("--eval-frames", evalFrames_, "Held-out frames per evaluation")->check(CLI::PositiveNumber);
   command_->add_option("--checkpoint-every", checkpointEvery_, "Checkpoint every N steps (and at the end)");
@@ -98,6 +104,7 @@ int TrainCommand::run() const {
   options.evalFrames = evalFrames_;
   options.checkpointEvery = checkpointEvery_;
   options.seed = seed_;
+  options.keepBest = keepBest_;
   options.maxSeconds = maxTime_;
   options.augmentation.rotationDeg = rotate_;
   options.augmentation.depthSigmaMm = depthNoise_;
@@ -138,6 +145,9 @@ int TrainCommand::run() const {
                                        : data_);
   bundle->setInfo(info);
 
+  if (keepBest_ && heldOut_.empty() && data_ != "synth") {
+    throw CLI::ValidationError("--keep-best", "needs held-out frames to judge by (--heldout)");
+  }
   ProgressLine progress("train", steps_, quiet_);
   const Eigen::Vector3d cube = bundle->info().cubeMm;
   progress.note("preparing " + (data_ == "synth" ? std::to_string(frames_) + " synthetic frames" : data_));
@@ -145,7 +155,8 @@ int TrainCommand::run() const {
   std::string heldOutSource = heldOut_.empty() && data_ == "synth" ? "synth" : heldOut_;
   std::optional<hv::TrainingSet> heldOut;
   if (!heldOutSource.empty()) {
-    heldOut = loadSet(heldOutSource, evalFrames_, kHeldOutSeed, camera_, bundle->info().jointLayout, cube);
+    heldOut = loadSet(heldOutSource, evalFrames_, keepBest_ ? kValidationSeed : kHeldOutSeed, camera_,
+                      bundle->info().jointLayout, cube);
   }
   progress.note(std::to_string(train.size()) + " training frames (" + std::to_string(train.skipped()) +
                 " without a valid hand skipped)" + (heldOut ? ", " + std::to_string(heldOut->size()) + " held out" : ""));

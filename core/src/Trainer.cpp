@@ -34,6 +34,7 @@ namespace {
 constexpr int kViews = VirtualCameraRig::kGridViews;
 constexpr const char* kCheckpointFile = "checkpoint.safetensors";
 constexpr const char* kLogFile = "training_log.csv";
+constexpr const char* kBestFile = "best.safetensors";
 constexpr const char* kLogHeader =
     "step,stage,learning_rate,loss,loss_a2j,loss_joint,frames_per_s,elapsed_s,heldout_frames,heldout_select_mm,"
     "heldout_light_mm,heldout_centre_mm,heldout_uniform_mm";
@@ -250,6 +251,63 @@ struct Trainer::Impl {
 
   std::string checkpointPath() const { return FileSystem::join(outDir, kCheckpointFile); }
   std::string logPath() const { return FileSystem::join(outDir, kLogFile); }
+  std::string bestPath() const { return FileSystem::join(outDir, kBestFile); }
+
+  // What keepBest minimises: the error of the selection this stage trains.
+  double stageError(const HeldOutErrors& h) const { return teacherStage() ? h.selectMm : h.lightMm; }
+
+  void saveBest(int atStep, const HeldOutErrors& h) const {
+    auto tensors = trainedState();
+    for (auto& t : tensors) t.second = t.second.to(torch::kCPU);
+    auto exact = [](double v) {
+      std::ostringstream s;
+      s.precision(17);
+      s << v;
+      return s.str();
+    };
+    SafetensorsFile::write(bestPath(), tensors,
+                           {{"format", "handview-best-weights"},
+                            {"stage", trainingStageName(options.stage)},
+                            {"step", std::to_string(atStep)},
+                            {"heldout_frames", std::to_string(h.frames)},
+                            {"select_mm", exact(h.selectMm)},
+                            {"light_mm", exact(h.lightMm)},
+                            {"centre_mm", exact(h.centreMm)},
+                            {"uniform_mm", exact(h.uniformMm)}},
+                           torch::kFloat);
+  }
+
+  // The best evaluation so far of a resumed run (step, errors), from best.safetensors; step -1 if none.
+  std::pair<int, HeldOutErrors> readBestMetadata() const {
+    if (!FileSystem::isFile(bestPath())) return {-1, {}};
+    const SafetensorsFile file = SafetensorsFile::read(bestPath());
+    const auto& meta = file.metadata();
+    auto get = [&](const char* key) {
+      const auto it = meta.find(key);
+      if (it == meta.end()) throw Error(bestPath() + ": not HandView's best weights (no '" + key + "')");
+      return it->second;
+    };
+    if (get("format") != "handview-best-weights" || get("stage") != trainingStageName(options.stage)) {
+      throw Error(bestPath() + ": holds other weights than this run's " + trainingStageName(options.stage) + " stage");
+    }
+    HeldOutErrors h;
+    h.frames = std::stoi(get("heldout_frames"));
+    h.selectMm = std::stod(get("select_mm"));
+    h.lightMm = std::stod(get("light_mm"));
+    h.centreMm = std::stod(get("centre_mm"));
+    h.uniformMm = std::stod(get("uniform_mm"));
+    return {std::stoi(get("step")), h};
+  }
+
+  void loadBestWeights() const {
+    const SafetensorsFile file = SafetensorsFile::read(bestPath());
+    if (teacherStage()) {
+      nn::loadModuleState(*nets.a2j, file, nn::ModelNetworks::kA2JPrefix);
+      nn::loadModuleState(*nets.teacher, file, nn::ModelNetworks::kTeacherPrefix);
+    } else {
+      nn::loadModuleState(*nets.student, file, "student.");
+    }
+  }
 
   // Keeps the log's header and the rows up to `lastStep`: a run killed after logging but before its
   // checkpoint leaves rows that the resumed run will write again.
@@ -461,6 +519,8 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
   const int firstStep = m.step;
   HeldOutErrors last;
   bool haveHeldOut = false;
+  // A fresh run starts its own record; a resumed one continues the record of the run it resumes.
+  auto [bestStep, best] = m.options.keepBest && m.step > 0 ? m.readBestMetadata() : std::pair<int, HeldOutErrors>{-1, {}};
   while (m.step < m.options.steps) {
     TrainingProgress p = trainStep(train, m.framesForStep(m.step, train.size()));
     p.elapsedS = elapsed();
@@ -472,6 +532,12 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
       haveHeldOut = true;
       p.evaluated = true;
       p.heldOut = last;
+      const double error = m.stageError(last);
+      if (m.options.keepBest && std::isfinite(error) && (bestStep < 0 || error < m.stageError(best))) {
+        m.saveBest(m.step, last);
+        bestStep = m.step;
+        best = last;
+      }
     }
     m.appendLog(p);
     if (finalStep || (m.options.checkpointEvery > 0 && m.step % m.options.checkpointEvery == 0)) {
@@ -484,6 +550,10 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
     if (outOfTime) break;
   }
   m.setModes(false);
+  if (m.options.keepBest && bestStep >= 0 && bestStep != m.step) {
+    m.loadBestWeights();
+    last = best;
+  }
   ModelBundleInfo info = m.bundle->info();
   info.randomWeights = false;
   JsonValue::Object source;
@@ -504,6 +574,7 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
     metrics["heldout_centre_view_mm"] = JsonValue(last.centreMm);
     metrics["heldout_uniform25_mean_mm"] = JsonValue(last.uniformMm);
     if (std::isfinite(last.lightMm)) metrics["heldout_light" + std::to_string(m.options.selectViews) + "_mm"] = JsonValue(last.lightMm);
+    if (m.options.keepBest && bestStep >= 0) metrics["heldout_best_step"] = JsonValue(bestStep);
     info.metrics = JsonValue(metrics);
   }
   m.bundle->setInfo(info);

@@ -4,12 +4,15 @@
 #include "hv/Error.h"
 #include "hv/FileSystem.h"
 #include "hv/JointLayout.h"
+#include "hv/SafetensorsFile.h"
 #include "hv/SyntheticRecording.h"
 #include "hv/Trainer.h"
 #include "hv/nn/ModelNetworks.h"
 #include "hv/nn/ModuleWeights.h"
 
 #include <fstream>
+#include <iostream>
+#include <sstream>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -145,6 +148,58 @@ TEST(Trainer, WritesALoadableBundleThatSaysHowItWasTrained) {
   EXPECT_FALSE(loaded->info().randomWeights);
   EXPECT_EQ(loaded->info().source.at("teacher", "source").at("steps", "steps").asInteger("steps"), 2);
   EXPECT_TRUE(loaded->info().metrics.contains("heldout_select3_mm"));
+}
+
+// keepBest ships the weights of the lowest held-out SELECT-3 in the log, not the last step's.
+TEST(Trainer, KeepBestShipsTheBestHeldOutEvaluation) {
+  test::TempDir dir("hv_trainer_best");
+  auto bundle = ModelBundle::createRandom(tinyInfo(), 12);
+  TrainingOptions o = cpuOptions(6);
+  o.learningRate = 0.03;  // far too large: the held-out error blows up after the first steps
+  o.evalEvery = 1;
+  o.evalFrames = 2;
+  o.keepBest = true;
+  const TrainingSet heldOut = [] {
+    SyntheticRecordingOptions h;
+    h.frames = 2;
+    h.seed = 99;
+    return TrainingSet::fromSynthetic(SyntheticRecording(h), Eigen::Vector3d::Constant(280), 0, 2);
+  }();
+  ASSERT_EQ(heldOut.size(), 2u);
+  Trainer trainer(bundle, o, dir.path());
+  trainer.run(frames(), &heldOut);
+
+  std::ifstream log(dir.file("training_log.csv"));
+  std::string line;
+  std::getline(log, line);  // header; heldout_select_mm is the 10th column
+  int bestStep = -1;
+  double bestMm = 1e300;
+  while (std::getline(log, line)) {
+    std::stringstream row(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 10u) << line;
+    if (std::stod(cells[9]) < bestMm) bestMm = std::stod(cells[9]), bestStep = std::stoi(cells[0]);
+  }
+  ASSERT_GE(bestStep, 1);
+  const SafetensorsFile best = SafetensorsFile::read(dir.file("best.safetensors"));
+  EXPECT_EQ(best.metadata().at("step"), std::to_string(bestStep));
+  bool sameAsBest = true, sameAsLast = true;
+  const SafetensorsFile last = SafetensorsFile::read(dir.file("checkpoint.safetensors"));
+  auto trained = nn::moduleState(*trainer.bundle().networks().a2j, nn::ModelNetworks::kA2JPrefix);
+  for (auto& t : nn::moduleState(*trainer.bundle().networks().teacher, nn::ModelNetworks::kTeacherPrefix)) trained.push_back(t);
+  ASSERT_EQ(trained.size(), best.tensors().size());
+  for (const auto& [name, t] : trained) {
+    sameAsBest = sameAsBest && torch::equal(t, best.tensors().at(name));
+    sameAsLast = sameAsLast && torch::equal(t, last.tensors().at(name));
+  }
+  EXPECT_TRUE(sameAsBest) << "the trained networks are not the best evaluation's weights";
+  EXPECT_LT(bestStep, 6);  // so the weights shipped are an earlier step's, not the last one's
+  EXPECT_FALSE(sameAsLast);
+  const auto loaded = ModelBundle::load(dir.path());
+  EXPECT_EQ(loaded->info().metrics.at("heldout_best_step", "metrics").asInteger("step"), bestStep);
+  EXPECT_NEAR(loaded->info().metrics.at("heldout_select3_mm", "metrics").asNumber("mm"), bestMm, 1e-4 * bestMm);
+  std::cout << "keep-best: step " << bestStep << " of 6, " << bestMm << " mm\n";
 }
 
 TEST(Trainer, RejectsFramesOfAnotherLayout) {

@@ -43,6 +43,10 @@ struct TrainingOptions {
   int evalEvery = 100;         // held-out errors every N steps (and at the end)
   int evalFrames = 256;        // held-out frames per evaluation
   int checkpointEvery = 200;   // and at the end
+  // Keep the weights of the best held-out evaluation (SELECT-N for the teacher stage, LIGHT-N for the
+  // student) in outDir/best.safetensors and ship those rather than the last step's. The held-out frames
+  // then choose the model: they must not be the test frames.
+  bool keepBest = false;
   double maxSeconds = 0;       // > 0: stop (checkpoint, evaluate, save) once this run has trained so long
   std::uint64_t seed = 0;
   void validate() const;       // hv::Error with the reason
@@ -68,7 +72,8 @@ struct TrainingProgress {
 class Trainer {
  public:
   // Trains `bundle`'s networks in place. Stage 2 needs a bundle with a trained teacher and a student.
-  // `outDir` receives checkpoint.safetensors, training_log.csv and, at the end, the bundle itself.
+  // `outDir` receives checkpoint.safetensors, training_log.csv, with keepBest best.safetensors, and at the
+  // end the bundle itself.
   Trainer(std::shared_ptr<ModelBundle> bundle, TrainingOptions options, std::string outDir);
   ~Trainer();
 
