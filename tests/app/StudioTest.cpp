@@ -293,6 +293,13 @@ class StudioTest : public QObject {
     }
     return model;
   }
+  // A shown studio of `size` with the tiny model and `recording` open (the first analysis may still run).
+  bool openOnTinyModel(hv::studio::MainWindow& window, const QString& recording, QSize size) {
+    window.setBatchMode(true);
+    window.resize(size);
+    window.show();
+    return QTest::qWaitForWindowExposed(&window) && window.openModel(tinyModel()) && window.openRecording(recording);
+  }
   static QAction* actionWithShortcut(QWidget& window, const QKeySequence& key) {
     for (QAction* a : window.findChildren<QAction*>()) {
       if (a->shortcuts().contains(key)) return a;
@@ -318,12 +325,7 @@ class StudioTest : public QObject {
     std::string saved;
     {
       hv::studio::MainWindow window;
-      window.setBatchMode(true);
-      window.resize(1500, 1000);
-      window.show();
-      QVERIFY(QTest::qWaitForWindowExposed(&window));
-      QVERIFY(window.openModel(tinyModel()));
-      QVERIFY(window.openRecording(recording));
+      QVERIFY(openOnTinyModel(window, recording, {1500, 1000}));
       QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
       QTRY_VERIFY(window.gallery()->geometry().has_value());
       QCOMPARE(window.annotations()->path(), sidecar);
@@ -432,12 +434,7 @@ class StudioTest : public QObject {
   // Placing a joint by clicking it in two views puts it where the two rays meet.
   void placesAJointFromTwoViews() {
     hv::studio::MainWindow window;
-    window.setBatchMode(true);
-    window.resize(1500, 1000);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.openModel(tinyModel()));
-    QVERIFY(window.openRecording(annotationRecording("placed")));
+    QVERIFY(openOnTinyModel(window, annotationRecording("placed"), {1500, 1000}));
     QTRY_VERIFY_WITH_TIMEOUT(window.gallery()->geometry().has_value(), 120000);
     window.findChild<QPushButton*>("startFromTruth")->click();
     const Eigen::Vector3d target = window.document()->frame().groundTruthXyzMm->row(8).transpose() + Eigen::Vector3d(6, -5, 8);
@@ -517,14 +514,9 @@ class StudioTest : public QObject {
 
   // Other methods' UVD files join the metrics' success curve, scored against the recording's ground truth.
   void importsOtherMethodsResultsForComparison() {
-    hv::studio::MainWindow window;
-    window.setBatchMode(true);
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.openModel(tinyModel()));
     const QString recording = annotationRecording("compared");
-    QVERIFY(window.openRecording(recording));
+    hv::studio::MainWindow window;
+    QVERIFY(openOnTinyModel(window, recording, {1400, 900}));
     const hv::HandViewRecording source(recording.toStdString());
     std::vector<Eigen::MatrixX3d> perfect, shifted;
     for (int i = 0; i < source.frameCount(); ++i) {
@@ -559,12 +551,7 @@ class StudioTest : public QObject {
   // File > Export Video: one video frame per recording frame, each filmed with its analysis shown.
   void exportsPlaybackAsVideo() {
     hv::studio::MainWindow window;
-    window.setBatchMode(true);
-    window.resize(1000, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.openModel(tinyModel()));
-    QVERIFY(window.openRecording(annotationRecording("filmed")));
+    QVERIFY(openOnTinyModel(window, annotationRecording("filmed"), {1000, 700}));
     const QString out = dir_.filePath("playback.avi");
     QVERIFY(window.exportVideo(out, 0, 3));
     QCOMPARE(hv::VideoFile::frameCount(out.toStdString()), 3);
@@ -577,12 +564,7 @@ class StudioTest : public QObject {
   // Teaching mode: every stage of the strip shows its product for the frame and says what it does.
   void teachingModeWalksThroughThePipeline() {
     hv::studio::MainWindow window;
-    window.setBatchMode(true);
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.openModel(tinyModel()));
-    QVERIFY(window.openRecording(annotationRecording("taught")));
+    QVERIFY(openOnTinyModel(window, annotationRecording("taught"), {1400, 900}));
     QTRY_VERIFY_WITH_TIMEOUT(window.gallery()->geometry().has_value(), 120000);
     auto* dock = window.findChild<QDockWidget*>("pipelineDock");
     QVERIFY(dock && !dock->isVisible());
@@ -607,12 +589,7 @@ class StudioTest : public QObject {
   // Compare mode marks both top-N on the rig: the scene's pixels inside a camera have its marker colour.
   void compareModeMarksBothSelectionsOnTheRig() {
     hv::studio::MainWindow window;
-    window.setBatchMode(true);
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.openModel(tinyModel()));
-    QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
+    QVERIFY(openOnTinyModel(window, QString(HV_SOURCE_DIR) + "/resources/demo", {1400, 900}));
     QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
     window.findChild<QSpinBox*>("views")->setValue(9);
     window.findChild<QCheckBox*>("compareMode")->click();
