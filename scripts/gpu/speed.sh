@@ -4,6 +4,10 @@
 # official figures); the accuracy cost of bf16 with the trained model on the held-out synthetic set.
 # MODEL=DIR names a bundle (default .carry/model-teacher: the shipped A2J + teacher without the student,
 # which does not fit in the same call); every step is time-boxed so that the report comes back.
+# .carry/ (git-ignored, carried with the call; the tree without models/*/*.safetensors plus this is ~61 MB):
+#   googletest/ (Debian's /usr/src/googletest), cli11/CLI/ (/usr/include/CLI), benchmark/{include,lib}/
+#   (Debian's libbenchmark headers and .so), golden/{render,a2j_decode}/ (from ../shared/data/golden),
+#   model-teacher/ (the shipped teacher.safetensors and a model.json without its "student" network).
 set -u
 exec > >(tee "$OUT/report.txt") 2>&1
 T0=$(date +%s)
