@@ -48,18 +48,6 @@ bool CudaGraphCache::supported() {
 #endif
 }
 
-std::size_t CudaGraphCache::graphCount() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::size_t n = 0;
-  for (const auto& [key, graph] : graphs_) n += graph->captured ? 1 : 0;
-  return n;
-}
-
-std::string CudaGraphCache::lastCaptureError() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return lastCaptureError_;
-}
-
 std::vector<at::Tensor> CudaGraphCache::runEagerly(const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
                                                    const Computation& compute) const {
   return download(compute(upload(hostInputs, device)));
@@ -114,11 +102,10 @@ std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::v
           throw;
         }
       } catch (const std::exception& e) {
-        lastCaptureError_ = e.what();
         graph->outputs.clear();
         cudaGetLastError();
         std::fprintf(stderr, "handview: CUDA graph capture failed, running this batch shape eagerly: %s\n",
-                     lastCaptureError_.substr(0, 300).c_str());
+                     std::string(e.what()).substr(0, 300).c_str());
       }
     }
     at::autocast::set_autocast_cache_enabled(cacheWas);

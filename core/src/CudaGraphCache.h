@@ -31,13 +31,9 @@ class CudaGraphCache {
   // outputs on the host. With graphs enabled, the first call for `key` warms `compute` up and captures it;
   // later calls for the key with inputs of the same shapes and types replay it: one launch instead of
   // hundreds, which is most of the time of a small batch. `compute` must not synchronise with the host.
-  // Calls are serialised. If a capture fails, the key runs eagerly from then on and lastCaptureError()
-  // says why.
+  // Calls are serialised. If a capture fails, the key runs eagerly from then on (said once on stderr).
   std::vector<at::Tensor> run(const std::string& key, const std::vector<at::Tensor>& hostInputs,
                               const c10::Device& device, const Computation& compute);
-
-  std::size_t graphCount() const;
-  std::string lastCaptureError() const;
 
  private:
   struct Graph;
@@ -47,7 +43,6 @@ class CudaGraphCache {
   bool enabled_ = false;
   mutable std::mutex mutex_;
   std::map<std::string, std::unique_ptr<Graph>> graphs_;
-  std::string lastCaptureError_;
 };
 
 }  // namespace hv

@@ -403,8 +403,10 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
                                       : torch::softmax(chosenLogits, 1);
     return {(weights.view({frames, options.views, 1, 1}) * xyz).sum(1), weights, index};
   };
-  const std::string key = selectorName(options.selector) + "/" + std::to_string(options.views) + "/" +
-                          fusionName(options.fusion) + "/" + m.weightsAddress();
+  // Only a graph needs the key (walking every weight for its address is not free on a hot path).
+  const std::string key = m.graphs.enabled() ? selectorName(options.selector) + "/" + std::to_string(options.views) +
+                                                   "/" + fusionName(options.fusion) + "/" + m.weightsAddress()
+                                             : std::string();
   const std::vector<torch::Tensor> results = m.graphs.run(key, inputs, m.device, compute);
 
   const torch::Tensor fusedCpu = results[0].to(torch::kDouble).contiguous();
