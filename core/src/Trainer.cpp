@@ -70,6 +70,14 @@ std::string number(double v) {
   return s.str();
 }
 
+// A metadata entry that `file` (at `path`) must have to be `what`.
+std::string metadataValue(const SafetensorsFile& file, const std::string& key, const std::string& path,
+                          const std::string& what) {
+  const auto it = file.metadata().find(key);
+  if (it == file.metadata().end()) throw Error(path + ": not " + what + " (no '" + key + "')");
+  return it->second;
+}
+
 }  // namespace
 
 std::string trainingStageName(TrainingStage stage) { return stage == TrainingStage::Teacher ? "teacher" : "student"; }
@@ -257,15 +265,13 @@ struct Trainer::Impl {
   double stageError(const HeldOutErrors& h) const { return teacherStage() ? h.selectMm : h.lightMm; }
 
   void saveBest(int atStep, const HeldOutErrors& h) const {
-    auto tensors = trainedState();
-    for (auto& t : tensors) t.second = t.second.to(torch::kCPU);
     auto exact = [](double v) {
       std::ostringstream s;
       s.precision(17);
       s << v;
       return s.str();
     };
-    SafetensorsFile::write(bestPath(), tensors,
+    SafetensorsFile::write(bestPath(), trainedStateOnHost(),
                            {{"format", "handview-best-weights"},
                             {"stage", trainingStageName(options.stage)},
                             {"step", std::to_string(atStep)},
@@ -281,12 +287,7 @@ struct Trainer::Impl {
   std::pair<int, HeldOutErrors> readBestMetadata() const {
     if (!FileSystem::isFile(bestPath())) return {-1, {}};
     const SafetensorsFile file = SafetensorsFile::read(bestPath());
-    const auto& meta = file.metadata();
-    auto get = [&](const char* key) {
-      const auto it = meta.find(key);
-      if (it == meta.end()) throw Error(bestPath() + ": not HandView's best weights (no '" + key + "')");
-      return it->second;
-    };
+    auto get = [&](const char* key) { return metadataValue(file, key, bestPath(), "HandView's best weights"); };
     if (get("format") != "handview-best-weights" || get("stage") != trainingStageName(options.stage)) {
       throw Error(bestPath() + ": holds other weights than this run's " + trainingStageName(options.stage) + " stage");
     }
@@ -299,15 +300,6 @@ struct Trainer::Impl {
     return {std::stoi(get("step")), h};
   }
 
-  void loadBestWeights() const {
-    const SafetensorsFile file = SafetensorsFile::read(bestPath());
-    if (teacherStage()) {
-      nn::loadModuleState(*nets.a2j, file, nn::ModelNetworks::kA2JPrefix);
-      nn::loadModuleState(*nets.teacher, file, nn::ModelNetworks::kTeacherPrefix);
-    } else {
-      nn::loadModuleState(*nets.student, file, "student.");
-    }
-  }
 
   // Keeps the log's header and the rows up to `lastStep`: a run killed after logging but before its
   // checkpoint leaves rows that the resumed run will write again.
@@ -354,6 +346,23 @@ struct Trainer::Impl {
     for (auto& t : nn::moduleState(*nets.teacher, nn::ModelNetworks::kTeacherPrefix)) state.push_back(std::move(t));
     return state;
   }
+
+  // The trained networks' state as checkpoints and best.safetensors store it.
+  std::vector<std::pair<std::string, torch::Tensor>> trainedStateOnHost() const {
+    auto tensors = trainedState();
+    for (auto& t : tensors) t.second = t.second.to(torch::kCPU);
+    return tensors;
+  }
+
+  // Loads what trainedStateOnHost() wrote into the networks this stage trains.
+  void loadTrainedState(const SafetensorsFile& file) const {
+    if (teacherStage()) {
+      nn::loadModuleState(*nets.a2j, file, nn::ModelNetworks::kA2JPrefix);
+      nn::loadModuleState(*nets.teacher, file, nn::ModelNetworks::kTeacherPrefix);
+    } else {
+      nn::loadModuleState(*nets.student, file, "student.");
+    }
+  }
 };
 
 Trainer::Trainer(std::shared_ptr<ModelBundle> bundle, TrainingOptions options, std::string outDir) {
@@ -387,8 +396,7 @@ const ModelBundle& Trainer::bundle() const { return *impl_->bundle; }
 
 void Trainer::saveCheckpoint() const {
   const Impl& m = *impl_;
-  auto tensors = m.trainedState();
-  for (auto& t : tensors) t.second = t.second.to(torch::kCPU);
+  auto tensors = m.trainedStateOnHost();
   for (auto& t : m.adam->state()) tensors.push_back(std::move(t));
   const std::map<std::string, std::string> metadata = {
       {"format", "handview-training-checkpoint"},
@@ -405,11 +413,7 @@ int Trainer::resume() {
   const std::string path = m.checkpointPath();
   if (!FileSystem::isFile(path)) return 0;
   const SafetensorsFile file = SafetensorsFile::read(path);
-  auto meta = [&](const std::string& key) {
-    const auto it = file.metadata().find(key);
-    if (it == file.metadata().end()) throw Error(path + ": not a HandView training checkpoint (no '" + key + "')");
-    return it->second;
-  };
+  auto meta = [&](const std::string& key) { return metadataValue(file, key, path, "a HandView training checkpoint"); };
   if (meta("format") != "handview-training-checkpoint") throw Error(path + ": not a HandView training checkpoint");
   if (meta("stage") != trainingStageName(m.options.stage)) {
     throw Error(path + ": holds the " + meta("stage") + " stage, but this run trains the " +
@@ -418,12 +422,7 @@ int Trainer::resume() {
   if (meta("backbone") != m.bundle->info().backbone) {
     throw Error(path + ": was trained with a " + meta("backbone") + " backbone, this model has " + m.bundle->info().backbone);
   }
-  if (m.teacherStage()) {
-    nn::loadModuleState(*m.nets.a2j, file, nn::ModelNetworks::kA2JPrefix);
-    nn::loadModuleState(*m.nets.teacher, file, nn::ModelNetworks::kTeacherPrefix);
-  } else {
-    nn::loadModuleState(*m.nets.student, file, "student.");
-  }
+  m.loadTrainedState(file);
   std::vector<std::pair<std::string, torch::Tensor>> adamState;
   for (const auto& [name, t] : file.tensors()) {
     if (name.rfind("adam.", 0) == 0) adamState.emplace_back(name, t.to(m.device));
@@ -551,7 +550,7 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
   }
   m.setModes(false);
   if (m.options.keepBest && bestStep >= 0 && bestStep != m.step) {
-    m.loadBestWeights();
+    m.loadTrainedState(SafetensorsFile::read(m.bestPath()));
     last = best;
   }
   ModelBundleInfo info = m.bundle->info();
