@@ -27,9 +27,10 @@ void StudioTranslator::rememberLanguage(const QString& code) {
 QString StudioTranslator::rememberedLanguage() { return QSettings().value(kLanguageKey).toString(); }
 
 QStringList StudioTranslator::availableLanguages() {
+  const QString prefix = "handview_", suffix = ".qm";
   QStringList languages;
-  for (const QString& file : QDir(kResourceDir).entryList({"handview_*.qm"}, QDir::Files, QDir::Name)) {
-    languages << file.mid(int(qstrlen("handview_")), file.size() - int(qstrlen("handview_")) - 3);
+  for (const QString& file : QDir(kResourceDir).entryList({prefix + "*" + suffix}, QDir::Files, QDir::Name)) {
+    languages << file.mid(prefix.size()).chopped(suffix.size());
   }
   return languages;
 }

@@ -257,6 +257,13 @@ TEST(Pipeline, CudaAgreesWithCpu) {
 namespace hv {
 namespace {
 
+// The paper's ResNet-50 model with random weights, for the synthetic hand's 21 joints.
+std::shared_ptr<ModelBundle> randomHandView21Bundle(std::uint64_t seed) {
+  ModelBundleInfo info;
+  info.jointLayout = JointLayout::handView21().name;
+  return ModelBundle::createRandom(info, seed);
+}
+
 std::vector<HandCrop> syntheticCrops(int count, std::vector<CameraIntrinsics>& cameras) {
   SyntheticRecordingOptions o;
   o.frames = count;
@@ -278,9 +285,7 @@ TEST(Pipeline, BatchedCudaPathAgreesWithPerFrameEstimates) {
   if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
   at::globalContext().setAllowTF32CuDNN(false);
   at::globalContext().setAllowTF32CuBLAS(false);
-  ModelBundleInfo info;
-  info.jointLayout = JointLayout::handView21().name;
-  const auto bundle = ModelBundle::createRandom(info, 5);
+  const auto bundle = randomHandView21Bundle(5);
   std::vector<CameraIntrinsics> cameras;
   const std::vector<HandCrop> crops = syntheticCrops(6, cameras);
   ASSERT_GE(crops.size(), 4u);
@@ -317,9 +322,7 @@ namespace hv {
 // replay of a batch gave, and agree with the same kernels run eagerly.
 TEST(Pipeline, CudaGraphReplaysAgreeWithEagerKernels) {
   if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
-  ModelBundleInfo info;
-  info.jointLayout = JointLayout::handView21().name;
-  const auto bundle = ModelBundle::createRandom(info, 7);
+  const auto bundle = randomHandView21Bundle(7);
   std::vector<CameraIntrinsics> cameras;
   const std::vector<HandCrop> crops = syntheticCrops(6, cameras);
   ASSERT_GE(crops.size(), 6u);
