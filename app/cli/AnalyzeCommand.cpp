@@ -90,7 +90,7 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
   command_->add_option("--out", out_, "Per-frame results: .json, .csv or .txt (UVD)");
   command_->add_option("--format", format_, "json, csv or uvd (default: from the --out extension)")
       ->check(CLI::IsMember({"json", "csv", "uvd"}));
-  command_->add_option("--batch", batch_, "CUDA: frames per GPU batch (one CUDA graph each; default 32); the CPU goes frame by frame")
+  command_->add_option("--batch", batch_, "CUDA: frames per GPU batch (default 32); the CPU goes frame by frame")
       ->check(CLI::PositiveNumber);
   command_->add_option("--precision", precision_, "CUDA batches: fp32 (default), bf16 or fp16")
       ->check(CLI::IsMember({"fp32", "bf16", "fp16"}));
@@ -146,7 +146,7 @@ int AnalyzeCommand::run() const {
   const bool hasStudent = bundle->info().hasStudent;
   ProgressLine progress("analyze", static_cast<long>(indices.size()), quiet_);
   int failed = 0;
-  // The table needs every frame's full analysis; otherwise frames go in batches (on CUDA, one graph each).
+  // The table needs every frame's full analysis; otherwise frames go in batches.
   const size_t batch = table_ || full_ ? 1 : static_cast<size_t>(batch_);
   for (size_t k = 0; k < indices.size(); k += batch) {
     const std::vector<int> chunk(indices.begin() + static_cast<long>(k),

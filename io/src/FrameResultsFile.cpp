@@ -216,7 +216,9 @@ FrameResults FrameResults::merge(const std::vector<FrameResults>& shards, const 
   FrameResults out = shards.front();
   out.shard.clear();
   out.frames.clear();
-  std::map<int, FrameResult> byFrame;
+  // The parts must be every shard of one split: a lost job's part must not pass as a shorter result.
+  std::map<int, std::string> parts;  // shard index -> its file
+  int count = 0;
   for (size_t s = 0; s < shards.size(); ++s) {
     const FrameResults& r = shards[s];
     const std::string& who = names.at(s);
@@ -224,8 +226,25 @@ FrameResults FrameResults::merge(const std::vector<FrameResults>& shards, const 
         r.options.dump() != out.options.dump()) {
       throw Error(who + ": was made from another recording, model or options than " + names.front());
     }
-    for (const FrameResult& f : r.frames) {
-      if (!byFrame.emplace(f.frame, f).second) throw Error(who + ": frame " + std::to_string(f.frame) + " is in two shards");
+    int i = -1, n = 0;
+    char slash = 0;
+    std::istringstream in(r.shard);
+    if (r.shard.empty() || !(in >> i >> slash >> n) || slash != '/' || n < 1 || i < 0 || i >= n) {
+      throw Error(who + ": not the output of analyze --shard i/n" + (r.shard.empty() ? "" : " (shard '" + r.shard + "')"));
+    }
+    if (count != 0 && n != count) throw Error(who + ": shard " + r.shard + " is of another split than " + names.front());
+    count = n;
+    if (!parts.emplace(i, who).second) throw Error(who + ": shard " + r.shard + " is also " + parts[i]);
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!parts.count(i)) throw Error("shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing from the merge");
+  }
+  std::map<int, FrameResult> byFrame;
+  for (size_t s = 0; s < shards.size(); ++s) {
+    for (const FrameResult& f : shards[s].frames) {
+      if (!byFrame.emplace(f.frame, f).second) {
+        throw Error(names.at(s) + ": frame " + std::to_string(f.frame) + " is in two shards");
+      }
     }
   }
   for (auto& [index, f] : byFrame) out.frames.push_back(std::move(f));

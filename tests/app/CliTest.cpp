@@ -179,9 +179,18 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
     return hv::JsonValue::parse(s.str()).at("frames", path).dump();
   };
   EXPECT_EQ(framesOf(dir.file("m.json")), framesOf(dir.file("all.json")));
+  // A lost part, a part twice or an unsharded file is an error, not a quietly shorter result.
+  const Result lost = run("merge " + dir.file("p1.json") + " --out " + dir.file("lost.json"));
+  EXPECT_EQ(lost.code, 1);
+  EXPECT_NE(lost.output.find("shard 0/2 is missing"), std::string::npos) << lost.output;
+  EXPECT_FALSE(hv::FileSystem::exists(dir.file("lost.json")));
+  EXPECT_EQ(run("merge " + dir.file("p0.json") + " " + dir.file("p0.json") + " --out " + dir.file("lost.json")).code, 1);
   // Batches of 3 (3 + 1 frames: the last one short) give the same frames in the same order.
   ASSERT_EQ(run("analyze " + recording + opts + " --batch 3 --out " + dir.file("b.json")).code, 0);
   EXPECT_EQ(framesOf(dir.file("b.json")), framesOf(dir.file("all.json")));
+  const Result unsharded = run("merge " + dir.file("p0.json") + " " + dir.file("all.json") + " --out " + dir.file("lost.json"));
+  EXPECT_EQ(unsharded.code, 1);
+  EXPECT_NE(unsharded.output.find("all.json: not the output of analyze --shard"), std::string::npos) << unsharded.output;
   const hv::JsonValue summary = hv::JsonValue::parse(whole.output.substr(whole.output.find('{')));
   EXPECT_EQ(summary.at("frames", "json").asInteger("frames"), 4);
   EXPECT_GT(summary.at("mean_error_mm", "json").asNumber("mean"), 0);

@@ -42,7 +42,8 @@ struct FrameResults {
   static void writeUvd(const std::string& path, const FrameResults& results);
   // Strict: unknown fields, wrong types, joint rows of the wrong size are hv::Errors naming the file.
   static FrameResults readJson(const std::string& path);
-  // Joins shards (same recording, model and options) into frame order; hv::Error on overlap or mismatch.
+  // Joins the shards of one --shard split (same recording, model and options; every i of i/n once) into
+  // frame order; hv::Error naming the file on overlap, mismatch or a missing shard.
   static FrameResults merge(const std::vector<FrameResults>& shards, const std::vector<std::string>& names);
   double meanErrorMm() const;  // over frames with ground truth and an estimate; NaN when none
 };
