@@ -23,6 +23,7 @@
 #include "AnalyzeCommand.h"
 #include "AnnotationsCommand.h"
 #include "BenchCommand.h"
+#include "ConvertCommand.h"
 #include "TrainCommand.h"
 
 #include <CLI/CLI.hpp>
@@ -324,6 +325,7 @@ int main(int argc, char** argv) {
   BenchCommand bench(app);
   TrainCommand train(app);
   AnnotationsCommand annotations(app);
+  ConvertCommand convert(app);
 
   try {
     app.parse(argc, argv);
@@ -345,6 +347,7 @@ int main(int argc, char** argv) {
     if (bench.chosen()) return bench.run();
     if (train.chosen()) return train.run();
     if (annotations.chosen()) return annotations.run();
+    if (convert.chosen()) return convert.run();
     if (*renderCommand) {
       return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson, renderPrefilter, renderCloud);
     }

@@ -20,3 +20,7 @@ endif()
 hv_gtest(hv_tools_converter_test tools ConverterTest.cpp)
 target_compile_definitions(hv_tools_converter_test PRIVATE HV_TORCH_PYTHON="${HV_TORCH_PYTHON}"
                            HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET handview)
+  target_compile_definitions(hv_tools_converter_test PRIVATE HV_CLI_BINARY="$<TARGET_FILE:handview>")
+  add_dependencies(hv_tools_converter_test handview)
+endif()

@@ -97,3 +97,47 @@ TEST_F(ConverterTest, CodeInAPickleNeverRuns) {
   EXPECT_EQ(python(converter() + " --help"), 0);
   EXPECT_NE(log().find("weights_only=True"), std::string::npos);
 }
+
+#ifdef HV_CLI_BINARY
+// `handview convert` wraps the script: the bundle is loaded back before it is kept, an existing bundle is
+// replaced only with --force and never by a conversion that fails, and every failure names its cause.
+TEST_F(ConverterTest, HandviewConvertKeepsWhatIsAlreadySaved) {
+  ASSERT_EQ(python(std::string(HV_SOURCE_DIR) + "/tests/tools/fabricate_official_checkpoint.py " + HV_SHARED_DIR +
+                   "/spec/official_state_dict_keys.txt " + dir),
+            0)
+      << log();
+  // The CLI must find a python with torch by itself when $HANDVIEW_PYTHON names the one the tests use.
+  const auto handview = [&](const std::string& args) {
+    return WEXITSTATUS(std::system((std::string("HANDVIEW_PYTHON=") + HV_TORCH_PYTHON + " " + HV_CLI_BINARY + " convert " +
+                                    args + " > " + FileSystem::join(dir, "log.txt") + " 2>&1")
+                                       .c_str()));
+  };
+  const std::string teacher = FileSystem::join(dir, "teacher.pth"), student = FileSystem::join(dir, "student.pth");
+  const std::string out = FileSystem::join(dir, "bundle dir");  // a space: no shell between the CLI and python
+  ASSERT_EQ(handview("--teacher " + teacher + " --student " + student + " --dataset nyu --half --json --out '" + out + "'"), 0)
+      << log();
+  EXPECT_NE(log().find("\"joints\": 14"), std::string::npos) << log();
+  ASSERT_NO_THROW(ModelBundle::load(out));
+  const std::uint64_t size = FileSystem::fileSize(FileSystem::join(out, "teacher.safetensors"));
+
+  EXPECT_EQ(handview("--teacher " + teacher + " --dataset nyu --out '" + out + "'"), 1);
+  EXPECT_NE(log().find("--force"), std::string::npos) << log();
+  std::ofstream(FileSystem::join(dir, "broken.pth")) << "not a zip";
+  EXPECT_EQ(handview("--teacher " + FileSystem::join(dir, "broken.pth") + " --dataset nyu --force --out '" + out + "'"), 1);
+  EXPECT_NE(log().find("broken.pth"), std::string::npos) << log();
+  EXPECT_NO_THROW(ModelBundle::load(out)) << "a failed conversion must leave the old bundle";
+  EXPECT_EQ(FileSystem::fileSize(FileSystem::join(out, "teacher.safetensors")), size);
+  ASSERT_EQ(handview("--teacher " + teacher + " --dataset nyu --force --out '" + out + "'"), 0) << log();
+  EXPECT_FALSE(ModelBundle::load(out)->info().hasStudent);
+  EXPECT_GT(FileSystem::fileSize(FileSystem::join(out, "teacher.safetensors")), size);  // F32 now
+
+  EXPECT_EQ(handview("--teacher " + FileSystem::join(dir, "missing.pth") + " --dataset nyu --out " + FileSystem::join(dir, "x")), 1);
+  EXPECT_NE(log().find("missing.pth: no such checkpoint file"), std::string::npos) << log();
+  EXPECT_EQ(handview("--teacher " + teacher + " --dataset nyu --python /no/such/python --out " + FileSystem::join(dir, "x")), 1);
+  EXPECT_NE(log().find("/no/such/python"), std::string::npos) << log();
+  EXPECT_EQ(handview("--teacher " + teacher + " --dataset nyu --out " + dir), 1);  // a folder of other files
+  EXPECT_NE(log().find("not empty and not a model bundle"), std::string::npos) << log();
+  EXPECT_TRUE(FileSystem::isFile(teacher));
+  EXPECT_EQ(handview("--teacher " + teacher + " --dataset msra --out " + FileSystem::join(dir, "x")), 2);
+}
+#endif
