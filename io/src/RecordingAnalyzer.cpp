@@ -4,7 +4,12 @@
 #include "hv/HandCrop.h"
 #include "hv/JointLayout.h"
 
+#include "hv/SyntheticHand.h"
+
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <thread>
 
 namespace hv {
 
@@ -64,12 +69,38 @@ FrameResults RecordingAnalyzer::header() const {
   return r;
 }
 
-HandCrop RecordingAnalyzer::prepare(int index, FrameResult& result, DepthFrame& frame) {
+void RecordingAnalyzer::read(int index, FrameResult& result, DepthFrame& frame) const {
   result.frame = index;
   result.name = "frame " + std::to_string(index);
   frame = recording_.frame(index);
   frame.validate();
   result.name = frame.name;
+}
+
+std::vector<std::exception_ptr> RecordingAnalyzer::readAll(const std::vector<int>& indices, std::vector<FrameResult>& results,
+                                                           std::vector<DepthFrame>& frames) const {
+  std::vector<std::exception_ptr> failures(indices.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    SyntheticHand::SerialScope serial;  // one synthetic frame per thread, not every core on each
+    for (size_t k = next++; k < indices.size(); k = next++) {
+      try {
+        read(indices[k], results[k], frames[k]);
+      } catch (...) {
+        failures[k] = std::current_exception();
+      }
+    }
+  };
+  const size_t workers = std::min<size_t>(indices.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> threads;
+  for (size_t t = 1; t < workers; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  return failures;
+}
+
+HandCrop RecordingAnalyzer::centreAndCrop(FrameResult& result, const DepthFrame& frame) {
+  const int index = result.frame;
   Eigen::Vector3d centre;
   const bool useTruth = options_.locator != LocatorMode::Automatic && frame.groundTruthXyzMm;
   if (useTruth) {
@@ -89,6 +120,11 @@ HandCrop RecordingAnalyzer::prepare(int index, FrameResult& result, DepthFrame& 
   return crop;
 }
 
+void RecordingAnalyzer::fail(FrameResult& result, const Error& error) {
+  result.error = error.what();
+  previousCentre_.reset();  // the automatic locator searches afresh after a gap
+}
+
 void RecordingAnalyzer::finish(FrameResult& result, const DepthFrame& frame, const Estimate& estimate) {
   result.views = estimate.views;
   result.weights = estimate.weights;
@@ -101,9 +137,20 @@ void RecordingAnalyzer::finish(FrameResult& result, const DepthFrame& frame, con
 
 FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
   FrameResult result;
+  DepthFrame frame;
   try {
-    DepthFrame frame;
-    const HandCrop crop = prepare(index, result, frame);
+    read(index, result, frame);
+  } catch (const Error& e) {
+    fail(result, e);
+    return result;
+  }
+  estimateOne(result, frame, analysisOut);
+  return result;
+}
+
+void RecordingAnalyzer::estimateOne(FrameResult& result, const DepthFrame& frame, FrameAnalysis* analysisOut) {
+  try {
+    const HandCrop crop = centreAndCrop(result, frame);
     Estimate estimate;
     if (options_.fullAnalysis || analysisOut) {
       FrameAnalysis a = pipeline_.analyze(crop, frame.intrinsics);
@@ -122,31 +169,33 @@ FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
     }
     finish(result, frame, estimate);
   } catch (const Error& e) {
-    result.error = e.what();
-    previousCentre_.reset();
+    fail(result, e);
   }
-  return result;
 }
 
 std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>& indices) {
-  std::vector<FrameResult> results;
-  if (options_.fullAnalysis || pipeline_.device() != Device::Cuda || options_.selection.selector == Selector::Random) {
-    for (int index : indices) results.push_back(analyze(index));
-    return results;
-  }
-  results.resize(indices.size());
+  std::vector<FrameResult> results(indices.size());
   std::vector<DepthFrame> frames(indices.size());
+  // Reading (decoding images, generating synthetic frames) is most of the host's work: on every core.
+  // Everything after it goes in frame order, so that the automatic locator can follow the hand.
+  const std::vector<std::exception_ptr> failures = readAll(indices, results, frames);
+  const bool batched = !options_.fullAnalysis && pipeline_.device() == Device::Cuda &&
+                       options_.selection.selector != Selector::Random;
   std::vector<HandCrop> crops;
   std::vector<CameraIntrinsics> cameras;
   std::vector<size_t> slots;  // results[slots[j]] is crops[j]'s frame
   for (size_t k = 0; k < indices.size(); ++k) {
     try {
-      crops.push_back(prepare(indices[k], results[k], frames[k]));
+      if (failures[k]) std::rethrow_exception(failures[k]);
+      if (!batched) {
+        estimateOne(results[k], frames[k], nullptr);
+        continue;
+      }
+      crops.push_back(centreAndCrop(results[k], frames[k]));
       cameras.push_back(frames[k].intrinsics);
       slots.push_back(k);
     } catch (const Error& e) {
-      results[k].error = e.what();
-      previousCentre_.reset();
+      fail(results[k], e);
     }
   }
   if (crops.empty()) return results;

@@ -188,6 +188,11 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
   // Batches of 3 (3 + 1 frames: the last one short) give the same frames in the same order.
   ASSERT_EQ(run("analyze " + recording + opts + " --batch 3 --out " + dir.file("b.json")).code, 0);
   EXPECT_EQ(framesOf(dir.file("b.json")), framesOf(dir.file("all.json")));
+  // Frames are read on every core, but the automatic locator must still follow the hand in frame order.
+  const std::string tracked = "synth:5:5:sequence" + opts + " --locator auto";
+  ASSERT_EQ(run("analyze " + tracked + " --batch 5 --out " + dir.file("t5.json")).code, 0);
+  ASSERT_EQ(run("analyze " + tracked + " --batch 1 --out " + dir.file("t1.json")).code, 0);
+  EXPECT_EQ(framesOf(dir.file("t5.json")), framesOf(dir.file("t1.json")));
   const Result unsharded = run("merge " + dir.file("p0.json") + " " + dir.file("all.json") + " --out " + dir.file("lost.json"));
   EXPECT_EQ(unsharded.code, 1);
   EXPECT_NE(unsharded.output.find("all.json: not the output of analyze --shard"), std::string::npos) << unsharded.output;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "hv/CropOutlierFilter.h"
+#include "hv/Error.h"
 #include "hv/FrameAnalysis.h"
 #include "hv/FrameResultsFile.h"
 #include "hv/HandLocator.h"
@@ -10,7 +11,9 @@
 #include "hv/RecordingSource.h"
 #include "hv/ViewSelection.h"
 
+#include <exception>
 #include <optional>
+#include <vector>
 #include <string>
 
 namespace hv {
@@ -33,9 +36,10 @@ class RecordingAnalyzer {
   // Frame `index`; a frame that cannot be read or has no hand in view gets a result with `error` set
   // (the message names the frame). `analysis` receives the full analysis when it ran.
   FrameResult analyze(int index, FrameAnalysis* analysis = nullptr);
-  // Frames `indices` in order, as analyze() gives them one by one. With the pipeline on CUDA (and no full
-  // analysis asked for) their crops go through Pipeline::estimateBatch together, in its batch precision;
-  // the automatic locator still follows the hand from frame to frame.
+  // Frames `indices` in order, as analyze() gives them one by one. Their frames are read on every core
+  // (the recording's frame() must allow that); with the pipeline on CUDA (and no full analysis asked for)
+  // their crops go through Pipeline::estimateBatch together, in its batch precision. The automatic
+  // locator still follows the hand from frame to frame.
   std::vector<FrameResult> analyzeBatch(const std::vector<int>& indices);
   // An empty FrameResults with this run's header (recording, model, layout, camera, options).
   FrameResults header() const;
@@ -43,9 +47,17 @@ class RecordingAnalyzer {
   int analyzedFrames() const { return analyzed_; }
 
  private:
-  // Reads frame `index`, validates, centres and crops it (result gets its name); throws hv::Error.
-  HandCrop prepare(int index, FrameResult& result, DepthFrame& frame);
+  // Reads and validates frame `index` (result gets its index and name); throws hv::Error naming it.
+  void read(int index, FrameResult& result, DepthFrame& frame) const;
+  // read() of every index on several threads; a frame that failed has its exception in the slot.
+  std::vector<std::exception_ptr> readAll(const std::vector<int>& indices, std::vector<FrameResult>& results,
+                                          std::vector<DepthFrame>& frames) const;
+  // Centres (ground truth or the locator, following the previous frame) and crops a frame read.
+  HandCrop centreAndCrop(FrameResult& result, const DepthFrame& frame);
+  // Crop, estimate and finish one frame read; an hv::Error becomes the result's error.
+  void estimateOne(FrameResult& result, const DepthFrame& frame, FrameAnalysis* analysis);
   void finish(FrameResult& result, const DepthFrame& frame, const Estimate& estimate);
+  void fail(FrameResult& result, const Error& error);
 
   const Pipeline& pipeline_;
   const RecordingSource& recording_;

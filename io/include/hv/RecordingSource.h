@@ -16,6 +16,7 @@ class RecordingSource {
   virtual int frameCount() const = 0;
   // Frame i (0-based) in mm with intrinsics and, when the format has it, ground truth. Throws hv::Error
   // naming the file and the problem; frames are read on demand, never the whole recording at once.
+  // Several threads may read frames at once (RecordingAnalyzer::analyzeBatch does).
   virtual DepthFrame frame(int index) const = 0;
   virtual CameraIntrinsics intrinsics() const = 0;
   virtual std::string jointLayout() const { return {}; }  // empty without ground truth
