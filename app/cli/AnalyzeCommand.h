@@ -15,7 +15,8 @@ class AnalyzeCommand {
  private:
   CLI::App* command_;
   std::string recording_, frames_, model_, device_, selector_ = "student", fusion_ = "confidence", locator_ = "default",
-              out_, format_, shard_, camera_, prefilter_ = "none", precision_ = "fp32";
+              out_, format_, shard_, camera_, prefilter_ = "none", precision_ = "fp32", graphs_ = "off",
+              channelsLast_ = "off";
   int views_ = 3, batch_ = 32;
   std::uint64_t randomSeed_ = 0;
   bool json_ = false, table_ = false, quiet_ = false, full_ = false;

@@ -47,6 +47,21 @@ print(name, "batch 64 vs per-frame fp32 (mean, worst frame, frames):", diff(a, s
 PY
 done
 stamp "accuracy"
+# The same frames through analyze with graphs and channels-last: joints as eager bf16, and the wall time.
+for g in off on; do
+  s0=$(date +%s.%N)
+  timeout 120 $H analyze synth:1000003:${FRAMES:-2000} --model $MODEL --device cuda --selector teacher --views 3 \
+    --precision bf16 --batch 64 --graphs $g --channels-last $g --out graphs_$g.json --json --quiet | grep -E '"gpu_batch"|"total"'
+  echo "analyze, graphs and channels-last $g: $(python3 -c "import sys;print(round(float(sys.argv[2])-float(sys.argv[1]),2))" $s0 $(date +%s.%N)) s wall"
+done
+python3 - <<'PY'
+import json, math
+def load(p): return {f["frame"]: f for f in json.load(open(p))["frames"] if "xyz_mm" in f}
+a, b = load("graphs_off.json"), load("graphs_on.json")
+d = [sum(math.dist(p, q) for p, q in zip(a[k]["xyz_mm"], b[k]["xyz_mm"])) / len(a[k]["xyz_mm"]) for k in a if k in b]
+print("teacher3 bf16 graphs+channels-last vs eager (mean, worst frame, frames):", sum(d) / len(d), max(d), len(d))
+PY
+stamp "analyze with graphs"
 bench "--precision bf16 --batch 8 --graphs on" "--precision bf16 --batch 8 --channels-last on" \
       "--precision fp32 --batch 8 --graphs on --channels-last on" "--precision fp32 --batch 8"
 stamp "switches one at a time"
