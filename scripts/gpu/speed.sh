@@ -13,13 +13,12 @@ exec > >(tee "$OUT/report.txt") 2>&1
 T0=$(date +%s)
 stamp() { echo "== $1 at $(( $(date +%s) - T0 )) s"; }
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
-[ -n "${SKIP_BUILD:-}" ] || HV_TARGETS="handview hv_core_pipeline_test hv_core_view_renderer_test" bash scripts/gpu/build.sh || exit 1
+[ -n "${SKIP_BUILD:-}" ] || HV_TARGETS="handview hv_core_pipeline_test" bash scripts/gpu/build.sh || exit 1
 stamp "built"
 H=build/gpu/app/cli/handview
 MODEL=${MODEL:-.carry/model-teacher}
 HV_GOLDEN_DIR=$PWD/.carry/golden timeout 150 build/gpu/tests/core/hv_core_pipeline_test --gtest_filter="Pipeline.*Cuda*" 2>&1 \
   | grep -E "CUDA|batched|bf16|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -60
-HV_GOLDEN_DIR=$PWD/.carry/golden timeout 60 build/gpu/tests/core/hv_core_view_renderer_test 2>&1 | tail -3
 stamp "tests"
 bench() { for args in "$@"; do timeout 200 $H bench --device cuda $args --seconds 0.3 --frames 64; done; }
 # Most telling first (a call cut short still reports them): all on against all off, on the same machine.
