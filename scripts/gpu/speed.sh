@@ -17,18 +17,18 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
 stamp "built"
 H=build/gpu/app/cli/handview
 MODEL=${MODEL:-.carry/model-teacher}
-HV_GOLDEN_DIR=$PWD/.carry/golden timeout 150 build/gpu/tests/core/hv_core_pipeline_test --gtest_filter="Pipeline.*Cuda*" 2>&1 \
+HV_GOLDEN_DIR=$PWD/.carry/golden timeout 150 build/gpu/tests/core/hv_core_pipeline_test --gtest_filter="Pipeline.CudaGraph*:Pipeline.Batched*" 2>&1 \
   | grep -E "CUDA|batched|bf16|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -60
 stamp "tests"
 bench() { for args in "$@"; do timeout 200 $H bench --device cuda $args --seconds 0.3 --frames 64; done; }
 # Most telling first (a call cut short still reports them): all on against all off, on the same machine.
-bench "--precision bf16 --batch 64 --graphs on --channels-last on" "--precision bf16 --batch 64"
+bench "--precision bf16 --batch 8 --graphs on --channels-last on" "--precision bf16 --batch 8"
 stamp "bench"
 # bf16 against fp32 with trained weights: the same frames, the same crops, only the precision differs.
 for sel in "uniform 25" "teacher 3" ${EXTRA_SELECTORS:-}; do
   set -- $sel
   for p in fp32 bf16; do
-    timeout 120 $H analyze synth:1000003:${FRAMES:-2000} --model $MODEL --device cuda --selector $1 --views $2 \
+    timeout 120 $H analyze synth:1000003:${FRAMES:-1000} --model $MODEL --device cuda --selector $1 --views $2 \
       --precision $p --batch 64 --out $1$2_$p.json --json --quiet | grep -E '"mean_error_mm"|"gpu_batch"|"total"'
   done
   timeout 120 $H analyze synth:1000003:256 --model $MODEL --device cuda --selector $1 --views $2 --batch 1 \
@@ -46,10 +46,14 @@ print(name, "batch 64 vs per-frame fp32 (mean, worst frame, frames):", diff(a, s
 PY
 done
 stamp "accuracy"
+bench "--precision bf16 --batch 64 --graphs on --channels-last on" "--precision bf16 --batch 64"
+stamp "bench, larger batches"
+HV_GOLDEN_DIR=$PWD/.carry/golden timeout 150 build/gpu/tests/core/hv_core_pipeline_test --gtest_filter="Pipeline.CudaAgrees*" 2>&1 \
+  | grep -E "CUDA|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -30
 # The same frames through analyze with graphs and channels-last: joints as eager bf16, and the wall time.
 for g in off on; do
   s0=$(date +%s.%N)
-  timeout 120 $H analyze synth:1000003:${FRAMES:-2000} --model $MODEL --device cuda --selector teacher --views 3 \
+  timeout 120 $H analyze synth:1000003:${FRAMES:-1000} --model $MODEL --device cuda --selector teacher --views 3 \
     --precision bf16 --batch 64 --graphs $g --channels-last $g --out graphs_$g.json --json --quiet | grep -E '"gpu_batch"|"total"'
   echo "analyze, graphs and channels-last $g: $(python3 -c "import sys;print(round(float(sys.argv[2])-float(sys.argv[1]),2))" $s0 $(date +%s.%N)) s wall"
 done
