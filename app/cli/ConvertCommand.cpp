@@ -96,22 +96,24 @@ ConvertCommand::ConvertCommand(CLI::App& app) {
 }
 
 int ConvertCommand::run() const {
+  std::string target = out_;  // "dir/" would put the staging folder inside the one it replaces
+  while (target.size() > 1 && target.back() == '/') target.pop_back();
   for (const std::string& file : {teacher_, student_}) {
     if (!file.empty() && !hv::FileSystem::isFile(file)) throw hv::Error(file + ": no such checkpoint file");
   }
-  if (hv::FileSystem::exists(out_)) {
-    if (!hv::FileSystem::isDirectory(out_)) throw hv::Error(out_ + ": exists and is not a folder");
-    const bool bundle = hv::FileSystem::exists(hv::FileSystem::join(out_, "model.json"));
-    if (bundle && !force_) throw hv::Error(out_ + ": already holds a model bundle (pass --force to replace it)");
+  if (hv::FileSystem::exists(target)) {
+    if (!hv::FileSystem::isDirectory(target)) throw hv::Error(target + ": exists and is not a folder");
+    const bool bundle = hv::FileSystem::exists(hv::FileSystem::join(target, "model.json"));
+    if (bundle && !force_) throw hv::Error(target + ": already holds a model bundle (pass --force to replace it)");
     // Replacing means deleting: never a folder that holds anything but a bundle.
-    if (!bundle && !emptyFolder(out_)) throw hv::Error(out_ + ": not empty and not a model bundle; choose another --out");
+    if (!bundle && !emptyFolder(target)) throw hv::Error(target + ": not empty and not a model bundle; choose another --out");
   }
   const std::string script = HV_CONVERTER_SCRIPT;
   if (!hv::FileSystem::isFile(script)) throw hv::Error(script + ": the converter script is missing from this installation");
   const std::string python = pythonWithTorch(python_);
 
   // Written beside the target and moved there only once it loads: a failed conversion leaves --out as it was.
-  const std::string staging = out_ + ".converting-" + std::to_string(getpid());
+  const std::string staging = target + ".converting-" + std::to_string(getpid());
   hv::FileSystem::removeAll(staging);
   std::vector<std::string> argv = {python, script, "--teacher", teacher_, "--dataset", dataset_, "--out", staging};
   if (!student_.empty()) argv.insert(argv.end(), {"--student", student_});
@@ -126,13 +128,13 @@ int ConvertCommand::run() const {
     hv::FileSystem::removeAll(staging);
     throw;
   }
-  if (hv::FileSystem::exists(out_)) hv::FileSystem::removeAll(out_);
-  hv::FileSystem::rename(staging, out_);
+  if (hv::FileSystem::exists(target)) hv::FileSystem::removeAll(target);
+  hv::FileSystem::rename(staging, target);
 
   const hv::ModelBundleInfo& info = loaded->info();
   if (json_) {
     hv::JsonValue out;
-    out["out"] = hv::JsonValue(out_);
+    out["out"] = hv::JsonValue(target);
     out["name"] = hv::JsonValue(info.name);
     out["joint_layout"] = hv::JsonValue(info.jointLayout);
     out["joints"] = hv::JsonValue(loaded->jointCount());
@@ -140,7 +142,7 @@ int ConvertCommand::run() const {
     out["student"] = hv::JsonValue(info.hasStudent);
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << out_ << ": bundle " << info.name << ", " << info.jointLayout << " (" << loaded->jointCount()
+    std::cout << target << ": bundle " << info.name << ", " << info.jointLayout << " (" << loaded->jointCount()
               << " joints), " << info.backbone << (info.hasStudent ? ", with student" : ", no student (LIGHT unavailable)")
               << "\n";
   }

@@ -127,7 +127,7 @@ TEST_F(ConverterTest, HandviewConvertKeepsWhatIsAlreadySaved) {
   EXPECT_NE(log().find("broken.pth"), std::string::npos) << log();
   EXPECT_NO_THROW(ModelBundle::load(out)) << "a failed conversion must leave the old bundle";
   EXPECT_EQ(FileSystem::fileSize(FileSystem::join(out, "teacher.safetensors")), size);
-  ASSERT_EQ(handview("--teacher " + teacher + " --dataset nyu --force --out '" + out + "'"), 0) << log();
+  ASSERT_EQ(handview("--teacher " + teacher + " --dataset nyu --force --out '" + out + "/'"), 0) << log();
   EXPECT_FALSE(ModelBundle::load(out)->info().hasStudent);
   EXPECT_GT(FileSystem::fileSize(FileSystem::join(out, "teacher.safetensors")), size);  // F32 now
 
