@@ -92,12 +92,7 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"json", "csv", "uvd"}));
   command_->add_option("--batch", batch_, "CUDA: frames per GPU batch (default 32); the CPU goes frame by frame")
       ->check(CLI::PositiveNumber);
-  command_->add_option("--precision", precision_, "CUDA batches: fp32 (default), bf16 or fp16")
-      ->check(CLI::IsMember({"fp32", "bf16", "fp16"}));
-  command_->add_option("--graphs", graphs_, "CUDA batches: on runs each batch shape as one captured CUDA graph (default off)")
-      ->check(CLI::IsMember({"on", "off"}));
-  command_->add_option("--channels-last", channelsLast_, "CUDA: on keeps convolution weights in NHWC order (default off)")
-      ->check(CLI::IsMember({"on", "off"}));
+  gpu_.addTo(*command_);
   command_->add_flag("--full", full_, "Put both nets' logits and all 25 views' joints into the JSON results");
   command_->add_option("--shard", shard_, "i/n: only frames A+i, A+i+n, ... (merge the parts with handview merge)");
   command_->add_flag("--table", table_, "Mean error of UNIFORM, SELECT and LIGHT for N = 1, 3, 9, 15, 25 (needs ground truth)");
@@ -137,9 +132,8 @@ int AnalyzeCommand::run() const {
     throw hv::Error(bundle->directory() + ": this model has no student network; use --selector teacher or uniform");
   }
   const hv::Device device = device_.empty() ? hv::fastestDevice() : hv::deviceFromName(device_);
-  hv::Pipeline pipeline(bundle, device, hv::precisionFromName(precision_));
-  pipeline.setCudaGraphs(graphs_ == "on");
-  pipeline.setChannelsLast(channelsLast_ == "on");
+  hv::Pipeline pipeline(bundle, device, gpu_.precision());
+  gpu_.applyTo(pipeline);
   hv::RecordingAnalyzer analyzer(pipeline, *recording, options);
   hv::FrameResults results = analyzer.header();
   if (shards > 1) results.shard = shard_;
@@ -214,9 +208,7 @@ int AnalyzeCommand::run() const {
     out["timings_ms"]["student"] = hv::JsonValue(t.studentMs / analyzed);
     out["timings_ms"]["fusion"] = hv::JsonValue(t.fusionMs / analyzed);
     out["timings_ms"]["gpu_batch"] = hv::JsonValue(t.batchMs / analyzed);
-    out["precision"] = hv::JsonValue(precision_);
-    out["cuda_graphs"] = hv::JsonValue(pipeline.cudaGraphs());
-    out["channels_last"] = hv::JsonValue(pipeline.channelsLast());
+    gpu_.describe(out, pipeline);
     out["timings_ms"]["total"] = hv::JsonValue(t.totalMs() / analyzed);
     if (table_) {
       out["table"]["frames"] = hv::JsonValue(tableFrames);

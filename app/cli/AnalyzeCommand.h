@@ -2,6 +2,8 @@
 // and `handview merge` (shards -> one result file).
 #pragma once
 
+#include "GpuPathOptions.h"
+
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -15,8 +17,8 @@ class AnalyzeCommand {
  private:
   CLI::App* command_;
   std::string recording_, frames_, model_, device_, selector_ = "student", fusion_ = "confidence", locator_ = "default",
-              out_, format_, shard_, camera_, prefilter_ = "none", precision_ = "fp32", graphs_ = "off",
-              channelsLast_ = "off";
+              out_, format_, shard_, camera_, prefilter_ = "none";
+  GpuPathOptions gpu_;
   int views_ = 3, batch_ = 32;
   std::uint64_t randomSeed_ = 0;
   bool json_ = false, table_ = false, quiet_ = false, full_ = false;

@@ -47,14 +47,10 @@ BenchCommand::BenchCommand(CLI::App& app) {
   command_->add_option("--model", model_, "A model bundle (default: random weights with --backbone, as the official figures)");
   command_->add_option("--backbone", backbone_, "Backbone of the random-weight model")
       ->check(CLI::IsMember({"resnet18", "resnet34", "resnet50"}));
-  command_->add_option("--precision", precision_, "fp32, bf16 or fp16 (CUDA batches)")->check(CLI::IsMember({"fp32", "bf16", "fp16"}));
   command_->add_option("--batch", batch_, "Largest batch tried: 1, 8, then doubling up to it")->check(CLI::PositiveNumber);
   command_->add_option("--frames", frames_, "Distinct frames cycled through")->check(CLI::PositiveNumber);
   command_->add_option("--seconds", seconds_, "Time per measurement (at least one batch)")->check(CLI::PositiveNumber);
-  command_->add_option("--graphs", graphs_, "on: each batch shape runs as one captured CUDA graph; off: eager kernels (default)")
-      ->check(CLI::IsMember({"on", "off"}));
-  command_->add_option("--channels-last", channelsLast_, "on: convolution weights in NHWC order on CUDA; off: NCHW (default)")
-      ->check(CLI::IsMember({"on", "off"}));
+  gpu_.addTo(*command_);
   command_->add_flag("--json", json_, "Print one JSON document");
 }
 
@@ -69,9 +65,8 @@ int BenchCommand::run() const {
     bundle = hv::ModelBundle::createRandom(info, 0);
   }
   if (!bundle->info().hasStudent) throw hv::Error(model_ + ": the benchmark needs a bundle with a student (LIGHT columns)");
-  hv::Pipeline pipeline(bundle, device, hv::precisionFromName(precision_));
-  pipeline.setCudaGraphs(graphs_ == "on");
-  pipeline.setChannelsLast(channelsLast_ == "on");
+  hv::Pipeline pipeline(bundle, device, gpu_.precision());
+  gpu_.applyTo(pipeline);
 
   hv::SyntheticRecordingOptions o;
   o.frames = frames_;
@@ -85,9 +80,7 @@ int BenchCommand::run() const {
 
   hv::JsonValue::Array rows;
   std::cerr << "bench: " << bundle->info().backbone << " (" << (bundle->info().randomWeights ? "random weights" : bundle->info().name)
-            << "), " << hv::deviceName(device) << ", " << precision_ << ", CUDA graphs "
-            << (pipeline.cudaGraphs() ? "on" : "off") << ", channels-last " << (pipeline.channelsLast() ? "on" : "off") << ", "
-            << set.size() << " frames\n";
+            << "), " << hv::deviceName(device) << ", " << gpu_.summary(pipeline) << ", " << set.size() << " frames\n";
   if (!json_) {
     std::cout << std::left << std::setw(7) << "batch";
     for (const Column& c : kColumns) std::cout << std::right << std::setw(13) << c.name;
@@ -135,11 +128,9 @@ int BenchCommand::run() const {
   if (json_) {
     hv::JsonValue out;
     out["device"] = hv::JsonValue(hv::deviceName(device));
-    out["precision"] = hv::JsonValue(precision_);
     out["backbone"] = hv::JsonValue(bundle->info().backbone);
     out["random_weights"] = hv::JsonValue(bundle->info().randomWeights);
-    out["cuda_graphs"] = hv::JsonValue(pipeline.cudaGraphs());
-    out["channels_last"] = hv::JsonValue(pipeline.channelsLast());
+    gpu_.describe(out, pipeline);
     out["threads"] = hv::JsonValue(static_cast<int>(std::thread::hardware_concurrency()));
     out["libtorch"] = hv::JsonValue(hv::torchVersion());
     out["rows"] = hv::JsonValue(rows);

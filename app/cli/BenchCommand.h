@@ -1,6 +1,8 @@
 // `handview bench`: frames per second of the pipeline, in the layout of the official table.
 #pragma once
 
+#include "GpuPathOptions.h"
+
 #include <CLI/CLI.hpp>
 #include <string>
 
@@ -12,7 +14,8 @@ class BenchCommand {
 
  private:
   CLI::App* command_;
-  std::string device_, model_, backbone_ = "resnet50", precision_ = "fp32", graphs_ = "off", channelsLast_ = "off";
+  std::string device_, model_, backbone_ = "resnet50";
+  GpuPathOptions gpu_;
   int batch_ = 64, frames_ = 64;
   double seconds_ = 1.0;
   bool json_ = false;

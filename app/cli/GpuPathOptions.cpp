@@ -1,0 +1,31 @@
+#include "GpuPathOptions.h"
+
+#include "hv/Json.h"
+#include "hv/Pipeline.h"
+
+void GpuPathOptions::addTo(CLI::App& command) {
+  command.add_option("--precision", precision_, "CUDA batches: fp32 (default), bf16 or fp16")
+      ->check(CLI::IsMember({"fp32", "bf16", "fp16"}));
+  command.add_option("--graphs", graphs_, "CUDA batches: on runs each batch shape as one captured CUDA graph (default off)")
+      ->check(CLI::IsMember({"on", "off"}));
+  command.add_option("--channels-last", channelsLast_, "CUDA: on keeps convolution weights in NHWC order (default off)")
+      ->check(CLI::IsMember({"on", "off"}));
+}
+
+hv::Precision GpuPathOptions::precision() const { return hv::precisionFromName(precision_); }
+
+void GpuPathOptions::applyTo(hv::Pipeline& pipeline) const {
+  pipeline.setCudaGraphs(graphs_ == "on");
+  pipeline.setChannelsLast(channelsLast_ == "on");
+}
+
+void GpuPathOptions::describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const {
+  out["precision"] = hv::JsonValue(precision_);
+  out["cuda_graphs"] = hv::JsonValue(pipeline.cudaGraphs());
+  out["channels_last"] = hv::JsonValue(pipeline.channelsLast());
+}
+
+std::string GpuPathOptions::summary(const hv::Pipeline& pipeline) const {
+  return precision_ + ", CUDA graphs " + (pipeline.cudaGraphs() ? "on" : "off") + ", channels-last " +
+         (pipeline.channelsLast() ? "on" : "off");
+}
