@@ -20,6 +20,16 @@ MODEL=${MODEL:-.carry/model-teacher}
 HV_GOLDEN_DIR=$PWD/.carry/golden timeout 150 build/gpu/tests/core/hv_core_pipeline_test --gtest_filter="Pipeline.CudaGraph*:Pipeline.Batched*" 2>&1 \
   | grep -E "CUDA|batched|bf16|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -60
 stamp "tests"
+# Mean joint distance (mm) between two analyze results over the frames both estimated: mean, worst frame, frames.
+compare() {
+  python3 - "$@" <<'PY'
+import json, sys, math
+def load(p): return {f["frame"]: f for f in json.load(open(p))["frames"] if "xyz_mm" in f}
+a, b = load(sys.argv[2]), load(sys.argv[3])
+d = [sum(math.dist(p, q) for p, q in zip(a[k]["xyz_mm"], b[k]["xyz_mm"])) / len(a[k]["xyz_mm"]) for k in a if k in b]
+print(sys.argv[1], "(mean, worst frame, frames):", sum(d) / len(d), max(d), len(d))
+PY
+}
 bench() { for args in "$@"; do timeout 200 $H bench --device cuda $args --seconds 0.3 --frames 64; done; }
 # Most telling first (a call cut short still reports them): all on against all off, on the same machine.
 bench "--precision bf16 --batch 8 --graphs on --channels-last on" "--precision bf16 --batch 8"
@@ -33,17 +43,8 @@ for sel in "uniform 25" "teacher 3" ${EXTRA_SELECTORS:-}; do
   done
   timeout 120 $H analyze synth:1000003:256 --model $MODEL --device cuda --selector $1 --views $2 --batch 1 \
     --out $1$2_single.json --quiet
-  python3 - "$1$2" <<'PY'
-import json, sys, math
-name = sys.argv[1]
-def load(p): return {f["frame"]: f for f in json.load(open(p))["frames"] if "xyz_mm" in f}
-a, b, s = load(name + "_fp32.json"), load(name + "_bf16.json"), load(name + "_single.json")
-def diff(x, y):
-    d = [sum(math.dist(p, q) for p, q in zip(x[k]["xyz_mm"], y[k]["xyz_mm"])) / len(x[k]["xyz_mm"]) for k in x if k in y]
-    return sum(d) / len(d), max(d), len(d)
-print(name, "bf16 vs fp32 (mean, worst frame, frames):", diff(a, b))
-print(name, "batch 64 vs per-frame fp32 (mean, worst frame, frames):", diff(a, s))
-PY
+  compare "$1$2 bf16 vs fp32" $1$2_fp32.json $1$2_bf16.json
+  compare "$1$2 batch 64 vs per-frame fp32" $1$2_fp32.json $1$2_single.json
 done
 stamp "accuracy"
 bench "--precision bf16 --batch 64 --graphs on --channels-last on" "--precision bf16 --batch 64"
@@ -57,13 +58,7 @@ for g in off on; do
     --precision bf16 --batch 64 --graphs $g --channels-last $g --out graphs_$g.json --json --quiet | grep -E '"gpu_batch"|"total"'
   echo "analyze, graphs and channels-last $g: $(python3 -c "import sys;print(round(float(sys.argv[2])-float(sys.argv[1]),2))" $s0 $(date +%s.%N)) s wall"
 done
-python3 - <<'PY'
-import json, math
-def load(p): return {f["frame"]: f for f in json.load(open(p))["frames"] if "xyz_mm" in f}
-a, b = load("graphs_off.json"), load("graphs_on.json")
-d = [sum(math.dist(p, q) for p, q in zip(a[k]["xyz_mm"], b[k]["xyz_mm"])) / len(a[k]["xyz_mm"]) for k in a if k in b]
-print("teacher3 bf16 graphs+channels-last vs eager (mean, worst frame, frames):", sum(d) / len(d), max(d), len(d))
-PY
+compare "teacher3 bf16 graphs+channels-last vs eager" graphs_off.json graphs_on.json
 stamp "analyze with graphs"
 bench "--precision bf16 --batch 8 --graphs on" "--precision bf16 --batch 8 --channels-last on" \
       "--precision fp32 --batch 8 --graphs on --channels-last on" "--precision fp32 --batch 8"
