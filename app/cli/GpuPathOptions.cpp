@@ -6,9 +6,9 @@
 void GpuPathOptions::addTo(CLI::App& command) {
   command.add_option("--precision", precision_, "CUDA batches: fp32 (default), bf16 or fp16")
       ->check(CLI::IsMember({"fp32", "bf16", "fp16"}));
-  command.add_option("--graphs", graphs_, "CUDA batches: on runs each batch shape as one captured CUDA graph (default off)")
+  command.add_option("--graphs", graphs_, "CUDA batches: on (the default) runs each batch shape as one captured CUDA graph")
       ->check(CLI::IsMember({"on", "off"}));
-  command.add_option("--channels-last", channelsLast_, "CUDA: on keeps convolution weights in NHWC order (default off)")
+  command.add_option("--channels-last", channelsLast_, "CUDA: on (the default) keeps convolution weights in NHWC order")
       ->check(CLI::IsMember({"on", "off"}));
 }
 

@@ -23,5 +23,6 @@ class GpuPathOptions {
   std::string summary(const hv::Pipeline& pipeline) const;
 
  private:
-  std::string precision_ = "fp32", graphs_ = "off", channelsLast_ = "off";
+  // Graphs and channels-last on: faster at every batch size and precision measured (docs/performance.md).
+  std::string precision_ = "fp32", graphs_ = "on", channelsLast_ = "on";
 };

@@ -4,6 +4,7 @@
 #include <ATen/autocast_mode.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #ifdef HV_TORCH_CUDA
 #include <ATen/cuda/CUDAGraph.h>
@@ -53,72 +54,101 @@ std::vector<at::Tensor> CudaGraphCache::runEagerly(const std::vector<at::Tensor>
   return download(compute(upload(hostInputs, device)));
 }
 
+std::unique_ptr<CudaGraphCache::Graph> CudaGraphCache::capture(const std::vector<at::Tensor>& hostInputs,
+                                                              const c10::Device& device, const Computation& compute) {
+  auto graph = std::make_unique<Graph>();
+#ifdef HV_TORCH_CUDA
+  graph->inputs = upload(hostInputs, device);
+  const bool cacheWas = at::autocast::is_autocast_cache_enabled();
+  // Lazy set-up (cuBLAS and cuDNN handles, cuDNN's algorithm search) must happen before the capture, and
+  // autocast must not keep weight casts made inside it.
+  at::autocast::set_autocast_cache_enabled(false);
+  const c10::cuda::CUDAStream side = c10::cuda::getStreamFromPool(false, device.index());
+  cudaDeviceSynchronize();
+  {
+    c10::cuda::CUDAStreamGuard onSide(side);
+    try {
+      for (int warm = 0; warm < 2; ++warm) compute(graph->inputs);
+      side.synchronize();
+      // The cache's graphs share one memory pool: its replays are serialised on one stream, so one graph's
+      // intermediates may live where another's did.
+      decltype(graph->graph.pool()) pool = {0, 0};  // a new pool, unless a graph of this cache has one
+      for (const auto& [family, sizes] : graphs_) {
+        for (const auto& [batch, other] : sizes) {
+          if (other->captured && pool == decltype(pool){0, 0}) pool = other->graph.pool();
+        }
+      }
+      graph->graph.capture_begin(pool);
+      try {
+        graph->outputs = compute(graph->inputs);
+        graph->graph.capture_end();
+        graph->captured = true;
+      } catch (...) {
+        try {
+          graph->graph.capture_end();  // gives the allocator back its normal pools, then reports the break
+        } catch (...) {
+        }
+        throw;
+      }
+    } catch (const std::exception& e) {
+      graph->outputs.clear();
+      cudaGetLastError();
+      std::fprintf(stderr, "handview: CUDA graph capture failed, running this batch shape eagerly: %s\n",
+                   std::string(e.what()).substr(0, 300).c_str());
+    }
+  }
+  at::autocast::set_autocast_cache_enabled(cacheWas);
+  cudaDeviceSynchronize();
+#else
+  (void)hostInputs;
+  (void)device;
+  (void)compute;
+#endif
+  return graph;
+}
+
 std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::vector<at::Tensor>& hostInputs,
                                             const c10::Device& device, const Computation& compute) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!enabled_ || !device.is_cuda()) return runEagerly(hostInputs, device, compute);
-#ifdef HV_TORCH_CUDA
-  std::string shapes = key;
+  if (!enabled_ || !device.is_cuda() || hostInputs.empty()) return runEagerly(hostInputs, device, compute);
+  const std::int64_t batch = hostInputs[0].size(0);
+  std::string family = key;
   for (const at::Tensor& t : hostInputs) {
-    shapes += "|" + std::string(c10::toString(t.scalar_type()));
-    for (std::int64_t size : t.sizes()) shapes += "," + std::to_string(size);
+    if (t.dim() == 0 || t.size(0) != batch) throw std::invalid_argument("CudaGraphCache: inputs of different batch sizes");
+    family += "|" + std::string(c10::toString(t.scalar_type()));
+    for (std::int64_t d = 1; d < t.dim(); ++d) family += "," + std::to_string(t.size(d));
   }
-  auto found = graphs_.find(shapes);
-  if (found == graphs_.end()) {
-    constexpr std::size_t kMaxGraphs = 48;  // then start afresh rather than grow without end
-    if (graphs_.size() >= kMaxGraphs) graphs_.clear();
-    auto graph = std::make_unique<Graph>();
-    graph->inputs = upload(hostInputs, device);
-    const bool cacheWas = at::autocast::is_autocast_cache_enabled();
-    // Lazy set-up (cuBLAS and cuDNN handles, cuDNN's algorithm search) must happen before the capture, and
-    // autocast must not keep weight casts made inside it.
-    at::autocast::set_autocast_cache_enabled(false);
-    const c10::cuda::CUDAStream side = c10::cuda::getStreamFromPool(false, device.index());
-    cudaDeviceSynchronize();
-    {
-      c10::cuda::CUDAStreamGuard onSide(side);
-      try {
-        for (int warm = 0; warm < 2; ++warm) compute(graph->inputs);
-        side.synchronize();
-        // The cache's graphs share one memory pool: its replays are serialised on one stream, so one graph's
-        // intermediates may live where another's did.
-        decltype(graph->graph.pool()) pool = {0, 0};  // a new pool, unless a graph of this cache has one
-        for (auto& [other, captured] : graphs_) {
-          if (captured->captured) {
-            pool = captured->graph.pool();
-            break;
-          }
-        }
-        graph->graph.capture_begin(pool);
-        try {
-          graph->outputs = compute(graph->inputs);
-          graph->graph.capture_end();
-          graph->captured = true;
-        } catch (...) {
-          try {
-            graph->graph.capture_end();  // gives the allocator back its normal pools, then reports the break
-          } catch (...) {
-          }
-          throw;
-        }
-      } catch (const std::exception& e) {
-        graph->outputs.clear();
-        cudaGetLastError();
-        std::fprintf(stderr, "handview: CUDA graph capture failed, running this batch shape eagerly: %s\n",
-                     std::string(e.what()).substr(0, 300).c_str());
-      }
+  BatchSizes& sizes = graphs_[family];
+  auto found = sizes.lower_bound(batch);  // this size, or the smallest larger one
+  while (found != sizes.end() && found->first != batch && !found->second->captured) ++found;
+  if (found == sizes.end() || found->first > 4 * batch) {
+    constexpr size_t kMaxGraphs = 48;  // then start afresh rather than grow without end
+    if (count_ >= kMaxGraphs) {
+      graphs_.clear();
+      count_ = 0;
     }
-    at::autocast::set_autocast_cache_enabled(cacheWas);
-    cudaDeviceSynchronize();
-    found = graphs_.emplace(shapes, std::move(graph)).first;
+    BatchSizes& fresh = graphs_[family];
+    found = fresh.emplace(batch, capture(hostInputs, device, compute)).first;
+    ++count_;
   }
   Graph& graph = *found->second;
   if (!graph.captured) return runEagerly(hostInputs, device, compute);
-  for (size_t i = 0; i < hostInputs.size(); ++i) graph.inputs[i].copy_(hostInputs[i], /*non_blocking=*/true);
+#ifdef HV_TORCH_CUDA
+  const std::int64_t rows = found->first;
+  for (size_t i = 0; i < hostInputs.size(); ++i) {
+    at::Tensor& in = graph.inputs[i];
+    in.narrow(0, 0, batch).copy_(hostInputs[i], /*non_blocking=*/true);
+    if (rows > batch) {
+      std::vector<std::int64_t> padded = in.sizes().vec();
+      padded[0] = rows - batch;
+      in.narrow(0, batch, rows - batch).copy_(in.narrow(0, batch - 1, 1).expand(padded));
+    }
+  }
   graph.graph.replay();
-  return download(graph.outputs);  // a blocking copy: the replay is done when it returns
+  std::vector<at::Tensor> out;
+  for (const at::Tensor& t : graph.outputs) out.push_back(t.narrow(0, 0, batch).to(at::kCPU));  // blocking: the replay is done
+  return out;
 #else
-  (void)key;
   return runEagerly(hostInputs, device, compute);
 #endif
 }

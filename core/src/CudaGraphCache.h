@@ -4,6 +4,7 @@
 #include <ATen/core/Tensor.h>
 #include <c10/core/Device.h>
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -28,21 +29,28 @@ class CudaGraphCache {
   bool enabled() const { return enabled_; }
 
   // Uploads `hostInputs` (CPU tensors, pinned for speed) to `device`, runs `compute` on them and returns its
-  // outputs on the host. With graphs enabled, the first call for `key` warms `compute` up and captures it;
-  // later calls for the key with inputs of the same shapes and types replay it: one launch instead of
-  // hundreds, which is most of the time of a small batch. `compute` must not synchronise with the host.
-  // Calls are serialised. If a capture fails, the key runs eagerly from then on (said once on stderr).
+  // outputs on the host. Every input and output has the batch as its first dimension, and `compute` treats
+  // the batch's rows independently. With graphs enabled, the first call for `key` and a batch size warms
+  // `compute` up and captures it; later calls replay it: one launch instead of hundreds, which is most of
+  // the time of a small batch. A smaller batch replays the graph of a larger one, up to 4x its size, padded
+  // with copies of its last row: a capture costs about three runs of the batch and cuDNN's search, so the
+  // short last batch of a recording is cheaper padded. `compute` must not synchronise with the host.
+  // Calls are serialised. If a capture fails, that shape runs eagerly from then on (said once on stderr).
   std::vector<at::Tensor> run(const std::string& key, const std::vector<at::Tensor>& hostInputs,
                               const c10::Device& device, const Computation& compute);
 
  private:
   struct Graph;
+  using BatchSizes = std::map<std::int64_t, std::unique_ptr<Graph>>;
   std::vector<at::Tensor> runEagerly(const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
                                      const Computation& compute) const;
+  std::unique_ptr<Graph> capture(const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
+                                 const Computation& compute);
 
   bool enabled_ = false;
   mutable std::mutex mutex_;
-  std::map<std::string, std::unique_ptr<Graph>> graphs_;
+  std::map<std::string, BatchSizes> graphs_;  // by key and the inputs' types and shapes less the batch
+  size_t count_ = 0;
 };
 
 }  // namespace hv

@@ -335,13 +335,13 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
   // trip, which is what lets the whole batch be one CUDA graph.
   const auto pinned = [](torch::ScalarType type) { return torch::TensorOptions().dtype(type).pinned_memory(true); };
   torch::Tensor hostCrops = torch::empty({frames, size, size}, pinned(torch::kFloat));
-  torch::Tensor hostDepth = torch::empty({2, frames}, pinned(torch::kFloat));
+  torch::Tensor hostDepth = torch::empty({frames, 2}, pinned(torch::kFloat));  // centre depth, half the cube
   std::vector<ViewGeometry> geometries;
   for (std::int64_t f = 0; f < frames; ++f) {
     const HandCrop& c = crops[static_cast<size_t>(f)];
     std::memcpy(hostCrops[f].data_ptr<float>(), c.depthMm.data(), sizeof(float) * c.depthMm.size());
-    hostDepth[0][f] = static_cast<float>(c.centreUvd.z());
-    hostDepth[1][f] = static_cast<float>(c.cubeMm.z() / 2);
+    hostDepth[f][0] = static_cast<float>(c.centreUvd.z());
+    hostDepth[f][1] = static_cast<float>(c.cubeMm.z() / 2);
     geometries.emplace_back(c, intrinsics[static_cast<size_t>(f)], m.rig);
   }
   std::vector<torch::Tensor> inputs = {
@@ -357,34 +357,35 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
   }
 
   // Device side: views chosen, rendered, A2J, teacher, fusion. Returns (fused joints, weights, views).
+  // Only A2J runs in the batch precision. The student and the teacher stay in fp32: they decide which views
+  // are fused, and a confidence rounded differently can swap a view for another, millimetres away (in bf16
+  // the teacher's swaps made teacher-3 differ from fp32 by 0.13 mm on average), while they cost little.
   const CudaGraphCache::Computation compute = [&](const std::vector<torch::Tensor>& in) -> std::vector<torch::Tensor> {
     const torch::Tensor &cropsMm = in[0], &depth = in[1], &allParams = in[2];
     torch::Tensor index, studentTop;
     if (student) {
-      AutocastScope scope(true, half);
-      const torch::Tensor logits = m.studentLogits(cropsMm).to(torch::kFloat);
-      std::tie(studentTop, index) = logits.topk(options.views, 1);
+      std::tie(studentTop, index) = m.studentLogits(cropsMm).topk(options.views, 1);
     } else {
       index = in[3];
     }
     const std::int64_t n = index.size(1);
     const torch::Tensor params = allParams.gather(1, index.unsqueeze(-1).expand({frames, n, allParams.size(2)}));
-    const batch::ViewBatchGeometry geometry{params.to(torch::kFloat), depth[0], depth[1]};
+    const batch::ViewBatchGeometry geometry{params.to(torch::kFloat), depth.select(1, 0), depth.select(1, 1)};
     const torch::Tensor viewsMm = ViewBatchRenderer::render(cropsMm, params).to(torch::kFloat);
     nn::A2JOutput heads;
     torch::Tensor teacherLogits;
     {
       AutocastScope scope(true, half);
       heads = m.nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
-      const bool needTeacher = options.selector == Selector::Teacher ||
-                               (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence);
-      if (needTeacher) {
-        teacherLogits = m.nets.teacher
-                            ->forward(heads.classification.view({frames, n, -1, joints}),
-                                      heads.regression.view({frames, n, -1, joints, 2}),
-                                      heads.depth.view({frames, n, -1, joints}))
-                            .logits.to(torch::kFloat);
-      }
+    }
+    const bool needTeacher = options.selector == Selector::Teacher ||
+                             (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence);
+    if (needTeacher) {
+      teacherLogits = m.nets.teacher
+                          ->forward(heads.classification.to(torch::kFloat).view({frames, n, -1, joints}),
+                                    heads.regression.to(torch::kFloat).view({frames, n, -1, joints, 2}),
+                                    heads.depth.to(torch::kFloat).view({frames, n, -1, joints}))
+                          .logits;
     }
     torch::Tensor xyz = batch::cropToOriginal(heads.joints.to(torch::kFloat).view({frames, n, joints, 3}), geometry);
 

@@ -352,6 +352,18 @@ TEST(Pipeline, CudaGraphReplaysAgreeWithEagerKernels) {
     std::cout << "CUDA graph vs eager " << selectorName(selector) << "-" << views << ": " << worst << " mm\n";
     EXPECT_LT(worst, 0.01);
     EXPECT_GT(moved, 1.0);  // the second batch's own hands, not the captured first batch replayed
+    // Smaller batches replay the 3-frame graph padded with their last frame: the same kernels on the same
+    // rows, so the same numbers as the full batch's, and no padding row comes back.
+    for (size_t count : {size_t{2}, size_t{1}}) {
+      const std::vector<HandCrop> part(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(count));
+      const std::vector<CameraIntrinsics> partCameras(kb.begin(), kb.begin() + static_cast<std::ptrdiff_t>(count));
+      const std::vector<Estimate> padded = graphs.estimateBatch(part, partCameras, options);
+      ASSERT_EQ(padded.size(), count);
+      for (size_t f = 0; f < count; ++f) {
+        EXPECT_EQ(padded[f].views, other[f].views);
+        EXPECT_EQ(maxDifference(padded[f].xyzMm, other[f].xyzMm), 0.0) << selectorName(selector) << " batch " << count;
+      }
+    }
   }
   // Moving the weights (back to NCHW order here) must not leave a graph reading their old memory: the
   // next batch is captured afresh and gives the same pose up to the kernels' rounding.
