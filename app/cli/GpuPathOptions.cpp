@@ -6,16 +6,19 @@
 void GpuPathOptions::addTo(CLI::App& command) {
   command.add_option("--precision", precision_, "CUDA batches: fp32 (default), bf16 or fp16")
       ->check(CLI::IsMember({"fp32", "bf16", "fp16"}));
-  command.add_option("--graphs", graphs_, "CUDA batches: on (the default) runs each batch shape as one captured CUDA graph")
-      ->check(CLI::IsMember({"on", "off"}));
+  command.add_option("--graphs", graphs_,
+                     "CUDA batches: on runs each batch shape as one captured CUDA graph; auto (the default) turns "
+                     "them on where their one-off set-up pays: in bench, and in analyze from " +
+                         std::to_string(kGraphsPayFrom) + " frames")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   command.add_option("--channels-last", channelsLast_, "CUDA: on (the default) keeps convolution weights in NHWC order")
       ->check(CLI::IsMember({"on", "off"}));
 }
 
 hv::Precision GpuPathOptions::precision() const { return hv::precisionFromName(precision_); }
 
-void GpuPathOptions::applyTo(hv::Pipeline& pipeline) const {
-  pipeline.setCudaGraphs(graphs_ == "on");
+void GpuPathOptions::applyTo(hv::Pipeline& pipeline, long frames) const {
+  pipeline.setCudaGraphs(graphs_ == "on" || (graphs_ == "auto" && frames >= kGraphsPayFrom));
   pipeline.setChannelsLast(channelsLast_ == "on");
 }
 

@@ -15,14 +15,19 @@ class GpuPathOptions {
  public:
   void addTo(CLI::App& command);
   hv::Precision precision() const;
-  // Graphs and channels-last as asked (both matter on CUDA only; Pipeline ignores them elsewhere).
-  void applyTo(hv::Pipeline& pipeline) const;
+  // Graphs and channels-last as asked (both matter on CUDA only; Pipeline ignores them elsewhere). With
+  // --graphs auto, graphs are on for a run of at least kGraphsPayFrom frames.
+  void applyTo(hv::Pipeline& pipeline, long frames) const;
+  // Measured on an H200 (docs/performance.md): graph batches were 30 % faster, after a one-off 2 s of
+  // cuDNN's algorithm search and capture, so they pay from about this many frames.
+  static constexpr long kGraphsPayFrom = 5000;
   // "precision", "cuda_graphs" and "channels_last" of a run's JSON summary, as `pipeline` runs them.
   void describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const;
   // "fp32, CUDA graphs off, channels-last off", for a line on stderr.
   std::string summary(const hv::Pipeline& pipeline) const;
 
  private:
-  // Graphs and channels-last on: faster at every batch size and precision measured (docs/performance.md).
-  std::string precision_ = "fp32", graphs_ = "on", channelsLast_ = "on";
+  // fp32: bf16 moved teacher-3's fused joints by 0.07 mm on average (the bound is 0.05). Channels-last:
+  // faster at every batch size and precision measured.
+  std::string precision_ = "fp32", graphs_ = "auto", channelsLast_ = "on";
 };

@@ -142,6 +142,8 @@ TEST(Cli, NewSubcommandsHaveExamplesAndRejectBadUsage) {
   EXPECT_EQ(run("analyze synth:1:2 --batch 0").code, 2);
   EXPECT_EQ(run("analyze synth:1:2 --precision fp64").code, 2);
   EXPECT_EQ(run("bench --graphs maybe").code, 2);
+  EXPECT_EQ(run("analyze synth:1:2 --graphs always").code, 2);  // auto, on or off
+  EXPECT_EQ(run("analyze synth:1:2 --channels-last auto").code, 2);
   EXPECT_EQ(run("train --stage student --out /tmp/x").code, 2);            // needs --model
   EXPECT_EQ(run("train --keep-best --data synth:1:2 --out /tmp/x").code, 2);  // nothing held out to judge by
   EXPECT_EQ(run("merge --out x.json").code, 2);

@@ -47,19 +47,23 @@ class Pipeline {
 
   // Many frames at once. On CUDA: one upload, the selector on the GPU (the student's top-N picks the views
   // to render without a host round trip), one render launch for all frames x views, one A2J batch, the
-  // fusion on the GPU, one download; in the pipeline's batch precision. On the CPU: estimate() per frame.
+  // fusion on the GPU, one download; A2J in the pipeline's batch precision, the student and the teacher in
+  // fp32 (they choose the views). On the CPU: estimate() per frame.
   // With setCudaGraphs(true), each batch shape (frames, selector, N, fusion) is captured once as a CUDA graph
-  // and replayed after that.
+  // and replayed after that; a smaller batch (down to a quarter) replays a larger one's graph, padded.
   std::vector<Estimate> estimateBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
                                       const SelectionOptions& options) const;
   Precision batchPrecision() const { return precision_; }
 
   // CUDA graphs for estimateBatch, where the build's LibTorch has CUDA (PyTorch's does, Debian's does not).
-  // Off by default until measured on a GPU (docs/performance.md): off runs every kernel eagerly.
+  // Off by default: the first batch of each shape then costs cuDNN's algorithm search and a capture (about
+  // 2 s for the bundled model), which later batches win back (docs/performance.md); off runs every kernel
+  // eagerly.
   void setCudaGraphs(bool on);
   bool cudaGraphs() const;
-  // Convolution weights in channels-last (NHWC) order on CUDA, which cuDNN's tensor-core kernels read; off
-  // (the default) keeps NCHW. It changes the bundle's networks, so every pipeline sharing them.
+  // Convolution weights in channels-last (NHWC) order on CUDA, which cuDNN's tensor-core kernels read
+  // (faster in every measured case); off (the default) keeps NCHW. It changes the bundle's networks, so
+  // every pipeline sharing them.
   void setChannelsLast(bool on);
   bool channelsLast() const { return channelsLast_; }
 
