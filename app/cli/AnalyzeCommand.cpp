@@ -148,13 +148,16 @@ int AnalyzeCommand::run() const {
   int failed = 0;
   // The table needs every frame's full analysis; otherwise frames go in batches.
   const size_t batch = table_ || full_ ? 1 : static_cast<size_t>(batch_);
+  const auto chunkAt = [&](size_t k) {
+    return std::vector<int>(indices.begin() + static_cast<long>(std::min(indices.size(), k)),
+                            indices.begin() + static_cast<long>(std::min(indices.size(), k + batch)));
+  };
   for (size_t k = 0; k < indices.size(); k += batch) {
-    const std::vector<int> chunk(indices.begin() + static_cast<long>(k),
-                                 indices.begin() + static_cast<long>(std::min(indices.size(), k + batch)));
+    const std::vector<int> chunk = chunkAt(k);
     std::vector<hv::FrameResult> chunkResults;
     hv::FrameAnalysis analysis;
     if (table_) chunkResults.push_back(analyzer.analyze(chunk[0], &analysis));
-    else chunkResults = analyzer.analyzeBatch(chunk);
+    else chunkResults = analyzer.analyzeBatch(chunk, chunkAt(k + batch));  // the next chunk is read meanwhile
     for (hv::FrameResult& r : chunkResults) {
       if (!r.ok()) {
         ++failed;

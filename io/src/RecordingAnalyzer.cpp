@@ -77,17 +77,20 @@ void RecordingAnalyzer::read(int index, FrameResult& result, DepthFrame& frame) 
   result.name = frame.name;
 }
 
-std::vector<std::exception_ptr> RecordingAnalyzer::readAll(const std::vector<int>& indices, std::vector<FrameResult>& results,
-                                                           std::vector<DepthFrame>& frames) const {
-  std::vector<std::exception_ptr> failures(indices.size());
+RecordingAnalyzer::FramesRead RecordingAnalyzer::readAll(const std::vector<int>& indices) const {
+  FramesRead out;
+  out.indices = indices;
+  out.results.resize(indices.size());
+  out.frames.resize(indices.size());
+  out.failures.resize(indices.size());
   std::atomic<size_t> next{0};
   auto work = [&] {
     SyntheticHand::SerialScope serial;  // one synthetic frame per thread, not every core on each
     for (size_t k = next++; k < indices.size(); k = next++) {
       try {
-        read(indices[k], results[k], frames[k]);
+        read(indices[k], out.results[k], out.frames[k]);
       } catch (...) {
-        failures[k] = std::current_exception();
+        out.failures[k] = std::current_exception();
       }
     }
   };
@@ -96,7 +99,7 @@ std::vector<std::exception_ptr> RecordingAnalyzer::readAll(const std::vector<int
   for (size_t t = 1; t < workers; ++t) threads.emplace_back(work);
   work();
   for (std::thread& t : threads) t.join();
-  return failures;
+  return out;
 }
 
 HandCrop RecordingAnalyzer::centreAndCrop(FrameResult& result, const DepthFrame& frame) {
@@ -173,12 +176,21 @@ void RecordingAnalyzer::estimateOne(FrameResult& result, const DepthFrame& frame
   }
 }
 
-std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>& indices) {
-  std::vector<FrameResult> results(indices.size());
-  std::vector<DepthFrame> frames(indices.size());
-  // Reading (decoding images, generating synthetic frames) is most of the host's work: on every core.
-  // Everything after it goes in frame order, so that the automatic locator can follow the hand.
-  const std::vector<std::exception_ptr> failures = readAll(indices, results, frames);
+RecordingAnalyzer::~RecordingAnalyzer() {
+  if (prefetch_.valid()) prefetch_.wait();  // it reads the recording, which may go when this does
+}
+
+std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>& indices, const std::vector<int>& next) {
+  // Reading (decoding images, generating synthetic frames) is most of the host's work: on every core, and
+  // for the next batch while this one is estimated. Everything after it goes in frame order, so that the
+  // automatic locator can follow the hand.
+  FramesRead input;
+  if (prefetch_.valid()) input = prefetch_.get();
+  if (input.indices != indices) input = readAll(indices);
+  if (!next.empty()) prefetch_ = std::async(std::launch::async, [this, next] { return readAll(next); });
+  std::vector<FrameResult>& results = input.results;
+  const std::vector<DepthFrame>& frames = input.frames;
+  const std::vector<std::exception_ptr>& failures = input.failures;
   const bool batched = !options_.fullAnalysis && pipeline_.device() == Device::Cuda &&
                        options_.selection.selector != Selector::Random;
   std::vector<HandCrop> crops;
@@ -198,7 +210,7 @@ std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>&
       fail(results[k], e);
     }
   }
-  if (crops.empty()) return results;
+  if (crops.empty()) return std::move(results);
   try {
     const auto start = std::chrono::steady_clock::now();
     const std::vector<Estimate> estimates = pipeline_.estimateBatch(crops, cameras, options_.selection);
@@ -207,7 +219,7 @@ std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>&
   } catch (const Error& e) {
     for (size_t k : slots) results[k].error = results[k].name + ": " + e.what();
   }
-  return results;
+  return std::move(results);
 }
 
 }  // namespace hv

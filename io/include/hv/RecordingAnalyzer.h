@@ -12,6 +12,7 @@
 #include "hv/ViewSelection.h"
 
 #include <exception>
+#include <future>
 #include <optional>
 #include <vector>
 #include <string>
@@ -32,6 +33,9 @@ struct RecordingAnalyzerOptions {
 class RecordingAnalyzer {
  public:
   RecordingAnalyzer(const Pipeline& pipeline, const RecordingSource& recording, RecordingAnalyzerOptions options);
+  ~RecordingAnalyzer();
+  RecordingAnalyzer(const RecordingAnalyzer&) = delete;
+  RecordingAnalyzer& operator=(const RecordingAnalyzer&) = delete;
 
   // Frame `index`; a frame that cannot be read or has no hand in view gets a result with `error` set
   // (the message names the frame). `analysis` receives the full analysis when it ran.
@@ -39,8 +43,9 @@ class RecordingAnalyzer {
   // Frames `indices` in order, as analyze() gives them one by one. Their frames are read on every core
   // (the recording's frame() must allow that); with the pipeline on CUDA (and no full analysis asked for)
   // their crops go through Pipeline::estimateBatch together, in its batch precision. The automatic
-  // locator still follows the hand from frame to frame.
-  std::vector<FrameResult> analyzeBatch(const std::vector<int>& indices);
+  // locator still follows the hand from frame to frame. `next`, the batch that the following call will
+  // ask for, is read in the background meanwhile (a following call for other frames reads its own).
+  std::vector<FrameResult> analyzeBatch(const std::vector<int>& indices, const std::vector<int>& next = {});
   // An empty FrameResults with this run's header (recording, model, layout, camera, options).
   FrameResults header() const;
   const StageTimings& totalTimings() const { return timings_; }
@@ -49,9 +54,14 @@ class RecordingAnalyzer {
  private:
   // Reads and validates frame `index` (result gets its index and name); throws hv::Error naming it.
   void read(int index, FrameResult& result, DepthFrame& frame) const;
-  // read() of every index on several threads; a frame that failed has its exception in the slot.
-  std::vector<std::exception_ptr> readAll(const std::vector<int>& indices, std::vector<FrameResult>& results,
-                                          std::vector<DepthFrame>& frames) const;
+  struct FramesRead {
+    std::vector<int> indices;
+    std::vector<FrameResult> results;  // index and name set
+    std::vector<DepthFrame> frames;
+    std::vector<std::exception_ptr> failures;  // a frame that could not be read has its exception here
+  };
+  // read() of every index on several threads.
+  FramesRead readAll(const std::vector<int>& indices) const;
   // Centres (ground truth or the locator, following the previous frame) and crops a frame read.
   HandCrop centreAndCrop(FrameResult& result, const DepthFrame& frame);
   // Crop, estimate and finish one frame read; an hv::Error becomes the result's error.
@@ -67,6 +77,7 @@ class RecordingAnalyzer {
   int previousIndex_ = -2;
   StageTimings timings_;
   int analyzed_ = 0;
+  std::future<FramesRead> prefetch_;  // the next batch's frames, being read
 };
 
 }  // namespace hv
