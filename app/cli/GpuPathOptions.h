@@ -18,7 +18,7 @@ class GpuPathOptions {
   // Graphs and channels-last as asked (both matter on CUDA only; Pipeline ignores them elsewhere). With
   // --graphs auto, graphs are on for a run of at least kGraphsPayFrom frames.
   void applyTo(hv::Pipeline& pipeline, long frames) const;
-  // Measured on an H200 (docs/performance.md): graph batches were 30 % faster, after a one-off 2 s of
+  // Measured on an H200 (docs/performance.md): graph batches were 31 % faster, after a one-off 2.5 s of
   // cuDNN's algorithm search and capture, so they pay from about this many frames.
   static constexpr long kGraphsPayFrom = 5000;
   // "precision", "cuda_graphs" and "channels_last" of a run's JSON summary, as `pipeline` runs them.

@@ -22,9 +22,10 @@ std::vector<at::Tensor> upload(const std::vector<at::Tensor>& host, const c10::D
   return out;
 }
 
-std::vector<at::Tensor> download(const std::vector<at::Tensor>& device) {
+// The first `rows` rows of each (all of them when negative); a blocking copy, so the work is done.
+std::vector<at::Tensor> download(const std::vector<at::Tensor>& device, std::int64_t rows = -1) {
   std::vector<at::Tensor> out;
-  for (const at::Tensor& t : device) out.push_back(t.to(at::kCPU));
+  for (const at::Tensor& t : device) out.push_back((rows < 0 ? t : t.narrow(0, 0, rows)).to(at::kCPU));
   return out;
 }
 }  // namespace
@@ -123,13 +124,10 @@ std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::v
   while (found != sizes.end() && found->first != batch && !found->second->captured) ++found;
   if (found == sizes.end() || found->first > 4 * batch) {
     constexpr size_t kMaxGraphs = 48;  // then start afresh rather than grow without end
-    if (count_ >= kMaxGraphs) {
-      graphs_.clear();
-      count_ = 0;
-    }
-    BatchSizes& fresh = graphs_[family];
-    found = fresh.emplace(batch, capture(hostInputs, device, compute)).first;
-    ++count_;
+    size_t count = 0;
+    for (const auto& [other, otherSizes] : graphs_) count += otherSizes.size();
+    if (count >= kMaxGraphs) graphs_.clear();
+    found = graphs_[family].emplace(batch, capture(hostInputs, device, compute)).first;
   }
   Graph& graph = *found->second;
   if (!graph.captured) return runEagerly(hostInputs, device, compute);
@@ -145,9 +143,7 @@ std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::v
     }
   }
   graph.graph.replay();
-  std::vector<at::Tensor> out;
-  for (const at::Tensor& t : graph.outputs) out.push_back(t.narrow(0, 0, batch).to(at::kCPU));  // blocking: the replay is done
-  return out;
+  return download(graph.outputs, batch);
 #else
   return runEagerly(hostInputs, device, compute);
 #endif

@@ -50,7 +50,6 @@ class CudaGraphCache {
   bool enabled_ = false;
   mutable std::mutex mutex_;
   std::map<std::string, BatchSizes> graphs_;  // by key and the inputs' types and shapes less the batch
-  size_t count_ = 0;
 };
 
 }  // namespace hv

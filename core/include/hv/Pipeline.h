@@ -57,7 +57,7 @@ class Pipeline {
 
   // CUDA graphs for estimateBatch, where the build's LibTorch has CUDA (PyTorch's does, Debian's does not).
   // Off by default: the first batch of each shape then costs cuDNN's algorithm search and a capture (about
-  // 2 s for the bundled model), which later batches win back (docs/performance.md); off runs every kernel
+  // 2.5 s for the bundled model), which later batches win back (docs/performance.md); off runs every kernel
   // eagerly.
   void setCudaGraphs(bool on);
   bool cudaGraphs() const;
