@@ -26,6 +26,9 @@ add_library(hv_core STATIC
   src/ViewSelection.cpp
   src/nn/A2J.cpp
   src/nn/Adam.cpp
+  src/nn/FoldedA2J.cpp
+  src/nn/FoldedConv.cpp
+  src/nn/FoldedResNet.cpp
   src/nn/ModuleWeights.cpp
   src/nn/ResNet.cpp
   src/nn/StudentConfidenceNet.cpp

@@ -13,6 +13,10 @@ void GpuPathOptions::addTo(CLI::App& command) {
       ->check(CLI::IsMember({"auto", "on", "off"}));
   command.add_option("--channels-last", channelsLast_, "CUDA: on (the default) keeps convolution weights in NHWC order")
       ->check(CLI::IsMember({"on", "off"}));
+  command.add_option("--fused-conv", fusedConv_,
+                     "CUDA batches: on folds every batch norm into its convolution and runs convolution, bias, "
+                     "residual and ReLU as one cuDNN kernel; off (the default) runs the networks' own layers")
+      ->check(CLI::IsMember({"on", "off"}));
 }
 
 hv::Precision GpuPathOptions::precision() const { return hv::precisionFromName(precision_); }
@@ -20,15 +24,17 @@ hv::Precision GpuPathOptions::precision() const { return hv::precisionFromName(p
 void GpuPathOptions::applyTo(hv::Pipeline& pipeline, long frames) const {
   pipeline.setCudaGraphs(graphs_ == "on" || (graphs_ == "auto" && frames >= kGraphsPayFrom));
   pipeline.setChannelsLast(channelsLast_ == "on");
+  pipeline.setFusedConvolutions(fusedConv_ == "on");
 }
 
 void GpuPathOptions::describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const {
   out["precision"] = hv::JsonValue(precision_);
   out["cuda_graphs"] = hv::JsonValue(pipeline.cudaGraphs());
   out["channels_last"] = hv::JsonValue(pipeline.channelsLast());
+  out["fused_convolutions"] = hv::JsonValue(pipeline.fusedConvolutions());
 }
 
 std::string GpuPathOptions::summary(const hv::Pipeline& pipeline) const {
   return precision_ + ", CUDA graphs " + (pipeline.cudaGraphs() ? "on" : "off") + ", channels-last " +
-         (pipeline.channelsLast() ? "on" : "off");
+         (pipeline.channelsLast() ? "on" : "off") + ", fused convolutions " + (pipeline.fusedConvolutions() ? "on" : "off");
 }

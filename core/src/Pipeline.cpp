@@ -10,10 +10,13 @@
 #include "AutocastScope.h"
 #include "CudaGraphCache.h"
 #include "ViewBatchMath.h"
+#include "nn/FoldedA2J.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <mutex>
+#include <optional>
 #include <tuple>
 #include <thread>
 #include <torch/cuda.h>
@@ -48,6 +51,34 @@ struct Pipeline::Impl {
   torch::Device device;
   VirtualCameraRig rig = VirtualCameraRig::grid25();
   mutable CudaGraphCache graphs;
+
+  // The folded copies of A2J (in the batch precision) and of the student's ResNet (fp32) for
+  // setFusedConvolutions, and what they were made from.
+  struct Folded {
+    std::string source;  // weightsAddress() + dtype + memory format
+    int generation = 0;  // a new one for every rebuild: captured graphs read the old copies' addresses
+    std::optional<nn::FoldedA2J> a2j;
+    std::optional<nn::FoldedResNet> student;
+  };
+  bool fuse = false;
+  mutable std::mutex foldedMutex;
+  mutable Folded folded;
+
+  // The folded networks for a batch of `half` A2J, rebuilt when the weights moved or the settings changed.
+  const Folded& foldedFor(c10::ScalarType half, bool channelsLast) const {
+    const c10::MemoryFormat format = channelsLast ? c10::MemoryFormat::ChannelsLast : c10::MemoryFormat::Contiguous;
+    const std::string source = weightsAddress() + "/" + c10::toString(half) + "/" + (channelsLast ? "nhwc" : "nchw");
+    std::lock_guard<std::mutex> lock(foldedMutex);
+    if (folded.source != source) {
+      folded.a2j.reset();
+      folded.student.reset();
+      folded.a2j.emplace(*nets.a2j, half, format);
+      if (nets.student) folded.student.emplace(nets.student->backbone(), torch::kFloat, format);
+      folded.source = source;
+      ++folded.generation;
+    }
+    return folded;
+  }
 
   // Wall time of one stage; on CUDA the stage is synchronised first so that the time is its own.
   class Stage {
@@ -147,6 +178,13 @@ struct Pipeline::Impl {
   torch::Tensor studentLogits(const torch::Tensor& cropOnDevice) const {
     return nets.student->forwardCrops(cropOnDevice);
   }
+
+  // The same through the folded ResNet (eval mode: no dropout before the last fc).
+  torch::Tensor studentLogits(const torch::Tensor& cropsMm, const nn::FoldedResNet& resnet) const {
+    const torch::Tensor input = cropsMm.unsqueeze(1).expand({-1, 3, -1, -1}).contiguous();
+    const torch::nn::Linear& head = nets.student->head();
+    return torch::linear(resnet.classify(resnet.forward(input).x4), head->weight, head->bias);
+  }
 };
 
 Pipeline::Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device, Precision batchPrecision)
@@ -173,6 +211,10 @@ void Pipeline::setCudaGraphs(bool on) {
 }
 
 bool Pipeline::cudaGraphs() const { return impl_->graphs.enabled() && device_ == Device::Cuda; }
+
+void Pipeline::setFusedConvolutions(bool on) { impl_->fuse = on; }
+
+bool Pipeline::fusedConvolutions() const { return impl_->fuse && device_ == Device::Cuda; }
 
 void Pipeline::setChannelsLast(bool on) {
   if (device_ != Device::Cuda) return;
@@ -360,11 +402,13 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
   // Only A2J runs in the batch precision. The student and the teacher stay in fp32: they decide which views
   // are fused, and a confidence rounded differently can swap a view for another, millimetres away (in bf16
   // the teacher's swaps made teacher-3 differ from fp32 by 0.13 mm on average), while they cost little.
+  const Impl::Folded* folded = m.fuse ? &m.foldedFor(half, channelsLast_) : nullptr;
   const CudaGraphCache::Computation compute = [&](const std::vector<torch::Tensor>& in) -> std::vector<torch::Tensor> {
     const torch::Tensor &cropsMm = in[0], &depth = in[1], &allParams = in[2];
     torch::Tensor index, studentTop;
     if (student) {
-      std::tie(studentTop, index) = m.studentLogits(cropsMm).topk(options.views, 1);
+      const torch::Tensor logits = folded ? m.studentLogits(cropsMm, *folded->student) : m.studentLogits(cropsMm);
+      std::tie(studentTop, index) = logits.topk(options.views, 1);
     } else {
       index = in[3];
     }
@@ -374,7 +418,9 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
     const torch::Tensor viewsMm = ViewBatchRenderer::render(cropsMm, params).to(torch::kFloat);
     nn::A2JOutput heads;
     torch::Tensor teacherLogits;
-    {
+    if (folded) {
+      heads = folded->a2j->forward(batch::normalisedViews(viewsMm, geometry));
+    } else {
       AutocastScope scope(true, half);
       heads = m.nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
     }
@@ -406,7 +452,8 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
   };
   // Only a graph needs the key (walking every weight for its address is not free on a hot path).
   const std::string key = m.graphs.enabled() ? selectorName(options.selector) + "/" + std::to_string(options.views) +
-                                                   "/" + fusionName(options.fusion) + "/" + m.weightsAddress()
+                                                   "/" + fusionName(options.fusion) + "/" + m.weightsAddress() +
+                                                   (folded ? "/folded " + std::to_string(folded->generation) : "")
                                              : std::string();
   const std::vector<torch::Tensor> results = m.graphs.run(key, inputs, m.device, compute);
 

@@ -7,3 +7,6 @@ hv_gtest(hv_core_safetensors_test core SafetensorsTest.cpp)
 hv_gtest(hv_core_pipeline_test core PipelineTest.cpp)
 hv_gtest(hv_core_synthetic_hand_test core SyntheticHandTest.cpp)
 hv_gtest(hv_core_trainer_test core TrainerTest.cpp)
+hv_gtest(hv_core_folded_networks_test core FoldedNetworksTest.cpp)
+# It tests hv_core's internal folded copies of the networks directly.
+target_include_directories(hv_core_folded_networks_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

@@ -375,3 +375,72 @@ TEST(Pipeline, CudaGraphReplaysAgreeWithEagerKernels) {
 }
 
 }  // namespace hv
+
+namespace hv {
+
+// Runs on the GPU machine: setFusedConvolutions (batch norms folded, cuDNN's fused convolution kernels)
+// against the networks' own modules, with batch-norm statistics as a trained network has them (a random
+// bundle's are the identity, which would hide a wrong fold), eagerly and in a captured graph.
+TEST(Pipeline, CudaFusedConvolutionsAgreeWithTheModules) {
+  if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
+  const auto bundle = randomHandView21Bundle(9);
+  {
+    torch::NoGradGuard noGrad;
+    torch::manual_seed(9);
+    nn::ModelNetworks& nets = bundle->networks();
+    for (torch::nn::Module* net : {static_cast<torch::nn::Module*>(nets.a2j.get()),
+                                   static_cast<torch::nn::Module*>(nets.student.get())}) {
+      for (const auto& m : net->modules()) {
+        auto* bn = dynamic_cast<torch::nn::BatchNorm2dImpl*>(m.get());
+        if (!bn) continue;
+        const std::int64_t c = bn->running_mean.size(0);
+        bn->running_mean.copy_(torch::randn({c}) * 0.1);
+        bn->running_var.copy_(torch::rand({c}) + 0.5);
+        bn->weight.copy_(torch::rand({c}) * 0.4 + 0.8);
+        bn->bias.copy_(torch::randn({c}) * 0.1);
+      }
+    }
+  }
+  std::vector<CameraIntrinsics> cameras;
+  const std::vector<HandCrop> crops = syntheticCrops(6, cameras);
+  ASSERT_GE(crops.size(), 4u);
+  for (Precision precision : {Precision::Float32, Precision::BFloat16}) {
+    Pipeline modules(bundle, Device::Cuda, precision);
+    modules.setChannelsLast(true);
+    for (bool graphs : {false, true}) {
+      Pipeline fused(bundle, Device::Cuda, precision);
+      fused.setChannelsLast(true);
+      fused.setCudaGraphs(graphs);
+      fused.setFusedConvolutions(true);
+      ASSERT_TRUE(fused.fusedConvolutions());
+      for (auto [selector, views] : {std::pair{Selector::Uniform, 25}, std::pair{Selector::Teacher, 3},
+                                     std::pair{Selector::Student, 3}}) {
+        SelectionOptions options;
+        options.selector = selector;
+        options.views = views;
+        const std::vector<Estimate> reference = modules.estimateBatch(crops, cameras, options);
+        const std::vector<Estimate> ours = fused.estimateBatch(crops, cameras, options);
+        const std::vector<Estimate> again = fused.estimateBatch(crops, cameras, options);  // a replay, with graphs
+        double worst = 0, mean = 0;
+        int sameViews = 0;
+        for (size_t f = 0; f < crops.size(); ++f) {
+          EXPECT_EQ(maxDifference(ours[f].xyzMm, again[f].xyzMm), 0.0);
+          sameViews += ours[f].views == reference[f].views;
+          worst = std::max(worst, maxDifference(ours[f].xyzMm, reference[f].xyzMm));
+          mean += (ours[f].xyzMm - reference[f].xyzMm).rowwise().norm().mean() / crops.size();
+        }
+        std::cout << "fused vs modules, " << precisionName(precision) << (graphs ? ", graphs " : ", eager ")
+                  << selectorName(selector) << "-" << views << ": " << mean << " mm mean, " << worst << " mm worst, "
+                  << sameViews << "/" << crops.size() << " frames with the same views\n";
+        if (precision == Precision::Float32) {
+          EXPECT_EQ(sameViews, static_cast<int>(crops.size()));
+          EXPECT_LT(worst, 0.05);
+        } else {
+          EXPECT_LT(mean, 0.5);  // bf16 rounds either way; the accuracy bound is measured on trained weights
+        }
+      }
+    }
+  }
+}
+
+}  // namespace hv

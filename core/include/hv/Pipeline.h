@@ -66,6 +66,11 @@ class Pipeline {
   // every pipeline sharing them.
   void setChannelsLast(bool on);
   bool channelsLast() const { return channelsLast_; }
+  // estimateBatch on CUDA with every batch norm folded into its convolution (copies of the weights, made on
+  // the first batch after the weights or the settings changed) and convolution, bias, residual and ReLU as
+  // one cuDNN kernel where cuDNN has one. Off (the default) runs the networks' own modules.
+  void setFusedConvolutions(bool on);
+  bool fusedConvolutions() const;
 
  private:
   struct Impl;

@@ -20,6 +20,7 @@ class A2JHeadImpl : public torch::nn::Module {
   torch::Tensor forwardWithActivations(torch::Tensor x, torch::Tensor* act1, torch::Tensor* act4);
 
  private:
+  friend class FoldedA2J;
   torch::nn::Conv2d conv1{nullptr}, conv2{nullptr}, conv3{nullptr}, conv4{nullptr}, output{nullptr};
   torch::nn::BatchNorm2d bn1{nullptr}, bn2{nullptr}, bn3{nullptr}, bn4{nullptr};
 };
@@ -65,6 +66,7 @@ class A2JImpl : public torch::nn::Module {
   A2JHead classificationHead() const { return classificationModel; }
   A2JHead regressionHead() const { return regressionModel; }
   A2JHead depthHead() const { return DepthRegressionModel; }
+  const ResNetImpl& backbone() const { return *Backbone->model; }
 
  private:
   std::int64_t joints_;

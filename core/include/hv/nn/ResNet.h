@@ -24,6 +24,7 @@ class ResNetBlockImpl : public torch::nn::Module {
   torch::Tensor forward(torch::Tensor x);
 
  private:
+  friend class FoldedResNet;
   bool bottleneck_;
   torch::nn::Conv2d conv1{nullptr}, conv2{nullptr}, conv3{nullptr};
   torch::nn::BatchNorm2d bn1{nullptr}, bn2{nullptr}, bn3{nullptr};
@@ -47,6 +48,7 @@ class ResNetImpl : public torch::nn::Module {
  private:
   torch::nn::Sequential makeLayer(bool bottleneck, std::int64_t& inPlanes, std::int64_t planes, int blocks,
                                   std::int64_t stride, bool dilateLaterBlocks);
+  friend class FoldedResNet;
   torch::nn::Conv2d conv1{nullptr};
   torch::nn::BatchNorm2d bn1{nullptr};
   torch::nn::Sequential layer1{nullptr}, layer2{nullptr}, layer3{nullptr}, layer4{nullptr};

@@ -15,6 +15,8 @@ class StudentConfidenceNetImpl : public torch::nn::Module {
     return forward(cropsMm.unsqueeze(1).expand({-1, 3, -1, -1}).contiguous());
   }
   void setDropout(double p) { dropout_ = p; }  // before the last fc, while training (0.5 officially)
+  const ResNetImpl& backbone() const { return *resnet; }
+  const torch::nn::Linear& head() const { return fc; }  // the last fc, 1000 -> views
 
  private:
   double dropout_;

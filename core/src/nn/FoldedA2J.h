@@ -1,0 +1,28 @@
+// Internal to hv_core: A2J with its batch norms folded (FoldedResNet, FoldedConv), for CUDA batches.
+#pragma once
+
+#include "hv/nn/A2J.h"
+#include "nn/FoldedResNet.h"
+
+namespace hv::nn {
+
+class FoldedA2J {
+ public:
+  // A snapshot of `a2j`'s weights in `dtype` and `format`; decoding is a2j's own, in fp32. `a2j` must
+  // outlive this.
+  FoldedA2J(const A2JImpl& a2j, c10::ScalarType dtype, c10::MemoryFormat format);
+  A2JOutput forward(const torch::Tensor& input) const;  // as A2JImpl::forward in eval mode
+
+ private:
+  struct Head {
+    Head(const A2JHeadImpl& head, c10::ScalarType dtype, c10::MemoryFormat format);
+    torch::Tensor forward(const torch::Tensor& x) const;
+    std::vector<FoldedConv> blocks;     // conv-BN-ReLU x 4
+    std::optional<FoldedConv> output;  // conv with bias
+  };
+  const A2JImpl& a2j_;
+  FoldedResNet backbone_;
+  Head classification_, regression_, depth_;
+};
+
+}  // namespace hv::nn

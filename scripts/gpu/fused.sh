@@ -1,0 +1,46 @@
+#!/bin/bash
+# One device call for fused convolutions (--fused-conv): build; the CUDA pipeline tests (fused against
+# the modules, graphs, batched); `handview bench` bf16 with fused convolutions off and on (random
+# ResNet-50 weights, as the official figures) and fp32 on; the accuracy of fused bf16/fp16 against the
+# modules' fp32 with the trained model on the held-out synthetic set; PyTorch's own A2J-R50 batch-1
+# latency as a yardstick (scripts/gpu/a2j_latency.py). .carry/ as scripts/gpu/speed.sh says.
+set -u
+exec > >(tee "$OUT/report.txt") 2>&1
+T0=$(date +%s)
+stamp() { echo "== $1 at $(( $(date +%s) - T0 )) s"; }
+nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
+[ -n "${SKIP_BUILD:-}" ] || HV_TARGETS="handview hv_core_pipeline_test hv_core_folded_networks_test" bash scripts/gpu/build.sh || exit 1
+stamp "built"
+H=build/gpu/app/cli/handview
+MODEL=${MODEL:-.carry/model-teacher}
+HV_GOLDEN_DIR=$PWD/.carry/golden timeout 200 build/gpu/tests/core/hv_core_pipeline_test \
+  --gtest_filter="Pipeline.CudaFused*:Pipeline.CudaGraph*:Pipeline.Batched*" 2>&1 \
+  | grep -E "fused|CUDA|batched|cuDNN|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -60
+timeout 60 build/gpu/tests/core/hv_core_folded_networks_test 2>&1 | tail -3
+stamp "tests"
+compare() {
+  python3 - "$@" <<'PY'
+import json, sys, math
+def load(p): return {f["frame"]: f for f in json.load(open(p))["frames"] if "xyz_mm" in f}
+a, b = load(sys.argv[2]), load(sys.argv[3])
+d = [sum(math.dist(p, q) for p, q in zip(a[k]["xyz_mm"], b[k]["xyz_mm"])) / len(a[k]["xyz_mm"]) for k in a if k in b]
+print(sys.argv[1], "(mean, worst frame, frames):", sum(d) / len(d), max(d), len(d))
+PY
+}
+bench() { for args in "$@"; do timeout 200 $H bench --device cuda --seconds 0.3 $args; done; }
+bench "--precision bf16 --batch 64 --frames 64 --fused-conv on" "--precision bf16 --batch 64 --frames 64 --fused-conv off" \
+      "--precision fp32 --batch 8 --frames 64 --fused-conv on"
+stamp "bench"
+for sel in "uniform 25" "teacher 3"; do
+  set -- $sel
+  for run in "fp32 off" "fp32 on" "bf16 on" "fp16 on" "fp16 off"; do
+    set -- $1 $2 $run
+    timeout 120 $H analyze synth:1000003:${FRAMES:-1000} --model $MODEL --device cuda --selector $1 --views $2 \
+      --precision $3 --fused-conv $4 --batch 64 --graphs on --out $1$2_$3_$4.json --json --quiet | grep -E '"mean_error_mm"|"total"'
+    set -- $1 $2
+  done
+  for run in fp32_on bf16_on fp16_on fp16_off; do compare "$1$2 $run vs fp32_off" $1$2_fp32_off.json $1$2_$run.json; done
+done
+stamp "accuracy"
+timeout 150 python3 scripts/gpu/a2j_latency.py 2>&1 | tail -12
+stamp "pytorch yardstick"

@@ -1,0 +1,69 @@
+// The folded inference copies (batch norm folded into each convolution) against the modules they copy,
+// in eval mode, with batch-norm statistics far from the identity so that a wrong fold shows.
+#include "hv/nn/A2J.h"
+#include "nn/FoldedA2J.h"
+#include "nn/FoldedResNet.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+using namespace hv;
+
+namespace {
+
+// Running statistics and affine parameters as a trained network has them, not the identity.
+void perturbBatchNorms(torch::nn::Module& net) {
+  torch::NoGradGuard noGrad;
+  for (const auto& m : net.modules()) {
+    auto* bn = dynamic_cast<torch::nn::BatchNorm2dImpl*>(m.get());
+    if (!bn) continue;
+    const std::int64_t c = bn->running_mean.size(0);
+    bn->running_mean.copy_(torch::randn({c}) * 0.3);
+    bn->running_var.copy_(torch::rand({c}) * 2 + 0.2);
+    bn->weight.copy_(torch::rand({c}) + 0.5);
+    bn->bias.copy_(torch::randn({c}) * 0.2);
+  }
+  net.eval();
+}
+
+double relativeError(const torch::Tensor& ours, const torch::Tensor& reference) {
+  return ((ours.to(torch::kFloat) - reference).abs().max() / reference.abs().max()).item<double>();
+}
+
+}  // namespace
+
+TEST(FoldedNetworks, BottleneckResNetMatchesItsModules) {
+  torch::manual_seed(3);
+  nn::ResNet net(nn::BackboneKind::ResNet50);
+  net->eval();
+  const nn::FoldedResNet before(*net, torch::kFloat, c10::MemoryFormat::Contiguous);  // identity batch norms
+  perturbBatchNorms(*net);
+  const torch::Tensor x = torch::randn({2, 3, 64, 64});
+  torch::NoGradGuard noGrad;
+  const nn::ResNetFeatures reference = net->forward(x);
+  const nn::FoldedResNet folded(*net, torch::kFloat, c10::MemoryFormat::Contiguous);
+  const nn::ResNetFeatures ours = folded.forward(x);
+  EXPECT_LT(relativeError(ours.x3, reference.x3), 1e-4);
+  EXPECT_LT(relativeError(ours.x4, reference.x4), 1e-4);
+  EXPECT_LT(relativeError(folded.classify(ours.x4), net->classify(reference.x4)), 1e-4);
+  // A snapshot: the copy made before the statistics changed still computes the old network, which the
+  // perturbation moved far (so the agreement above is the fold's, not the batch norms' doing nothing).
+  EXPECT_GT(relativeError(before.forward(x).x4, reference.x4), 0.1);
+}
+
+TEST(FoldedNetworks, A2JMatchesItsModulesInEvalMode) {
+  torch::manual_seed(4);
+  nn::A2J a2j(14, nn::BackboneKind::ResNet18Tiny);
+  perturbBatchNorms(*a2j);
+  const torch::Tensor x = torch::rand({2, 3, 176, 176}) * 2 - 1;
+  torch::NoGradGuard noGrad;
+  const nn::A2JOutput reference = a2j->forward(x);
+  for (const auto format : {c10::MemoryFormat::Contiguous, c10::MemoryFormat::ChannelsLast}) {
+    const nn::FoldedA2J folded(*a2j, torch::kFloat, format);
+    const nn::A2JOutput ours = folded.forward(x);
+    EXPECT_LT(relativeError(ours.classification, reference.classification), 1e-4);
+    EXPECT_LT(relativeError(ours.regression, reference.regression), 1e-4);
+    EXPECT_LT(relativeError(ours.depth, reference.depth), 1e-4);
+    EXPECT_LT((ours.joints - reference.joints).abs().max().item<double>(), 1e-3);  // crop pixels
+  }
+}
