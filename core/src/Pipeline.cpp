@@ -13,8 +13,11 @@
 #include "nn/FoldedA2J.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <tuple>
@@ -53,31 +56,31 @@ struct Pipeline::Impl {
   mutable CudaGraphCache graphs;
 
   // The folded copies of A2J (in the batch precision) and of the student's ResNet (fp32) for
-  // setFusedConvolutions, and what they were made from.
+  // setFusedConvolutions, by what they were made from: weightsAddress(), A2J's dtype and the memory format.
   struct Folded {
-    std::string source;  // weightsAddress() + dtype + memory format
-    int generation = 0;  // a new one for every rebuild: captured graphs read the old copies' addresses
+    int generation = 0;  // a new one for every copy: captured graphs read the old copies' addresses
     std::optional<nn::FoldedA2J> a2j;
     std::optional<nn::FoldedResNet> student;
   };
   bool fuse = false;
   mutable std::mutex foldedMutex;
-  mutable Folded folded;
+  mutable std::map<std::string, Folded> folded;  // two at most: the batch precision and an fp32 rerun's
+  mutable int foldedGeneration = 0;
 
-  // The folded networks for a batch of `half` A2J, rebuilt when the weights moved or the settings changed.
-  const Folded& foldedFor(c10::ScalarType half, bool channelsLast) const {
+  const Folded& foldedFor(const std::string& address, c10::ScalarType half, bool channelsLast) const {
     const c10::MemoryFormat format = channelsLast ? c10::MemoryFormat::ChannelsLast : c10::MemoryFormat::Contiguous;
-    const std::string source = weightsAddress() + "/" + c10::toString(half) + "/" + (channelsLast ? "nhwc" : "nchw");
+    const std::string source = address + "/" + c10::toString(half) + "/" + (channelsLast ? "nhwc" : "nchw");
     std::lock_guard<std::mutex> lock(foldedMutex);
-    if (folded.source != source) {
-      folded.a2j.reset();
-      folded.student.reset();
-      folded.a2j.emplace(*nets.a2j, half, format);
-      if (nets.student) folded.student.emplace(nets.student->backbone(), torch::kFloat, format);
-      folded.source = source;
-      ++folded.generation;
+    auto found = folded.find(source);
+    if (found == folded.end()) {
+      if (folded.size() >= 2) folded.clear();  // the weights moved: the old copies are of no more use
+      found = folded.emplace(source, Folded()).first;
+      Folded& f = found->second;
+      f.a2j.emplace(*nets.a2j, half, format);
+      if (nets.student) f.student.emplace(nets.student->backbone(), torch::kFloat, format);
+      f.generation = ++foldedGeneration;
     }
-    return folded;
+    return found->second;
   }
 
   // Wall time of one stage; on CUDA the stage is synchronised first so that the time is its own.
@@ -158,20 +161,25 @@ struct Pipeline::Impl {
     return out;
   }
 
-  // A captured graph reads the weights where they were: a key that changes whenever any of them moves
-  // (another device, another memory layout, new weights loaded) makes the next batch capture afresh.
+  // Every parameter and buffer of the networks, as handles: moving a module (to(), set_data()) keeps a
+  // tensor's handle and changes its address. Walking the modules for them costs ~0.2 ms, a sizeable
+  // share of a batch-1 frame on the GPU; reading 500 addresses from this list does not.
+  std::vector<torch::Tensor> weights;
+  void collectWeights() {
+    using Net = const torch::nn::Module*;
+    for (Net net : {static_cast<Net>(nets.a2j.get()), static_cast<Net>(nets.teacher.get()),
+                    static_cast<Net>(nets.student ? nets.student.get() : nullptr)}) {
+      if (!net) continue;
+      for (const torch::Tensor& t : net->parameters()) weights.push_back(t);
+      for (const torch::Tensor& t : net->buffers()) weights.push_back(t);
+    }
+  }
+
+  // A captured graph and the folded copies read the weights where they were: a key that changes whenever
+  // any of them moves (another device, another memory layout) makes the next batch capture or fold afresh.
   std::string weightsAddress() const {
     std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&h](const torch::Tensor& t) {
-      h = (h ^ reinterpret_cast<std::uintptr_t>(t.data_ptr())) * 1099511628211ull;
-    };
-    for (const torch::nn::Module* net : {static_cast<const torch::nn::Module*>(nets.a2j.get()),
-                                         static_cast<const torch::nn::Module*>(nets.teacher.get()),
-                                         static_cast<const torch::nn::Module*>(nets.student ? nets.student.get() : nullptr)}) {
-      if (!net) continue;
-      for (const torch::Tensor& t : net->parameters()) mix(t);
-      for (const torch::Tensor& t : net->buffers()) mix(t);
-    }
+    for (const torch::Tensor& t : weights) h = (h ^ reinterpret_cast<std::uintptr_t>(t.data_ptr())) * 1099511628211ull;
     return std::to_string(h);
   }
 
@@ -202,6 +210,7 @@ Pipeline::Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device, Pre
   nets.teacher->to(torchDevice);
   if (nets.student) nets.student->to(torchDevice);
   impl_ = std::unique_ptr<Impl>(new Impl(nets, torchDevice));
+  impl_->collectWeights();
 }
 
 void Pipeline::setCudaGraphs(bool on) {
@@ -402,61 +411,77 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
   // Only A2J runs in the batch precision. The student and the teacher stay in fp32: they decide which views
   // are fused, and a confidence rounded differently can swap a view for another, millimetres away (in bf16
   // the teacher's swaps made teacher-3 differ from fp32 by 0.13 mm on average), while they cost little.
-  const Impl::Folded* folded = m.fuse ? &m.foldedFor(half, channelsLast_) : nullptr;
-  const CudaGraphCache::Computation compute = [&](const std::vector<torch::Tensor>& in) -> std::vector<torch::Tensor> {
-    const torch::Tensor &cropsMm = in[0], &depth = in[1], &allParams = in[2];
-    torch::Tensor index, studentTop;
-    if (student) {
-      const torch::Tensor logits = folded ? m.studentLogits(cropsMm, *folded->student) : m.studentLogits(cropsMm);
-      std::tie(studentTop, index) = logits.topk(options.views, 1);
-    } else {
-      index = in[3];
-    }
-    const std::int64_t n = index.size(1);
-    const torch::Tensor params = allParams.gather(1, index.unsqueeze(-1).expand({frames, n, allParams.size(2)}));
-    const batch::ViewBatchGeometry geometry{params.to(torch::kFloat), depth.select(1, 0), depth.select(1, 1)};
-    const torch::Tensor viewsMm = ViewBatchRenderer::render(cropsMm, params).to(torch::kFloat);
-    nn::A2JOutput heads;
-    torch::Tensor teacherLogits;
-    if (folded) {
-      heads = folded->a2j->forward(batch::normalisedViews(viewsMm, geometry));
-    } else {
-      AutocastScope scope(true, half);
-      heads = m.nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
-    }
-    const bool needTeacher = options.selector == Selector::Teacher ||
-                             (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence);
-    if (needTeacher) {
-      teacherLogits = m.nets.teacher
-                          ->forward(heads.classification.to(torch::kFloat).view({frames, n, -1, joints}),
-                                    heads.regression.to(torch::kFloat).view({frames, n, -1, joints, 2}),
-                                    heads.depth.to(torch::kFloat).view({frames, n, -1, joints}))
-                          .logits;
-    }
-    torch::Tensor xyz = batch::cropToOriginal(heads.joints.to(torch::kFloat).view({frames, n, joints, 3}), geometry);
+  const std::string address = m.weightsAddress();
+  // The batch with A2J in `dtype`.
+  const auto runIn = [&](c10::ScalarType dtype) {
+    const Impl::Folded* folded = m.fuse ? &m.foldedFor(address, dtype, channelsLast_) : nullptr;
+    const CudaGraphCache::Computation compute = [&, dtype, folded](const std::vector<torch::Tensor>& in) {
+      const torch::Tensor &cropsMm = in[0], &depth = in[1], &allParams = in[2];
+      torch::Tensor index, studentTop;
+      if (student) {
+        const torch::Tensor logits =
+            folded ? m.studentLogits(cropsMm, *folded->student) : m.studentLogits(cropsMm);
+        std::tie(studentTop, index) = logits.topk(options.views, 1);
+      } else {
+        index = in[3];
+      }
+      const std::int64_t n = index.size(1);
+      const torch::Tensor params = allParams.gather(1, index.unsqueeze(-1).expand({frames, n, allParams.size(2)}));
+      const batch::ViewBatchGeometry geometry{params.to(torch::kFloat), depth.select(1, 0), depth.select(1, 1)};
+      const torch::Tensor viewsMm = ViewBatchRenderer::render(cropsMm, params).to(torch::kFloat);
+      nn::A2JOutput heads;
+      torch::Tensor teacherLogits;
+      if (folded) {
+        heads = folded->a2j->forward(batch::normalisedViews(viewsMm, geometry));
+      } else {
+        AutocastScope scope(true, dtype);
+        heads = m.nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
+      }
+      const bool needTeacher = options.selector == Selector::Teacher ||
+                               (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence);
+      if (needTeacher) {
+        teacherLogits = m.nets.teacher
+                            ->forward(heads.classification.to(torch::kFloat).view({frames, n, -1, joints}),
+                                      heads.regression.to(torch::kFloat).view({frames, n, -1, joints, 2}),
+                                      heads.depth.to(torch::kFloat).view({frames, n, -1, joints}))
+                            .logits;
+      }
+      torch::Tensor xyz =
+          batch::cropToOriginal(heads.joints.to(torch::kFloat).view({frames, n, joints, 3}), geometry);
 
-    // Fusion: the weights of the N fused views and those views' joints.
-    torch::Tensor chosenLogits;
-    if (options.selector == Selector::Teacher) {
-      torch::Tensor pick;
-      std::tie(chosenLogits, pick) = teacherLogits.topk(options.views, 1);
-      xyz = xyz.gather(1, pick.view({frames, options.views, 1, 1}).expand({frames, options.views, joints, 3}));
-      index = index.gather(1, pick);
-    } else {
-      chosenLogits = student ? studentTop : teacherLogits;
-    }
-    const torch::Tensor weights = options.fusion == Fusion::Mean
-                                      ? torch::full({frames, options.views}, 1.0 / options.views, xyz.options())
-                                      : torch::softmax(chosenLogits, 1);
-    return {(weights.view({frames, options.views, 1, 1}) * xyz).sum(1), weights, index};
+      // Fusion: the weights of the N fused views and those views' joints.
+      torch::Tensor chosenLogits;
+      if (options.selector == Selector::Teacher) {
+        torch::Tensor pick;
+        std::tie(chosenLogits, pick) = teacherLogits.topk(options.views, 1);
+        xyz = xyz.gather(1, pick.view({frames, options.views, 1, 1}).expand({frames, options.views, joints, 3}));
+        index = index.gather(1, pick);
+      } else {
+        chosenLogits = student ? studentTop : teacherLogits;
+      }
+      const torch::Tensor weights = options.fusion == Fusion::Mean
+                                        ? torch::full({frames, options.views}, 1.0 / options.views, xyz.options())
+                                        : torch::softmax(chosenLogits, 1);
+      return std::vector<torch::Tensor>{(weights.view({frames, options.views, 1, 1}) * xyz).sum(1), weights, index};
+    };
+    const std::string key = m.graphs.enabled() ? selectorName(options.selector) + "/" + std::to_string(options.views) +
+                                                     "/" + fusionName(options.fusion) + "/" + address + "/" +
+                                                     c10::toString(dtype) +
+                                                     (folded ? "/folded " + std::to_string(folded->generation) : "")
+                                               : std::string();
+    return m.graphs.run(key, inputs, m.device, compute);
   };
-  // Only a graph needs the key (walking every weight for its address is not free on a hot path).
-  const std::string key = m.graphs.enabled() ? selectorName(options.selector) + "/" + std::to_string(options.views) +
-                                                   "/" + fusionName(options.fusion) + "/" + m.weightsAddress() +
-                                                   (folded ? "/folded " + std::to_string(folded->generation) : "")
-                                             : std::string();
-  const std::vector<torch::Tensor> results = m.graphs.run(key, inputs, m.device, compute);
-
+  std::vector<torch::Tensor> results = runIn(half);
+  // fp16 tops out at 65504: weights or a depth range unlike the training data's could overflow it, and the
+  // poses would come back NaN. Such a batch runs again in fp32.
+  if (half == torch::kHalf && !torch::isfinite(results[0]).all().item<bool>()) {
+    static std::atomic<bool> told{false};
+    if (!told.exchange(true)) {
+      std::fprintf(stderr, "handview: fp16 overflowed in a batch of %lld frames; such batches are rerun in fp32 "
+                   "(--precision fp32 or bf16 avoids the rerun)\n", static_cast<long long>(frames));
+    }
+    results = runIn(torch::kFloat);
+  }
   const torch::Tensor fusedCpu = results[0].to(torch::kDouble).contiguous();
   const torch::Tensor weightsCpu = results[1].to(torch::kDouble).contiguous();
   const torch::Tensor indexCpu = results[2].contiguous();

@@ -1,9 +1,11 @@
 #!/bin/bash
-# One device call for fused convolutions (--fused-conv): build; the CUDA pipeline tests (fused against
-# the modules, graphs, batched); `handview bench` bf16 with fused convolutions off and on (random
-# ResNet-50 weights, as the official figures) and fp32 on; the accuracy of fused bf16/fp16 against the
-# modules' fp32 with the trained model on the held-out synthetic set; PyTorch's own A2J-R50 batch-1
-# latency as a yardstick (scripts/gpu/a2j_latency.py). .carry/ as scripts/gpu/speed.sh says.
+# One device call for fused convolutions (--fused-conv) and fp16: build; the CUDA pipeline tests (fused
+# against the modules, the fp16 overflow rerun, graphs, batched, CUDA against the CPU); `handview bench`
+# (random ResNet-50 weights, as the official figures) fp16 and bf16 fused, fp16 unfused, fp32 fused; the
+# accuracy of each against the modules' fp32 with the trained model on the held-out synthetic set;
+# `analyze` with graphs off and on. .carry/ as scripts/gpu/speed.sh says.
+# 2026-12-16, first call (its report: docs/gpu-runs/2026-12-16-h200-fused.txt) also ran
+# scripts/gpu/a2j_latency.py, PyTorch's own A2J-R50 batch latency, as a yardstick.
 set -u
 exec > >(tee "$OUT/report.txt") 2>&1
 T0=$(date +%s)
@@ -13,10 +15,10 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
 stamp "built"
 H=build/gpu/app/cli/handview
 MODEL=${MODEL:-.carry/model-teacher}
-HV_GOLDEN_DIR=$PWD/.carry/golden timeout 200 build/gpu/tests/core/hv_core_pipeline_test \
-  --gtest_filter="Pipeline.CudaFused*:Pipeline.CudaGraph*:Pipeline.Batched*" 2>&1 \
-  | grep -E "fused|CUDA|batched|cuDNN|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -60
-timeout 60 build/gpu/tests/core/hv_core_folded_networks_test 2>&1 | tail -3
+HV_GOLDEN_DIR=$PWD/.carry/golden timeout 240 build/gpu/tests/core/hv_core_pipeline_test \
+  --gtest_filter="Pipeline.CudaFused*:Pipeline.CudaFp16*:Pipeline.CudaGraph*:Pipeline.Batched*:Pipeline.CudaAgrees*" 2>&1 \
+  | grep -E "fused|CUDA|batched|cuDNN|fp16|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -70
+timeout 60 build/gpu/tests/core/hv_core_folded_networks_test 2>&1 | tail -2
 stamp "tests"
 compare() {
   python3 - "$@" <<'PY'
@@ -28,19 +30,26 @@ print(sys.argv[1], "(mean, worst frame, frames):", sum(d) / len(d), max(d), len(
 PY
 }
 bench() { for args in "$@"; do timeout 200 $H bench --device cuda --seconds 0.3 $args; done; }
-bench "--precision bf16 --batch 64 --frames 64 --fused-conv on" "--precision bf16 --batch 64 --frames 64 --fused-conv off" \
-      "--precision fp32 --batch 8 --frames 64 --fused-conv on"
+bench "--precision fp16 --batch 128 --frames 128 --fused-conv on" "--precision bf16 --batch 64 --frames 64 --fused-conv on" \
+      "--precision fp16 --batch 8 --frames 64 --fused-conv off" "--precision fp32 --batch 8 --frames 64 --fused-conv on"
 stamp "bench"
 for sel in "uniform 25" "teacher 3"; do
   set -- $sel
-  for run in "fp32 off" "fp32 on" "bf16 on" "fp16 on" "fp16 off"; do
+  for run in "fp32 off" "fp32 on" "bf16 on" "fp16 on"; do
     set -- $1 $2 $run
     timeout 120 $H analyze synth:1000003:${FRAMES:-1000} --model $MODEL --device cuda --selector $1 --views $2 \
-      --precision $3 --fused-conv $4 --batch 64 --graphs on --out $1$2_$3_$4.json --json --quiet | grep -E '"mean_error_mm"|"total"'
+      --precision $3 --fused-conv $4 --batch 64 --graphs on --out $1$2_$3_$4.json --json --quiet | grep -E '"mean_error_mm"'
     set -- $1 $2
   done
-  for run in fp32_on bf16_on fp16_on fp16_off; do compare "$1$2 $run vs fp32_off" $1$2_fp32_off.json $1$2_$run.json; done
+  for run in fp32_on bf16_on fp16_on; do compare "$1$2 $run vs fp32_off" $1$2_fp32_off.json $1$2_$run.json; done
 done
 stamp "accuracy"
-timeout 150 python3 scripts/gpu/a2j_latency.py 2>&1 | tail -12
-stamp "pytorch yardstick"
+for frames in 1000 4000; do
+  for g in off on; do
+    s0=$(date +%s.%N)
+    timeout 100 $H analyze synth:1000003:$frames --model $MODEL --device cuda --selector teacher --views 3 \
+      --precision fp16 --fused-conv on --batch 64 --graphs $g --out graphs_$g.json --json --quiet | grep -E '"total"'
+    echo "analyze $frames frames, fp16 fused, graphs $g: $(python3 -c "import sys;print(round(float(sys.argv[2])-float(sys.argv[1]),2))" $s0 $(date +%s.%N)) s wall"
+  done
+done
+stamp "analyze"

@@ -404,7 +404,7 @@ TEST(Pipeline, CudaFusedConvolutionsAgreeWithTheModules) {
   std::vector<CameraIntrinsics> cameras;
   const std::vector<HandCrop> crops = syntheticCrops(6, cameras);
   ASSERT_GE(crops.size(), 4u);
-  for (Precision precision : {Precision::Float32, Precision::BFloat16}) {
+  for (Precision precision : {Precision::Float32, Precision::Float16, Precision::BFloat16}) {
     Pipeline modules(bundle, Device::Cuda, precision);
     modules.setChannelsLast(true);
     for (bool graphs : {false, true}) {
@@ -435,10 +435,46 @@ TEST(Pipeline, CudaFusedConvolutionsAgreeWithTheModules) {
         if (precision == Precision::Float32) {
           EXPECT_EQ(sameViews, static_cast<int>(crops.size()));
           EXPECT_LT(worst, 0.05);
-        } else {
-          EXPECT_LT(mean, 0.5);  // bf16 rounds either way; the accuracy bound is measured on trained weights
-        }
+        } else if (selector != Selector::Teacher) {
+          EXPECT_LT(mean, 0.05);
+        }  // A random teacher's logits are near ties that half precision reorders: scripts/gpu measures the
+           // teacher's bound with trained weights.
       }
+    }
+  }
+}
+
+}  // namespace hv
+
+namespace hv {
+
+// Runs on the GPU machine: a batch that overflows fp16 (the stem's weights scaled up 10^6 here; a depth
+// range unlike the training data's could do it) runs again in fp32 instead of coming back NaN.
+TEST(Pipeline, CudaFp16OverflowRerunsInFp32) {
+  if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
+  const auto bundle = randomHandView21Bundle(11);
+  {
+    torch::NoGradGuard noGrad;
+    for (const auto& [name, p] : bundle->networks().a2j->named_parameters()) {
+      if (name == "Backbone.model.conv1.weight") p.mul_(1e6);
+    }
+  }
+  std::vector<CameraIntrinsics> cameras;
+  const std::vector<HandCrop> crops = syntheticCrops(3, cameras);
+  SelectionOptions options;
+  options.selector = Selector::Uniform;
+  options.views = 3;
+  options.fusion = Fusion::Mean;
+  for (bool fused : {false, true}) {
+    Pipeline fp16(bundle, Device::Cuda, Precision::Float16), fp32(bundle, Device::Cuda);
+    fp16.setFusedConvolutions(fused);
+    fp32.setFusedConvolutions(fused);
+    const std::vector<Estimate> half = fp16.estimateBatch(crops, cameras, options);
+    const std::vector<Estimate> full = fp32.estimateBatch(crops, cameras, options);
+    for (size_t f = 0; f < crops.size(); ++f) {
+      ASSERT_TRUE(half[f].xyzMm.allFinite()) << "fused " << fused << " frame " << f;
+      EXPECT_LT(maxDifference(half[f].xyzMm, full[f].xyzMm), 1e-5 * full[f].xyzMm.cwiseAbs().maxCoeff())
+          << "fused " << fused << " frame " << f;
     }
   }
 }

@@ -17,7 +17,7 @@ class FoldedA2J {
   struct Head {
     Head(const A2JHeadImpl& head, c10::ScalarType dtype, c10::MemoryFormat format);
     torch::Tensor forward(const torch::Tensor& x) const;
-    std::vector<FoldedConv> blocks;     // conv-BN-ReLU x 4
+    std::vector<FoldedConv> blocks;    // conv-BN-ReLU x 4
     std::optional<FoldedConv> output;  // conv with bias
   };
   const A2JImpl& a2j_;

@@ -13,6 +13,19 @@ template <typename A>
 std::vector<std::int64_t> vectorOf(const A& expanding) {
   return std::vector<std::int64_t>(expanding->begin(), expanding->end());
 }
+
+// Once per process and mode: which convolution first stepped down, and why.
+void reportStepDown(int from, const torch::Tensor& weight, const char* why) {
+  static std::atomic<bool> told[2] = {false, false};
+  if (told[from].exchange(true)) return;
+  std::fprintf(stderr,
+               "handview: cuDNN has no fused kernel %s for a %s %lldx%lld convolution of %lld channels (%s); "
+               "such convolutions run %s\n",
+               from == 0 ? "with an fp32 bias" : "at all", c10::toString(weight.scalar_type()),
+               static_cast<long long>(weight.size(2)), static_cast<long long>(weight.size(3)),
+               static_cast<long long>(weight.size(1)), std::string(why).substr(0, 160).c_str(),
+               from == 0 ? "with the bias in their own precision" : "unfused");
+}
 }  // namespace
 
 FoldedConv::FoldedConv(const torch::nn::Conv2d& conv, const torch::nn::BatchNorm2d& bn, c10::ScalarType dtype,
@@ -24,55 +37,48 @@ FoldedConv::FoldedConv(const torch::nn::Conv2d& conv, const torch::nn::BatchNorm
   padding_ = vectorOf(get<torch::ExpandingArray<2>>(o.padding()));
   dilation_ = vectorOf(o.dilation());
   torch::Tensor w = conv->weight.to(torch::kFloat).contiguous();
-  torch::Tensor b = conv->bias.defined() ? conv->bias.to(torch::kFloat)
-                                         : torch::zeros({w.size(0)}, w.options());
+  torch::Tensor b = conv->bias.defined() ? conv->bias.to(torch::kFloat) : torch::zeros({w.size(0)}, w.options());
   if (bn) {
-    const torch::Tensor scale = bn->weight.to(torch::kFloat) /
-                                torch::sqrt(bn->running_var.to(torch::kFloat) + bn->options.eps());
+    const torch::Tensor scale =
+        bn->weight.to(torch::kFloat) / torch::sqrt(bn->running_var.to(torch::kFloat) + bn->options.eps());
     w = w * scale.view({-1, 1, 1, 1});
     b = (b - bn->running_mean.to(torch::kFloat)) * scale + bn->bias.to(torch::kFloat);
   }
   weight_ = w.to(dtype).contiguous(format);
-  bias_ = b.to(dtype).contiguous();
+  bias_ = b.contiguous();
+  halfBias_ = b.to(dtype).contiguous();
 }
 
-bool FoldedConv::fusedOn(const torch::Tensor& x) const { return x.is_cuda() && fused_->load(); }
-
-void FoldedConv::refuseFusion(const char* what) const {
-  if (fused_->exchange(false)) {
-    std::fprintf(stderr, "handview: cuDNN has no fused kernel for a %lldx%lld convolution of %lld channels; it runs unfused: %s\n",
-                 static_cast<long long>(weight_.size(2)), static_cast<long long>(weight_.size(3)),
-                 static_cast<long long>(weight_.size(1)), std::string(what).substr(0, 200).c_str());
+torch::Tensor FoldedConv::fused(const torch::Tensor& in, const torch::Tensor* residual) const {
+  int mode = in.is_cuda() ? mode_->load() : kUnfused;
+  while (mode != kUnfused) {
+    const torch::Tensor& bias = mode == kFusedFloatBias ? bias_ : halfBias_;
+    try {
+      return residual ? at::cudnn_convolution_add_relu(in, weight_, residual->to(weight_.scalar_type()), 1.0, bias,
+                                                       stride_, padding_, dilation_, 1)
+                      : at::cudnn_convolution_relu(in, weight_, bias, stride_, padding_, dilation_, 1);
+    } catch (const std::exception& e) {
+      reportStepDown(mode, weight_, e.what());
+      int expected = mode;
+      mode_->compare_exchange_strong(expected, mode + 1);
+      mode = mode_->load();
+    }
   }
+  torch::Tensor out = (*this)(in);
+  if (residual) out.add_(*residual);
+  return out.relu_();
 }
 
 torch::Tensor FoldedConv::operator()(const torch::Tensor& x) const {
-  return at::conv2d(x.to(weight_.scalar_type()), weight_, bias_, stride_, padding_, dilation_);
+  // The bias is added by a separate kernel either way (as LibTorch's own convolution does), so in fp32.
+  return at::conv2d(x.to(weight_.scalar_type()), weight_, {}, stride_, padding_, dilation_)
+      .add_(bias_.view({1, -1, 1, 1}));
 }
 
-torch::Tensor FoldedConv::relu(const torch::Tensor& x) const {
-  const torch::Tensor in = x.to(weight_.scalar_type());
-  if (fusedOn(in)) {
-    try {
-      return at::cudnn_convolution_relu(in, weight_, bias_, stride_, padding_, dilation_, 1);
-    } catch (const std::exception& e) {
-      refuseFusion(e.what());
-    }
-  }
-  return at::conv2d(in, weight_, bias_, stride_, padding_, dilation_).relu_();
-}
+torch::Tensor FoldedConv::relu(const torch::Tensor& x) const { return fused(x.to(weight_.scalar_type()), nullptr); }
 
 torch::Tensor FoldedConv::addRelu(const torch::Tensor& x, const torch::Tensor& residual) const {
-  const torch::Tensor in = x.to(weight_.scalar_type());
-  const torch::Tensor z = residual.to(weight_.scalar_type());
-  if (fusedOn(in)) {
-    try {
-      return at::cudnn_convolution_add_relu(in, weight_, z, 1.0, bias_, stride_, padding_, dilation_, 1);
-    } catch (const std::exception& e) {
-      refuseFusion(e.what());
-    }
-  }
-  return at::conv2d(in, weight_, bias_, stride_, padding_, dilation_).add_(z).relu_();
+  return fused(x.to(weight_.scalar_type()), &residual);
 }
 
 }  // namespace hv::nn

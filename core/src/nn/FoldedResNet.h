@@ -13,7 +13,7 @@ class FoldedResNet {
  public:
   // A snapshot of `net`'s weights in `dtype` and `format`; later changes to `net` are not seen.
   FoldedResNet(const ResNetImpl& net, c10::ScalarType dtype, c10::MemoryFormat format);
-  ResNetFeatures forward(const torch::Tensor& x) const;  // as ResNetImpl::forward, in `dtype`
+  ResNetFeatures forward(const torch::Tensor& x) const;   // as ResNetImpl::forward, in `dtype`
   torch::Tensor classify(const torch::Tensor& x4) const;  // as ResNetImpl::classify, in fp32
 
  private:
