@@ -31,7 +31,8 @@ PY
 }
 bench() { for args in "$@"; do timeout 200 $H bench --device cuda --seconds 0.3 $args; done; }
 bench "--precision fp16 --batch 128 --frames 128 --fused-conv on" "--precision bf16 --batch 64 --frames 64 --fused-conv on" \
-      "--precision fp16 --batch 8 --frames 64 --fused-conv off" "--precision fp32 --batch 8 --frames 64 --fused-conv on"
+      "--precision bf16 --batch 64 --frames 64 --fused-conv off" "--precision fp16 --batch 8 --frames 64 --fused-conv off" \
+      "--precision fp32 --batch 8 --frames 64 --fused-conv on"
 stamp "bench"
 for sel in "uniform 25" "teacher 3"; do
   set -- $sel
@@ -44,7 +45,7 @@ for sel in "uniform 25" "teacher 3"; do
   for run in fp32_on bf16_on fp16_on; do compare "$1$2 $run vs fp32_off" $1$2_fp32_off.json $1$2_$run.json; done
 done
 stamp "accuracy"
-for frames in 1000 4000; do
+for frames in ${ANALYZE_FRAMES:-4000}; do
   for g in off on; do
     s0=$(date +%s.%N)
     timeout 100 $H analyze synth:1000003:$frames --model $MODEL --device cuda --selector teacher --views 3 \

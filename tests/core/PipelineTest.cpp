@@ -455,9 +455,7 @@ TEST(Pipeline, CudaFp16OverflowRerunsInFp32) {
   const auto bundle = randomHandView21Bundle(11);
   {
     torch::NoGradGuard noGrad;
-    for (const auto& [name, p] : bundle->networks().a2j->named_parameters()) {
-      if (name == "Backbone.model.conv1.weight") p.mul_(1e6);
-    }
+    bundle->networks().a2j->named_parameters()["Backbone.model.conv1.weight"].mul_(1e6);
   }
   std::vector<CameraIntrinsics> cameras;
   const std::vector<HandCrop> crops = syntheticCrops(3, cameras);
