@@ -14,17 +14,16 @@ std::vector<std::int64_t> vectorOf(const A& expanding) {
   return std::vector<std::int64_t>(expanding->begin(), expanding->end());
 }
 
-// Once per process and mode: which convolution first stepped down, and why.
-void reportStepDown(int from, const torch::Tensor& weight, const char* why) {
-  static std::atomic<bool> told[2] = {false, false};
-  if (told[from].exchange(true)) return;
+// Once per process: which convolution first found no fused kernel, and why.
+void reportUnfused(const torch::Tensor& weight, const char* why) {
+  static std::atomic<bool> told{false};
+  if (told.exchange(true)) return;
   std::fprintf(stderr,
-               "handview: cuDNN has no fused kernel %s for a %s %lldx%lld convolution of %lld channels (%s); "
-               "such convolutions run %s\n",
-               from == 0 ? "with an fp32 bias" : "at all", c10::toString(weight.scalar_type()),
-               static_cast<long long>(weight.size(2)), static_cast<long long>(weight.size(3)),
-               static_cast<long long>(weight.size(1)), std::string(why).substr(0, 160).c_str(),
-               from == 0 ? "with the bias in their own precision" : "unfused");
+               "handview: cuDNN has no fused kernel for a %s %lldx%lld convolution of %lld channels (%s); "
+               "it runs unfused\n",
+               c10::toString(weight.scalar_type()), static_cast<long long>(weight.size(2)),
+               static_cast<long long>(weight.size(3)), static_cast<long long>(weight.size(1)),
+               std::string(why).substr(0, 160).c_str());
 }
 }  // namespace
 
@@ -50,18 +49,14 @@ FoldedConv::FoldedConv(const torch::nn::Conv2d& conv, const torch::nn::BatchNorm
 }
 
 torch::Tensor FoldedConv::fused(const torch::Tensor& in, const torch::Tensor* residual) const {
-  int mode = in.is_cuda() ? mode_->load() : kUnfused;
-  while (mode != kUnfused) {
-    const torch::Tensor& bias = mode == kFusedFloatBias ? bias_ : halfBias_;
+  if (in.is_cuda() && fusedKernel_->load()) {
     try {
-      return residual ? at::cudnn_convolution_add_relu(in, weight_, residual->to(weight_.scalar_type()), 1.0, bias,
+      return residual ? at::cudnn_convolution_add_relu(in, weight_, residual->to(weight_.scalar_type()), 1.0, halfBias_,
                                                        stride_, padding_, dilation_, 1)
-                      : at::cudnn_convolution_relu(in, weight_, bias, stride_, padding_, dilation_, 1);
+                      : at::cudnn_convolution_relu(in, weight_, halfBias_, stride_, padding_, dilation_, 1);
     } catch (const std::exception& e) {
-      reportStepDown(mode, weight_, e.what());
-      int expected = mode;
-      mode_->compare_exchange_strong(expected, mode + 1);
-      mode = mode_->load();
+      reportUnfused(weight_, e.what());
+      fusedKernel_->store(false);
     }
   }
   torch::Tensor out = (*this)(in);

@@ -19,7 +19,7 @@ namespace hv::nn {
 class FoldedConv {
  public:
   // bn may be empty (A2J's output convolutions). The weights are folded in fp32, then stored in `dtype`
-  // and `format` on the convolution's device; the bias stays in fp32 where cuDNN takes it so.
+  // and `format` on the convolution's device.
   FoldedConv(const torch::nn::Conv2d& conv, const torch::nn::BatchNorm2d& bn, c10::ScalarType dtype,
              c10::MemoryFormat format);
 
@@ -28,15 +28,15 @@ class FoldedConv {
   torch::Tensor addRelu(const torch::Tensor& x, const torch::Tensor& residual) const;  // relu(conv + bias + residual)
 
  private:
-  // How this convolution runs on CUDA, best first. A fused kernel with the bias in fp32 keeps the folded
-  // bias exact: b' is a difference of terms larger than itself, and bf16 would round it to 3 digits.
-  enum Mode : int { kFusedFloatBias, kFusedHalfBias, kUnfused };
   torch::Tensor fused(const torch::Tensor& in, const torch::Tensor* residual) const;
-  torch::Tensor weight_, bias_, halfBias_;  // bias_ in fp32, halfBias_ in the weights' dtype
+  // The fused kernels take the bias in the weights' dtype (cuDNN 9 found no engine for an fp32 bias with
+  // bf16 data on an H200), which rounds b', a difference of larger terms: in bf16 that moved the trained
+  // model's fused joints by 0.07 mm, in fp16 by 0.007 mm. The unfused bias add stays in fp32.
+  torch::Tensor weight_, bias_, halfBias_;
   std::vector<std::int64_t> stride_, padding_, dilation_;
-  // cuDNN may lack a kernel for a mode (the 3-channel stem, say): the convolution then steps down, once.
-  // Shared so that copies agree; atomic because batches may run on several threads.
-  std::shared_ptr<std::atomic<int>> mode_ = std::make_shared<std::atomic<int>>(kFusedFloatBias);
+  // cuDNN may lack a fused kernel for a shape: the convolution then runs unfused from there on. Shared so
+  // that copies agree; atomic because batches may run on several threads.
+  std::shared_ptr<std::atomic<bool>> fusedKernel_ = std::make_shared<std::atomic<bool>>(true);
 };
 
 }  // namespace hv::nn
