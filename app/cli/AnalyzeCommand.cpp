@@ -135,7 +135,7 @@ int AnalyzeCommand::run() const {
   hv::Pipeline pipeline(bundle, device, gpu_.precision());
   std::vector<int> indices;
   for (int i = first + shard; i < last; i += shards) indices.push_back(i);
-  gpu_.applyTo(pipeline, static_cast<long>(indices.size()));
+  gpu_.applyTo(pipeline, false);
   hv::RecordingAnalyzer analyzer(pipeline, *recording, options);
   hv::FrameResults results = analyzer.header();
   if (shards > 1) results.shard = shard_;

@@ -13,7 +13,6 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <thread>
 
 namespace {
@@ -67,7 +66,7 @@ int BenchCommand::run() const {
   }
   if (!bundle->info().hasStudent) throw hv::Error(model_ + ": the benchmark needs a bundle with a student (LIGHT columns)");
   hv::Pipeline pipeline(bundle, device, gpu_.precision());
-  gpu_.applyTo(pipeline, std::numeric_limits<long>::max());  // a benchmark measures the steady state
+  gpu_.applyTo(pipeline, true);  // a benchmark measures the steady state
 
   hv::SyntheticRecordingOptions o;
   o.frames = frames_;

@@ -15,12 +15,11 @@ class GpuPathOptions {
  public:
   void addTo(CLI::App& command);
   hv::Precision precision() const;
-  // Graphs and channels-last as asked (both matter on CUDA only; Pipeline ignores them elsewhere). With
-  // --graphs auto, graphs are on for a run of at least kGraphsPayFrom frames.
-  void applyTo(hv::Pipeline& pipeline, long frames) const;
-  // Measured on an H200 (docs/performance.md): graph batches were 31 % faster, after a one-off 2.5 s of
-  // cuDNN's algorithm search and capture, so they pay from about this many frames.
-  static constexpr long kGraphsPayFrom = 5000;
+  // Graphs, channels-last and fused convolutions as asked (they matter on CUDA only; Pipeline ignores
+  // them elsewhere). --graphs auto turns graphs on for a steady-state measurement (bench) only: with fused
+  // convolutions, `analyze` of 4 000 frames took 20.6 s with graphs and 17.5 s without on an H200
+  // (docs/performance.md), their one-off capture and cuDNN search not won back.
+  void applyTo(hv::Pipeline& pipeline, bool steadyState) const;
   // "precision", "cuda_graphs", "channels_last" and "fused_convolutions" of a run's JSON summary, as
   // `pipeline` runs them.
   void describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const;
@@ -28,7 +27,8 @@ class GpuPathOptions {
   std::string summary(const hv::Pipeline& pipeline) const;
 
  private:
-  // fp32: bf16 moved teacher-3's fused joints by 0.07 mm on average (the bound is 0.05). Channels-last:
-  // faster at every batch size and precision measured.
-  std::string precision_ = "fp32", graphs_ = "auto", channelsLast_ = "on", fusedConv_ = "off";
+  // fp16 with fused convolutions: the fastest measured, and it moved the trained model's fused joints by
+  // 0.007 mm (UNIFORM-25) and 0.017 mm (teacher-3) from fp32 on average, within the 0.05 mm bound, where
+  // bf16 moved them by 0.07 and 0.12 mm. Channels-last: faster at every batch size and precision measured.
+  std::string precision_ = "fp16", graphs_ = "auto", channelsLast_ = "on", fusedConv_ = "on";
 };

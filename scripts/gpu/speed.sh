@@ -1,8 +1,9 @@
 #!/bin/bash
 # One device call for the fast CUDA path (issue 9): build; the CUDA pipeline tests; `handview bench` with
-# its defaults (CUDA graphs and channels-last on) and eagerly, bf16 and fp32 (random ResNet-50 weights, as
-# the official figures); the accuracy cost of bf16 with the trained model on the held-out synthetic set;
-# `analyze` with graphs on and off.
+# its defaults (CUDA graphs and channels-last on; since fused.sh, fused convolutions too) and eagerly, bf16
+# and fp32 (random ResNet-50 weights, as the official figures); the accuracy cost of bf16 with the trained
+# model on the held-out synthetic set; `analyze` with graphs on and off. scripts/gpu/fused.sh is the later
+# call for fused convolutions and fp16.
 # MODEL=DIR names a bundle (default .carry/model-teacher: the shipped A2J + teacher without the student,
 # which does not fit in the same call); every step is time-boxed so that the report comes back.
 # .carry/ (git-ignored, carried with the call; the tree without models/*/*.safetensors plus this is ~61 MB):

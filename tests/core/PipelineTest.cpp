@@ -380,9 +380,13 @@ namespace hv {
 
 // Runs on the GPU machine: setFusedConvolutions (batch norms folded, cuDNN's fused convolution kernels)
 // against the networks' own modules, with batch-norm statistics as a trained network has them (a random
-// bundle's are the identity, which would hide a wrong fold), eagerly and in a captured graph.
+// bundle's are the identity, which would hide a wrong fold), eagerly and in a captured graph. fp32 means
+// fp32 here: with TF32 (LibTorch's default for cuDNN) the two sets of kernels round differently, and a
+// random teacher's near-tied logits then swap views (seen on an H200: 3 of 6 frames).
 TEST(Pipeline, CudaFusedConvolutionsAgreeWithTheModules) {
   if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
+  at::globalContext().setAllowTF32CuDNN(false);
+  at::globalContext().setAllowTF32CuBLAS(false);
   const auto bundle = randomHandView21Bundle(9);
   {
     torch::NoGradGuard noGrad;

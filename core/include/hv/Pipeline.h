@@ -15,8 +15,9 @@ std::string deviceName(Device d);
 Device deviceFromName(const std::string& name);  // "cpu", "cuda"
 Device fastestDevice();
 
-// Arithmetic of the batched CUDA path: fp32, or bf16/fp16 autocast (convolutions and matrix products in
-// half precision, decoding, fusion and the view mappings in fp32).
+// Arithmetic of A2J in the batched CUDA path: fp32, or bf16/fp16 (convolutions in half precision; decoding,
+// the selection networks, fusion and the view mappings in fp32). An fp16 batch whose poses overflow to
+// NaN or infinity runs again in fp32.
 enum class Precision { Float32, BFloat16, Float16 };
 std::string precisionName(Precision p);               // "fp32", "bf16", "fp16"
 Precision precisionFromName(const std::string& name);
@@ -66,9 +67,11 @@ class Pipeline {
   // every pipeline sharing them.
   void setChannelsLast(bool on);
   bool channelsLast() const { return channelsLast_; }
-  // estimateBatch on CUDA with every batch norm folded into its convolution (copies of the weights, made on
-  // the first batch after the weights or the settings changed) and convolution, bias, residual and ReLU as
-  // one cuDNN kernel where cuDNN has one. Off (the default) runs the networks' own modules.
+  // estimateBatch on CUDA with every batch norm folded into its convolution and convolution, bias, residual
+  // and ReLU as one cuDNN kernel where cuDNN has one (1.3-1.9x the frames/s of the modules on an H200).
+  // The folded weights are copies, made on the first batch after the weights moved (device, memory layout)
+  // or the precision changed: weights overwritten in place later need a new Pipeline. Off (the default)
+  // runs the networks' own modules. In fp16 the fused path is also the closer to fp32 (docs/performance.md).
   void setFusedConvolutions(bool on);
   bool fusedConvolutions() const;
 
