@@ -20,15 +20,7 @@ HV_GOLDEN_DIR=$PWD/.carry/golden timeout 120 build/gpu/tests/core/hv_core_pipeli
   | grep -E "fused|CUDA|cuDNN|fp16|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -70
 timeout 30 build/gpu/tests/core/hv_core_folded_networks_test 2>&1 | tail -1
 stamp "tests"
-compare() {
-  python3 - "$@" <<'PY'
-import json, sys, math
-def load(p): return {f["frame"]: f for f in json.load(open(p))["frames"] if "xyz_mm" in f}
-a, b = load(sys.argv[2]), load(sys.argv[3])
-d = [sum(math.dist(p, q) for p, q in zip(a[k]["xyz_mm"], b[k]["xyz_mm"])) / len(a[k]["xyz_mm"]) for k in a if k in b]
-print(sys.argv[1], "(mean, worst frame, frames):", sum(d) / len(d), max(d), len(d))
-PY
-}
+compare() { python3 scripts/gpu/compare_joints.py "$@"; }
 bench() { for args in "$@"; do timeout 100 $H bench --device cuda --seconds 0.25 $args; done; }
 bench "--precision fp16 --batch 64 --frames 64 --fused-conv on"
 stamp "bench fused"

@@ -22,16 +22,7 @@ MODEL=${MODEL:-.carry/model-teacher}
 HV_GOLDEN_DIR=$PWD/.carry/golden timeout 150 build/gpu/tests/core/hv_core_pipeline_test --gtest_filter="Pipeline.CudaGraph*:Pipeline.Batched*" 2>&1 \
   | grep -E "CUDA|batched|bf16|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -60
 stamp "tests"
-# Mean joint distance (mm) between two analyze results over the frames both estimated: mean, worst frame, frames.
-compare() {
-  python3 - "$@" <<'PY'
-import json, sys, math
-def load(p): return {f["frame"]: f for f in json.load(open(p))["frames"] if "xyz_mm" in f}
-a, b = load(sys.argv[2]), load(sys.argv[3])
-d = [sum(math.dist(p, q) for p, q in zip(a[k]["xyz_mm"], b[k]["xyz_mm"])) / len(a[k]["xyz_mm"]) for k in a if k in b]
-print(sys.argv[1], "(mean, worst frame, frames):", sum(d) / len(d), max(d), len(d))
-PY
-}
+compare() { python3 scripts/gpu/compare_joints.py "$@"; }
 bench() { for args in "$@"; do timeout 200 $H bench --device cuda --seconds 0.3 $args; done; }
 # Most telling first (a call cut short still reports them): the defaults (graphs and channels-last on)
 # up to batch 128, then eager with the same precision, on the same machine.

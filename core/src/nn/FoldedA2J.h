@@ -4,6 +4,9 @@
 #include "hv/nn/A2J.h"
 #include "nn/FoldedResNet.h"
 
+#include <optional>
+#include <vector>
+
 namespace hv::nn {
 
 class FoldedA2J {
