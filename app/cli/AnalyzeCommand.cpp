@@ -133,12 +133,12 @@ int AnalyzeCommand::run() const {
   }
   const hv::Device device = device_.empty() ? hv::fastestDevice() : hv::deviceFromName(device_);
   hv::Pipeline pipeline(bundle, device, gpu_.precision());
-  std::vector<int> indices;
-  for (int i = first + shard; i < last; i += shards) indices.push_back(i);
   gpu_.applyTo(pipeline, false);
   hv::RecordingAnalyzer analyzer(pipeline, *recording, options);
   hv::FrameResults results = analyzer.header();
   if (shards > 1) results.shard = shard_;
+  std::vector<int> indices;
+  for (int i = first + shard; i < last; i += shards) indices.push_back(i);
 
   // Table: the mean error of each (selector, N) over the frames with ground truth.
   std::map<std::pair<hv::Selector, int>, double> tableSum;

@@ -23,7 +23,7 @@ class GpuPathOptions {
   // "precision", "cuda_graphs", "channels_last" and "fused_convolutions" of a run's JSON summary, as
   // `pipeline` runs them.
   void describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const;
-  // "fp32, CUDA graphs off, channels-last off", for a line on stderr.
+  // "fp16, CUDA graphs off, channels-last on, fused convolutions on", for a line on stderr.
   std::string summary(const hv::Pipeline& pipeline) const;
 
  private:

@@ -189,7 +189,7 @@ struct Pipeline::Impl {
 
   // The same through the folded ResNet (eval mode: no dropout before the last fc).
   torch::Tensor studentLogits(const torch::Tensor& cropsMm, const nn::FoldedResNet& resnet) const {
-    const torch::Tensor input = cropsMm.unsqueeze(1).expand({-1, 3, -1, -1}).contiguous();
+    const torch::Tensor input = nn::StudentConfidenceNetImpl::inputFromCrops(cropsMm);
     const torch::nn::Linear& head = nets.student->head();
     return torch::linear(resnet.classify(resnet.forward(input).x4), head->weight, head->bias);
   }
