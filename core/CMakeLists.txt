@@ -29,6 +29,7 @@ add_library(hv_core STATIC
   src/nn/FoldedA2J.cpp
   src/nn/FoldedConv.cpp
   src/nn/FoldedResNet.cpp
+  src/nn/StemMaxPool.cpp
   src/nn/ModuleWeights.cpp
   src/nn/ResNet.cpp
   src/nn/StudentConfidenceNet.cpp
@@ -47,7 +48,7 @@ hv_target_defaults(hv_core)
 target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
 
 if(HV_HAVE_CUDA)
-  target_sources(hv_core PRIVATE cuda/ViewRendererCuda.cu)
+  target_sources(hv_core PRIVATE cuda/ViewRendererCuda.cu cuda/MaxPoolCuda.cu)
   target_compile_definitions(hv_core PRIVATE HV_HAVE_CUDA=1)
   target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false>)
   target_link_libraries(hv_core PUBLIC CUDA::cudart)

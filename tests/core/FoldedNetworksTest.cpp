@@ -3,9 +3,13 @@
 #include "hv/nn/A2J.h"
 #include "nn/FoldedA2J.h"
 #include "nn/FoldedResNet.h"
+#include "nn/StemMaxPool.h"
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+
+#include <cmath>
+#include <vector>
 
 using namespace hv;
 
@@ -66,4 +70,33 @@ TEST(FoldedNetworks, A2JMatchesItsModulesInEvalMode) {
     EXPECT_LT(relativeError(ours.depth, reference.depth), 1e-4);
     EXPECT_LT((ours.joints - reference.joints).abs().max().item<double>(), 1e-3);  // crop pixels
   }
+}
+
+// Our CUDA max pool of the folded stem against LibTorch's, exactly: a max picks one of its inputs, and a NaN
+// in a window wins in both. Runs on the GPU machine; CI has no GPU.
+TEST(FoldedNetworks, CudaStemMaxPoolEqualsLibTorchs) {
+  if (!torch::cuda::is_available()) GTEST_SKIP() << "no CUDA device";
+  torch::manual_seed(5);
+  const std::vector<std::vector<std::int64_t>> shapes = {{25, 64, 88, 88}, {3, 64, 87, 91}, {2, 8, 5, 4}, {1, 64, 1, 1}};
+  for (const c10::ScalarType type : {torch::kFloat, torch::kHalf, torch::kBFloat16}) {
+    for (const std::vector<std::int64_t>& shape : shapes) {
+      SCOPED_TRACE(std::string(c10::toString(type)) + " " + c10::str(c10::IntArrayRef(shape)));
+      torch::NoGradGuard noGrad;
+      torch::Tensor x =
+          (torch::randn(shape) * 3).to(torch::kCUDA, type).contiguous(torch::MemoryFormat::ChannelsLast);
+      x[0][3][0][0].fill_(NAN);
+      ASSERT_TRUE(nn::stemMaxPoolHasKernelFor(x));
+      const torch::Tensor ours = nn::stemMaxPool(x);
+      const torch::Tensor theirs = at::max_pool2d(x, {3, 3}, {2, 2}, {1, 1});
+      ASSERT_EQ(ours.sizes(), theirs.sizes());
+      EXPECT_TRUE(ours.is_contiguous(torch::MemoryFormat::ChannelsLast));
+      EXPECT_TRUE(torch::equal(ours.isnan(), theirs.isnan()));
+      EXPECT_GT(ours.isnan().sum().item<int>(), 0);
+      EXPECT_TRUE(torch::equal(ours.nan_to_num(0), theirs.nan_to_num(0)));
+    }
+  }
+  // What the kernel does not take (NCHW, odd channel counts) is LibTorch's own.
+  const torch::Tensor nchw = torch::randn({2, 64, 9, 9}, torch::kCUDA);
+  EXPECT_FALSE(nn::stemMaxPoolHasKernelFor(nchw));
+  EXPECT_TRUE(torch::equal(nn::stemMaxPool(nchw), at::max_pool2d(nchw, {3, 3}, {2, 2}, {1, 1})));
 }

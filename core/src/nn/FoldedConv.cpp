@@ -1,6 +1,7 @@
 #include "nn/FoldedConv.h"
 
 #include <ATen/ATen.h>
+#include <c10/util/Exception.h>
 
 #include <cstdio>
 #include <exception>
@@ -54,6 +55,8 @@ torch::Tensor FoldedConv::fused(const torch::Tensor& in, const torch::Tensor* re
       return residual ? at::cudnn_convolution_add_relu(in, weight_, residual->to(weight_.scalar_type()), 1.0, halfBias_,
                                                        stride_, padding_, dilation_, 1)
                       : at::cudnn_convolution_relu(in, weight_, halfBias_, stride_, padding_, dilation_, 1);
+    } catch (const c10::OutOfMemoryError&) {
+      throw;  // not the kernel's lack: the unfused convolution would need as much
     } catch (const std::exception& e) {
       reportUnfused(weight_, e.what());
       fusedKernel_->store(false);
@@ -64,10 +67,17 @@ torch::Tensor FoldedConv::fused(const torch::Tensor& in, const torch::Tensor* re
   return out.relu_();
 }
 
+void FoldedConv::moveBiasInto(FoldedConv& into) {
+  into.bias_ = into.bias_ + bias_;
+  into.halfBias_ = into.bias_.to(into.weight_.scalar_type());
+  bias_ = torch::Tensor();
+  halfBias_ = torch::zeros_like(halfBias_);
+}
+
 torch::Tensor FoldedConv::operator()(const torch::Tensor& x) const {
+  torch::Tensor out = at::conv2d(x.to(weight_.scalar_type()), weight_, {}, stride_, padding_, dilation_);
   // The bias is added by a separate kernel either way (as LibTorch's own convolution does), so in fp32.
-  return at::conv2d(x.to(weight_.scalar_type()), weight_, {}, stride_, padding_, dilation_)
-      .add_(bias_.view({1, -1, 1, 1}));
+  return bias_.defined() ? out.add_(bias_.view({1, -1, 1, 1})) : out;
 }
 
 torch::Tensor FoldedConv::relu(const torch::Tensor& x) const { return fused(x.to(weight_.scalar_type()), nullptr); }

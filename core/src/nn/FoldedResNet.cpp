@@ -1,5 +1,7 @@
 #include "nn/FoldedResNet.h"
 
+#include "nn/StemMaxPool.h"
+
 #include <torch/nn/functional/pooling.h>
 
 namespace hv::nn {
@@ -20,6 +22,7 @@ FoldedResNet::FoldedResNet(const ResNetImpl& net, c10::ScalarType dtype, c10::Me
         folded.downsample.emplace(std::dynamic_pointer_cast<torch::nn::Conv2dImpl>(block.downsample->ptr(0)),
                                   std::dynamic_pointer_cast<torch::nn::BatchNorm2dImpl>(block.downsample->ptr(1)),
                                   dtype, format);
+        folded.downsample->moveBiasInto(folded.conv3 ? *folded.conv3 : *folded.conv2);
       }
       layers_[l].push_back(std::move(folded));
     }
@@ -35,7 +38,7 @@ torch::Tensor FoldedResNet::Block::forward(const torch::Tensor& x) const {
 }
 
 ResNetFeatures FoldedResNet::forward(const torch::Tensor& input) const {
-  torch::Tensor x = F::max_pool2d(stem_->relu(input), F::MaxPool2dFuncOptions(3).stride(2).padding(1));
+  torch::Tensor x = stemMaxPool(stem_->relu(input));
   for (size_t l = 0; l < 3; ++l) {
     for (const Block& block : layers_[l]) x = block.forward(x);
   }
