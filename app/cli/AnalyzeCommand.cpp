@@ -152,12 +152,19 @@ int AnalyzeCommand::run() const {
     return std::vector<int>(indices.begin() + static_cast<long>(std::min(indices.size(), k)),
                             indices.begin() + static_cast<long>(std::min(indices.size(), k + batch)));
   };
+  int gpuBatchLimit = 0;
   for (size_t k = 0; k < indices.size(); k += batch) {
     const std::vector<int> chunk = chunkAt(k);
     std::vector<hv::FrameResult> chunkResults;
     hv::FrameAnalysis analysis;
     if (table_) chunkResults.push_back(analyzer.analyze(chunk[0], &analysis));
     else chunkResults = analyzer.analyzeBatch(chunk, chunkAt(k + batch));  // the next chunk is read meanwhile
+    if (analyzer.gpuBatchLimit() != gpuBatchLimit) {
+      const size_t tried = gpuBatchLimit > 0 ? static_cast<size_t>(gpuBatchLimit) : batch;
+      gpuBatchLimit = analyzer.gpuBatchLimit();
+      progress.note("the GPU had too little memory for batches of " + std::to_string(tried) +
+                    " frames; going on with batches of " + std::to_string(gpuBatchLimit) + " (--batch sets it)");
+    }
     for (hv::FrameResult& r : chunkResults) {
       if (!r.ok()) {
         ++failed;
@@ -211,6 +218,7 @@ int AnalyzeCommand::run() const {
     out["timings_ms"]["student"] = hv::JsonValue(t.studentMs / analyzed);
     out["timings_ms"]["fusion"] = hv::JsonValue(t.fusionMs / analyzed);
     out["timings_ms"]["gpu_batch"] = hv::JsonValue(t.batchMs / analyzed);
+    if (gpuBatchLimit > 0) out["gpu_batch_limit"] = hv::JsonValue(gpuBatchLimit);
     gpu_.describe(out, pipeline);
     out["timings_ms"]["total"] = hv::JsonValue(t.totalMs() / analyzed);
     if (table_) {

@@ -87,7 +87,9 @@ int BenchCommand::run() const {
     std::cout << "   (frames/s)\n";
   }
   size_t next = 0;
+  std::string outOfMemory;  // why a batch did not fit: larger ones are not tried
   for (int b : batches) {
+    if (!outOfMemory.empty()) break;
     hv::JsonValue row;
     row["batch"] = hv::JsonValue(b);
     if (!json_) std::cout << std::left << std::setw(7) << b << std::flush;
@@ -105,18 +107,25 @@ int BenchCommand::run() const {
         }
         return std::pair{crops, cameras};
       };
-      for (int warm = 0; warm < (device == hv::Device::Cuda ? 3 : 1); ++warm) {
-        const auto [crops, cameras] = batchOf();
-        pipeline.estimateBatch(crops, cameras, options);
-      }
       long done = 0;
-      const auto start = std::chrono::steady_clock::now();
       double elapsed = 0;
-      while (elapsed < seconds_ || done == 0) {
-        const auto [crops, cameras] = batchOf();
-        pipeline.estimateBatch(crops, cameras, options);  // returns host results: the GPU has finished
-        done += b;
-        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      try {
+        for (int warm = 0; warm < (device == hv::Device::Cuda ? 3 : 1); ++warm) {
+          const auto [crops, cameras] = batchOf();
+          pipeline.estimateBatch(crops, cameras, options);
+        }
+        const auto start = std::chrono::steady_clock::now();
+        while (elapsed < seconds_ || done == 0) {
+          const auto [crops, cameras] = batchOf();
+          pipeline.estimateBatch(crops, cameras, options);  // returns host results: the GPU has finished
+          done += b;
+          elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+      } catch (const hv::GpuMemoryError& e) {
+        if (outOfMemory.empty()) outOfMemory = e.what();
+        row[c.name] = hv::JsonValue();  // null: did not fit
+        if (!json_) std::cout << std::right << std::setw(13) << "no memory" << std::flush;
+        continue;
       }
       const double fps = done / elapsed;
       row[c.name] = hv::JsonValue(fps);
@@ -125,6 +134,7 @@ int BenchCommand::run() const {
     if (!json_) std::cout << "\n";
     rows.push_back(row);
   }
+  if (!outOfMemory.empty()) std::cerr << "bench: " << outOfMemory << "; larger batches were not tried\n";
   if (json_) {
     hv::JsonValue out;
     out["device"] = hv::JsonValue(hv::deviceName(device));

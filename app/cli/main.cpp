@@ -358,7 +358,9 @@ int main(int argc, char** argv) {
     std::cerr << "handview: " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "handview: " << e.what() << "\n";
+    // LibTorch's errors carry a C++ backtrace after their message: of no use to the reader.
+    const std::string what = e.what();
+    std::cerr << "handview: " << what.substr(0, what.find("\nException raised from")) << "\n";
     return 1;
   }
   std::cout << app.help();

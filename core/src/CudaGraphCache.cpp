@@ -2,12 +2,14 @@
 
 #include <ATen/ATen.h>
 #include <ATen/autocast_mode.h>
+#include <c10/util/Exception.h>
 
 #include <cstdio>
 #include <stdexcept>
 
 #ifdef HV_TORCH_CUDA
 #include <ATen/cuda/CUDAGraph.h>
+#include <c10/cuda/CUDACachingAllocator.h>
 #include <c10/cuda/CUDAGuard.h>
 #include <c10/cuda/CUDAStream.h>
 #include <cuda_runtime_api.h>
@@ -91,6 +93,10 @@ std::unique_ptr<CudaGraphCache::Graph> CudaGraphCache::capture(const std::vector
         }
         throw;
       }
+    } catch (const c10::OutOfMemoryError&) {
+      at::autocast::set_autocast_cache_enabled(cacheWas);
+      cudaGetLastError();
+      throw;
     } catch (const std::exception& e) {
       graph->outputs.clear();
       cudaGetLastError();
@@ -106,6 +112,14 @@ std::unique_ptr<CudaGraphCache::Graph> CudaGraphCache::capture(const std::vector
   (void)compute;
 #endif
   return graph;
+}
+
+void CudaGraphCache::clear() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  graphs_.clear();
+#ifdef HV_TORCH_CUDA
+  c10::cuda::CUDACachingAllocator::emptyCache();
+#endif
 }
 
 std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::vector<at::Tensor>& hostInputs,

@@ -27,6 +27,8 @@ class CudaGraphCache {
   static bool supported();
   void setEnabled(bool on) { enabled_ = on && supported(); }  // off to begin with
   bool enabled() const { return enabled_; }
+  // Drops every graph, and with them their memory pool, and gives LibTorch's cached GPU memory back.
+  void clear();
 
   // Uploads `hostInputs` (CPU tensors, pinned for speed) to `device`, runs `compute` on them and returns its
   // outputs on the host. Every input and output has the batch as its first dimension, and `compute` treats
@@ -35,7 +37,9 @@ class CudaGraphCache {
   // the time of a small batch. A smaller batch replays the graph of a larger one, up to 4x its size, padded
   // with copies of its last row: a capture costs about three runs of the batch and cuDNN's search, so the
   // short last batch of a recording is cheaper padded. `compute` must not synchronise with the host.
-  // Calls are serialised. If a capture fails, that shape runs eagerly from then on (said once on stderr).
+  // Calls are serialised. If a capture fails, that shape runs eagerly from then on (said once on stderr),
+  // unless it failed for want of GPU memory: that c10::OutOfMemoryError is rethrown, as an eager run of the
+  // same shape would need more.
   std::vector<at::Tensor> run(const std::string& key, const std::vector<at::Tensor>& hostInputs,
                               const c10::Device& device, const Computation& compute);
 

@@ -22,6 +22,7 @@
 #include <optional>
 #include <tuple>
 #include <thread>
+#include <c10/util/Exception.h>
 #include <torch/cuda.h>
 #include <torch/torch.h>
 
@@ -462,7 +463,9 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
       const torch::Tensor weights = options.fusion == Fusion::Mean
                                         ? torch::full({frames, options.views}, 1.0 / options.views, xyz.options())
                                         : torch::softmax(chosenLogits, 1);
-      return std::vector<torch::Tensor>{(weights.view({frames, options.views, 1, 1}) * xyz).sum(1), weights, index};
+      // One tensor, so that the results come back in one copy (each blocking download is one more wait).
+      const torch::Tensor fused = (weights.view({frames, options.views, 1, 1}) * xyz).sum(1).view({frames, -1});
+      return std::vector<torch::Tensor>{torch::cat({fused, weights, index.to(torch::kFloat)}, 1)};
     };
     const std::string key = m.graphs.enabled() ? selectorName(options.selector) + "/" + std::to_string(options.views) +
                                                      "/" + fusionName(options.fusion) + "/" + address + "/" +
@@ -471,30 +474,40 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
                                                : std::string();
     return m.graphs.run(key, inputs, m.device, compute);
   };
-  std::vector<torch::Tensor> results = runIn(half);
+  // A batch too large for the card: the graphs' memory pools and LibTorch's cached blocks, most of what was
+  // in use, go back, and the caller learns that smaller batches may fit.
+  const auto runOrRelease = [&](c10::ScalarType dtype) {
+    try {
+      return runIn(dtype)[0];
+    } catch (const c10::OutOfMemoryError& e) {
+      m.graphs.clear();
+      const std::string why = e.what_without_backtrace();
+      throw GpuMemoryError("a batch of " + std::to_string(frames) + " frames does not fit in the GPU's memory (" +
+                           why.substr(0, why.find(" Including")) + ")");
+    }
+  };
+  // Per frame: the fused joints (x, y, z each), the N views' weights, the N views.
+  torch::Tensor results = runOrRelease(half);
+  const std::int64_t jointValues = joints * 3;
   // fp16 tops out at 65504: weights or a depth range unlike the training data's could overflow it, and the
   // poses would come back NaN. Such a batch runs again in fp32.
-  if (half == torch::kHalf && !torch::isfinite(results[0]).all().item<bool>()) {
+  if (half == torch::kHalf && !torch::isfinite(results).all().item<bool>()) {
     static std::atomic<bool> told{false};
     if (!told.exchange(true)) {
       std::fprintf(stderr, "handview: fp16 overflowed in a batch of %lld frames; such batches are rerun in fp32 "
                    "(--precision fp32 or bf16 avoids the rerun)\n", static_cast<long long>(frames));
     }
-    results = runIn(torch::kFloat);
+    results = runOrRelease(torch::kFloat);
   }
-  const torch::Tensor fusedCpu = results[0].to(torch::kDouble).contiguous();
-  const torch::Tensor weightsCpu = results[1].to(torch::kDouble).contiguous();
-  const torch::Tensor indexCpu = results[2].contiguous();
+  results = results.contiguous();
   for (std::int64_t f = 0; f < frames; ++f) {
     Estimate e;
-    const std::int64_t* v = indexCpu[f].data_ptr<std::int64_t>();
-    const double* w = weightsCpu[f].data_ptr<double>();
+    const float* row = results[f].data_ptr<float>();
     for (int k = 0; k < options.views; ++k) {
-      e.views.push_back(static_cast<int>(v[k]));
-      e.weights.push_back(w[k]);
+      e.weights.push_back(row[jointValues + k]);
+      e.views.push_back(static_cast<int>(row[jointValues + options.views + k]));
     }
-    e.xyzMm = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(fusedCpu[f].data_ptr<double>(),
-                                                                                           joints, 3);
+    e.xyzMm = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(row, joints, 3).cast<double>();
     out.push_back(std::move(e));
   }
   return out;

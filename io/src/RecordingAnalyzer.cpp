@@ -6,9 +6,11 @@
 
 #include "hv/SyntheticHand.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <iterator>
 #include <thread>
 
 namespace hv {
@@ -213,7 +215,24 @@ std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>&
   if (crops.empty()) return std::move(results);
   try {
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<Estimate> estimates = pipeline_.estimateBatch(crops, cameras, options_.selection);
+    std::vector<Estimate> estimates;
+    // A batch the GPU has no memory for is retried in halves, and later batches keep to what fitted.
+    for (size_t from = 0; from < crops.size();) {
+      const size_t count = std::min(crops.size() - from, gpuBatchLimit_ > 0 ? static_cast<size_t>(gpuBatchLimit_) : crops.size());
+      const auto slice = [from](const auto& all, size_t n) {
+        return std::vector(all.begin() + static_cast<long>(from), all.begin() + static_cast<long>(from + n));
+      };
+      try {
+        std::vector<Estimate> part = count == crops.size() ? pipeline_.estimateBatch(crops, cameras, options_.selection)
+                                                           : pipeline_.estimateBatch(slice(crops, count), slice(cameras, count),
+                                                                                     options_.selection);
+        std::move(part.begin(), part.end(), std::back_inserter(estimates));
+        from += count;
+      } catch (const GpuMemoryError&) {
+        if (count == 1) throw;
+        gpuBatchLimit_ = static_cast<int>((count + 1) / 2);
+      }
+    }
     timings_.batchMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     for (size_t j = 0; j < slots.size(); ++j) finish(results[slots[j]], frames[slots[j]], estimates[j]);
   } catch (const Error& e) {

@@ -482,3 +482,37 @@ TEST(Pipeline, CudaFp16OverflowRerunsInFp32) {
 }
 
 }  // namespace hv
+
+namespace hv {
+
+// Runs on the GPU machine: a batch far beyond any card's memory (32 768 frames x 25 views: the rendered
+// views alone are 100 GB as int32) is a GpuMemoryError naming the batch, not LibTorch's raw error, and the
+// pipeline stays usable: graphs and cached memory were given back, and a small batch gives what it gave
+// before (recaptured; cuDNN keeps its algorithm choices).
+TEST(Pipeline, CudaBatchBeyondTheGpuMemoryIsAGpuMemoryError) {
+  if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
+  const auto bundle = randomHandView21Bundle(12);
+  std::vector<CameraIntrinsics> cameras;
+  const std::vector<HandCrop> crops = syntheticCrops(2, cameras);
+  SelectionOptions options;
+  options.selector = Selector::Uniform;
+  options.views = 25;
+  Pipeline pipeline(bundle, Device::Cuda, Precision::Float16);
+  pipeline.setCudaGraphs(true);
+  pipeline.setFusedConvolutions(true);
+  const std::vector<Estimate> before = pipeline.estimateBatch(crops, cameras, options);
+  const std::vector<HandCrop> huge(32768, crops[0]);
+  const std::vector<CameraIntrinsics> hugeCameras(huge.size(), cameras[0]);
+  try {
+    pipeline.estimateBatch(huge, hugeCameras, options);
+    FAIL() << "a batch of 32768 frames fitted";
+  } catch (const GpuMemoryError& e) {
+    std::printf("GpuMemoryError: %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("32768 frames"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("Exception raised from"), std::string::npos) << e.what();
+  }
+  const std::vector<Estimate> after = pipeline.estimateBatch(crops, cameras, options);
+  for (size_t f = 0; f < crops.size(); ++f) EXPECT_LT(maxDifference(after[f].xyzMm, before[f].xyzMm), 1e-4);
+}
+
+}  // namespace hv

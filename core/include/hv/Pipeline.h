@@ -52,6 +52,7 @@ class Pipeline {
   // fp32 (they choose the views). On the CPU: estimate() per frame.
   // With setCudaGraphs(true), each batch shape (frames, selector, N, fusion) is captured once as a CUDA graph
   // and replayed after that; a smaller batch (down to a quarter) replays a larger one's graph, padded.
+  // Throws GpuMemoryError when the batch does not fit in the GPU's memory (smaller ones may).
   std::vector<Estimate> estimateBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
                                       const SelectionOptions& options) const;
   Precision batchPrecision() const { return precision_; }

@@ -50,6 +50,9 @@ class RecordingAnalyzer {
   FrameResults header() const;
   const StageTimings& totalTimings() const { return timings_; }
   int analyzedFrames() const { return analyzed_; }
+  // 0, or the most frames analyzeBatch() sends to the GPU at once since a larger batch found too little
+  // GPU memory (it was then retried in halves).
+  int gpuBatchLimit() const { return gpuBatchLimit_; }
 
  private:
   // Reads and validates frame `index` (result gets its index and name); throws hv::Error naming it.
@@ -77,6 +80,7 @@ class RecordingAnalyzer {
   int previousIndex_ = -2;
   StageTimings timings_;
   int analyzed_ = 0;
+  int gpuBatchLimit_ = 0;
   std::future<FramesRead> prefetch_;  // the next batch's frames, being read
 };
 
