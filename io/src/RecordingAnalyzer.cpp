@@ -218,14 +218,16 @@ std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>&
     std::vector<Estimate> estimates;
     // A batch the GPU has no memory for is retried in halves, and later batches keep to what fitted.
     for (size_t from = 0; from < crops.size();) {
-      const size_t count = std::min(crops.size() - from, gpuBatchLimit_ > 0 ? static_cast<size_t>(gpuBatchLimit_) : crops.size());
+      const size_t count =
+          std::min(crops.size() - from, gpuBatchLimit_ > 0 ? static_cast<size_t>(gpuBatchLimit_) : crops.size());
       const auto slice = [from](const auto& all, size_t n) {
         return std::vector(all.begin() + static_cast<long>(from), all.begin() + static_cast<long>(from + n));
       };
       try {
-        std::vector<Estimate> part = count == crops.size() ? pipeline_.estimateBatch(crops, cameras, options_.selection)
-                                                           : pipeline_.estimateBatch(slice(crops, count), slice(cameras, count),
-                                                                                     options_.selection);
+        std::vector<Estimate> part =
+            count == crops.size()
+                ? pipeline_.estimateBatch(crops, cameras, options_.selection)
+                : pipeline_.estimateBatch(slice(crops, count), slice(cameras, count), options_.selection);
         std::move(part.begin(), part.end(), std::back_inserter(estimates));
         from += count;
       } catch (const GpuMemoryError&) {

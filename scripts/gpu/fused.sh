@@ -6,14 +6,8 @@
 # held-out synthetic set; `analyze` with graphs off and on. .carry/ as scripts/gpu/speed.sh says.
 # Earlier calls of 2026-12-16 (docs/gpu-runs/2026-12-16-h200-fused*.txt) also ran the graph, batched and
 # CUDA-against-CPU tests, and scripts/gpu/a2j_latency.py (PyTorch's own A2J-R50 latency) as a yardstick.
-set -u
-exec > >(tee "$OUT/report.txt") 2>&1
-T0=$(date +%s)
-stamp() { echo "== $1 at $(( $(date +%s) - T0 )) s"; }
-nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
-[ -n "${SKIP_BUILD:-}" ] || HV_TARGETS="handview hv_core_pipeline_test hv_core_folded_networks_test" bash scripts/gpu/build.sh || exit 1
-stamp "built"
-H=build/gpu/app/cli/handview
+export HV_TARGETS="handview hv_core_pipeline_test hv_core_folded_networks_test"
+source scripts/gpu/begin_call.sh
 MODEL=${MODEL:-.carry/model-teacher}
 HV_GOLDEN_DIR=$PWD/.carry/golden timeout 120 build/gpu/tests/core/hv_core_pipeline_test \
   --gtest_filter="${TESTS:-Pipeline.CudaFused*:Pipeline.CudaFp16*}" 2>&1 \

@@ -3,14 +3,8 @@
 # GpuMemoryError and leaves the pipeline usable; `analyze --batch 4096` (25 views: more than an 80 GB card
 # holds), which must go on in halves and give the joints of a run in batches of 512; `bench` up to batch
 # 128, which on an H100 used to end in LibTorch's raw out-of-memory error. .carry/ as speed.sh says.
-set -u
-exec > >(tee "$OUT/report.txt") 2>&1
-T0=$(date +%s)
-stamp() { echo "== $1 at $(( $(date +%s) - T0 )) s"; }
-nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
-HV_TARGETS="handview hv_core_pipeline_test" bash scripts/gpu/build.sh || exit 1
-stamp "built"
-H=build/gpu/app/cli/handview
+export HV_TARGETS="handview hv_core_pipeline_test"
+source scripts/gpu/begin_call.sh
 timeout 60 build/gpu/tests/core/hv_core_pipeline_test --gtest_filter='Pipeline.CudaBatchBeyond*' 2>&1 \
   | grep -E "GpuMemoryError|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -20
 stamp "test"

@@ -4,14 +4,8 @@
 # trained model; Nsight Compute's kernel times of batch-1 frames (scripts/gpu/kernel_profile.py; the CSV
 # comes back gzipped). .carry/ as scripts/gpu/speed.sh says. The calls of 2026-12-16 that ran it (with
 # switches of that experiment, since removed) are in docs/gpu-runs/2026-12-16-h*-{profile,stem-and-bias}.txt.
-set -u
-exec > >(tee "$OUT/report.txt") 2>&1
-T0=$(date +%s)
-stamp() { echo "== $1 at $(( $(date +%s) - T0 )) s"; }
-nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
-[ -n "${SKIP_BUILD:-}" ] || HV_TARGETS="handview hv_core_pipeline_test hv_core_folded_networks_test" bash scripts/gpu/build.sh || exit 1
-stamp "built"
-H=build/gpu/app/cli/handview
+export HV_TARGETS="handview hv_core_pipeline_test hv_core_folded_networks_test"
+source scripts/gpu/begin_call.sh
 MODEL=.carry/model-teacher
 timeout 60 build/gpu/tests/core/hv_core_folded_networks_test 2>&1 | grep -E "OK|FAILED|PASSED|Failure|Expected|Which is|error|Trace" | head -30
 HV_GOLDEN_DIR=$PWD/.carry/golden timeout 200 build/gpu/tests/core/hv_core_pipeline_test \

@@ -10,14 +10,8 @@
 #   googletest/ (Debian's /usr/src/googletest), cli11/CLI/ (/usr/include/CLI), benchmark/{include,lib}/
 #   (Debian's libbenchmark headers and .so), golden/{render,a2j_decode}/ (from ../shared/data/golden),
 #   model-teacher/ (the shipped teacher.safetensors and a model.json without its "student" network).
-set -u
-exec > >(tee "$OUT/report.txt") 2>&1
-T0=$(date +%s)
-stamp() { echo "== $1 at $(( $(date +%s) - T0 )) s"; }
-nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader
-[ -n "${SKIP_BUILD:-}" ] || HV_TARGETS="handview hv_core_pipeline_test" bash scripts/gpu/build.sh || exit 1
-stamp "built"
-H=build/gpu/app/cli/handview
+export HV_TARGETS="handview hv_core_pipeline_test"
+source scripts/gpu/begin_call.sh
 MODEL=${MODEL:-.carry/model-teacher}
 HV_GOLDEN_DIR=$PWD/.carry/golden timeout 150 build/gpu/tests/core/hv_core_pipeline_test --gtest_filter="Pipeline.CudaGraph*:Pipeline.Batched*" 2>&1 \
   | grep -E "CUDA|batched|bf16|OK|FAILED|PASSED|Failure|Expected|Which is|error" | head -60

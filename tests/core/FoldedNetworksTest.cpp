@@ -77,13 +77,13 @@ TEST(FoldedNetworks, A2JMatchesItsModulesInEvalMode) {
 TEST(FoldedNetworks, CudaStemMaxPoolEqualsLibTorchs) {
   if (!torch::cuda::is_available()) GTEST_SKIP() << "no CUDA device";
   torch::manual_seed(5);
-  const std::vector<std::vector<std::int64_t>> shapes = {{25, 64, 88, 88}, {3, 64, 87, 91}, {2, 8, 5, 4}, {1, 64, 1, 1}};
+  const std::vector<std::vector<std::int64_t>> shapes = {
+      {25, 64, 88, 88}, {3, 64, 87, 91}, {2, 8, 5, 4}, {1, 64, 1, 1}};
   for (const c10::ScalarType type : {torch::kFloat, torch::kHalf, torch::kBFloat16}) {
     for (const std::vector<std::int64_t>& shape : shapes) {
       SCOPED_TRACE(std::string(c10::toString(type)) + " " + c10::str(c10::IntArrayRef(shape)));
       torch::NoGradGuard noGrad;
-      torch::Tensor x =
-          (torch::randn(shape) * 3).to(torch::kCUDA, type).contiguous(torch::MemoryFormat::ChannelsLast);
+      torch::Tensor x = (torch::randn(shape) * 3).to(torch::kCUDA, type).contiguous(torch::MemoryFormat::ChannelsLast);
       x[0][3][0][0].fill_(NAN);
       ASSERT_TRUE(nn::stemMaxPoolHasKernelFor(x));
       const torch::Tensor ours = nn::stemMaxPool(x);
