@@ -313,10 +313,6 @@ TEST(Pipeline, BatchedCudaPathAgreesWithPerFrameEstimates) {
   }
 }
 
-}  // namespace hv
-
-namespace hv {
-
 // Runs on the GPU machine: estimateBatch captures each batch shape as a CUDA graph and replays it. A
 // replay must see new inputs (a second batch of the same shape), give back exactly what the first
 // replay of a batch gave, and agree with the same kernels run eagerly.
@@ -373,10 +369,6 @@ TEST(Pipeline, CudaGraphReplaysAgreeWithEagerKernels) {
   graphs.setChannelsLast(true);
   for (size_t f = 0; f < b.size(); ++f) EXPECT_LT(maxDifference(nchw[f].xyzMm, nhwc[f].xyzMm), 0.05);
 }
-
-}  // namespace hv
-
-namespace hv {
 
 // Runs on the GPU machine: setFusedConvolutions (batch norms folded, cuDNN's fused convolution kernels)
 // against the networks' own modules, with batch-norm statistics as a trained network has them (a random
@@ -448,10 +440,6 @@ TEST(Pipeline, CudaFusedConvolutionsAgreeWithTheModules) {
   }
 }
 
-}  // namespace hv
-
-namespace hv {
-
 // Runs on the GPU machine: a batch that overflows fp16 (the stem's weights scaled up 10^6 here; a depth
 // range unlike the training data's could do it) runs again in fp32 instead of coming back NaN.
 TEST(Pipeline, CudaFp16OverflowRerunsInFp32) {
@@ -480,10 +468,6 @@ TEST(Pipeline, CudaFp16OverflowRerunsInFp32) {
     }
   }
 }
-
-}  // namespace hv
-
-namespace hv {
 
 // Runs on the GPU machine: a batch far beyond any card's memory (32 768 frames x 25 views: the rendered
 // views alone are 100 GB as int32) is a GpuMemoryError naming the batch, not LibTorch's raw error, and the
