@@ -86,27 +86,32 @@ def timed(fn, x, graph, reps=200):
         torch.cuda.synchronize()
         return (time.perf_counter() - t) / reps * 1e3
 
-torch.manual_seed(0)
-m = A2J().to(dev).eval().to(memory_format=torch.channels_last)
-for mod in m.modules():
-    if isinstance(mod, nn.BatchNorm2d):
-        mod.running_var.uniform_(0.5, 1.5); mod.running_mean.normal_(0, 0.1)
-with torch.inference_mode():
-    folded = Folded(m, torch.bfloat16)
-    x = torch.randn(2, 3, 176, 176, device=dev).contiguous(memory_format=torch.channels_last)
-    with torch.autocast("cuda", torch.bfloat16):
-        ref = m(x)
-    ours = folded(x)
-    print("folded vs modules (bf16), max |diff| / max |ref| per head:",
-          [round(((a.float() - b.float()).abs().max() / b.float().abs().max()).item(), 4) for a, b in zip(ours, ref)])
-def modules(x):
-    with torch.autocast("cuda", torch.bfloat16): return m(x)
-print("A2J-R50 176x176 bf16 channels-last, ms per batch (views/s):")
-for batch in [1, 3, 8, 25, 200, 1600]:
-    x = torch.randn(batch, 3, 176, 176, device=dev).contiguous(memory_format=torch.channels_last)
-    row = []
-    for name, fn, graph in [("modules eager", modules, False), ("modules graph", modules, True),
-                            ("folded eager", folded, False), ("folded graph", folded, True)]:
-        ms = timed(fn, x, graph, reps=200 if batch <= 25 else 20)
-        row.append(f"{name} {ms:.3f} ({batch / ms * 1e3:.0f})")
-    print(f"  batch {batch}: " + "; ".join(row), flush=True)
+def random_a2j():
+    m = A2J().to(dev).eval().to(memory_format=torch.channels_last)
+    for mod in m.modules():
+        if isinstance(mod, nn.BatchNorm2d):
+            mod.running_var.uniform_(0.5, 1.5); mod.running_mean.normal_(0, 0.1)
+    return m
+
+if __name__ == "__main__":
+    torch.manual_seed(0)
+    m = random_a2j()
+    with torch.inference_mode():
+        folded = Folded(m, torch.bfloat16)
+        x = torch.randn(2, 3, 176, 176, device=dev).contiguous(memory_format=torch.channels_last)
+        with torch.autocast("cuda", torch.bfloat16):
+            ref = m(x)
+        ours = folded(x)
+        print("folded vs modules (bf16), max |diff| / max |ref| per head:",
+              [round(((a.float() - b.float()).abs().max() / b.float().abs().max()).item(), 4) for a, b in zip(ours, ref)])
+    def modules(x):
+        with torch.autocast("cuda", torch.bfloat16): return m(x)
+    print("A2J-R50 176x176 bf16 channels-last, ms per batch (views/s):")
+    for batch in [1, 3, 8, 25, 200, 1600]:
+        x = torch.randn(batch, 3, 176, 176, device=dev).contiguous(memory_format=torch.channels_last)
+        row = []
+        for name, fn, graph in [("modules eager", modules, False), ("modules graph", modules, True),
+                                ("folded eager", folded, False), ("folded graph", folded, True)]:
+            ms = timed(fn, x, graph, reps=200 if batch <= 25 else 20)
+            row.append(f"{name} {ms:.3f} ({batch / ms * 1e3:.0f})")
+        print(f"  batch {batch}: " + "; ".join(row), flush=True)
