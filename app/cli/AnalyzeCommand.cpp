@@ -72,7 +72,8 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
       "  handview analyze rec --selector teacher --views 9 --out rec.json\n"
       "  handview analyze rec --shard 0/4 --out part0.json             # every 4th frame, from frame 0\n"
       "  handview analyze test2000 --table --json                      # UNIFORM/SELECT/LIGHT x N = 1..25\n"
-      "  handview analyze test2000 --device cuda --batch 64 --precision bf16 --out bf16.json");
+      "  handview analyze test2000 --device cuda --batch 64 --precision bf16 --out bf16.json\n"
+      "  handview analyze test2000 --device cuda --batch 8 --in-flight 3 --out light3.json   # 3 batches at once");
   command_->add_option("RECORDING", recording_, "A recording folder, a folder of depth PNGs or one PNG")->required();
   command_->add_option("--frames", frames_, "Frames A:B (B exclusive)");
   command_->add_option("--model", model_, "Model bundle (default: the bundled one)");
@@ -146,8 +147,9 @@ int AnalyzeCommand::run() const {
   const bool hasStudent = bundle->info().hasStudent;
   ProgressLine progress("analyze", static_cast<long>(indices.size()), quiet_);
   int failed = 0;
-  // The table needs every frame's full analysis; otherwise frames go in batches.
-  const size_t batch = table_ || full_ ? 1 : static_cast<size_t>(batch_);
+  // The table needs every frame's full analysis; otherwise frames go in chunks of a batch per batch in flight.
+  const size_t batch =
+      table_ || full_ ? 1 : static_cast<size_t>(batch_) * static_cast<size_t>(pipeline.batchesInFlight());
   const auto chunkAt = [&](size_t k) {
     return std::vector<int>(indices.begin() + static_cast<long>(std::min(indices.size(), k)),
                             indices.begin() + static_cast<long>(std::min(indices.size(), k + batch)));
@@ -160,7 +162,7 @@ int AnalyzeCommand::run() const {
     if (table_) chunkResults.push_back(analyzer.analyze(chunk[0], &analysis));
     else chunkResults = analyzer.analyzeBatch(chunk, chunkAt(k + batch));  // the next chunk is read meanwhile
     if (analyzer.gpuBatchLimit() != gpuBatchLimit) {
-      const size_t tried = gpuBatchLimit > 0 ? static_cast<size_t>(gpuBatchLimit) : batch;
+      const size_t tried = gpuBatchLimit > 0 ? static_cast<size_t>(gpuBatchLimit) : static_cast<size_t>(batch_);
       gpuBatchLimit = analyzer.gpuBatchLimit();
       progress.note("the GPU had too little memory for batches of " + std::to_string(tried) +
                     " frames; going on with batches of " + std::to_string(gpuBatchLimit) + " (--batch sets it)");

@@ -11,6 +11,7 @@
 #include "hv/Version.h"
 
 #include <chrono>
+#include <deque>
 #include <iomanip>
 #include <iostream>
 #include <thread>
@@ -107,20 +108,36 @@ int BenchCommand::run() const {
         }
         return std::pair{crops, cameras};
       };
+      // Up to `depth` batches queued on the GPU: the next is started before the oldest is waited for.
+      const size_t depth = static_cast<size_t>(pipeline.batchesInFlight());
+      std::deque<hv::BatchInFlight> queue;
+      const auto startOne = [&] {
+        const auto [crops, cameras] = batchOf();
+        queue.push_back(pipeline.startBatch(crops, cameras, options));
+      };
+      const auto finishOldest = [&] {
+        pipeline.finishBatch(queue.front());  // host results: the GPU has finished that batch
+        queue.pop_front();
+      };
       long done = 0;
       double elapsed = 0;
       try {
-        for (int warm = 0; warm < (device == hv::Device::Cuda ? 3 : 1); ++warm) {
-          const auto [crops, cameras] = batchOf();
-          pipeline.estimateBatch(crops, cameras, options);
+        for (size_t warm = 0; warm < (device == hv::Device::Cuda ? 3 * depth : 1); ++warm) {
+          startOne();
+          if (queue.size() == depth) finishOldest();
         }
+        while (!queue.empty()) finishOldest();
         const auto start = std::chrono::steady_clock::now();
         while (elapsed < seconds_ || done == 0) {
-          const auto [crops, cameras] = batchOf();
-          pipeline.estimateBatch(crops, cameras, options);  // returns host results: the GPU has finished
-          done += b;
+          startOne();
+          if (queue.size() == depth) {
+            finishOldest();
+            done += b;
+          }
           elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
+        for (; !queue.empty(); done += b) finishOldest();
+        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       } catch (const hv::GpuMemoryError& e) {
         if (outOfMemory.empty()) outOfMemory = e.what();
         row[c.name] = hv::JsonValue();  // null: did not fit

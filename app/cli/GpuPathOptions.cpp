@@ -17,6 +17,11 @@ void GpuPathOptions::addTo(CLI::App& command) {
                      "CUDA batches: on folds every batch norm into its convolution and runs convolution, bias, "
                      "residual and ReLU as one cuDNN kernel (the default); off runs the networks' own layers")
       ->check(CLI::IsMember({"on", "off"}));
+  command
+      .add_option("--in-flight", inFlight_,
+                  "CUDA batches: how many run on the GPU at once, each on its own stream with its own graphs and "
+                  "memory (default 1); 2 or more fill the GPU's idle time between small batches' kernels")
+      ->check(CLI::Range(1, 8));
 }
 
 hv::Precision GpuPathOptions::precision() const { return hv::precisionFromName(precision_); }
@@ -25,6 +30,7 @@ void GpuPathOptions::applyTo(hv::Pipeline& pipeline, bool steadyState) const {
   pipeline.setCudaGraphs(graphs_ == "on" || (graphs_ == "auto" && steadyState));
   pipeline.setChannelsLast(channelsLast_ == "on");
   pipeline.setFusedConvolutions(fusedConv_ == "on");
+  pipeline.setBatchesInFlight(inFlight_);
 }
 
 void GpuPathOptions::describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const {
@@ -32,9 +38,12 @@ void GpuPathOptions::describe(hv::JsonValue& out, const hv::Pipeline& pipeline) 
   out["cuda_graphs"] = hv::JsonValue(pipeline.cudaGraphs());
   out["channels_last"] = hv::JsonValue(pipeline.channelsLast());
   out["fused_convolutions"] = hv::JsonValue(pipeline.fusedConvolutions());
+  out["batches_in_flight"] = hv::JsonValue(pipeline.batchesInFlight());
 }
 
 std::string GpuPathOptions::summary(const hv::Pipeline& pipeline) const {
   return precision_ + ", CUDA graphs " + (pipeline.cudaGraphs() ? "on" : "off") + ", channels-last " +
-         (pipeline.channelsLast() ? "on" : "off") + ", fused convolutions " + (pipeline.fusedConvolutions() ? "on" : "off");
+         (pipeline.channelsLast() ? "on" : "off") + ", fused convolutions " +
+         (pipeline.fusedConvolutions() ? "on" : "off") + ", " + std::to_string(pipeline.batchesInFlight()) +
+         (pipeline.batchesInFlight() == 1 ? " batch" : " batches") + " in flight";
 }

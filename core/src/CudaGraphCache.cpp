@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #ifdef HV_TORCH_CUDA
+#include <ATen/cuda/CUDAEvent.h>
 #include <ATen/cuda/CUDAGraph.h>
 #include <c10/cuda/CUDACachingAllocator.h>
 #include <c10/cuda/CUDAGuard.h>
@@ -24,25 +25,53 @@ std::vector<at::Tensor> upload(const std::vector<at::Tensor>& host, const c10::D
   return out;
 }
 
-// The first `rows` rows of each (all of them when negative); a blocking copy, so the work is done.
+// The first `rows` rows of each (all of them when negative), copied to the host. From the GPU the copies
+// are queued, into pinned memory, on the current stream.
 std::vector<at::Tensor> download(const std::vector<at::Tensor>& device, std::int64_t rows = -1) {
   std::vector<at::Tensor> out;
-  for (const at::Tensor& t : device) out.push_back((rows < 0 ? t : t.narrow(0, 0, rows)).to(at::kCPU));
+  for (const at::Tensor& t : device) {
+    const at::Tensor part = rows < 0 ? t : t.narrow(0, 0, rows);
+    if (!part.is_cuda()) {
+      out.push_back(part.to(at::kCPU));
+      continue;
+    }
+    out.push_back(at::empty(part.sizes(), part.options().device(at::kCPU).pinned_memory(true)));
+    out.back().copy_(part, /*non_blocking=*/true);
+  }
   return out;
 }
 }  // namespace
+
+struct CudaGraphCache::Lanes {
+#ifdef HV_TORCH_CUDA
+  std::vector<c10::cuda::CUDAStream> streams;
+#endif
+};
+
+std::vector<at::Tensor> CudaGraphCache::Pending::wait() {
+#ifdef HV_TORCH_CUDA
+  if (downloaded_) static_cast<at::cuda::CUDAEvent*>(downloaded_.get())->synchronize();
+#endif
+  downloaded_.reset();
+  return outputs_;
+}
 
 struct CudaGraphCache::Graph {
 #ifdef HV_TORCH_CUDA
   at::cuda::CUDAGraph graph;
 #endif
   bool captured = false;
+  int lane = 0;
   std::vector<at::Tensor> inputs;   // on the device, at the addresses the graph reads
   std::vector<at::Tensor> outputs;  // on the device, rewritten by every replay
 };
 
 CudaGraphCache::CudaGraphCache() = default;
-CudaGraphCache::~CudaGraphCache() = default;
+CudaGraphCache::~CudaGraphCache() {
+#ifdef HV_TORCH_CUDA
+  if (!graphs_.empty()) cudaDeviceSynchronize();  // batches left unwaited for still use the graphs' pools
+#endif
+}
 
 bool CudaGraphCache::supported() {
 #ifdef HV_TORCH_CUDA
@@ -52,14 +81,25 @@ bool CudaGraphCache::supported() {
 #endif
 }
 
-std::vector<at::Tensor> CudaGraphCache::runEagerly(const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
-                                                   const Computation& compute) const {
-  return download(compute(upload(hostInputs, device)));
+CudaGraphCache::Pending CudaGraphCache::startEagerly(const std::vector<at::Tensor>& hostInputs,
+                                                     const c10::Device& device, const Computation& compute) const {
+  Pending pending;
+  pending.outputs_ = download(compute(upload(hostInputs, device)));
+#ifdef HV_TORCH_CUDA
+  if (device.is_cuda()) {
+    auto done = std::make_shared<at::cuda::CUDAEvent>();
+    done->record(c10::cuda::getCurrentCUDAStream(device.index()));
+    pending.downloaded_ = done;
+  }
+#endif
+  return pending;
 }
 
 std::unique_ptr<CudaGraphCache::Graph> CudaGraphCache::capture(const std::vector<at::Tensor>& hostInputs,
-                                                              const c10::Device& device, const Computation& compute) {
+                                                               const c10::Device& device, const Computation& compute,
+                                                               int lane) {
   auto graph = std::make_unique<Graph>();
+  graph->lane = lane;
 #ifdef HV_TORCH_CUDA
   graph->inputs = upload(hostInputs, device);
   const bool cacheWas = at::autocast::is_autocast_cache_enabled();
@@ -73,12 +113,12 @@ std::unique_ptr<CudaGraphCache::Graph> CudaGraphCache::capture(const std::vector
     try {
       for (int warm = 0; warm < 2; ++warm) compute(graph->inputs);
       side.synchronize();
-      // The cache's graphs share one memory pool: its replays are serialised on one stream, so one graph's
-      // intermediates may live where another's did.
-      decltype(graph->graph.pool()) pool = {0, 0};  // a new pool, unless a graph of this cache has one
+      // A lane's graphs share one memory pool: their replays are serialised on the lane's stream, so one
+      // graph's intermediates may live where another's did. Other lanes' replays may run at the same time.
+      decltype(graph->graph.pool()) pool = {0, 0};  // a new pool, unless a graph of this lane has one
       for (const auto& [family, sizes] : graphs_) {
         for (const auto& [batch, other] : sizes) {
-          if (other->captured && pool == decltype(pool){0, 0}) pool = other->graph.pool();
+          if (other->captured && other->lane == lane && pool == decltype(pool){0, 0}) pool = other->graph.pool();
         }
       }
       graph->graph.capture_begin(pool);
@@ -116,18 +156,34 @@ std::unique_ptr<CudaGraphCache::Graph> CudaGraphCache::capture(const std::vector
 
 void CudaGraphCache::clear() {
   std::lock_guard<std::mutex> lock(mutex_);
-  graphs_.clear();
 #ifdef HV_TORCH_CUDA
+  if (!graphs_.empty()) cudaDeviceSynchronize();  // a lane's replay may still use its pool
+  graphs_.clear();
   c10::cuda::CUDACachingAllocator::emptyCache();
+#else
+  graphs_.clear();
 #endif
 }
 
-std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::vector<at::Tensor>& hostInputs,
-                                            const c10::Device& device, const Computation& compute) {
+CudaGraphCache::Pending CudaGraphCache::start(const std::string& key, const std::vector<at::Tensor>& hostInputs,
+                                              const c10::Device& device, const Computation& compute, int lane) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!enabled_ || !device.is_cuda() || hostInputs.empty()) return runEagerly(hostInputs, device, compute);
+  if (!device.is_cuda()) return startEagerly(hostInputs, device, compute);
+#ifdef HV_TORCH_CUDA
+  if (!lanes_) lanes_ = std::make_unique<Lanes>();
+  while (lanes_->streams.size() <= static_cast<size_t>(lane)) {
+    lanes_->streams.push_back(c10::cuda::getStreamFromPool(/*isHighPriority=*/false, device.index()));
+  }
+  const c10::cuda::CUDAStream stream = lanes_->streams[static_cast<size_t>(lane)];
+  {
+    at::cuda::CUDAEvent callerDone;
+    callerDone.record(c10::cuda::getCurrentCUDAStream(device.index()));
+    callerDone.block(stream);
+  }
+  const c10::cuda::CUDAStreamGuard onLane(stream);
+  if (!enabled_ || hostInputs.empty()) return startEagerly(hostInputs, device, compute);
   const std::int64_t batch = hostInputs[0].size(0);
-  std::string family = key;
+  std::string family = std::to_string(lane) + "|" + key;
   for (const at::Tensor& t : hostInputs) {
     if (t.dim() == 0 || t.size(0) != batch) throw std::invalid_argument("CudaGraphCache: inputs of different batch sizes");
     family += "|" + std::string(c10::toString(t.scalar_type()));
@@ -140,12 +196,14 @@ std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::v
     constexpr size_t kMaxGraphs = 48;  // then start afresh rather than grow without end
     size_t count = 0;
     for (const auto& [other, otherSizes] : graphs_) count += otherSizes.size();
-    if (count >= kMaxGraphs) graphs_.clear();
-    found = graphs_[family].emplace(batch, capture(hostInputs, device, compute)).first;
+    if (count >= kMaxGraphs) {
+      cudaDeviceSynchronize();  // other lanes' replays may still be reading and writing their pools
+      graphs_.clear();
+    }
+    found = graphs_[family].emplace(batch, capture(hostInputs, device, compute, lane)).first;
   }
   Graph& graph = *found->second;
-  if (!graph.captured) return runEagerly(hostInputs, device, compute);
-#ifdef HV_TORCH_CUDA
+  if (!graph.captured) return startEagerly(hostInputs, device, compute);
   const std::int64_t rows = found->first;
   for (size_t i = 0; i < hostInputs.size(); ++i) {
     at::Tensor& in = graph.inputs[i];
@@ -157,9 +215,16 @@ std::vector<at::Tensor> CudaGraphCache::run(const std::string& key, const std::v
     }
   }
   graph.graph.replay();
-  return download(graph.outputs, batch);
+  Pending pending;
+  pending.outputs_ = download(graph.outputs, batch);
+  auto done = std::make_shared<at::cuda::CUDAEvent>();
+  done->record(stream);
+  pending.downloaded_ = done;
+  return pending;
 #else
-  return runEagerly(hostInputs, device, compute);
+  (void)key;
+  (void)lane;
+  return startEagerly(hostInputs, device, compute);
 #endif
 }
 

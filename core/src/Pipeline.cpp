@@ -55,6 +55,8 @@ struct Pipeline::Impl {
   torch::Device device;
   VirtualCameraRig rig = VirtualCameraRig::grid25();
   mutable CudaGraphCache graphs;
+  int lanes = 1;  // batches in flight: each on its own lane of `graphs`
+  mutable std::atomic<int> nextLane{0};
 
   // The folded copies of A2J (in the batch precision) and of the student's ResNet (fp32) for
   // setFusedConvolutions, by what they were made from: weightsAddress(), A2J's dtype and the memory format.
@@ -183,6 +185,9 @@ struct Pipeline::Impl {
     for (const torch::Tensor& t : weights) h = (h ^ reinterpret_cast<std::uintptr_t>(t.data_ptr())) * 1099511628211ull;
     return std::to_string(h);
   }
+
+  CudaGraphCache::Pending queueBatch(const std::vector<torch::Tensor>& inputs, const SelectionOptions& options,
+                                     c10::ScalarType dtype, bool channelsLast, int lane) const;
 
   torch::Tensor studentLogits(const torch::Tensor& cropOnDevice) const {
     return nets.student->forwardCrops(cropOnDevice);
@@ -360,62 +365,34 @@ Estimate Pipeline::estimate(const HandCrop& crop, const CameraIntrinsics& intrin
   return estimate;
 }
 
-std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops,
-                                              const std::vector<CameraIntrinsics>& intrinsics,
-                                              const SelectionOptions& options) const {
-  options.validate();
-  if (crops.size() != intrinsics.size()) throw Error("estimateBatch: one camera per crop is needed");
-  std::vector<Estimate> out;
-  if (crops.empty()) return out;
-  if (!impl_->device.is_cuda() || options.selector == Selector::Random) {
-    for (size_t f = 0; f < crops.size(); ++f) out.push_back(estimate(crops[f], intrinsics[f], options));
-    return out;
-  }
-  if (options.selector == Selector::Student && !impl_->nets.student) {
-    throw Error("this model has no student network: use the teacher or uniform selector");
-  }
-  torch::InferenceMode inference;
-  const Impl& m = *impl_;
-  const std::int64_t frames = static_cast<std::int64_t>(crops.size()), size = HandCrop::kSize;
-  const std::int64_t joints = m.nets.a2j->jointCount();
-  const c10::ScalarType half = precision_ == Precision::BFloat16 ? torch::kBFloat16
-                               : precision_ == Precision::Float16 ? torch::kHalf
-                                                                  : torch::kFloat;
+struct BatchInFlight::State {
+  std::vector<Estimate> estimates;  // done already (the CPU, random selection)
+  std::optional<CudaGraphCache::Pending> pending;
+  std::vector<torch::Tensor> inputs;  // on the host, for an fp32 rerun
+  SelectionOptions options;
+  c10::ScalarType dtype = torch::kFloat;
+  int lane = 0;
+};
 
-  // Host side, in pinned memory: the crops, their depth normalisation, every view's render parameters and,
-  // for uniform selection, the views. Everything after the upload runs on the GPU without a host round
-  // trip, which is what lets the whole batch be one CUDA graph.
-  const auto pinned = [](torch::ScalarType type) { return torch::TensorOptions().dtype(type).pinned_memory(true); };
-  torch::Tensor hostCrops = torch::empty({frames, size, size}, pinned(torch::kFloat));
-  torch::Tensor hostDepth = torch::empty({frames, 2}, pinned(torch::kFloat));  // centre depth, half the cube
-  std::vector<ViewGeometry> geometries;
-  for (std::int64_t f = 0; f < frames; ++f) {
-    const HandCrop& c = crops[static_cast<size_t>(f)];
-    std::memcpy(hostCrops[f].data_ptr<float>(), c.depthMm.data(), sizeof(float) * c.depthMm.size());
-    hostDepth[f][0] = static_cast<float>(c.centreUvd.z());
-    hostDepth[f][1] = static_cast<float>(c.cubeMm.z() / 2);
-    geometries.emplace_back(c, intrinsics[static_cast<size_t>(f)], m.rig);
-  }
-  std::vector<torch::Tensor> inputs = {
-      hostCrops, hostDepth, ViewBatchRenderer::renderParams(geometries, VirtualCameraRig::uniformSubset(25)).pin_memory()};
-  const bool student = options.selector == Selector::Student;
-  if (!student) {
-    const std::vector<int> subset = VirtualCameraRig::uniformSubset(options.selector == Selector::Uniform ? options.views : 25);
-    inputs.push_back(torch::tensor(std::vector<std::int64_t>(subset.begin(), subset.end()), torch::kLong)
-                         .unsqueeze(0)
-                         .expand({frames, -1})
-                         .contiguous()
-                         .pin_memory());
-  }
+BatchInFlight::BatchInFlight() = default;
+BatchInFlight::~BatchInFlight() = default;
+BatchInFlight::BatchInFlight(BatchInFlight&&) noexcept = default;
+BatchInFlight& BatchInFlight::operator=(BatchInFlight&&) noexcept = default;
 
-  // Device side: views chosen, rendered, A2J, teacher, fusion. Returns (fused joints, weights, views).
+// Device side: views chosen, rendered, A2J, teacher, fusion, queued on `lane` (see CudaGraphCache::start).
+// The download holds (fused joints, weights, views) per frame.
+CudaGraphCache::Pending Pipeline::Impl::queueBatch(const std::vector<torch::Tensor>& inputs,
+                                                   const SelectionOptions& options, c10::ScalarType dtype,
+                                                   bool channelsLast, int lane) const {
   // Only A2J runs in the batch precision. The student and the teacher stay in fp32: they decide which views
   // are fused, and a confidence rounded differently can swap a view for another, millimetres away (in bf16
   // the teacher's swaps made teacher-3 differ from fp32 by 0.13 mm on average), while they cost little.
-  const std::string address = m.weightsAddress();
-  // The batch with A2J in `dtype`.
-  const auto runIn = [&](c10::ScalarType dtype) {
-    const Impl::Folded* folded = m.fuse ? &m.foldedFor(address, dtype, channelsLast_) : nullptr;
+  const Impl& m = *this;
+  const std::int64_t frames = inputs[0].size(0), joints = nets.a2j->jointCount();
+  const bool student = options.selector == Selector::Student;
+  const std::string address = weightsAddress();
+  try {
+    const Impl::Folded* folded = fuse ? &foldedFor(address, dtype, channelsLast) : nullptr;
     const CudaGraphCache::Computation compute = [&, dtype, folded](const std::vector<torch::Tensor>& in) {
       const torch::Tensor &cropsMm = in[0], &depth = in[1], &allParams = in[2];
       torch::Tensor index, studentTop;
@@ -472,34 +449,110 @@ std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops
                                                      c10::toString(dtype) +
                                                      (folded ? "/folded " + std::to_string(folded->generation) : "")
                                                : std::string();
-    return m.graphs.run(key, inputs, m.device, compute);
-  };
-  // A batch too large for the card: the graphs' memory pools and LibTorch's cached blocks, most of what was
-  // in use, go back, and the caller learns that smaller batches may fit.
-  const auto runOrRelease = [&](c10::ScalarType dtype) {
-    try {
-      return runIn(dtype)[0];
-    } catch (const c10::OutOfMemoryError& e) {
-      m.graphs.clear();
-      const std::string why = e.what_without_backtrace();
-      throw GpuMemoryError("a batch of " + std::to_string(frames) + " frames does not fit in the GPU's memory (" +
-                           why.substr(0, why.find(" Including")) + ")");
-    }
-  };
+    return graphs.start(key, inputs, device, compute, lane);
+  } catch (const c10::OutOfMemoryError& e) {
+    // A batch too large for the card: the graphs' memory pools and LibTorch's cached blocks, most of what was
+    // in use, go back, and the caller learns that smaller batches may fit.
+    graphs.clear();
+    const std::string why = e.what_without_backtrace();
+    throw GpuMemoryError("a batch of " + std::to_string(frames) + " frames does not fit in the GPU's memory (" +
+                         why.substr(0, why.find(" Including")) + ")");
+  }
+}
+
+std::vector<Estimate> Pipeline::estimateBatch(const std::vector<HandCrop>& crops,
+                                              const std::vector<CameraIntrinsics>& intrinsics,
+                                              const SelectionOptions& options) const {
+  BatchInFlight batch = startBatch(crops, intrinsics, options);
+  return finishBatch(batch);
+}
+
+void Pipeline::setBatchesInFlight(int batches) {
+  if (batches < 1 || batches > 8) throw Error("batches in flight: 1 to 8, not " + std::to_string(batches));
+  impl_->lanes = batches;
+}
+
+int Pipeline::batchesInFlight() const { return impl_->lanes; }
+
+BatchInFlight Pipeline::startBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
+                                   const SelectionOptions& options) const {
+  options.validate();
+  if (crops.size() != intrinsics.size()) throw Error("a batch needs one camera per crop");
+  BatchInFlight batch;
+  batch.state_ = std::make_unique<BatchInFlight::State>();
+  BatchInFlight::State& state = *batch.state_;
+  state.options = options;
+  if (crops.empty()) return batch;
+  if (!impl_->device.is_cuda() || options.selector == Selector::Random) {
+    for (size_t f = 0; f < crops.size(); ++f) state.estimates.push_back(estimate(crops[f], intrinsics[f], options));
+    return batch;
+  }
+  if (options.selector == Selector::Student && !impl_->nets.student) {
+    throw Error("this model has no student network: use the teacher or uniform selector");
+  }
+  torch::InferenceMode inference;
+  const Impl& m = *impl_;
+  const std::int64_t frames = static_cast<std::int64_t>(crops.size()), size = HandCrop::kSize;
+  const c10::ScalarType half = precision_ == Precision::BFloat16  ? torch::kBFloat16
+                               : precision_ == Precision::Float16 ? torch::kHalf
+                                                                  : torch::kFloat;
+
+  // Host side, in pinned memory: the crops, their depth normalisation, every view's render parameters and,
+  // for uniform selection, the views. Everything after the upload runs on the GPU without a host round
+  // trip, which is what lets the whole batch be one CUDA graph.
+  const auto pinned = [](torch::ScalarType type) { return torch::TensorOptions().dtype(type).pinned_memory(true); };
+  torch::Tensor hostCrops = torch::empty({frames, size, size}, pinned(torch::kFloat));
+  torch::Tensor hostDepth = torch::empty({frames, 2}, pinned(torch::kFloat));  // centre depth, half the cube
+  std::vector<ViewGeometry> geometries;
+  for (std::int64_t f = 0; f < frames; ++f) {
+    const HandCrop& c = crops[static_cast<size_t>(f)];
+    std::memcpy(hostCrops[f].data_ptr<float>(), c.depthMm.data(), sizeof(float) * c.depthMm.size());
+    hostDepth[f][0] = static_cast<float>(c.centreUvd.z());
+    hostDepth[f][1] = static_cast<float>(c.cubeMm.z() / 2);
+    geometries.emplace_back(c, intrinsics[static_cast<size_t>(f)], m.rig);
+  }
+  std::vector<torch::Tensor> inputs = {
+      hostCrops, hostDepth,
+      ViewBatchRenderer::renderParams(geometries, VirtualCameraRig::uniformSubset(25)).pin_memory()};
+  const bool student = options.selector == Selector::Student;
+  if (!student) {
+    const std::vector<int> subset =
+        VirtualCameraRig::uniformSubset(options.selector == Selector::Uniform ? options.views : 25);
+    inputs.push_back(torch::tensor(std::vector<std::int64_t>(subset.begin(), subset.end()), torch::kLong)
+                         .unsqueeze(0)
+                         .expand({frames, -1})
+                         .contiguous()
+                         .pin_memory());
+  }
+
+  state.inputs = std::move(inputs);
+  state.dtype = half;
+  state.lane = impl_->nextLane.fetch_add(1) % impl_->lanes;
+  state.pending = impl_->queueBatch(state.inputs, options, half, channelsLast_, state.lane);
+  return batch;
+}
+
+std::vector<Estimate> Pipeline::finishBatch(BatchInFlight& batch) const {
+  if (!batch.state_) throw Error("finishBatch: a batch that was finished already, or never started");
+  const std::unique_ptr<BatchInFlight::State> state = std::move(batch.state_);
+  if (!state->pending) return std::move(state->estimates);
+  torch::InferenceMode inference;
+  const SelectionOptions& options = state->options;
   // Per frame: the fused joints (x, y, z each), the N views' weights, the N views.
-  torch::Tensor results = runOrRelease(half);
-  const std::int64_t jointValues = joints * 3;
+  torch::Tensor results = state->pending->wait()[0];
+  const std::int64_t frames = results.size(0), joints = impl_->nets.a2j->jointCount(), jointValues = joints * 3;
   // fp16 tops out at 65504: weights or a depth range unlike the training data's could overflow it, and the
   // poses would come back NaN. Such a batch runs again in fp32.
-  if (half == torch::kHalf && !torch::isfinite(results).all().item<bool>()) {
+  if (state->dtype == torch::kHalf && !torch::isfinite(results).all().item<bool>()) {
     static std::atomic<bool> told{false};
     if (!told.exchange(true)) {
       std::fprintf(stderr, "handview: fp16 overflowed in a batch of %lld frames; such batches are rerun in fp32 "
                    "(--precision fp32 or bf16 avoids the rerun)\n", static_cast<long long>(frames));
     }
-    results = runOrRelease(torch::kFloat);
+    results = impl_->queueBatch(state->inputs, options, torch::kFloat, channelsLast_, state->lane).wait()[0];
   }
   results = results.contiguous();
+  std::vector<Estimate> out;
   for (std::int64_t f = 0; f < frames; ++f) {
     Estimate e;
     const float* row = results[f].data_ptr<float>();

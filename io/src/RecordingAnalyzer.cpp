@@ -215,24 +215,36 @@ std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>&
   if (crops.empty()) return std::move(results);
   try {
     const auto start = std::chrono::steady_clock::now();
+    // The crops go to the GPU in batches of an equal share per lane of the pipeline (at most gpuBatchLimit_
+    // frames once a batch found too little memory): up to one per lane is started before the first is
+    // finished, so that they run side by side. A batch the GPU has no memory for is retried in halves, with
+    // those started after it, and later batches keep to what fitted.
+    const size_t lanes = static_cast<size_t>(pipeline_.batchesInFlight());
     std::vector<Estimate> estimates;
-    // A batch the GPU has no memory for is retried in halves, and later batches keep to what fitted.
     for (size_t from = 0; from < crops.size();) {
-      const size_t count =
-          std::min(crops.size() - from, gpuBatchLimit_ > 0 ? static_cast<size_t>(gpuBatchLimit_) : crops.size());
-      const auto slice = [from](const auto& all, size_t n) {
-        return std::vector(all.begin() + static_cast<long>(from), all.begin() + static_cast<long>(from + n));
+      size_t per = (crops.size() + lanes - 1) / lanes, trying = 0;
+      if (gpuBatchLimit_ > 0) per = std::min(per, static_cast<size_t>(gpuBatchLimit_));
+      const auto slice = [](const auto& all, size_t at, size_t n) {
+        return std::vector(all.begin() + static_cast<long>(at), all.begin() + static_cast<long>(at + n));
       };
       try {
-        std::vector<Estimate> part =
-            count == crops.size()
-                ? pipeline_.estimateBatch(crops, cameras, options_.selection)
-                : pipeline_.estimateBatch(slice(crops, count), slice(cameras, count), options_.selection);
-        std::move(part.begin(), part.end(), std::back_inserter(estimates));
-        from += count;
+        std::vector<std::pair<size_t, BatchInFlight>> round;
+        for (size_t at = from; at < crops.size() && round.size() < lanes; at += trying) {
+          trying = std::min(per, crops.size() - at);
+          round.emplace_back(trying, trying == crops.size()
+                                         ? pipeline_.startBatch(crops, cameras, options_.selection)
+                                         : pipeline_.startBatch(slice(crops, at, trying), slice(cameras, at, trying),
+                                                                options_.selection));
+        }
+        for (auto& [count, batch] : round) {
+          trying = count;
+          std::vector<Estimate> part = pipeline_.finishBatch(batch);
+          std::move(part.begin(), part.end(), std::back_inserter(estimates));
+          from += count;
+        }
       } catch (const GpuMemoryError&) {
-        if (count == 1) throw;
-        gpuBatchLimit_ = static_cast<int>((count + 1) / 2);
+        if (trying == 1) throw;
+        gpuBatchLimit_ = static_cast<int>((trying + 1) / 2);
       }
     }
     timings_.batchMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

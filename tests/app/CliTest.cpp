@@ -144,6 +144,8 @@ TEST(Cli, NewSubcommandsHaveExamplesAndRejectBadUsage) {
   EXPECT_EQ(run("bench --graphs maybe").code, 2);
   EXPECT_EQ(run("analyze synth:1:2 --graphs always").code, 2);  // auto, on or off
   EXPECT_EQ(run("analyze synth:1:2 --channels-last auto").code, 2);
+  EXPECT_EQ(run("analyze synth:1:2 --in-flight 9").code, 2);  // 1 to 8
+  EXPECT_EQ(run("bench --in-flight 0").code, 2);
   EXPECT_EQ(run("train --stage student --out /tmp/x").code, 2);            // needs --model
   EXPECT_EQ(run("train --keep-best --data synth:1:2 --out /tmp/x").code, 2);  // nothing held out to judge by
   EXPECT_EQ(run("merge --out x.json").code, 2);
@@ -187,9 +189,12 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
   EXPECT_NE(lost.output.find("shard 0/2 is missing"), std::string::npos) << lost.output;
   EXPECT_FALSE(hv::FileSystem::exists(dir.file("lost.json")));
   EXPECT_EQ(run("merge " + dir.file("p0.json") + " " + dir.file("p0.json") + " --out " + dir.file("lost.json")).code, 1);
-  // Batches of 3 (3 + 1 frames: the last one short) give the same frames in the same order.
+  // Batches of 3 (3 + 1 frames: the last one short) give the same frames in the same order, and so do
+  // batches of 1 with 3 in flight (chunks of 3 frames).
   ASSERT_EQ(run("analyze " + recording + opts + " --batch 3 --out " + dir.file("b.json")).code, 0);
   EXPECT_EQ(framesOf(dir.file("b.json")), framesOf(dir.file("all.json")));
+  ASSERT_EQ(run("analyze " + recording + opts + " --batch 1 --in-flight 3 --out " + dir.file("f.json")).code, 0);
+  EXPECT_EQ(framesOf(dir.file("f.json")), framesOf(dir.file("all.json")));
   // Frames are read on every core, but the automatic locator must still follow the hand in frame order.
   const std::string tracked = "synth:5:5:sequence" + opts + " --locator auto";
   ASSERT_EQ(run("analyze " + tracked + " --batch 5 --out " + dir.file("t5.json")).code, 0);

@@ -174,6 +174,35 @@ TEST(Pipeline, FusionRules) {
   EXPECT_EQ(analysis.uniformTeacherLogits.at(3).size(), 3u);
 }
 
+// Started and finished batches are estimateBatch in two halves, on the CPU too (where startBatch does the
+// work); a batch is finished once.
+TEST(Pipeline, StartedAndFinishedBatchesAreEstimateBatch) {
+  Pipeline pipeline(smallBundle());
+  const std::vector<HandCrop> crops = {blobCrop(), blobCrop()};
+  const std::vector<CameraIntrinsics> cameras(2, CameraIntrinsics::preset(Dataset::Nyu));
+  SelectionOptions options;
+  options.selector = Selector::Student;
+  options.views = 3;
+  const std::vector<Estimate> reference = pipeline.estimateBatch(crops, cameras, options);
+  EXPECT_THROW(pipeline.setBatchesInFlight(0), Error);
+  pipeline.setBatchesInFlight(2);
+  EXPECT_EQ(pipeline.batchesInFlight(), 2);
+  BatchInFlight first = pipeline.startBatch(crops, cameras, options);
+  BatchInFlight second = pipeline.startBatch({crops[0]}, {cameras[0]}, options);
+  EXPECT_TRUE(first.pending());
+  const std::vector<Estimate> b = pipeline.finishBatch(second);
+  const std::vector<Estimate> a = pipeline.finishBatch(first);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_FALSE(first.pending());
+  for (size_t f = 0; f < 2; ++f) {
+    EXPECT_EQ(a[f].views, reference[f].views);
+    EXPECT_EQ(maxDifference(a[f].xyzMm, reference[f].xyzMm), 0.0);
+  }
+  EXPECT_EQ(maxDifference(b[0].xyzMm, reference[0].xyzMm), 0.0);
+  EXPECT_THROW(pipeline.finishBatch(first), Error);
+}
+
 TEST(ModelBundle, SaveLoadAndValidation) {
   const test::TempDir temp("hv_bundle");
   const std::string dir = temp.file("bundle");
@@ -497,6 +526,65 @@ TEST(Pipeline, CudaBatchBeyondTheGpuMemoryIsAGpuMemoryError) {
   }
   const std::vector<Estimate> after = pipeline.estimateBatch(crops, cameras, options);
   for (size_t f = 0; f < crops.size(); ++f) EXPECT_LT(maxDifference(after[f].xyzMm, before[f].xyzMm), 1e-4);
+}
+
+// Runs on the GPU machine: batches in flight on three lanes (three streams, each with its graphs and memory
+// pool), four of them started before the first is finished (so that the fourth reuses the first's lane with
+// another shape) and finished in reverse order, must give each batch's own estimates: those of a pipeline
+// that runs one batch at a time. Eagerly and with graphs.
+TEST(Pipeline, CudaBatchesInFlightAgreeWithOneAtATime) {
+  if (fastestDevice() != Device::Cuda) GTEST_SKIP() << "no CUDA in this build or machine";
+  const auto bundle = randomHandView21Bundle(13);
+  std::vector<CameraIntrinsics> cameras;
+  const std::vector<HandCrop> crops = syntheticCrops(7, cameras);
+  ASSERT_GE(crops.size(), 7u);
+  struct Job {
+    size_t from, count;
+    Selector selector;
+    int views;
+  };
+  const std::vector<Job> jobs = {{0, 2, Selector::Uniform, 25},
+                                 {2, 2, Selector::Teacher, 3},
+                                 {4, 2, Selector::Student, 3},
+                                 {6, 1, Selector::Uniform, 25}};
+  for (bool graphs : {false, true}) {
+    Pipeline one(bundle, Device::Cuda, Precision::Float16), three(bundle, Device::Cuda, Precision::Float16);
+    for (Pipeline* p : {&one, &three}) {
+      p->setCudaGraphs(graphs);
+      p->setChannelsLast(true);
+      p->setFusedConvolutions(true);
+    }
+    three.setBatchesInFlight(3);
+    std::vector<std::vector<Estimate>> reference;
+    std::vector<BatchInFlight> started;
+    const auto part = [&](const auto& all, const Job& j) {
+      return std::vector(all.begin() + static_cast<std::ptrdiff_t>(j.from),
+                         all.begin() + static_cast<std::ptrdiff_t>(j.from + j.count));
+    };
+    for (int round = 0; round < 2; ++round) {  // with graphs: the first round captures, the second replays
+      reference.clear();
+      started.clear();
+      for (const Job& j : jobs) {
+        SelectionOptions options;
+        options.selector = j.selector;
+        options.views = j.views;
+        reference.push_back(one.estimateBatch(part(crops, j), part(cameras, j), options));
+        started.push_back(three.startBatch(part(crops, j), part(cameras, j), options));
+      }
+      double worst = 0;
+      for (size_t k = jobs.size(); k-- > 0;) {
+        const std::vector<Estimate> got = three.finishBatch(started[k]);
+        ASSERT_EQ(got.size(), jobs[k].count);
+        for (size_t f = 0; f < got.size(); ++f) {
+          EXPECT_EQ(got[f].views, reference[k][f].views) << "batch " << k << " frame " << f;
+          worst = std::max(worst, maxDifference(got[f].xyzMm, reference[k][f].xyzMm));
+        }
+      }
+      std::cout << "3 batches in flight vs one at a time, graphs " << (graphs ? "on" : "off") << ", round " << round
+                << ": " << worst << " mm\n";
+      EXPECT_LT(worst, 1e-3);
+    }
+  }
 }
 
 }  // namespace hv

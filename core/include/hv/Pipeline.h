@@ -1,6 +1,7 @@
 // The whole method for one frame: render the virtual views, run A2J and both confidence nets, fuse.
 #pragma once
 
+#include "hv/BatchInFlight.h"
 #include "hv/DepthFrame.h"
 #include "hv/FrameAnalysis.h"
 #include "hv/ModelBundle.h"
@@ -55,6 +56,19 @@ class Pipeline {
   // Throws GpuMemoryError when the batch does not fit in the GPU's memory (smaller ones may).
   std::vector<Estimate> estimateBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
                                       const SelectionOptions& options) const;
+  // estimateBatch in two halves, so that the GPU need not wait for the host between batches: startBatch
+  // does the host's share, queues the rest (upload, graph, download into pinned memory) and returns;
+  // finishBatch waits for that batch and gives its estimates (or throws what estimateBatch would). With
+  // setBatchesInFlight(k), consecutive batches take turns on k CUDA streams, each with its own graphs and
+  // memory, so that up to k batches run on the GPU at once: one fills the GPU's idle time between another's
+  // small kernels (on an H200, LIGHT-3: 995 frames/s one frame at a time, 1 869 with k = 3; UNIFORM-25: 624
+  // and 789; docs/performance.md), for k times the memory. Batches may be finished in any order. On the CPU
+  // startBatch does all the work.
+  BatchInFlight startBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
+                           const SelectionOptions& options) const;
+  std::vector<Estimate> finishBatch(BatchInFlight& batch) const;
+  void setBatchesInFlight(int batches);  // 1 (the default) to 8
+  int batchesInFlight() const;
   Precision batchPrecision() const { return precision_; }
 
   // CUDA graphs for estimateBatch, where the build's LibTorch has CUDA (PyTorch's does, Debian's does not).

@@ -42,7 +42,8 @@ class RecordingAnalyzer {
   FrameResult analyze(int index, FrameAnalysis* analysis = nullptr);
   // Frames `indices` in order, as analyze() gives them one by one. Their frames are read on every core
   // (the recording's frame() must allow that); with the pipeline on CUDA (and no full analysis asked for)
-  // their crops go through Pipeline::estimateBatch together, in its batch precision. The automatic
+  // their crops go through the GPU together (Pipeline::startBatch), in its batch precision, split in equal
+  // batches over the pipeline's batchesInFlight(), which then run side by side. The automatic
   // locator still follows the hand from frame to frame. `next`, the batch that the following call will
   // ask for, is read in the background meanwhile (a following call for other frames reads its own).
   std::vector<FrameResult> analyzeBatch(const std::vector<int>& indices, const std::vector<int>& next = {});

@@ -1,0 +1,24 @@
+// A batch of frames that Pipeline::startBatch has queued on the GPU and Pipeline::finishBatch has not yet
+// waited for.
+#pragma once
+
+#include <memory>
+
+namespace hv {
+
+class BatchInFlight {
+ public:
+  BatchInFlight();
+  ~BatchInFlight();  // without finishBatch the results are dropped (the GPU work still runs to its end)
+  BatchInFlight(BatchInFlight&&) noexcept;
+  BatchInFlight& operator=(BatchInFlight&&) noexcept;
+
+  bool pending() const { return state_ != nullptr; }  // false once finished
+
+ private:
+  friend class Pipeline;
+  struct State;  // Pipeline.cpp: LibTorch's tensors stay out of this header
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace hv
