@@ -21,8 +21,7 @@ class GpuPathOptions {
   // (docs/performance.md), their one-off capture and cuDNN search not won back.
   void applyTo(hv::Pipeline& pipeline, bool steadyState) const;
   // "precision", "cuda_graphs", "channels_last", "fused_convolutions" and "batches_in_flight" of a run's
-  // JSON summary, as
-  // `pipeline` runs them.
+  // JSON summary, as `pipeline` runs them.
   void describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const;
   // "fp16, CUDA graphs off, channels-last on, fused convolutions on, 1 batch in flight", for stderr.
   std::string summary(const hv::Pipeline& pipeline) const;

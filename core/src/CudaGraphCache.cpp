@@ -83,14 +83,21 @@ bool CudaGraphCache::supported() {
 
 CudaGraphCache::Pending CudaGraphCache::startEagerly(const std::vector<at::Tensor>& hostInputs,
                                                      const c10::Device& device, const Computation& compute) const {
+  return queueDownload(compute(upload(hostInputs, device)), -1, device);
+}
+
+CudaGraphCache::Pending CudaGraphCache::queueDownload(const std::vector<at::Tensor>& deviceOutputs,
+                                                      std::int64_t rows, const c10::Device& device) {
   Pending pending;
-  pending.outputs_ = download(compute(upload(hostInputs, device)));
+  pending.outputs_ = download(deviceOutputs, rows);
 #ifdef HV_TORCH_CUDA
   if (device.is_cuda()) {
     auto done = std::make_shared<at::cuda::CUDAEvent>();
     done->record(c10::cuda::getCurrentCUDAStream(device.index()));
     pending.downloaded_ = done;
   }
+#else
+  (void)device;
 #endif
   return pending;
 }
@@ -215,12 +222,7 @@ CudaGraphCache::Pending CudaGraphCache::start(const std::string& key, const std:
     }
   }
   graph.graph.replay();
-  Pending pending;
-  pending.outputs_ = download(graph.outputs, batch);
-  auto done = std::make_shared<at::cuda::CUDAEvent>();
-  done->record(stream);
-  pending.downloaded_ = done;
-  return pending;
+  return queueDownload(graph.outputs, batch, device);
 #else
   (void)key;
   (void)lane;

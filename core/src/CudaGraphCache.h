@@ -65,6 +65,10 @@ class CudaGraphCache {
   using BatchSizes = std::map<std::int64_t, std::unique_ptr<Graph>>;
   Pending startEagerly(const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
                        const Computation& compute) const;
+  // The download of the first `rows` rows of each output (all when negative) queued on the current stream,
+  // and the event that marks its end.
+  static Pending queueDownload(const std::vector<at::Tensor>& deviceOutputs, std::int64_t rows,
+                               const c10::Device& device);
   std::unique_ptr<Graph> capture(const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
                                  const Computation& compute, int lane);
 

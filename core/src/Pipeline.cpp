@@ -387,7 +387,6 @@ CudaGraphCache::Pending Pipeline::Impl::queueBatch(const std::vector<torch::Tens
   // Only A2J runs in the batch precision. The student and the teacher stay in fp32: they decide which views
   // are fused, and a confidence rounded differently can swap a view for another, millimetres away (in bf16
   // the teacher's swaps made teacher-3 differ from fp32 by 0.13 mm on average), while they cost little.
-  const Impl& m = *this;
   const std::int64_t frames = inputs[0].size(0), joints = nets.a2j->jointCount();
   const bool student = options.selector == Selector::Student;
   const std::string address = weightsAddress();
@@ -398,7 +397,7 @@ CudaGraphCache::Pending Pipeline::Impl::queueBatch(const std::vector<torch::Tens
       torch::Tensor index, studentTop;
       if (student) {
         const torch::Tensor logits =
-            folded ? m.studentLogits(cropsMm, *folded->student) : m.studentLogits(cropsMm);
+            folded ? studentLogits(cropsMm, *folded->student) : studentLogits(cropsMm);
         std::tie(studentTop, index) = logits.topk(options.views, 1);
       } else {
         index = in[3];
@@ -413,12 +412,12 @@ CudaGraphCache::Pending Pipeline::Impl::queueBatch(const std::vector<torch::Tens
         heads = folded->a2j->forward(batch::normalisedViews(viewsMm, geometry));
       } else {
         AutocastScope scope(true, dtype);
-        heads = m.nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
+        heads = nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
       }
       const bool needTeacher = options.selector == Selector::Teacher ||
                                (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence);
       if (needTeacher) {
-        teacherLogits = m.nets.teacher
+        teacherLogits = nets.teacher
                             ->forward(heads.classification.to(torch::kFloat).view({frames, n, -1, joints}),
                                       heads.regression.to(torch::kFloat).view({frames, n, -1, joints, 2}),
                                       heads.depth.to(torch::kFloat).view({frames, n, -1, joints}))
@@ -444,7 +443,7 @@ CudaGraphCache::Pending Pipeline::Impl::queueBatch(const std::vector<torch::Tens
       const torch::Tensor fused = (weights.view({frames, options.views, 1, 1}) * xyz).sum(1).view({frames, -1});
       return std::vector<torch::Tensor>{torch::cat({fused, weights, index.to(torch::kFloat)}, 1)};
     };
-    const std::string key = m.graphs.enabled() ? selectorName(options.selector) + "/" + std::to_string(options.views) +
+    const std::string key = graphs.enabled() ? selectorName(options.selector) + "/" + std::to_string(options.views) +
                                                      "/" + fusionName(options.fusion) + "/" + address + "/" +
                                                      c10::toString(dtype) +
                                                      (folded ? "/folded " + std::to_string(folded->generation) : "")
