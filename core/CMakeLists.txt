@@ -26,6 +26,7 @@ add_library(hv_core STATIC
   src/ViewSelection.cpp
   src/nn/A2J.cpp
   src/nn/Adam.cpp
+  src/nn/AnchorDecode.cpp
   src/nn/FoldedA2J.cpp
   src/nn/FoldedConv.cpp
   src/nn/FoldedResNet.cpp
@@ -48,7 +49,7 @@ hv_target_defaults(hv_core)
 target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
 
 if(HV_HAVE_CUDA)
-  target_sources(hv_core PRIVATE cuda/ViewRendererCuda.cu cuda/MaxPoolCuda.cu)
+  target_sources(hv_core PRIVATE cuda/ViewRendererCuda.cu cuda/MaxPoolCuda.cu cuda/AnchorDecodeCuda.cu)
   target_compile_definitions(hv_core PRIVATE HV_HAVE_CUDA=1)
   target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false>)
   target_link_libraries(hv_core PUBLIC CUDA::cudart)

@@ -406,25 +406,29 @@ CudaGraphCache::Pending Pipeline::Impl::queueBatch(const std::vector<torch::Tens
       const torch::Tensor params = allParams.gather(1, index.unsqueeze(-1).expand({frames, n, allParams.size(2)}));
       const batch::ViewBatchGeometry geometry{params.to(torch::kFloat), depth.select(1, 0), depth.select(1, 1)};
       const torch::Tensor viewsMm = ViewBatchRenderer::render(cropsMm, params).to(torch::kFloat);
-      nn::A2JOutput heads;
-      torch::Tensor teacherLogits;
-      if (folded) {
-        heads = folded->a2j->forward(batch::normalisedViews(viewsMm, geometry));
-      } else {
-        AutocastScope scope(true, dtype);
-        heads = nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
-      }
       const bool needTeacher = options.selector == Selector::Teacher ||
                                (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence);
-      if (needTeacher) {
-        teacherLogits = nets.teacher
-                            ->forward(heads.classification.to(torch::kFloat).view({frames, n, -1, joints}),
-                                      heads.regression.to(torch::kFloat).view({frames, n, -1, joints, 2}),
-                                      heads.depth.to(torch::kFloat).view({frames, n, -1, joints}))
-                            .logits;
+      torch::Tensor cropJoints, teacherLogits;
+      if (folded) {
+        const nn::DecodedHeads heads = folded->a2j->forward(batch::normalisedViews(viewsMm, geometry), needTeacher);
+        cropJoints = heads.joints;
+        if (needTeacher) teacherLogits = nets.teacher->forwardMaps(heads.teacherMaps, frames, n).logits;
+      } else {
+        nn::A2JOutput heads;
+        {
+          AutocastScope scope(true, dtype);
+          heads = nets.a2j->forward(batch::normalisedViews(viewsMm, geometry));
+        }
+        cropJoints = heads.joints;
+        if (needTeacher) {
+          teacherLogits = nets.teacher
+                              ->forward(heads.classification.to(torch::kFloat).view({frames, n, -1, joints}),
+                                        heads.regression.to(torch::kFloat).view({frames, n, -1, joints, 2}),
+                                        heads.depth.to(torch::kFloat).view({frames, n, -1, joints}))
+                              .logits;
+        }
       }
-      torch::Tensor xyz =
-          batch::cropToOriginal(heads.joints.to(torch::kFloat).view({frames, n, joints, 3}), geometry);
+      torch::Tensor xyz = batch::cropToOriginal(cropJoints.to(torch::kFloat).view({frames, n, joints, 3}), geometry);
 
       // Fusion: the weights of the N fused views and those views' joints.
       torch::Tensor chosenLogits;

@@ -1,7 +1,8 @@
 # Where a frame's GPU time goes, from an Nsight Compute CSV (ncu --csv --metrics gpu__time_duration.sum) of
-# `handview bench --batch 1 --graphs off`: the kernels are cut into frames at the renderer's scatter kernel,
-# frames with the same kernel count are taken to be one bench column, and each column's median frame is
-# summed by kind of kernel. Usage: kernel_profile.py NCU.csv
+# `handview bench --graphs off`: the kernels are cut into batches at the renderer's scatter kernel; batches
+# with the same kernel count and a GPU time within 1.4x of each other are taken to be one bench cell (a
+# column at one batch size), and each cell's median batch is summed by kind of kernel, with its longest
+# kernels and its longest ones that are not convolutions. Usage: kernel_profile.py NCU.csv
 import collections, csv, re, sys
 
 rows = []
@@ -30,19 +31,30 @@ for name, us in rows:
         frames.append(current)
     if current is not None:
         current.append((name, us))
-columns = collections.defaultdict(list)
+by_count = collections.defaultdict(list)
 for frame in frames[:-1]:  # the last one runs into whatever came after
-    columns[len(frame)].append(frame)
-print(f"{len(rows)} kernels, {len(frames)} frames")
-for count, group in sorted(columns.items()):
-    median = sorted(group, key=lambda fr: sum(us for _, us in fr))[len(group) // 2]
-    total = sum(us for _, us in median)
+    by_count[len(frame)].append(frame)
+cells = []
+for count, group in by_count.items():
+    group.sort(key=lambda fr: sum(us for _, us in fr))
+    cells.append([group[0]])
+    for fr in group[1:]:
+        if sum(us for _, us in fr) > 1.4 * sum(us for _, us in cells[-1][-1]):
+            cells.append([])
+        cells[-1].append(fr)
+print(f"{len(rows)} kernels, {len(frames)} batches")
+for group in sorted(cells, key=lambda g: (len(g[0]), sum(us for _, us in g[0]))):
+    median = group[len(group) // 2]
+    count, total = len(median), sum(us for _, us in median)
     by_kind = collections.Counter()
     kernels = collections.Counter()
     for name, us in median:
         by_kind[kind(name)] += us
         kernels[kind(name)] += 1
     parts = ", ".join(f"{k} {us:.0f} us ({kernels[k]})" for k, us in by_kind.most_common())
-    print(f"frames of {count} kernels (x{len(group)}): GPU {total:.0f} us per frame, mean {total / count:.1f} us a kernel: {parts}")
+    print(f"batches of {count} kernels (x{len(group)}): GPU {total:.0f} us a batch, mean {total / count:.1f} us a kernel: {parts}")
     for name, us in sorted(median, key=lambda x: -x[1])[:6]:
-        print(f"    {us:7.1f} us  {name[:110]}")
+        print(f"    {us:9.1f} us  {name[:110]}")
+    print("    not convolutions:")
+    for name, us in sorted((k for k in median if kind(k[0]) != "convolution"), key=lambda x: -x[1])[:8]:
+        print(f"    {us:9.1f} us  {name[:110]}")

@@ -1,6 +1,8 @@
 // The folded inference copies (batch norm folded into each convolution) against the modules they copy,
 // in eval mode, with batch-norm statistics far from the identity so that a wrong fold shows.
 #include "hv/nn/A2J.h"
+#include "hv/nn/TeacherConfidenceNet.h"
+#include "nn/AnchorDecode.h"
 #include "nn/FoldedA2J.h"
 #include "nn/FoldedResNet.h"
 #include "nn/StemMaxPool.h"
@@ -62,13 +64,51 @@ TEST(FoldedNetworks, A2JMatchesItsModulesInEvalMode) {
   const torch::Tensor x = torch::rand({2, 3, 176, 176}) * 2 - 1;
   torch::NoGradGuard noGrad;
   const nn::A2JOutput reference = a2j->forward(x);
+  const torch::Tensor referenceMaps = nn::TeacherConfidenceNetImpl::encoderInput(
+      reference.classification.unsqueeze(1), reference.regression.unsqueeze(1), reference.depth.unsqueeze(1));
   for (const auto format : {c10::MemoryFormat::Contiguous, c10::MemoryFormat::ChannelsLast}) {
     const nn::FoldedA2J folded(*a2j, torch::kFloat, format);
-    const nn::A2JOutput ours = folded.forward(x);
-    EXPECT_LT(relativeError(ours.classification, reference.classification), 1e-4);
-    EXPECT_LT(relativeError(ours.regression, reference.regression), 1e-4);
-    EXPECT_LT(relativeError(ours.depth, reference.depth), 1e-4);
+    const nn::DecodedHeads ours = folded.forward(x, true);
+    EXPECT_LT(relativeError(ours.teacherMaps, referenceMaps), 1e-4);
     EXPECT_LT((ours.joints - reference.joints).abs().max().item<double>(), 1e-3);  // crop pixels
+    EXPECT_LT((ours.anchorJoints - reference.anchorJoints).abs().max().item<double>(), 1e-3);
+    EXPECT_FALSE(folded.forward(x, false).teacherMaps.defined());
+  }
+}
+
+// Our CUDA decoding of the heads against LibTorch's (A2JImpl::decode, TeacherConfidenceNetImpl::encoderInput),
+// for the joint counts of the layouts, every head precision, and a NaN logit, which must reach only its own
+// joint. The maps are copies, so equal; the joints are sums taken in another order. Runs on the GPU machine.
+TEST(FoldedNetworks, CudaAnchorDecodeMatchesLibTorchs) {
+  if (!torch::cuda::is_available()) GTEST_SKIP() << "no CUDA device";
+  torch::manual_seed(6);
+  for (const std::int64_t joints : {14, 21}) {
+    nn::A2J a2j(joints, nn::BackboneKind::ResNet18Tiny);
+    a2j->to(torch::kCUDA);
+    for (const c10::ScalarType type : {torch::kFloat, torch::kHalf, torch::kBFloat16}) {
+      SCOPED_TRACE(std::to_string(joints) + " joints, " + c10::toString(type));
+      torch::NoGradGuard noGrad;
+      auto head = [&](std::int64_t channels, double scale) {
+        return (torch::randn({25, channels, 11, 11}) * scale)
+            .to(torch::kCUDA, type)
+            .contiguous(torch::MemoryFormat::ChannelsLast);
+      };
+      const torch::Tensor cls = head(16 * joints, 4), reg = head(32 * joints, 20), dep = head(16 * joints, 1);
+      cls[7][5][3][9].fill_(NAN);  // view 7, anchor 5 / J, joint 5 % J
+      ASSERT_TRUE(nn::anchorDecodeHasKernelFor(cls));
+      const nn::DecodedHeads ours = nn::decodeHeads(*a2j, cls, reg, dep, true);
+      const nn::DecodedHeads theirs = nn::decodeHeads(*a2j, cls.contiguous(), reg.contiguous(), dep.contiguous(), true);
+      EXPECT_FALSE(nn::anchorDecodeHasKernelFor(cls.contiguous()));
+      EXPECT_TRUE(ours.teacherMaps.is_contiguous(torch::MemoryFormat::ChannelsLast));
+      EXPECT_TRUE(torch::equal(ours.teacherMaps.isnan(), theirs.teacherMaps.isnan()));
+      EXPECT_TRUE(torch::equal(ours.teacherMaps.nan_to_num(0), theirs.teacherMaps.nan_to_num(0)));
+      EXPECT_TRUE(torch::equal(ours.joints.isnan(), theirs.joints.isnan()));
+      EXPECT_EQ(ours.joints.isnan().sum().item<int>(), 3);  // the one joint of the one view
+      // Crop pixels: fp32 sums of 1 936 terms near 250 px, each side a few 1e-4 px from exact.
+      EXPECT_LT((ours.joints - theirs.joints).nan_to_num(0).abs().max().item<double>(), 5e-3);
+      EXPECT_LT((ours.anchorJoints - theirs.anchorJoints).nan_to_num(0).abs().max().item<double>(), 5e-3);
+      EXPECT_FALSE(nn::decodeHeads(*a2j, cls, reg, dep, false).teacherMaps.defined());
+    }
   }
 }
 

@@ -23,12 +23,9 @@ FoldedA2J::FoldedA2J(const A2JImpl& a2j, c10::ScalarType dtype, c10::MemoryForma
       regression_(*a2j.regressionHead(), dtype, format),
       depth_(*a2j.depthHead(), dtype, format) {}
 
-A2JOutput FoldedA2J::forward(const torch::Tensor& input) const {
+DecodedHeads FoldedA2J::forward(const torch::Tensor& input, bool teacherMaps) const {
   const ResNetFeatures f = backbone_.forward(input);
-  const std::int64_t joints = a2j_.jointCount();
-  return a2j_.decode(A2JImpl::flattenHead(classification_.forward(f.x3), joints, 1),
-                     A2JImpl::flattenHead(regression_.forward(f.x4), joints, 2),
-                     A2JImpl::flattenHead(depth_.forward(f.x4), joints, 1));
+  return decodeHeads(a2j_, classification_.forward(f.x3), regression_.forward(f.x4), depth_.forward(f.x4), teacherMaps);
 }
 
 }  // namespace hv::nn

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "hv/nn/A2J.h"
+#include "nn/AnchorDecode.h"
 #include "nn/FoldedResNet.h"
 
 #include <optional>
@@ -11,10 +12,11 @@ namespace hv::nn {
 
 class FoldedA2J {
  public:
-  // A snapshot of `a2j`'s weights in `dtype` and `format`; decoding is a2j's own, in fp32. `a2j` must
+  // A snapshot of `a2j`'s weights in `dtype` and `format`; decoding in fp32 (decodeHeads). `a2j` must
   // outlive this.
   FoldedA2J(const A2JImpl& a2j, c10::ScalarType dtype, c10::MemoryFormat format);
-  A2JOutput forward(const torch::Tensor& input) const;  // as A2JImpl::forward in eval mode
+  // A2JImpl::forward's joints in eval mode, and the teacher's input maps if asked for.
+  DecodedHeads forward(const torch::Tensor& input, bool teacherMaps) const;
 
  private:
   struct Head {

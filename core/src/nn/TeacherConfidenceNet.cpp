@@ -76,9 +76,12 @@ torch::Tensor TeacherConfidenceNetImpl::encoderInput(const torch::Tensor& classi
 
 TeacherOutput TeacherConfidenceNetImpl::forward(const torch::Tensor& classification, const torch::Tensor& regression,
                                                 const torch::Tensor& depth) {
-  const std::int64_t b = classification.size(0), n = classification.size(1), j = classification.size(3);
+  return forwardMaps(encoderInput(classification, regression, depth), classification.size(0), classification.size(1));
+}
+
+TeacherOutput TeacherConfidenceNetImpl::forwardMaps(const torch::Tensor& maps, std::int64_t b, std::int64_t n) {
   TeacherOutput out;
-  out.encodeOut = encode->forward(encoderInput(classification, regression, depth)).view({b, n, j, 256});
+  out.encodeOut = encode->forward(maps).reshape({b, n, -1, 256});
   out.viewFeatures = out.encodeOut.mean(2);
   out.attentionOut = attention(out.viewFeatures);
   out.ffnOut = pos_ffn(out.attentionOut);
