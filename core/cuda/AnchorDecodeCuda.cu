@@ -2,6 +2,8 @@
 // heads' raw channels-last outputs. Through LibTorch the same work is a dozen kernels (the flattening
 // permutes, fp32 copies, a softmax over a strided axis, products and sums, the teacher's stack and permute)
 // that read and write each view's head outputs about twenty times over.
+#include "ElementToFloat.cuh"
+
 #include <cuda_bf16.h>
 #include <cuda_fp16.h>
 #include <cuda_runtime.h>
@@ -12,19 +14,6 @@ namespace hv {
 namespace {
 
 constexpr int kAnchorsPerCell = 16;  // 4 x 4 anchors in every 16 x 16 pixel cell
-
-template <typename T>
-__device__ __forceinline__ float toFloat(T v) {
-  return static_cast<float>(v);
-}
-template <>
-__device__ __forceinline__ float toFloat(__half v) {
-  return __half2float(v);
-}
-template <>
-__device__ __forceinline__ float toFloat(__nv_bfloat16 v) {
-  return __bfloat162float(v);
-}
 
 // The running softmax sums of one joint over some anchors: the largest logit seen and, scaled by
 // exp(-largest), the sums of e = exp(logit) times 1, the anchor's row, its column, the two offsets, the depth.

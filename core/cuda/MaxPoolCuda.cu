@@ -1,6 +1,8 @@
 // The ResNet stem's 3x3, stride-2, padding-1 max pool over channels-last tensors. LibTorch's NHWC max pool
 // spends 67 us on the stem output of 25 fp16 views (Nsight Compute, H200), a twentieth of the views'
 // convolutions; reading 25 MB and writing 6 MB takes this kernel a fraction of that.
+#include "ElementToFloat.cuh"
+
 #include <cuda_bf16.h>
 #include <cuda_fp16.h>
 #include <cuda_runtime.h>
@@ -12,19 +14,6 @@ namespace {
 
 constexpr int kThreads = 256;
 constexpr int kBytesPerThread = 16;  // one 128-bit load of adjacent channels per tap
-
-template <typename T>
-__device__ __forceinline__ float toFloat(T v) {
-  return static_cast<float>(v);
-}
-template <>
-__device__ __forceinline__ float toFloat(__half v) {
-  return __half2float(v);
-}
-template <>
-__device__ __forceinline__ float toFloat(__nv_bfloat16 v) {
-  return __bfloat162float(v);
-}
 
 // One thread: kLanes adjacent channels of one output pixel. A NaN wins, as in LibTorch's max pool.
 template <typename T>
