@@ -494,7 +494,6 @@ BatchInFlight Pipeline::startBatch(const std::vector<HandCrop>& crops, const std
     throw Error("this model has no student network: use the teacher or uniform selector");
   }
   torch::InferenceMode inference;
-  const Impl& m = *impl_;
   const std::int64_t frames = static_cast<std::int64_t>(crops.size()), size = HandCrop::kSize;
   const c10::ScalarType half = precision_ == Precision::BFloat16  ? torch::kBFloat16
                                : precision_ == Precision::Float16 ? torch::kHalf
@@ -512,7 +511,7 @@ BatchInFlight Pipeline::startBatch(const std::vector<HandCrop>& crops, const std
     std::memcpy(hostCrops[f].data_ptr<float>(), c.depthMm.data(), sizeof(float) * c.depthMm.size());
     hostDepth[f][0] = static_cast<float>(c.centreUvd.z());
     hostDepth[f][1] = static_cast<float>(c.cubeMm.z() / 2);
-    geometries.emplace_back(c, intrinsics[static_cast<size_t>(f)], m.rig);
+    geometries.emplace_back(c, intrinsics[static_cast<size_t>(f)], impl_->rig);
   }
   std::vector<torch::Tensor> inputs = {
       hostCrops, hostDepth,

@@ -61,9 +61,8 @@ class Pipeline {
   // finishBatch waits for that batch and gives its estimates (or throws what estimateBatch would). With
   // setBatchesInFlight(k), consecutive batches take turns on k CUDA streams, each with its own graphs and
   // memory, so that up to k batches run on the GPU at once: one fills the GPU's idle time between another's
-  // small kernels (on an H200, LIGHT-3: 995 frames/s one frame at a time, 1 869 with k = 3; UNIFORM-25: 624
-  // and 789; docs/performance.md), for k times the memory. Batches may be finished in any order. On the CPU
-  // startBatch does all the work.
+  // small kernels (batch-1 LIGHT-3 about doubles with k = 3 on an H200; docs/performance.md), for k times the
+  // memory. Batches may be finished in any order. On the CPU startBatch does all the work.
   BatchInFlight startBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
                            const SelectionOptions& options) const;
   std::vector<Estimate> finishBatch(BatchInFlight& batch) const;

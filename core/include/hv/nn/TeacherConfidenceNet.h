@@ -52,13 +52,13 @@ class TeacherConfidenceNetImpl : public torch::nn::Module {
   TeacherOutput forward(const torch::Tensor& classification, const torch::Tensor& regression, const torch::Tensor& depth);
   // The same from encoderInput's maps of B*N views (in any memory format).
   TeacherOutput forwardMaps(const torch::Tensor& maps, std::int64_t b, std::int64_t n);
-  // The (B*N*J, 64, 11, 11) encoder input: channel 4a+t (t: cls, offset 0, offset 1, depth) of anchor a,
-  // spatially transposed: map[c][p][q] = head_t[anchor (p*11 + q)*16 + a].
   // Every dropout inside the attention and the feed-forward block (0.5 while training, method.md §5.2).
   void setDropout(double p) {
     attention->setDropout(p);
     pos_ffn->setDropout(p);
   }
+  // The (B*N*J, 64, 11, 11) encoder input: channel 4a+t (t: cls, offset 0, offset 1, depth) of anchor a,
+  // spatially transposed: map[c][p][q] = head_t[anchor (p*11 + q)*16 + a].
   static torch::Tensor encoderInput(const torch::Tensor& classification, const torch::Tensor& regression,
                                     const torch::Tensor& depth);
 
