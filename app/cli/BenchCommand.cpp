@@ -10,6 +10,8 @@
 #include "hv/TrainingSet.h"
 #include "hv/Version.h"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <deque>
 #include <iomanip>
@@ -35,6 +37,13 @@ const Column kColumns[] = {
     {"single view", hv::Selector::Uniform, 1, hv::Fusion::Mean},
 };
 
+// "UNIFORM-25", "uniform-25" and "Single-View" all name their column: what the table prints, in any case, with
+// a hyphen for the space.
+std::string columnKey(std::string name) {
+  for (char& ch : name) ch = ch == ' ' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return name;
+}
+
 }  // namespace
 
 BenchCommand::BenchCommand(CLI::App& app) {
@@ -51,6 +60,18 @@ BenchCommand::BenchCommand(CLI::App& app) {
   command_->add_option("--batch", batch_, "Largest batch tried: 1, 8, then doubling up to it")->check(CLI::PositiveNumber);
   command_->add_option("--frames", frames_, "Distinct frames cycled through")->check(CLI::PositiveNumber);
   command_->add_option("--seconds", seconds_, "Time per measurement (at least one batch)")->check(CLI::PositiveNumber);
+  command_
+      ->add_option("--columns", columns_,
+                   "Only these columns, comma-separated: UNIFORM-25, SELECT-3, LIGHT-1, LIGHT-3, LIGHT-15, single-view")
+      ->delimiter(',')
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            for (const Column& c : kColumns) {
+              if (columnKey(c.name) == columnKey(name)) return std::string();
+            }
+            return "no column " + name + " (UNIFORM-25, SELECT-3, LIGHT-1, LIGHT-3, LIGHT-15 or single-view)";
+          },
+          "COLUMN"));
   gpu_.addTo(*command_);
   command_->add_flag("--json", json_, "Print one JSON document");
 }
@@ -75,6 +96,13 @@ int BenchCommand::run() const {
   const hv::TrainingSet set = hv::TrainingSet::fromSynthetic(hv::SyntheticRecording(o), bundle->info().cubeMm, 0, frames_);
   if (set.empty()) throw hv::Error("no synthetic frame had a hand in the cube");
 
+  std::vector<Column> columns;
+  for (const Column& c : kColumns) {
+    const bool asked = std::any_of(columns_.begin(), columns_.end(),
+                                   [&](const std::string& name) { return columnKey(name) == columnKey(c.name); });
+    if (columns_.empty() || asked) columns.push_back(c);
+  }
+
   std::vector<int> batches = {1};
   for (int b = 8; b <= batch_; b *= 2) batches.push_back(b);
   if (device == hv::Device::Cpu) batches.resize(std::min<size_t>(batches.size(), 2));  // the CPU runs frame by frame
@@ -84,7 +112,7 @@ int BenchCommand::run() const {
             << "), " << hv::deviceName(device) << ", " << gpu_.summary(pipeline) << ", " << set.size() << " frames\n";
   if (!json_) {
     std::cout << std::left << std::setw(7) << "batch";
-    for (const Column& c : kColumns) std::cout << std::right << std::setw(13) << c.name;
+    for (const Column& c : columns) std::cout << std::right << std::setw(13) << c.name;
     std::cout << "   (frames/s)\n";
   }
   size_t next = 0;
@@ -94,7 +122,7 @@ int BenchCommand::run() const {
     hv::JsonValue row;
     row["batch"] = hv::JsonValue(b);
     if (!json_) std::cout << std::left << std::setw(7) << b << std::flush;
-    for (const Column& c : kColumns) {
+    for (const Column& c : columns) {
       hv::SelectionOptions options;
       options.selector = c.selector;
       options.views = c.views;

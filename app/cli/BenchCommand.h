@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 class BenchCommand {
  public:
@@ -15,6 +16,7 @@ class BenchCommand {
  private:
   CLI::App* command_;
   std::string device_, model_, backbone_ = "resnet50";
+  std::vector<std::string> columns_;  // empty: all of the official table's
   GpuPathOptions gpu_;
   int batch_ = 64, frames_ = 64;
   double seconds_ = 1.0;

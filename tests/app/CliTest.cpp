@@ -146,12 +146,34 @@ TEST(Cli, NewSubcommandsHaveExamplesAndRejectBadUsage) {
   EXPECT_EQ(run("analyze synth:1:2 --channels-last auto").code, 2);
   EXPECT_EQ(run("analyze synth:1:2 --in-flight 9").code, 2);  // 1 to 8
   EXPECT_EQ(run("bench --in-flight 0").code, 2);
+  const Result column = run("bench --columns UNIFORM-25,LIGHT-4");
+  EXPECT_EQ(column.code, 2);
+  EXPECT_NE(column.output.find("LIGHT-4"), std::string::npos) << column.output;
   EXPECT_EQ(run("train --stage student --out /tmp/x").code, 2);            // needs --model
   EXPECT_EQ(run("train --keep-best --data synth:1:2 --out /tmp/x").code, 2);  // nothing held out to judge by
   EXPECT_EQ(run("merge --out x.json").code, 2);
   const Result missing = run("analyze synth:1:2 --model /no/such/model");
   EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.output.find("/no/such/model"), std::string::npos) << missing.output;
+}
+
+// --columns keeps only the asked columns of the official table, named in any case, with a hyphen for a space.
+TEST(Cli, BenchMeasuresOnlyTheAskedColumns) {
+  const Result r =
+      run("bench --device cpu --backbone resnet18 --batch 1 --frames 1 --seconds 0.001 "
+          "--columns single-view,light-1 --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const hv::JsonValue out = hv::JsonValue::parse(r.output.substr(r.output.find('{')));
+  const hv::JsonValue::Array& rows = out.at("rows", "bench").asArray("rows");
+  ASSERT_EQ(rows.size(), 1u);
+  std::vector<std::string> names;
+  for (const auto& [name, value] : rows[0].asObject("row")) {
+    if (name != "batch") {
+      names.push_back(name);
+      EXPECT_GT(value.asNumber(name), 0.0) << name;
+    }
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"LIGHT-1", "single view"}));
 }
 
 // The whole loop at toy scale: train a tiny teacher, distill its student, analyze sharded and merged,
