@@ -9,6 +9,7 @@
 import sys, time, torch, torch.nn as nn, torch.nn.functional as F
 sys.path.insert(0, __file__.rsplit("/", 1)[0])
 from a2j_latency import Folded, random_a2j, crelu, fold
+from frames_in_flight import graphs, fps
 torch.backends.cudnn.benchmark = True
 cl = lambda t: t.contiguous(memory_format=torch.channels_last)
 
@@ -50,32 +51,6 @@ class Branched(Folded):
         return cls, reg, dep
 
 
-def captured(fn, x, stream):
-    stream.wait_stream(torch.cuda.current_stream())
-    with torch.cuda.stream(stream):
-        for _ in range(3): fn(x)
-    torch.cuda.synchronize()
-    g = torch.cuda.CUDAGraph()
-    with torch.cuda.graph(g, stream=stream): y = fn(x)
-    return g, y
-
-
-def fps(fn, views, k, reps):
-    slots = []
-    for _ in range(k):
-        s = torch.cuda.Stream()
-        x = cl(torch.randn(views, 3, 176, 176, device="cuda"))
-        slots.append((captured(fn, x, s)[0], s))
-    for g, s in slots:
-        with torch.cuda.stream(s): g.replay()
-    torch.cuda.synchronize(); t = time.perf_counter()
-    for i in range(reps):
-        g, s = slots[i % k]
-        with torch.cuda.stream(s): g.replay()
-    torch.cuda.synchronize()
-    return reps / (time.perf_counter() - t)
-
-
 def a2j_part():
     torch.manual_seed(0)
     m = random_a2j()
@@ -89,8 +64,9 @@ def a2j_part():
         print(f"{name} vs sequential, max |diff| / max |ref| per head: {[round(d, 5) for d in diffs]}")
     print(torch.cuda.get_device_name(), "A2J-R50 folded fp16 graphs, 25-view frames/s (views/s at 1 600 views):")
     for name, fn in variants:
-        row = [f"{k} in flight {fps(fn, 25, k, 600):6.0f}" for k in (1, 2, 3)]
-        if "--large" in sys.argv: row.append(f"1 600 views {fps(fn, 1600, 1, 10) * 1600:7.0f}")
+        slots = graphs(fn, 25, 3)
+        row = [f"{k} in flight {fps(slots[:k]):6.0f}" for k in (1, 2, 3)]
+        if "--large" in sys.argv: row.append(f"1 600 views {fps(graphs(fn, 1600, 1), 10) * 1600:7.0f}")
         print(f"  {name:28s} " + "; ".join(row), flush=True)
 
 
@@ -122,7 +98,9 @@ def teacher_part():
         row = []
         for name, fn in variants:
             err = ((fn(x) - ref).abs().max() / ref.abs().max()).item()
-            g, _ = captured(fn, x, torch.cuda.Stream())
+            fn(x); torch.cuda.synchronize()
+            g = torch.cuda.CUDAGraph()
+            with torch.cuda.graph(g): fn(x)
             torch.cuda.synchronize(); t = time.perf_counter()
             for _ in range(50): g.replay()
             torch.cuda.synchronize()

@@ -32,11 +32,12 @@ def fps(slots, frames=600):
     torch.cuda.synchronize()
     return frames / (time.perf_counter() - t)
 
-torch.manual_seed(0)
-with torch.inference_mode():
-    folded = Folded(random_a2j(), torch.float16)
-    print(torch.cuda.get_device_name(), "A2J-R50 folded fp16 graphs, frames/s (one frame = V views):")
-    for views in [25, 3, 200]:
-        slots = graphs(folded, views, 4)
-        row = [f"{k} in flight {fps(slots[:k]):7.0f}" for k in (1, 2, 3, 4)]
-        print(f"  {views:3d} views: " + "; ".join(row), flush=True)
+if __name__ == "__main__":
+    torch.manual_seed(0)
+    with torch.inference_mode():
+        folded = Folded(random_a2j(), torch.float16)
+        print(torch.cuda.get_device_name(), "A2J-R50 folded fp16 graphs, frames/s (one frame = V views):")
+        for views in [25, 3, 200]:
+            slots = graphs(folded, views, 4)
+            row = [f"{k} in flight {fps(slots[:k]):7.0f}" for k in (1, 2, 3, 4)]
+            print(f"  {views:3d} views: " + "; ".join(row), flush=True)
