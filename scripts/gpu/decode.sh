@@ -15,11 +15,4 @@ for k in 1 3; do
   timeout 80 $H bench --device cuda --seconds 0.2 --batch ${BATCH:-32} --frames 64 --in-flight $k 2>&1
 done
 stamp "bench"
-analyze() { timeout 40 $H analyze synth:1000003:1000 --model .carry/model-teacher --device cuda --batch 64 --graphs on --json --quiet "$@" | grep -E '"mean_error_mm"'; }
-for sel in "uniform 25" "teacher 3"; do
-  set -- $sel
-  analyze --selector $1 --views $2 --precision fp32 --fused-conv off --out $1$2_fp32.json
-  analyze --selector $1 --views $2 --precision fp16 --fused-conv on --out $1$2_fp16.json
-  python3 scripts/gpu/compare_joints.py "$1-$2 fp16 fused vs fp32 modules" $1$2_fp32.json $1$2_fp16.json
-done
-stamp "accuracy"
+source scripts/gpu/accuracy.sh
