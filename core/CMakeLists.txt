@@ -5,6 +5,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(hv_core STATIC
   src/AtomicFile.cpp
   src/CameraIntrinsics.cpp
+  src/CudaKernelTensor.cpp
   src/DepthColourMap.cpp
   src/DepthFrame.cpp
   src/FileSystem.cpp

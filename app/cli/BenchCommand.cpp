@@ -37,11 +37,17 @@ const Column kColumns[] = {
     {"single view", hv::Selector::Uniform, 1, hv::Fusion::Mean},
 };
 
-// "UNIFORM-25", "uniform-25" and "Single-View" all name their column: what the table prints, in any case, with
-// a hyphen for the space.
-std::string columnKey(std::string name) {
-  for (char& ch : name) ch = ch == ' ' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return name;
+// The column a --columns name stands for, or null: "UNIFORM-25", "uniform-25" and "Single-View" all name their
+// column (what the table prints, in any case, with a hyphen for the space).
+const Column* findColumn(const std::string& name) {
+  const auto key = [](std::string n) {
+    for (char& ch : n) ch = ch == ' ' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return n;
+  };
+  for (const Column& c : kColumns) {
+    if (key(c.name) == key(name)) return &c;
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -66,10 +72,9 @@ BenchCommand::BenchCommand(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::Validator(
           [](std::string& name) {
-            for (const Column& c : kColumns) {
-              if (columnKey(c.name) == columnKey(name)) return std::string();
-            }
-            return "no column " + name + " (UNIFORM-25, SELECT-3, LIGHT-1, LIGHT-3, LIGHT-15 or single-view)";
+            return findColumn(name)
+                       ? std::string()
+                       : "no column " + name + " (UNIFORM-25, SELECT-3, LIGHT-1, LIGHT-3, LIGHT-15 or single-view)";
           },
           "COLUMN"));
   gpu_.addTo(*command_);
@@ -98,8 +103,8 @@ int BenchCommand::run() const {
 
   std::vector<Column> columns;
   for (const Column& c : kColumns) {
-    const bool asked = std::any_of(columns_.begin(), columns_.end(),
-                                   [&](const std::string& name) { return columnKey(name) == columnKey(c.name); });
+    const bool asked =
+        std::any_of(columns_.begin(), columns_.end(), [&](const std::string& name) { return findColumn(name) == &c; });
     if (columns_.empty() || asked) columns.push_back(c);
   }
 

@@ -1,5 +1,6 @@
 #include "nn/AnchorDecode.h"
 
+#include "CudaKernelTensor.h"
 #include "hv/Error.h"
 #include "hv/nn/TeacherConfidenceNet.h"
 
@@ -22,14 +23,7 @@ cudaError_t decodeAnchorsCuda(const void* cls, const void* reg, const void* dep,
 namespace hv::nn {
 
 bool anchorDecodeHasKernelFor(const torch::Tensor& head) {
-#if defined(HV_HAVE_CUDA) && defined(HV_TORCH_CUDA)
-  const at::ScalarType type = head.scalar_type();
-  return head.is_cuda() && head.dim() == 4 && (type == at::kFloat || type == at::kHalf || type == at::kBFloat16) &&
-         head.is_contiguous(at::MemoryFormat::ChannelsLast);
-#else
-  (void)head;
-  return false;
-#endif
+  return isCudaKernelTensor(head, at::MemoryFormat::ChannelsLast);
 }
 
 DecodedHeads decodeHeads(const A2JImpl& a2j, const torch::Tensor& classification, const torch::Tensor& regression,
@@ -49,14 +43,13 @@ DecodedHeads decodeHeads(const A2JImpl& a2j, const torch::Tensor& classification
       out.teacherMaps =
           at::empty({views * joints, 4 * 16, cells, cells}, f32.memory_format(at::MemoryFormat::ChannelsLast));
     }
-    const at::ScalarType type = classification.scalar_type();
-    const int elementType = type == at::kFloat ? 0 : type == at::kHalf ? 1 : 2;
     // LibTorch's current stream, so that the launch orders with its kernels and joins a graph capture.
-    const cudaError_t status = decodeAnchorsCuda(
-        classification.data_ptr(), regression.data_ptr(), depth.data_ptr(), elementType, static_cast<int>(views),
-        static_cast<int>(joints), static_cast<int>(cells), out.joints.data_ptr<float>(),
-        out.anchorJoints.data_ptr<float>(), teacherMaps ? out.teacherMaps.data_ptr<float>() : nullptr,
-        c10::cuda::getCurrentCUDAStream(classification.device().index()).stream());
+    const cudaError_t status =
+        decodeAnchorsCuda(classification.data_ptr(), regression.data_ptr(), depth.data_ptr(),
+                          cudaKernelElementType(classification.scalar_type()), static_cast<int>(views),
+                          static_cast<int>(joints), static_cast<int>(cells), out.joints.data_ptr<float>(),
+                          out.anchorJoints.data_ptr<float>(), teacherMaps ? out.teacherMaps.data_ptr<float>() : nullptr,
+                          c10::cuda::getCurrentCUDAStream(classification.device().index()).stream());
     if (status != cudaSuccess) {
       throw Error(std::string("A2J decoding: CUDA launch failed: ") + cudaGetErrorString(status));
     }

@@ -1,5 +1,6 @@
 #include "nn/StemMaxPool.h"
 
+#include "CudaKernelTensor.h"
 #include "hv/Error.h"
 
 #include <ATen/ATen.h>
@@ -22,9 +23,7 @@ namespace hv::nn {
 
 bool stemMaxPoolHasKernelFor(const at::Tensor& x) {
 #if defined(HV_HAVE_CUDA) && defined(HV_TORCH_CUDA)
-  const at::ScalarType type = x.scalar_type();
-  return x.is_cuda() && x.dim() == 4 && (type == at::kFloat || type == at::kHalf || type == at::kBFloat16) &&
-         x.is_contiguous(at::MemoryFormat::ChannelsLast) && (x.size(1) * x.element_size()) % 16 == 0 &&
+  return isCudaKernelTensor(x, at::MemoryFormat::ChannelsLast) && (x.size(1) * x.element_size()) % 16 == 0 &&
          reinterpret_cast<std::uintptr_t>(x.data_ptr()) % 16 == 0 && x.size(2) > 0 && x.size(3) > 0;
 #else
   (void)x;
@@ -35,16 +34,15 @@ bool stemMaxPoolHasKernelFor(const at::Tensor& x) {
 at::Tensor stemMaxPool(const at::Tensor& x) {
 #if defined(HV_HAVE_CUDA) && defined(HV_TORCH_CUDA)
   if (stemMaxPoolHasKernelFor(x)) {
-    const at::ScalarType type = x.scalar_type();
-    const int elementType = type == at::kFloat ? 0 : type == at::kHalf ? 1 : 2;
     const std::int64_t outHeight = (x.size(2) - 1) / 2 + 1, outWidth = (x.size(3) - 1) / 2 + 1;
     at::Tensor out = at::empty({x.size(0), x.size(1), outHeight, outWidth},
                                x.options().memory_format(at::MemoryFormat::ChannelsLast));
     // LibTorch's current stream, so that the launch orders with its kernels and joins a graph capture.
-    const cudaError_t status = maxPool3x3Stride2Cuda(
-        x.data_ptr(), out.data_ptr(), elementType, static_cast<int>(x.size(0)), static_cast<int>(x.size(2)),
-        static_cast<int>(x.size(3)), static_cast<int>(x.size(1)), static_cast<int>(outHeight),
-        static_cast<int>(outWidth), c10::cuda::getCurrentCUDAStream(x.device().index()).stream());
+    const cudaError_t status =
+        maxPool3x3Stride2Cuda(x.data_ptr(), out.data_ptr(), cudaKernelElementType(x.scalar_type()),
+                              static_cast<int>(x.size(0)), static_cast<int>(x.size(2)), static_cast<int>(x.size(3)),
+                              static_cast<int>(x.size(1)), static_cast<int>(outHeight), static_cast<int>(outWidth),
+                              c10::cuda::getCurrentCUDAStream(x.device().index()).stream());
     if (status != cudaSuccess) throw Error(std::string("max pool: CUDA launch failed: ") + cudaGetErrorString(status));
     return out;
   }
