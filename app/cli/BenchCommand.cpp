@@ -16,6 +16,8 @@
 #include <deque>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
+#include <string>
 #include <thread>
 
 namespace {
@@ -37,17 +39,33 @@ const Column kColumns[] = {
     {"single view", hv::Selector::Uniform, 1, hv::Fusion::Mean},
 };
 
-// The column a --columns name stands for, or null: "UNIFORM-25", "uniform-25" and "Single-View" all name their
-// column (what the table prints, in any case, with a hyphen for the space).
+// A column's --columns name: what the table prints, with a hyphen for the space ("single-view").
+std::string optionName(const Column& c) {
+  std::string name = c.name;
+  std::replace(name.begin(), name.end(), ' ', '-');
+  return name;
+}
+
+// The column a --columns name stands for, in any case ("uniform-25", "Single-View"), or null.
 const Column* findColumn(const std::string& name) {
-  const auto key = [](std::string n) {
-    for (char& ch : n) ch = ch == ' ' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const auto lower = [](std::string n) {
+    for (char& ch : n) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     return n;
   };
   for (const Column& c : kColumns) {
-    if (key(c.name) == key(name)) return &c;
+    if (lower(optionName(c)) == lower(name)) return &c;
   }
   return nullptr;
+}
+
+// "UNIFORM-25, SELECT-3, …" + beforeLast + "single-view", for the help and the usage error.
+std::string optionNames(const std::string& beforeLast) {
+  std::string names;
+  const std::size_t count = std::size(kColumns);
+  for (std::size_t i = 0; i < count; ++i) {
+    names += (i == 0 ? "" : i + 1 == count ? beforeLast : ", ") + optionName(kColumns[i]);
+  }
+  return names;
 }
 
 }  // namespace
@@ -66,15 +84,11 @@ BenchCommand::BenchCommand(CLI::App& app) {
   command_->add_option("--batch", batch_, "Largest batch tried: 1, 8, then doubling up to it")->check(CLI::PositiveNumber);
   command_->add_option("--frames", frames_, "Distinct frames cycled through")->check(CLI::PositiveNumber);
   command_->add_option("--seconds", seconds_, "Time per measurement (at least one batch)")->check(CLI::PositiveNumber);
-  command_
-      ->add_option("--columns", columns_,
-                   "Only these columns, comma-separated: UNIFORM-25, SELECT-3, LIGHT-1, LIGHT-3, LIGHT-15, single-view")
+  command_->add_option("--columns", columns_, "Only these columns, comma-separated: " + optionNames(", "))
       ->delimiter(',')
       ->check(CLI::Validator(
           [](std::string& name) {
-            return findColumn(name)
-                       ? std::string()
-                       : "no column " + name + " (UNIFORM-25, SELECT-3, LIGHT-1, LIGHT-3, LIGHT-15 or single-view)";
+            return findColumn(name) ? std::string() : "no column " + name + " (" + optionNames(" or ") + ")";
           },
           "COLUMN"));
   gpu_.addTo(*command_);

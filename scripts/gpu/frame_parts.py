@@ -6,10 +6,11 @@
 #    Random A2J-R50, BN folded, fp16, channels-last, as scripts/gpu/a2j_latency.py's Folded.
 # 2. The teacher's encoder (method.md 5.2: conv-BN-ReLU-pool twice, then a 2x2 conv, over B*N*J maps of
 #    64 x 11 x 11) as its modules in fp32 against BN folded into cuDNN's fused conv-bias-ReLU, fp32 and fp16.
-import sys, time, torch, torch.nn as nn, torch.nn.functional as F
+import sys, torch, torch.nn as nn, torch.nn.functional as F
 sys.path.insert(0, __file__.rsplit("/", 1)[0])
 from a2j_latency import Folded, random_a2j, crelu, fold
 from frames_in_flight import graphs, fps
+from conv_alternatives import graph_ms
 torch.backends.cudnn.benchmark = True
 cl = lambda t: t.contiguous(memory_format=torch.channels_last)
 
@@ -98,13 +99,7 @@ def teacher_part():
         row = []
         for name, fn in variants:
             err = ((fn(x) - ref).abs().max() / ref.abs().max()).item()
-            fn(x); torch.cuda.synchronize()
-            g = torch.cuda.CUDAGraph()
-            with torch.cuda.graph(g): fn(x)
-            torch.cuda.synchronize(); t = time.perf_counter()
-            for _ in range(50): g.replay()
-            torch.cuda.synchronize()
-            ms = (time.perf_counter() - t) / 50 * 1e3
+            ms = graph_ms(lambda: fn(x))
             row.append(f"{name} {ms:.3f} ms ({ms / frames * 1e3:.1f} us a frame, diff {err:.1e})")
         print(f"  {frames} frame(s), {maps} maps: " + "; ".join(row), flush=True)
 

@@ -22,13 +22,8 @@ cudaError_t maxPool3x3Stride2Cuda(const void* in, void* out, int elementType, in
 namespace hv::nn {
 
 bool stemMaxPoolHasKernelFor(const at::Tensor& x) {
-#if defined(HV_HAVE_CUDA) && defined(HV_TORCH_CUDA)
   return isCudaKernelTensor(x, at::MemoryFormat::ChannelsLast) && (x.size(1) * x.element_size()) % 16 == 0 &&
          reinterpret_cast<std::uintptr_t>(x.data_ptr()) % 16 == 0 && x.size(2) > 0 && x.size(3) > 0;
-#else
-  (void)x;
-  return false;
-#endif
 }
 
 at::Tensor stemMaxPool(const at::Tensor& x) {
