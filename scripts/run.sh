@@ -6,8 +6,19 @@ scripts/deps.sh
 scripts/build.sh --target handview-studio
 studio=build/release/app/studio/handview-studio
 args=("$@")
+# The demo opens unless a recording is named: options alone (--screenshot x.png, --teaching 3) still get it.
 demo=resources/demo
-if [ ${#args[@]} -eq 0 ] && [ -e "$demo" ]; then args=("$demo"); fi
+named=0
+skip=0
+for arg in "${args[@]}"; do
+  if [ $skip -eq 1 ]; then skip=0; continue; fi
+  case "$arg" in
+    --screenshot | --size | --scale | --teaching | --frame | --language) skip=1 ;;
+    -*) ;;
+    *) named=1 ;;
+  esac
+done
+if [ $named -eq 0 ] && [ -e "$demo" ]; then args+=("$demo"); fi
 if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
   echo "run.sh: no display; starting the studio under Xvfb (use --screenshot FILE.png to capture it)" >&2
   exec xvfb-run -a -s '-screen 0 1280x800x24' "$studio" "${args[@]}"
