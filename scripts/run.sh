@@ -7,6 +7,7 @@ scripts/build.sh --target handview-studio
 studio=build/release/app/studio/handview-studio
 args=("$@")
 # The demo opens unless a recording is named: options alone (--screenshot x.png, --teaching 3) still get it.
+# The options that take a value are those of app/studio/main.cpp.
 demo=resources/demo
 named=0
 skip=0
