@@ -15,8 +15,16 @@
 namespace hv::studio {
 
 namespace {
-const char* const kNames[] = {"Depth", "Crop", "Point cloud", "Virtual cameras", "Rendered views",
-                              "Per-view poses", "Confidences", "Top-N", "Fused pose"};
+// Marked for lupdate, translated where shown (tr(kNames[s])).
+const char* const kNames[] = {QT_TRANSLATE_NOOP("hv::studio::PipelineStrip", "Depth"),
+                              QT_TRANSLATE_NOOP("hv::studio::PipelineStrip", "Crop"),
+                              QT_TRANSLATE_NOOP("hv::studio::PipelineStrip", "Point cloud"),
+                              QT_TRANSLATE_NOOP("hv::studio::PipelineStrip", "Virtual cameras"),
+                              QT_TRANSLATE_NOOP("hv::studio::PipelineStrip", "Rendered views"),
+                              QT_TRANSLATE_NOOP("hv::studio::PipelineStrip", "Per-view poses"),
+                              QT_TRANSLATE_NOOP("hv::studio::PipelineStrip", "Confidences"),
+                              QT_TRANSLATE_NOOP("hv::studio::PipelineStrip", "Top-N"),
+                              QT_TRANSLATE_NOOP("hv::studio::PipelineStrip", "Fused pose")};
 
 QImage depthImage(const float* depth, int width, int height, float nearMm, float farMm) {
   QImage image(width, height, QImage::Format_RGB32);

@@ -23,36 +23,37 @@
 #include "hv/VirtualCameraRig.h"
 #include "hv/VtkViewWidget.h"
 
-#include <QApplication>
-#include <QElapsedTimer>
-#include <QTimer>
-#include <cstdio>
-#include <QAction>
-#include <QComboBox>
-#include <QCheckBox>
-#include <QListWidget>
-#include <QPlainTextEdit>
-#include <QUndoStack>
-#include <QFile>
-#include <QMimeData>
-#include <QDockWidget>
-#include <QToolButton>
-#include <QUrl>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
-#include <QPushButton>
-#include <cmath>
-#include <QLabel>
-#include <QSpinBox>
-#include <QMenuBar>
-#include <QProcess>
-#include <QRegularExpression>
+#include <QAbstractButton>
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QProcess>
+#include <QPushButton>
+#include <QRegularExpression>
 #include <QSet>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QUrl>
+#include <cmath>
+#include <cstdio>
 
 class StudioTest : public QObject {
   Q_OBJECT
@@ -710,6 +711,16 @@ class StudioTest : public QObject {
         QVERIFY2(text.contains(han), qPrintable("untranslated: " + text));
       }
       QVERIFY(texts.size() > 30);
+      // The panels' buttons too, the teaching strip's stages included (names kept in a table need
+      // marking for lupdate, which once missed them).
+      window.showTeachingMode(4);
+      int buttons = 0;
+      for (const QAbstractButton* b : window.findChildren<QAbstractButton*>()) {
+        if (b->text().isEmpty() || !b->isVisible()) continue;
+        QVERIFY2(b->text().contains(han), qPrintable("untranslated button: " + b->text()));
+        ++buttons;
+      }
+      QVERIFY(buttons > 15);
     }
     // A language we do not ship and English itself leave the source strings.
     QCOMPARE(hv::studio::StudioTranslator::install(app, QLocale("de_DE")), QString());

@@ -876,6 +876,42 @@
         <source>views 0…24 (gold: kept)</source>
         <translation>视图 0…24（金色：保留）</translation>
     </message>
+    <message>
+        <source>Depth</source>
+        <translation>深度图</translation>
+    </message>
+    <message>
+        <source>Crop</source>
+        <translation>裁剪</translation>
+    </message>
+    <message>
+        <source>Point cloud</source>
+        <translation>点云</translation>
+    </message>
+    <message>
+        <source>Virtual cameras</source>
+        <translation>虚拟相机</translation>
+    </message>
+    <message>
+        <source>Rendered views</source>
+        <translation>渲染视图</translation>
+    </message>
+    <message>
+        <source>Per-view poses</source>
+        <translation>各视图姿态</translation>
+    </message>
+    <message>
+        <source>Confidences</source>
+        <translation>置信度</translation>
+    </message>
+    <message>
+        <source>Top-N</source>
+        <translation>前 N 个视图</translation>
+    </message>
+    <message>
+        <source>Fused pose</source>
+        <translation>融合姿态</translation>
+    </message>
 </context>
 <context>
     <name>hv::studio::RecentFilesReaction</name>
