@@ -34,7 +34,7 @@ void GpuPathOptions::applyTo(hv::Pipeline& pipeline, bool steadyState) const {
 }
 
 void GpuPathOptions::describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const {
-  out["precision"] = hv::JsonValue(precision_);
+  out["precision"] = hv::JsonValue(hv::precisionName(pipeline.batchPrecision()));
   out["cuda_graphs"] = hv::JsonValue(pipeline.cudaGraphs());
   out["channels_last"] = hv::JsonValue(pipeline.channelsLast());
   out["fused_convolutions"] = hv::JsonValue(pipeline.fusedConvolutions());
@@ -42,8 +42,8 @@ void GpuPathOptions::describe(hv::JsonValue& out, const hv::Pipeline& pipeline) 
 }
 
 std::string GpuPathOptions::summary(const hv::Pipeline& pipeline) const {
-  return precision_ + ", CUDA graphs " + (pipeline.cudaGraphs() ? "on" : "off") + ", channels-last " +
-         (pipeline.channelsLast() ? "on" : "off") + ", fused convolutions " +
+  return hv::precisionName(pipeline.batchPrecision()) + ", CUDA graphs " + (pipeline.cudaGraphs() ? "on" : "off") +
+         ", channels-last " + (pipeline.channelsLast() ? "on" : "off") + ", fused convolutions " +
          (pipeline.fusedConvolutions() ? "on" : "off") + ", " + std::to_string(pipeline.batchesInFlight()) +
          (pipeline.batchesInFlight() == 1 ? " batch" : " batches") + " in flight";
 }

@@ -202,7 +202,9 @@ struct Pipeline::Impl {
 };
 
 Pipeline::Pipeline(std::shared_ptr<const ModelBundle> bundle, Device device, Precision batchPrecision)
-    : bundle_(std::move(bundle)), device_(device), precision_(batchPrecision) {
+    : bundle_(std::move(bundle)),
+      device_(device),
+      precision_(device == Device::Cuda ? batchPrecision : Precision::Float32) {
   if (!bundle_) throw Error("the pipeline needs a model bundle");
   if (device == Device::Cuda && !cudaUsable()) {
     throw Error("CUDA was asked for, but this build or machine has no usable GPU (use --device cpu)");
@@ -475,7 +477,8 @@ void Pipeline::setBatchesInFlight(int batches) {
   impl_->lanes = batches;
 }
 
-int Pipeline::batchesInFlight() const { return impl_->lanes; }
+// The CPU finishes each batch in startBatch: one is all it ever has.
+int Pipeline::batchesInFlight() const { return device_ == Device::Cuda ? impl_->lanes : 1; }
 
 BatchInFlight Pipeline::startBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
                                    const SelectionOptions& options) const {

@@ -158,12 +158,18 @@ TEST(Cli, NewSubcommandsHaveExamplesAndRejectBadUsage) {
 }
 
 // --columns keeps only the asked columns of the official table, named in any case, with a hyphen for a space.
+// The run's description is what ran: the CPU's fp32 and one batch, whatever the CUDA options ask.
 TEST(Cli, BenchMeasuresOnlyTheAskedColumns) {
   const Result r =
       run("bench --device cpu --backbone resnet18 --batch 1 --frames 1 --seconds 0.001 "
-          "--columns single-view,light-1 --json");
+          "--columns single-view,light-1 --precision bf16 --in-flight 3 --json");
   ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("cpu, fp32, CUDA graphs off, channels-last off, fused convolutions off, 1 batch in flight"),
+            std::string::npos)
+      << r.output;
   const hv::JsonValue out = hv::JsonValue::parse(r.output.substr(r.output.find('{')));
+  EXPECT_EQ(out.at("precision", "bench").asString("precision"), "fp32");
+  EXPECT_EQ(out.at("batches_in_flight", "bench").asNumber("batches_in_flight"), 1.0);
   const hv::JsonValue::Array& rows = out.at("rows", "bench").asArray("rows");
   ASSERT_EQ(rows.size(), 1u);
   std::vector<std::string> names;

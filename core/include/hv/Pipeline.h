@@ -66,8 +66,9 @@ class Pipeline {
   BatchInFlight startBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
                            const SelectionOptions& options) const;
   std::vector<Estimate> finishBatch(BatchInFlight& batch) const;
-  void setBatchesInFlight(int batches);  // 1 (the default) to 8
+  void setBatchesInFlight(int batches);  // 1 (the default) to 8; the CPU keeps 1
   int batchesInFlight() const;
+  // What estimateBatch runs A2J in: the precision asked for on CUDA, fp32 on the CPU (which goes frame by frame).
   Precision batchPrecision() const { return precision_; }
 
   // CUDA graphs for estimateBatch, where the build's LibTorch has CUDA (PyTorch's does, Debian's does not).
