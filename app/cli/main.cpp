@@ -238,17 +238,21 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
 
 // `handview synth`: a recording of the procedural hand with exact ground truth.
 int synth(const std::string& outDir, int frames, std::uint64_t seed, bool sequence, const std::string& cameraName,
-          bool quiet) {
+          bool force, bool quiet) {
   hv::SyntheticRecordingOptions options;
   options.frames = frames;
   options.seed = seed;
   options.sequence = sequence;
   options.camera = hv::datasetFromName(cameraName);
   const hv::SyntheticRecording recording(options);
-  hv::HandViewRecording::write(outDir, recording.name(), frames, [&](int i) {
-    if (!quiet && (i % 25 == 0 || i + 1 == frames)) std::cerr << "synth: frame " << i + 1 << " of " << frames << "\n";
-    return recording.frame(i);
-  });
+  hv::HandViewRecording::write(
+      outDir, recording.name(), frames,
+      [&](int i) {
+        if (!quiet && (i % 25 == 0 || i + 1 == frames))
+          std::cerr << "synth: frame " << i + 1 << " of " << frames << "\n";
+        return recording.frame(i);
+      },
+      force);
   if (!quiet) std::cerr << "synth: wrote " << frames << " frames to " << outDir << "\n";
   return 0;
 }
@@ -312,12 +316,13 @@ int main(int argc, char** argv) {
   std::string synthOut, synthCamera = "nyu";
   int synthFrames = 100;
   std::uint64_t synthSeed = 0;
-  bool synthSequence = false, synthQuiet = false;
+  bool synthSequence = false, synthForce = false, synthQuiet = false;
   synthCommand->add_option("--out", synthOut, "Recording folder to write")->required();
   synthCommand->add_option("--frames", synthFrames, "Number of frames")->check(CLI::Range(1, 10000000));
   synthCommand->add_option("--seed", synthSeed, "Random seed: the same seed gives the same recording");
   synthCommand->add_flag("--sequence", synthSequence, "Smooth motion (for demos) instead of independent poses");
   synthCommand->add_option("--camera", synthCamera, "Camera preset")->check(CLI::IsMember(hv::datasetNames()));
+  synthCommand->add_flag("--force", synthForce, "Write over a recording already in --out");
   synthCommand->add_flag("--quiet", synthQuiet, "No progress on stderr");
 
   AnalyzeCommand analyze(app);
@@ -341,7 +346,8 @@ int main(int argc, char** argv) {
     }
     if (*infoCommand) return info(infoPath, infoJson);
     if (*evalCommand) return eval(evalDataset, evalGt, evalPred, evalJson, evalCsv, evalPlot);
-    if (*synthCommand) return synth(synthOut, synthFrames, synthSeed, synthSequence, synthCamera, synthQuiet);
+    if (*synthCommand)
+      return synth(synthOut, synthFrames, synthSeed, synthSequence, synthCamera, synthForce, synthQuiet);
     if (analyze.chosen()) return analyze.run();
     if (merge.chosen()) return merge.run();
     if (bench.chosen()) return bench.run();

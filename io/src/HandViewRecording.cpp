@@ -132,8 +132,11 @@ void HandViewRecording::write(const std::string& directory, const std::string& n
 }
 
 void HandViewRecording::write(const std::string& directory, const std::string& name, int count,
-                              const std::function<DepthFrame(int)>& frameAt) {
+                              const std::function<DepthFrame(int)>& frameAt, bool replace) {
   if (count <= 0) throw Error(directory + ": a recording needs at least one frame");
+  if (!replace && FileSystem::exists(FileSystem::join(directory, kManifest))) {
+    throw Error(directory + ": already holds a recording; write to a new folder (nothing was changed)");
+  }
   FileSystem::makeDirectories(FileSystem::join(directory, "depth"));
   const DepthFrame first = frameAt(0);
   const CameraIntrinsics K = first.intrinsics;

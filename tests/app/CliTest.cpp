@@ -51,7 +51,8 @@ TEST(Cli, UsageErrorsExitTwo) {
 }
 
 TEST(Cli, InfoDescribesABundleAndFailsClearly) {
-  const std::string dir = ::testing::TempDir() + "hv_cli_bundle";
+  const hv::test::TempDir tmp("hv_cli_bundle");
+  const std::string dir = tmp.file("bundle");
   hv::ModelBundleInfo info;
   info.name = "cli-test";
   info.backbone = "resnet18";
@@ -72,7 +73,8 @@ TEST(Cli, InfoDescribesABundleAndFailsClearly) {
 
 TEST(Cli, EvalPrintsTheTableAndJson) {
   const std::string eval = std::string(HV_SHARED_DIR) + "/data/eval/";
-  const std::string plot = ::testing::TempDir() + "hv_cli_curves.png";
+  const hv::test::TempDir tmp("hv_cli_eval");
+  const std::string plot = tmp.file("curves.png");
   const Result r = run("eval --dataset icvl --gt " + eval + "icvl_test_groundtruth_label.txt --pred " + eval +
                        "CVPR18_ICVL_V2V_PoseNet.txt --json --plot " + plot);
   ASSERT_EQ(r.code, 0) << r.output;
@@ -91,8 +93,9 @@ TEST(Cli, EvalPrintsTheTableAndJson) {
 }
 
 TEST(Cli, RenderWritesTheTwentyFiveViews) {
-  const std::string dir = ::testing::TempDir() + "hv_cli_render";
-  const std::string image = ::testing::TempDir() + "hv_cli_scene.png";
+  const hv::test::TempDir tmp("hv_cli_render");
+  const std::string dir = tmp.file("views");
+  const std::string image = tmp.file("scene.png");
   hv::test::BlobScene scene;
   scene.table = true;
   scene.tableNearMm = 460;
@@ -117,7 +120,7 @@ TEST(Cli, RenderWritesTheTwentyFiveViews) {
   EXPECT_GT(measured(tilted), 500);
   EXPECT_NE(original.depthMm, tilted.depthMm);
   // A recording folder works the same, by frame index; `info` reads it strictly.
-  const std::string recording = ::testing::TempDir() + "hv_cli_recording";
+  const std::string recording = tmp.file("recording");
   hv::HandViewRecording::write(recording, "cli", {hv::test::renderBlobScene(scene, K), hv::test::renderBlobScene(scene, K)});
   EXPECT_EQ(run("render " + recording + " --frame 1 --out " + dir + "2").code, 0);
   EXPECT_EQ(run("render " + recording + " --frame 2 --out " + dir + "2").code, 1);
@@ -251,6 +254,12 @@ TEST(Cli, CorrectedJointsExportedAsGroundTruthEvaluateToZero) {
   const hv::test::TempDir dir("hv_cli_annotations");
   const std::string recording = dir.file("rec");
   ASSERT_EQ(run("synth --out " + recording + " --frames 5 --seed 3 --quiet").code, 0);
+  // A second synth into the folder is refused, unless --force.
+  const Result again = run("synth --out " + recording + " --frames 2 --seed 4 --quiet");
+  EXPECT_EQ(again.code, 1);
+  EXPECT_NE(again.output.find(recording + ": already holds a recording"), std::string::npos) << again.output;
+  EXPECT_EQ(hv::HandViewRecording(recording).frameCount(), 5);
+  EXPECT_EQ(run("synth --out " + recording + " --frames 5 --seed 3 --quiet --force").code, 0);
   const hv::HandViewRecording source(recording);
   hv::AnnotationSet set;
   set.recording = recording;

@@ -175,6 +175,14 @@ TEST(AnnotationSet, CorrectionsExportAsGroundTruth) {
   EXPECT_EQ(corrected.jointLayout(), "handview21");
   EXPECT_LT((*corrected.frame(1).groundTruthXyzMm - *set.frame(4).jointsXyzMm).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_EQ(corrected.frame(0).depthMm, source->frame(1).depthMm);
+  // Exporting into the recording the frames come from would overwrite its frame 0 with frame 1, and so on.
+  AnnotationSet again;
+  again.recording = recordingDir;
+  again.frameCount = 2;
+  again.jointLayout = set.jointLayout;
+  again.setFrame(1, set.frame(4));
+  EXPECT_THROW(again.writeRecording(recordingDir, corrected), Error);
+  EXPECT_EQ(HandViewRecording(recordingDir).frame(0).depthMm, source->frame(1).depthMm);
 
   const std::string uvdPath = FileSystem::join(dir.path(), "corrected.txt");
   set.writeUvd(uvdPath, source->intrinsics());

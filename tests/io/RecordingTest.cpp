@@ -59,6 +59,28 @@ TEST(HandViewRecording, RoundTrip) {
   expectError([&] { recording->frame(3); }, "no frame 3");
 }
 
+// A recording already in the folder is never written over frame by frame, unless asked to be replaced.
+TEST(HandViewRecording, WritingOverARecordingIsRefused) {
+  const test::TempDir dir("hv_recording_refused");
+  const auto frames = threeFrames();
+  HandViewRecording::write(dir.file("rec"), "first", frames);
+  const std::string before = test::readText(dir.file("rec/recording.json"));
+  const std::vector<DepthFrame> other = {frames[2]};
+  expectError([&] { HandViewRecording::write(dir.file("rec"), "second", other); },
+              dir.file("rec") + ": already holds a recording");
+  EXPECT_EQ(test::readText(dir.file("rec/recording.json")), before);
+  const HandViewRecording kept(dir.file("rec"));
+  ASSERT_EQ(kept.frameCount(), 3);
+  EXPECT_EQ(kept.frame(0).depthMm, frames[0].depthMm);
+
+  HandViewRecording::write(
+      dir.file("rec"), "second", 1, [&](int) { return frames[2]; }, true);
+  const HandViewRecording replaced(dir.file("rec"));
+  EXPECT_EQ(replaced.name(), "second");
+  ASSERT_EQ(replaced.frameCount(), 1);
+  EXPECT_EQ(replaced.frame(0).depthMm, frames[2].depthMm);
+}
+
 TEST(HandViewRecording, BadManifestsNameTheProblem) {
   const test::TempDir dir("hv_recording_bad");
   HandViewRecording::write(dir.file("rec"), "r", threeFrames());

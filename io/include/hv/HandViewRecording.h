@@ -27,11 +27,14 @@ class HandViewRecording : public RecordingSource {
   std::string jointLayout() const override { return layout_; }
 
   // Writes a recording of `frames` (all with the same camera; ground truth optional but all-or-none).
+  // A folder that already holds a recording is an error, and nothing is written: its frames would be
+  // overwritten one by one, and an export into the recording being read would destroy it.
   static void write(const std::string& directory, const std::string& name, const std::vector<DepthFrame>& frames);
   // The same, one frame at a time: frameAt(i) is asked for i = 0 .. count-1 and each is written at once,
-  // so that long synthetic recordings never sit in memory whole.
+  // so that long synthetic recordings never sit in memory whole. `replace` writes over a recording
+  // already there (for a source that does not read from it).
   static void write(const std::string& directory, const std::string& name, int count,
-                    const std::function<DepthFrame(int)>& frameAt);
+                    const std::function<DepthFrame(int)>& frameAt, bool replace = false);
 
  private:
   struct Frame {
