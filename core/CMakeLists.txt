@@ -4,6 +4,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(hv_core STATIC
   src/AtomicFile.cpp
+  src/BoneLengthCheck.cpp
   src/CameraIntrinsics.cpp
   src/CudaKernelTensor.cpp
   src/DepthColourMap.cpp
@@ -18,8 +19,10 @@ add_library(hv_core STATIC
   src/Pipeline.cpp
   src/RayTriangulation.cpp
   src/SafetensorsFile.cpp
+  src/SurfaceSnap.cpp
   src/SyntheticHand.cpp
   src/SyntheticRecording.cpp
+  src/TeacherStudentComparison.cpp
   src/AutocastScope.cpp
   src/CudaGraphCache.cpp
   src/Trainer.cpp

@@ -13,6 +13,7 @@ add_library(hv_io STATIC
   src/RecordingAnalyzer.cpp
   src/SyntheticRecordingSource.cpp
   src/UvdResultFile.cpp
+  src/UvdResultScoring.cpp
 )
 target_include_directories(hv_io PUBLIC include PRIVATE src)
 target_link_libraries(hv_io PUBLIC hv_core)

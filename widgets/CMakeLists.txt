@@ -1,5 +1,6 @@
-# hv_widgets: Qt 6 widgets, with VTK hosted in our own QOpenGLWidget (never VTK's Qt 5 module).
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets)
+# hv_widgets: the studio's document and the Qt 6 widgets that observe it, with VTK hosted in our own
+# QOpenGLWidget (never VTK's Qt 5 module).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent)
 find_package(MPI QUIET COMPONENTS C)  # Debian's VTK config looks for it
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms FiltersSources
@@ -11,9 +12,28 @@ add_library(hv_widgets STATIC
   src/PointCloudLayer.cpp
   src/CameraRigLayer.cpp
   src/SkeletonLayer.cpp
+  include/hv/widgets/AnnotationDocument.h src/AnnotationDocument.cpp
+  include/hv/widgets/AnnotationEditCommand.h src/AnnotationEditCommand.cpp
+  include/hv/widgets/AnnotationPanel.h src/AnnotationPanel.cpp
+  include/hv/widgets/BackgroundTask.h src/BackgroundTask.cpp
+  include/hv/widgets/FrameAnalysisQueue.h src/FrameAnalysisQueue.cpp
+  include/hv/widgets/FrameFilterBox.h src/FrameFilterBox.cpp
+  include/hv/widgets/FrameInfoPanel.h src/FrameInfoPanel.cpp
+  include/hv/widgets/FrameSpinBox.h src/FrameSpinBox.cpp
+  include/hv/widgets/JointCorrectionTool.h src/JointCorrectionTool.cpp
+  include/hv/widgets/MetricsWidget.h src/MetricsWidget.cpp
+  include/hv/widgets/PipelineStrip.h src/PipelineStrip.cpp
+  include/hv/widgets/RecordingSweep.h src/RecordingSweep.cpp
+  include/hv/widgets/SceneView.h src/SceneView.cpp
+  include/hv/widgets/SelectionPanel.h src/SelectionPanel.cpp
+  include/hv/widgets/StudioDocument.h src/StudioDocument.cpp
+  include/hv/widgets/SweepStatusLabel.h src/SweepStatusLabel.cpp
+  include/hv/widgets/TimelineWidget.h src/TimelineWidget.cpp
+  include/hv/widgets/ViewGallery.h src/ViewGallery.cpp
 )
 set_target_properties(hv_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(hv_widgets PUBLIC include)
-target_link_libraries(hv_widgets PUBLIC hv_core hv_io Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
+target_link_libraries(hv_widgets PUBLIC hv_core hv_io Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent ${VTK_LIBRARIES})
+target_compile_definitions(hv_widgets PRIVATE HV_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/handview-synth-r18")
 vtk_module_autoinit(TARGETS hv_widgets MODULES ${VTK_LIBRARIES})
 hv_target_defaults(hv_widgets)

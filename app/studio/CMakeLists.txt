@@ -1,19 +1,46 @@
-# handview-studio: a thin application over hv_core, hv_io and hv_widgets.
-add_library(hv_studio_lib STATIC AnalysisController.cpp AnnotationDocument.cpp AnnotationEditCommand.cpp AnnotationPanel.cpp MainWindow.cpp MetricsWidget.cpp PipelineStrip.cpp Reactions.cpp RecordingSweep.cpp
-            SelectionPanel.cpp StudioDocument.cpp StudioTranslator.cpp TimelineWidget.cpp ViewGallery.cpp AnalysisController.h AnnotationDocument.h
-            AnnotationEditCommand.h AnnotationPanel.h MainWindow.h
-            MetricsWidget.h PipelineStrip.h Reactions.h RecordingSweep.h SelectionPanel.h StudioDocument.h StudioTranslator.h TimelineWidget.h ViewGallery.h)
+# handview-studio: a thin application over hv_core, hv_io and hv_widgets: the main window's layout, one
+# reaction per action (reactions/), the studio's policies (behaviors/) and the translations.
+add_library(hv_studio_lib STATIC
+  MainWindow.cpp MainWindow.h
+  StatusReporter.cpp StatusReporter.h
+  StudioTranslator.cpp StudioTranslator.h
+  behaviors/AnnotationRecoveryBehavior.cpp behaviors/AnnotationRecoveryBehavior.h
+  behaviors/DropToOpenBehavior.cpp behaviors/DropToOpenBehavior.h
+  behaviors/PlaybackBehavior.cpp behaviors/PlaybackBehavior.h
+  behaviors/UnsavedChangesBehavior.cpp behaviors/UnsavedChangesBehavior.h
+  behaviors/WindowStateBehavior.cpp behaviors/WindowStateBehavior.h
+  reactions/AboutReaction.cpp reactions/AboutReaction.h
+  reactions/AnalyseAllReaction.cpp reactions/AnalyseAllReaction.h
+  reactions/CameraPresetReaction.cpp reactions/CameraPresetReaction.h
+  reactions/ExportCorrectionsReaction.cpp reactions/ExportCorrectionsReaction.h
+  reactions/ExportResultsReaction.cpp reactions/ExportResultsReaction.h
+  reactions/ExportScreenshotReaction.cpp reactions/ExportScreenshotReaction.h
+  reactions/ExportVideoReaction.cpp reactions/ExportVideoReaction.h
+  reactions/FrameStepReaction.cpp reactions/FrameStepReaction.h
+  reactions/ImportComparisonReaction.cpp reactions/ImportComparisonReaction.h
+  reactions/LanguageMenuReaction.cpp reactions/LanguageMenuReaction.h
+  reactions/NextMatchReaction.cpp reactions/NextMatchReaction.h
+  reactions/NextWorstReaction.cpp reactions/NextWorstReaction.h
+  reactions/OpenModelReaction.cpp reactions/OpenModelReaction.h
+  reactions/OpenRecordingReaction.cpp reactions/OpenRecordingReaction.h
+  reactions/RecentFilesReaction.cpp reactions/RecentFilesReaction.h
+  reactions/SaveAnnotationsReaction.cpp reactions/SaveAnnotationsReaction.h
+  reactions/SkeletonVisibilityReaction.cpp reactions/SkeletonVisibilityReaction.h)
 set_target_properties(hv_studio_lib PROPERTIES AUTOMOC ON)
 target_include_directories(hv_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt6 REQUIRED COMPONENTS Concurrent LinguistTools)
 target_link_libraries(hv_studio_lib PUBLIC hv_widgets Qt6::Concurrent)
-# English source strings; translations/*.ts are compiled to .qm and embedded under :/i18n. After changing
-# user-visible strings run `cmake --build build/release --target update_translations` and translate the
-# new entries (hv_app_studio_test fails while any is unfinished).
-set(HV_STUDIO_TS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/translations/handview_zh_CN.ts)
+# English source strings of the studio and of hv_widgets; translations/*.ts are compiled to .qm and
+# embedded under :/i18n. After changing user-visible strings run
+# `cmake --build build/release --target update_translations` and translate the new entries
+# (hv_app_studio_test fails while any is unfinished).
+set(HV_STUDIO_TS_FILES ${PROJECT_SOURCE_DIR}/translations/handview_zh_CN.ts)
+get_target_property(_hv_widget_sources hv_widgets SOURCES)
+list(TRANSFORM _hv_widget_sources PREPEND ${PROJECT_SOURCE_DIR}/widgets/)
+get_target_property(_hv_studio_sources hv_studio_lib SOURCES)
+list(TRANSFORM _hv_studio_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 qt_add_translations(hv_studio_lib TS_FILES ${HV_STUDIO_TS_FILES} RESOURCE_PREFIX /i18n
-                    LUPDATE_OPTIONS -no-obsolete -locations none)
-target_compile_definitions(hv_studio_lib PRIVATE HV_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/handview-synth-r18")
+                    SOURCES ${_hv_studio_sources} ${_hv_widget_sources} LUPDATE_OPTIONS -no-obsolete -locations none)
 hv_target_defaults(hv_studio_lib)
 
 add_executable(handview-studio main.cpp)

@@ -1,9 +1,9 @@
 // handview-studio: the inspection, teaching and demo GUI.
-#include "AnalysisController.h"
 #include "MainWindow.h"
 #include "StudioTranslator.h"
 #include "hv/Version.h"
 #include "hv/VtkViewWidget.h"
+#include "hv/widgets/StudioDocument.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 int main(int argc, char** argv) {
@@ -33,18 +34,22 @@ int main(int argc, char** argv) {
                                 "png");
   QCommandLineOption size("size", "Window size for --screenshot, as WIDTHxHEIGHT (default 1280x800).", "size",
                           "1280x800");
-  QCommandLineOption scale("scale", "Draw everything <factor> times larger (a --screenshot of WIDTHxHEIGHT then has "
-                           "factor times as many pixels each way).", "factor", "1");
+  QCommandLineOption scale("scale",
+                           "Draw everything <factor> times larger (a --screenshot of WIDTHxHEIGHT then has "
+                           "factor times as many pixels each way).",
+                           "factor", "1");
   parser.addOption(scale);
-  QCommandLineOption teaching("teaching", "Start in teaching mode, showing pipeline stage <stage> (0 = depth ... 8 = fused pose).",
-                              "stage");
+  QCommandLineOption teaching(
+      "teaching", "Start in teaching mode, showing pipeline stage <stage> (0 = depth ... 8 = fused pose).", "stage");
   parser.addOption(teaching);
   QCommandLineOption frame("frame", "Open the recording at frame <index> (from 0).", "index", "0");
   parser.addOption(screenshot);
   parser.addOption(size);
   parser.addOption(frame);
-  QCommandLineOption language("language", "Show the studio in <code> (en, zh_CN) instead of the language chosen in "
-                              "View > Language or the system's.", "code");
+  QCommandLineOption language("language",
+                              "Show the studio in <code> (en, zh_CN) instead of the language chosen in "
+                              "View > Language or the system's.",
+                              "code");
   parser.addOption(language);
   parser.addPositionalArgument("recording", "A depth recording or image to open.", "[recording]");
   parser.process(app);
@@ -60,28 +65,38 @@ int main(int argc, char** argv) {
   window.show();
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty() && !window.openRecording(files.first()) && batch) return 1;
-  if (!files.isEmpty() && parser.value(frame).toInt() > 0) window.jumpToFrame(parser.value(frame).toInt());
+  hv::widgets::StudioDocument* document = window.document();
+  if (!files.isEmpty() && parser.value(frame).toInt() > 0) document->goToFrame(parser.value(frame).toInt());
   if (parser.isSet(teaching)) window.showTeachingMode(parser.value(teaching).toInt());
 
   if (batch) {
-    // Wait for the frame's analysis (on a CPU it takes a second or two) so that the picture shows it.
-    auto* poll = new QTimer(&window);
-    auto started = std::chrono::steady_clock::now();
-    QObject::connect(poll, &QTimer::timeout, &window, [&window, &parser, &screenshot, poll, started] {
-      const bool waiting = window.analysis()->busy() && std::chrono::steady_clock::now() - started < std::chrono::minutes(3);
-      if (waiting) return;
-      poll->stop();
-      QApplication::processEvents();
-      const QString out = parser.value(screenshot);
-      const QImage image = window.windowImage();
+    // The picture shows the frame's analysis (on a CPU it takes a second or two): taken once it is there,
+    // or once the frame is known to have none, and after three minutes at the latest.
+    auto shoot = [&window, out = parser.value(screenshot), taken = std::make_shared<bool>(false)] {
+      if (*taken) return;
+      *taken = true;
+      const QImage image = window.grab().toImage();
       if (image.isNull() || !image.save(out, "PNG")) {
         std::fprintf(stderr, "handview-studio: %s: cannot write the screenshot\n", out.toLocal8Bit().constData());
         QApplication::exit(1);
         return;
       }
       QApplication::exit(0);
+    };
+    auto settled = [document] {
+      return !document->isOpen() || document->currentAnalysis() ||
+             !document->analysisFailure(document->frameIndex()).isEmpty();
+    };
+    // A zero timer after the news: the widgets take the analysis and lay themselves out first.
+    auto later = [&window, shoot] { QTimer::singleShot(0, &window, shoot); };
+    QObject::connect(document, &hv::widgets::StudioDocument::analysisReady, &window, [later, settled] {
+      if (settled()) later();
     });
-    poll->start(100);
+    QObject::connect(document, &hv::widgets::StudioDocument::analysisFailed, &window, [later, settled] {
+      if (settled()) later();
+    });
+    QTimer::singleShot(std::chrono::minutes(3), &window, shoot);
+    if (settled()) later();
   }
   return QApplication::exec();
 }

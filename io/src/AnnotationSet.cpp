@@ -19,15 +19,25 @@
 namespace hv {
 
 bool FrameAnnotation::operator==(const FrameAnnotation& o) const {
-  if (tags != o.tags || note != o.note || flagged != o.flagged || visible != o.visible || jointsFrom != o.jointsFrom) return false;
+  if (tags != o.tags || note != o.note || flagged != o.flagged || visible != o.visible || jointsFrom != o.jointsFrom)
+    return false;
   if (jointsXyzMm.has_value() != o.jointsXyzMm.has_value()) return false;
   return !jointsXyzMm || (jointsXyzMm->rows() == o.jointsXyzMm->rows() && *jointsXyzMm == *o.jointsXyzMm);
 }
 
 const std::vector<std::string>& AnnotationSet::defaultTags() {
-  static const std::vector<std::string> tags = {"occlusion",    "missing depth", "wrong crop", "self-contact",
+  static const std::vector<std::string> tags = {"occlusion",    "missing depth", "wrong crop",    "self-contact",
                                                 "sensor noise", "bad label",     "object in hand"};
   return tags;
+}
+
+bool FrameAnnotation::matches(const std::string& filter) const {
+  if (empty()) return false;
+  if (filter == "annotated") return true;
+  if (filter == "flagged") return flagged;
+  if (filter == "corrected") return jointsXyzMm.has_value();
+  const std::string tag = "tag:";
+  return filter.compare(0, tag.size(), tag) == 0 && tags.count(filter.substr(tag.size())) > 0;
 }
 
 const FrameAnnotation& AnnotationSet::frame(int index) const {
@@ -45,17 +55,20 @@ void AnnotationSet::check(int index, const FrameAnnotation& a, const std::string
   if (jointLayout.empty()) throw Error(where + ": corrected joints need the set's joint layout");
   const int joints = JointLayout::byName(jointLayout).jointCount();
   if (a.jointsXyzMm->rows() != joints) {
-    throw Error(where + ": " + std::to_string(a.jointsXyzMm->rows()) + " corrected joints, the " + jointLayout + " layout has " +
-                std::to_string(joints));
+    throw Error(where + ": " + std::to_string(a.jointsXyzMm->rows()) + " corrected joints, the " + jointLayout +
+                " layout has " + std::to_string(joints));
   }
   if (!a.jointsXyzMm->allFinite()) throw Error(where + ": a corrected joint is not a finite number");
-  if (static_cast<int>(a.visible.size()) != joints) throw Error(where + ": the visibility list must have one entry per joint");
+  if (static_cast<int>(a.visible.size()) != joints)
+    throw Error(where + ": the visibility list must have one entry per joint");
 }
 
 void AnnotationSet::setFrame(int index, const FrameAnnotation& annotation) {
   check(index, annotation, "annotations");
-  if (annotation.empty()) frames_.erase(index);
-  else frames_[index] = annotation;
+  if (annotation.empty())
+    frames_.erase(index);
+  else
+    frames_[index] = annotation;
 }
 
 std::vector<int> AnnotationSet::correctedFrames() const {
@@ -105,7 +118,8 @@ std::string AnnotationSet::toJson() const {
 namespace {
 void onlyKeys(const JsonValue& object, const std::vector<std::string>& allowed, const std::string& what) {
   for (const auto& [key, value] : object.asObject(what)) {
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) throw Error(what + ": unknown field '" + key + "'");
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      throw Error(what + ": unknown field '" + key + "'");
   }
 }
 }  // namespace
@@ -113,8 +127,10 @@ void onlyKeys(const JsonValue& object, const std::vector<std::string>& allowed, 
 AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string& what) {
   const JsonValue root = JsonValue::parse(text, what);
   onlyKeys(root, {"format", "version", "recording", "frame_count", "joint_layout", "tags", "frames"}, what);
-  if (root.at("format", what).asString(what + ": format") != kFormat) throw Error(what + ": not a HandView annotation file");
-  if (root.at("version", what).asInteger(what + ": version") != 1) throw Error(what + ": unsupported version (this HandView reads 1)");
+  if (root.at("format", what).asString(what + ": format") != kFormat)
+    throw Error(what + ": not a HandView annotation file");
+  if (root.at("version", what).asInteger(what + ": version") != 1)
+    throw Error(what + ": unsupported version (this HandView reads 1)");
   AnnotationSet set;
   set.recording = root.at("recording", what).asString(what + ": recording");
   set.frameCount = static_cast<int>(root.at("frame_count", what).asInteger(what + ": frame_count"));
@@ -122,7 +138,8 @@ AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string
   set.jointLayout = root.at("joint_layout", what).asString(what + ": joint_layout");
   if (!set.jointLayout.empty()) JointLayout::byName(set.jointLayout);  // throws for an unknown layout
   set.tagList.clear();
-  for (const JsonValue& t : root.at("tags", what).asArray(what + ": tags")) set.tagList.push_back(t.asString(what + ": tags"));
+  for (const JsonValue& t : root.at("tags", what).asArray(what + ": tags"))
+    set.tagList.push_back(t.asString(what + ": tags"));
   for (const JsonValue& f : root.at("frames", what).asArray(what + ": frames")) {
     const std::string fw = what + ": frames[]";
     onlyKeys(f, {"frame", "tags", "note", "flagged", "joints_xyz_mm", "visible", "joints_from"}, fw);
@@ -130,7 +147,8 @@ AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string
     const std::string where = what + ": frame " + std::to_string(index);
     if (set.frames_.count(index)) throw Error(where + " is annotated twice");
     FrameAnnotation a;
-    for (const JsonValue& t : f.at("tags", where).asArray(where + ": tags")) a.tags.insert(t.asString(where + ": tags"));
+    for (const JsonValue& t : f.at("tags", where).asArray(where + ": tags"))
+      a.tags.insert(t.asString(where + ": tags"));
     a.note = f.at("note", where).asString(where + ": note");
     a.flagged = f.at("flagged", where).asBool(where + ": flagged");
     if (f.contains("joints_xyz_mm")) {
@@ -139,10 +157,12 @@ AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string
       for (size_t j = 0; j < rows.size(); ++j) {
         const JsonValue::Array& xyz = rows[j].asArray(where + ": joints_xyz_mm row");
         if (xyz.size() != 3) throw Error(where + ": joint " + std::to_string(j) + " needs x, y, z");
-        for (int c = 0; c < 3; ++c) joints(static_cast<Eigen::Index>(j), c) = xyz[static_cast<size_t>(c)].asNumber(where + ": joints_xyz_mm");
+        for (int c = 0; c < 3; ++c)
+          joints(static_cast<Eigen::Index>(j), c) = xyz[static_cast<size_t>(c)].asNumber(where + ": joints_xyz_mm");
       }
       a.jointsXyzMm = joints;
-      for (const JsonValue& v : f.at("visible", where).asArray(where + ": visible")) a.visible.push_back(v.asBool(where + ": visible"));
+      for (const JsonValue& v : f.at("visible", where).asArray(where + ": visible"))
+        a.visible.push_back(v.asBool(where + ": visible"));
       a.jointsFrom = f.at("joints_from", where).asString(where + ": joints_from");
     } else if (f.contains("visible") || f.contains("joints_from")) {
       throw Error(where + ": visible and joints_from belong to corrected joints (joints_xyz_mm)");
@@ -176,11 +196,13 @@ std::string AnnotationSet::fingerprint(const std::string& path) {
   std::uint64_t hash = 1469598103934665603ull, size = 0;  // FNV-1a, 64 bit
   char buffer[65536];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i) hash = (hash ^ static_cast<unsigned char>(buffer[i])) * 1099511628211ull;
+    for (std::streamsize i = 0; i < in.gcount(); ++i)
+      hash = (hash ^ static_cast<unsigned char>(buffer[i])) * 1099511628211ull;
     size += static_cast<std::uint64_t>(in.gcount());
   }
   char text[48];
-  std::snprintf(text, sizeof text, "%llu:%016llx", static_cast<unsigned long long>(size), static_cast<unsigned long long>(hash));
+  std::snprintf(text, sizeof text, "%llu:%016llx", static_cast<unsigned long long>(size),
+                static_cast<unsigned long long>(hash));
   return text;
 }
 

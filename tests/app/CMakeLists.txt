@@ -6,7 +6,7 @@ target_include_directories(hv_app_studio_test PRIVATE ${PROJECT_SOURCE_DIR}/test
 target_compile_definitions(hv_app_studio_test PRIVATE HV_STUDIO_BINARY="$<TARGET_FILE:handview-studio>"
                            HV_SHARED_DIR="${HV_SHARED_DIR}" HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            HV_CLI_BINARY="$<TARGET_FILE:handview>" HV_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
-                           HV_STUDIO_TS="${PROJECT_SOURCE_DIR}/app/studio/translations/handview_zh_CN.ts")
+                           HV_STUDIO_TS="${PROJECT_SOURCE_DIR}/translations/handview_zh_CN.ts")
 hv_program_defaults(hv_app_studio_test)
 add_dependencies(hv_app_studio_test handview-studio handview)
 add_test(NAME hv_app_studio_test COMMAND hv_app_studio_test)

@@ -1,27 +1,30 @@
 // The studio as users start it: its window, the --screenshot mode, and a process free of Qt 5.
 #include "../core/TestData.h"
-#include "AnalysisController.h"
-#include "AnnotationDocument.h"
-#include "AnnotationPanel.h"
-#include "MetricsWidget.h"
-#include "PipelineStrip.h"
 #include "MainWindow.h"
-#include "RecordingSweep.h"
-#include "SelectionPanel.h"
-#include "TimelineWidget.h"
-#include "ViewGallery.h"
-#include "StudioDocument.h"
 #include "StudioTranslator.h"
 #include "hv/AnnotationSet.h"
 #include "hv/CameraRigLayer.h"
 #include "hv/DepthImageFile.h"
+#include "hv/FrameResultsFile.h"
 #include "hv/HandViewRecording.h"
+#include "hv/ModelBundle.h"
 #include "hv/UvdResultFile.h"
 #include "hv/VideoFile.h"
-#include "hv/FrameResultsFile.h"
-#include "hv/ModelBundle.h"
 #include "hv/VirtualCameraRig.h"
 #include "hv/VtkViewWidget.h"
+#include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/AnnotationPanel.h"
+#include "hv/widgets/MetricsWidget.h"
+#include "hv/widgets/PipelineStrip.h"
+#include "hv/widgets/RecordingSweep.h"
+#include "hv/widgets/SceneView.h"
+#include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/TimelineWidget.h"
+#include "hv/widgets/ViewGallery.h"
+#include "reactions/ExportResultsReaction.h"
+#include "reactions/ExportVideoReaction.h"
+#include "reactions/ImportComparisonReaction.h"
+#include "reactions/SaveAnnotationsReaction.h"
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
@@ -31,6 +34,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QDirIterator>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
@@ -86,6 +90,34 @@ class StudioTest : public QObject {
     return colours.size();
   }
 
+  static hv::widgets::ViewGallery* gallery(hv::studio::MainWindow& window) {
+    return window.findChild<hv::widgets::ViewGallery*>();
+  }
+  static hv::widgets::TimelineWidget* timeline(hv::studio::MainWindow& window) {
+    return window.findChild<hv::widgets::TimelineWidget*>();
+  }
+  static QImage sceneImage(hv::studio::MainWindow& window) { return window.sceneView()->grabImage(); }
+  // A reaction's work that ends in finished(bool): started by `start`, waited for with the event loop turning.
+  template <typename Reaction, typename Start>
+  static bool finishes(Reaction* reaction, Start start) {
+    QSignalSpy done(reaction, &Reaction::finished);
+    start();
+    if (done.isEmpty() && !done.wait(180000)) return false;
+    return done.first().first().toBool();
+  }
+  static bool exportResults(hv::studio::MainWindow& window, const QString& path) {
+    auto* reaction = window.findChild<hv::studio::ExportResultsReaction*>("exportFrameResults");
+    return finishes(reaction, [&] { reaction->exportTo(path); });
+  }
+  static bool importComparison(hv::studio::MainWindow& window, const QString& path) {
+    auto* reaction = window.findChild<hv::studio::ImportComparisonReaction*>();
+    return finishes(reaction, [&] { reaction->import({path}); });
+  }
+  static bool exportVideo(hv::studio::MainWindow& window, const QString& path, int first, int last) {
+    auto* reaction = window.findChild<hv::studio::ExportVideoReaction*>();
+    return finishes(reaction, [&] { reaction->exportTo(path, first, last); });
+  }
+
  private slots:
   void initTestCase() {
     QApplication::setOrganizationName("HandViewTests");  // keep the user's settings out of it
@@ -105,8 +137,9 @@ class StudioTest : public QObject {
     QVERIFY(!window.openRecording(dir_.filePath("missing.png")));  // a clear error, nothing opened
     QVERIFY(!window.document()->isOpen());
     QVERIFY(window.openRecording(blobImage()));
-    QVERIFY(window.document()->handCentreUvd().has_value());
-    const QImage scene = window.sceneImage();
+    // The hand is found and analysed as `handview analyze` would: the crop's cube and the rig appear with it.
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);
+    const QImage scene = sceneImage(window);
     // The blob's points are coloured by depth: many colours besides the background.
     QVERIFY2(distinctColours(scene) > 5, "the scene shows no point cloud");
     QVERIFY(window.windowTitle().contains("blob.png"));
@@ -120,7 +153,7 @@ class StudioTest : public QObject {
     QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
     QCOMPARE(window.document()->frameCount(), 150);
     QVERIFY(window.document()->frame().groundTruthXyzMm.has_value());
-    const QImage first = window.sceneImage();
+    const QImage first = sceneImage(window);
     // The View menu's actions by their shortcuts (Xvfb has no window manager to make the window active,
     // which keyboard shortcuts need).
     auto action = [&](Qt::Key key) {
@@ -135,7 +168,7 @@ class StudioTest : public QObject {
     QCOMPARE(window.document()->frameIndex(), 2);
     action(Qt::Key_PageUp)->trigger();
     QCOMPARE(window.document()->frameIndex(), 1);
-    QVERIFY(window.sceneImage() != first);  // the hand moved
+    QVERIFY(sceneImage(window) != first);  // the hand moved
   }
 
   // The networks run off the GUI thread; changing N or the selector then re-selects from the cached
@@ -147,7 +180,7 @@ class StudioTest : public QObject {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
-    QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->analysis(0) != nullptr, 120000);
     auto* views = window.findChild<QSpinBox*>("views");
     auto* selector = window.findChild<QComboBox*>("selector");
     auto* result = window.findChild<QLabel*>("selectionResult");
@@ -158,18 +191,18 @@ class StudioTest : public QObject {
     QVERIFY(result->text().contains("Fused error"));  // the demo has ground truth
     QVERIFY2(result->text().contains("rank correlation of the 25 confidences"), qPrintable(result->text()));
     auto gold = [&] {
-      const QImage g = window.gallery()->grab().toImage();
+      const QImage g = gallery(window)->grab().toImage();
       int n = 0;
       for (int y = 0; y < g.height(); ++y) {
         for (int x = 0; x < g.width(); ++x) n += g.pixel(x, y) == qRgb(255, 200, 40);
       }
       return n;
     };
-    QVERIFY2(distinctColours(window.gallery()->grab().toImage()) > 20, "the gallery shows no views");
+    QVERIFY2(distinctColours(gallery(window)->grab().toImage()) > 20, "the gallery shows no views");
     const int three = gold();
     QVERIFY(three > 0);
     views->setValue(9);
-    QVERIFY(!window.analysis()->busy());  // nothing recomputed
+    QVERIFY(!window.document()->analysing());  // nothing recomputed
     QVERIFY2(result->text().contains("TEACHER-9"), qPrintable(result->text()));
     QVERIFY2(gold() > 2 * three, "nine selected views should carry three times the gold frames of three");
     selector->setCurrentIndex(selector->findData("uniform"));
@@ -181,10 +214,10 @@ class StudioTest : public QObject {
     auto* showFused = window.findChild<QAction*>("show_fused");
     auto* showTruth = window.findChild<QAction*>("show_truth");
     QVERIFY(showFused && showTruth && showFused->isChecked());
-    const QImage both = window.sceneImage();
+    const QImage both = sceneImage(window);
     showFused->setChecked(false);
     showTruth->setChecked(false);
-    const QImage neither = window.sceneImage();
+    const QImage neither = sceneImage(window);
     int differing = 0;
     for (int y = 0; y < both.height(); ++y) {
       for (int x = 0; x < both.width(); ++x) differing += both.pixel(x, y) != neither.pixel(x, y);
@@ -192,7 +225,7 @@ class StudioTest : public QObject {
     QVERIFY2(differing > 200, qPrintable(QString("hiding the skeletons changed only %1 pixels").arg(differing)));
     showFused->setChecked(true);
     showTruth->setChecked(true);
-    QCOMPARE(window.sceneImage(), both);
+    QCOMPARE(sceneImage(window), both);
   }
 
   // The studio's export and `handview analyze` run the same loop: the same fused joints for the same options.
@@ -213,10 +246,11 @@ class StudioTest : public QObject {
     selector->setCurrentIndex(selector->findData("teacher"));
     window.findChild<QSpinBox*>("views")->setValue(3);
     const QString studioOut = dir_.filePath("studio.json"), cliOut = dir_.filePath("cli.json");
-    QVERIFY(window.exportResults(studioOut, false));
+    QVERIFY(exportResults(window, studioOut));
     QProcess cli;
-    cli.start(HV_CLI_BINARY, {"analyze", QString(HV_SOURCE_DIR) + "/resources/demo", "--frames", "0:1", "--model", model,
-                              "--device", "cpu", "--selector", "teacher", "--views", "3", "--full", "--quiet", "--out", cliOut});
+    cli.start(HV_CLI_BINARY,
+              {"analyze", QString(HV_SOURCE_DIR) + "/resources/demo", "--frames", "0:1", "--model", model, "--device",
+               "cpu", "--selector", "teacher", "--views", "3", "--full", "--quiet", "--out", cliOut});
     QVERIFY(cli.waitForFinished(120000));
     QCOMPARE(cli.exitCode(), 0);
     const hv::FrameResults a = hv::FrameResults::readJson(studioOut.toStdString());
@@ -250,30 +284,30 @@ class StudioTest : public QObject {
     selector->setCurrentIndex(selector->findData("teacher"));
     window.findChild<QSpinBox*>("views")->setValue(3);
     // The window updates its timeline on the sweep's finished signal, connected before this spy.
-    QSignalSpy finished(window.sweep(), &hv::studio::RecordingSweep::finished);
+    QSignalSpy finished(window.document()->sweep(), &hv::widgets::RecordingSweep::finished);
     window.findChild<QPushButton*>("analyseAll")->click();
     QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 120000);
-    QCOMPARE(window.sweep()->done(), 12);
+    QCOMPARE(window.document()->sweep()->done(), 12);
     hv::SelectionOptions three;
     three.selector = hv::Selector::Teacher;
     three.views = 3;
-    const std::vector<double> errors = window.sweep()->frameErrors(three);
+    const std::vector<double> errors = window.document()->sweep()->frameErrors(three);
     QCOMPARE(errors.size(), size_t(12));
     for (double e : errors) QVERIFY(std::isfinite(e) && e > 0);
     const int worst = int(std::max_element(errors.begin(), errors.end()) - errors.begin());
-    window.jumpToFrame(worst == 0 ? 1 : 0);
+    window.document()->goToFrame(worst == 0 ? 1 : 0);
     window.findChild<QPushButton*>("nextWorst")->click();
     QCOMPARE(window.document()->frameIndex(), worst);
     std::vector<double> sorted = errors;
     std::sort(sorted.rbegin(), sorted.rend());
     window.findChild<QPushButton*>("nextWorst")->click();  // then the second worst
     QCOMPARE(errors[size_t(window.document()->frameIndex())], sorted[1]);
-    QVERIFY2(distinctColours(window.timeline()->grab().toImage()) > 5, "the error strip is not coloured");
+    QVERIFY2(distinctColours(timeline(window)->grab().toImage()) > 5, "the error strip is not coloured");
     QVERIFY2(distinctColours(window.findChild<QWidget*>("metrics")->grab().toImage()) > 5, "no metrics drawn");
     window.findChild<QSpinBox*>("views")->setValue(9);
     three.views = 9;
-    QVERIFY(window.sweep()->frameErrors(three) != errors);
-    QVERIFY(!window.sweep()->running());
+    QVERIFY(window.document()->sweep()->frameErrors(three) != errors);
+    QVERIFY(!window.document()->sweep()->running());
   }
 
   // A small recording of the procedural hand, with a tiny model: the annotation tests need analyses, not accuracy.
@@ -309,13 +343,13 @@ class StudioTest : public QObject {
   }
   // Drags corrected joint `joint` in gallery view `view` by (dx, dy) widget pixels with the mouse.
   static void dragJoint(hv::studio::MainWindow& window, int view, int joint, int dx, int dy) {
-    hv::studio::ViewGallery* gallery = window.gallery();
-    const QPoint from = gallery->widgetPosition(view, *gallery->annotationJointInView(view, joint)).toPoint();
+    hv::widgets::ViewGallery* views = gallery(window);
+    const QPoint from = views->widgetPosition(view, *views->annotationJointInView(view, joint)).toPoint();
     const QPoint to = from + QPoint(dx, dy);
-    QTest::mousePress(gallery, Qt::LeftButton, {}, from);
-    QTest::mouseMove(gallery, from + QPoint(dx / 2, dy / 2));
-    QTest::mouseMove(gallery, to);
-    QTest::mouseRelease(gallery, Qt::LeftButton, {}, to);
+    QTest::mousePress(views, Qt::LeftButton, {}, from);
+    QTest::mouseMove(views, from + QPoint(dx / 2, dy / 2));
+    QTest::mouseMove(views, to);
+    QTest::mouseRelease(views, Qt::LeftButton, {}, to);
   }
 
   // Tag, note, flag, three dragged joints, one undone, saved, reopened: the same state; then an unsaved
@@ -327,52 +361,55 @@ class StudioTest : public QObject {
     {
       hv::studio::MainWindow window;
       QVERIFY(openOnTinyModel(window, recording, {1500, 1000}));
-      QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
-      QTRY_VERIFY(window.gallery()->geometry().has_value());
-      QCOMPARE(window.annotations()->path(), sidecar);
+      QTRY_VERIFY_WITH_TIMEOUT(window.document()->analysis(0) != nullptr, 120000);
+      QTRY_VERIFY(gallery(window)->geometry().has_value());
+      QCOMPARE(window.document()->annotations()->path(), sidecar);
 
       auto* tags = window.findChild<QListWidget*>("annotationTags");
       QVERIFY(tags && tags->count() >= 6);
       tags->setCurrentRow(0);  // "occlusion"
       QTest::keyClick(tags, Qt::Key_Space);
-      QCOMPARE(window.annotations()->frame(0).tags, std::set<std::string>{"occlusion"});
+      QCOMPARE(window.document()->annotations()->frame(0).tags, std::set<std::string>{"occlusion"});
       auto* note = window.findChild<QPlainTextEdit*>("annotationNote");
       QTest::keyClicks(note, "thumb hidden");
-      QCOMPARE(window.annotations()->frame(0).note, std::string("thumb hidden"));
+      QCOMPARE(window.document()->annotations()->frame(0).note, std::string("thumb hidden"));
       auto* flag = window.findChild<QCheckBox*>("annotationFlag");
       QTest::mouseClick(flag, Qt::LeftButton, {}, QPoint(8, flag->height() / 2));
-      QVERIFY(window.annotations()->frame(0).flagged);
+      QVERIFY(window.document()->annotations()->frame(0).flagged);
       window.findChild<QPushButton*>("startFromTruth")->click();
       const Eigen::MatrixX3d truth = *window.document()->frame().groundTruthXyzMm;
-      QVERIFY(window.annotations()->frame(0).jointsXyzMm == truth);
-      QCOMPARE(window.annotations()->undoStack()->count(), 4);  // the typed note is one step
+      QVERIFY(window.document()->annotations()->frame(0).jointsXyzMm == truth);
+      QCOMPARE(window.document()->annotations()->undoStack()->count(), 4);  // the typed note is one step
 
       // Three joints dragged in three views: each lands under the mouse in its view, keeping its depth there.
-      const hv::ViewGeometry geometry = *window.gallery()->geometry();
+      const hv::ViewGeometry geometry = *gallery(window)->geometry();
       const std::array<std::array<int, 4>, 3> drags = {{{12, 8, 9, -6}, {6, 12, -7, 5}, {18, 16, 6, 8}}};
       for (const auto& [view, joint, dx, dy] : drags) {
-        const Eigen::Vector3d before = geometry.originalXyzToCrop(view, window.annotations()->frame(0).jointsXyzMm->row(joint).transpose());
-        const QPointF target = window.gallery()->widgetPosition(view, before.head<2>()).toPoint() + QPoint(dx, dy);
+        const Eigen::Vector3d before = geometry.originalXyzToCrop(
+            view, window.document()->annotations()->frame(0).jointsXyzMm->row(joint).transpose());
+        const QPointF target = gallery(window)->widgetPosition(view, before.head<2>()).toPoint() + QPoint(dx, dy);
         dragJoint(window, view, joint, dx, dy);
-        const Eigen::Vector3d after = geometry.originalXyzToCrop(view, window.annotations()->frame(0).jointsXyzMm->row(joint).transpose());
-        const Eigen::Vector2d expected = window.gallery()->cropPosition(target)->second;
-        QVERIFY2((after.head<2>() - expected).norm() < 1e-6, qPrintable(QString("joint %1 is not under the mouse").arg(joint)));
+        const Eigen::Vector3d after = geometry.originalXyzToCrop(
+            view, window.document()->annotations()->frame(0).jointsXyzMm->row(joint).transpose());
+        const Eigen::Vector2d expected = gallery(window)->cropPosition(target)->second;
+        QVERIFY2((after.head<2>() - expected).norm() < 1e-6,
+                 qPrintable(QString("joint %1 is not under the mouse").arg(joint)));
         QVERIFY(std::abs(after.z() - before.z()) < 1e-9);
-        QVERIFY((window.annotations()->frame(0).jointsXyzMm->row(joint) - truth.row(joint)).norm() > 1);
+        QVERIFY((window.document()->annotations()->frame(0).jointsXyzMm->row(joint) - truth.row(joint)).norm() > 1);
       }
-      QCOMPARE(window.annotations()->undoStack()->count(), 7);  // one step per drag
+      QCOMPARE(window.document()->annotations()->undoStack()->count(), 7);  // one step per drag
       QVERIFY(window.isWindowModified());
       QAction* undo = actionWithShortcut(window, QKeySequence(QKeySequence::Undo));
       QVERIFY(undo && actionWithShortcut(window, QKeySequence("Ctrl+Shift+Z")));
       undo->trigger();  // the third drag
-      QVERIFY(window.annotations()->frame(0).jointsXyzMm->row(16) == truth.row(16));
-      QVERIFY(window.annotations()->frame(0).jointsXyzMm->row(12) != truth.row(12));
+      QVERIFY(window.document()->annotations()->frame(0).jointsXyzMm->row(16) == truth.row(16));
+      QVERIFY(window.document()->annotations()->frame(0).jointsXyzMm->row(12) != truth.row(12));
       {
-        const QImage gallery = window.gallery()->grab().toImage();
-        const QPoint at = window.gallery()->widgetPosition(12, *window.gallery()->annotationJointInView(12, 8)).toPoint();
+        const QImage shown = gallery(window)->grab().toImage();
+        const QPoint at = gallery(window)->widgetPosition(12, *gallery(window)->annotationJointInView(12, 8)).toPoint();
         int magenta = 0;
         for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) magenta += gallery.pixelColor(at + QPoint(dx, dy)) == QColor(255, 80, 220);
+          for (int dx = -1; dx <= 1; ++dx) magenta += shown.pixelColor(at + QPoint(dx, dy)) == QColor(255, 80, 220);
         }
         QVERIFY2(magenta > 0, "the corrected joint is not drawn where it is");
       }
@@ -380,8 +417,8 @@ class StudioTest : public QObject {
       QVERIFY(save);
       save->trigger();
       QVERIFY(QFile::exists(sidecar));
-      QVERIFY(!window.annotations()->isModified());
-      saved = window.annotations()->set().toJson();
+      QVERIFY(!window.document()->annotations()->isModified());
+      saved = window.document()->annotations()->set().toJson();
       QCOMPARE(hv::AnnotationSet::read(sidecar.toStdString()).toJson(), saved);
     }
     std::string edited;
@@ -392,22 +429,22 @@ class StudioTest : public QObject {
       QVERIFY(QTest::qWaitForWindowExposed(&window));
       QVERIFY(window.openModel(tinyModel()));
       QVERIFY(window.openRecording(recording));
-      QCOMPARE(window.annotations()->set().toJson(), saved);  // reopened: identical
+      QCOMPARE(window.document()->annotations()->set().toJson(), saved);  // reopened: identical
       QCOMPARE(window.findChild<QPlainTextEdit*>("annotationNote")->toPlainText(), QString("thumb hidden"));
       QVERIFY(window.findChild<QCheckBox*>("annotationFlag")->isChecked());
       QCOMPARE(window.findChild<QListWidget*>("annotationTags")->item(0)->checkState(), Qt::Checked);
       // The timeline's filter marks the tagged frame and Next Match goes there.
       auto* filter = window.findChild<QComboBox*>("frameFilter");
       filter->setCurrentIndex(filter->findData("tag:occlusion"));
-      QCOMPARE(window.timeline()->nextMarked(2), 0);
-      window.jumpToFrame(2);
+      QCOMPARE(timeline(window)->nextMarked(2), 0);
+      window.document()->goToFrame(2);
       window.findChild<QPushButton*>("nextMatch")->click();
       QCOMPARE(window.document()->frameIndex(), 0);
       // An unsaved edit, then the window goes away without closing (a crash): the autosave keeps it.
       QTest::mouseClick(window.findChild<QCheckBox*>("annotationFlag"), Qt::LeftButton, {}, QPoint(8, 8));
-      QVERIFY(!window.annotations()->frame(0).flagged);
-      edited = window.annotations()->set().toJson();
-      QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(window.annotations()->autosavePath()), 10000);
+      QVERIFY(!window.document()->annotations()->frame(0).flagged);
+      edited = window.document()->annotations()->set().toJson();
+      QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(window.document()->annotations()->autosavePath()), 10000);
       window.hide();
     }
     {
@@ -415,8 +452,8 @@ class StudioTest : public QObject {
       window.setBatchMode(true);  // batch mode recovers without asking
       QVERIFY(window.openModel(tinyModel()));
       QVERIFY(window.openRecording(recording));
-      QCOMPARE(window.annotations()->set().toJson(), edited);
-      QVERIFY(window.annotations()->isModified());  // recovered, not yet saved
+      QCOMPARE(window.document()->annotations()->set().toJson(), edited);
+      QVERIFY(window.document()->annotations()->isModified());  // recovered, not yet saved
       QCOMPARE(hv::AnnotationSet::read(sidecar.toStdString()).toJson(), saved);
       // Someone else rewrites the sidecar: saving refuses to overwrite it, and nothing is lost.
       hv::AnnotationSet theirs = hv::AnnotationSet::read(sidecar.toStdString());
@@ -424,11 +461,11 @@ class StudioTest : public QObject {
       note.note = "written by someone else";
       theirs.setFrame(2, note);
       theirs.write(sidecar.toStdString());
-      QVERIFY(!window.saveAnnotations());
+      QVERIFY(!window.findChild<hv::studio::SaveAnnotationsReaction*>()->save());
       QCOMPARE(hv::AnnotationSet::read(sidecar.toStdString()).toJson(), theirs.toJson());
-      QVERIFY(window.annotations()->isModified());
-      window.annotations()->undoStack()->undo();  // undoing the recovery gives the saved state back
-      QCOMPARE(window.annotations()->set().toJson(), saved);
+      QVERIFY(window.document()->annotations()->isModified());
+      window.document()->annotations()->undoStack()->undo();  // undoing the recovery gives the saved state back
+      QCOMPARE(window.document()->annotations()->set().toJson(), saved);
     }
   }
 
@@ -436,20 +473,23 @@ class StudioTest : public QObject {
   void placesAJointFromTwoViews() {
     hv::studio::MainWindow window;
     QVERIFY(openOnTinyModel(window, annotationRecording("placed"), {1500, 1000}));
-    QTRY_VERIFY_WITH_TIMEOUT(window.gallery()->geometry().has_value(), 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(gallery(window)->geometry().has_value(), 120000);
     window.findChild<QPushButton*>("startFromTruth")->click();
-    const Eigen::Vector3d target = window.document()->frame().groundTruthXyzMm->row(8).transpose() + Eigen::Vector3d(6, -5, 8);
-    const hv::ViewGeometry geometry = *window.gallery()->geometry();
-    window.annotationPanel()->selectJoint(8);
+    const Eigen::Vector3d target =
+        window.document()->frame().groundTruthXyzMm->row(8).transpose() + Eigen::Vector3d(6, -5, 8);
+    const hv::ViewGeometry geometry = *gallery(window)->geometry();
+    window.findChild<hv::widgets::AnnotationPanel*>()->selectJoint(8);
     window.findChild<QPushButton*>("placeInTwoViews")->click();
     for (int view : {6, 18}) {
-      const QPoint click = window.gallery()->widgetPosition(view, geometry.originalXyzToCrop(view, target).head<2>()).toPoint();
-      QTest::mouseClick(window.gallery(), Qt::LeftButton, {}, click);
+      const QPoint click =
+          gallery(window)->widgetPosition(view, geometry.originalXyzToCrop(view, target).head<2>()).toPoint();
+      QTest::mouseClick(gallery(window), Qt::LeftButton, {}, click);
     }
-    const Eigen::Vector3d placed = window.annotations()->frame(0).jointsXyzMm->row(8).transpose();
+    const Eigen::Vector3d placed = window.document()->annotations()->frame(0).jointsXyzMm->row(8).transpose();
     // A click is one screen pixel: about two crop pixels here, so a few millimetres.
-    const double pixelMm = 280.0 / window.gallery()->widgetPosition(0, {176, 0}).x();
-    std::printf("joint placed from two clicks: %.2f mm from the target (screen pixel = %.2f mm)\n", (placed - target).norm(), pixelMm);
+    const double pixelMm = 280.0 / gallery(window)->widgetPosition(0, {176, 0}).x();
+    std::printf("joint placed from two clicks: %.2f mm from the target (screen pixel = %.2f mm)\n",
+                (placed - target).norm(), pixelMm);
     QVERIFY((placed - target).norm() < 2 * pixelMm);
     QVERIFY(window.findChild<QLabel*>("annotationStatus")->text().contains("Placed"));
     QVERIFY(!window.findChild<QPushButton*>("placeInTwoViews")->isChecked());
@@ -471,16 +511,18 @@ class StudioTest : public QObject {
       QApplication::sendEvent(&window, &dropped);
     };
     drop(tinyModel());
-    QCOMPARE(window.analysis()->bundle()->info().name, std::string("tiny"));
+    QCOMPARE(window.document()->bundle().info().name, std::string("tiny"));
     drop(QString(HV_SOURCE_DIR) + "/resources/demo");
     QVERIFY(window.document()->isOpen());
     QCOMPARE(window.document()->frameCount(), 150);
 
     vtkCamera* camera = window.sceneView()->renderer()->GetActiveCamera();
-    const Eigen::Vector3d c = window.document()->frame().intrinsics.uvdToXyz(*window.document()->handCentreUvd());
-    window.lookThroughOriginalCamera();
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);
+    const Eigen::Vector3d c = window.document()->currentAnalysis()->crop.centreXyzMm;
+    window.sceneView()->lookThroughOriginalCamera();
     QVERIFY(Eigen::Map<const Eigen::Vector3d>(camera->GetPosition()).norm() < 1e-6);
-    window.lookThroughVirtualCamera(0);  // elevation and azimuth -60: on the sphere around the hand, tilted
+    window.sceneView()->lookThroughVirtualCamera(
+        0);  // elevation and azimuth -60: on the sphere around the hand, tilted
     const Eigen::Vector3d position = Eigen::Map<const Eigen::Vector3d>(camera->GetPosition());
     QVERIFY(std::abs((position - c).norm() - c.norm()) < 1e-6);
     QVERIFY(position.norm() > 100);
@@ -489,7 +531,7 @@ class StudioTest : public QObject {
 
     // A click on a camera in the scene picks that view in the gallery; hovering describes it.
     window.openModel(tinyModel());
-    QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->analysis(0) != nullptr, 120000);
     // Where VTK draws each camera centre; the first on screen is clicked.
     vtkRenderer* renderer = window.sceneView()->renderer();
     const double ratio = window.sceneView()->devicePixelRatioF();
@@ -501,16 +543,19 @@ class StudioTest : public QObject {
       renderer->WorldToDisplay();
       double display[3];
       renderer->GetDisplayPoint(display);
-      at = QPoint(int(std::lround(display[0] / ratio)), int(std::lround(window.sceneView()->height() - display[1] / ratio)));
-      if (display[2] > 0 && display[2] < 1 && window.sceneView()->rect().adjusted(20, 20, -20, -20).contains(at)) view = v;
+      at = QPoint(int(std::lround(display[0] / ratio)),
+                  int(std::lround(window.sceneView()->height() - display[1] / ratio)));
+      if (display[2] > 0 && display[2] < 1 && window.sceneView()->rect().adjusted(20, 20, -20, -20).contains(at))
+        view = v;
     }
     QVERIFY2(view >= 0, "no camera on screen");
-    QCOMPARE(window.sceneCameraAt(at), view);
-    QCOMPARE(window.sceneCameraAt(at + QPoint(40, 40)) == view, false);
+    QCOMPARE(window.sceneView()->cameraAt(at), view);
+    QCOMPARE(window.sceneView()->cameraAt(at + QPoint(40, 40)) == view, false);
     QTest::mouseClick(window.sceneView(), Qt::LeftButton, {}, at);
-    QCOMPARE(window.gallery()->pickedView(), view);
-    const QString described = window.cameraDescription(view);
-    QVERIFY2(described.contains(QString("View %1").arg(view)) && described.contains("confidence"), qPrintable(described));
+    QCOMPARE(window.document()->pickedView(), view);
+    const QString described = window.sceneView()->cameraDescription(view);
+    QVERIFY2(described.contains(QString("View %1").arg(view)) && described.contains("confidence"),
+             qPrintable(described));
   }
 
   // Other methods' UVD files join the metrics' success curve, scored against the recording's ground truth.
@@ -533,18 +578,19 @@ class StudioTest : public QObject {
     hv::UvdResultFile::write(dir_.filePath("perfect.txt").toStdString(), perfect);
     hv::UvdResultFile::write(dir_.filePath("shifted.txt").toStdString(), shifted);
     hv::UvdResultFile::write(dir_.filePath("short.txt").toStdString(), {perfect[0]});
-    QVERIFY(window.importComparison(dir_.filePath("perfect.txt")));
-    QVERIFY(window.importComparison(dir_.filePath("shifted.txt")));
-    QVERIFY(!window.importComparison(dir_.filePath("short.txt")));  // one line for three frames: refused
-    const auto& comparisons = window.metrics()->comparisons();
+    QVERIFY(importComparison(window, dir_.filePath("perfect.txt")));
+    QVERIFY(importComparison(window, dir_.filePath("shifted.txt")));
+    QVERIFY(!importComparison(window, dir_.filePath("short.txt")));  // one line for three frames: refused
+    const auto& comparisons = window.document()->comparisons();
     QCOMPARE(comparisons.size(), size_t(2));
-    QCOMPARE(comparisons[0].name, QString("perfect"));
-    QVERIFY(comparisons[0].meanErrorMm < 0.01);                 // UVD text keeps 3 decimals
-    QVERIFY(std::abs(comparisons[1].meanErrorMm - 5) < 0.01);   // |(3, 4, 0)| = 5 mm
-    const QImage metrics = window.metrics()->grab().toImage();
+    QCOMPARE(comparisons[0].name, std::string("perfect"));
+    QVERIFY(comparisons[0].meanErrorMm < 0.01);                // UVD text keeps 3 decimals
+    QVERIFY(std::abs(comparisons[1].meanErrorMm - 5) < 0.01);  // |(3, 4, 0)| = 5 mm
+    const QImage metrics = window.findChild<hv::widgets::MetricsWidget*>()->grab().toImage();
     int coloured = 0;
     for (int y = 0; y < metrics.height(); ++y) {
-      for (int x = 0; x < metrics.width(); ++x) coloured += metrics.pixelColor(x, y) == hv::studio::MetricsWidget::comparisonColour(1);
+      for (int x = 0; x < metrics.width(); ++x)
+        coloured += metrics.pixelColor(x, y) == hv::widgets::MetricsWidget::comparisonColour(1);
     }
     QVERIFY2(coloured > 20, "the imported curve is not drawn");
   }
@@ -554,11 +600,11 @@ class StudioTest : public QObject {
     hv::studio::MainWindow window;
     QVERIFY(openOnTinyModel(window, annotationRecording("filmed"), {1000, 700}));
     const QString out = dir_.filePath("playback.avi");
-    QVERIFY(window.exportVideo(out, 0, 3));
+    QVERIFY(exportVideo(window, out, 0, 3));
     QCOMPARE(hv::VideoFile::frameCount(out.toStdString()), 3);
-    QVERIFY(window.analysis()->analysis(2) != nullptr);  // the last frame was analysed before it was filmed
+    QVERIFY(window.document()->analysis(2) != nullptr);  // the last frame was analysed before it was filmed
     QVERIFY(!QFile::exists(out + ".part.avi"));
-    QVERIFY(!window.exportVideo(dir_.filePath("playback.gif"), 0, 1));  // an unknown format, said so
+    QVERIFY(!exportVideo(window, dir_.filePath("playback.gif"), 0, 1));  // an unknown format, said so
     QVERIFY(!QFile::exists(dir_.filePath("playback.gif")));
   }
 
@@ -566,7 +612,7 @@ class StudioTest : public QObject {
   void teachingModeWalksThroughThePipeline() {
     hv::studio::MainWindow window;
     QVERIFY(openOnTinyModel(window, annotationRecording("taught"), {1400, 900}));
-    QTRY_VERIFY_WITH_TIMEOUT(window.gallery()->geometry().has_value(), 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(gallery(window)->geometry().has_value(), 120000);
     auto* dock = window.findChild<QDockWidget*>("pipelineDock");
     QVERIFY(dock && !dock->isVisible());
     QAction* teaching = actionWithShortcut(window, QKeySequence("Ctrl+T"));
@@ -574,14 +620,16 @@ class StudioTest : public QObject {
     teaching->trigger();
     QVERIFY(dock->isVisible());
     auto* text = window.findChild<QLabel*>("stageText");
-    for (int stage = 0; stage < hv::studio::PipelineStrip::StageCount; ++stage) {
+    for (int stage = 0; stage < hv::widgets::PipelineStrip::StageCount; ++stage) {
       window.findChild<QToolButton*>(QString("stage%1").arg(stage))->click();
-      QCOMPARE(window.pipelineStrip()->stage(), stage);
-      QVERIFY2(text->text().contains(hv::studio::PipelineStrip::explanation(stage).left(30)), qPrintable(text->text()));
+      QCOMPARE(window.findChild<hv::widgets::PipelineStrip*>()->stage(), stage);
+      QVERIFY2(text->text().contains(hv::widgets::PipelineStrip::explanation(stage).left(30)),
+               qPrintable(text->text()));
       QVERIFY2(!text->text().contains("not analysed"), qPrintable(text->text()));
-      if (stage == hv::studio::PipelineStrip::Depth || stage == hv::studio::PipelineStrip::Crop ||
-          stage == hv::studio::PipelineStrip::Confidences) {
-        QVERIFY2(distinctColours(window.pipelineStrip()->picture()) > 3, qPrintable(QString("stage %1 shows no picture").arg(stage)));
+      if (stage == hv::widgets::PipelineStrip::Depth || stage == hv::widgets::PipelineStrip::Crop ||
+          stage == hv::widgets::PipelineStrip::Confidences) {
+        QVERIFY2(distinctColours(window.findChild<hv::widgets::PipelineStrip*>()->picture()) > 3,
+                 qPrintable(QString("stage %1 shows no picture").arg(stage)));
       }
     }
     QVERIFY(text->text().contains("joints from views"));
@@ -591,15 +639,15 @@ class StudioTest : public QObject {
   void compareModeMarksBothSelectionsOnTheRig() {
     hv::studio::MainWindow window;
     QVERIFY(openOnTinyModel(window, QString(HV_SOURCE_DIR) + "/resources/demo", {1400, 900}));
-    QTRY_VERIFY_WITH_TIMEOUT(window.analysis()->analysis(0) != nullptr, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->analysis(0) != nullptr, 120000);
     window.findChild<QSpinBox*>("views")->setValue(9);
     window.findChild<QCheckBox*>("compareMode")->click();
-    const hv::FrameAnalysis& a = *window.analysis()->analysis(0);
-    hv::SelectionOptions teacher = window.selectionPanel()->options(), student = teacher;
+    const hv::FrameAnalysis& a = *window.document()->analysis(0);
+    hv::SelectionOptions teacher = window.document()->selectionOptions(), student = teacher;
     teacher.selector = hv::Selector::Teacher;
     student.selector = hv::Selector::Student;
     const std::vector<int> t = hv::select(a, teacher).views, s = hv::select(a, student).views;
-    const QImage scene = window.sceneImage();
+    const QImage scene = sceneImage(window);
     vtkRenderer* renderer = window.sceneView()->renderer();
     const Eigen::Vector3d c = a.crop.centreXyzMm;
     const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
@@ -609,7 +657,8 @@ class StudioTest : public QObject {
       if (!byT && !byS) continue;
       const QColor expected = byT && byS ? QColor(255, 255, 255) : byT ? QColor(60, 220, 255) : QColor(255, 150, 40);
       // A point inside the camera's frustum, most of the way from its apex to its base.
-      const Eigen::Vector3d inside = hv::CameraRigLayer::cameraCentre(rig, v, c) + 0.07 * c.norm() * 0.8 * rig.rotation(v).transpose().col(2);
+      const Eigen::Vector3d inside =
+          hv::CameraRigLayer::cameraCentre(rig, v, c) + 0.07 * c.norm() * 0.8 * rig.rotation(v).transpose().col(2);
       renderer->SetWorldPoint(inside.x(), inside.y(), inside.z(), 1.0);
       renderer->WorldToDisplay();
       double d[3];
@@ -641,10 +690,10 @@ class StudioTest : public QObject {
       last = now;
     });
     QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
-    QVERIFY(window.analysis()->busy());  // the analysis runs on a worker thread
+    QVERIFY(window.document()->analysing());  // the analysis runs on a worker thread
     clock.start();
     tick.start(10);
-    QTRY_VERIFY_WITH_TIMEOUT(!window.analysis()->busy(), 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.document()->analysing(), 120000);
     tick.stop();
     std::printf("event-loop latency during one analysis: max %lld ms\n", static_cast<long long>(worst));
     QVERIFY2(worst < 500, qPrintable(QString("the GUI thread stalled for %1 ms").arg(worst)));
@@ -664,7 +713,8 @@ class StudioTest : public QObject {
 
     QProcess sharp;  // --scale: the same window at twice the resolution
     sharp.setProcessEnvironment(isolatedEnvironment());
-    sharp.start(HV_STUDIO_BINARY, {"--screenshot", dir_.filePath("shot2.png"), "--size", "1000x700", "--scale", "2", blobImage()});
+    sharp.start(HV_STUDIO_BINARY,
+                {"--screenshot", dir_.filePath("shot2.png"), "--size", "1000x700", "--scale", "2", blobImage()});
     QVERIFY(sharp.waitForFinished(60000));
     QCOMPARE(sharp.exitCode(), 0);
     QCOMPARE(QImage(dir_.filePath("shot2.png")).size(), QSize(2000, 1400));
@@ -750,9 +800,20 @@ class StudioTest : public QObject {
     QVERIFY(QFile::copy(HV_STUDIO_TS, ts));
     QFile::setPermissions(ts, QFile::ReadOwner | QFile::WriteOwner);
     QStringList arguments;
-    const QDir sources(HV_SOURCE_DIR "/app/studio");
-    for (const QString& file : sources.entryList({"*.cpp", "*.h"}, QDir::Files)) arguments << sources.filePath(file);
-    arguments << "-ts" << ts << "-target-language" << "zh_CN" << "-no-obsolete" << "-locations" << "none";
+    // Every translated string lives in the studio or in hv_widgets.
+    for (const char* folder : {"/app/studio", "/widgets"}) {
+      QDirIterator files(QString(HV_SOURCE_DIR) + folder, {"*.cpp", "*.h"}, QDir::Files, QDirIterator::Subdirectories);
+      while (files.hasNext()) arguments << files.next();
+    }
+    // The include paths the build gives, so that lupdate resolves each class's namespace (its context).
+    for (const char* folder : {"/app/studio", "/widgets/include", "/core/include", "/io/include"}) {
+      arguments << "-I" << QString(HV_SOURCE_DIR) + folder;
+    }
+    arguments << "-ts" << ts << "-target-language"
+              << "zh_CN"
+              << "-no-obsolete"
+              << "-locations"
+              << "none";
     QProcess lupdate;
     lupdate.start(HV_LUPDATE, arguments);
     QVERIFY(lupdate.waitForFinished(120000));
@@ -761,8 +822,9 @@ class StudioTest : public QObject {
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(file.readAll());
     QVERIFY(text.count("<message>") > 200);
-    QVERIFY2(!text.contains("type=\"unfinished\""), "strings without a zh_CN translation: run the "
-             "update_translations target and translate the new entries in app/studio/translations");
+    QVERIFY2(!text.contains("type=\"unfinished\""),
+             "strings without a zh_CN translation: run the "
+             "update_translations target and translate the new entries in translations/");
   }
 
   void studioLoadsNoQt5() {

@@ -10,3 +10,4 @@ hv_gtest(hv_core_trainer_test core TrainerTest.cpp)
 hv_gtest(hv_core_folded_networks_test core FoldedNetworksTest.cpp)
 # It tests hv_core's internal folded copies of the networks directly.
 target_include_directories(hv_core_folded_networks_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+hv_gtest(hv_core_inspection_test core InspectionTest.cpp)

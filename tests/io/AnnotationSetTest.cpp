@@ -8,12 +8,12 @@
 #include "hv/RecordingSource.h"
 #include "hv/UvdResultFile.h"
 
-#include <csignal>
-#include <fstream>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
+#include <fstream>
 
 using namespace hv;
 
@@ -192,4 +192,26 @@ TEST(AnnotationSet, CorrectionsExportAsGroundTruth) {
   EXPECT_LT((back - set.frame(4).jointsXyzMm->row(3).transpose()).norm(), 0.01);
 
   EXPECT_THROW(AnnotationSet().writeUvd(uvdPath, source->intrinsics()), Error);
+}
+
+// What the studio's frame filter picks: each kind of annotation by its own filter, an empty one by none.
+TEST(FrameAnnotation, MatchesTheTimelinesFilters) {
+  FrameAnnotation none, tagged, flagged, corrected;
+  tagged.tags = {"occlusion"};
+  flagged.flagged = true;
+  corrected.jointsXyzMm = Eigen::MatrixX3d::Zero(21, 3);
+  for (const char* filter : {"all", "annotated", "flagged", "corrected", "tag:occlusion"}) {
+    EXPECT_FALSE(none.matches(filter)) << filter;
+  }
+  for (const FrameAnnotation* a : {&tagged, &flagged, &corrected}) {
+    EXPECT_TRUE(a->matches("annotated"));
+    EXPECT_FALSE(a->matches("all"));
+  }
+  EXPECT_TRUE(tagged.matches("tag:occlusion"));
+  EXPECT_FALSE(tagged.matches("tag:blur"));
+  EXPECT_FALSE(tagged.matches("flagged"));
+  EXPECT_TRUE(flagged.matches("flagged"));
+  EXPECT_FALSE(flagged.matches("corrected"));
+  EXPECT_TRUE(corrected.matches("corrected"));
+  EXPECT_FALSE(corrected.matches("tag:"));
 }

@@ -1,12 +1,14 @@
 // The evaluation protocol against the published numbers, and the UVD text format's bad input.
 #include "../core/TestData.h"
-#include "hv/FileSystem.h"
 #include "hv/Error.h"
 #include "hv/Evaluation.h"
+#include "hv/FileSystem.h"
+#include "hv/RecordingSource.h"
 #include "hv/UvdResultFile.h"
+#include "hv/UvdResultScoring.h"
 
-#include <fstream>
 #include <gtest/gtest.h>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -37,7 +39,8 @@ std::map<std::string, Published> publishedTable(const std::string& dataset) {
     std::stringstream row(line.substr(1));
     std::string cell;
     while (std::getline(row, cell, '|')) cells.push_back(cell.substr(1, cell.size() - 2));
-    Published p{std::stod(cells[1]), {std::stod(cells[2]), std::stod(cells[3]), std::stod(cells[4]), std::stod(cells[5])}};
+    Published p{std::stod(cells[1]),
+                {std::stod(cells[2]), std::stod(cells[3]), std::stod(cells[4]), std::stod(cells[5])}};
     table[cells[0]] = p;
   }
   return table;
@@ -46,9 +49,9 @@ std::map<std::string, Published> publishedTable(const std::string& dataset) {
 // Which file of shared/data/eval holds which method's predictions.
 std::string predictionFile(const std::string& method, const std::string& dataset) {
   static const std::map<std::string, std::string> pattern = {
-      {"V2V-PoseNet", "CVPR18_%_V2V_PoseNet.txt"},     {"Point-to-Point", "ECCV18_%_Point-to-Point.txt"},
-      {"CrossInfoNet", "CVPR19_%_CrossInfoNet.txt"},   {"DenseReg", "CVPR18_%_denseReg.txt"},
-      {"HandPointNet", "CVPR18_%_HandPointNet.txt"},   {"DeepPrior++", "ICCVW17_%_DeepPrior++.txt"}};
+      {"V2V-PoseNet", "CVPR18_%_V2V_PoseNet.txt"},   {"Point-to-Point", "ECCV18_%_Point-to-Point.txt"},
+      {"CrossInfoNet", "CVPR19_%_CrossInfoNet.txt"}, {"DenseReg", "CVPR18_%_denseReg.txt"},
+      {"HandPointNet", "CVPR18_%_HandPointNet.txt"}, {"DeepPrior++", "ICCVW17_%_DeepPrior++.txt"}};
   std::string name = pattern.at(method);
   name.replace(name.find('%'), 1, dataset);
   return std::string(HV_SHARED_DIR) + "/data/eval/" + name;
@@ -76,7 +79,9 @@ void checkDataset(const std::string& dataset, Dataset id, const std::string& gtF
 
 }  // namespace
 
-TEST(Evaluation, ReproducesThePublishedNyuNumbers) { checkDataset("NYU", Dataset::Nyu, "nyu_test_groundtruth_label.txt", 14, 8252); }
+TEST(Evaluation, ReproducesThePublishedNyuNumbers) {
+  checkDataset("NYU", Dataset::Nyu, "nyu_test_groundtruth_label.txt", 14, 8252);
+}
 
 TEST(Evaluation, ReproducesThePublishedIcvlNumbers) {
   checkDataset("ICVL", Dataset::Icvl, "icvl_test_groundtruth_label.txt", 16, 1596);
@@ -122,4 +127,47 @@ TEST(UvdResultFile, RoundTripAndBadLines) {
   expectError("word.txt", "1 2 3 4 x 6\n", "'x' is not a number");
   expectError("empty.txt", "", "no frames");
   EXPECT_THROW(UvdResultFile::read(FileSystem::join(dir, "missing.txt")), Error);
+}
+
+// Another method's UVD file against a recording's ground truth: the community's protocol, errors in mm.
+TEST(UvdResultScoring, ScoresAgainstTheRecordingsGroundTruthAndRefusesMisfits) {
+  const test::TempDir temp("hv_uvd_scoring");
+  const std::unique_ptr<RecordingSource> recording = openRecording("synth:11:4");
+  std::vector<Eigen::MatrixX3d> shifted, perfect;
+  for (int i = 0; i < recording->frameCount(); ++i) {
+    const DepthFrame frame = recording->frame(i);
+    Eigen::MatrixX3d uvd(frame.groundTruthXyzMm->rows(), 3), exact(frame.groundTruthXyzMm->rows(), 3);
+    for (Eigen::Index j = 0; j < uvd.rows(); ++j) {
+      const Eigen::Vector3d xyz = frame.groundTruthXyzMm->row(j).transpose();
+      exact.row(j) = frame.intrinsics.xyzToUvd(xyz).transpose();
+      // Frame i's joints 2 i mm off along z (depth), so that frame i's error is 2 i mm.
+      uvd.row(j) = frame.intrinsics.xyzToUvd(xyz + Eigen::Vector3d(0, 0, 2.0 * i)).transpose();
+    }
+    shifted.push_back(uvd);
+    perfect.push_back(exact);
+  }
+  const std::string path = FileSystem::join(temp.path(), "other-method.txt");
+  UvdResultFile::write(path, shifted);
+  const MethodEvaluation scored = UvdResultScoring::score(path, *recording);
+  EXPECT_EQ(scored.name, "other-method");
+  EXPECT_EQ(scored.frames, 4);
+  ASSERT_EQ(scored.frameMeanErrorMm.size(), 4u);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(scored.frameMeanErrorMm[static_cast<size_t>(i)], 2.0 * i, 0.01);  // 3 decimals in UVD
+  EXPECT_NEAR(scored.meanErrorMm, 3.0, 0.01);
+
+  const std::string shortPath = FileSystem::join(temp.path(), "short.txt");
+  UvdResultFile::write(shortPath, {perfect[0]});
+  try {
+    UvdResultScoring::score(shortPath, *recording);
+    FAIL() << "one line for four frames was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("short.txt: 1 lines, the recording has 4 frames"), std::string::npos)
+        << e.what();
+  }
+  std::vector<Eigen::MatrixX3d> fewer;
+  for (const Eigen::MatrixX3d& m : perfect) fewer.push_back(m.topRows(14));
+  const std::string fewerPath = FileSystem::join(temp.path(), "fewer.txt");
+  UvdResultFile::write(fewerPath, fewer);
+  EXPECT_THROW(UvdResultScoring::score(fewerPath, *recording), Error);
 }

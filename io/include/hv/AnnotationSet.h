@@ -24,6 +24,9 @@ struct FrameAnnotation {
   std::string jointsFrom;                       // where the correction started: fused, truth, previous, ...
 
   bool empty() const { return tags.empty() && note.empty() && !flagged && !jointsXyzMm; }
+  // Whether a frame filter of the studio's timeline picks this annotation: "annotated", "flagged",
+  // "corrected" or "tag:NAME" ("all" and unknown filters pick none: every frame is shown anyway).
+  bool matches(const std::string& filter) const;
   bool operator==(const FrameAnnotation& other) const;
   bool operator!=(const FrameAnnotation& other) const { return !(*this == other); }
 };
@@ -34,9 +37,9 @@ class AnnotationSet {
   // The tag list a new sidecar starts with; the annotator can add more.
   static const std::vector<std::string>& defaultTags();
 
-  std::string recording;             // the recording as it was opened, for readers of the file
+  std::string recording;  // the recording as it was opened, for readers of the file
   int frameCount = 0;
-  std::string jointLayout;           // of every frame's corrected joints
+  std::string jointLayout;                           // of every frame's corrected joints
   std::vector<std::string> tagList = defaultTags();  // the editable vocabulary, in display order
 
   // The frame's annotation (an empty one when it has none).

@@ -1,0 +1,36 @@
+// Offering unsaved annotations back.
+#include "behaviors/AnnotationRecoveryBehavior.h"
+
+#include "StatusReporter.h"
+#include "hv/Error.h"
+#include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/StudioDocument.h"
+
+namespace hv::studio {
+
+AnnotationRecoveryBehavior::AnnotationRecoveryBehavior(widgets::StudioDocument* document, StatusReporter* reporter,
+                                                       QObject* parent)
+    : QObject(parent), document_(document), reporter_(reporter) {
+  connect(document_, &widgets::StudioDocument::recordingOpened, this, &AnnotationRecoveryBehavior::offerRecovery);
+}
+
+void AnnotationRecoveryBehavior::offerRecovery() {
+  widgets::AnnotationDocument* annotations = document_->annotations();
+  if (!annotations->relocation().isEmpty()) reporter_->status(annotations->relocation());
+  if (!annotations->recoveryAvailable()) return;
+  const bool recover = reporter_->ask(
+      tr("Annotations of this recording were not saved when the studio last closed. Recover them?"), true);
+  try {
+    if (recover)
+      annotations->recover();
+    else
+      annotations->discardRecovery();
+  } catch (const Error& e) {
+    reporter_->error(QString::fromStdString(e.what()));
+    return;
+  }
+  if (recover)
+    reporter_->status(tr("Recovered unsaved annotations from %1 (not saved yet)").arg(annotations->autosavePath()));
+}
+
+}  // namespace hv::studio

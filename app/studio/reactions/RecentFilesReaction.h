@@ -1,0 +1,31 @@
+// File › Open Recent: the recent recordings kept in QSettings, newest first.
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+class QMenu;
+
+namespace hv::widgets {
+class StudioDocument;
+}
+
+namespace hv::studio {
+
+class StatusReporter;
+
+class RecentFilesReaction : public QObject {
+  Q_OBJECT
+
+ public:
+  RecentFilesReaction(QMenu* menu, widgets::StudioDocument* document, StatusReporter* reporter);
+  static void remember(const QString& path);
+
+ private:
+  void rebuild();
+  QMenu* menu_;
+  widgets::StudioDocument* document_;
+  StatusReporter* reporter_;
+};
+
+}  // namespace hv::studio

@@ -1,0 +1,63 @@
+// FrameInfoPanel on a real document and scene: the frame's name, size and camera, the scene's point
+// count, and where the analysis found the hand.
+#include "WidgetTestData.h"
+#include "hv/VtkViewWidget.h"
+#include "hv/widgets/FrameInfoPanel.h"
+#include "hv/widgets/SceneView.h"
+#include "hv/widgets/StudioDocument.h"
+
+#include <QApplication>
+#include <QTest>
+
+using hv::widgets::StudioDocument;
+namespace t = hv::widgets::test;
+
+class FrameInfoPanelTest : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+
+ private slots:
+  void initTestCase() {
+    QApplication::setOrganizationName("HandViewTests");
+    QVERIFY(dir_.isValid());
+    t::isolateSettings(dir_);
+  }
+
+  void describesTheFrameAndTheHand() {
+    StudioDocument document;
+    hv::widgets::SceneView scene(&document);  // connected first, as in the studio
+    hv::widgets::FrameInfoPanel info(&document, &scene);
+    QCOMPARE(info.text(), QString("No recording open."));
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "info", 3)));
+    const hv::DepthFrame& frame = document.frame();
+    QString text = info.text();
+    QVERIFY2(text.contains(QString::fromStdString(frame.name)), qPrintable(text));
+    QVERIFY(text.contains("frame 1 of 3"));
+    QVERIFY(text.contains(QString("%1 \u00d7 %2 pixels").arg(frame.width()).arg(frame.height())));
+    QVERIFY(text.contains(QString("camera fx %1, fy %2").arg(frame.intrinsics.fx).arg(frame.intrinsics.fy)));
+    QVERIFY(scene.pointCount() > 0);
+    QVERIFY2(text.contains(QString("%1 points").arg(scene.pointCount())), qPrintable(text));
+    QVERIFY(text.contains("locating the hand"));
+    QVERIFY(t::waitForAnalysis(document, 0));
+    QTRY_VERIFY(info.text().contains("hand at"));
+    const hv::HandCrop& crop = document.currentAnalysis()->crop;
+    QVERIFY2(info.text().contains(QString("hand at u %1, v %2, %3 mm")
+                                      .arg(crop.centreUvd.x(), 0, 'f', 1)
+                                      .arg(crop.centreUvd.y(), 0, 'f', 1)
+                                      .arg(crop.centreUvd.z(), 0, 'f', 0)),
+             qPrintable(info.text()));
+    document.goToFrame(2);
+    QVERIFY(info.text().contains("frame 3 of 3"));
+    QVERIFY(info.text().contains(QString("%1 points").arg(scene.pointCount())));
+  }
+};
+
+int main(int argc, char** argv) {
+  hv::VtkViewWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  FrameInfoPanelTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "FrameInfoPanelTest.moc"

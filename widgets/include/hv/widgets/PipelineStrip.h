@@ -1,0 +1,56 @@
+// Teaching mode: the method as a strip of stages (depth -> crop -> point cloud -> virtual cameras ->
+// rendered views -> per-view poses -> confidences -> top-N -> fused pose); a click on a stage shows what
+// it produced for the current frame, with one sentence on what it does.
+#pragma once
+
+#include "hv/DepthFrame.h"
+#include "hv/FrameAnalysis.h"
+#include "hv/HandCrop.h"
+#include "hv/ViewSelection.h"
+
+#include <QImage>
+#include <QWidget>
+#include <optional>
+
+class QButtonGroup;
+class QLabel;
+
+namespace hv::widgets {
+
+class StudioDocument;
+
+class PipelineStrip : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum Stage { Depth, Crop, PointCloud, Cameras, Views, Poses, Confidences, TopN, Fused, StageCount };
+  // Shows the document's current frame and, once analysed, its analysis under the selection options.
+  explicit PipelineStrip(StudioDocument* document, QWidget* parent = nullptr);
+  void showStage(int stage);
+  int stage() const { return stage_; }
+  static QString explanation(int stage);
+  QImage picture() const { return picture_; }
+
+ signals:
+  // Stages whose product lives elsewhere in the window (the scene, the gallery) ask for it to be shown.
+  void stageChosen(int stage);
+
+ private:
+  void refreshFrame();
+  void refreshAnalysis();
+  void refresh();
+  StudioDocument* document_;
+  QButtonGroup* buttons_;
+  QLabel* image_;
+  QLabel* text_;
+  int stage_ = Depth;
+  QImage picture_;
+  // Copies, not pointers: the analysis cache may drop the frame's analysis while the strip shows it.
+  QImage depthPicture_;
+  QString depthDetail_;
+  std::optional<HandCrop> crop_;
+  std::optional<Estimate> estimate_;
+  std::vector<double> confidence_;
+};
+
+}  // namespace hv::widgets

@@ -1,0 +1,120 @@
+// What the studio has open, in one place that every widget observes: the recording and its current
+// frame, the model and its pipeline, the frames' analyses, the all-frames sweep, the selection options,
+// the annotations with their undo stack and the results imported for comparison.
+#pragma once
+
+#include "hv/DepthFrame.h"
+#include "hv/Evaluation.h"
+#include "hv/FrameAnalysis.h"
+#include "hv/ModelBundle.h"
+#include "hv/Pipeline.h"
+#include "hv/RecordingSource.h"
+#include "hv/ViewSelection.h"
+
+#include <Eigen/Core>
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace hv::widgets {
+
+class AnnotationDocument;
+class FrameAnalysisQueue;
+class RecordingSweep;
+
+class StudioDocument : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit StudioDocument(QObject* parent = nullptr);
+  ~StudioDocument() override;
+
+  // --- the recording
+  // Opens a recording (anything openRecording() reads) at its first frame and its annotations. Throws
+  // hv::Error naming the file on failure; what was open stays open then.
+  void open(const QString& path);
+  // Shows frame `index` (clamped to the recording); throws hv::Error naming a frame that cannot be read.
+  void showFrame(int index);
+  // showFrame() for the GUI: a frame that cannot be read is reported as problem() instead of thrown.
+  void goToFrame(int index);
+  bool isOpen() const { return frame_.has_value(); }
+  QString path() const { return path_; }
+  const RecordingSource* recording() const { return recording_.get(); }
+  // For work that must outlive the document's hold on it (a background export while another recording opens).
+  std::shared_ptr<const RecordingSource> sharedRecording() const { return recording_; }
+  int frameCount() const;
+  int frameIndex() const { return frameIndex_; }
+  const DepthFrame& frame() const { return *frame_; }
+  // The current frame's ground truth when it is in the model's joint layout (what errors are measured against).
+  std::optional<Eigen::MatrixX3d> groundTruth() const;
+
+  // --- the model
+  // The bundled model ($HANDVIEW_MODEL, else the build's default), or random weights, said plainly.
+  void loadDefaultModel();
+  // Throws hv::Error naming the folder; the previous model stays then.
+  void loadModel(const QString& directory);
+  const ModelBundle& bundle() const { return *bundle_; }
+  std::shared_ptr<const Pipeline> pipeline() const { return pipeline_; }
+  QString modelDescription() const;
+
+  // --- the analyses (one path for every frame: RecordingAnalyzer, as `handview analyze`)
+  const FrameAnalysis* analysis(int index) const;
+  const FrameAnalysis* currentAnalysis() const { return isOpen() ? analysis(frameIndex_) : nullptr; }
+  QString analysisFailure(int index) const;
+  bool analysing() const;
+  RecordingSweep* sweep() const { return sweep_; }
+  void analyseAllFrames();
+
+  // --- the selection
+  const SelectionOptions& selectionOptions() const { return options_; }
+  void setSelectionOptions(const SelectionOptions& options);
+  bool compareMode() const { return compare_; }
+  void setCompareMode(bool on);
+  int pickedView() const { return pickedView_; }  // the view shown large and in 3D, or -1
+  void setPickedView(int view);
+  // The current frame's estimate under the selection options; nothing before its analysis. Throws what
+  // select() throws.
+  std::optional<Estimate> currentEstimate() const;
+  // The active network's softmax over all 25 views (the student's when it selects, the teacher's otherwise).
+  static std::vector<double> confidences(const FrameAnalysis& analysis, const SelectionOptions& options);
+
+  // --- annotations and comparisons
+  AnnotationDocument* annotations() const { return annotations_; }
+  const std::vector<MethodEvaluation>& comparisons() const { return comparisons_; }
+  void addComparison(MethodEvaluation comparison);
+
+ signals:
+  void recordingOpened();  // a new recording (its first frame follows as frameChanged)
+  void frameChanged(int index);
+  void analysisReady(int index);
+  void analysisFailed(int index, const QString& message);
+  void analysingChanged(bool busy);
+  void selectionChanged();  // options, compare mode or picked view
+  void modelChanged();
+  void sweepChanged();  // progress, finished or cleared
+  void comparisonsChanged();
+  // Something the user should know that did not stop the action (a damaged annotation sidecar, ...).
+  void problem(const QString& message);
+
+ private:
+  void setBundle(std::shared_ptr<ModelBundle> bundle);
+  void restartAnalyses();
+
+  std::shared_ptr<const RecordingSource> recording_;
+  std::optional<DepthFrame> frame_;
+  int frameIndex_ = 0;
+  QString path_;
+  std::shared_ptr<ModelBundle> bundle_;
+  std::shared_ptr<const Pipeline> pipeline_;
+  FrameAnalysisQueue* queue_;
+  RecordingSweep* sweep_;
+  AnnotationDocument* annotations_;
+  SelectionOptions options_;
+  bool compare_ = false;
+  int pickedView_ = -1;
+  std::vector<MethodEvaluation> comparisons_;
+};
+
+}  // namespace hv::widgets

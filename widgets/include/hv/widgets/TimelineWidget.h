@@ -1,0 +1,45 @@
+// The frame timeline: one column per frame coloured by its fused error (green to red; grey where unknown)
+// so that the worst frames stand out, the current frame marked; a click or drag jumps there.
+#pragma once
+
+#include <QWidget>
+#include <vector>
+
+namespace hv::widgets {
+
+class StudioDocument;
+
+class TimelineWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  // The document's frames, their errors from its sweep under its selection options, and the frames its
+  // annotations match under the mark filter; a click goes to a frame.
+  explicit TimelineWidget(StudioDocument* document, QWidget* parent = nullptr);
+  // Repeated calls walk the frames from the largest error down: the worst frame, unless `from` is where
+  // the last call led, then the next in descending-error order (wrapping). -1 without errors.
+  int nextWorst(int from);
+  // Frames whose annotation matches `filter` (FrameAnnotation::matches) get a magenta tick above them.
+  void setMarkFilter(const QString& filter);
+  // The next marked frame after `from` (wrapping); -1 when none is marked.
+  int nextMarked(int from) const;
+  QSize sizeHint() const override { return {600, 36}; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+
+ private:
+  void setFrameCount(int count);
+  void refreshErrors();
+  void refreshMarks();
+  int frameAt(int x) const;
+  StudioDocument* document_;
+  QString filter_ = "all";
+  int count_ = 0, current_ = 0, lastWorst_ = -1;
+  std::vector<double> errors_;
+  std::vector<bool> marks_;
+};
+
+}  // namespace hv::widgets

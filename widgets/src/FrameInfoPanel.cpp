@@ -1,0 +1,47 @@
+// The frame dock's text.
+#include "hv/widgets/FrameInfoPanel.h"
+
+#include "hv/widgets/SceneView.h"
+#include "hv/widgets/StudioDocument.h"
+
+namespace hv::widgets {
+
+FrameInfoPanel::FrameInfoPanel(StudioDocument* document, const SceneView* scene, QWidget* parent)
+    : QLabel(tr("No recording open."), parent), document_(document), scene_(scene) {
+  setObjectName("frameInfo");
+  setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  setMargin(8);
+  setWordWrap(true);
+  // After the scene's own slot (connected first): the point count is the frame's.
+  connect(document_, &StudioDocument::frameChanged, this, &FrameInfoPanel::refresh);
+  connect(document_, &StudioDocument::analysisReady, this, &FrameInfoPanel::refresh);
+  connect(document_, &StudioDocument::analysisFailed, this, &FrameInfoPanel::refresh);
+}
+
+void FrameInfoPanel::refresh() {
+  if (!document_->isOpen()) return;
+  const DepthFrame& frame = document_->frame();
+  QString hand;
+  if (const FrameAnalysis* a = document_->currentAnalysis()) {
+    hand = tr("hand at u %1, v %2, %3 mm")
+               .arg(a->crop.centreUvd.x(), 0, 'f', 1)
+               .arg(a->crop.centreUvd.y(), 0, 'f', 1)
+               .arg(a->crop.centreUvd.z(), 0, 'f', 0);
+  } else {
+    const QString failure = document_->analysisFailure(document_->frameIndex());
+    hand = failure.isEmpty() ? tr("locating the hand\u2026") : failure;
+  }
+  setText(tr("<b>%1</b><br>frame %8 of %9 (PgUp/PgDn)<br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>"
+             "%6 points<br>%7")
+              .arg(QString::fromStdString(frame.name))
+              .arg(frame.width())
+              .arg(frame.height())
+              .arg(frame.intrinsics.fx)
+              .arg(frame.intrinsics.fy)
+              .arg(scene_->pointCount())
+              .arg(hand)
+              .arg(document_->frameIndex() + 1)
+              .arg(document_->frameCount()));
+}
+
+}  // namespace hv::widgets

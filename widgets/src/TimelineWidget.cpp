@@ -1,0 +1,129 @@
+// The frame timeline with its error strip.
+#include "hv/widgets/TimelineWidget.h"
+
+#include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/RecordingSweep.h"
+#include "hv/widgets/StudioDocument.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace hv::widgets {
+
+TimelineWidget::TimelineWidget(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
+  setObjectName("timeline");
+  setMinimumHeight(28);
+  setToolTip(tr("Fused error per frame (green: small, red: large, grey: unknown). Click to jump."));
+  connect(document_, &StudioDocument::recordingOpened, this, [this] {
+    setFrameCount(document_->frameCount());
+    refreshErrors();
+    refreshMarks();
+  });
+  connect(document_, &StudioDocument::frameChanged, this, [this](int frame) {
+    current_ = frame;
+    update();
+  });
+  connect(document_, &StudioDocument::sweepChanged, this, &TimelineWidget::refreshErrors);
+  connect(document_, &StudioDocument::selectionChanged, this, &TimelineWidget::refreshErrors);
+  connect(document_->annotations(), &AnnotationDocument::frameChanged, this, &TimelineWidget::refreshMarks);
+  connect(document_->annotations(), &AnnotationDocument::tagListChanged, this, &TimelineWidget::refreshMarks);
+}
+
+void TimelineWidget::setMarkFilter(const QString& filter) {
+  filter_ = filter;
+  refreshMarks();
+}
+
+void TimelineWidget::refreshMarks() {
+  marks_.assign(static_cast<size_t>(count_), false);
+  for (const auto& [index, a] : document_->annotations()->set().frames()) {
+    if (index < count_) marks_[static_cast<size_t>(index)] = a.matches(filter_.toStdString());
+  }
+  update();
+}
+
+void TimelineWidget::refreshErrors() {
+  std::vector<double> errors = document_->sweep()->frameErrors(document_->selectionOptions());
+  errors.resize(static_cast<size_t>(count_), std::nan(""));
+  // Other errors start Next Worst's walk afresh; the same ones (a picked view, compare mode) keep it.
+  const bool same = std::equal(errors.begin(), errors.end(), errors_.begin(), errors_.end(),
+                               [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); });
+  if (!same) lastWorst_ = -1;
+  errors_ = std::move(errors);
+  update();
+}
+
+void TimelineWidget::setFrameCount(int count) {
+  count_ = count;
+  errors_.assign(static_cast<size_t>(count), std::nan(""));
+  marks_.assign(static_cast<size_t>(count), false);
+  update();
+}
+
+int TimelineWidget::nextWorst(int from) {
+  std::vector<int> order;
+  for (int i = 0; i < count_; ++i) {
+    if (std::isfinite(errors_[static_cast<size_t>(i)])) order.push_back(i);
+  }
+  if (order.empty()) return -1;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return errors_[static_cast<size_t>(a)] > errors_[static_cast<size_t>(b)]; });
+  const auto it = std::find(order.begin(), order.end(), from);
+  lastWorst_ = from == lastWorst_ && it != order.end() && it + 1 != order.end() ? *(it + 1) : order.front();
+  return lastWorst_;
+}
+
+int TimelineWidget::nextMarked(int from) const {
+  for (int k = 1; k <= count_; ++k) {
+    const int i = ((from + k) % count_ + count_) % count_;
+    if (i < static_cast<int>(marks_.size()) && marks_[static_cast<size_t>(i)]) return i;
+  }
+  return -1;
+}
+
+int TimelineWidget::frameAt(int x) const {
+  if (count_ <= 0) return -1;
+  // The inverse of paintEvent's column placement (frame i from i * width / count), also when the frames
+  // outnumber the pixels.
+  return std::clamp(static_cast<int>(x * static_cast<double>(count_) / std::max(1, width())), 0, count_ - 1);
+}
+
+void TimelineWidget::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), QColor(30, 31, 34));
+  if (count_ <= 0) return;
+  double worst = 0;
+  for (double e : errors_) {
+    if (std::isfinite(e)) worst = std::max(worst, e);
+  }
+  const double w = width() / static_cast<double>(count_);
+  for (int i = 0; i < count_; ++i) {
+    const double e = errors_[static_cast<size_t>(i)];
+    QColor c(70, 70, 74);
+    if (std::isfinite(e) && worst > 0) {
+      const double t = std::clamp(e / worst, 0.0, 1.0);
+      c = QColor::fromHsvF(static_cast<float>((1 - t) * 0.33), 0.85f, 0.9f);  // green -> red
+    }
+    p.fillRect(QRectF(i * w, 4, std::max(1.0, w), height() - 8), c);
+  }
+  for (int i = 0; i < static_cast<int>(marks_.size()); ++i) {
+    if (marks_[static_cast<size_t>(i)]) p.fillRect(QRectF(i * w, 0, std::max(2.0, w), 5), QColor(255, 80, 220));
+  }
+  p.setPen(QPen(Qt::white, 2));
+  const double x = (current_ + 0.5) * w;
+  p.drawLine(QPointF(x, 0), QPointF(x, height()));
+}
+
+void TimelineWidget::mousePressEvent(QMouseEvent* event) {
+  const int f = frameAt(static_cast<int>(event->position().x()));
+  if (f >= 0 && f != document_->frameIndex()) document_->goToFrame(f);
+}
+
+void TimelineWidget::mouseMoveEvent(QMouseEvent* event) {
+  if (event->buttons() & Qt::LeftButton) mousePressEvent(event);
+}
+
+}  // namespace hv::widgets
