@@ -140,15 +140,9 @@ void PipelineStrip::refreshAnalysis() {
   crop_.reset();
   estimate_.reset();
   confidence_.clear();
-  if (analysis) {
-    try {
-      estimate_ = document_->currentEstimate();
-      crop_ = analysis->crop;
-      confidence_ = StudioDocument::confidences(*analysis, document_->selectionOptions());
-    } catch (const std::exception&) {
-      estimate_.reset();  // options that do not fit the model: the selection panel says why
-    }
-  }
+  estimate_ = document_->currentEstimate();
+  if (analysis) crop_ = analysis->crop;
+  if (analysis && estimate_) confidence_ = StudioDocument::confidences(*analysis, document_->selectionOptions());
   refresh();
 }
 

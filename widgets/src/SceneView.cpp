@@ -170,11 +170,7 @@ void SceneView::placeCamera() {
 void SceneView::showAnalysis() {
   if (!document_->isOpen()) return;
   const FrameAnalysis* a = document_->currentAnalysis();
-  std::optional<Estimate> estimate;
-  try {
-    estimate = document_->currentEstimate();
-  } catch (const std::exception&) {
-  }
+  const std::optional<Estimate> estimate = document_->currentEstimate();
   if (!a || !estimate) {
     update();
     return;

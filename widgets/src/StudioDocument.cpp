@@ -155,7 +155,11 @@ void StudioDocument::setPickedView(int view) {
 std::optional<Estimate> StudioDocument::currentEstimate() const {
   const FrameAnalysis* a = currentAnalysis();
   if (!a) return std::nullopt;
-  return select(*a, options_);
+  try {
+    return select(*a, options_);
+  } catch (const Error&) {
+    return std::nullopt;
+  }
 }
 
 std::vector<double> StudioDocument::confidences(const FrameAnalysis& a, const SelectionOptions& options) {

@@ -35,11 +35,7 @@ ViewGallery::ViewGallery(StudioDocument* document, QWidget* parent) : QWidget(pa
 
 void ViewGallery::refresh() {
   const FrameAnalysis* a = document_->currentAnalysis();
-  std::optional<Estimate> estimate;
-  try {
-    estimate = document_->currentEstimate();
-  } catch (const std::exception&) {
-  }
+  const std::optional<Estimate> estimate = document_->currentEstimate();
   if (!a || !estimate) {
     clear();
     return;

@@ -74,8 +74,8 @@ class StudioDocument : public QObject {
   void setCompareMode(bool on);
   int pickedView() const { return pickedView_; }  // the view shown large and in 3D, or -1
   void setPickedView(int view);
-  // The current frame's estimate under the selection options; nothing before its analysis. Throws what
-  // select() throws.
+  // The current frame's estimate under the selection options; nothing before its analysis or for options
+  // the model cannot follow (select() says why: the selection panel shows it).
   std::optional<Estimate> currentEstimate() const;
   // The active network's softmax over all 25 views (the student's when it selects, the teacher's otherwise).
   static std::vector<double> confidences(const FrameAnalysis& analysis, const SelectionOptions& options);
