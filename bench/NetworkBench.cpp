@@ -1,9 +1,9 @@
 // Network and whole-frame speed: A2J on 1 and 25 views, teacher, student, UNIFORM-25 and LIGHT-N frames.
 // Backbone from HV_BENCH_BACKBONE (default resnet50), device from HV_BENCH_DEVICE (cpu or cuda).
-#include "hv/HandCrop.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
-#include "hv/nn/ModelNetworks.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "nn/ModelNetworks.h"
 
 #include <benchmark/benchmark.h>
 #include <cstdlib>

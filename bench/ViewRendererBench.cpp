@@ -1,7 +1,7 @@
 // Rendering speed: 25 views of one frame on the CPU, and 64 frames x 25 views on CUDA.
-#include "hv/HandCrop.h"
-#include "hv/ViewBatchRenderer.h"
-#include "hv/ViewRenderer.h"
+#include "ViewBatchRenderer.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/ViewRenderer.h"
 
 #include <ATen/ATen.h>
 #include <benchmark/benchmark.h>

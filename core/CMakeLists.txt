@@ -44,7 +44,9 @@ add_library(hv_core STATIC
   src/VirtualCameraRig.cpp
 )
 target_include_directories(hv_core PUBLIC include PRIVATE src)
-target_link_libraries(hv_core PUBLIC Eigen3::Eigen ${TORCH_LIBRARIES} PRIVATE OpenMP::OpenMP_CXX)
+# LibTorch stays behind hv_core's headers: its clients (hv_io, the studio's Qt code, the CLI) compile
+# without its slow headers and cannot come to depend on them.
+target_link_libraries(hv_core PUBLIC Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES} OpenMP::OpenMP_CXX)
 hv_target_defaults(hv_core)
 # The CPU and CUDA renderers must round the same doubles: no fused multiply-adds on either side.
 target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
@@ -53,15 +55,21 @@ if(HV_HAVE_CUDA)
   target_sources(hv_core PRIVATE cuda/ViewRendererCuda.cu cuda/MaxPoolCuda.cu cuda/AnchorDecodeCuda.cu)
   target_compile_definitions(hv_core PRIVATE HV_HAVE_CUDA=1)
   target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false>)
-  target_link_libraries(hv_core PUBLIC CUDA::cudart)
+  target_link_libraries(hv_core PRIVATE CUDA::cudart)
   # LibTorch built with CUDA (PyTorch's, on the GPU machine) also gives us its streams and CUDA graphs;
   # Debian's CPU LibTorch does not, and then the batched path runs without graphs.
   find_library(HV_C10_CUDA_LIBRARY c10_cuda HINTS ${TORCH_INSTALL_PREFIX}/lib NO_CACHE NO_DEFAULT_PATH)
   find_library(HV_TORCH_CUDA_LIBRARY torch_cuda HINTS ${TORCH_INSTALL_PREFIX}/lib NO_CACHE NO_DEFAULT_PATH)
   if(HV_C10_CUDA_LIBRARY AND HV_TORCH_CUDA_LIBRARY)
     target_compile_definitions(hv_core PRIVATE HV_TORCH_CUDA=1)
-    target_link_libraries(hv_core PUBLIC ${HV_TORCH_CUDA_LIBRARY} ${HV_C10_CUDA_LIBRARY})
+    target_link_libraries(hv_core PRIVATE ${HV_TORCH_CUDA_LIBRARY} ${HV_C10_CUDA_LIBRARY})
   endif()
   message(STATUS "HandView: LibTorch CUDA runtime (streams, CUDA graphs): ${HV_C10_CUDA_LIBRARY}")
 endif()
 target_compile_definitions(hv_core PUBLIC HV_VERSION="${PROJECT_VERSION}")
+
+# The internals (networks, safetensors, the batch renderer, the folded networks, the GPU path) for tests
+# and benchmarks that check or time them directly; applications use hv_core's public headers only.
+add_library(hv_core_internal INTERFACE)
+target_include_directories(hv_core_internal INTERFACE src)
+target_link_libraries(hv_core_internal INTERFACE hv_core ${TORCH_LIBRARIES})

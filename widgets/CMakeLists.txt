@@ -6,7 +6,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)
 
 add_library(hv_widgets STATIC
-  include/hv/VtkViewWidget.h
+  include/hv/widgets/VtkViewWidget.h
   src/VtkViewWidget.cpp
   src/PointCloudLayer.cpp
   src/CameraRigLayer.cpp

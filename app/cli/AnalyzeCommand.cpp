@@ -1,15 +1,15 @@
 #include "AnalyzeCommand.h"
 
 #include "ProgressLine.h"
-#include "hv/CameraIntrinsics.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/FrameResultsFile.h"
-#include "hv/Json.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
-#include "hv/RecordingAnalyzer.h"
-#include "hv/VirtualCameraRig.h"
+#include "hv/core/CameraIntrinsics.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/Json.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "hv/core/VirtualCameraRig.h"
+#include "hv/io/FrameResultsFile.h"
+#include "hv/io/RecordingAnalyzer.h"
 
 #include <cmath>
 #include <cstdlib>

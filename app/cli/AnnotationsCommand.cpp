@@ -1,11 +1,11 @@
 // Summarises a sidecar (per tag, flagged, corrected) and exports the corrected joints.
 #include "AnnotationsCommand.h"
 
-#include "hv/AnnotationSet.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/Json.h"
-#include "hv/RecordingSource.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/Json.h"
+#include "hv/io/AnnotationSet.h"
+#include "hv/io/RecordingSource.h"
 
 #include <iostream>
 #include <map>

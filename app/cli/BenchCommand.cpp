@@ -1,14 +1,14 @@
 #include "BenchCommand.h"
 
 #include "AnalyzeCommand.h"
-#include "hv/Error.h"
-#include "hv/JointLayout.h"
-#include "hv/Json.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
-#include "hv/SyntheticRecording.h"
-#include "hv/TrainingSet.h"
-#include "hv/Version.h"
+#include "hv/core/Error.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/Json.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "hv/core/SyntheticRecording.h"
+#include "hv/core/TrainingSet.h"
+#include "hv/core/Version.h"
 
 #include <algorithm>
 #include <cctype>

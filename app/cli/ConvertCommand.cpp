@@ -1,9 +1,9 @@
 #include "ConvertCommand.h"
 
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/Json.h"
-#include "hv/ModelBundle.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/Json.h"
+#include "hv/core/ModelBundle.h"
 
 #include <cerrno>
 #include <cstdlib>

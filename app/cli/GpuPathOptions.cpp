@@ -1,7 +1,7 @@
 #include "GpuPathOptions.h"
 
-#include "hv/Json.h"
-#include "hv/Pipeline.h"
+#include "hv/core/Json.h"
+#include "hv/core/Pipeline.h"
 
 void GpuPathOptions::addTo(CLI::App& command) {
   command.add_option("--precision", precision_,

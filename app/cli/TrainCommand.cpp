@@ -1,13 +1,13 @@
 #include "TrainCommand.h"
 
 #include "ProgressLine.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
-#include "hv/Json.h"
-#include "hv/RecordingSource.h"
-#include "hv/SyntheticRecording.h"
-#include "hv/Trainer.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/Json.h"
+#include "hv/core/SyntheticRecording.h"
+#include "hv/core/Trainer.h"
+#include "hv/io/RecordingSource.h"
 
 #include <cmath>
 #include <iomanip>

@@ -2,10 +2,10 @@
 // cached (bounded), so that changing N, selector or fusion re-selects instantly from the cache.
 #pragma once
 
-#include "hv/DepthFrame.h"
-#include "hv/FrameAnalysis.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
+#include "hv/core/DepthFrame.h"
+#include "hv/core/FrameAnalysis.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
 
 #include <Eigen/Core>
 #include <QFutureWatcher>

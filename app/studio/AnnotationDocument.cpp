@@ -2,7 +2,7 @@
 #include "AnnotationDocument.h"
 
 #include "AnnotationEditCommand.h"
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <QCryptographicHash>
 #include <QDir>

@@ -2,7 +2,7 @@
 // a moment after each edit, offered back after a crash, and never overwritten unseen when it changed on disk.
 #pragma once
 
-#include "hv/AnnotationSet.h"
+#include "hv/io/AnnotationSet.h"
 
 #include <QObject>
 #include <QString>

@@ -1,7 +1,7 @@
 // One undoable annotation edit: a frame's annotation, the tag vocabulary, or (recovery) the whole set.
 #pragma once
 
-#include "hv/AnnotationSet.h"
+#include "hv/io/AnnotationSet.h"
 
 #include <QString>
 #include <QUndoCommand>

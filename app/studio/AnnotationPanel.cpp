@@ -2,7 +2,7 @@
 #include "AnnotationPanel.h"
 
 #include "AnnotationDocument.h"
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -3,7 +3,7 @@
 // how a dragged joint finds its depth; placing a joint by clicking it in two views).
 #pragma once
 
-#include "hv/JointLayout.h"
+#include "hv/core/JointLayout.h"
 
 #include <QWidget>
 

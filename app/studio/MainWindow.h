@@ -1,7 +1,7 @@
 // The studio's main window: menus, the central 3D view, docks and the status bar; logic lives in reactions.
 #pragma once
 
-#include "hv/RayTriangulation.h"
+#include "hv/core/RayTriangulation.h"
 
 #include <Eigen/Core>
 #include <QImage>

@@ -2,7 +2,7 @@
 // finger) and the success-frame curve (share of frames whose worst joint is within t mm), drawn with QPainter.
 #pragma once
 
-#include "hv/JointLayout.h"
+#include "hv/core/JointLayout.h"
 
 #include <QWidget>
 #include <vector>

@@ -1,8 +1,8 @@
 // Each stage's picture is drawn from data the studio already holds: nothing is recomputed.
 #include "PipelineStrip.h"
 
-#include "hv/DepthColourMap.h"
-#include "hv/HandCrop.h"
+#include "hv/core/DepthColourMap.h"
+#include "hv/core/HandCrop.h"
 
 #include <QButtonGroup>
 #include <QHBoxLayout>

@@ -3,10 +3,10 @@
 // it produced for the current frame, with one sentence on what it does.
 #pragma once
 
-#include "hv/DepthFrame.h"
-#include "hv/FrameAnalysis.h"
-#include "hv/HandCrop.h"
-#include "hv/ViewSelection.h"
+#include "hv/core/DepthFrame.h"
+#include "hv/core/FrameAnalysis.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/ViewSelection.h"
 
 #include <QImage>
 #include <QWidget>

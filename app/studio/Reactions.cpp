@@ -4,7 +4,7 @@
 #include "MainWindow.h"
 #include "StudioDocument.h"
 #include "StudioTranslator.h"
-#include "hv/Version.h"
+#include "hv/core/Version.h"
 
 #include <QAction>
 #include <QActionGroup>

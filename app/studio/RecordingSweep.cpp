@@ -1,6 +1,6 @@
 #include "RecordingSweep.h"
 
-#include "hv/RecordingAnalyzer.h"
+#include "hv/io/RecordingAnalyzer.h"
 
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>

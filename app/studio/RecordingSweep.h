@@ -3,10 +3,10 @@
 // so that the timeline's error strip and the metrics follow any change of N, selector or fusion at once.
 #pragma once
 
-#include "hv/FrameAnalysis.h"
-#include "hv/Pipeline.h"
-#include "hv/RecordingSource.h"
-#include "hv/ViewSelection.h"
+#include "hv/core/FrameAnalysis.h"
+#include "hv/core/Pipeline.h"
+#include "hv/core/ViewSelection.h"
+#include "hv/io/RecordingSource.h"
 
 #include <QFutureWatcher>
 #include <QObject>

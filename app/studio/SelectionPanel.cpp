@@ -1,6 +1,6 @@
 #include "SelectionPanel.h"
 
-#include "hv/VirtualCameraRig.h"
+#include "hv/core/VirtualCameraRig.h"
 
 #include <QCheckBox>
 #include <QComboBox>

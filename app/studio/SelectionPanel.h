@@ -1,7 +1,7 @@
 // The selection dock: N (slider and spin box), selector, fusion, and what the current choice gives.
 #pragma once
 
-#include "hv/ViewSelection.h"
+#include "hv/core/ViewSelection.h"
 
 #include <QWidget>
 

@@ -1,8 +1,8 @@
 // Opening a depth image and locating its hand.
 #include "StudioDocument.h"
 
-#include "hv/Error.h"
-#include "hv/HandLocator.h"
+#include "hv/core/Error.h"
+#include "hv/core/HandLocator.h"
 
 #include <algorithm>
 

@@ -1,8 +1,8 @@
 // What the studio has open: the depth frame and where its hand is.
 #pragma once
 
-#include "hv/DepthFrame.h"
-#include "hv/RecordingSource.h"
+#include "hv/core/DepthFrame.h"
+#include "hv/io/RecordingSource.h"
 
 #include <Eigen/Core>
 #include <QObject>

@@ -1,9 +1,9 @@
 #include "ViewGallery.h"
 
-#include "hv/DepthColourMap.h"
-#include "hv/HandCrop.h"
-#include "hv/ViewGeometry.h"
-#include "hv/VirtualCameraRig.h"
+#include "hv/core/DepthColourMap.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/ViewGeometry.h"
+#include "hv/core/VirtualCameraRig.h"
 
 #include <QMouseEvent>
 #include <QPainter>

@@ -4,10 +4,10 @@
 // placing a joint from two views.
 #pragma once
 
-#include "hv/FrameAnalysis.h"
-#include "hv/JointLayout.h"
-#include "hv/ViewGeometry.h"
-#include "hv/ViewSelection.h"
+#include "hv/core/FrameAnalysis.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/ViewGeometry.h"
+#include "hv/core/ViewSelection.h"
 
 #include <QImage>
 #include <QWidget>

@@ -2,8 +2,8 @@
 #include "AnalysisController.h"
 #include "MainWindow.h"
 #include "StudioTranslator.h"
-#include "hv/Version.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/core/Version.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

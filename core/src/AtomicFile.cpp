@@ -1,8 +1,8 @@
 // Temporary-file-and-rename saving shared by every writer.
-#include "hv/AtomicFile.h"
+#include "hv/core/AtomicFile.h"
 
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,7 +1,7 @@
 // Camera presets and pinhole conversions.
-#include "hv/CameraIntrinsics.h"
+#include "hv/core/CameraIntrinsics.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 namespace hv {
 

@@ -1,5 +1,5 @@
 // The depth colour ramp: piecewise linear through four perceptually ordered stops.
-#include "hv/DepthColourMap.h"
+#include "hv/core/DepthColourMap.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Validation of depth frames at the boundary between files and the method.
-#include "hv/DepthFrame.h"
+#include "hv/core/DepthFrame.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <cmath>
 

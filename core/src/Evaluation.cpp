@@ -1,7 +1,7 @@
 // Joint-error metrics exactly as the evaluation toolkit computes them.
-#include "hv/Evaluation.h"
+#include "hv/core/Evaluation.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 // POSIX implementations of the file-system helpers.
-#include "hv/FileSystem.h"
+#include "hv/core/FileSystem.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <cerrno>
 #include <cstdio>

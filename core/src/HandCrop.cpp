@@ -1,7 +1,7 @@
 // The official crop (crop_area_3d with docom=False), reproduced with its integer rules.
-#include "hv/HandCrop.h"
+#include "hv/core/HandCrop.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Hand-centre localisation; the automatic algorithm is described in docs/hand-locator.md.
-#include "hv/HandLocator.h"
+#include "hv/core/HandLocator.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -1,7 +1,7 @@
 // The joint layouts of NYU, ICVL, Hands2019 and our synthetic HandView-21 hand.
-#include "hv/JointLayout.h"
+#include "hv/core/JointLayout.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 namespace hv {
 namespace {

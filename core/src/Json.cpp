@@ -1,7 +1,7 @@
 // Recursive-descent JSON (RFC 8259) parser and writer.
-#include "hv/Json.h"
+#include "hv/core/Json.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,13 +1,13 @@
 // Model bundles: model.json + safetensors, validated strictly on load.
-#include "hv/ModelBundle.h"
+#include "hv/core/ModelBundle.h"
 
-#include "hv/AtomicFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
-#include "hv/SafetensorsFile.h"
-#include "hv/nn/ModelNetworks.h"
-#include "hv/nn/ModuleWeights.h"
+#include "SafetensorsFile.h"
+#include "hv/core/AtomicFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
+#include "nn/ModelNetworks.h"
+#include "nn/ModuleWeights.h"
 
 #include <fstream>
 #include <set>

@@ -1,11 +1,11 @@
 // The inference pipeline on LibTorch (CPU or CUDA).
-#include "hv/Pipeline.h"
+#include "hv/core/Pipeline.h"
 
-#include "hv/Error.h"
-#include "hv/Version.h"
-#include "hv/ViewBatchRenderer.h"
-#include "hv/ViewGeometry.h"
-#include "hv/nn/ModelNetworks.h"
+#include "ViewBatchRenderer.h"
+#include "hv/core/Error.h"
+#include "hv/core/Version.h"
+#include "hv/core/ViewGeometry.h"
+#include "nn/ModelNetworks.h"
 
 #include "AutocastScope.h"
 #include "CudaGraphCache.h"

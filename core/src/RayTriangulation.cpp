@@ -1,8 +1,8 @@
 // Least squares over rays: sum_i |(I - d_i d_i^T)(p - o_i)|^2 is minimal where
 // sum_i (I - d_i d_i^T) p = sum_i (I - d_i d_i^T) o_i.
-#include "hv/RayTriangulation.h"
+#include "hv/core/RayTriangulation.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <Eigen/Dense>
 #include <cmath>

@@ -1,10 +1,10 @@
 // safetensors: https://github.com/huggingface/safetensors format, read and written without a dependency.
-#include "hv/SafetensorsFile.h"
+#include "SafetensorsFile.h"
 
-#include "hv/AtomicFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/Json.h"
+#include "hv/core/AtomicFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/Json.h"
 
 #include <ATen/ATen.h>
 #include <algorithm>

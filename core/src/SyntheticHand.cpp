@@ -1,8 +1,8 @@
 // Forward kinematics, a capsule surface blended by a smooth minimum, sphere-traced depth and a sensor model.
-#include "hv/SyntheticHand.h"
+#include "hv/core/SyntheticHand.h"
 
-#include "hv/Error.h"
-#include "hv/JointLayout.h"
+#include "hv/core/Error.h"
+#include "hv/core/JointLayout.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Synthetic recordings: random-access frames so that any number of threads can generate them.
-#include "hv/SyntheticRecording.h"
+#include "hv/core/SyntheticRecording.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include "SeedMix.h"
 

@@ -1,11 +1,11 @@
 // Building training sets: crops at the ground-truth centre, frames without a valid hand skipped.
-#include "hv/TrainingSet.h"
+#include "hv/core/TrainingSet.h"
 
-#include "hv/Error.h"
-#include "hv/HandLocator.h"
-#include "hv/JointLayout.h"
-#include "hv/SyntheticRecording.h"
 #include "SeedMix.h"
+#include "hv/core/Error.h"
+#include "hv/core/HandLocator.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/SyntheticRecording.h"
 
 #include <algorithm>
 #include <atomic>

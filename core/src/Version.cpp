@@ -1,7 +1,7 @@
 // Build and runtime versions.
-#include "hv/Version.h"
+#include "hv/core/Version.h"
 
-#include "hv/ViewRenderer.h"
+#include "hv/core/ViewRenderer.h"
 
 #include <ATen/Context.h>
 #include <torch/version.h>

@@ -1,8 +1,8 @@
 // Tensor dispatch of the renderer between the CPU loop and the CUDA kernels.
-#include "hv/ViewBatchRenderer.h"
+#include "ViewBatchRenderer.h"
 
-#include "hv/Error.h"
-#include "hv/ViewRenderer.h"
+#include "hv/core/Error.h"
+#include "hv/core/ViewRenderer.h"
 
 #include <ATen/ATen.h>
 

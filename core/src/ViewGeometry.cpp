@@ -1,5 +1,5 @@
 // Per-frame view geometry: render parameters and the joint mappings between crop views and the camera.
-#include "hv/ViewGeometry.h"
+#include "hv/core/ViewGeometry.h"
 
 namespace hv {
 

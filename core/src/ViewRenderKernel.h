@@ -1,7 +1,7 @@
 // The per-point arithmetic of the renderer, compiled identically for the CPU and the GPU.
 #pragma once
 
-#include "hv/ViewRenderParams.h"
+#include "hv/core/ViewRenderParams.h"
 
 #include <math.h>
 

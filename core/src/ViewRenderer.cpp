@@ -1,5 +1,5 @@
 // CPU renderer: one z-buffer per (frame, view), filled from the frame's list of valid crop pixels.
-#include "hv/ViewRenderer.h"
+#include "hv/core/ViewRenderer.h"
 
 #include "ViewRenderKernel.h"
 

@@ -1,8 +1,8 @@
 // Selection and fusion of views (method.md §5.3, §6.4).
-#include "hv/ViewSelection.h"
+#include "hv/core/ViewSelection.h"
 
-#include "hv/Error.h"
-#include "hv/VirtualCameraRig.h"
+#include "hv/core/Error.h"
+#include "hv/core/VirtualCameraRig.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The official uniform_view_matrix grid (level 4), its subsets and seeded random views.
-#include "hv/VirtualCameraRig.h"
+#include "hv/core/VirtualCameraRig.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

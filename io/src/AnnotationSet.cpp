@@ -1,14 +1,14 @@
 // The annotation sidecar: strict JSON, atomic saves, and the corrections exported as ground truth.
-#include "hv/AnnotationSet.h"
+#include "hv/io/AnnotationSet.h"
 
-#include "hv/AtomicFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/HandViewRecording.h"
-#include "hv/JointLayout.h"
-#include "hv/Json.h"
-#include "hv/RecordingSource.h"
-#include "hv/UvdResultFile.h"
+#include "hv/core/AtomicFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/Json.h"
+#include "hv/io/HandViewRecording.h"
+#include "hv/io/RecordingSource.h"
+#include "hv/io/UvdResultFile.h"
 
 #include <algorithm>
 #include <cmath>

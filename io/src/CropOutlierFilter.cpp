@@ -1,6 +1,6 @@
-#include "hv/CropOutlierFilter.h"
+#include "hv/io/CropOutlierFilter.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/statistical_outlier_removal.h>

@@ -1,5 +1,5 @@
 // The camera a bare depth image gets from its size; needs no image codec.
-#include "hv/DepthImageFile.h"
+#include "hv/io/DepthImageFile.h"
 
 namespace hv {
 

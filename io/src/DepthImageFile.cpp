@@ -1,9 +1,9 @@
 // Depth PNG reading and writing through OpenCV's imgcodecs.
-#include "hv/DepthImageFile.h"
+#include "hv/io/DepthImageFile.h"
 
 #include "PngWriter.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,10 +1,10 @@
 // Writing, reading and merging per-frame results.
-#include "hv/FrameResultsFile.h"
+#include "hv/io/FrameResultsFile.h"
 
-#include "hv/AtomicFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/UvdResultFile.h"
+#include "hv/core/AtomicFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/io/UvdResultFile.h"
 
 #include <cmath>
 #include <fstream>

@@ -1,12 +1,12 @@
 // HandView recordings: a strict manifest and lazily read depth frames.
-#include "hv/HandViewRecording.h"
+#include "hv/io/HandViewRecording.h"
 
-#include "hv/AtomicFile.h"
-#include "hv/DepthImageFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
-#include "hv/Json.h"
+#include "hv/core/AtomicFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/Json.h"
+#include "hv/io/DepthImageFile.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,8 +1,8 @@
-#include "hv/Hands2019Recording.h"
+#include "hv/io/Hands2019Recording.h"
 
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
 
 namespace hv {
 namespace {

@@ -1,8 +1,8 @@
-#include "hv/IcvlRecording.h"
+#include "hv/io/IcvlRecording.h"
 
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
 
 namespace hv {
 namespace {

@@ -1,10 +1,10 @@
 // hv_io built without OpenCV (HV_WITH_OPENCV=OFF, the GPU machine has no Debian packages): everything
 // that reads or writes images says so, naming the file; recordings of other kinds and results still work.
-#include "hv/DepthImageFile.h"
-#include "hv/Error.h"
-#include "hv/SuccessCurvePlot.h"
-#include "hv/VideoFile.h"
-#include "hv/ViewImageWriter.h"
+#include "hv/core/Error.h"
+#include "hv/io/DepthImageFile.h"
+#include "hv/io/SuccessCurvePlot.h"
+#include "hv/io/VideoFile.h"
+#include "hv/io/ViewImageWriter.h"
 
 namespace hv {
 namespace {

@@ -1,7 +1,7 @@
-#include "hv/LabelledImageRecording.h"
+#include "hv/io/LabelledImageRecording.h"
 
-#include "hv/DepthImageFile.h"
-#include "hv/Error.h"
+#include "hv/core/Error.h"
+#include "hv/io/DepthImageFile.h"
 
 #include <cmath>
 #include <fstream>

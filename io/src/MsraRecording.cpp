@@ -1,8 +1,8 @@
-#include "hv/MsraRecording.h"
+#include "hv/io/MsraRecording.h"
 
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
 
 #include <cmath>
 #include <cstdint>

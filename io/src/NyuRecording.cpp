@@ -1,9 +1,9 @@
-#include "hv/NyuRecording.h"
+#include "hv/io/NyuRecording.h"
 
-#include "hv/DepthImageFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
+#include "hv/io/DepthImageFile.h"
 
 #include <cmath>
 #include <matio.h>

@@ -1,8 +1,8 @@
 // hv_io built without libmatio: NYU folders are recognised but cannot be read.
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
-#include "hv/NyuRecording.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
+#include "hv/io/NyuRecording.h"
 
 namespace hv {
 

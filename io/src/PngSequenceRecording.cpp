@@ -1,15 +1,15 @@
 // PNG folders and single images as recordings, and the format detection of openRecording().
-#include "hv/PngSequenceRecording.h"
+#include "hv/io/PngSequenceRecording.h"
 
-#include "hv/DepthImageFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/HandViewRecording.h"
-#include "hv/Hands2019Recording.h"
-#include "hv/IcvlRecording.h"
-#include "hv/MsraRecording.h"
-#include "hv/NyuRecording.h"
-#include "hv/SyntheticRecordingSource.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/io/DepthImageFile.h"
+#include "hv/io/HandViewRecording.h"
+#include "hv/io/Hands2019Recording.h"
+#include "hv/io/IcvlRecording.h"
+#include "hv/io/MsraRecording.h"
+#include "hv/io/NyuRecording.h"
+#include "hv/io/SyntheticRecordingSource.h"
 
 namespace hv {
 

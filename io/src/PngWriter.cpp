@@ -1,7 +1,7 @@
 // Atomic PNG writing with OpenCV.
 #include "PngWriter.h"
 
-#include "hv/AtomicFile.h"
+#include "hv/core/AtomicFile.h"
 
 #include <opencv2/imgcodecs.hpp>
 

@@ -1,8 +1,8 @@
-#include "hv/PointCloudFile.h"
+#include "hv/io/PointCloudFile.h"
 
-#include "hv/AtomicFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
+#include "hv/core/AtomicFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
 
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/io/pcd_io.h>

@@ -1,7 +1,7 @@
 // hv_io built without PCL (the GPU machine): no point-cloud files, no outlier filter.
-#include "hv/CropOutlierFilter.h"
-#include "hv/Error.h"
-#include "hv/PointCloudFile.h"
+#include "hv/core/Error.h"
+#include "hv/io/CropOutlierFilter.h"
+#include "hv/io/PointCloudFile.h"
 
 namespace hv {
 namespace {

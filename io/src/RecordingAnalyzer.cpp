@@ -1,10 +1,10 @@
-#include "hv/RecordingAnalyzer.h"
+#include "hv/io/RecordingAnalyzer.h"
 
-#include "hv/Error.h"
-#include "hv/HandCrop.h"
-#include "hv/JointLayout.h"
+#include "hv/core/Error.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/JointLayout.h"
 
-#include "hv/SyntheticHand.h"
+#include "hv/core/SyntheticHand.h"
 
 #include <algorithm>
 #include <atomic>

@@ -1,7 +1,7 @@
 // Success curves drawn with OpenCV's imgproc.
-#include "hv/SuccessCurvePlot.h"
+#include "hv/io/SuccessCurvePlot.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

@@ -1,7 +1,7 @@
-#include "hv/SyntheticRecordingSource.h"
+#include "hv/io/SyntheticRecordingSource.h"
 
-#include "hv/Error.h"
-#include "hv/JointLayout.h"
+#include "hv/core/Error.h"
+#include "hv/core/JointLayout.h"
 
 #include <sstream>
 

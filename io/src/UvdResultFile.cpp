@@ -1,8 +1,8 @@
 // UVD text reading with line-exact error messages, and writing.
-#include "hv/UvdResultFile.h"
+#include "hv/io/UvdResultFile.h"
 
-#include "hv/AtomicFile.h"
-#include "hv/Error.h"
+#include "hv/core/AtomicFile.h"
+#include "hv/core/Error.h"
 
 #include <cerrno>
 #include <cmath>

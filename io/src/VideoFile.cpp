@@ -1,9 +1,9 @@
 // OpenCV's VideoWriter behind HandView's error handling and atomic-rename convention.
-#include "hv/VideoFile.h"
+#include "hv/io/VideoFile.h"
 
-#include "hv/AtomicFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
+#include "hv/core/AtomicFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
 
 #include <cstdio>
 #include <opencv2/imgproc.hpp>

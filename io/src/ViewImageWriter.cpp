@@ -1,8 +1,8 @@
 // Writing depth views as PNG with OpenCV.
-#include "hv/ViewImageWriter.h"
+#include "hv/io/ViewImageWriter.h"
 
 #include "PngWriter.h"
-#include "hv/DepthColourMap.h"
+#include "hv/core/DepthColourMap.h"
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>

@@ -1,11 +1,11 @@
 // The handview command line's contract: --version, --help, and exit code 2 for usage errors.
 #include "../core/TestData.h"
-#include "hv/AnnotationSet.h"
-#include "hv/DepthImageFile.h"
-#include "hv/FileSystem.h"
-#include "hv/HandViewRecording.h"
-#include "hv/Json.h"
-#include "hv/ModelBundle.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/Json.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/io/AnnotationSet.h"
+#include "hv/io/DepthImageFile.h"
+#include "hv/io/HandViewRecording.h"
 
 #include <gtest/gtest.h>
 #include <algorithm>

@@ -8,5 +8,8 @@ hv_gtest(hv_core_pipeline_test core PipelineTest.cpp)
 hv_gtest(hv_core_synthetic_hand_test core SyntheticHandTest.cpp)
 hv_gtest(hv_core_trainer_test core TrainerTest.cpp)
 hv_gtest(hv_core_folded_networks_test core FoldedNetworksTest.cpp)
-# It tests hv_core's internal folded copies of the networks directly.
-target_include_directories(hv_core_folded_networks_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+# They check hv_core's internals (networks, safetensors, the batch renderer, folded networks) directly.
+foreach(test hv_core_view_renderer_test hv_core_network_golden_test hv_core_safetensors_test
+        hv_core_pipeline_test hv_core_trainer_test hv_core_folded_networks_test)
+  target_link_libraries(${test} PRIVATE hv_core_internal)
+endforeach()

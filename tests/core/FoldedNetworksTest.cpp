@@ -1,11 +1,11 @@
 // The folded inference copies (batch norm folded into each convolution) against the modules they copy,
 // in eval mode, with batch-norm statistics far from the identity so that a wrong fold shows.
-#include "hv/nn/A2J.h"
-#include "hv/nn/TeacherConfidenceNet.h"
+#include "nn/A2J.h"
 #include "nn/AnchorDecode.h"
 #include "nn/FoldedA2J.h"
 #include "nn/FoldedResNet.h"
 #include "nn/StemMaxPool.h"
+#include "nn/TeacherConfidenceNet.h"
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>

@@ -1,11 +1,11 @@
 // Camera presets, joint layouts, the virtual camera rig and the per-view joint mappings.
 #include "TestData.h"
-#include "hv/CameraIntrinsics.h"
-#include "hv/Error.h"
-#include "hv/HandCrop.h"
-#include "hv/JointLayout.h"
-#include "hv/ViewGeometry.h"
-#include "hv/VirtualCameraRig.h"
+#include "hv/core/CameraIntrinsics.h"
+#include "hv/core/Error.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/ViewGeometry.h"
+#include "hv/core/VirtualCameraRig.h"
 
 #include <gtest/gtest.h>
 #include <set>

@@ -1,7 +1,7 @@
 // The official 3D-cube crop: window rule, padding, clipping, rejection and normalisation.
 #include "TestData.h"
-#include "hv/Error.h"
-#include "hv/HandCrop.h"
+#include "hv/core/Error.h"
+#include "hv/core/HandCrop.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Hand-centre localisation from ground truth, a seed pixel and depth alone.
 #include "TestData.h"
-#include "hv/Error.h"
-#include "hv/HandLocator.h"
+#include "hv/core/Error.h"
+#include "hv/core/HandLocator.h"
 
 #include <gtest/gtest.h>
 

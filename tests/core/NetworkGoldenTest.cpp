@@ -1,10 +1,10 @@
 // Parity of our LibTorch networks with the official implementation's outputs (shared/data/golden).
+#include "SafetensorsFile.h"
 #include "TestData.h"
-#include "hv/SafetensorsFile.h"
-#include "hv/ViewSelection.h"
-#include "hv/nn/A2J.h"
-#include "hv/nn/ModuleWeights.h"
-#include "hv/nn/TeacherConfidenceNet.h"
+#include "hv/core/ViewSelection.h"
+#include "nn/A2J.h"
+#include "nn/ModuleWeights.h"
+#include "nn/TeacherConfidenceNet.h"
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>

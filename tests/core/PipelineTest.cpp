@@ -1,16 +1,16 @@
 // The pipeline and model bundles on small random models: official parameter names, the two inference
 // paths agreeing, the fusion rules, and bundle validation.
 #include "TestData.h"
-#include "hv/FileSystem.h"
-#include "hv/Error.h"
-#include "hv/HandLocator.h"
-#include "hv/JointLayout.h"
-#include "hv/SyntheticRecording.h"
-#include "hv/TrainingSet.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
-#include "hv/nn/ModelNetworks.h"
-#include "hv/nn/ModuleWeights.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/HandLocator.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "hv/core/SyntheticRecording.h"
+#include "hv/core/TrainingSet.h"
+#include "nn/ModelNetworks.h"
+#include "nn/ModuleWeights.h"
 
 #include <fstream>
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
 // Our JSON and safetensors code: round trips, and every kind of corrupt file rejected with a clear message.
+#include "SafetensorsFile.h"
 #include "TestData.h"
-#include "hv/FileSystem.h"
-#include "hv/Error.h"
-#include "hv/Json.h"
-#include "hv/SafetensorsFile.h"
-#include "hv/nn/ModuleWeights.h"
-#include "hv/nn/TeacherConfidenceNet.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/Json.h"
+#include "nn/ModuleWeights.h"
+#include "nn/TeacherConfidenceNet.h"
 
 #include <fstream>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The procedural hand: limits, bone lengths, depth on the surface at the joints, determinism.
-#include "hv/JointLayout.h"
-#include "hv/SyntheticHand.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/SyntheticHand.h"
 
 #include <gtest/gtest.h>
 

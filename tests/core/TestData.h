@@ -1,9 +1,9 @@
 // Helpers shared by the core tests: the golden fixtures of shared/data/golden and synthetic depth scenes.
 #pragma once
 
-#include "hv/CameraIntrinsics.h"
-#include "hv/DepthFrame.h"
-#include "hv/FileSystem.h"
+#include "hv/core/CameraIntrinsics.h"
+#include "hv/core/DepthFrame.h"
+#include "hv/core/FileSystem.h"
 
 #include <Eigen/Core>
 #include <cmath>

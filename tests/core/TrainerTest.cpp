@@ -1,14 +1,14 @@
 // The trainer on the CPU with the tiny backbone: it learns, it resumes exactly, the student distills.
 #include "TestData.h"
 
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
-#include "hv/SafetensorsFile.h"
-#include "hv/SyntheticRecording.h"
-#include "hv/Trainer.h"
-#include "hv/nn/ModelNetworks.h"
-#include "hv/nn/ModuleWeights.h"
+#include "SafetensorsFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/SyntheticRecording.h"
+#include "hv/core/Trainer.h"
+#include "nn/ModelNetworks.h"
+#include "nn/ModuleWeights.h"
 
 #include <fstream>
 #include <iostream>

@@ -1,10 +1,10 @@
 // The integer z-buffer renderer against the official views, and its CPU/CUDA/tensor paths against each other.
 #include "TestData.h"
-#include "hv/Error.h"
-#include "hv/HandCrop.h"
-#include "hv/ViewBatchRenderer.h"
-#include "hv/ViewGeometry.h"
-#include "hv/ViewRenderer.h"
+#include "ViewBatchRenderer.h"
+#include "hv/core/Error.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/ViewGeometry.h"
+#include "hv/core/ViewRenderer.h"
 
 #include <ATen/ATen.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Shared by the fuzz targets: the input as a file in a private folder (the parsers read files).
 #pragma once
 
-#include "hv/FileSystem.h"
+#include "hv/core/FileSystem.h"
 
 #include <cstdint>
 #include <fstream>

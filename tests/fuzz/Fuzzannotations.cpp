@@ -1,7 +1,7 @@
 // An annotation sidecar (RECORDING.annotations.json), strictly validated: either a set that writes back
 // and reads again to the same JSON, or an hv::Error.
-#include "hv/AnnotationSet.h"
-#include "hv/Error.h"
+#include "hv/core/Error.h"
+#include "hv/io/AnnotationSet.h"
 
 #include <cstdlib>
 #include <string>

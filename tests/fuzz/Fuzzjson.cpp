@@ -1,6 +1,6 @@
 // Our JSON parser (model.json, recording.json, results files): any input either parses or is an hv::Error.
-#include "hv/Error.h"
-#include "hv/Json.h"
+#include "hv/core/Error.h"
+#include "hv/core/Json.h"
 
 #include <cstdint>
 #include <string>

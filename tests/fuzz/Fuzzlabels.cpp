@@ -1,7 +1,7 @@
 // Label text (the ICVL reader; Hands2019 shares its line parser): frames or an hv::Error.
 #include "FuzzInput.h"
-#include "hv/Error.h"
-#include "hv/IcvlRecording.h"
+#include "hv/core/Error.h"
+#include "hv/io/IcvlRecording.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   const std::string path = hv::fuzz::writeInput("test_seq_1.txt", data, size);

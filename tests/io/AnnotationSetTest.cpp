@@ -1,12 +1,12 @@
 // The annotation sidecar: round trips, strict reading, saves that survive being interrupted, exports.
 #include "../core/TestData.h"
-#include "hv/AnnotationSet.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/HandViewRecording.h"
-#include "hv/JointLayout.h"
-#include "hv/RecordingSource.h"
-#include "hv/UvdResultFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
+#include "hv/io/AnnotationSet.h"
+#include "hv/io/HandViewRecording.h"
+#include "hv/io/RecordingSource.h"
+#include "hv/io/UvdResultFile.h"
 
 #include <csignal>
 #include <fstream>

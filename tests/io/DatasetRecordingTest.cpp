@@ -1,14 +1,14 @@
 // NYU and ICVL folders as recordings: small fixtures written in their formats, and their failures.
 #include "../core/TestData.h"
 
-#include "hv/DepthImageFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/Hands2019Recording.h"
-#include "hv/IcvlRecording.h"
-#include "hv/MsraRecording.h"
-#include "hv/NyuRecording.h"
-#include "hv/RecordingSource.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/io/DepthImageFile.h"
+#include "hv/io/Hands2019Recording.h"
+#include "hv/io/IcvlRecording.h"
+#include "hv/io/MsraRecording.h"
+#include "hv/io/NyuRecording.h"
+#include "hv/io/RecordingSource.h"
 
 #include <fstream>
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // Depth PNG reading and writing, bad input, and the crop's resize rule checked against OpenCV itself.
 #include "../core/TestData.h"
-#include "hv/FileSystem.h"
-#include "hv/DepthImageFile.h"
-#include "hv/Error.h"
-#include "hv/HandCrop.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/HandCrop.h"
+#include "hv/io/DepthImageFile.h"
 
 #include <fstream>
 #include <gtest/gtest.h>

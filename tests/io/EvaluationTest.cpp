@@ -1,9 +1,9 @@
 // The evaluation protocol against the published numbers, and the UVD text format's bad input.
 #include "../core/TestData.h"
-#include "hv/FileSystem.h"
-#include "hv/Error.h"
-#include "hv/Evaluation.h"
-#include "hv/UvdResultFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/Evaluation.h"
+#include "hv/core/FileSystem.h"
+#include "hv/io/UvdResultFile.h"
 
 #include <fstream>
 #include <gtest/gtest.h>

@@ -1,12 +1,12 @@
 // Point clouds to PCD/PLY and back, and the flying-pixel pre-filter on a synthetic crop.
 #include "../core/TestData.h"
 
-#include "hv/CropOutlierFilter.h"
-#include "hv/Error.h"
-#include "hv/JointLayout.h"
-#include "hv/HandLocator.h"
-#include "hv/PointCloudFile.h"
-#include "hv/SyntheticRecording.h"
+#include "hv/core/Error.h"
+#include "hv/core/HandLocator.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/SyntheticRecording.h"
+#include "hv/io/CropOutlierFilter.h"
+#include "hv/io/PointCloudFile.h"
 
 #include <fstream>
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
 // RecordingAnalyzer reads the next batch's frames while it estimates the current one: whatever batches
 // are asked for, in whatever order, each frame must get the result that analyze() gives it alone.
-#include "hv/Error.h"
-#include "hv/JointLayout.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
-#include "hv/RecordingAnalyzer.h"
-#include "hv/RecordingSource.h"
+#include "hv/core/Error.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "hv/io/RecordingAnalyzer.h"
+#include "hv/io/RecordingSource.h"
 
 #include <gtest/gtest.h>
 

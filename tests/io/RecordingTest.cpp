@@ -1,10 +1,10 @@
 // Recordings: the HandView format round trip, PNG folders and images, and bad manifests named clearly.
 #include "../core/TestData.h"
-#include "hv/DepthImageFile.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/HandViewRecording.h"
-#include "hv/RecordingSource.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/io/DepthImageFile.h"
+#include "hv/io/HandViewRecording.h"
+#include "hv/io/RecordingSource.h"
 
 #include <fstream>
 #include <gtest/gtest.h>

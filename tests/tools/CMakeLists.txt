@@ -18,6 +18,7 @@ if(NOT HV_TORCH_PYTHON)
   return()
 endif()
 hv_gtest(hv_tools_converter_test tools ConverterTest.cpp)
+target_link_libraries(hv_tools_converter_test PRIVATE hv_core_internal)  # the networks and their weights
 target_compile_definitions(hv_tools_converter_test PRIVATE HV_TORCH_PYTHON="${HV_TORCH_PYTHON}"
                            HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET handview)

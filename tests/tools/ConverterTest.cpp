@@ -1,10 +1,10 @@
 // tools/convert_official_checkpoint.py on checkpoints fabricated with the official keys, loaded back in C++.
 #include "../core/TestData.h"
-#include "hv/FileSystem.h"
-#include "hv/Json.h"
-#include "hv/ModelBundle.h"
-#include "hv/nn/ModelNetworks.h"
-#include "hv/nn/ModuleWeights.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/Json.h"
+#include "hv/core/ModelBundle.h"
+#include "nn/ModelNetworks.h"
+#include "nn/ModuleWeights.h"
 
 #include <cstdlib>
 #include <fstream>

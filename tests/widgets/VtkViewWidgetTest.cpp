@@ -1,7 +1,7 @@
 // The Qt 6 <-> VTK host under Xvfb: real pixels of a known point cloud, and mouse interaction.
-#include "hv/CameraRigLayer.h"
-#include "hv/PointCloudLayer.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/widgets/CameraRigLayer.h"
+#include "hv/widgets/PointCloudLayer.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QMouseEvent>

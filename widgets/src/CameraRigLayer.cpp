@@ -1,5 +1,5 @@
 // Frustum glyphs for the virtual cameras: a pyramid from each camera centre towards the hand.
-#include "hv/CameraRigLayer.h"
+#include "hv/widgets/CameraRigLayer.h"
 
 #include <Eigen/Geometry>
 #include <vtkActor.h>

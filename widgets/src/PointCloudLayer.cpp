@@ -1,8 +1,8 @@
 // Point cloud actor: vertices with per-point RGB, drawn unlit so that colours are exact on screen.
-#include "hv/PointCloudLayer.h"
+#include "hv/widgets/PointCloudLayer.h"
 
-#include "hv/DepthColourMap.h"
-#include "hv/DepthFrame.h"
+#include "hv/core/DepthColourMap.h"
+#include "hv/core/DepthFrame.h"
 
 #include <algorithm>
 #include <cmath>

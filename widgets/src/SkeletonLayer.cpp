@@ -1,4 +1,4 @@
-#include "hv/SkeletonLayer.h"
+#include "hv/widgets/SkeletonLayer.h"
 
 #include <algorithm>
 #include <vtkActor.h>

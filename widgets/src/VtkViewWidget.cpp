@@ -1,6 +1,6 @@
 // The Qt 6 <-> VTK adapter. VTK renders into its own framebuffer inside Qt's context; paintGL blits it
 // into the widget's framebuffer. See shared/design/platform-notes.md for why each step is needed.
-#include "hv/VtkViewWidget.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

@@ -1,5 +1,5 @@
 // A2J heads, flattening, anchors and decoding (method.md §4).
-#include "hv/nn/A2J.h"
+#include "nn/A2J.h"
 
 #include <torch/nn/functional/activation.h>
 #include <torch/nn/functional/dropout.h>

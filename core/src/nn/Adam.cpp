@@ -1,7 +1,7 @@
 // torch.optim.Adam's update (amsgrad off): L2 decay added to the gradient, bias-corrected moments.
-#include "hv/nn/Adam.h"
+#include "nn/Adam.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <cmath>
 #include <map>

@@ -1,8 +1,8 @@
 #include "nn/AnchorDecode.h"
 
 #include "CudaKernelTensor.h"
-#include "hv/Error.h"
-#include "hv/nn/TeacherConfidenceNet.h"
+#include "hv/core/Error.h"
+#include "nn/TeacherConfidenceNet.h"
 
 #include <ATen/ATen.h>
 

@@ -1,7 +1,7 @@
 // Internal to hv_core: A2J's decoding of the folded networks' raw head outputs, and the teacher's input maps.
 #pragma once
 
-#include "hv/nn/A2J.h"
+#include "nn/A2J.h"
 
 namespace hv::nn {
 

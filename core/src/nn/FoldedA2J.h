@@ -1,7 +1,7 @@
 // Internal to hv_core: A2J with its batch norms folded (FoldedResNet, FoldedConv), for CUDA batches.
 #pragma once
 
-#include "hv/nn/A2J.h"
+#include "nn/A2J.h"
 #include "nn/AnchorDecode.h"
 #include "nn/FoldedResNet.h"
 

@@ -1,8 +1,8 @@
 // Internal to hv_core: a ResNet of ResNet.h with every batch norm folded into its convolution (FoldedConv).
 #pragma once
 
-#include "hv/nn/ResNet.h"
 #include "nn/FoldedConv.h"
+#include "nn/ResNet.h"
 
 #include <array>
 #include <optional>

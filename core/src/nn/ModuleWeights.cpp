@@ -1,7 +1,7 @@
 // State-dict style naming for LibTorch modules.
-#include "hv/nn/ModuleWeights.h"
+#include "nn/ModuleWeights.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <set>
 #include <sstream>

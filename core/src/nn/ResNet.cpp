@@ -1,7 +1,7 @@
 // ResNet-18/34/50 with the method's dilated layer4 (method.md §4, §6.1).
-#include "hv/nn/ResNet.h"
+#include "nn/ResNet.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <torch/nn/functional/activation.h>
 #include <torch/nn/functional/pooling.h>

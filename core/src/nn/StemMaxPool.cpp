@@ -1,7 +1,7 @@
 #include "nn/StemMaxPool.h"
 
 #include "CudaKernelTensor.h"
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 
 #include <ATen/ATen.h>
 

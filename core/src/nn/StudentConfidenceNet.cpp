@@ -1,5 +1,5 @@
 // The student of method.md §6.1: resnet -> avgpool -> fc 512->1000 -> dropout -> 1000->25, no ReLU between.
-#include "hv/nn/StudentConfidenceNet.h"
+#include "nn/StudentConfidenceNet.h"
 
 #include <torch/nn/functional/dropout.h>
 

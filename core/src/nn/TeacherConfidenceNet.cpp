@@ -1,7 +1,7 @@
 // The teacher confidence network (method.md §5.1, §5.2).
-#include "hv/nn/TeacherConfidenceNet.h"
+#include "nn/TeacherConfidenceNet.h"
 
-#include "hv/nn/A2J.h"
+#include "nn/A2J.h"
 
 #include <torch/nn/functional/activation.h>
 #include <torch/nn/functional/dropout.h>

@@ -1,0 +1,88 @@
+// Frame after frame of a recording through the pipeline into FrameResults: the one loop behind
+// `handview analyze` and the studio's result export, so that both give the same joints.
+#pragma once
+
+#include "hv/core/Error.h"
+#include "hv/core/FrameAnalysis.h"
+#include "hv/core/HandLocator.h"
+#include "hv/core/Pipeline.h"
+#include "hv/core/ViewSelection.h"
+#include "hv/io/CropOutlierFilter.h"
+#include "hv/io/FrameResultsFile.h"
+#include "hv/io/RecordingSource.h"
+
+#include <exception>
+#include <future>
+#include <optional>
+#include <vector>
+#include <string>
+
+namespace hv {
+
+enum class LocatorMode { Default, GroundTruth, Automatic };  // Default: ground truth when the frame has it
+LocatorMode locatorModeFromName(const std::string& name);   // "default", "gt", "auto"
+std::string locatorModeName(LocatorMode mode);
+
+struct RecordingAnalyzerOptions {
+  SelectionOptions selection;
+  LocatorMode locator = LocatorMode::Default;
+  bool fullAnalysis = false;  // all 25 views, both nets' logits and per-view joints in every result
+  CropOutlierFilterOptions prefilter;  // flying-pixel removal on the crop before its views are rendered
+};
+
+class RecordingAnalyzer {
+ public:
+  RecordingAnalyzer(const Pipeline& pipeline, const RecordingSource& recording, RecordingAnalyzerOptions options);
+  ~RecordingAnalyzer();
+  RecordingAnalyzer(const RecordingAnalyzer&) = delete;
+  RecordingAnalyzer& operator=(const RecordingAnalyzer&) = delete;
+
+  // Frame `index`; a frame that cannot be read or has no hand in view gets a result with `error` set
+  // (the message names the frame). `analysis` receives the full analysis when it ran.
+  FrameResult analyze(int index, FrameAnalysis* analysis = nullptr);
+  // Frames `indices` in order, as analyze() gives them one by one. Their frames are read on every core
+  // (the recording's frame() must allow that); with the pipeline on CUDA (and no full analysis asked for)
+  // their crops go through the GPU together (Pipeline::startBatch), in its batch precision, split in equal
+  // batches over the pipeline's batchesInFlight(), which then run side by side. The automatic
+  // locator still follows the hand from frame to frame. `next`, the batch that the following call will
+  // ask for, is read in the background meanwhile (a following call for other frames reads its own).
+  std::vector<FrameResult> analyzeBatch(const std::vector<int>& indices, const std::vector<int>& next = {});
+  // An empty FrameResults with this run's header (recording, model, layout, camera, options).
+  FrameResults header() const;
+  const StageTimings& totalTimings() const { return timings_; }
+  int analyzedFrames() const { return analyzed_; }
+  // 0, or the most frames analyzeBatch() sends to the GPU at once since a larger batch found too little
+  // GPU memory (it was then retried in halves).
+  int gpuBatchLimit() const { return gpuBatchLimit_; }
+
+ private:
+  // Reads and validates frame `index` (result gets its index and name); throws hv::Error naming it.
+  void read(int index, FrameResult& result, DepthFrame& frame) const;
+  struct FramesRead {
+    std::vector<int> indices;
+    std::vector<FrameResult> results;  // index and name set
+    std::vector<DepthFrame> frames;
+    std::vector<std::exception_ptr> failures;  // a frame that could not be read has its exception here
+  };
+  // read() of every index on several threads.
+  FramesRead readAll(const std::vector<int>& indices) const;
+  // Centres (ground truth or the locator, following the previous frame) and crops a frame read.
+  HandCrop centreAndCrop(FrameResult& result, const DepthFrame& frame);
+  // Crop, estimate and finish one frame read; an hv::Error becomes the result's error.
+  void estimateOne(FrameResult& result, const DepthFrame& frame, FrameAnalysis* analysis);
+  void finish(FrameResult& result, const DepthFrame& frame, const Estimate& estimate);
+  void fail(FrameResult& result, const Error& error);
+
+  const Pipeline& pipeline_;
+  const RecordingSource& recording_;
+  RecordingAnalyzerOptions options_;
+  HandLocator locator_;
+  std::optional<Eigen::Vector3d> previousCentre_;  // automatic locator: follow the hand
+  int previousIndex_ = -2;
+  StageTimings timings_;
+  int analyzed_ = 0;
+  int gpuBatchLimit_ = 0;
+  std::future<FramesRead> prefetch_;  // the next batch's frames, being read
+};
+
+}  // namespace hv
