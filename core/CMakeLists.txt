@@ -14,6 +14,7 @@ add_library(hv_core STATIC
   src/HandLocator.cpp
   src/Json.cpp
   src/JointLayout.cpp
+  src/Log.cpp
   src/ModelBundle.cpp
   src/Pipeline.cpp
   src/RayTriangulation.cpp

@@ -5,6 +5,7 @@
 #include "hv/core/HandCrop.h"
 #include "hv/core/HandLocator.h"
 #include "hv/core/Json.h"
+#include "hv/core/Log.h"
 #include "hv/core/ModelBundle.h"
 #include "hv/core/SyntheticRecording.h"
 #include "hv/core/Version.h"
@@ -260,6 +261,10 @@ int synth(const std::string& outDir, int frames, std::uint64_t seed, bool sequen
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The libraries report through hv::Log and never print; the command line says what they say on stderr.
+  hv::Log::setSink([](hv::LogLevel, const std::string& message) {
+    std::fprintf(stderr, "handview: %s\n", message.c_str());
+  });
   CLI::App app{"handview: 3D hand pose from depth images with virtual view selection.\n"
                "Examples:\n"
                "  handview --version\n"

@@ -1,10 +1,11 @@
 #include "CudaGraphCache.h"
 
+#include "hv/core/Log.h"
+
 #include <ATen/ATen.h>
 #include <ATen/autocast_mode.h>
 #include <c10/util/Exception.h>
 
-#include <cstdio>
 #include <stdexcept>
 
 #ifdef HV_TORCH_CUDA
@@ -147,8 +148,8 @@ std::unique_ptr<CudaGraphCache::Graph> CudaGraphCache::capture(const std::vector
     } catch (const std::exception& e) {
       graph->outputs.clear();
       cudaGetLastError();
-      std::fprintf(stderr, "handview: CUDA graph capture failed, running this batch shape eagerly: %s\n",
-                   std::string(e.what()).substr(0, 300).c_str());
+      Log::warning("CUDA graph capture failed, running this batch shape eagerly: " +
+                   std::string(e.what()).substr(0, 300));
     }
   }
   at::autocast::set_autocast_cache_enabled(cacheWas);

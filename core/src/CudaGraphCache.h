@@ -54,7 +54,7 @@ class CudaGraphCache {
   // reuse its input and output buffers. A lane's stream first waits for the caller's current stream (the
   // weights may have been made there). Without CUDA the work is done before start() returns.
   // Calls are serialised (their GPU work is not). If a capture fails, that shape runs eagerly from then on
-  // (said once on stderr), unless it failed for want of GPU memory: that c10::OutOfMemoryError is rethrown,
+  // (said once through hv::Log), unless it failed for want of GPU memory: that c10::OutOfMemoryError is rethrown,
   // as an eager run of the same shape would need more.
   Pending start(const std::string& key, const std::vector<at::Tensor>& hostInputs, const c10::Device& device,
                 const Computation& compute, int lane = 0);

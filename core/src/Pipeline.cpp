@@ -3,6 +3,7 @@
 
 #include "ViewBatchRenderer.h"
 #include "hv/core/Error.h"
+#include "hv/core/Log.h"
 #include "hv/core/Version.h"
 #include "hv/core/ViewGeometry.h"
 #include "nn/ModelNetworks.h"
@@ -15,7 +16,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -551,8 +551,8 @@ std::vector<Estimate> Pipeline::finishBatch(BatchInFlight& batch) const {
   if (state->dtype == torch::kHalf && !torch::isfinite(results).all().item<bool>()) {
     static std::atomic<bool> told{false};
     if (!told.exchange(true)) {
-      std::fprintf(stderr, "handview: fp16 overflowed in a batch of %lld frames; such batches are rerun in fp32 "
-                   "(--precision fp32 or bf16 avoids the rerun)\n", static_cast<long long>(frames));
+      Log::warning("fp16 overflowed in a batch of " + std::to_string(frames) +
+                   " frames; such batches are rerun in fp32 (--precision fp32 or bf16 avoids the rerun)");
     }
     results = impl_->queueBatch(state->inputs, options, torch::kFloat, channelsLast_, state->lane).wait()[0];
   }

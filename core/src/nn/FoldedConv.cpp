@@ -1,9 +1,10 @@
 #include "nn/FoldedConv.h"
 
+#include "hv/core/Log.h"
+
 #include <ATen/ATen.h>
 #include <c10/util/Exception.h>
 
-#include <cstdio>
 #include <exception>
 #include <string>
 
@@ -19,12 +20,9 @@ std::vector<std::int64_t> vectorOf(const A& expanding) {
 void reportUnfused(const torch::Tensor& weight, const char* why) {
   static std::atomic<bool> told{false};
   if (told.exchange(true)) return;
-  std::fprintf(stderr,
-               "handview: cuDNN has no fused kernel for a %s %lldx%lld convolution of %lld channels (%s); "
-               "it runs unfused\n",
-               c10::toString(weight.scalar_type()), static_cast<long long>(weight.size(2)),
-               static_cast<long long>(weight.size(3)), static_cast<long long>(weight.size(1)),
-               std::string(why).substr(0, 160).c_str());
+  Log::info(std::string("cuDNN has no fused kernel for a ") + c10::toString(weight.scalar_type()) + " " +
+            std::to_string(weight.size(2)) + "x" + std::to_string(weight.size(3)) + " convolution of " +
+            std::to_string(weight.size(1)) + " channels (" + std::string(why).substr(0, 160) + "); it runs unfused");
 }
 }  // namespace
 
