@@ -32,7 +32,9 @@ struct Fixture {
     hv::ModelBundleInfo info;
     if (const char* b = std::getenv("HV_BENCH_BACKBONE")) info.backbone = b;
     bundle = hv::ModelBundle::createRandom(info, 1);
-    pipeline = std::make_unique<hv::Pipeline>(bundle, benchDevice());
+    hv::PipelineOptions options;
+    options.device = benchDevice();
+    pipeline = std::make_unique<hv::Pipeline>(bundle, options);
     device = pipeline->device() == hv::Device::Cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
     hv::DepthFrame frame;
     frame.intrinsics = intrinsics;

@@ -22,10 +22,17 @@ add_library(hv_core STATIC
   src/SyntheticHand.cpp
   src/SyntheticRecording.cpp
   src/AutocastScope.cpp
-  src/CudaGraphCache.cpp
+  src/Device.cpp
+  src/EagerPipeline.cpp
+  src/PipelineOptions.cpp
+  src/TensorFusion.cpp
   src/Trainer.cpp
   src/TrainingSet.cpp
   src/ViewSelection.cpp
+  src/gpu/BatchPath.cpp
+  src/gpu/CudaGraphCache.cpp
+  src/gpu/FoldedWeightCache.cpp
+  src/gpu/WeightAddress.cpp
   src/nn/A2J.cpp
   src/nn/Adam.cpp
   src/nn/AnchorDecode.cpp

@@ -133,8 +133,7 @@ int AnalyzeCommand::run() const {
     throw hv::Error(bundle->directory() + ": this model has no student network; use --selector teacher or uniform");
   }
   const hv::Device device = device_.empty() ? hv::fastestDevice() : hv::deviceFromName(device_);
-  hv::Pipeline pipeline(bundle, device, gpu_.precision());
-  gpu_.applyTo(pipeline, false);
+  const hv::Pipeline pipeline(bundle, gpu_.pipelineOptions(device, false));
   hv::RecordingAnalyzer analyzer(pipeline, *recording, options);
   hv::FrameResults results = analyzer.header();
   if (shards > 1) results.shard = shard_;

@@ -106,8 +106,7 @@ int BenchCommand::run() const {
     bundle = hv::ModelBundle::createRandom(info, 0);
   }
   if (!bundle->info().hasStudent) throw hv::Error(model_ + ": the benchmark needs a bundle with a student (LIGHT columns)");
-  hv::Pipeline pipeline(bundle, device, gpu_.precision());
-  gpu_.applyTo(pipeline, true);  // a benchmark measures the steady state
+  const hv::Pipeline pipeline(bundle, gpu_.pipelineOptions(device, true));  // a benchmark measures the steady state
 
   hv::SyntheticRecordingOptions o;
   o.frames = frames_;

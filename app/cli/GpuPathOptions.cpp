@@ -3,6 +3,14 @@
 #include "hv/core/Json.h"
 #include "hv/core/Pipeline.h"
 
+GpuPathOptions::GpuPathOptions() {
+  const hv::PipelineOptions fastest = hv::PipelineOptions::fastest(hv::Device::Cuda);
+  precision_ = hv::precisionName(fastest.precision);
+  channelsLast_ = fastest.channelsLast ? "on" : "off";
+  fusedConv_ = fastest.fusedConvolutions ? "on" : "off";
+  inFlight_ = fastest.batchesInFlight;
+}
+
 void GpuPathOptions::addTo(CLI::App& command) {
   command.add_option("--precision", precision_,
                      "CUDA batches: A2J in fp16 (the default; a batch that overflows it reruns in fp32), bf16 or fp32")
@@ -24,13 +32,15 @@ void GpuPathOptions::addTo(CLI::App& command) {
       ->check(CLI::Range(1, 8));
 }
 
-hv::Precision GpuPathOptions::precision() const { return hv::precisionFromName(precision_); }
-
-void GpuPathOptions::applyTo(hv::Pipeline& pipeline, bool steadyState) const {
-  pipeline.setCudaGraphs(graphs_ == "on" || (graphs_ == "auto" && steadyState));
-  pipeline.setChannelsLast(channelsLast_ == "on");
-  pipeline.setFusedConvolutions(fusedConv_ == "on");
-  pipeline.setBatchesInFlight(inFlight_);
+hv::PipelineOptions GpuPathOptions::pipelineOptions(hv::Device device, bool steadyState) const {
+  hv::PipelineOptions o;
+  o.device = device;
+  o.precision = hv::precisionFromName(precision_);
+  o.cudaGraphs = graphs_ == "on" || (graphs_ == "auto" && steadyState);
+  o.channelsLast = channelsLast_ == "on";
+  o.fusedConvolutions = fusedConv_ == "on";
+  o.batchesInFlight = inFlight_;
+  return o;
 }
 
 void GpuPathOptions::describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const {

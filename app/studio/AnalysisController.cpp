@@ -40,7 +40,7 @@ void AnalysisController::loadModel(const QString& directory) { setBundle(ModelBu
 void AnalysisController::setBundle(std::shared_ptr<ModelBundle> bundle) {
   watcher_.waitForFinished();
   bundle_ = std::move(bundle);
-  pipeline_ = std::make_shared<Pipeline>(bundle_, fastestDevice());
+  pipeline_ = std::make_shared<Pipeline>(bundle_, PipelineOptions::fastest(fastestDevice()));
   // The networks take all cores but one: the GUI thread keeps one, so the window stays responsive.
   Pipeline::setCpuThreads(static_cast<int>(std::thread::hardware_concurrency()) - 1);
   clear();

@@ -15,6 +15,7 @@
 
 #include "AutocastScope.h"
 #include "SeedMix.h"
+#include "TensorFusion.h"
 #include "ViewBatchMath.h"
 
 #include <Eigen/Geometry>

@@ -34,14 +34,6 @@ torch::Tensor originalToCrop(const torch::Tensor& xyz, const ViewBatchGeometry& 
                       -1);
 }
 
-torch::Tensor fuseTopK(const torch::Tensor& logits, const torch::Tensor& xyz, int k) {
-  const auto [values, index] = logits.topk(k, 1);
-  const torch::Tensor w = torch::softmax(values, 1);
-  const std::int64_t b = xyz.size(0), j = xyz.size(2);
-  const torch::Tensor chosen = xyz.gather(1, index.view({b, k, 1, 1}).expand({b, k, j, 3}));
-  return (w.view({b, k, 1, 1}) * chosen).sum(1);
-}
-
 torch::Tensor meanJointError(const torch::Tensor& xyz, const torch::Tensor& truth) {
   return (xyz - truth).norm(2, -1).mean(-1);
 }

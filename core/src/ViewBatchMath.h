@@ -1,5 +1,5 @@
-// Internal to hv_core: the per-view joint mappings of method.md §1.5 and the top-k fusion of §5.3 on
-// whole batches of tensors (frames x views), differentiable, shared by the trainer and the batched pipeline.
+// Internal to hv_core: the per-view joint mappings of method.md §1.5 on whole batches of tensors (frames x
+// views), differentiable, shared by the trainer and the batched pipeline (their fusion: TensorFusion.h).
 #pragma once
 
 #include <torch/types.h>
@@ -16,8 +16,6 @@ struct ViewBatchGeometry {
 torch::Tensor cropToOriginal(const torch::Tensor& joints, const ViewBatchGeometry& g);
 // Original camera joints (B, J, 3) -> every view's crop u, v and normalised depth (B, V, J, 3).
 torch::Tensor originalToCrop(const torch::Tensor& xyz, const ViewBatchGeometry& g);
-// Softmax over the k largest logits (B, V) weighting those views' joints (B, V, J, 3) -> (B, J, 3).
-torch::Tensor fuseTopK(const torch::Tensor& logits, const torch::Tensor& xyz, int k);
 // Mean joint error per frame (B) of (B, J, 3) against (B, J, 3).
 torch::Tensor meanJointError(const torch::Tensor& xyz, const torch::Tensor& truth);
 // A2J's input (B*V, 3, H, W) from rendered depth (B, V, H, W): background -> +1, then (d - zc) / half.

@@ -64,6 +64,25 @@ std::vector<double> softmaxOver(const std::vector<double>& values, const std::ve
   return w;
 }
 
+std::vector<double> fusionWeights(Fusion fusion, int views, const std::vector<double>& selectedLogits) {
+  if (fusion == Fusion::Mean) return std::vector<double>(static_cast<size_t>(views), 1.0 / static_cast<double>(views));
+  if (selectedLogits.size() != static_cast<size_t>(views)) {
+    throw Error("confidence fusion of " + std::to_string(views) + " views needs as many logits, not " +
+                std::to_string(selectedLogits.size()));
+  }
+  std::vector<int> local(selectedLogits.size());
+  std::iota(local.begin(), local.end(), 0);
+  return softmaxOver(selectedLogits, local);
+}
+
+// Zero plus each term in view order: the order the golden outputs were made with.
+Eigen::MatrixX3d fuseJoints(const std::vector<Eigen::MatrixX3d>& xyzMm, const std::vector<double>& weights) {
+  if (xyzMm.empty() || xyzMm.size() != weights.size()) throw Error("fusion needs one weight per view, and a view");
+  Eigen::MatrixX3d fused = Eigen::MatrixX3d::Zero(xyzMm[0].rows(), 3);
+  for (size_t k = 0; k < xyzMm.size(); ++k) fused += weights[k] * xyzMm[k];
+  return fused;
+}
+
 Estimate select(const FrameAnalysis& analysis, const SelectionOptions& options) {
   options.validate();
   if (analysis.views.size() != static_cast<size_t>(VirtualCameraRig::kGridViews) ||
@@ -102,18 +121,10 @@ Estimate select(const FrameAnalysis& analysis, const SelectionOptions& options) 
       break;
     }
   }
-  if (options.fusion == Fusion::Mean) {
-    estimate.weights.assign(estimate.views.size(), 1.0 / static_cast<double>(estimate.views.size()));
-  } else {
-    std::vector<int> local(subsetLogits.size());
-    std::iota(local.begin(), local.end(), 0);
-    estimate.weights = softmaxOver(subsetLogits, local);
-  }
-  const Eigen::Index joints = analysis.views[estimate.views[0]].xyzMm.rows();
-  estimate.xyzMm = Eigen::MatrixX3d::Zero(joints, 3);
-  for (size_t k = 0; k < estimate.views.size(); ++k) {
-    estimate.xyzMm += estimate.weights[k] * analysis.views[estimate.views[k]].xyzMm;
-  }
+  estimate.weights = fusionWeights(options.fusion, n, subsetLogits);
+  std::vector<Eigen::MatrixX3d> xyzMm;
+  for (int v : estimate.views) xyzMm.push_back(analysis.views[v].xyzMm);
+  estimate.xyzMm = fuseJoints(xyzMm, estimate.weights);
   return estimate;
 }
 

@@ -9,8 +9,9 @@ hv_gtest(hv_core_synthetic_hand_test core SyntheticHandTest.cpp)
 hv_gtest(hv_core_trainer_test core TrainerTest.cpp)
 hv_gtest(hv_core_folded_networks_test core FoldedNetworksTest.cpp)
 hv_gtest(hv_core_log_test core LogTest.cpp)
+hv_gtest(hv_core_tensor_fusion_test core TensorFusionTest.cpp)
 # They check hv_core's internals (networks, safetensors, the batch renderer, folded networks) directly.
 foreach(test hv_core_view_renderer_test hv_core_network_golden_test hv_core_safetensors_test
-        hv_core_pipeline_test hv_core_trainer_test hv_core_folded_networks_test)
+        hv_core_pipeline_test hv_core_trainer_test hv_core_folded_networks_test hv_core_tensor_fusion_test)
   target_link_libraries(${test} PRIVATE hv_core_internal)
 endforeach()

@@ -71,6 +71,17 @@ HandCrop blobCrop() {
 
 double maxDifference(const Eigen::MatrixX3d& a, const Eigen::MatrixX3d& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
+PipelineOptions onCuda(Precision precision = Precision::Float32, bool channelsLast = false, bool graphs = false,
+                       bool fused = false) {
+  PipelineOptions o;
+  o.device = Device::Cuda;
+  o.precision = precision;
+  o.channelsLast = channelsLast;
+  o.cudaGraphs = graphs;
+  o.fusedConvolutions = fused;
+  return o;
+}
+
 }  // namespace
 
 TEST(ModelNetworks, ParameterNamesAreTheOfficialKeys) {
@@ -177,15 +188,19 @@ TEST(Pipeline, FusionRules) {
 // Started and finished batches are estimateBatch in two halves, on the CPU too (where startBatch does the
 // work); a batch is finished once.
 TEST(Pipeline, StartedAndFinishedBatchesAreEstimateBatch) {
-  Pipeline pipeline(smallBundle());
+  PipelineOptions inFlight;
+  inFlight.batchesInFlight = 2;
+  const Pipeline pipeline(smallBundle(), inFlight);
   const std::vector<HandCrop> crops = {blobCrop(), blobCrop()};
   const std::vector<CameraIntrinsics> cameras(2, CameraIntrinsics::preset(Dataset::Nyu));
   SelectionOptions options;
   options.selector = Selector::Student;
   options.views = 3;
   const std::vector<Estimate> reference = pipeline.estimateBatch(crops, cameras, options);
-  EXPECT_THROW(pipeline.setBatchesInFlight(0), Error);
-  pipeline.setBatchesInFlight(2);
+  PipelineOptions none;
+  none.batchesInFlight = 0;
+  EXPECT_THROW(Pipeline(smallBundle(), none), Error);
+  EXPECT_EQ(pipeline.options().batchesInFlight, 2);
   EXPECT_EQ(pipeline.batchesInFlight(), 1);  // the CPU finishes each batch as it starts it
   BatchInFlight first = pipeline.startBatch(crops, cameras, options);
   BatchInFlight second = pipeline.startBatch({crops[0]}, {cameras[0]}, options);
@@ -266,8 +281,8 @@ TEST(Pipeline, CudaAgreesWithCpu) {
   const auto cpuBundle = ModelBundle::createRandom(info, 11), gpuBundle = ModelBundle::createRandom(info, 11);
   const HandCrop crop = blobCrop();
   const CameraIntrinsics K = CameraIntrinsics::preset(Dataset::Nyu);
-  const FrameAnalysis cpu = Pipeline(cpuBundle, Device::Cpu).analyze(crop, K);
-  const FrameAnalysis gpu = Pipeline(gpuBundle, Device::Cuda).analyze(crop, K);
+  const FrameAnalysis cpu = Pipeline(cpuBundle).analyze(crop, K);
+  const FrameAnalysis gpu = Pipeline(gpuBundle, onCuda()).analyze(crop, K);
   EXPECT_EQ(cpu.renderedViewsMm, gpu.renderedViewsMm);
   double worst = 0;
   for (int v = 0; v < 25; ++v) worst = std::max(worst, maxDifference(cpu.views[v].xyzMm, gpu.views[v].xyzMm));
@@ -318,8 +333,8 @@ TEST(Pipeline, BatchedCudaPathAgreesWithPerFrameEstimates) {
   std::vector<CameraIntrinsics> cameras;
   const std::vector<HandCrop> crops = syntheticCrops(6, cameras);
   ASSERT_GE(crops.size(), 4u);
-  const Pipeline fp32(bundle, Device::Cuda);
-  const Pipeline bf16(bundle, Device::Cuda, Precision::BFloat16);
+  const Pipeline fp32(bundle, onCuda());
+  const Pipeline bf16(bundle, onCuda(Precision::BFloat16));
   for (auto [selector, views] : {std::pair{Selector::Uniform, 3}, std::pair{Selector::Uniform, 25},
                                  std::pair{Selector::Teacher, 3}, std::pair{Selector::Student, 3},
                                  std::pair{Selector::Student, 15}}) {
@@ -353,11 +368,9 @@ TEST(Pipeline, CudaGraphReplaysAgreeWithEagerKernels) {
   ASSERT_GE(crops.size(), 6u);
   const std::vector<HandCrop> a(crops.begin(), crops.begin() + 3), b(crops.begin() + 3, crops.begin() + 6);
   const std::vector<CameraIntrinsics> ka(cameras.begin(), cameras.begin() + 3), kb(cameras.begin() + 3, cameras.begin() + 6);
-  Pipeline graphs(bundle, Device::Cuda, Precision::BFloat16);
-  graphs.setCudaGraphs(true);
-  graphs.setChannelsLast(true);
+  const Pipeline graphs(bundle, onCuda(Precision::BFloat16, true, true));
   ASSERT_TRUE(graphs.cudaGraphs());
-  Pipeline eager(bundle, Device::Cuda, Precision::BFloat16);  // graphs off: the default
+  const Pipeline eager(bundle, onCuda(Precision::BFloat16, true));  // graphs off: the default
   for (auto [selector, views] : {std::pair{Selector::Uniform, 25}, std::pair{Selector::Teacher, 3},
                                  std::pair{Selector::Student, 3}}) {
     SelectionOptions options;
@@ -392,10 +405,10 @@ TEST(Pipeline, CudaGraphReplaysAgreeWithEagerKernels) {
   }
   // Moving the weights (back to NCHW order here) must not leave a graph reading their old memory: the
   // next batch is captured afresh and gives the same pose up to the kernels' rounding.
+  // A pipeline made on the same bundle lays its weights out afresh, under the other pipelines' feet.
   const std::vector<Estimate> nhwc = eager.estimateBatch(b, kb, SelectionOptions());
-  graphs.setChannelsLast(false);
+  { const Pipeline nchwLayout(bundle, onCuda(Precision::BFloat16, false)); }
   const std::vector<Estimate> nchw = graphs.estimateBatch(b, kb, SelectionOptions());
-  graphs.setChannelsLast(true);
   for (size_t f = 0; f < b.size(); ++f) EXPECT_LT(maxDifference(nchw[f].xyzMm, nhwc[f].xyzMm), 0.05);
 }
 
@@ -430,13 +443,9 @@ TEST(Pipeline, CudaFusedConvolutionsAgreeWithTheModules) {
   const std::vector<HandCrop> crops = syntheticCrops(6, cameras);
   ASSERT_GE(crops.size(), 4u);
   for (Precision precision : {Precision::Float32, Precision::Float16, Precision::BFloat16}) {
-    Pipeline modules(bundle, Device::Cuda, precision);
-    modules.setChannelsLast(true);
+    const Pipeline modules(bundle, onCuda(precision, true));
     for (bool graphs : {false, true}) {
-      Pipeline fused(bundle, Device::Cuda, precision);
-      fused.setChannelsLast(true);
-      fused.setCudaGraphs(graphs);
-      fused.setFusedConvolutions(true);
+      const Pipeline fused(bundle, onCuda(precision, true, graphs, true));
       ASSERT_TRUE(fused.fusedConvolutions());
       for (auto [selector, views] : {std::pair{Selector::Uniform, 25}, std::pair{Selector::Teacher, 3},
                                      std::pair{Selector::Student, 3}}) {
@@ -485,9 +494,8 @@ TEST(Pipeline, CudaFp16OverflowRerunsInFp32) {
   options.views = 3;
   options.fusion = Fusion::Mean;
   for (bool fused : {false, true}) {
-    Pipeline fp16(bundle, Device::Cuda, Precision::Float16), fp32(bundle, Device::Cuda);
-    fp16.setFusedConvolutions(fused);
-    fp32.setFusedConvolutions(fused);
+    const Pipeline fp16(bundle, onCuda(Precision::Float16, false, false, fused));
+    const Pipeline fp32(bundle, onCuda(Precision::Float32, false, false, fused));
     const std::vector<Estimate> half = fp16.estimateBatch(crops, cameras, options);
     const std::vector<Estimate> full = fp32.estimateBatch(crops, cameras, options);
     for (size_t f = 0; f < crops.size(); ++f) {
@@ -510,9 +518,7 @@ TEST(Pipeline, CudaBatchBeyondTheGpuMemoryIsAGpuMemoryError) {
   SelectionOptions options;
   options.selector = Selector::Uniform;
   options.views = 25;
-  Pipeline pipeline(bundle, Device::Cuda, Precision::Float16);
-  pipeline.setCudaGraphs(true);
-  pipeline.setFusedConvolutions(true);
+  const Pipeline pipeline(bundle, onCuda(Precision::Float16, false, true, true));
   const std::vector<Estimate> before = pipeline.estimateBatch(crops, cameras, options);
   const std::vector<HandCrop> huge(32768, crops[0]);
   const std::vector<CameraIntrinsics> hugeCameras(huge.size(), cameras[0]);
@@ -548,13 +554,9 @@ TEST(Pipeline, CudaBatchesInFlightAgreeWithOneAtATime) {
                                  {4, 2, Selector::Student, 3},
                                  {6, 1, Selector::Uniform, 25}};
   for (bool graphs : {false, true}) {
-    Pipeline one(bundle, Device::Cuda, Precision::Float16), three(bundle, Device::Cuda, Precision::Float16);
-    for (Pipeline* p : {&one, &three}) {
-      p->setCudaGraphs(graphs);
-      p->setChannelsLast(true);
-      p->setFusedConvolutions(true);
-    }
-    three.setBatchesInFlight(3);
+    PipelineOptions threeLanes = onCuda(Precision::Float16, true, graphs, true);
+    threeLanes.batchesInFlight = 3;
+    const Pipeline one(bundle, onCuda(Precision::Float16, true, graphs, true)), three(bundle, threeLanes);
     std::vector<std::vector<Estimate>> reference;
     std::vector<BatchInFlight> started;
     const auto part = [&](const auto& all, const Job& j) {

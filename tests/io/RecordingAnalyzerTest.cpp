@@ -53,7 +53,7 @@ TEST(RecordingAnalyzer, BatchesReadAheadGiveTheFrameByFrameResults) {
   info.backbone = "resnet18-tiny";
   info.jointLayout = JointLayout::handView21().name;
   const auto bundle = ModelBundle::createRandom(info, 3);
-  const Pipeline pipeline(bundle, Device::Cpu);
+  const Pipeline pipeline(bundle);
   const RecordingWithABadFrame recording(7, 4);
   RecordingAnalyzerOptions options;
   options.selection.selector = Selector::Student;

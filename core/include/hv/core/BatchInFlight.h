@@ -15,9 +15,10 @@ class BatchInFlight {
 
   bool pending() const { return state_ != nullptr; }  // false once finished
 
+  struct State;  // opaque: hv_core's GPU path defines it, so that LibTorch's tensors stay out of this header
+
  private:
   friend class Pipeline;
-  struct State;  // Pipeline.cpp: LibTorch's tensors stay out of this header
   std::unique_ptr<State> state_;
 };
 

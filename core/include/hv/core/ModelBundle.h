@@ -56,7 +56,10 @@ class ModelBundle {
   };
   ParameterCounts parameterCounts() const;
 
-  nn::ModelNetworks& networks() const { return *networks_; }
+  // The torch modules (nn/ModelNetworks.h, internal to hv_core). A pipeline moves them to its device and
+  // lays them out, a trainer trains them: both take the bundle non-const.
+  const nn::ModelNetworks& networks() const { return *networks_; }
+  nn::ModelNetworks& networks() { return *networks_; }
 
  private:
   ModelBundle() = default;

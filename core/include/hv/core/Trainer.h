@@ -3,8 +3,8 @@
 // Checkpoints (weights + Adam moments + step) are safetensors, so a run resumes exactly where it stopped.
 #pragma once
 
+#include "hv/core/Device.h"
 #include "hv/core/ModelBundle.h"
-#include "hv/core/Pipeline.h"
 #include "hv/core/TrainingSet.h"
 
 #include <cstdint>

@@ -44,4 +44,11 @@ std::vector<int> topK(const std::vector<double>& values, int k);
 // Softmax of values[indices[i]] over the given indices only.
 std::vector<double> softmaxOver(const std::vector<double>& values, const std::vector<int>& indices);
 
+// The fusion of method.md §6.4, the one host implementation (the batched GPU path runs its tensor twin):
+// the weights of `views` selected views, a softmax over their logits (confidence; `selectedLogits` aligned
+// with the views) or 1/N each (mean; the logits are not read and may be empty).
+std::vector<double> fusionWeights(Fusion fusion, int views, const std::vector<double>& selectedLogits);
+// The selected views' joints (original camera) weighted by `weights` and summed.
+Eigen::MatrixX3d fuseJoints(const std::vector<Eigen::MatrixX3d>& xyzMm, const std::vector<double>& weights);
+
 }  // namespace hv

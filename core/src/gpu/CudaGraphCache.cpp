@@ -1,4 +1,4 @@
-#include "CudaGraphCache.h"
+#include "gpu/CudaGraphCache.h"
 
 #include "hv/core/Log.h"
 
