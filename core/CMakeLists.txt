@@ -33,6 +33,11 @@ add_library(hv_core STATIC
   src/gpu/CudaGraphCache.cpp
   src/gpu/FoldedWeightCache.cpp
   src/gpu/WeightAddress.cpp
+  src/train/TrainingBatch.cpp
+  src/train/TrainingCheckpoint.cpp
+  src/train/TrainingForward.cpp
+  src/train/TrainingLog.cpp
+  src/train/TrainingLoss.cpp
   src/nn/A2J.cpp
   src/nn/Adam.cpp
   src/nn/AnchorDecode.cpp

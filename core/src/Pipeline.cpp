@@ -17,7 +17,7 @@ namespace hv {
 namespace {
 
 // Convolution weights (A2J's and the student's; the teacher has none) in NHWC or NCHW order.
-void layOutConvolutions(const nn::ModelNetworks& nets, bool channelsLast) {
+void layOutConvolutions(nn::ModelNetworks& nets, bool channelsLast) {
   std::vector<torch::Tensor> params = nets.a2j->parameters();
   if (nets.student) {
     for (const torch::Tensor& p : nets.student->parameters()) params.push_back(p);

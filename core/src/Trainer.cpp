@@ -1,83 +1,34 @@
-// The two training stages on LibTorch (CPU or CUDA), with the official losses and schedule.
+// The two training stages on LibTorch (CPU or CUDA): the schedule, the steps, held-out evaluation and the
+// bundle's record of the run. Batching, the forward pass, the losses, checkpoints and the log are in train/.
 #include "hv/core/Trainer.h"
 
-#include "SafetensorsFile.h"
-#include "ViewBatchRenderer.h"
-#include "hv/core/AtomicFile.h"
-#include "hv/core/Error.h"
-#include "hv/core/FileSystem.h"
-#include "hv/core/Version.h"
-#include "hv/core/ViewGeometry.h"
-#include "hv/core/VirtualCameraRig.h"
-#include "nn/Adam.h"
-#include "nn/ModelNetworks.h"
-#include "nn/ModuleWeights.h"
-
-#include "AutocastScope.h"
 #include "SeedMix.h"
 #include "TensorFusion.h"
 #include "ViewBatchMath.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/Version.h"
+#include "hv/core/VirtualCameraRig.h"
+#include "nn/Adam.h"
+#include "nn/ModelNetworks.h"
+#include "train/TrainingBatch.h"
+#include "train/TrainingCheckpoint.h"
+#include "train/TrainingForward.h"
+#include "train/TrainingLog.h"
+#include "train/TrainingLoss.h"
 
-#include <Eigen/Geometry>
-#include <cstring>
 #include <chrono>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <limits>
-#include <numeric>
-#include <random>
-#include <sstream>
+#include <tuple>
 #include <torch/torch.h>
 
 namespace hv {
 namespace {
 
 constexpr int kViews = VirtualCameraRig::kGridViews;
-constexpr const char* kCheckpointFile = "checkpoint.safetensors";
 constexpr const char* kLogFile = "training_log.csv";
-constexpr const char* kBestFile = "best.safetensors";
-constexpr const char* kLogHeader =
-    "step,stage,learning_rate,loss,loss_a2j,loss_joint,frames_per_s,elapsed_s,heldout_frames,heldout_select_mm,"
-    "heldout_light_mm,heldout_centre_mm,heldout_uniform_mm";
-
-std::vector<std::pair<std::string, torch::Tensor>> parametersOf(const torch::nn::Module& module, const std::string& prefix) {
-  std::vector<std::pair<std::string, torch::Tensor>> out;
-  for (const auto& item : module.named_parameters(true)) out.emplace_back(prefix + item.key(), item.value());
-  return out;
-}
-
-// One batch on the device. `geometry` maps joints between the views and the camera; `renderParams` are
-// the same parameters in doubles, with any augmentation folded into the rotation.
-struct Batch {
-  std::int64_t frames = 0;
-  torch::Tensor crops;         // (B, 176, 176) mm
-  batch::ViewBatchGeometry geometry;
-  torch::Tensor renderParams;  // (B, V, 19) double
-  torch::Tensor gtXyz;         // (B, J, 3) float, original camera (augmented)
-};
-
-struct Forward {
-  nn::A2JOutput heads;  // (B*V, ...)
-  torch::Tensor logits;  // (B, V) teacher logits
-  torch::Tensor joints;  // (B, V, J, 3) crop u, v, normalised depth
-  torch::Tensor xyz;     // (B, V, J, 3) original camera (mm)
-};
-
-std::string number(double v) {
-  if (!std::isfinite(v)) return "";
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
-// A metadata entry that `file` (at `path`) must have to be `what`.
-std::string metadataValue(const SafetensorsFile& file, const std::string& key, const std::string& path,
-                          const std::string& what) {
-  const auto it = file.metadata().find(key);
-  if (it == file.metadata().end()) throw Error(path + ": not " + what + " (no '" + key + "')");
-  return it->second;
-}
 
 }  // namespace
 
@@ -107,7 +58,9 @@ struct Trainer::Impl {
   TrainingOptions options;
   std::string outDir;
   torch::Device device;
-  VirtualCameraRig rig = VirtualCameraRig::grid25();
+  TrainingBatcher batcher;
+  TrainingCheckpoint checkpoint;
+  TrainingLog log;
   std::unique_ptr<nn::Adam> adam;
   int step = 0;
   double elapsedBefore = 0;  // seconds trained before a resume
@@ -120,11 +73,13 @@ struct Trainer::Impl {
         nets(bundle->networks()),
         options(std::move(o)),
         outDir(std::move(out)),
-        device(options.device == Device::Cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU)) {}
+        device(options.device == Device::Cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU)),
+        batcher(options.augmentation, nets.a2j->jointCount(), device),
+        checkpoint(nets, options.stage, outDir),
+        log(FileSystem::join(outDir, kLogFile), options.stage) {}
 
   bool teacherStage() const { return options.stage == TrainingStage::Teacher; }
   bool autocast() const { return options.mixedPrecision && device.is_cuda(); }
-  std::int64_t joints() const { return nets.a2j->jointCount(); }
 
   void setModes(bool training) {
     if (teacherStage()) {
@@ -135,84 +90,6 @@ struct Trainer::Impl {
       nets.teacher->eval();
       nets.student->train(training);
     }
-  }
-
-  Batch makeBatch(const TrainingSet& set, const std::vector<int>& frames, bool augment, std::uint64_t seed) const {
-    Batch b;
-    b.frames = static_cast<std::int64_t>(frames.size());
-    const std::int64_t j = joints();
-    std::vector<ViewGeometry> geometries;
-    torch::Tensor crops = torch::empty({b.frames, HandCrop::kSize, HandCrop::kSize}, torch::kFloat);
-    torch::Tensor zc = torch::empty({b.frames}, torch::kFloat), half = torch::empty({b.frames}, torch::kFloat);
-    torch::Tensor gt = torch::empty({b.frames, j, 3}, torch::kDouble);
-    for (std::int64_t f = 0; f < b.frames; ++f) {
-      const TrainingSample& s = set[static_cast<size_t>(frames[f])];
-      if (s.xyzMm.rows() != j) throw Error("a training frame has " + std::to_string(s.xyzMm.rows()) + " joints, the model " + std::to_string(j));
-      geometries.emplace_back(s.crop, s.intrinsics, rig);
-      std::memcpy(crops[f].data_ptr<float>(), s.crop.depthMm.data(), sizeof(float) * s.crop.depthMm.size());
-      zc[f] = static_cast<float>(s.crop.centreUvd.z());
-      half[f] = static_cast<float>(s.crop.cubeMm.z() / 2);
-      double* g = gt.data_ptr<double>() + f * j * 3;
-      for (std::int64_t i = 0; i < j; ++i) {
-        for (int k = 0; k < 3; ++k) g[i * 3 + k] = s.xyzMm(i, k);
-      }
-    }
-    const torch::Tensor params = ViewBatchRenderer::renderParams(geometries, VirtualCameraRig::uniformSubset(kViews));
-    torch::Tensor renderParams = params;
-    const TrainingAugmentation& aug = options.augmentation;
-    if (augment && (aug.rotationDeg > 0 || aug.scaleMin != 1 || aug.scaleMax != 1)) {
-      // The hand turned by A = sigma Rz(theta) about its centre: the views render R_v A, and the targets
-      // are those of the turned joints, so prediction and fusion see a consistent, turned hand.
-      renderParams = params.clone();
-      std::mt19937_64 rng(seed);
-      std::uniform_real_distribution<double> angle(-aug.rotationDeg, aug.rotationDeg), scale(aug.scaleMin, aug.scaleMax);
-      for (std::int64_t f = 0; f < b.frames; ++f) {
-        const Eigen::Matrix3d a =
-            scale(rng) * Eigen::AngleAxisd(angle(rng) * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        const Eigen::Vector3d c = set[static_cast<size_t>(frames[f])].crop.centreXyzMm;
-        Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> g(gt.data_ptr<double>() + f * j * 3, j, 3);
-        g = ((g.rowwise() - c.transpose()) * a.transpose()).rowwise() + c.transpose();
-        using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
-        for (int v = 0; v < kViews; ++v) {
-          Eigen::Map<RowMajor3> r(renderParams.data_ptr<double>() + (f * kViews + v) * 19);
-          r = (r * a).eval();
-        }
-      }
-    }
-    if (augment && aug.depthSigmaMm > 0) {
-      torch::Generator gen = at::detail::createCPUGenerator(seed ^ 0xdeadbeefull);
-      crops = torch::where(crops > 0, crops + torch::randn(crops.sizes(), gen) * aug.depthSigmaMm, crops).clamp_min(0);
-    }
-    b.crops = crops.to(device);
-    b.geometry = {params.to(device, torch::kFloat), zc.to(device), half.to(device)};
-    b.renderParams = renderParams.to(device);
-    b.gtXyz = gt.to(device, torch::kFloat);
-    return b;
-  }
-
-  // Renders all 25 views, runs A2J on them and the teacher over them.
-  Forward forward(const Batch& b) const {
-    Forward out;
-    const torch::Tensor views = ViewBatchRenderer::render(b.crops, b.renderParams).to(torch::kFloat);  // (B, V, H, W)
-    const torch::Tensor input = batch::normalisedViews(views, b.geometry);
-    const std::int64_t j = joints();
-    {
-      AutocastScope scope(autocast(), torch::kBFloat16);
-      out.heads = nets.a2j->forward(input);
-      out.logits = nets.teacher
-                       ->forward(out.heads.classification.view({b.frames, kViews, -1, j}),
-                                 out.heads.regression.view({b.frames, kViews, -1, j, 2}),
-                                 out.heads.depth.view({b.frames, kViews, -1, j}))
-                       .logits.to(torch::kFloat);
-    }
-    out.joints = out.heads.joints.to(torch::kFloat).view({b.frames, kViews, j, 3});
-    out.xyz = batch::cropToOriginal(out.joints, b.geometry);
-    return out;
-  }
-
-  torch::Tensor studentLogits(const torch::Tensor& crops) const {
-    AutocastScope scope(autocast(), torch::kBFloat16);
-    return nets.student->forwardCrops(crops).to(torch::kFloat);
   }
 
   // The frozen teacher's 25 logits for each frame of the batch, computed once per frame (no augmentation
@@ -228,7 +105,7 @@ struct Trainer::Impl {
     }
     if (!missing.empty()) {
       torch::NoGradGuard noGrad;
-      const Forward fw = forward(makeBatch(set, missing, false, 0));
+      const TrainingForward fw = forwardViews(nets, batcher.make(set, missing, false, 0), autocast());
       const torch::Tensor cpu = fw.logits.to(torch::kCPU).contiguous();
       for (size_t k = 0; k < missing.size(); ++k) {
         const float* p = cpu[static_cast<std::int64_t>(k)].data_ptr<float>();
@@ -237,132 +114,48 @@ struct Trainer::Impl {
     }
     torch::Tensor t = torch::empty({static_cast<std::int64_t>(frames.size()), kViews}, torch::kFloat);
     for (size_t k = 0; k < frames.size(); ++k) {
-      std::memcpy(t[static_cast<std::int64_t>(k)].data_ptr<float>(), teacherLogitCache[static_cast<size_t>(frames[k])].data(),
-                  sizeof(float) * kViews);
+      std::memcpy(t[static_cast<std::int64_t>(k)].data_ptr<float>(),
+                  teacherLogitCache[static_cast<size_t>(frames[k])].data(), sizeof(float) * kViews);
     }
     return t.to(device);
   }
 
-  double learningRateAt(int s) const { return options.learningRate * std::pow(options.gamma, s / options.decayEverySteps); }
-
-  // The official feeder: each "epoch" a fresh shuffle, consecutive batches, the incomplete tail dropped.
-  std::vector<int> framesForStep(int s, size_t setSize) const {
-    const int perEpoch = std::max(1, static_cast<int>(setSize) / batch);
-    const int epoch = s / perEpoch, position = s % perEpoch;
-    std::vector<int> order(setSize);
-    std::iota(order.begin(), order.end(), 0);
-    std::mt19937_64 rng(mixSeed(options.seed, static_cast<std::uint64_t>(epoch)));
-    std::shuffle(order.begin(), order.end(), rng);
-    std::vector<int> frames;
-    for (int k = 0; k < batch; ++k) frames.push_back(order[(static_cast<size_t>(position) * batch + k) % setSize]);
-    return frames;
+  double learningRateAt(int s) const {
+    return options.learningRate * std::pow(options.gamma, s / options.decayEverySteps);
   }
-
-  std::string checkpointPath() const { return FileSystem::join(outDir, kCheckpointFile); }
-  std::string logPath() const { return FileSystem::join(outDir, kLogFile); }
-  std::string bestPath() const { return FileSystem::join(outDir, kBestFile); }
 
   // What keepBest minimises: the error of the selection this stage trains.
   double stageError(const HeldOutErrors& h) const { return teacherStage() ? h.selectMm : h.lightMm; }
 
-  void saveBest(int atStep, const HeldOutErrors& h) const {
-    auto exact = [](double v) {
-      std::ostringstream s;
-      s.precision(17);
-      s << v;
-      return s.str();
-    };
-    SafetensorsFile::write(bestPath(), trainedStateOnHost(),
-                           {{"format", "handview-best-weights"},
-                            {"stage", trainingStageName(options.stage)},
-                            {"step", std::to_string(atStep)},
-                            {"heldout_frames", std::to_string(h.frames)},
-                            {"select_mm", exact(h.selectMm)},
-                            {"light_mm", exact(h.lightMm)},
-                            {"centre_mm", exact(h.centreMm)},
-                            {"uniform_mm", exact(h.uniformMm)}},
-                           torch::kFloat);
-  }
-
-  // The best evaluation so far of a resumed run (step, errors), from best.safetensors; step -1 if none.
-  std::pair<int, HeldOutErrors> readBestMetadata() const {
-    if (!FileSystem::isFile(bestPath())) return {-1, {}};
-    const SafetensorsFile file = SafetensorsFile::read(bestPath());
-    auto get = [&](const char* key) { return metadataValue(file, key, bestPath(), "HandView's best weights"); };
-    if (get("format") != "handview-best-weights" || get("stage") != trainingStageName(options.stage)) {
-      throw Error(bestPath() + ": holds other weights than this run's " + trainingStageName(options.stage) + " stage");
-    }
-    HeldOutErrors h;
-    h.frames = std::stoi(get("heldout_frames"));
-    h.selectMm = std::stod(get("select_mm"));
-    h.lightMm = std::stod(get("light_mm"));
-    h.centreMm = std::stod(get("centre_mm"));
-    h.uniformMm = std::stod(get("uniform_mm"));
-    return {std::stoi(get("step")), h};
-  }
-
-
-  // Keeps the log's header and the rows up to `lastStep`: a run killed after logging but before its
-  // checkpoint leaves rows that the resumed run will write again.
-  void trimLog(int lastStep) const {
-    std::ifstream in(logPath());
-    if (!in) return;
-    std::ostringstream kept;
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.rfind("step,", 0) == 0) {
-        kept << line << "\n";
-      } else if (!line.empty() && std::stoi(line.substr(0, line.find(','))) <= lastStep) {
-        kept << line << "\n";
+  // The bundle's record of this run: where its weights came from and, with held-out frames, how good they are.
+  void recordRun(const TrainingSet& train, double wallTimeS, const HeldOutErrors* heldOut, int bestStep) const {
+    ModelBundleInfo info = bundle->info();
+    info.randomWeights = false;
+    JsonValue::Object source;
+    source["trainer"] = JsonValue("handview train");
+    source["stage"] = JsonValue(trainingStageName(options.stage));
+    source["steps"] = JsonValue(step);
+    source["batch_frames"] = JsonValue(batch);
+    source["device"] = JsonValue(deviceName(options.device));
+    source["training_frames"] = JsonValue(static_cast<int>(train.size()));
+    source["wall_time_s"] = JsonValue(wallTimeS);
+    JsonValue::Object stages = info.source.isObject() ? info.source.asObject("source") : JsonValue::Object();
+    stages[trainingStageName(options.stage)] = JsonValue(source);
+    info.source = JsonValue(stages);
+    if (heldOut) {
+      const HeldOutErrors& last = *heldOut;
+      JsonValue::Object metrics = info.metrics.isObject() ? info.metrics.asObject("metrics") : JsonValue::Object();
+      metrics["heldout_frames"] = JsonValue(last.frames);
+      metrics["heldout_select" + std::to_string(options.selectViews) + "_mm"] = JsonValue(last.selectMm);
+      metrics["heldout_centre_view_mm"] = JsonValue(last.centreMm);
+      metrics["heldout_uniform25_mean_mm"] = JsonValue(last.uniformMm);
+      if (std::isfinite(last.lightMm)) {
+        metrics["heldout_light" + std::to_string(options.selectViews) + "_mm"] = JsonValue(last.lightMm);
       }
+      if (options.keepBest && bestStep >= 0) metrics["heldout_best_step"] = JsonValue(bestStep);
+      info.metrics = JsonValue(metrics);
     }
-    in.close();
-    AtomicFile::writeText(logPath(), kept.str());
-  }
-
-  void appendLog(const TrainingProgress& p) const {
-    const bool fresh = !FileSystem::isFile(logPath());
-    std::ofstream out(logPath(), std::ios::app);
-    if (!out) throw Error(logPath() + ": cannot be written");
-    if (fresh) out << kLogHeader << "\n";
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    const HeldOutErrors& h = p.heldOut;
-    out << p.step << "," << trainingStageName(options.stage) << "," << number(p.learningRate) << "," << number(p.loss)
-        << "," << number(p.lossA2J) << "," << number(p.lossJoint) << "," << number(p.framesPerS) << ","
-        << number(p.elapsedS) << "," << (p.evaluated ? std::to_string(h.frames) : "") << ","
-        << number(p.evaluated ? h.selectMm : nan) << "," << number(p.evaluated ? h.lightMm : nan) << ","
-        << number(p.evaluated ? h.centreMm : nan) << "," << number(p.evaluated ? h.uniformMm : nan) << "\n";
-  }
-
-  std::vector<std::pair<std::string, torch::Tensor>> trainedParameters() const {
-    if (!teacherStage()) return parametersOf(*nets.student, "student.");
-    auto params = parametersOf(*nets.a2j, nn::ModelNetworks::kA2JPrefix);
-    for (auto& p : parametersOf(*nets.teacher, nn::ModelNetworks::kTeacherPrefix)) params.push_back(std::move(p));
-    return params;
-  }
-
-  std::vector<std::pair<std::string, torch::Tensor>> trainedState() const {
-    if (!teacherStage()) return nn::moduleState(*nets.student, "student.");
-    auto state = nn::moduleState(*nets.a2j, nn::ModelNetworks::kA2JPrefix);
-    for (auto& t : nn::moduleState(*nets.teacher, nn::ModelNetworks::kTeacherPrefix)) state.push_back(std::move(t));
-    return state;
-  }
-
-  // The trained networks' state as checkpoints and best.safetensors store it.
-  std::vector<std::pair<std::string, torch::Tensor>> trainedStateOnHost() const {
-    auto tensors = trainedState();
-    for (auto& t : tensors) t.second = t.second.to(torch::kCPU);
-    return tensors;
-  }
-
-  // Loads what trainedStateOnHost() wrote into the networks this stage trains.
-  void loadTrainedState(const SafetensorsFile& file) const {
-    if (teacherStage()) {
-      nn::loadModuleState(*nets.a2j, file, nn::ModelNetworks::kA2JPrefix);
-      nn::loadModuleState(*nets.teacher, file, nn::ModelNetworks::kTeacherPrefix);
-    } else {
-      nn::loadModuleState(*nets.student, file, "student.");
-    }
+    bundle->setInfo(info);
   }
 };
 
@@ -385,8 +178,8 @@ Trainer::Trainer(std::shared_ptr<ModelBundle> bundle, TrainingOptions options, s
   m.nets.teacher->to(m.device);
   if (m.nets.student) m.nets.student->to(m.device);
   if (m.device.is_cuda()) at::globalContext().setBenchmarkCuDNN(true);
-  for (auto& [name, p] : m.trainedParameters()) p.set_requires_grad(true);
-  m.adam = std::make_unique<nn::Adam>(m.trainedParameters(), m.options.learningRate, m.options.weightDecay);
+  for (auto& [name, p] : m.checkpoint.trainedParameters()) p.set_requires_grad(true);
+  m.adam = std::make_unique<nn::Adam>(m.checkpoint.trainedParameters(), m.options.learningRate, m.options.weightDecay);
   FileSystem::makeDirectories(m.outDir);
 }
 
@@ -397,41 +190,15 @@ const ModelBundle& Trainer::bundle() const { return *impl_->bundle; }
 
 void Trainer::saveCheckpoint() const {
   const Impl& m = *impl_;
-  auto tensors = m.trainedStateOnHost();
-  for (auto& t : m.adam->state()) tensors.push_back(std::move(t));
-  const std::map<std::string, std::string> metadata = {
-      {"format", "handview-training-checkpoint"},
-      {"stage", trainingStageName(m.options.stage)},
-      {"step", std::to_string(m.step)},
-      {"backbone", m.bundle->info().backbone},
-      {"elapsed_s", number(m.elapsedBefore)},
-  };
-  SafetensorsFile::write(m.checkpointPath(), tensors, metadata, torch::kFloat);
+  m.checkpoint.save(m.step, m.elapsedBefore, m.bundle->info().backbone, *m.adam);
 }
 
 int Trainer::resume() {
   Impl& m = *impl_;
-  const std::string path = m.checkpointPath();
-  if (!FileSystem::isFile(path)) return 0;
-  const SafetensorsFile file = SafetensorsFile::read(path);
-  auto meta = [&](const std::string& key) { return metadataValue(file, key, path, "a HandView training checkpoint"); };
-  if (meta("format") != "handview-training-checkpoint") throw Error(path + ": not a HandView training checkpoint");
-  if (meta("stage") != trainingStageName(m.options.stage)) {
-    throw Error(path + ": holds the " + meta("stage") + " stage, but this run trains the " +
-                trainingStageName(m.options.stage));
-  }
-  if (meta("backbone") != m.bundle->info().backbone) {
-    throw Error(path + ": was trained with a " + meta("backbone") + " backbone, this model has " + m.bundle->info().backbone);
-  }
-  m.loadTrainedState(file);
-  std::vector<std::pair<std::string, torch::Tensor>> adamState;
-  for (const auto& [name, t] : file.tensors()) {
-    if (name.rfind("adam.", 0) == 0) adamState.emplace_back(name, t.to(m.device));
-  }
-  m.step = std::stoi(meta("step"));
-  m.elapsedBefore = std::stod(meta("elapsed_s").empty() ? "0" : meta("elapsed_s"));
-  m.adam->loadState(adamState, m.step, path);
-  m.trimLog(m.step);
+  const auto resumed = m.checkpoint.resume(*m.adam, m.bundle->info().backbone, m.device);
+  if (!resumed) return 0;
+  std::tie(m.step, m.elapsedBefore) = *resumed;
+  m.log.trim(m.step);
   return m.step;
 }
 
@@ -446,23 +213,15 @@ TrainingProgress Trainer::trainStep(const TrainingSet& set, const std::vector<in
   TrainingProgress p;
   torch::Tensor loss;
   if (m.teacherStage()) {
-    const Batch b = m.makeBatch(set, frames, m.options.augmentation.any(), seed);
-    const Forward fw = m.forward(b);
-    const torch::Tensor targets = batch::originalToCrop(b.gtXyz, b.geometry);  // (B, V, J, 3)
-    const torch::Tensor targetUv = targets.slice(-1, 0, 2);
-    const torch::Tensor anchorJoints = fw.heads.anchorJoints.to(torch::kFloat).view({b.frames, kViews, -1, 2});
-    const torch::Tensor lossAnchor = torch::smooth_l1_loss(anchorJoints, targetUv);
-    const torch::Tensor lossReg = 0.5 * torch::smooth_l1_loss(fw.joints.slice(-1, 0, 2), targetUv) +
-                                  torch::smooth_l1_loss(fw.joints.select(-1, 2), targets.select(-1, 2));
-    const torch::Tensor lossA2J = lossAnchor + 3 * lossReg;
-    const torch::Tensor lossJoint = torch::smooth_l1_loss(batch::fuseTopK(fw.logits, fw.xyz, m.options.selectViews), b.gtXyz);
-    loss = lossA2J + 0.1 * lossJoint;
-    p.lossA2J = lossA2J.item<double>();
-    p.lossJoint = lossJoint.item<double>();
+    const TrainingBatch b = m.batcher.make(set, frames, m.options.augmentation.any(), seed);
+    const TeacherStageLoss l = teacherStageLoss(forwardViews(m.nets, b, m.autocast()), b, m.options.selectViews);
+    loss = l.total;
+    p.lossA2J = l.a2j.item<double>();
+    p.lossJoint = l.joint.item<double>();
   } else {
     const torch::Tensor targets = m.teacherTargets(set, frames);
-    const Batch b = m.makeBatch(set, frames, m.options.augmentation.depthSigmaMm > 0, seed);
-    loss = torch::smooth_l1_loss(100 * m.studentLogits(b.crops), 100 * targets);
+    const TrainingBatch b = m.batcher.make(set, frames, m.options.augmentation.depthSigmaMm > 0, seed);
+    loss = studentStageLoss(studentLogits(m.nets, b.crops, m.autocast()), targets);
   }
   if (!std::isfinite(loss.item<double>())) {
     throw Error("training diverged at step " + std::to_string(m.step) + " (loss is not finite): lower the learning rate");
@@ -489,15 +248,14 @@ HeldOutErrors Trainer::evaluate(const TrainingSet& set, int maxFrames) const {
   for (int first = 0; first < e.frames; first += chunk) {
     std::vector<int> frames;
     for (int f = first; f < std::min(e.frames, first + chunk); ++f) frames.push_back(f);
-    const Batch b = m.makeBatch(set, frames, false, 0);
-    const Forward fw = m.forward(b);
+    const TrainingBatch b = m.batcher.make(set, frames, false, 0);
+    const TrainingForward fw = forwardViews(m.nets, b, m.autocast());
     select += batch::meanJointError(batch::fuseTopK(fw.logits, fw.xyz, m.options.selectViews), b.gtXyz).sum().item<double>();
     centre += batch::meanJointError(fw.xyz.select(1, VirtualCameraRig::kOriginalView), b.gtXyz).sum().item<double>();
     uniform += batch::meanJointError(fw.xyz.mean(1), b.gtXyz).sum().item<double>();
     if (m.nets.student) {
-      light += batch::meanJointError(batch::fuseTopK(m.studentLogits(b.crops), fw.xyz, m.options.selectViews), b.gtXyz)
-                   .sum()
-                   .item<double>();
+      const torch::Tensor fused = batch::fuseTopK(studentLogits(m.nets, b.crops, m.autocast()), fw.xyz, m.options.selectViews);
+      light += batch::meanJointError(fused, b.gtXyz).sum().item<double>();
     }
   }
   e.selectMm = select / e.frames;
@@ -520,9 +278,9 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
   HeldOutErrors last;
   bool haveHeldOut = false;
   // A fresh run starts its own record; a resumed one continues the record of the run it resumes.
-  auto [bestStep, best] = m.options.keepBest && m.step > 0 ? m.readBestMetadata() : std::pair<int, HeldOutErrors>{-1, {}};
+  auto [bestStep, best] = m.options.keepBest && m.step > 0 ? m.checkpoint.readBest() : std::pair<int, HeldOutErrors>{-1, {}};
   while (m.step < m.options.steps) {
-    TrainingProgress p = trainStep(train, m.framesForStep(m.step, train.size()));
+    TrainingProgress p = trainStep(train, TrainingBatcher::framesForStep(m.step, train.size(), m.batch, m.options.seed));
     p.elapsedS = elapsed();
     p.framesPerS = (p.step - firstStep) * static_cast<double>(m.batch) / std::max(1e-9, p.elapsedS - m.elapsedBefore);
     const bool outOfTime = m.options.maxSeconds > 0 && p.elapsedS - m.elapsedBefore >= m.options.maxSeconds;
@@ -534,12 +292,12 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
       p.heldOut = last;
       const double error = m.stageError(last);
       if (m.options.keepBest && std::isfinite(error) && (bestStep < 0 || error < m.stageError(best))) {
-        m.saveBest(m.step, last);
+        m.checkpoint.saveBest(m.step, last);
         bestStep = m.step;
         best = last;
       }
     }
-    m.appendLog(p);
+    m.log.append(p);
     if (finalStep || (m.options.checkpointEvery > 0 && m.step % m.options.checkpointEvery == 0)) {
       const double before = m.elapsedBefore;
       m.elapsedBefore = p.elapsedS;
@@ -551,33 +309,10 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
   }
   m.setModes(false);
   if (m.options.keepBest && bestStep >= 0 && bestStep != m.step) {
-    m.loadTrainedState(SafetensorsFile::read(m.bestPath()));
+    m.checkpoint.loadBest();
     last = best;
   }
-  ModelBundleInfo info = m.bundle->info();
-  info.randomWeights = false;
-  JsonValue::Object source;
-  source["trainer"] = JsonValue("handview train");
-  source["stage"] = JsonValue(trainingStageName(m.options.stage));
-  source["steps"] = JsonValue(m.step);
-  source["batch_frames"] = JsonValue(m.batch);
-  source["device"] = JsonValue(deviceName(m.options.device));
-  source["training_frames"] = JsonValue(static_cast<int>(train.size()));
-  source["wall_time_s"] = JsonValue(elapsed());
-  JsonValue::Object stages = info.source.isObject() ? info.source.asObject("source") : JsonValue::Object();
-  stages[trainingStageName(m.options.stage)] = JsonValue(source);
-  info.source = JsonValue(stages);
-  if (haveHeldOut) {
-    JsonValue::Object metrics = info.metrics.isObject() ? info.metrics.asObject("metrics") : JsonValue::Object();
-    metrics["heldout_frames"] = JsonValue(last.frames);
-    metrics["heldout_select" + std::to_string(m.options.selectViews) + "_mm"] = JsonValue(last.selectMm);
-    metrics["heldout_centre_view_mm"] = JsonValue(last.centreMm);
-    metrics["heldout_uniform25_mean_mm"] = JsonValue(last.uniformMm);
-    if (std::isfinite(last.lightMm)) metrics["heldout_light" + std::to_string(m.options.selectViews) + "_mm"] = JsonValue(last.lightMm);
-    if (m.options.keepBest && bestStep >= 0) metrics["heldout_best_step"] = JsonValue(bestStep);
-    info.metrics = JsonValue(metrics);
-  }
-  m.bundle->setInfo(info);
+  m.recordRun(train, elapsed(), haveHeldOut ? &last : nullptr, bestStep);
   m.bundle->save(m.outDir, true);
 }
 
