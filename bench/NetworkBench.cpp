@@ -1,9 +1,9 @@
 // Network and whole-frame speed: A2J on 1 and 25 views, teacher, student, UNIFORM-25 and LIGHT-N frames.
 // Backbone from HV_BENCH_BACKBONE (default resnet50), device from HV_BENCH_DEVICE (cpu or cuda).
-#include "hv/HandCrop.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
-#include "hv/nn/ModelNetworks.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "nn/ModelNetworks.h"
 
 #include <benchmark/benchmark.h>
 #include <cstdlib>
@@ -32,7 +32,9 @@ struct Fixture {
     hv::ModelBundleInfo info;
     if (const char* b = std::getenv("HV_BENCH_BACKBONE")) info.backbone = b;
     bundle = hv::ModelBundle::createRandom(info, 1);
-    pipeline = std::make_unique<hv::Pipeline>(bundle, benchDevice());
+    hv::PipelineOptions options;
+    options.device = benchDevice();
+    pipeline = std::make_unique<hv::Pipeline>(bundle, options);
     device = pipeline->device() == hv::Device::Cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
     hv::DepthFrame frame;
     frame.intrinsics = intrinsics;

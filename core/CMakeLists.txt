@@ -15,6 +15,7 @@ add_library(hv_core STATIC
   src/HandLocator.cpp
   src/Json.cpp
   src/JointLayout.cpp
+  src/Log.cpp
   src/ModelBundle.cpp
   src/Pipeline.cpp
   src/RayTriangulation.cpp
@@ -24,10 +25,22 @@ add_library(hv_core STATIC
   src/SyntheticRecording.cpp
   src/TeacherStudentComparison.cpp
   src/AutocastScope.cpp
-  src/CudaGraphCache.cpp
+  src/Device.cpp
+  src/EagerPipeline.cpp
+  src/PipelineOptions.cpp
+  src/TensorFusion.cpp
   src/Trainer.cpp
   src/TrainingSet.cpp
   src/ViewSelection.cpp
+  src/gpu/BatchPath.cpp
+  src/gpu/CudaGraphCache.cpp
+  src/gpu/FoldedWeightCache.cpp
+  src/gpu/WeightAddress.cpp
+  src/train/TrainingBatch.cpp
+  src/train/TrainingCheckpoint.cpp
+  src/train/TrainingForward.cpp
+  src/train/TrainingLog.cpp
+  src/train/TrainingLoss.cpp
   src/nn/A2J.cpp
   src/nn/Adam.cpp
   src/nn/AnchorDecode.cpp
@@ -47,7 +60,9 @@ add_library(hv_core STATIC
   src/VirtualCameraRig.cpp
 )
 target_include_directories(hv_core PUBLIC include PRIVATE src)
-target_link_libraries(hv_core PUBLIC Eigen3::Eigen ${TORCH_LIBRARIES} PRIVATE OpenMP::OpenMP_CXX)
+# LibTorch stays behind hv_core's headers: its clients (hv_io, the studio's Qt code, the CLI) compile
+# without its slow headers and cannot come to depend on them.
+target_link_libraries(hv_core PUBLIC Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES} OpenMP::OpenMP_CXX)
 hv_target_defaults(hv_core)
 # The CPU and CUDA renderers must round the same doubles: no fused multiply-adds on either side.
 target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
@@ -56,15 +71,21 @@ if(HV_HAVE_CUDA)
   target_sources(hv_core PRIVATE cuda/ViewRendererCuda.cu cuda/MaxPoolCuda.cu cuda/AnchorDecodeCuda.cu)
   target_compile_definitions(hv_core PRIVATE HV_HAVE_CUDA=1)
   target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false>)
-  target_link_libraries(hv_core PUBLIC CUDA::cudart)
+  target_link_libraries(hv_core PRIVATE CUDA::cudart)
   # LibTorch built with CUDA (PyTorch's, on the GPU machine) also gives us its streams and CUDA graphs;
   # Debian's CPU LibTorch does not, and then the batched path runs without graphs.
   find_library(HV_C10_CUDA_LIBRARY c10_cuda HINTS ${TORCH_INSTALL_PREFIX}/lib NO_CACHE NO_DEFAULT_PATH)
   find_library(HV_TORCH_CUDA_LIBRARY torch_cuda HINTS ${TORCH_INSTALL_PREFIX}/lib NO_CACHE NO_DEFAULT_PATH)
   if(HV_C10_CUDA_LIBRARY AND HV_TORCH_CUDA_LIBRARY)
     target_compile_definitions(hv_core PRIVATE HV_TORCH_CUDA=1)
-    target_link_libraries(hv_core PUBLIC ${HV_TORCH_CUDA_LIBRARY} ${HV_C10_CUDA_LIBRARY})
+    target_link_libraries(hv_core PRIVATE ${HV_TORCH_CUDA_LIBRARY} ${HV_C10_CUDA_LIBRARY})
   endif()
   message(STATUS "HandView: LibTorch CUDA runtime (streams, CUDA graphs): ${HV_C10_CUDA_LIBRARY}")
 endif()
 target_compile_definitions(hv_core PUBLIC HV_VERSION="${PROJECT_VERSION}")
+
+# The internals (networks, safetensors, the batch renderer, the folded networks, the GPU path) for tests
+# and benchmarks that check or time them directly; applications use hv_core's public headers only.
+add_library(hv_core_internal INTERFACE)
+target_include_directories(hv_core_internal INTERFACE src)
+target_link_libraries(hv_core_internal INTERFACE hv_core ${TORCH_LIBRARIES})

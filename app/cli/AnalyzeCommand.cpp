@@ -1,15 +1,15 @@
 #include "AnalyzeCommand.h"
 
 #include "ProgressLine.h"
-#include "hv/CameraIntrinsics.h"
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/FrameResultsFile.h"
-#include "hv/Json.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
-#include "hv/RecordingAnalyzer.h"
-#include "hv/VirtualCameraRig.h"
+#include "hv/core/CameraIntrinsics.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/Json.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "hv/core/VirtualCameraRig.h"
+#include "hv/io/FrameResultsFile.h"
+#include "hv/io/RecordingAnalyzer.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -133,8 +133,7 @@ int AnalyzeCommand::run() const {
     throw hv::Error(bundle->directory() + ": this model has no student network; use --selector teacher or uniform");
   }
   const hv::Device device = device_.empty() ? hv::fastestDevice() : hv::deviceFromName(device_);
-  hv::Pipeline pipeline(bundle, device, gpu_.precision());
-  gpu_.applyTo(pipeline, false);
+  const hv::Pipeline pipeline(bundle, gpu_.pipelineOptions(device, false));
   hv::RecordingAnalyzer analyzer(pipeline, *recording, options);
   hv::FrameResults results = analyzer.header();
   if (shards > 1) results.shard = shard_;

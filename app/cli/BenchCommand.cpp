@@ -1,14 +1,14 @@
 #include "BenchCommand.h"
 
 #include "AnalyzeCommand.h"
-#include "hv/Error.h"
-#include "hv/JointLayout.h"
-#include "hv/Json.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
-#include "hv/SyntheticRecording.h"
-#include "hv/TrainingSet.h"
-#include "hv/Version.h"
+#include "hv/core/Error.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/Json.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "hv/core/SyntheticRecording.h"
+#include "hv/core/TrainingSet.h"
+#include "hv/core/Version.h"
 
 #include <algorithm>
 #include <cctype>
@@ -106,8 +106,7 @@ int BenchCommand::run() const {
     bundle = hv::ModelBundle::createRandom(info, 0);
   }
   if (!bundle->info().hasStudent) throw hv::Error(model_ + ": the benchmark needs a bundle with a student (LIGHT columns)");
-  hv::Pipeline pipeline(bundle, device, gpu_.precision());
-  gpu_.applyTo(pipeline, true);  // a benchmark measures the steady state
+  const hv::Pipeline pipeline(bundle, gpu_.pipelineOptions(device, true));  // a benchmark measures the steady state
 
   hv::SyntheticRecordingOptions o;
   o.frames = frames_;

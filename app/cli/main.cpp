@@ -1,24 +1,25 @@
 // handview: the command line (forms follow shared/design/cli.md; subcommands arrive with their issues).
-#include "hv/CropOutlierFilter.h"
-#include "hv/DepthImageFile.h"
-#include "hv/Evaluation.h"
-#include "hv/FileSystem.h"
-#include "hv/HandCrop.h"
-#include "hv/HandLocator.h"
-#include "hv/HandViewRecording.h"
-#include "hv/PointCloudFile.h"
-#include "hv/RecordingSource.h"
-#include "hv/SyntheticRecording.h"
-#include "hv/SyntheticRecordingSource.h"
-#include "hv/ViewGeometry.h"
-#include "hv/ViewImageWriter.h"
-#include "hv/ViewRenderer.h"
-#include "hv/SuccessCurvePlot.h"
-#include "hv/UvdResultFile.h"
-#include "hv/Error.h"
-#include "hv/Json.h"
-#include "hv/ModelBundle.h"
-#include "hv/Version.h"
+#include "hv/core/Error.h"
+#include "hv/core/Evaluation.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/HandLocator.h"
+#include "hv/core/Json.h"
+#include "hv/core/Log.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/SyntheticRecording.h"
+#include "hv/core/Version.h"
+#include "hv/core/ViewGeometry.h"
+#include "hv/core/ViewRenderer.h"
+#include "hv/io/CropOutlierFilter.h"
+#include "hv/io/DepthImageFile.h"
+#include "hv/io/HandViewRecording.h"
+#include "hv/io/PointCloudFile.h"
+#include "hv/io/RecordingSource.h"
+#include "hv/io/SuccessCurvePlot.h"
+#include "hv/io/SyntheticRecordingSource.h"
+#include "hv/io/UvdResultFile.h"
+#include "hv/io/ViewImageWriter.h"
 
 #include "AnalyzeCommand.h"
 #include "AnnotationsCommand.h"
@@ -260,6 +261,10 @@ int synth(const std::string& outDir, int frames, std::uint64_t seed, bool sequen
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The libraries report through hv::Log and never print; the command line says what they say on stderr.
+  hv::Log::setSink([](hv::LogLevel, const std::string& message) {
+    std::fprintf(stderr, "handview: %s\n", message.c_str());
+  });
   CLI::App app{"handview: 3D hand pose from depth images with virtual view selection.\n"
                "Examples:\n"
                "  handview --version\n"

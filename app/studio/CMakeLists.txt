@@ -6,6 +6,7 @@ add_library(hv_studio_lib STATIC
   StudioTranslator.cpp StudioTranslator.h
   behaviors/AnnotationRecoveryBehavior.cpp behaviors/AnnotationRecoveryBehavior.h
   behaviors/DropToOpenBehavior.cpp behaviors/DropToOpenBehavior.h
+  behaviors/LibraryMessagesBehavior.cpp behaviors/LibraryMessagesBehavior.h
   behaviors/PlaybackBehavior.cpp behaviors/PlaybackBehavior.h
   behaviors/UnsavedChangesBehavior.cpp behaviors/UnsavedChangesBehavior.h
   behaviors/WindowStateBehavior.cpp behaviors/WindowStateBehavior.h

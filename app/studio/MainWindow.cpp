@@ -4,10 +4,11 @@
 #include "StatusReporter.h"
 #include "behaviors/AnnotationRecoveryBehavior.h"
 #include "behaviors/DropToOpenBehavior.h"
+#include "behaviors/LibraryMessagesBehavior.h"
 #include "behaviors/PlaybackBehavior.h"
 #include "behaviors/UnsavedChangesBehavior.h"
 #include "behaviors/WindowStateBehavior.h"
-#include "hv/Version.h"
+#include "hv/core/Version.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
 #include "hv/widgets/FrameFilterBox.h"
@@ -97,6 +98,7 @@ MainWindow::MainWindow(QWidget* parent)
   new UnsavedChangesBehavior(this, document_, save, reporter_);  // after the window state: its filter runs first
   new DropToOpenBehavior(this, document_, reporter_);
   new AnnotationRecoveryBehavior(document_, reporter_, this);
+  new LibraryMessagesBehavior(reporter_);
   document_->loadDefaultModel();
 }
 

@@ -1,8 +1,8 @@
 // handview-studio: the inspection, teaching and demo GUI.
 #include "MainWindow.h"
 #include "StudioTranslator.h"
-#include "hv/Version.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/core/Version.h"
+#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/StudioDocument.h"
 
 #include <QApplication>

@@ -1,7 +1,7 @@
 // Bone lengths of corrected joints against a reference hand.
-#include "hv/BoneLengthCheck.h"
+#include "hv/core/BoneLengthCheck.h"
 
-#include "hv/SyntheticHand.h"
+#include "hv/core/SyntheticHand.h"
 
 #include <cmath>
 

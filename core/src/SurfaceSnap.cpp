@@ -1,5 +1,5 @@
 // Snapping a dragged joint to the rendered surface.
-#include "hv/SurfaceSnap.h"
+#include "hv/core/SurfaceSnap.h"
 
 #include <cmath>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Comparing the teacher's and the student's selections of one frame.
-#include "hv/TeacherStudentComparison.h"
+#include "hv/core/TeacherStudentComparison.h"
 
 #include <algorithm>
 #include <numeric>

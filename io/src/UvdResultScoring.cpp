@@ -1,9 +1,9 @@
 // Scoring imported UVD results.
-#include "hv/UvdResultScoring.h"
+#include "hv/io/UvdResultScoring.h"
 
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/UvdResultFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/io/UvdResultFile.h"
 
 namespace hv {
 

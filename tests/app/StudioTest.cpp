@@ -2,16 +2,17 @@
 #include "../core/TestData.h"
 #include "MainWindow.h"
 #include "StudioTranslator.h"
-#include "hv/AnnotationSet.h"
-#include "hv/CameraRigLayer.h"
-#include "hv/DepthImageFile.h"
-#include "hv/FrameResultsFile.h"
-#include "hv/HandViewRecording.h"
-#include "hv/ModelBundle.h"
-#include "hv/UvdResultFile.h"
-#include "hv/VideoFile.h"
-#include "hv/VirtualCameraRig.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/io/AnnotationSet.h"
+#include "hv/widgets/CameraRigLayer.h"
+#include "hv/io/DepthImageFile.h"
+#include "hv/io/FrameResultsFile.h"
+#include "hv/io/HandViewRecording.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/io/UvdResultFile.h"
+#include "hv/io/VideoFile.h"
+#include "hv/core/VirtualCameraRig.h"
+#include "hv/widgets/VtkViewWidget.h"
+#include "hv/core/Log.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
 #include "hv/widgets/MetricsWidget.h"
@@ -50,6 +51,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -58,6 +60,7 @@
 #include <QUrl>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 class StudioTest : public QObject {
   Q_OBJECT
@@ -697,6 +700,19 @@ class StudioTest : public QObject {
     tick.stop();
     std::printf("event-loop latency during one analysis: max %lld ms\n", static_cast<long long>(worst));
     QVERIFY2(worst < 500, qPrintable(QString("the GUI thread stalled for %1 ms").arg(worst)));
+  }
+
+  // What the libraries report through hv::Log shows in the status bar, also when it comes from a worker
+  // thread; once the window is gone nothing is left pointing at it.
+  void libraryMessagesReachTheStatusBar() {
+    {
+      hv::studio::MainWindow window;
+      window.show();
+      std::thread([] { hv::Log::warning("a batch overflowed in fp16"); }).join();
+      QTRY_COMPARE(window.statusBar()->currentMessage(), QString("a batch overflowed in fp16"));
+    }
+    hv::Log::warning("after the window");  // the sink the window installed is gone with it
+    QCoreApplication::processEvents();
   }
 
   void screenshotModeWritesANonBlankPng() {

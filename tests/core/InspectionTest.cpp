@@ -1,11 +1,11 @@
 // The method logic behind the studio's inspection tools: teacher-vs-student comparison, bone-length
 // checks of corrected joints and snapping a dragged joint to the rendered surface.
-#include "hv/BoneLengthCheck.h"
-#include "hv/HandCrop.h"
-#include "hv/JointLayout.h"
-#include "hv/SurfaceSnap.h"
-#include "hv/SyntheticHand.h"
-#include "hv/TeacherStudentComparison.h"
+#include "hv/core/BoneLengthCheck.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/SurfaceSnap.h"
+#include "hv/core/SyntheticHand.h"
+#include "hv/core/TeacherStudentComparison.h"
 
 #include <gtest/gtest.h>
 

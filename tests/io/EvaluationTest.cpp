@@ -1,11 +1,11 @@
 // The evaluation protocol against the published numbers, and the UVD text format's bad input.
 #include "../core/TestData.h"
-#include "hv/Error.h"
-#include "hv/Evaluation.h"
-#include "hv/FileSystem.h"
-#include "hv/RecordingSource.h"
-#include "hv/UvdResultFile.h"
-#include "hv/UvdResultScoring.h"
+#include "hv/core/Error.h"
+#include "hv/core/Evaluation.h"
+#include "hv/core/FileSystem.h"
+#include "hv/io/RecordingSource.h"
+#include "hv/io/UvdResultFile.h"
+#include "hv/io/UvdResultScoring.h"
 
 #include <gtest/gtest.h>
 #include <fstream>

@@ -1,8 +1,8 @@
 // FrameFilterBox on a real document's annotations: the fixed filters, one per tag of the vocabulary (the
 // list following its edits), the choice kept across them, and each item's filter picking the right frames.
 #include "WidgetTestData.h"
-#include "hv/AnnotationSet.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/io/AnnotationSet.h"
+#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/FrameFilterBox.h"
 #include "hv/widgets/StudioDocument.h"

@@ -1,6 +1,6 @@
 // FrameSpinBox on a real document: counts frames from 1, follows the document's frame and moves it.
 #include "WidgetTestData.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/FrameSpinBox.h"
 #include "hv/widgets/StudioDocument.h"
 

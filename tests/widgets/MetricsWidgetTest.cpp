@@ -1,9 +1,9 @@
 // MetricsWidget on a real document: the per-joint bars and the success curve drawn from the sweep's
 // hv::Evaluation under the selection options, and the curves of imported comparisons.
 #include "WidgetTestData.h"
-#include "hv/Evaluation.h"
-#include "hv/JointLayout.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/core/Evaluation.h"
+#include "hv/core/JointLayout.h"
+#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/MetricsWidget.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"

@@ -1,8 +1,8 @@
 // PipelineStrip on a real document: each teaching-mode stage's picture and text for the current frame
 // (the depth image, the crop, the confidence bars with the kept views in gold, the kept views' list).
 #include "WidgetTestData.h"
-#include "hv/HandCrop.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/core/HandCrop.h"
+#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/PipelineStrip.h"
 #include "hv/widgets/StudioDocument.h"
 

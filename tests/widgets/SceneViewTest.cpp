@@ -2,10 +2,10 @@
 // (and the compare-mode colours), picking a camera with a click, looking through a virtual camera, and
 // the skeletons shown and hidden, all checked on the rendered pixels.
 #include "WidgetTestData.h"
-#include "hv/CameraRigLayer.h"
-#include "hv/TeacherStudentComparison.h"
-#include "hv/VirtualCameraRig.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/widgets/CameraRigLayer.h"
+#include "hv/core/TeacherStudentComparison.h"
+#include "hv/core/VirtualCameraRig.h"
+#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"

@@ -1,6 +1,6 @@
 // SweepStatusLabel on a real document: empty without a sweep, progress while it runs, the count when done.
 #include "WidgetTestData.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/SweepStatusLabel.h"

@@ -1,7 +1,7 @@
 // TimelineWidget on a real document: the error strip from Analyse All, a click or a drag going to the
 // frame drawn under the mouse, Next Worst's walk down the errors, and the magenta marks of the annotations.
 #include "WidgetTestData.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"

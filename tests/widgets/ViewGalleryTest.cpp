@@ -1,8 +1,8 @@
 // ViewGallery on a real document: the 25 rendered views in their cells, the gold frames of the selected
 // views, picking a view with a click, picking points, and corrected joints drawn magenta and dragged.
 #include "WidgetTestData.h"
-#include "hv/HandCrop.h"
-#include "hv/VtkViewWidget.h"
+#include "hv/core/HandCrop.h"
+#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewGallery.h"

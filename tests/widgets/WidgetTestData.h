@@ -2,9 +2,9 @@
 // temporary folder, a document that has one open, and the pixel helpers the tests look at the widgets with.
 #pragma once
 
-#include "hv/HandViewRecording.h"
-#include "hv/ModelBundle.h"
-#include "hv/RecordingSource.h"
+#include "hv/io/HandViewRecording.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/io/RecordingSource.h"
 #include "hv/widgets/StudioDocument.h"
 
 #include <QColor>

@@ -1,7 +1,7 @@
 // Sidecar location, autosave, recovery and conflict detection around an hv::AnnotationSet.
 #include "hv/widgets/AnnotationDocument.h"
 
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 #include "hv/widgets/AnnotationEditCommand.h"
 
 #include <QCryptographicHash>

@@ -1,8 +1,8 @@
 // Every widget edit becomes one AnnotationDocument change; document changes refresh the widgets.
 #include "hv/widgets/AnnotationPanel.h"
 
-#include "hv/BoneLengthCheck.h"
-#include "hv/Error.h"
+#include "hv/core/BoneLengthCheck.h"
+#include "hv/core/Error.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
 

@@ -1,7 +1,7 @@
 // The studio's frame analyses on a worker thread.
 #include "hv/widgets/FrameAnalysisQueue.h"
 
-#include "hv/RecordingAnalyzer.h"
+#include "hv/io/RecordingAnalyzer.h"
 
 #include <QtConcurrent/QtConcurrentRun>
 

@@ -1,9 +1,9 @@
 // The joint-correction interactions of the gallery and the annotation dock.
 #include "hv/widgets/JointCorrectionTool.h"
 
-#include "hv/Error.h"
-#include "hv/JointLayout.h"
-#include "hv/SurfaceSnap.h"
+#include "hv/core/Error.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/SurfaceSnap.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
 #include "hv/widgets/StudioDocument.h"

@@ -1,7 +1,7 @@
 // The metrics dock's two plots.
 #include "hv/widgets/MetricsWidget.h"
 
-#include "hv/JointLayout.h"
+#include "hv/core/JointLayout.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
 

@@ -1,7 +1,7 @@
 // Analyse All: every frame of a recording on a worker thread.
 #include "hv/widgets/RecordingSweep.h"
 
-#include "hv/RecordingAnalyzer.h"
+#include "hv/io/RecordingAnalyzer.h"
 #include "hv/widgets/BackgroundTask.h"
 
 #include <cmath>

@@ -1,12 +1,12 @@
 // The studio's 3D scene.
 #include "hv/widgets/SceneView.h"
 
-#include "hv/CameraRigLayer.h"
-#include "hv/JointLayout.h"
-#include "hv/PointCloudLayer.h"
-#include "hv/SkeletonLayer.h"
-#include "hv/TeacherStudentComparison.h"
-#include "hv/VirtualCameraRig.h"
+#include "hv/widgets/CameraRigLayer.h"
+#include "hv/core/JointLayout.h"
+#include "hv/widgets/PointCloudLayer.h"
+#include "hv/widgets/SkeletonLayer.h"
+#include "hv/core/TeacherStudentComparison.h"
+#include "hv/core/VirtualCameraRig.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
 

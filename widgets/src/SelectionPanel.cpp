@@ -1,11 +1,11 @@
 // The selection dock.
 #include "hv/widgets/SelectionPanel.h"
 
-#include "hv/Error.h"
-#include "hv/TeacherStudentComparison.h"
+#include "hv/core/Error.h"
+#include "hv/core/TeacherStudentComparison.h"
 #include "hv/widgets/StudioDocument.h"
 
-#include "hv/VirtualCameraRig.h"
+#include "hv/core/VirtualCameraRig.h"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -1,9 +1,10 @@
 // The studio's document: opening, stepping, models, analyses and the selection.
 #include "hv/widgets/StudioDocument.h"
 
-#include "hv/Error.h"
-#include "hv/FileSystem.h"
-#include "hv/JointLayout.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/JointLayout.h"
+#include "hv/core/PipelineOptions.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/FrameAnalysisQueue.h"
 #include "hv/widgets/RecordingSweep.h"
@@ -102,7 +103,8 @@ void StudioDocument::loadModel(const QString& directory) { setBundle(ModelBundle
 void StudioDocument::setBundle(std::shared_ptr<ModelBundle> bundle) {
   sweep_->clear();
   bundle_ = std::move(bundle);
-  pipeline_ = std::make_shared<Pipeline>(bundle_, fastestDevice());
+  // The command line's set-up for the fastest device (on CUDA: fp16, channels-last, fused convolutions).
+  pipeline_ = std::make_shared<Pipeline>(bundle_, PipelineOptions::fastest(fastestDevice()));
   // The networks take all cores but one: the GUI thread keeps one, so the window stays responsive.
   Pipeline::setCpuThreads(static_cast<int>(std::thread::hardware_concurrency()) - 1);
   restartAnalyses();

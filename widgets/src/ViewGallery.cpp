@@ -4,10 +4,10 @@
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
 
-#include "hv/DepthColourMap.h"
-#include "hv/HandCrop.h"
-#include "hv/ViewGeometry.h"
-#include "hv/VirtualCameraRig.h"
+#include "hv/core/DepthColourMap.h"
+#include "hv/core/HandCrop.h"
+#include "hv/core/ViewGeometry.h"
+#include "hv/core/VirtualCameraRig.h"
 
 #include <QMouseEvent>
 #include <QPainter>

@@ -2,7 +2,7 @@
 #include "behaviors/AnnotationRecoveryBehavior.h"
 
 #include "StatusReporter.h"
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
 

@@ -1,7 +1,7 @@
 // The About box.
 #include "reactions/AboutReaction.h"
 
-#include "hv/Version.h"
+#include "hv/core/Version.h"
 
 #include <vtkVersion.h>
 #include <QAction>

@@ -2,7 +2,7 @@
 #include "reactions/ExportResultsReaction.h"
 
 #include "StatusReporter.h"
-#include "hv/RecordingAnalyzer.h"
+#include "hv/io/RecordingAnalyzer.h"
 #include "hv/widgets/BackgroundTask.h"
 #include "hv/widgets/StudioDocument.h"
 

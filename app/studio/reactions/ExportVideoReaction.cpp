@@ -2,8 +2,8 @@
 #include "reactions/ExportVideoReaction.h"
 
 #include "StatusReporter.h"
-#include "hv/Error.h"
-#include "hv/VideoFile.h"
+#include "hv/core/Error.h"
+#include "hv/io/VideoFile.h"
 #include "hv/widgets/StudioDocument.h"
 
 #include <QAction>

@@ -2,7 +2,7 @@
 #include "reactions/ImportComparisonReaction.h"
 
 #include "StatusReporter.h"
-#include "hv/UvdResultScoring.h"
+#include "hv/io/UvdResultScoring.h"
 #include "hv/widgets/BackgroundTask.h"
 #include "hv/widgets/StudioDocument.h"
 

@@ -2,7 +2,7 @@
 #include "reactions/OpenRecordingReaction.h"
 
 #include "StatusReporter.h"
-#include "hv/Error.h"
+#include "hv/core/Error.h"
 #include "hv/widgets/StudioDocument.h"
 #include "reactions/RecentFilesReaction.h"
 

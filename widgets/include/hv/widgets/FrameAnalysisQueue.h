@@ -3,9 +3,9 @@
 // (bounded: each holds its 25 rendered views), so that a change of N, selector or fusion re-selects at once.
 #pragma once
 
-#include "hv/FrameAnalysis.h"
-#include "hv/Pipeline.h"
-#include "hv/RecordingSource.h"
+#include "hv/core/FrameAnalysis.h"
+#include "hv/core/Pipeline.h"
+#include "hv/io/RecordingSource.h"
 
 #include <QFutureWatcher>
 #include <QObject>

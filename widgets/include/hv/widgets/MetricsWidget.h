@@ -3,7 +3,7 @@
 // hv::Evaluation's numbers.
 #pragma once
 
-#include "hv/Evaluation.h"
+#include "hv/core/Evaluation.h"
 
 #include <QWidget>
 #include <optional>

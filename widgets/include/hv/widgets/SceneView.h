@@ -4,7 +4,7 @@
 // Hovering a camera describes it; a click on one picks that view in the document.
 #pragma once
 
-#include "hv/VtkViewWidget.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QPoint>
 #include <QString>

@@ -3,13 +3,13 @@
 // the annotations with their undo stack and the results imported for comparison.
 #pragma once
 
-#include "hv/DepthFrame.h"
-#include "hv/Evaluation.h"
-#include "hv/FrameAnalysis.h"
-#include "hv/ModelBundle.h"
-#include "hv/Pipeline.h"
-#include "hv/RecordingSource.h"
-#include "hv/ViewSelection.h"
+#include "hv/core/DepthFrame.h"
+#include "hv/core/Evaluation.h"
+#include "hv/core/FrameAnalysis.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "hv/io/RecordingSource.h"
+#include "hv/core/ViewSelection.h"
 
 #include <Eigen/Core>
 #include <QObject>
