@@ -25,6 +25,7 @@ add_library(hv_studio_lib STATIC
   reactions/OpenModelReaction.cpp reactions/OpenModelReaction.h
   reactions/OpenRecordingReaction.cpp reactions/OpenRecordingReaction.h
   reactions/RecentFilesReaction.cpp reactions/RecentFilesReaction.h
+  reactions/RecordingRequired.cpp reactions/RecordingRequired.h
   reactions/SaveAnnotationsReaction.cpp reactions/SaveAnnotationsReaction.h
   reactions/SkeletonVisibilityReaction.cpp reactions/SkeletonVisibilityReaction.h)
 set_target_properties(hv_studio_lib PROPERTIES AUTOMOC ON)

@@ -2,6 +2,7 @@
 #include "reactions/ExportCorrectionsReaction.h"
 
 #include "StatusReporter.h"
+#include "reactions/RecordingRequired.h"
 #include "hv/core/Error.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
@@ -14,8 +15,7 @@ namespace hv::studio {
 ExportCorrectionsReaction::ExportCorrectionsReaction(QAction* action, widgets::StudioDocument* document,
                                                      StatusReporter* reporter)
     : QObject(action), document_(document), reporter_(reporter) {
-  action->setEnabled(false);
-  connect(document_, &widgets::StudioDocument::recordingOpened, action, [action] { action->setEnabled(true); });
+  enableOnceARecordingIsOpen(action, document_);
   connect(action, &QAction::triggered, this, [this] {
     const QString path =
         QFileDialog::getSaveFileName(reporter_->window(), tr("Export Corrected Joints"), "corrected.txt",

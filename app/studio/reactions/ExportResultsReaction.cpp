@@ -2,6 +2,7 @@
 #include "reactions/ExportResultsReaction.h"
 
 #include "StatusReporter.h"
+#include "reactions/RecordingRequired.h"
 #include "hv/io/RecordingAnalyzer.h"
 #include "hv/widgets/BackgroundTask.h"
 #include "hv/widgets/StudioDocument.h"
@@ -15,8 +16,7 @@ ExportResultsReaction::ExportResultsReaction(QAction* action, widgets::StudioDoc
                                              StatusReporter* reporter, Frames frames)
     : QObject(action), document_(document), reporter_(reporter), frames_(frames) {
   setObjectName(frames == Frames::All ? "exportAllResults" : "exportFrameResults");
-  action->setEnabled(false);
-  connect(document_, &widgets::StudioDocument::recordingOpened, action, [action] { action->setEnabled(true); });
+  enableOnceARecordingIsOpen(action, document_);
   connect(action, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(
         reporter_->window(),

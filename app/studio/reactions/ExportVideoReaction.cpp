@@ -2,6 +2,7 @@
 #include "reactions/ExportVideoReaction.h"
 
 #include "StatusReporter.h"
+#include "reactions/RecordingRequired.h"
 #include "hv/core/Error.h"
 #include "hv/io/VideoFile.h"
 #include "hv/widgets/StudioDocument.h"
@@ -17,8 +18,7 @@ namespace hv::studio {
 
 ExportVideoReaction::ExportVideoReaction(QAction* action, widgets::StudioDocument* document, StatusReporter* reporter)
     : QObject(action), document_(document), reporter_(reporter) {
-  action->setEnabled(false);
-  connect(document_, &widgets::StudioDocument::recordingOpened, action, [action] { action->setEnabled(true); });
+  enableOnceARecordingIsOpen(action, document_);
   connect(action, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(reporter_->window(), tr("Export Video"), "playback.avi",
                                                       tr("AVI, Motion JPEG (*.avi);;MPEG-4 (*.mp4)"));

@@ -1,6 +1,7 @@
 // Stepping through frames.
 #include "reactions/FrameStepReaction.h"
 
+#include "reactions/RecordingRequired.h"
 #include "hv/widgets/StudioDocument.h"
 
 #include <QAction>
@@ -8,8 +9,7 @@
 namespace hv::studio {
 
 FrameStepReaction::FrameStepReaction(QAction* action, widgets::StudioDocument* document, int step) : QObject(action) {
-  action->setEnabled(false);
-  connect(document, &widgets::StudioDocument::recordingOpened, action, [action] { action->setEnabled(true); });
+  enableOnceARecordingIsOpen(action, document);
   connect(action, &QAction::triggered, this, [document, step] { document->goToFrame(document->frameIndex() + step); });
 }
 

@@ -2,6 +2,7 @@
 #include "reactions/ImportComparisonReaction.h"
 
 #include "StatusReporter.h"
+#include "reactions/RecordingRequired.h"
 #include "hv/io/UvdResultScoring.h"
 #include "hv/widgets/BackgroundTask.h"
 #include "hv/widgets/StudioDocument.h"
@@ -15,8 +16,7 @@ namespace hv::studio {
 ImportComparisonReaction::ImportComparisonReaction(QAction* action, widgets::StudioDocument* document,
                                                    StatusReporter* reporter)
     : QObject(action), document_(document), reporter_(reporter) {
-  action->setEnabled(false);
-  connect(document_, &widgets::StudioDocument::recordingOpened, action, [action] { action->setEnabled(true); });
+  enableOnceARecordingIsOpen(action, document_);
   connect(action, &QAction::triggered, this, [this] {
     import(QFileDialog::getOpenFileNames(reporter_->window(), tr("Import Results for Comparison"), QString(),
                                          tr("UVD text (*.txt);;All files (*)")));
