@@ -10,7 +10,7 @@ packages=(
   libtorch-dev libopenblas0-pthread libeigen3-dev
   nlohmann-json3-dev libcli11-dev libmatio-dev libbenchmark-dev googletest libgtest-dev
   xvfb xauth mesa-utils libgl1-mesa-dri libgl-dev fonts-dejavu-core fonts-wqy-microhei
-  patchelf python3 python3-torch
+  patchelf python3 python3-torch clang-format-14
 )
 
 missing=()
