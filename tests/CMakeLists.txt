@@ -1,11 +1,10 @@
 # Tests mirror the source folders; labels let `ctest -L core` (and -L slow) pick subsets.
-set(HV_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ folder (specs, golden data)")
 
 function(hv_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hv_core GTest::gtest GTest::gtest_main)
   hv_program_defaults(${name})
-  target_compile_definitions(${name} PRIVATE HV_SHARED_DIR="${HV_SHARED_DIR}")
+  target_compile_definitions(${name} PRIVATE HV_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS "${label}" TIMEOUT 300)
 endfunction()

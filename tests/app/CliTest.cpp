@@ -72,7 +72,7 @@ TEST(Cli, InfoDescribesABundleAndFailsClearly) {
 }
 
 TEST(Cli, EvalPrintsTheTableAndJson) {
-  const std::string eval = std::string(HV_SHARED_DIR) + "/data/eval/";
+  const std::string eval = hv::test::dataPath("eval/");
   const hv::test::TempDir tmp("hv_cli_eval");
   const std::string plot = tmp.file("curves.png");
   const Result r = run("eval --dataset icvl --gt " + eval + "icvl_test_groundtruth_label.txt --pred " + eval +

@@ -1,4 +1,4 @@
-// Parity of our LibTorch networks with the official implementation's outputs (shared/data/golden).
+// Parity of our LibTorch networks with the official implementation's outputs (tests/data/golden).
 #include "SafetensorsFile.h"
 #include "TestData.h"
 #include "hv/core/ViewSelection.h"
@@ -56,28 +56,23 @@ TEST(A2JGolden, AnchorsFlatteningAndDecoding) {
   EXPECT_LT(nearRowCol, 3.0);
 }
 
-TEST(A2JGolden, HeadsWithHalfPrecisionWeights) {
+// The three A2J heads are one class (A2JHead) with different channel counts; the fixture keeps the
+// classification head at its official size, whose weights are float16 (the flattening of all three is
+// pinned exactly by the a2j_decode fixture above).
+TEST(A2JGolden, HeadWithHalfPrecisionWeights) {
   torch::NoGradGuard noGrad;
-  const char* f = "a2j_heads_small";
-  const SafetensorsFile weights = SafetensorsFile::read(test::goldenDir() + "/a2j_heads_small/weights.safetensors");
-  EXPECT_EQ(weights.tensor("a2j.regressionModel.conv1.weight").scalar_type(), torch::kHalf);
-  nn::A2JHead regression(2048, 448), classification(1024, 224), depth(2048, 224);
-  EXPECT_GT(nn::loadModuleState(*regression, weights, "a2j.regressionModel."), 0);
-  nn::loadModuleState(*classification, weights, "a2j.classificationModel.");
-  nn::loadModuleState(*depth, weights, "a2j.DepthRegressionModel.");
-  for (auto* head : {&regression, &classification, &depth}) (*head)->eval();
-  const torch::Tensor x3 = load(f, "x3", {1, 1024, 11, 11}), x4 = load(f, "x4", {1, 2048, 11, 11});
+  const char* f = "a2j_heads";
+  const SafetensorsFile weights = SafetensorsFile::read(test::goldenDir() + "/a2j_heads/weights.safetensors");
+  EXPECT_EQ(weights.tensor("a2j.classificationModel.conv1.weight").scalar_type(), torch::kHalf);
+  nn::A2JHead classification(1024, 224);
+  EXPECT_GT(nn::loadModuleState(*classification, weights, "a2j.classificationModel."), 0);
+  classification->eval();
+  const torch::Tensor x3 = load(f, "x3", {1, 1024, 11, 11});
   torch::Tensor act1, act4;
   const torch::Tensor cls = nn::A2JImpl::flattenHead(classification->forwardWithActivations(x3, &act1, &act4), 14, 1);
   expectClose(act1, load(f, "cls_act1", {1, 256, 11, 11}), 1e-4, 1e-4, "classification act1");
   expectClose(act4, load(f, "cls_act4", {1, 256, 11, 11}), 2e-4, 1e-3, "classification act4");
   expectClose(cls, load(f, "classification", {1, 1936, 14}), 2e-4, 1e-3, "classification");
-  const torch::Tensor reg = nn::A2JImpl::flattenHead(regression->forwardWithActivations(x4, &act1, &act4), 14, 2);
-  expectClose(act1, load(f, "reg_act1", {1, 256, 11, 11}), 1e-4, 1e-4, "regression act1");
-  expectClose(reg, load(f, "regression", {1, 1936, 14, 2}), 2e-4, 1e-3, "regression");
-  const torch::Tensor dep = nn::A2JImpl::flattenHead(depth->forwardWithActivations(x4, &act1, &act4), 14, 1);
-  expectClose(act4, load(f, "dep_act4", {1, 256, 11, 11}), 2e-4, 1e-3, "depth act4");
-  expectClose(dep, load(f, "depth", {1, 1936, 14}), 2e-4, 1e-3, "depth");
 }
 
 TEST(TeacherGolden, LogitsSelectionAndFusion) {

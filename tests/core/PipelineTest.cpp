@@ -23,9 +23,9 @@ using namespace hv;
 
 namespace {
 
-// key -> shape text "(a, b)" of one section of shared/spec/official_state_dict_keys.txt.
+// key -> shape text "(a, b)" of one section of tests/data/official/state_dict_keys.txt.
 std::map<std::string, std::string> officialKeys(const std::string& sectionStart) {
-  std::ifstream in(std::string(HV_SHARED_DIR) + "/spec/official_state_dict_keys.txt");
+  std::ifstream in(test::dataPath("official/state_dict_keys.txt"));
   std::map<std::string, std::string> keys;
   std::string line;
   bool inside = false;

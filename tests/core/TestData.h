@@ -1,4 +1,4 @@
-// Helpers shared by the core tests: the golden fixtures of shared/data/golden and synthetic depth scenes.
+// Helpers shared by the core tests: the test data of tests/data (see its README.md) and synthetic depth scenes.
 #pragma once
 
 #include "hv/core/CameraIntrinsics.h"
@@ -40,11 +40,11 @@ class TempDir {
   std::string path_;
 };
 
-// HV_GOLDEN_DIR overrides the location (the GPU machine gets a copy inside the working tree).
-inline std::string goldenDir() {
-  if (const char* dir = std::getenv("HV_GOLDEN_DIR")) return dir;
-  return std::string(HV_SHARED_DIR) + "/data/golden";
-}
+// A file or folder of tests/data, e.g. dataPath("eval/icvl_test_groundtruth_label.txt").
+inline std::string dataPath(const std::string& relative) { return std::string(HV_TEST_DATA_DIR) + "/" + relative; }
+
+// The outputs of the official implementation that the port must reproduce (tests/data/golden).
+inline std::string goldenDir() { return dataPath("golden"); }
 
 inline std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

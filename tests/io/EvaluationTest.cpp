@@ -9,69 +9,45 @@
 
 #include <gtest/gtest.h>
 #include <fstream>
-#include <map>
-#include <sstream>
+#include <string>
+#include <vector>
 
 using namespace hv;
 
 namespace {
 
-struct Published {
-  double mean;
-  double success[4];  // % at 10, 20, 30, 40 mm
+struct Reference {
+  std::string method;
+  std::string file;  // in tests/data/eval
+  double mean;       // mm
+  double success[4];  // % of frames whose worst joint is within 10, 20, 30, 40 mm
 };
 
-// The reference table of shared/spec/evaluation.md §6 for one dataset ("NYU" or "ICVL").
-std::map<std::string, Published> publishedTable(const std::string& dataset) {
-  std::istringstream spec(test::readText(std::string(HV_SHARED_DIR) + "/spec/evaluation.md"));
-  std::map<std::string, Published> table;
-  std::string line;
-  bool inside = false;
-  while (std::getline(spec, line)) {
-    if (line.rfind("| " + dataset + " method", 0) == 0) {
-      inside = true;
-      continue;
-    }
-    if (!inside) continue;
-    if (line.rfind("|---", 0) == 0) continue;
-    if (line.rfind("| ", 0) != 0) break;
-    std::vector<std::string> cells;
-    std::stringstream row(line.substr(1));
-    std::string cell;
-    while (std::getline(row, cell, '|')) cells.push_back(cell.substr(1, cell.size() - 2));
-    Published p{std::stod(cells[1]),
-                {std::stod(cells[2]), std::stod(cells[3]), std::stod(cells[4]), std::stod(cells[5])}};
-    table[cells[0]] = p;
-  }
-  return table;
-}
+// The reference values for the toolkit's prediction files under its protocol and intrinsics, computed
+// independently of this code; tests/data/README.md says which files are kept and why.
+const std::vector<Reference> kNyuReference = {
+    {"V2V-PoseNet", "CVPR18_NYU_V2V_PoseNet.txt", 8.419, {30.53, 71.24, 83.12, 88.09}},
+};
+const std::vector<Reference> kIcvlReference = {
+    {"V2V-PoseNet", "CVPR18_ICVL_V2V_PoseNet.txt", 6.284, {45.30, 84.65, 93.92, 97.18}},
+    {"Point-to-Point", "ECCV18_ICVL_Point-to-Point.txt", 6.328, {48.31, 84.52, 93.05, 97.49}},
+};
 
-// Which file of shared/data/eval holds which method's predictions.
-std::string predictionFile(const std::string& method, const std::string& dataset) {
-  static const std::map<std::string, std::string> pattern = {
-      {"V2V-PoseNet", "CVPR18_%_V2V_PoseNet.txt"},   {"Point-to-Point", "ECCV18_%_Point-to-Point.txt"},
-      {"CrossInfoNet", "CVPR19_%_CrossInfoNet.txt"}, {"DenseReg", "CVPR18_%_denseReg.txt"},
-      {"HandPointNet", "CVPR18_%_HandPointNet.txt"}, {"DeepPrior++", "ICCVW17_%_DeepPrior++.txt"}};
-  std::string name = pattern.at(method);
-  name.replace(name.find('%'), 1, dataset);
-  return std::string(HV_SHARED_DIR) + "/data/eval/" + name;
-}
-
-void checkDataset(const std::string& dataset, Dataset id, const std::string& gtFile, int joints, int frames) {
-  const auto table = publishedTable(dataset);
-  ASSERT_GE(table.size(), 5u) << dataset;
+void checkDataset(const std::vector<Reference>& table, Dataset id, const std::string& gtFile, int joints,
+                  int frames) {
   const CameraIntrinsics K = Evaluation::toolkitIntrinsics(id);
-  const auto gt = Evaluation::toXyz(UvdResultFile::read(std::string(HV_SHARED_DIR) + "/data/eval/" + gtFile), K);
+  const auto gt = Evaluation::toXyz(UvdResultFile::read(test::dataPath("eval/" + gtFile)), K);
   ASSERT_EQ(static_cast<int>(gt.size()), frames);
   ASSERT_EQ(gt[0].rows(), joints);
-  for (const auto& [method, published] : table) {
-    const auto pred = Evaluation::toXyz(UvdResultFile::read(predictionFile(method, dataset), joints), K);
-    const MethodEvaluation e = Evaluation::evaluate(method, gt, pred);
-    std::cout << dataset << " " << method << ": mean " << e.meanErrorMm << " mm (published " << published.mean
+  for (const Reference& published : table) {
+    const auto pred = Evaluation::toXyz(UvdResultFile::read(test::dataPath("eval/" + published.file), joints), K);
+    const MethodEvaluation e = Evaluation::evaluate(published.method, gt, pred);
+    std::cout << published.method << ": mean " << e.meanErrorMm << " mm (reference " << published.mean
               << "), S@10/20/30/40 " << 100 * e.successRate(10) << " " << 100 * e.successRate(20) << " "
               << 100 * e.successRate(30) << " " << 100 * e.successRate(40) << " %\n";
-    EXPECT_NEAR(e.meanErrorMm, published.mean, 0.001) << method;
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(100 * e.successRate(10 * (k + 1)), published.success[k], 0.1) << method;
+    EXPECT_NEAR(e.meanErrorMm, published.mean, 0.001) << published.method;
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(100 * e.successRate(10 * (k + 1)), published.success[k], 0.1) << published.method;
     EXPECT_EQ(e.successCurve.size(), 85u);
     EXPECT_DOUBLE_EQ(e.successCurve[20], e.successRate(20));
   }
@@ -80,18 +56,22 @@ void checkDataset(const std::string& dataset, Dataset id, const std::string& gtF
 }  // namespace
 
 TEST(Evaluation, ReproducesThePublishedNyuNumbers) {
-  checkDataset("NYU", Dataset::Nyu, "nyu_test_groundtruth_label.txt", 14, 8252);
+  checkDataset(kNyuReference, Dataset::Nyu, "nyu_test_groundtruth_label.txt", 14, 8252);
 }
 
 TEST(Evaluation, ReproducesThePublishedIcvlNumbers) {
-  checkDataset("ICVL", Dataset::Icvl, "icvl_test_groundtruth_label.txt", 16, 1596);
-  // ICVL's native label files (name + 48 numbers) hold the same ground truth.
-  auto seq1 = UvdResultFile::read(std::string(HV_SHARED_DIR) + "/data/eval/test_seq_1.txt", 16, true);
-  const auto seq2 = UvdResultFile::read(std::string(HV_SHARED_DIR) + "/data/eval/test_seq_2.txt", 16, true);
-  seq1.insert(seq1.end(), seq2.begin(), seq2.end());
-  const auto all = UvdResultFile::read(std::string(HV_SHARED_DIR) + "/data/eval/icvl_test_groundtruth_label.txt");
-  ASSERT_EQ(seq1.size(), all.size());
-  EXPECT_LT((seq1[1000] - all[1000]).cwiseAbs().maxCoeff(), 1e-9);
+  checkDataset(kIcvlReference, Dataset::Icvl, "icvl_test_groundtruth_label.txt", 16, 1596);
+  // ICVL's native label files (image name + 48 numbers) hold the same ground truth; tests/data keeps the
+  // first lines of each sequence (test_seq_1 is frames 0..701 of the label file, test_seq_2 from 702 on).
+  const auto seq1 = UvdResultFile::read(test::dataPath("eval/test_seq_1.txt"), 16, true);
+  const auto seq2 = UvdResultFile::read(test::dataPath("eval/test_seq_2.txt"), 16, true);
+  const auto all = UvdResultFile::read(test::dataPath("eval/icvl_test_groundtruth_label.txt"));
+  ASSERT_EQ(seq1.size(), 40u);
+  ASSERT_EQ(seq2.size(), 40u);
+  for (size_t i = 0; i < seq1.size(); ++i) {
+    EXPECT_LT((seq1[i] - all[i]).cwiseAbs().maxCoeff(), 1e-9) << i;
+    EXPECT_LT((seq2[i] - all[702 + i]).cwiseAbs().maxCoeff(), 1e-9) << 702 + i;
+  }
 }
 
 TEST(Evaluation, SelfIsZeroAndCountsMustMatch) {

@@ -35,8 +35,8 @@ class ConverterTest : public ::testing::Test {
 }  // namespace
 
 TEST_F(ConverterTest, OfficialCheckpointsBecomeALoadableBundle) {
-  ASSERT_EQ(python(std::string(HV_SOURCE_DIR) + "/tests/tools/fabricate_official_checkpoint.py " + HV_SHARED_DIR +
-                   "/spec/official_state_dict_keys.txt " + dir),
+  ASSERT_EQ(python(std::string(HV_SOURCE_DIR) + "/tests/tools/fabricate_official_checkpoint.py " +
+                   test::dataPath("official/state_dict_keys.txt") + " " + dir),
             0)
       << log();
   for (bool half : {false, true}) {
@@ -102,8 +102,8 @@ TEST_F(ConverterTest, CodeInAPickleNeverRuns) {
 // `handview convert` wraps the script: the bundle is loaded back before it is kept, an existing bundle is
 // replaced only with --force and never by a conversion that fails, and every failure names its cause.
 TEST_F(ConverterTest, HandviewConvertKeepsWhatIsAlreadySaved) {
-  ASSERT_EQ(python(std::string(HV_SOURCE_DIR) + "/tests/tools/fabricate_official_checkpoint.py " + HV_SHARED_DIR +
-                   "/spec/official_state_dict_keys.txt " + dir),
+  ASSERT_EQ(python(std::string(HV_SOURCE_DIR) + "/tests/tools/fabricate_official_checkpoint.py " +
+                   test::dataPath("official/state_dict_keys.txt") + " " + dir),
             0)
       << log();
   // The CLI must find a python with torch by itself when $HANDVIEW_PYTHON names the one the tests use.
