@@ -12,7 +12,7 @@ namespace hv {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-// Per finger (index, middle, ring, little), adult sizes at a 190 mm hand (hand_anatomy.md).
+// Per finger (index, middle, ring, little), adult sizes at a 190 mm hand (docs/synthetic-hand.md).
 constexpr double kMetacarpal[4] = {68, 65, 58, 53};
 constexpr double kProximal[4] = {40, 45, 42, 33};
 constexpr double kMiddle[4] = {23, 27, 26, 19};

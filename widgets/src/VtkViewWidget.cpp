@@ -1,5 +1,5 @@
 // The Qt 6 <-> VTK adapter. VTK renders into its own framebuffer inside Qt's context; paintGL blits it
-// into the widget's framebuffer. See shared/design/platform-notes.md for why each step is needed.
+// into the widget's framebuffer. See docs/platform.md for why each step is needed.
 #include "hv/widgets/VtkViewWidget.h"
 
 #include <QKeyEvent>

@@ -1,4 +1,4 @@
-// The community's evaluation protocol (shared/spec/evaluation.md): joint errors, per-joint means and
+// The community's evaluation protocol (docs/method.md §8): joint errors, per-joint means and
 // the max-frame success curve, for any number of methods against one ground truth.
 #pragma once
 

@@ -1,5 +1,5 @@
 // A procedural articulated hand (HandView-21 joints) with a smooth capsule surface, rendered as a depth
-// camera would see it. Sizes and joint limits follow shared/spec/hand_anatomy.md.
+// camera would see it. Sizes and joint limits: docs/synthetic-hand.md.
 #pragma once
 
 #include "hv/core/DepthFrame.h"
