@@ -471,8 +471,8 @@ TEST(Pipeline, CudaFusedConvolutionsAgreeWithTheModules) {
           EXPECT_LT(worst, 0.05);
         } else if (selector != Selector::Teacher) {
           EXPECT_LT(mean, 0.05);
-        }  // A random teacher's logits are near ties that half precision reorders: scripts/gpu measures the
-           // teacher's bound with trained weights.
+        }  // A random teacher's logits are near ties that half precision reorders: scripts/gpu-check.sh
+           // checks the teacher's bound with trained weights.
       }
     }
   }
