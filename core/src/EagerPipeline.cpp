@@ -71,8 +71,8 @@ std::vector<ViewJoints> mapJoints(const torch::Tensor& joints, const ViewGeometr
   return out;
 }
 
-// On the CPU, A2J runs one view at a time: a 25-view batch spills the caches (2.6x slower per view on
-// our 2-core machine) and a fixed batch shape makes every view's numbers independent of the others,
+// On the CPU, A2J runs one view at a time: a 25-view batch spills the caches (slower per view,
+// docs/performance.md) and a fixed batch shape makes every view's numbers independent of the others,
 // so estimate() and analyze() agree exactly. On CUDA the whole batch goes at once.
 nn::A2JOutput a2j(nn::A2J& net, const torch::Tensor& input) {
   if (input.is_cuda() || input.size(0) == 1) return net->forward(input);

@@ -46,8 +46,8 @@ class CudaGraphCache {
   // its first dimension, and `compute` treats the batch's rows independently. With graphs enabled, the first
   // call for `key` and a batch size warms `compute` up and captures it; later calls replay it: one launch
   // instead of hundreds, which is most of the time of a small batch. A smaller batch replays the graph of a
-  // larger one, up to 4x its size, padded with copies of its last row: a capture costs about three runs of
-  // the batch and cuDNN's search, so the short last batch of a recording is cheaper padded. `compute` must
+  // larger one, up to 4x its size, padded with copies of its last row: a capture costs several runs of the
+  // batch and cuDNN's search, so the short last batch of a recording is cheaper padded. `compute` must
   // not synchronise with the host.
   // The work goes on CUDA stream `lane`. Each lane has its own stream, graphs and memory pool, so that work
   // on different lanes runs side by side; on one lane it runs in order, which is what lets a lane's graph

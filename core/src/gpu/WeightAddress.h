@@ -20,8 +20,8 @@ class WeightAddress {
 
  private:
   // Every parameter and buffer of the networks, as handles: moving a module (to(), set_data()) keeps a
-  // tensor's handle and changes its address. Walking the modules for them costs ~0.2 ms, a sizeable
-  // share of a batch-1 frame on the GPU; reading 500 addresses from this list does not.
+  // tensor's handle and changes its address. Walking the modules for them costs a sizeable share of a
+  // batch-1 frame on the GPU; reading 500 addresses from this list does not.
   std::vector<at::Tensor> weights_;
 };
 

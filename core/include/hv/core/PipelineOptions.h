@@ -22,27 +22,26 @@ struct PipelineOptions {
   Precision precision = Precision::Float32;  // of A2J in Pipeline::estimateBatch
   // Each batch shape (frames, selector, N, fusion) captured once as a CUDA graph and replayed after that,
   // where the build's LibTorch has CUDA (PyTorch's does, Debian's does not). The first batch of each shape
-  // then costs cuDNN's algorithm search and a capture (about 2.5 s for the bundled model), which later
-  // batches win back (docs/performance.md); off runs every kernel eagerly.
+  // then costs cuDNN's algorithm search and a capture, which later batches win back (docs/performance.md);
+  // off runs every kernel eagerly.
   bool cudaGraphs = false;
-  // Convolution weights in channels-last (NHWC) order, which cuDNN's tensor-core kernels read (faster in
-  // every measured case); off keeps NCHW. It changes the bundle's networks, so every pipeline sharing them.
+  // Convolution weights in channels-last (NHWC) order, which cuDNN's tensor-core kernels read
+  // (docs/performance.md); off keeps NCHW. It changes the bundle's networks, so every pipeline sharing them.
   bool channelsLast = false;
   // estimateBatch with every batch norm folded into its convolution and convolution, bias, residual and
-  // ReLU as one cuDNN kernel where cuDNN has one (1.3-1.9x the frames/s of the modules on an H200). The
+  // ReLU as one cuDNN kernel where cuDNN has one (faster than the modules: docs/performance.md). The
   // folded weights are copies, made on the first batch after the weights moved (device, memory layout) or
   // the precision changed: weights overwritten in place later need a new Pipeline. In fp16 the fused path
   // is also the closer to fp32 (docs/performance.md).
   bool fusedConvolutions = false;
   // Consecutive batches of startBatch take turns on this many CUDA streams (1 to 8), each with its own
-  // graphs and memory, so that one fills the GPU's idle time between another's small kernels (batch-1
-  // LIGHT-3 about doubles with 3 on an H200; docs/performance.md), for that many times the memory.
+  // graphs and memory, so that one fills the GPU's idle time between another's small kernels
+  // (docs/performance.md), for that many times the memory.
   int batchesInFlight = 1;
 
-  // The fastest measured set-up for `device`: fp16 with fused convolutions moved the trained model's fused
-  // joints by 0.007 mm (UNIFORM-25) and 0.017 mm (teacher-3) from fp32 on average, within the 0.05 mm
-  // bound, where bf16 moved them by 0.07 and 0.12 mm; channels-last was faster at every batch size and
-  // precision measured. Graphs stay off: their one-off capture pays back only over long steady runs.
+  // The fastest set-up for `device` whose fused joints stay within 0.05 mm of fp32 on average (fp16 with
+  // fused convolutions and channels-last; bf16 does not stay within it): docs/performance.md. Graphs stay
+  // off: their one-off capture pays back only over long steady runs.
   static PipelineOptions fastest(Device device);
 
   void validate() const;  // hv::Error with the reason
