@@ -17,9 +17,8 @@ class GpuPathOptions {
   GpuPathOptions();  // the defaults: PipelineOptions::fastest, graphs auto
   void addTo(CLI::App& command);
   // The pipeline's options for `device` as asked (the switches matter on CUDA only; Pipeline ignores
-  // them elsewhere). --graphs auto turns graphs on for a steady-state measurement (bench) only: with fused
-  // convolutions, `analyze` of 4 000 frames took 20.6 s with graphs and 17.5 s without on an H200
-  // (docs/performance.md), their one-off capture and cuDNN search not won back.
+  // them elsewhere). --graphs auto turns graphs on for a steady-state measurement (bench) only: in
+  // `analyze`, their one-off capture and cuDNN search were not won back (docs/performance.md).
   hv::PipelineOptions pipelineOptions(hv::Device device, bool steadyState) const;
   // "precision", "cuda_graphs", "channels_last", "fused_convolutions" and "batches_in_flight" of a run's
   // JSON summary, as `pipeline` runs them.

@@ -1,4 +1,4 @@
-// handview: the command line (forms follow shared/design/cli.md; subcommands arrive with their issues).
+// handview: the command line (its forms are a stable contract: docs/command-line.md).
 #include "hv/core/Error.h"
 #include "hv/core/Evaluation.h"
 #include "hv/core/FileSystem.h"
@@ -341,7 +341,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;  // usage errors exit 2 (cli.md)
+    return code == 0 ? 0 : 2;  // usage errors exit 2 (docs/command-line.md)
   }
   try {
     if (version) {
