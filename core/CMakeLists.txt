@@ -1,5 +1,17 @@
-# hv_core: the method itself. Eigen, LibTorch and (optionally) CUDA only, so it builds on the GPU machine.
+# hv_core: the method itself. Eigen, LibTorch, nlohmann-json and (optionally) CUDA only, so it builds on the
+# GPU machine.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# nlohmann-json is header-only: machines without Debian's nlohmann-json3-dev (the GPU machine) point
+# HV_NLOHMANN_JSON_INCLUDE_DIR at a copy of the folder that holds nlohmann/json.hpp.
+find_package(nlohmann_json 3.10 QUIET)
+set(HV_NLOHMANN_JSON_INCLUDE_DIR "" CACHE PATH "Folder holding nlohmann/json.hpp, used when find_package(nlohmann_json) fails")
+if(NOT nlohmann_json_FOUND)
+  if(NOT EXISTS "${HV_NLOHMANN_JSON_INCLUDE_DIR}/nlohmann/json.hpp")
+    message(FATAL_ERROR "nlohmann-json not found: install nlohmann-json3-dev or set HV_NLOHMANN_JSON_INCLUDE_DIR")
+  endif()
+  add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+  set_target_properties(nlohmann_json::nlohmann_json PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${HV_NLOHMANN_JSON_INCLUDE_DIR})
+endif()
 
 
 add_library(hv_core STATIC
@@ -62,7 +74,7 @@ add_library(hv_core STATIC
 target_include_directories(hv_core PUBLIC include PRIVATE src)
 # LibTorch stays behind hv_core's headers: its clients (hv_io, the studio's Qt code, the CLI) compile
 # without its slow headers and cannot come to depend on them.
-target_link_libraries(hv_core PUBLIC Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES} OpenMP::OpenMP_CXX)
+target_link_libraries(hv_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${TORCH_LIBRARIES} OpenMP::OpenMP_CXX)
 hv_target_defaults(hv_core)
 # The CPU and CUDA renderers must round the same doubles: no fused multiply-adds on either side.
 target_compile_options(hv_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)

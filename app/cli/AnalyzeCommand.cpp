@@ -204,31 +204,31 @@ int AnalyzeCommand::run() const {
   const int analyzed = std::max(1, analyzer.analyzedFrames());
   const hv::StageTimings& t = analyzer.totalTimings();
   if (json_) {
-    hv::JsonValue out;
-    out["recording"] = hv::JsonValue(recording->name());
-    out["model"] = hv::JsonValue(bundle->info().name);
-    out["device"] = hv::JsonValue(hv::deviceName(device));
+    hv::Json out;
+    out["recording"] = recording->name();
+    out["model"] = bundle->info().name;
+    out["device"] = hv::deviceName(device);
     out["options"] = results.options;
-    out["frames"] = hv::JsonValue(static_cast<int>(results.frames.size()));
-    out["failed_frames"] = hv::JsonValue(failed);
-    if (std::isfinite(mean)) out["mean_error_mm"] = hv::JsonValue(mean);
-    out["timings_ms"]["crop"] = hv::JsonValue(t.cropMs / analyzed);
-    out["timings_ms"]["render"] = hv::JsonValue(t.renderMs / analyzed);
-    out["timings_ms"]["a2j"] = hv::JsonValue(t.a2jMs / analyzed);
-    out["timings_ms"]["teacher"] = hv::JsonValue(t.teacherMs / analyzed);
-    out["timings_ms"]["student"] = hv::JsonValue(t.studentMs / analyzed);
-    out["timings_ms"]["fusion"] = hv::JsonValue(t.fusionMs / analyzed);
-    out["timings_ms"]["gpu_batch"] = hv::JsonValue(t.batchMs / analyzed);
-    if (gpuBatchLimit > 0) out["gpu_batch_limit"] = hv::JsonValue(gpuBatchLimit);
+    out["frames"] = static_cast<int>(results.frames.size());
+    out["failed_frames"] = failed;
+    if (std::isfinite(mean)) out["mean_error_mm"] = mean;
+    out["timings_ms"]["crop"] = t.cropMs / analyzed;
+    out["timings_ms"]["render"] = t.renderMs / analyzed;
+    out["timings_ms"]["a2j"] = t.a2jMs / analyzed;
+    out["timings_ms"]["teacher"] = t.teacherMs / analyzed;
+    out["timings_ms"]["student"] = t.studentMs / analyzed;
+    out["timings_ms"]["fusion"] = t.fusionMs / analyzed;
+    out["timings_ms"]["gpu_batch"] = t.batchMs / analyzed;
+    if (gpuBatchLimit > 0) out["gpu_batch_limit"] = gpuBatchLimit;
     gpu_.describe(out, pipeline);
-    out["timings_ms"]["total"] = hv::JsonValue(t.totalMs() / analyzed);
+    out["timings_ms"]["total"] = t.totalMs() / analyzed;
     if (table_) {
-      out["table"]["frames"] = hv::JsonValue(tableFrames);
+      out["table"]["frames"] = tableFrames;
       for (const auto& [key, sum] : tableSum) {
-        out["table"][paperName(key.first)][std::to_string(key.second)] = hv::JsonValue(sum / tableFrames);
+        out["table"][paperName(key.first)][std::to_string(key.second)] = sum / tableFrames;
       }
     }
-    if (!out_.empty()) out["out"] = hv::JsonValue(out_);
+    if (!out_.empty()) out["out"] = out_;
     std::cout << out.dump(2) << "\n";
   } else if (table_) {
     std::cout << "mean joint error (mm) over " << tableFrames << " frames, " << bundle->info().name << "\n";

@@ -44,20 +44,20 @@ int AnnotationsCommand::run() const {
     if (!recordingOut_.empty()) set.writeRecording(recordingOut_, *recording);
   }
   if (json_) {
-    hv::JsonValue out;
-    out["sidecar"] = hv::JsonValue(path);
-    out["frames"] = hv::JsonValue(set.frameCount);
-    out["annotated_frames"] = hv::JsonValue(static_cast<int>(set.frames().size()));
-    out["flagged_frames"] = hv::JsonValue(flagged);
-    hv::JsonValue::Array list;
+    hv::Json out;
+    out["sidecar"] = path;
+    out["frames"] = set.frameCount;
+    out["annotated_frames"] = static_cast<int>(set.frames().size());
+    out["flagged_frames"] = flagged;
+    hv::Json list = hv::Json::array();
     for (int i : corrected) list.emplace_back(i);
-    out["corrected_frames"] = hv::JsonValue(std::move(list));
-    out["tags"] = hv::JsonValue(hv::JsonValue::Object());
-    for (const auto& [t, n] : perTag) out["tags"][t] = hv::JsonValue(n);
+    out["corrected_frames"] = std::move(list);
+    out["tags"] = hv::Json::object();
+    for (const auto& [t, n] : perTag) out["tags"][t] = n;
     if (!tag_.empty()) {
-      hv::JsonValue::Array frames;
+      hv::Json frames = hv::Json::array();
       for (int i : withTag) frames.emplace_back(i);
-      out["frames_with_tag"] = hv::JsonValue(std::move(frames));
+      out["frames_with_tag"] = std::move(frames);
     }
     std::cout << out.dump(2) << "\n";
     return 0;

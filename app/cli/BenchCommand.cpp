@@ -125,7 +125,7 @@ int BenchCommand::run() const {
   for (int b = 8; b <= batch_; b *= 2) batches.push_back(b);
   if (device == hv::Device::Cpu) batches.resize(std::min<size_t>(batches.size(), 2));  // the CPU runs frame by frame
 
-  hv::JsonValue::Array rows;
+  hv::Json rows = hv::Json::array();
   std::cerr << "bench: " << bundle->info().backbone << " (" << (bundle->info().randomWeights ? "random weights" : bundle->info().name)
             << "), " << hv::deviceName(device) << ", " << gpu_.summary(pipeline) << ", " << set.size() << " frames\n";
   if (!json_) {
@@ -137,8 +137,8 @@ int BenchCommand::run() const {
   std::string outOfMemory;  // why a batch did not fit: larger ones are not tried
   for (int b : batches) {
     if (!outOfMemory.empty()) break;
-    hv::JsonValue row;
-    row["batch"] = hv::JsonValue(b);
+    hv::Json row;
+    row["batch"] = b;
     if (!json_) std::cout << std::left << std::setw(7) << b << std::flush;
     for (const Column& c : columns) {
       hv::SelectionOptions options;
@@ -186,12 +186,12 @@ int BenchCommand::run() const {
         elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       } catch (const hv::GpuMemoryError& e) {
         if (outOfMemory.empty()) outOfMemory = e.what();
-        row[c.name] = hv::JsonValue();  // null: did not fit
+        row[c.name] = nullptr;  // null: did not fit
         if (!json_) std::cout << std::right << std::setw(13) << "no memory" << std::flush;
         continue;
       }
       const double fps = done / elapsed;
-      row[c.name] = hv::JsonValue(fps);
+      row[c.name] = fps;
       if (!json_) std::cout << std::right << std::setw(13) << std::fixed << std::setprecision(fps < 100 ? 1 : 0) << fps << std::flush;
     }
     if (!json_) std::cout << "\n";
@@ -199,14 +199,14 @@ int BenchCommand::run() const {
   }
   if (!outOfMemory.empty()) std::cerr << "bench: " << outOfMemory << "; larger batches were not tried\n";
   if (json_) {
-    hv::JsonValue out;
-    out["device"] = hv::JsonValue(hv::deviceName(device));
-    out["backbone"] = hv::JsonValue(bundle->info().backbone);
-    out["random_weights"] = hv::JsonValue(bundle->info().randomWeights);
+    hv::Json out;
+    out["device"] = hv::deviceName(device);
+    out["backbone"] = bundle->info().backbone;
+    out["random_weights"] = bundle->info().randomWeights;
     gpu_.describe(out, pipeline);
-    out["threads"] = hv::JsonValue(static_cast<int>(std::thread::hardware_concurrency()));
-    out["libtorch"] = hv::JsonValue(hv::torchVersion());
-    out["rows"] = hv::JsonValue(rows);
+    out["threads"] = static_cast<int>(std::thread::hardware_concurrency());
+    out["libtorch"] = hv::torchVersion();
+    out["rows"] = rows;
     std::cout << out.dump(2) << "\n";
   }
   return 0;

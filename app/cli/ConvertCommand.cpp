@@ -133,13 +133,13 @@ int ConvertCommand::run() const {
 
   const hv::ModelBundleInfo& info = loaded->info();
   if (json_) {
-    hv::JsonValue out;
-    out["out"] = hv::JsonValue(target);
-    out["name"] = hv::JsonValue(info.name);
-    out["joint_layout"] = hv::JsonValue(info.jointLayout);
-    out["joints"] = hv::JsonValue(loaded->jointCount());
-    out["backbone"] = hv::JsonValue(info.backbone);
-    out["student"] = hv::JsonValue(info.hasStudent);
+    hv::Json out;
+    out["out"] = target;
+    out["name"] = info.name;
+    out["joint_layout"] = info.jointLayout;
+    out["joints"] = loaded->jointCount();
+    out["backbone"] = info.backbone;
+    out["student"] = info.hasStudent;
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << target << ": bundle " << info.name << ", " << info.jointLayout << " (" << loaded->jointCount()

@@ -43,12 +43,12 @@ hv::PipelineOptions GpuPathOptions::pipelineOptions(hv::Device device, bool stea
   return o;
 }
 
-void GpuPathOptions::describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const {
-  out["precision"] = hv::JsonValue(hv::precisionName(pipeline.batchPrecision()));
-  out["cuda_graphs"] = hv::JsonValue(pipeline.cudaGraphs());
-  out["channels_last"] = hv::JsonValue(pipeline.channelsLast());
-  out["fused_convolutions"] = hv::JsonValue(pipeline.fusedConvolutions());
-  out["batches_in_flight"] = hv::JsonValue(pipeline.batchesInFlight());
+void GpuPathOptions::describe(hv::Json& out, const hv::Pipeline& pipeline) const {
+  out["precision"] = hv::precisionName(pipeline.batchPrecision());
+  out["cuda_graphs"] = pipeline.cudaGraphs();
+  out["channels_last"] = pipeline.channelsLast();
+  out["fused_convolutions"] = pipeline.fusedConvolutions();
+  out["batches_in_flight"] = pipeline.batchesInFlight();
 }
 
 std::string GpuPathOptions::summary(const hv::Pipeline& pipeline) const {

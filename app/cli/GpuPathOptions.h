@@ -2,13 +2,13 @@
 // bench): --precision, --graphs, --channels-last, --fused-conv, --in-flight.
 #pragma once
 
+#include "hv/core/Json.h"
 #include "hv/core/PipelineOptions.h"
 
 #include <CLI/CLI.hpp>
 #include <string>
 
 namespace hv {
-class JsonValue;
 class Pipeline;
 }  // namespace hv
 
@@ -22,7 +22,7 @@ class GpuPathOptions {
   hv::PipelineOptions pipelineOptions(hv::Device device, bool steadyState) const;
   // "precision", "cuda_graphs", "channels_last", "fused_convolutions" and "batches_in_flight" of a run's
   // JSON summary, as `pipeline` runs them.
-  void describe(hv::JsonValue& out, const hv::Pipeline& pipeline) const;
+  void describe(hv::Json& out, const hv::Pipeline& pipeline) const;
   // "fp16, CUDA graphs off, channels-last on, fused convolutions on, 1 batch in flight", for stderr.
   std::string summary(const hv::Pipeline& pipeline) const;
 

@@ -184,19 +184,19 @@ int TrainCommand::run() const {
   });
   progress.finish("trained to step " + std::to_string(trainer.step()) + ", bundle written to " + out_);
   if (json_) {
-    hv::JsonValue out;
-    out["stage"] = hv::JsonValue(stage_);
-    out["steps"] = hv::JsonValue(trainer.step());
-    out["loss"] = hv::JsonValue(last.loss);
-    out["training_frames"] = hv::JsonValue(static_cast<int>(train.size()));
-    out["out"] = hv::JsonValue(out_);
-    out["elapsed_s"] = hv::JsonValue(last.elapsedS);
+    hv::Json out;
+    out["stage"] = stage_;
+    out["steps"] = trainer.step();
+    out["loss"] = last.loss;
+    out["training_frames"] = static_cast<int>(train.size());
+    out["out"] = out_;
+    out["elapsed_s"] = last.elapsedS;
     if (last.evaluated) {
-      out["heldout"]["frames"] = hv::JsonValue(last.heldOut.frames);
-      out["heldout"]["select_mm"] = hv::JsonValue(last.heldOut.selectMm);
-      out["heldout"]["centre_mm"] = hv::JsonValue(last.heldOut.centreMm);
-      out["heldout"]["uniform_mean_mm"] = hv::JsonValue(last.heldOut.uniformMm);
-      if (std::isfinite(last.heldOut.lightMm)) out["heldout"]["light_mm"] = hv::JsonValue(last.heldOut.lightMm);
+      out["heldout"]["frames"] = last.heldOut.frames;
+      out["heldout"]["select_mm"] = last.heldOut.selectMm;
+      out["heldout"]["centre_mm"] = last.heldOut.centreMm;
+      out["heldout"]["uniform_mean_mm"] = last.heldOut.uniformMm;
+      if (std::isfinite(last.heldOut.lightMm)) out["heldout"]["light_mm"] = last.heldOut.lightMm;
     }
     std::cout << out.dump(2) << "\n";
   }

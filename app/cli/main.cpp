@@ -38,27 +38,27 @@ namespace {
 
 // `handview info PATH`: what a model bundle or a depth image holds, loaded fully and strictly.
 int info(const std::string& path, bool json) {
-  hv::JsonValue out;
+  hv::Json out;
   if (hv::FileSystem::isFile(hv::FileSystem::join(path, "model.json"))) {
     const auto bundle = hv::ModelBundle::load(path);
     const hv::ModelBundleInfo& i = bundle->info();
     const auto counts = bundle->parameterCounts();
-    out["kind"] = hv::JsonValue("model bundle");
-    out["name"] = hv::JsonValue(i.name);
-    out["joint_layout"] = hv::JsonValue(i.jointLayout);
-    out["joints"] = hv::JsonValue(bundle->jointCount());
-    out["camera"] = hv::JsonValue(hv::datasetName(i.camera));
-    out["cube_mm"] = hv::JsonValue(hv::JsonValue::Array{hv::JsonValue(i.cubeMm.x()), hv::JsonValue(i.cubeMm.y()),
-                                                        hv::JsonValue(i.cubeMm.z())});
-    out["backbone"] = hv::JsonValue(i.backbone);
-    out["views"] = hv::JsonValue(i.views);
-    out["student"] = hv::JsonValue(i.hasStudent);
-    out["random_weights"] = hv::JsonValue(i.randomWeights);
-    out["parameters"]["a2j"] = hv::JsonValue(counts.a2j);
-    out["parameters"]["teacher"] = hv::JsonValue(counts.teacher);
-    out["parameters"]["student"] = hv::JsonValue(counts.student);
-    if (!i.source.isNull()) out["source"] = i.source;
-    if (!i.metrics.isNull()) out["metrics"] = i.metrics;
+    out["kind"] = "model bundle";
+    out["name"] = i.name;
+    out["joint_layout"] = i.jointLayout;
+    out["joints"] = bundle->jointCount();
+    out["camera"] = hv::datasetName(i.camera);
+    out["cube_mm"] = hv::Json::array({i.cubeMm.x(), i.cubeMm.y(),
+                                                        i.cubeMm.z()});
+    out["backbone"] = i.backbone;
+    out["views"] = i.views;
+    out["student"] = i.hasStudent;
+    out["random_weights"] = i.randomWeights;
+    out["parameters"]["a2j"] = counts.a2j;
+    out["parameters"]["teacher"] = counts.teacher;
+    out["parameters"]["student"] = counts.student;
+    if (!i.source.is_null()) out["source"] = i.source;
+    if (!i.metrics.is_null()) out["metrics"] = i.metrics;
     if (!json) {
       std::cout << "model bundle " << i.name << (i.randomWeights ? " (RANDOM, UNTRAINED WEIGHTS)" : "") << "\n"
                 << "  joints      " << i.jointLayout << " (" << bundle->jointCount() << ")\n"
@@ -66,21 +66,21 @@ int info(const std::string& path, bool json) {
                 << "  A2J         " << i.backbone << ", " << counts.a2j << " parameters\n"
                 << "  teacher     " << counts.teacher << " parameters\n"
                 << "  student     " << (i.hasStudent ? std::to_string(counts.student) + " parameters" : "none") << "\n";
-      if (!i.source.isNull()) std::cout << "  source      " << i.source.dump() << "\n";
-      if (!i.metrics.isNull()) std::cout << "  metrics     " << i.metrics.dump() << "\n";
+      if (!i.source.is_null()) std::cout << "  source      " << i.source.dump() << "\n";
+      if (!i.metrics.is_null()) std::cout << "  metrics     " << i.metrics.dump() << "\n";
       return 0;
     }
   } else if (hv::FileSystem::isDirectory(path) || hv::SyntheticRecordingSource::isUri(path)) {
     const auto recording = hv::openRecording(path);
     const hv::CameraIntrinsics K = recording->intrinsics();
-    out["kind"] = hv::JsonValue("recording");
-    out["name"] = hv::JsonValue(recording->name());
-    out["frames"] = hv::JsonValue(recording->frameCount());
-    out["width"] = hv::JsonValue(K.width);
-    out["height"] = hv::JsonValue(K.height);
-    out["camera"] = hv::JsonValue(hv::JsonValue::Array{hv::JsonValue(K.fx), hv::JsonValue(K.fy), hv::JsonValue(K.u0),
-                                                       hv::JsonValue(K.v0)});
-    out["joint_layout"] = hv::JsonValue(recording->jointLayout());
+    out["kind"] = "recording";
+    out["name"] = recording->name();
+    out["frames"] = recording->frameCount();
+    out["width"] = K.width;
+    out["height"] = K.height;
+    out["camera"] = hv::Json::array({K.fx, K.fy, K.u0,
+                                                       K.v0});
+    out["joint_layout"] = recording->jointLayout();
     for (int i = 0; i < recording->frameCount(); ++i) recording->frame(i).validate();  // strict: every frame
     if (!json) {
       std::cout << "recording " << recording->name() << ": " << recording->frameCount() << " frames, " << K.width << "x"
@@ -98,11 +98,11 @@ int info(const std::string& path, bool json) {
       farthest = measured ? std::max(farthest, d) : d;
       ++measured;
     }
-    out["kind"] = hv::JsonValue("depth image");
-    out["width"] = hv::JsonValue(frame.width());
-    out["height"] = hv::JsonValue(frame.height());
-    out["measured_pixels"] = hv::JsonValue(measured);
-    out["depth_range_mm"] = hv::JsonValue(hv::JsonValue::Array{hv::JsonValue(double(nearest)), hv::JsonValue(double(farthest))});
+    out["kind"] = "depth image";
+    out["width"] = frame.width();
+    out["height"] = frame.height();
+    out["measured_pixels"] = measured;
+    out["depth_range_mm"] = hv::Json::array({double(nearest), double(farthest)});
     if (!json) {
       std::cout << "depth image " << frame.name << ": " << frame.width() << "x" << frame.height() << ", " << measured
                 << " measured pixels, " << nearest << "-" << farthest << " mm\n";
@@ -141,23 +141,23 @@ int eval(const std::string& datasetName, const std::string& gtPath, const std::v
   }
   const int thresholds[] = {10, 20, 30, 40};
   if (json) {
-    hv::JsonValue out;
-    hv::JsonValue::Array list;
+    hv::Json out;
+    hv::Json list = hv::Json::array();
     for (const auto& m : methods) {
-      hv::JsonValue entry;
-      entry["name"] = hv::JsonValue(m.name);
-      entry["frames"] = hv::JsonValue(m.frames);
-      entry["mean_error_mm"] = hv::JsonValue(m.meanErrorMm);
-      hv::JsonValue::Array perJoint;
+      hv::Json entry;
+      entry["name"] = m.name;
+      entry["frames"] = m.frames;
+      entry["mean_error_mm"] = m.meanErrorMm;
+      hv::Json perJoint = hv::Json::array();
       for (double e : m.perJointErrorMm) perJoint.emplace_back(e);
-      entry["per_joint_error_mm"] = hv::JsonValue(std::move(perJoint));
-      for (int t : thresholds) entry["success_rate"][std::to_string(t)] = hv::JsonValue(m.successRate(t));
+      entry["per_joint_error_mm"] = std::move(perJoint);
+      for (int t : thresholds) entry["success_rate"][std::to_string(t)] = m.successRate(t);
       list.push_back(std::move(entry));
     }
-    out["dataset"] = hv::JsonValue(datasetName);
-    out["intrinsics"] = hv::JsonValue(hv::JsonValue::Array{hv::JsonValue(K.fx), hv::JsonValue(K.fy), hv::JsonValue(K.u0),
-                                                           hv::JsonValue(K.v0)});
-    out["methods"] = hv::JsonValue(std::move(list));
+    out["dataset"] = datasetName;
+    out["intrinsics"] = hv::Json::array({K.fx, K.fy, K.u0,
+                                                           K.v0});
+    out["methods"] = std::move(list);
     std::cout << out.dump(2) << "\n";
   } else {
     std::printf("%s, %d frames, intrinsics fx %.2f fy %.2f u0 %.1f v0 %.1f\n", datasetName.c_str(), methods[0].frames,
@@ -221,14 +221,14 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
   hv::ViewImageWriter::writeContactSheet(hv::FileSystem::join(outDir, "views.png"), views, rig.size(), kSize, 5, nearMm,
                                          farMm);
   if (json) {
-    hv::JsonValue out;
-    out["image"] = hv::JsonValue(path);
-    out["hand_centre_uvd"] = hv::JsonValue(hv::JsonValue::Array{hv::JsonValue(centre.x()), hv::JsonValue(centre.y()),
-                                                                hv::JsonValue(centre.z())});
-    out["views"] = hv::JsonValue(rig.size());
-    out["prefilter_removed_pixels"] = hv::JsonValue(removed);
-    if (!cloudPath.empty()) out["cloud"] = hv::JsonValue(cloudPath);
-    out["out"] = hv::JsonValue(outDir);
+    hv::Json out;
+    out["image"] = path;
+    out["hand_centre_uvd"] = hv::Json::array({centre.x(), centre.y(),
+                                                                centre.z()});
+    out["views"] = rig.size();
+    out["prefilter_removed_pixels"] = removed;
+    if (!cloudPath.empty()) out["cloud"] = cloudPath;
+    out["out"] = outDir;
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << "hand at u " << centre.x() << ", v " << centre.y() << ", " << centre.z() << " mm; wrote " << rig.size()

@@ -96,42 +96,47 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
   const std::string& dir = directory;
   const std::string manifestPath = FileSystem::join(dir, "model.json");
   const std::string& who = manifestPath;
-  const JsonValue json = JsonValue::parse(readFile(manifestPath), who);
+  const Json json = parseJson(readFile(manifestPath), who);
+  if (!json.is_object()) throw Error(who + ": must be a JSON object");
   static const std::set<std::string> known = {"format", "version", "name", "description", "joint_layout", "camera",
                                               "cube_mm", "backbone", "views", "networks", "random_weights", "source",
                                               "metrics"};
-  for (const auto& [key, value] : json.asObject(who)) {
+  for (const auto& [key, value] : json.items()) {
     if (!known.count(key)) throw Error(who + ": unknown field '" + key + "'");
   }
-  if (json.at("format", who).asString(who + ": format") != kFormat) throw Error(who + ": not a HandView model bundle");
-  if (json.at("version", who).asInteger(who + ": version") != 1) throw Error(who + ": unsupported bundle version");
-
   ModelBundleInfo info;
-  info.name = json.at("name", who).asString(who + ": name");
-  if (json.contains("description")) info.description = json.at("description", who).asString(who + ": description");
-  info.jointLayout = json.at("joint_layout", who).asString(who + ": joint_layout");
+  std::string camera, teacherFile, studentFile;
+  readJson(who, [&] {
+    if (jsonField<std::string>(json, "format") != kFormat) throw Error(who + ": not a HandView model bundle");
+    if (jsonField<std::int64_t>(json, "version") != 1) throw Error(who + ": unsupported bundle version");
+    info.name = jsonField<std::string>(json, "name");
+    info.description = jsonField(json, "description", std::string());
+    info.jointLayout = jsonField<std::string>(json, "joint_layout");
+    camera = jsonField<std::string>(json, "camera");
+    info.backbone = jsonField<std::string>(json, "backbone");
+    const std::vector<double> cube = jsonField<std::vector<double>>(json, "cube_mm");
+    if (cube.size() != 3) throw Error(who + ": cube_mm must hold 3 numbers");
+    for (int i = 0; i < 3; ++i) info.cubeMm[i] = cube[i];
+    info.views = static_cast<int>(jsonField<std::int64_t>(json, "views"));
+    const Json& files = json.at("networks");
+    teacherFile = jsonField<std::string>(files, "teacher");
+    info.hasStudent = files.contains("student");
+    if (info.hasStudent) studentFile = jsonField<std::string>(files, "student");
+    info.randomWeights = jsonField(json, "random_weights", false);
+  });
   try {
     JointLayout::byName(info.jointLayout);
-    info.camera = datasetFromName(json.at("camera", who).asString(who + ": camera"));
-    info.backbone = json.at("backbone", who).asString(who + ": backbone");
+    info.camera = datasetFromName(camera);
     nn::backboneFromName(info.backbone);
   } catch (const Error& e) {
     throw Error(who + ": " + e.what());
   }
-  const auto& cube = json.at("cube_mm", who).asArray(who + ": cube_mm");
-  if (cube.size() != 3) throw Error(who + ": cube_mm must hold 3 numbers");
   for (int i = 0; i < 3; ++i) {
-    info.cubeMm[i] = cube[i].asNumber(who + ": cube_mm");
     if (!(info.cubeMm[i] > 0)) throw Error(who + ": cube_mm must be positive");
   }
-  info.views = static_cast<int>(json.at("views", who).asInteger(who + ": views"));
   if (info.views != 25) throw Error(who + ": views must be 25 (the official 5x5 grid), not " + std::to_string(info.views));
-  const JsonValue& files = json.at("networks", who);
-  const std::string teacherFile = files.at("teacher", who + ": networks").asString(who + ": networks.teacher");
-  info.hasStudent = files.contains("student");
-  if (json.contains("random_weights")) info.randomWeights = json.at("random_weights", who).asBool(who + ": random_weights");
-  if (json.contains("source")) info.source = json.at("source", who);
-  if (json.contains("metrics")) info.metrics = json.at("metrics", who);
+  if (json.contains("source")) info.source = json.at("source");
+  if (json.contains("metrics")) info.metrics = json.at("metrics");
 
   std::shared_ptr<ModelBundle> bundle(new ModelBundle());
   bundle->info_ = info;
@@ -147,7 +152,6 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
     }
   }
   if (info.hasStudent) {
-    const std::string studentFile = files.at("student", who + ": networks").asString(who + ": networks.student");
     nn::loadModuleState(*n.student, SafetensorsFile::read(FileSystem::join(dir, studentFile)), "");
   }
   return bundle;
@@ -166,23 +170,21 @@ void ModelBundle::save(const std::string& directory, bool halfPrecision) const {
     SafetensorsFile::write(FileSystem::join(dir, kStudentFile), nn::moduleState(*networks_->student, ""), metadata, floatType);
   }
 
-  JsonValue json;
-  json["format"] = JsonValue(kFormat);
-  json["version"] = JsonValue(1);
-  json["name"] = JsonValue(info_.name);
-  json["description"] = JsonValue(info_.description);
-  json["joint_layout"] = JsonValue(info_.jointLayout);
-  json["camera"] = JsonValue(datasetName(info_.camera));
-  json["cube_mm"] = JsonValue(JsonValue::Array{JsonValue(info_.cubeMm.x()), JsonValue(info_.cubeMm.y()), JsonValue(info_.cubeMm.z())});
-  json["backbone"] = JsonValue(info_.backbone);
-  json["views"] = JsonValue(info_.views);
-  JsonValue files;
-  files["teacher"] = JsonValue(kTeacherFile);
-  if (networks_->student) files["student"] = JsonValue(kStudentFile);
-  json["networks"] = files;
-  json["random_weights"] = JsonValue(info_.randomWeights);
-  if (!info_.source.isNull()) json["source"] = info_.source;
-  if (!info_.metrics.isNull()) json["metrics"] = info_.metrics;
+  Json networks = {{"teacher", kTeacherFile}};
+  if (networks_->student) networks["student"] = kStudentFile;
+  Json json = {{"format", kFormat},
+               {"version", 1},
+               {"name", info_.name},
+               {"description", info_.description},
+               {"joint_layout", info_.jointLayout},
+               {"camera", datasetName(info_.camera)},
+               {"cube_mm", {info_.cubeMm.x(), info_.cubeMm.y(), info_.cubeMm.z()}},
+               {"backbone", info_.backbone},
+               {"views", info_.views},
+               {"networks", networks},
+               {"random_weights", info_.randomWeights}};
+  if (!info_.source.is_null()) json["source"] = info_.source;
+  if (!info_.metrics.is_null()) json["metrics"] = info_.metrics;
   AtomicFile::writeText(FileSystem::join(dir, "model.json"), json.dump(2) + "\n");
 }
 

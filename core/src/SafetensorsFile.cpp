@@ -55,7 +55,8 @@ SafetensorsFile SafetensorsFile::read(const std::string& path) {
   }
   std::string header(headerBytes, '\0');
   in.read(header.data(), static_cast<std::streamsize>(headerBytes));
-  const JsonValue json = JsonValue::parse(header, path + ": header");
+  const Json json = parseJson(header, path + ": header");
+  if (!json.is_object()) throw Error(path + ": header must be a JSON object");
   const std::uint64_t dataBytes = fileSize - 8 - headerBytes;
 
   SafetensorsFile file;
@@ -65,12 +66,10 @@ SafetensorsFile SafetensorsFile::read(const std::string& path) {
     std::string name;
   };
   std::vector<Span> spans;
-  std::vector<std::pair<std::string, const JsonValue*>> entries;
-  for (const auto& [name, entry] : json.asObject(path + ": header")) {
+  std::vector<std::pair<std::string, const Json*>> entries;
+  for (const auto& [name, entry] : json.items()) {
     if (name == "__metadata__") {
-      for (const auto& [key, value] : entry.asObject(path + ": __metadata__")) {
-        file.metadata_[key] = value.asString(path + ": __metadata__ '" + key + "'");
-      }
+      file.metadata_ = readJson(path + ": __metadata__", [&] { return entry.get<std::map<std::string, std::string>>(); });
       continue;
     }
     entries.emplace_back(name, &entry);
@@ -81,23 +80,30 @@ SafetensorsFile SafetensorsFile::read(const std::string& path) {
 
   for (const auto& [name, entry] : entries) {
     const std::string who = path + ": tensor '" + name + "'";
-    for (const auto& [key, value] : entry->asObject(who)) {
+    if (!entry->is_object()) throw Error(who + " must be an object");
+    for (const auto& [key, value] : entry->items()) {
       if (key != "dtype" && key != "shape" && key != "data_offsets") throw Error(who + " has an unknown field '" + key + "'");
     }
-    const std::string& dtypeName = entry->at("dtype", who).asString(who + " dtype");
+    std::string dtypeName;
+    std::vector<std::int64_t> shape;
+    std::int64_t begin = 0, end = 0;
+    readJson(who, [&] {
+      dtypeName = jsonField<std::string>(*entry, "dtype");
+      const Json& dims = entry->at("shape");
+      if (!dims.is_array()) throw Error(who + ": shape must be an array");
+      for (const Json& d : dims) shape.push_back(jsonInteger(d));
+      const Json& offsets = entry->at("data_offsets");
+      if (!offsets.is_array() || offsets.size() != 2) throw Error(who + ": data_offsets must be [begin, end]");
+      begin = jsonInteger(offsets[0]);
+      end = jsonInteger(offsets[1]);
+    });
     const Dtype* dtype = dtypeByName(dtypeName);
     if (!dtype) throw Error(who + " has unsupported dtype " + dtypeName + " (supported: F32, F16, BF16, I64)");
-    std::vector<std::int64_t> shape;
     std::uint64_t count = 1;
-    for (const JsonValue& d : entry->at("shape", who).asArray(who + " shape")) {
-      const std::int64_t n = d.asInteger(who + " shape");
+    for (const std::int64_t n : shape) {
       if (n < 0) throw Error(who + " has a negative dimension");
-      shape.push_back(n);
       count *= static_cast<std::uint64_t>(n);
     }
-    const auto& offsets = entry->at("data_offsets", who).asArray(who + " data_offsets");
-    if (offsets.size() != 2) throw Error(who + ": data_offsets must be [begin, end]");
-    const std::int64_t begin = offsets[0].asInteger(who + " data_offsets"), end = offsets[1].asInteger(who + " data_offsets");
     if (begin < 0 || end < begin || static_cast<std::uint64_t>(end) > dataBytes) {
       throw Error(who + ": data_offsets [" + std::to_string(begin) + ", " + std::to_string(end) +
                   "] lie outside the " + std::to_string(dataBytes) + " data bytes");
@@ -139,12 +145,8 @@ void SafetensorsFile::write(const std::string& path, const std::vector<std::pair
   if (floatType != at::kFloat && floatType != at::kHalf && floatType != at::kBFloat16) {
     throw Error(path + ": floats can be stored as F32, F16 or BF16 only");
   }
-  JsonValue header;
-  if (!metadata.empty()) {
-    JsonValue::Object meta;
-    for (const auto& [k, v] : metadata) meta[k] = JsonValue(v);
-    header["__metadata__"] = JsonValue(std::move(meta));
-  }
+  Json header = Json::object();
+  if (!metadata.empty()) header["__metadata__"] = metadata;
   std::vector<at::Tensor> stored;
   std::vector<std::uint64_t> starts;
   std::uint64_t offset = 0;
@@ -155,16 +157,10 @@ void SafetensorsFile::write(const std::string& path, const std::vector<std::pair
     if (!dtype) throw Error(path + ": tensor '" + name + "' has a type safetensors files here cannot hold");
     t = t.contiguous();
     offset = (offset + dtype->bytes - 1) / dtype->bytes * dtype->bytes;
-    JsonValue::Array shape;
-    for (std::int64_t d : t.sizes()) shape.emplace_back(d);
     const std::uint64_t bytes = static_cast<std::uint64_t>(t.numel()) * dtype->bytes;
-    JsonValue entry;
-    entry["dtype"] = JsonValue(dtype->name);
-    entry["shape"] = JsonValue(std::move(shape));
-    entry["data_offsets"] = JsonValue(JsonValue::Array{JsonValue(static_cast<std::int64_t>(offset)),
-                                                       JsonValue(static_cast<std::int64_t>(offset + bytes))});
+    const Json entry = {{"dtype", dtype->name}, {"shape", t.sizes().vec()}, {"data_offsets", {offset, offset + bytes}}};
     if (header.contains(name)) throw Error(path + ": tensor '" + name + "' is given twice");
-    header[name] = std::move(entry);
+    header[name] = entry;
     stored.push_back(t);
     starts.push_back(offset);
     offset += bytes;

@@ -131,29 +131,27 @@ struct Trainer::Impl {
   void recordRun(const TrainingSet& train, double wallTimeS, const HeldOutErrors* heldOut, int bestStep) const {
     ModelBundleInfo info = bundle->info();
     info.randomWeights = false;
-    JsonValue::Object source;
-    source["trainer"] = JsonValue("handview train");
-    source["stage"] = JsonValue(trainingStageName(options.stage));
-    source["steps"] = JsonValue(step);
-    source["batch_frames"] = JsonValue(batch);
-    source["device"] = JsonValue(deviceName(options.device));
-    source["training_frames"] = JsonValue(static_cast<int>(train.size()));
-    source["wall_time_s"] = JsonValue(wallTimeS);
-    JsonValue::Object stages = info.source.isObject() ? info.source.asObject("source") : JsonValue::Object();
-    stages[trainingStageName(options.stage)] = JsonValue(source);
-    info.source = JsonValue(stages);
+    const Json source = {{"trainer", "handview train"},
+                         {"stage", trainingStageName(options.stage)},
+                         {"steps", step},
+                         {"batch_frames", batch},
+                         {"device", deviceName(options.device)},
+                         {"training_frames", static_cast<int>(train.size())},
+                         {"wall_time_s", wallTimeS}};
+    if (!info.source.is_object()) info.source = Json::object();
+    info.source[trainingStageName(options.stage)] = source;
     if (heldOut) {
       const HeldOutErrors& last = *heldOut;
-      JsonValue::Object metrics = info.metrics.isObject() ? info.metrics.asObject("metrics") : JsonValue::Object();
-      metrics["heldout_frames"] = JsonValue(last.frames);
-      metrics["heldout_select" + std::to_string(options.selectViews) + "_mm"] = JsonValue(last.selectMm);
-      metrics["heldout_centre_view_mm"] = JsonValue(last.centreMm);
-      metrics["heldout_uniform25_mean_mm"] = JsonValue(last.uniformMm);
+      Json& metrics = info.metrics;
+      if (!metrics.is_object()) metrics = Json::object();
+      metrics["heldout_frames"] = last.frames;
+      metrics["heldout_select" + std::to_string(options.selectViews) + "_mm"] = last.selectMm;
+      metrics["heldout_centre_view_mm"] = last.centreMm;
+      metrics["heldout_uniform25_mean_mm"] = last.uniformMm;
       if (std::isfinite(last.lightMm)) {
-        metrics["heldout_light" + std::to_string(options.selectViews) + "_mm"] = JsonValue(last.lightMm);
+        metrics["heldout_light" + std::to_string(options.selectViews) + "_mm"] = last.lightMm;
       }
-      if (options.keepBest && bestStep >= 0) metrics["heldout_best_step"] = JsonValue(bestStep);
-      info.metrics = JsonValue(metrics);
+      if (options.keepBest && bestStep >= 0) metrics["heldout_best_step"] = bestStep;
     }
     bundle->setInfo(info);
   }

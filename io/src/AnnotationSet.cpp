@@ -80,44 +80,32 @@ std::vector<int> AnnotationSet::correctedFrames() const {
 }
 
 std::string AnnotationSet::toJson() const {
-  JsonValue root;
-  root["format"] = JsonValue(kFormat);
-  root["version"] = JsonValue(1);
-  root["recording"] = JsonValue(recording);
-  root["frame_count"] = JsonValue(frameCount);
-  root["joint_layout"] = JsonValue(jointLayout);
-  JsonValue::Array vocabulary;
-  for (const std::string& t : tagList) vocabulary.emplace_back(t);
-  root["tags"] = JsonValue(std::move(vocabulary));
-  JsonValue::Array list;
+  Json root = {{"format", kFormat},          {"version", 1},
+               {"recording", recording},     {"frame_count", frameCount},
+               {"joint_layout", jointLayout}, {"tags", tagList}};
+  Json& list = root["frames"] = Json::array();
   for (const auto& [index, a] : frames_) {
-    JsonValue f;
-    f["frame"] = JsonValue(index);
-    JsonValue::Array tags;
-    for (const std::string& t : a.tags) tags.emplace_back(t);
-    f["tags"] = JsonValue(std::move(tags));
-    f["note"] = JsonValue(a.note);
-    f["flagged"] = JsonValue(a.flagged);
+    Json f = {{"frame", index}, {"tags", a.tags}, {"note", a.note}, {"flagged", a.flagged}};
     if (a.jointsXyzMm) {
-      JsonValue::Array joints, visible;
+      Json joints = Json::array(), visible = Json::array();
       for (Eigen::Index j = 0; j < a.jointsXyzMm->rows(); ++j) {
         const auto row = a.jointsXyzMm->row(j);
-        joints.emplace_back(JsonValue::Array{JsonValue(row.x()), JsonValue(row.y()), JsonValue(row.z())});
-        visible.emplace_back(static_cast<bool>(a.visible[static_cast<size_t>(j)]));
+        joints.push_back({row.x(), row.y(), row.z()});
+        visible.push_back(static_cast<bool>(a.visible[static_cast<size_t>(j)]));
       }
-      f["joints_xyz_mm"] = JsonValue(std::move(joints));
-      f["visible"] = JsonValue(std::move(visible));
-      f["joints_from"] = JsonValue(a.jointsFrom);
+      f["joints_xyz_mm"] = std::move(joints);
+      f["visible"] = std::move(visible);
+      f["joints_from"] = a.jointsFrom;
     }
     list.push_back(std::move(f));
   }
-  root["frames"] = JsonValue(std::move(list));
   return root.dump(1) + "\n";
 }
 
 namespace {
-void onlyKeys(const JsonValue& object, const std::vector<std::string>& allowed, const std::string& what) {
-  for (const auto& [key, value] : object.asObject(what)) {
+void onlyKeys(const Json& object, const std::vector<std::string>& allowed, const std::string& what) {
+  if (!object.is_object()) throw Error(what + ": must be a JSON object");
+  for (const auto& [key, value] : object.items()) {
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
       throw Error(what + ": unknown field '" + key + "'");
   }
@@ -125,51 +113,49 @@ void onlyKeys(const JsonValue& object, const std::vector<std::string>& allowed, 
 }  // namespace
 
 AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string& what) {
-  const JsonValue root = JsonValue::parse(text, what);
+  const Json root = parseJson(text, what);
   onlyKeys(root, {"format", "version", "recording", "frame_count", "joint_layout", "tags", "frames"}, what);
-  if (root.at("format", what).asString(what + ": format") != kFormat)
-    throw Error(what + ": not a HandView annotation file");
-  if (root.at("version", what).asInteger(what + ": version") != 1)
-    throw Error(what + ": unsupported version (this HandView reads 1)");
   AnnotationSet set;
-  set.recording = root.at("recording", what).asString(what + ": recording");
-  set.frameCount = static_cast<int>(root.at("frame_count", what).asInteger(what + ": frame_count"));
-  if (set.frameCount < 0) throw Error(what + ": frame_count is negative");
-  set.jointLayout = root.at("joint_layout", what).asString(what + ": joint_layout");
-  if (!set.jointLayout.empty()) JointLayout::byName(set.jointLayout);  // throws for an unknown layout
-  set.tagList.clear();
-  for (const JsonValue& t : root.at("tags", what).asArray(what + ": tags"))
-    set.tagList.push_back(t.asString(what + ": tags"));
-  for (const JsonValue& f : root.at("frames", what).asArray(what + ": frames")) {
-    const std::string fw = what + ": frames[]";
-    onlyKeys(f, {"frame", "tags", "note", "flagged", "joints_xyz_mm", "visible", "joints_from"}, fw);
-    const int index = static_cast<int>(f.at("frame", fw).asInteger(fw + ".frame"));
-    const std::string where = what + ": frame " + std::to_string(index);
-    if (set.frames_.count(index)) throw Error(where + " is annotated twice");
-    FrameAnnotation a;
-    for (const JsonValue& t : f.at("tags", where).asArray(where + ": tags"))
-      a.tags.insert(t.asString(where + ": tags"));
-    a.note = f.at("note", where).asString(where + ": note");
-    a.flagged = f.at("flagged", where).asBool(where + ": flagged");
-    if (f.contains("joints_xyz_mm")) {
-      const JsonValue::Array& rows = f.at("joints_xyz_mm", where).asArray(where + ": joints_xyz_mm");
-      Eigen::MatrixX3d joints(static_cast<Eigen::Index>(rows.size()), 3);
-      for (size_t j = 0; j < rows.size(); ++j) {
-        const JsonValue::Array& xyz = rows[j].asArray(where + ": joints_xyz_mm row");
-        if (xyz.size() != 3) throw Error(where + ": joint " + std::to_string(j) + " needs x, y, z");
-        for (int c = 0; c < 3; ++c)
-          joints(static_cast<Eigen::Index>(j), c) = xyz[static_cast<size_t>(c)].asNumber(where + ": joints_xyz_mm");
+  readJson(what, [&] {
+    if (jsonField<std::string>(root, "format") != kFormat) throw Error(what + ": not a HandView annotation file");
+    if (jsonField<std::int64_t>(root, "version") != 1) throw Error(what + ": unsupported version (this HandView reads 1)");
+    set.recording = jsonField<std::string>(root, "recording");
+    set.frameCount = static_cast<int>(jsonField<std::int64_t>(root, "frame_count"));
+    if (set.frameCount < 0) throw Error(what + ": frame_count is negative");
+    set.jointLayout = jsonField<std::string>(root, "joint_layout");
+    if (!set.jointLayout.empty()) JointLayout::byName(set.jointLayout);  // throws for an unknown layout
+    set.tagList = jsonField<std::vector<std::string>>(root, "tags");
+    const Json& frames = root.at("frames");
+    if (!frames.is_array()) throw Error(what + ": frames must be an array");
+    for (const Json& f : frames) {
+      const std::string fw = what + ": frames[]";
+      onlyKeys(f, {"frame", "tags", "note", "flagged", "joints_xyz_mm", "visible", "joints_from"}, fw);
+      const int index = static_cast<int>(jsonField<std::int64_t>(f, "frame"));
+      const std::string where = what + ": frame " + std::to_string(index);
+      if (set.frames_.count(index)) throw Error(where + " is annotated twice");
+      FrameAnnotation a;
+      a.tags = jsonField<std::set<std::string>>(f, "tags");
+      a.note = jsonField<std::string>(f, "note");
+      a.flagged = jsonField<bool>(f, "flagged");
+      if (f.contains("joints_xyz_mm")) {
+        const Json& rows = f.at("joints_xyz_mm");
+        if (!rows.is_array()) throw Error(where + ": joints_xyz_mm must be an array");
+        Eigen::MatrixX3d joints(static_cast<Eigen::Index>(rows.size()), 3);
+        for (size_t j = 0; j < rows.size(); ++j) {
+          const Json& xyz = rows[j];
+          if (!xyz.is_array() || xyz.size() != 3) throw Error(where + ": joint " + std::to_string(j) + " needs x, y, z");
+          for (int c = 0; c < 3; ++c) joints(static_cast<Eigen::Index>(j), c) = xyz[static_cast<size_t>(c)].get<double>();
+        }
+        a.jointsXyzMm = joints;
+        a.visible = jsonField<std::vector<bool>>(f, "visible");
+        a.jointsFrom = jsonField<std::string>(f, "joints_from");
+      } else if (f.contains("visible") || f.contains("joints_from")) {
+        throw Error(where + ": visible and joints_from belong to corrected joints (joints_xyz_mm)");
       }
-      a.jointsXyzMm = joints;
-      for (const JsonValue& v : f.at("visible", where).asArray(where + ": visible"))
-        a.visible.push_back(v.asBool(where + ": visible"));
-      a.jointsFrom = f.at("joints_from", where).asString(where + ": joints_from");
-    } else if (f.contains("visible") || f.contains("joints_from")) {
-      throw Error(where + ": visible and joints_from belong to corrected joints (joints_xyz_mm)");
+      set.check(index, a, what);
+      if (!a.empty()) set.frames_[index] = std::move(a);
     }
-    set.check(index, a, what);
-    if (!a.empty()) set.frames_[index] = std::move(a);
-  }
+  });
   return set;
 }
 

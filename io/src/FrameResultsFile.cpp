@@ -19,29 +19,18 @@ namespace {
 
 constexpr const char* kFormat = "handview-results";
 
-JsonValue numbers(const std::vector<double>& v) {
-  JsonValue::Array a;
-  for (double x : v) a.emplace_back(x);
-  return JsonValue(a);
+Json joints(const Eigen::MatrixX3d& m) {
+  Json rows = Json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2)});
+  return rows;
 }
 
-JsonValue joints(const Eigen::MatrixX3d& m) {
-  JsonValue::Array rows;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(numbers({m(i, 0), m(i, 1), m(i, 2)}));
-  return JsonValue(rows);
-}
-
-std::vector<double> readNumbers(const JsonValue& v, const std::string& what) {
-  std::vector<double> out;
-  for (const JsonValue& x : v.asArray(what)) out.push_back(x.asNumber(what));
-  return out;
-}
-
-Eigen::MatrixX3d readJoints(const JsonValue& v, const std::string& what) {
-  const auto& rows = v.asArray(what);
-  Eigen::MatrixX3d m(static_cast<Eigen::Index>(rows.size()), 3);
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const std::vector<double> r = readNumbers(rows[i], what);
+// Inside hv::readJson: a wrong type is nlohmann's type_error, which names the key.
+Eigen::MatrixX3d readJoints(const Json& v, const std::string& what) {
+  if (!v.is_array()) throw Error(what + " must be an array of joints");
+  Eigen::MatrixX3d m(static_cast<Eigen::Index>(v.size()), 3);
+  for (size_t i = 0; i < v.size(); ++i) {
+    const std::vector<double> r = v[i].get<std::vector<double>>();
     if (r.size() != 3) throw Error(what + ": joint " + std::to_string(i) + " must hold 3 numbers");
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(r[k])) throw Error(what + ": joint " + std::to_string(i) + " is not finite");
@@ -51,8 +40,9 @@ Eigen::MatrixX3d readJoints(const JsonValue& v, const std::string& what) {
   return m;
 }
 
-void checkKeys(const JsonValue& v, const std::set<std::string>& known, const std::string& what) {
-  for (const auto& [key, value] : v.asObject(what)) {
+void checkKeys(const Json& v, const std::set<std::string>& known, const std::string& what) {
+  if (!v.is_object()) throw Error(what + " must be a JSON object");
+  for (const auto& [key, value] : v.items()) {
     if (!known.count(key)) throw Error(what + ": unknown field '" + key + "'");
   }
 }
@@ -76,47 +66,40 @@ void FrameResults::write(const std::string& path) const {
 }
 
 void FrameResults::writeJson(const std::string& path, const FrameResults& r) {
-  JsonValue root;
-  root["format"] = JsonValue(kFormat);
-  root["version"] = JsonValue(1);
-  root["recording"] = JsonValue(r.recording);
-  root["model"] = JsonValue(r.model);
-  root["joint_layout"] = JsonValue(r.jointLayout);
-  root["camera"] = numbers({r.camera.fx, r.camera.fy, r.camera.u0, r.camera.v0, double(r.camera.width), double(r.camera.height)});
-  root["options"] = r.options.isNull() ? JsonValue(JsonValue::Object()) : r.options;
-  if (!r.shard.empty()) root["shard"] = JsonValue(r.shard);
-  JsonValue::Array frames;
+  Json root = {{"format", kFormat},
+               {"version", 1},
+               {"recording", r.recording},
+               {"model", r.model},
+               {"joint_layout", r.jointLayout},
+               {"camera", {r.camera.fx, r.camera.fy, r.camera.u0, r.camera.v0, r.camera.width, r.camera.height}},
+               {"options", r.options.is_null() ? Json::object() : r.options}};
+  if (!r.shard.empty()) root["shard"] = r.shard;
+  Json& frames = root["frames"] = Json::array();
   for (const FrameResult& f : r.frames) {
-    JsonValue j;
-    j["frame"] = JsonValue(f.frame);
-    j["name"] = JsonValue(f.name);
+    Json j = {{"frame", f.frame}, {"name", f.name}};
     if (!f.ok()) {
-      j["error"] = JsonValue(f.error);
-      frames.push_back(j);
+      j["error"] = f.error;
+      frames.push_back(std::move(j));
       continue;
     }
-    j["centre_uvd"] = numbers({f.centreUvd.x(), f.centreUvd.y(), f.centreUvd.z()});
-    JsonValue::Array views;
-    for (int v : f.views) views.emplace_back(v);
-    j["views"] = JsonValue(views);
-    j["weights"] = numbers(f.weights);
+    j["centre_uvd"] = {f.centreUvd.x(), f.centreUvd.y(), f.centreUvd.z()};
+    j["views"] = f.views;
+    j["weights"] = f.weights;
     j["xyz_mm"] = joints(f.xyzMm);
     j["uvd"] = joints([&] {
       Eigen::MatrixX3d uvd(f.xyzMm.rows(), 3);
       for (Eigen::Index i = 0; i < uvd.rows(); ++i) uvd.row(i) = r.camera.xyzToUvd(f.xyzMm.row(i).transpose()).transpose();
       return uvd;
     }());
-    if (f.errorMm) j["error_mm"] = JsonValue(*f.errorMm);
-    if (!f.teacherLogits.empty()) j["teacher_logits"] = numbers(f.teacherLogits);
-    if (!f.studentLogits.empty()) j["student_logits"] = numbers(f.studentLogits);
+    if (f.errorMm) j["error_mm"] = *f.errorMm;
+    if (!f.teacherLogits.empty()) j["teacher_logits"] = f.teacherLogits;
+    if (!f.studentLogits.empty()) j["student_logits"] = f.studentLogits;
     if (!f.viewXyzMm.empty()) {
-      JsonValue::Array perView;
+      Json& perView = j["view_xyz_mm"] = Json::array();
       for (const Eigen::MatrixX3d& m : f.viewXyzMm) perView.push_back(joints(m));
-      j["view_xyz_mm"] = JsonValue(perView);
     }
-    frames.push_back(j);
+    frames.push_back(std::move(j));
   }
-  root["frames"] = JsonValue(frames);
   AtomicFile::writeText(path, root.dump(1) + "\n");
 }
 
@@ -164,50 +147,56 @@ FrameResults FrameResults::readJson(const std::string& path) {
   if (!in) throw Error(path + ": missing or unreadable");
   std::ostringstream text;
   text << in.rdbuf();
-  const JsonValue root = JsonValue::parse(text.str(), path);
+  const Json root = parseJson(text.str(), path);
   const std::string& who = path;
   checkKeys(root, {"format", "version", "recording", "model", "joint_layout", "camera", "options", "shard", "frames"}, who);
-  if (root.at("format", who).asString(who + ": format") != kFormat) throw Error(who + ": not a HandView results file");
-  if (root.at("version", who).asInteger(who + ": version") != 1) throw Error(who + ": unsupported results version");
   FrameResults r;
-  r.recording = root.at("recording", who).asString(who + ": recording");
-  r.model = root.at("model", who).asString(who + ": model");
-  r.jointLayout = root.at("joint_layout", who).asString(who + ": joint_layout");
-  const std::vector<double> cam = readNumbers(root.at("camera", who), who + ": camera");
-  if (cam.size() != 6) throw Error(who + ": camera must hold fx, fy, u0, v0, width, height");
-  r.camera = {cam[0], cam[1], cam[2], cam[3], static_cast<int>(cam[4]), static_cast<int>(cam[5])};
-  r.options = root.at("options", who);
-  r.options.asObject(who + ": options");
-  if (root.contains("shard")) r.shard = root.at("shard", who).asString(who + ": shard");
-  for (const JsonValue& j : root.at("frames", who).asArray(who + ": frames")) {
-    FrameResult f;
-    const std::string what = who + ": frame";
-    checkKeys(j, {"frame", "name", "error", "centre_uvd", "views", "weights", "xyz_mm", "uvd", "error_mm",
-                  "teacher_logits", "student_logits", "view_xyz_mm"},
-              what);
-    f.frame = static_cast<int>(j.at("frame", what).asInteger(what + " index"));
-    const std::string at = who + ": frame " + std::to_string(f.frame);
-    f.name = j.at("name", at).asString(at + ": name");
-    if (j.contains("error")) {
-      f.error = j.at("error", at).asString(at + ": error");
-      r.frames.push_back(f);
-      continue;
+  hv::readJson(who, [&] {
+    if (jsonField<std::string>(root, "format") != kFormat) throw Error(who + ": not a HandView results file");
+    if (jsonField<std::int64_t>(root, "version") != 1) throw Error(who + ": unsupported results version");
+    r.recording = jsonField<std::string>(root, "recording");
+    r.model = jsonField<std::string>(root, "model");
+    r.jointLayout = jsonField<std::string>(root, "joint_layout");
+    const std::vector<double> cam = jsonField<std::vector<double>>(root, "camera");
+    if (cam.size() != 6) throw Error(who + ": camera must hold fx, fy, u0, v0, width, height");
+    r.camera = {cam[0], cam[1], cam[2], cam[3], static_cast<int>(cam[4]), static_cast<int>(cam[5])};
+    r.options = root.at("options");
+    if (!r.options.is_object()) throw Error(who + ": options must be a JSON object");
+    r.shard = jsonField(root, "shard", std::string());
+    const Json& frames = root.at("frames");
+    if (!frames.is_array()) throw Error(who + ": frames must be an array");
+    for (const Json& j : frames) {
+      FrameResult f;
+      const std::string what = who + ": frame";
+      checkKeys(j, {"frame", "name", "error", "centre_uvd", "views", "weights", "xyz_mm", "uvd", "error_mm",
+                    "teacher_logits", "student_logits", "view_xyz_mm"},
+                what);
+      f.frame = static_cast<int>(jsonField<std::int64_t>(j, "frame"));
+      const std::string at = who + ": frame " + std::to_string(f.frame);
+      f.name = jsonField<std::string>(j, "name");
+      if (j.contains("error")) {
+        f.error = jsonField<std::string>(j, "error");
+        r.frames.push_back(f);
+        continue;
+      }
+      const std::vector<double> c = jsonField<std::vector<double>>(j, "centre_uvd");
+      if (c.size() != 3) throw Error(at + ": centre_uvd must hold 3 numbers");
+      f.centreUvd = {c[0], c[1], c[2]};
+      for (const Json& v : jsonField<std::vector<Json>>(j, "views")) f.views.push_back(static_cast<int>(jsonInteger(v)));
+      f.weights = jsonField<std::vector<double>>(j, "weights");
+      if (f.weights.size() != f.views.size()) throw Error(at + ": views and weights differ in length");
+      f.xyzMm = readJoints(j.at("xyz_mm"), at + ": xyz_mm");
+      if (j.contains("error_mm")) f.errorMm = jsonField<double>(j, "error_mm");
+      if (j.contains("teacher_logits")) f.teacherLogits = jsonField<std::vector<double>>(j, "teacher_logits");
+      if (j.contains("student_logits")) f.studentLogits = jsonField<std::vector<double>>(j, "student_logits");
+      if (j.contains("view_xyz_mm")) {
+        const Json& perView = j.at("view_xyz_mm");
+        if (!perView.is_array()) throw Error(at + ": view_xyz_mm must be an array");
+        for (const Json& m : perView) f.viewXyzMm.push_back(readJoints(m, at + ": view_xyz_mm"));
+      }
+      r.frames.push_back(std::move(f));
     }
-    const std::vector<double> c = readNumbers(j.at("centre_uvd", at), at + ": centre_uvd");
-    if (c.size() != 3) throw Error(at + ": centre_uvd must hold 3 numbers");
-    f.centreUvd = {c[0], c[1], c[2]};
-    for (double v : readNumbers(j.at("views", at), at + ": views")) f.views.push_back(static_cast<int>(v));
-    f.weights = readNumbers(j.at("weights", at), at + ": weights");
-    if (f.weights.size() != f.views.size()) throw Error(at + ": views and weights differ in length");
-    f.xyzMm = readJoints(j.at("xyz_mm", at), at + ": xyz_mm");
-    if (j.contains("error_mm")) f.errorMm = j.at("error_mm", at).asNumber(at + ": error_mm");
-    if (j.contains("teacher_logits")) f.teacherLogits = readNumbers(j.at("teacher_logits", at), at + ": teacher_logits");
-    if (j.contains("student_logits")) f.studentLogits = readNumbers(j.at("student_logits", at), at + ": student_logits");
-    if (j.contains("view_xyz_mm")) {
-      for (const JsonValue& m : j.at("view_xyz_mm", at).asArray(at + ": view_xyz_mm")) f.viewXyzMm.push_back(readJoints(m, at + ": view_xyz_mm"));
-    }
-    r.frames.push_back(std::move(f));
-  }
+  });
   return r;
 }
 

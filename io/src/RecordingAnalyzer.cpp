@@ -58,15 +58,15 @@ FrameResults RecordingAnalyzer::header() const {
   r.model = pipeline_.bundle().info().name;
   r.jointLayout = pipeline_.bundle().info().jointLayout;
   r.camera = recording_.intrinsics();
-  r.options["selector"] = JsonValue(selectorName(options_.selection.selector));
-  r.options["views"] = JsonValue(options_.selection.views);
-  r.options["fusion"] = JsonValue(fusionName(options_.selection.fusion));
-  r.options["locator"] = JsonValue(locatorModeName(options_.locator));
+  r.options["selector"] = selectorName(options_.selection.selector);
+  r.options["views"] = options_.selection.views;
+  r.options["fusion"] = fusionName(options_.selection.fusion);
+  r.options["locator"] = locatorModeName(options_.locator);
   if (options_.prefilter.method != CropOutlierFilterOptions::Method::None) {
-    r.options["prefilter"] = JsonValue(options_.prefilter.method == CropOutlierFilterOptions::Method::Statistical ? "statistical" : "radius");
+    r.options["prefilter"] = options_.prefilter.method == CropOutlierFilterOptions::Method::Statistical ? "statistical" : "radius";
   }
   if (options_.selection.selector == Selector::Random) {
-    r.options["random_seed"] = JsonValue(static_cast<std::int64_t>(options_.selection.randomSeed));
+    r.options["random_seed"] = static_cast<std::int64_t>(options_.selection.randomSeed);
   }
   return r;
 }

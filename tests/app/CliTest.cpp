@@ -62,9 +62,9 @@ TEST(Cli, InfoDescribesABundleAndFailsClearly) {
   EXPECT_NE(text.output.find("RANDOM, UNTRAINED"), std::string::npos) << text.output;
   const Result json = run("info " + dir + " --json");
   EXPECT_EQ(json.code, 0) << json.output;
-  const hv::JsonValue parsed = hv::JsonValue::parse(json.output);
-  EXPECT_EQ(parsed.at("joints", "info").asInteger("joints"), 14);
-  EXPECT_EQ(parsed.at("backbone", "info").asString("backbone"), "resnet18");
+  const hv::Json parsed = hv::Json::parse(json.output);
+  EXPECT_EQ(parsed.at("joints").get<std::int64_t>(), 14);
+  EXPECT_EQ(parsed.at("backbone").get<std::string>(), "resnet18");
   const Result missing = run("info /nonexistent/bundle");
   EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.output.find("/nonexistent/bundle"), std::string::npos);
@@ -78,11 +78,11 @@ TEST(Cli, EvalPrintsTheTableAndJson) {
   const Result r = run("eval --dataset icvl --gt " + eval + "icvl_test_groundtruth_label.txt --pred " + eval +
                        "CVPR18_ICVL_V2V_PoseNet.txt --json --plot " + plot);
   ASSERT_EQ(r.code, 0) << r.output;
-  const hv::JsonValue parsed = hv::JsonValue::parse(r.output);
-  const auto& method = parsed.at("methods", "eval").asArray("methods").at(0);
-  EXPECT_EQ(method.at("frames", "m").asInteger("frames"), 1596);
-  EXPECT_EQ(method.at("per_joint_error_mm", "m").asArray("per joint").size(), 16u);
-  EXPECT_GT(method.at("success_rate", "m").at("20", "s").asNumber("s20"), 0.5);
+  const hv::Json parsed = hv::Json::parse(r.output);
+  const auto& method = parsed.at("methods").at(0);
+  EXPECT_EQ(method.at("frames").get<std::int64_t>(), 1596);
+  EXPECT_EQ(method.at("per_joint_error_mm").size(), 16u);
+  EXPECT_GT(method.at("success_rate").at("20").get<double>(), 0.5);
   EXPECT_TRUE(std::ifstream(plot).good());
   // Predictions with another joint count: exit 1 naming the file and line; a bad dataset: usage, exit 2.
   const Result mismatch = run("eval --dataset icvl --gt " + eval + "icvl_test_groundtruth_label.txt --pred " + eval +
@@ -103,7 +103,7 @@ TEST(Cli, RenderWritesTheTwentyFiveViews) {
   hv::DepthImageFile::write(image, hv::test::renderBlobScene(scene, K));
   const Result r = run("render " + image + " --out " + dir + " --cube 280 --json");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(hv::JsonValue::parse(r.output).at("views", "render").asInteger("views"), 25);
+  EXPECT_EQ(hv::Json::parse(r.output).at("views").get<std::int64_t>(), 25);
   for (int n = 0; n < 25; ++n) {
     char name[32];
     std::snprintf(name, sizeof name, "/view%02d_", n);
@@ -126,7 +126,7 @@ TEST(Cli, RenderWritesTheTwentyFiveViews) {
   EXPECT_EQ(run("render " + recording + " --frame 2 --out " + dir + "2").code, 1);
   const Result info = run("info " + recording + " --json");
   ASSERT_EQ(info.code, 0) << info.output;
-  EXPECT_EQ(hv::JsonValue::parse(info.output).at("frames", "info").asInteger("frames"), 2);
+  EXPECT_EQ(hv::Json::parse(info.output).at("frames").get<std::int64_t>(), 2);
   EXPECT_EQ(run("render " + dir + "/missing.png --out " + dir).code, 1);
   EXPECT_EQ(run("render " + image).code, 2);  // --out is required
 }
@@ -170,16 +170,16 @@ TEST(Cli, BenchMeasuresOnlyTheAskedColumns) {
   EXPECT_NE(r.output.find("cpu, fp32, CUDA graphs off, channels-last off, fused convolutions off, 1 batch in flight"),
             std::string::npos)
       << r.output;
-  const hv::JsonValue out = hv::JsonValue::parse(r.output.substr(r.output.find('{')));
-  EXPECT_EQ(out.at("precision", "bench").asString("precision"), "fp32");
-  EXPECT_EQ(out.at("batches_in_flight", "bench").asNumber("batches_in_flight"), 1.0);
-  const hv::JsonValue::Array& rows = out.at("rows", "bench").asArray("rows");
+  const hv::Json out = hv::Json::parse(r.output.substr(r.output.find('{')));
+  EXPECT_EQ(out.at("precision").get<std::string>(), "fp32");
+  EXPECT_EQ(out.at("batches_in_flight").get<double>(), 1.0);
+  const hv::Json& rows = out.at("rows");
   ASSERT_EQ(rows.size(), 1u);
   std::vector<std::string> names;
-  for (const auto& [name, value] : rows[0].asObject("row")) {
+  for (const auto& [name, value] : rows[0].items()) {
     if (name != "batch") {
       names.push_back(name);
-      EXPECT_GT(value.asNumber(name), 0.0) << name;
+      EXPECT_GT(value.get<double>(), 0.0) << name;
     }
   }
   EXPECT_EQ(names, (std::vector<std::string>{"LIGHT-1", "single view"}));
@@ -197,7 +197,7 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
   EXPECT_NE(again.output.find("--resume"), std::string::npos) << again.output;
   const Result resumed = run("train --stage teacher --steps 3 --resume --json --out " + teacher + common);
   ASSERT_EQ(resumed.code, 0) << resumed.output;
-  EXPECT_EQ(hv::JsonValue::parse(resumed.output.substr(resumed.output.find('{'))).at("steps", "json").asInteger("steps"), 3);
+  EXPECT_EQ(hv::Json::parse(resumed.output.substr(resumed.output.find('{'))).at("steps").get<std::int64_t>(), 3);
   ASSERT_EQ(run("train --stage student --steps 2 --model " + teacher + " --out " + bundle + common).code, 0);
 
   const std::string recording = "synth:1000003:4";
@@ -211,7 +211,7 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
     std::ifstream in(path);
     std::stringstream s;
     s << in.rdbuf();
-    return hv::JsonValue::parse(s.str()).at("frames", path).dump();
+    return hv::Json::parse(s.str()).at("frames").dump();
   };
   EXPECT_EQ(framesOf(dir.file("m.json")), framesOf(dir.file("all.json")));
   // A lost part, a part twice or an unsharded file is an error, not a quietly shorter result.
@@ -234,16 +234,16 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
   const Result unsharded = run("merge " + dir.file("p0.json") + " " + dir.file("all.json") + " --out " + dir.file("lost.json"));
   EXPECT_EQ(unsharded.code, 1);
   EXPECT_NE(unsharded.output.find("all.json: not the output of analyze --shard"), std::string::npos) << unsharded.output;
-  const hv::JsonValue summary = hv::JsonValue::parse(whole.output.substr(whole.output.find('{')));
-  EXPECT_EQ(summary.at("frames", "json").asInteger("frames"), 4);
-  EXPECT_GT(summary.at("mean_error_mm", "json").asNumber("mean"), 0);
-  EXPECT_GT(summary.at("timings_ms", "json").at("total", "json").asNumber("total"), 0);
+  const hv::Json summary = hv::Json::parse(whole.output.substr(whole.output.find('{')));
+  EXPECT_EQ(summary.at("frames").get<std::int64_t>(), 4);
+  EXPECT_GT(summary.at("mean_error_mm").get<double>(), 0);
+  EXPECT_GT(summary.at("timings_ms").at("total").get<double>(), 0);
 
   const Result table = run("analyze " + recording + opts + " --table --json");
   ASSERT_EQ(table.code, 0) << table.output;
-  const hv::JsonValue t = hv::JsonValue::parse(table.output.substr(table.output.find('{'))).at("table", "json");
+  const hv::Json t = hv::Json::parse(table.output.substr(table.output.find('{'))).at("table");
   for (const char* row : {"UNIFORM", "SELECT", "LIGHT"}) {
-    for (const char* n : {"1", "3", "9", "15", "25"}) EXPECT_GT(t.at(row, "table").at(n, row).asNumber(n), 0) << row << n;
+    for (const char* n : {"1", "3", "9", "15", "25"}) EXPECT_GT(t.at(row).at(n).get<double>(), 0) << row << n;
   }
   // UVD text and CSV of the same run.
   EXPECT_EQ(run("merge " + dir.file("p0.json") + " " + dir.file("p1.json") + " --out " + dir.file("m.txt")).code, 0);
@@ -282,18 +282,18 @@ TEST(Cli, CorrectedJointsExportedAsGroundTruthEvaluateToZero) {
   const Result summary = run("annotations " + recording + " --tag occlusion --uvd " + dir.file("fixed.txt") +
                              " --recording-out " + dir.file("fixed") + " --json");
   ASSERT_EQ(summary.code, 0) << summary.output;
-  const hv::JsonValue json = hv::JsonValue::parse(summary.output.substr(summary.output.find('{')));
-  EXPECT_EQ(json.at("annotated_frames", "").asInteger(""), 3);
-  EXPECT_EQ(json.at("flagged_frames", "").asInteger(""), 1);
-  EXPECT_EQ(json.at("corrected_frames", "").asArray("").size(), 2u);
-  EXPECT_EQ(json.at("frames_with_tag", "").asArray("")[1].asInteger(""), 3);
+  const hv::Json json = hv::Json::parse(summary.output.substr(summary.output.find('{')));
+  EXPECT_EQ(json.at("annotated_frames").get<std::int64_t>(), 3);
+  EXPECT_EQ(json.at("flagged_frames").get<std::int64_t>(), 1);
+  EXPECT_EQ(json.at("corrected_frames").size(), 2u);
+  EXPECT_EQ(json.at("frames_with_tag")[1].get<std::int64_t>(), 3);
 
   // Re-imported as ground truth (the exported recording), the corrections are 0 mm from themselves...
   const Result self = run("eval --dataset generic --gt " + dir.file("fixed") + " --pred " + dir.file("fixed.txt") + " --json");
   ASSERT_EQ(self.code, 0) << self.output;
-  const hv::JsonValue m = hv::JsonValue::parse(self.output).at("methods", "").asArray("")[0];
-  EXPECT_EQ(m.at("frames", "").asInteger(""), 2);
-  EXPECT_LT(m.at("mean_error_mm", "").asNumber(""), 0.002);  // UVD text keeps 3 decimals
+  const hv::Json m = hv::Json::parse(self.output).at("methods")[0];
+  EXPECT_EQ(m.at("frames").get<std::int64_t>(), 2);
+  EXPECT_LT(m.at("mean_error_mm").get<double>(), 0.002);  // UVD text keeps 3 decimals
   // ...and the original ground truth is off by the correction of one joint in 21.
   hv::AnnotationSet uncorrected = set;
   for (int i : {1, 3}) {
@@ -305,7 +305,7 @@ TEST(Cli, CorrectedJointsExportedAsGroundTruthEvaluateToZero) {
   const Result against = run("eval --dataset generic --gt " + dir.file("fixed") + " --pred " + dir.file("original.txt") + " --json");
   ASSERT_EQ(against.code, 0) << against.output;
   const double expected = Eigen::Vector3d(6, -4, 9).norm() / 21;
-  EXPECT_NEAR(hv::JsonValue::parse(against.output).at("methods", "").asArray("")[0].at("mean_error_mm", "").asNumber(""),
+  EXPECT_NEAR(hv::Json::parse(against.output).at("methods")[0].at("mean_error_mm").get<double>(),
               expected, 0.01);
   // A recording with other frames than the predictions is refused, naming the problem.
   const Result mismatch = run("eval --dataset generic --gt " + recording + " --pred " + dir.file("fixed.txt"));

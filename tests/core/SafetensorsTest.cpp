@@ -1,4 +1,5 @@
-// Our JSON and safetensors code: round trips, and every kind of corrupt file rejected with a clear message.
+// Our safetensors code and the error messages of our JSON reading: round trips, and every kind of corrupt
+// file rejected with a clear message.
 #include "SafetensorsFile.h"
 #include "TestData.h"
 #include "hv/core/Error.h"
@@ -42,21 +43,41 @@ void expectRejected(const std::string& path, const std::string& words) {
 
 }  // namespace
 
-TEST(Json, ParsesAndDumpsStrictly) {
-  const JsonValue v = JsonValue::parse(R"({"a": [1, 2.5, -3e2, true, null], "s": "x\u00e9\n", "o": {}})");
-  EXPECT_EQ(v.at("a", "t").asArray("a").size(), 5u);
-  EXPECT_EQ(v.at("a", "t").asArray("a")[2].asNumber("n"), -300);
-  EXPECT_EQ(v.at("s", "t").asString("s"), "x\xc3\xa9\n");
-  EXPECT_EQ(JsonValue::parse(v.dump()).dump(), v.dump());
-  for (const char* bad : {"{", "[1,]", "{\"a\":1,\"a\":2}", "01", "\"\\x\"", "1 2", "nul", "{\"a\" 1}", "[1e999]"}) {
-    EXPECT_THROW(JsonValue::parse(bad, "test"), Error) << bad;
-  }
+// nlohmann-json parses; what we add is that every failure is an hv::Error naming the file and the place.
+TEST(Json, ErrorsNameTheFileAndThePlace) {
   try {
-    JsonValue::parse("{\"views\": \"many\"}").at("views", "model.json").asInteger("model.json: views");
+    parseJson("{\"views\": 25,\n \"name\": }", "model.json");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("model.json: views must be a number"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("model.json: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("line 2, column 10"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(byte 24)"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("[json.exception"), std::string::npos) << e.what();
   }
+  for (const char* bad : {"{", "[1,]", "{\"a\":1,\"a\":2}", "01", "\"\\x\"", "1 2", "nul", "{\"a\" 1}", "[1e999]"}) {
+    EXPECT_THROW(parseJson(bad, "test"), Error) << bad;
+  }
+  EXPECT_THROW(parseJson(std::string(65, '[') + std::string(65, ']'), "deep"), Error);
+  EXPECT_NO_THROW(parseJson(std::string(64, '[') + std::string(64, ']'), "deep"));
+
+  const Json manifest = parseJson(R"({"views": "many", "cube_mm": [280, 2.5]})", "model.json");
+  try {
+    readJson("model.json", [&] { return jsonField<int>(manifest, "views"); });
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("model.json: views: type must be a whole number, but is string"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    readJson("model.json", [&] { return jsonField<std::string>(manifest.at("networks"), "teacher"); });
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("model.json: key 'networks' not found"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(jsonInteger(manifest.at("cube_mm")[0]), 280);
+  EXPECT_THROW(readJson("model.json", [&] { return jsonInteger(manifest.at("cube_mm")[1]); }), Error);
+  EXPECT_EQ(jsonField<std::string>(manifest, "name", "fallback"), "fallback");
 }
 
 TEST_F(SafetensorsTest, RoundTripKeepsValuesAndTypes) {

@@ -146,7 +146,7 @@ TEST(Trainer, WritesALoadableBundleThatSaysHowItWasTrained) {
   Trainer(bundle, o, dir.path()).run(frames(), &frames());
   const auto loaded = ModelBundle::load(dir.path());
   EXPECT_FALSE(loaded->info().randomWeights);
-  EXPECT_EQ(loaded->info().source.at("teacher", "source").at("steps", "steps").asInteger("steps"), 2);
+  EXPECT_EQ(loaded->info().source.at("teacher").at("steps").get<std::int64_t>(), 2);
   EXPECT_TRUE(loaded->info().metrics.contains("heldout_select3_mm"));
 }
 
@@ -197,8 +197,8 @@ TEST(Trainer, KeepBestShipsTheBestHeldOutEvaluation) {
   EXPECT_LT(bestStep, 6);  // so the weights shipped are an earlier step's, not the last one's
   EXPECT_FALSE(sameAsLast);
   const auto loaded = ModelBundle::load(dir.path());
-  EXPECT_EQ(loaded->info().metrics.at("heldout_best_step", "metrics").asInteger("step"), bestStep);
-  EXPECT_NEAR(loaded->info().metrics.at("heldout_select3_mm", "metrics").asNumber("mm"), bestMm, 1e-4 * bestMm);
+  EXPECT_EQ(loaded->info().metrics.at("heldout_best_step").get<std::int64_t>(), bestStep);
+  EXPECT_NEAR(loaded->info().metrics.at("heldout_select3_mm").get<double>(), bestMm, 1e-4 * bestMm);
   std::cout << "keep-best: step " << bestStep << " of 6, " << bestMm << " mm\n";
 }
 

@@ -96,7 +96,7 @@ TEST(HandViewRecording, BadManifestsNameTheProblem) {
   rewrite("\"version\"", "\"colour\": 3, \"version\"");
   expectError([&] { HandViewRecording r(dir.file("rec")); }, "unknown field 'colour'");
   rewrite("\"handview21\"", "21");
-  expectError([&] { HandViewRecording r(dir.file("rec")); }, "joint_layout must be a string");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "joint_layout: type must be string");
   rewrite("\"handview21\"", "\"nyu14\"");
   expectError([&] { HandViewRecording r(dir.file("rec")); }, "21 joints, nyu14 has 14");
   rewrite("depth/000001.png", "depth/000099.png");

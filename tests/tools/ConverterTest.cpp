@@ -50,23 +50,23 @@ TEST_F(ConverterTest, OfficialCheckpointsBecomeALoadableBundle) {
     ASSERT_NO_THROW(bundle = ModelBundle::load(out)) << out;
     EXPECT_EQ(bundle->info().backbone, "resnet50");
     EXPECT_FALSE(bundle->info().randomWeights);
-    EXPECT_EQ(bundle->info().source.at("kind", "source").asString("kind"), "official-checkpoint");
+    EXPECT_EQ(bundle->info().source.at("kind").get<std::string>(), "official-checkpoint");
 
     std::map<std::string, torch::Tensor> loaded;
     for (auto& [k, v] : nn::moduleState(*bundle->networks().a2j, "a2j.")) loaded[k] = v;
     for (auto& [k, v] : nn::moduleState(*bundle->networks().teacher, "conf_fuse_net.")) loaded[k] = v;
     for (auto& [k, v] : nn::moduleState(*bundle->networks().student, "")) loaded[k] = v;
     std::ifstream in(FileSystem::join(dir, "expected.json"));
-    const JsonValue expected = JsonValue::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+    const Json expected = Json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
     int compared = 0;
-    for (const auto& [key, value] : expected.asObject("expected")) {
+    for (const auto& [key, value] : expected.items()) {
       ASSERT_TRUE(loaded.count(key)) << key;
       const torch::Tensor t = loaded[key].to(torch::kDouble);
-      const double sum = value.at("sum", key).asNumber(key);
+      const double sum = value.at("sum").get<double>();
       const double tolerance = half ? 1e-3 * (std::abs(sum) + t.numel()) : 1e-6 * (std::abs(sum) + t.numel());
       EXPECT_NEAR(t.sum().item<double>(), sum, tolerance) << key;
       if (t.numel()) {
-        EXPECT_NEAR(t.flatten()[0].item<double>(), value.at("first", key).asNumber(key), half ? 2e-3 : 1e-7) << key;
+        EXPECT_NEAR(t.flatten()[0].item<double>(), value.at("first").get<double>(), half ? 2e-3 : 1e-7) << key;
       }
       ++compared;
     }

@@ -1,61 +1,60 @@
-// A small strict JSON value with a parser and a writer: the safetensors headers and model.json need no more,
-// and hv_core must build where no JSON package is installed.
+// JSON through nlohmann-json, with HandView's errors: whatever goes wrong reading a document is an
+// hv::Error that names the file (`what`) and, for malformed text, the line, column and byte; for a missing
+// key or a value of the wrong type, the key.
 #pragma once
 
+#include "hv/core/Error.h"
+
 #include <cstdint>
-#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
+#include <type_traits>
+#include <utility>
 
 namespace hv {
 
-class JsonValue {
- public:
-  enum class Type { Null, Bool, Number, String, Array, Object };
-  using Array = std::vector<JsonValue>;
-  using Object = std::map<std::string, JsonValue>;
+using Json = nlohmann::json;
 
-  JsonValue() = default;
-  JsonValue(bool b) : type_(Type::Bool), bool_(b) {}
-  JsonValue(double n) : type_(Type::Number), number_(n) {}
-  JsonValue(int n) : type_(Type::Number), number_(n) {}
-  JsonValue(std::int64_t n) : type_(Type::Number), number_(static_cast<double>(n)) {}
-  JsonValue(const char* s) : type_(Type::String), string_(s) {}
-  JsonValue(std::string s) : type_(Type::String), string_(std::move(s)) {}
-  JsonValue(Array a) : type_(Type::Array), array_(std::move(a)) {}
-  JsonValue(Object o) : type_(Type::Object), object_(std::move(o)) {}
+// nlohmann's message without its "[json.exception.type_error.302] " tag.
+std::string jsonMessage(const nlohmann::json::exception& e);
 
-  // Throws hv::Error("<what>: ... at offset N") on malformed text, trailing garbage or depth > 64.
-  static JsonValue parse(const std::string& text, const std::string& what = "JSON");
-  std::string dump(int indent = -1) const;
+// Parses one JSON document; malformed text, trailing text or nesting deeper than 64 is an hv::Error
+// "<what>: ... (byte N)".
+Json parseJson(const std::string& text, const std::string& what);
 
-  Type type() const { return type_; }
-  bool isNull() const { return type_ == Type::Null; }
-  bool isNumber() const { return type_ == Type::Number; }
-  bool isString() const { return type_ == Type::String; }
-  bool isArray() const { return type_ == Type::Array; }
-  bool isObject() const { return type_ == Type::Object; }
+// Runs `read`, which reads a document through nlohmann's API and jsonField(), and turns the exceptions
+// nlohmann throws for a missing key or a wrong type into hv::Error "<what>: ...".
+template <class Read>
+decltype(auto) readJson(const std::string& what, Read&& read) {
+  try {
+    return std::forward<Read>(read)();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(what + ": " + jsonMessage(e));
+  }
+}
 
-  // Typed access; each throws hv::Error naming `what` (e.g. "model.json: key 'views'") on a type mismatch.
-  bool asBool(const std::string& what) const;
-  double asNumber(const std::string& what) const;
-  std::int64_t asInteger(const std::string& what) const;  // a number with no fractional part
-  const std::string& asString(const std::string& what) const;
-  const Array& asArray(const std::string& what) const;
-  const Object& asObject(const std::string& what) const;
+// A whole number: get<int>() would truncate 2.5 without a word. Throws nlohmann's type_error otherwise.
+std::int64_t jsonInteger(const Json& value);
 
-  bool contains(const std::string& key) const { return isObject() && object_.count(key) > 0; }
-  // Object member; throws hv::Error naming `what` and the key when it is missing.
-  const JsonValue& at(const std::string& key, const std::string& what) const;
-  JsonValue& operator[](const std::string& key);  // makes this an object when null
-
- private:
-  Type type_ = Type::Null;
-  bool bool_ = false;
-  double number_ = 0;
-  std::string string_;
-  Array array_;
-  Object object_;
-};
+// object.at(key).get<T>(), whose type error names the key ("views: type must be a whole number, but is
+// string"; nlohmann's own names only the types); integers must be whole numbers. The second form gives
+// `fallback` when the key is absent. Throws nlohmann's exceptions: call it inside readJson.
+template <class T>
+T jsonField(const Json& object, const std::string& key) {
+  const Json& value = object.at(key);
+  try {
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      return static_cast<T>(jsonInteger(value));
+    } else {
+      return value.template get<T>();
+    }
+  } catch (const nlohmann::json::type_error& e) {
+    throw nlohmann::json::type_error::create(e.id, key + ": " + jsonMessage(e), &value);
+  }
+}
+template <class T>
+T jsonField(const Json& object, const std::string& key, T fallback) {
+  return object.contains(key) ? jsonField<T>(object, key) : std::move(fallback);
+}
 
 }  // namespace hv

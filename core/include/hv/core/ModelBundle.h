@@ -25,8 +25,8 @@ struct ModelBundleInfo {
   int views = 25;                             // the candidate views (the 25-grid)
   bool hasStudent = true;
   bool randomWeights = false;                 // untrained weights: the studio says so plainly
-  JsonValue source;                           // where the weights came from (converter, trainer, ...)
-  JsonValue metrics;                          // measured test metrics
+  Json source;                                // where the weights came from (converter, trainer, ...)
+  Json metrics;                               // measured test metrics
 };
 
 class ModelBundle {

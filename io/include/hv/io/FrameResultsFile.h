@@ -30,7 +30,7 @@ struct FrameResult {
 struct FrameResults {
   std::string recording, model, jointLayout;
   CameraIntrinsics camera;
-  JsonValue options;             // selector, views, fusion, locator, device
+  Json options;                  // selector, views, fusion, locator, device
   std::string shard;             // "i/n" when this holds every n-th frame only
   std::vector<FrameResult> frames;
 
