@@ -1,50 +1,71 @@
-// torch.optim.Adam's update (amsgrad off): L2 decay added to the gradient, bias-corrected moments.
 #include "nn/Adam.h"
 
 #include "hv/core/Error.h"
 
-#include <cmath>
 #include <map>
+#include <sstream>
 #include <torch/torch.h>
+#include <type_traits>
 
 namespace hv::nn {
+namespace {
 
-Adam::Adam(std::vector<std::pair<std::string, torch::Tensor>> parameters, double learningRate, double weightDecay,
-           double beta1, double beta2, double eps)
-    : lr_(learningRate), weightDecay_(weightDecay), beta1_(beta1), beta2_(beta2), eps_(eps) {
-  for (auto& [name, p] : parameters) {
-    slots_.push_back({name, p, torch::zeros_like(p, torch::MemoryFormat::Preserve),
-                      torch::zeros_like(p, torch::MemoryFormat::Preserve)});
+std::vector<torch::Tensor> tensorsOf(const std::vector<std::pair<std::string, torch::Tensor>>& named) {
+  std::vector<torch::Tensor> out;
+  for (const auto& [name, p] : named) out.push_back(p);
+  return out;
+}
+
+// torch::optim keys its per-parameter state by the parameter's TensorImpl: LibTorch 1.13 (Debian) as the
+// pointer printed to a string, later versions (PyTorch's wheels on the GPU machine) as the pointer itself.
+template <class Key>
+Key stateKey(const torch::Tensor& parameter) {
+  if constexpr (std::is_same_v<Key, std::string>) {
+    std::ostringstream s;
+    s << parameter.unsafeGetTensorImpl();
+    return s.str();
+  } else {
+    return static_cast<Key>(parameter.unsafeGetTensorImpl());
   }
 }
+
+using StateMap = std::decay_t<decltype(std::declval<torch::optim::Optimizer&>().state())>;
+using StateKey = StateMap::key_type;
+
+}  // namespace
+
+Adam::Adam(std::vector<std::pair<std::string, torch::Tensor>> parameters, double learningRate, double weightDecay)
+    : parameters_(std::move(parameters)),
+      adam_(tensorsOf(parameters_), torch::optim::AdamOptions(learningRate).weight_decay(weightDecay)) {}
 
 void Adam::zeroGrad() {
-  for (Slot& s : slots_) {
-    if (s.param.grad().defined()) s.param.mutable_grad() = torch::Tensor();
+  for (auto& [name, p] : parameters_) {
+    if (p.grad().defined()) p.mutable_grad() = torch::Tensor();
   }
 }
 
-void Adam::step() {
-  torch::NoGradGuard noGrad;
-  ++steps_;
-  const double correction1 = 1 - std::pow(beta1_, static_cast<double>(steps_));
-  const double correction2 = 1 - std::pow(beta2_, static_cast<double>(steps_));
-  for (Slot& s : slots_) {
-    if (!s.param.grad().defined()) continue;
-    torch::Tensor g = s.param.grad();
-    if (weightDecay_ != 0) g = g.add(s.param, weightDecay_);
-    s.m.mul_(beta1_).add_(g, 1 - beta1_);
-    s.v.mul_(beta2_).addcmul_(g, g, 1 - beta2_);
-    const torch::Tensor denom = (s.v.sqrt() / std::sqrt(correction2)).add_(eps_);
-    s.param.addcdiv_(s.m, denom, -lr_ / correction1);
-  }
+void Adam::step() { adam_.step(); }
+
+void Adam::setLearningRate(double lr) {
+  for (auto& group : adam_.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
+double Adam::learningRate() const {
+  return static_cast<const torch::optim::AdamOptions&>(adam_.param_groups().front().options()).lr();
+}
+
+const torch::optim::AdamParamState* Adam::stateOf(const torch::Tensor& parameter) const {
+  const auto it = adam_.state().find(stateKey<StateKey>(parameter));
+  return it == adam_.state().end() ? nullptr : static_cast<const torch::optim::AdamParamState*>(it->second.get());
 }
 
 std::vector<std::pair<std::string, torch::Tensor>> Adam::state() const {
   std::vector<std::pair<std::string, torch::Tensor>> out;
-  for (const Slot& s : slots_) {
-    out.emplace_back("adam.m." + s.name, s.m.to(torch::kCPU));
-    out.emplace_back("adam.v." + s.name, s.v.to(torch::kCPU));
+  for (const auto& [name, p] : parameters_) {
+    const torch::optim::AdamParamState* s = stateOf(p);
+    const torch::Tensor none = torch::zeros(p.sizes(), p.options().device(torch::kCPU));
+    out.emplace_back("adam.m." + name, s ? s->exp_avg().to(torch::kCPU) : none);
+    out.emplace_back("adam.v." + name, s ? s->exp_avg_sq().to(torch::kCPU) : none);
   }
   return out;
 }
@@ -52,16 +73,20 @@ std::vector<std::pair<std::string, torch::Tensor>> Adam::state() const {
 void Adam::loadState(const std::vector<std::pair<std::string, torch::Tensor>>& tensors, std::int64_t steps,
                      const std::string& what) {
   const std::map<std::string, torch::Tensor> byName(tensors.begin(), tensors.end());
+  auto moment = [&](const std::string& key, const torch::Tensor& p) {
+    const auto it = byName.find(key);
+    if (it == byName.end()) throw Error(what + ": optimizer state '" + key + "' is missing");
+    if (it->second.sizes() != p.sizes()) throw Error(what + ": optimizer state '" + key + "' has another shape");
+    return torch::zeros_like(p, torch::MemoryFormat::Preserve).copy_(it->second);
+  };
   torch::NoGradGuard noGrad;
-  for (Slot& s : slots_) {
-    for (auto [key, target] : {std::pair{"adam.m." + s.name, &s.m}, std::pair{"adam.v." + s.name, &s.v}}) {
-      const auto it = byName.find(key);
-      if (it == byName.end()) throw Error(what + ": optimizer state '" + key + "' is missing");
-      if (it->second.sizes() != target->sizes()) throw Error(what + ": optimizer state '" + key + "' has another shape");
-      target->copy_(it->second);
-    }
+  for (const auto& [name, p] : parameters_) {
+    auto state = std::make_unique<torch::optim::AdamParamState>();
+    state->step(steps);
+    state->exp_avg(moment("adam.m." + name, p));
+    state->exp_avg_sq(moment("adam.v." + name, p));
+    adam_.state()[stateKey<StateKey>(p)] = std::move(state);
   }
-  steps_ = steps;
 }
 
 }  // namespace hv::nn

@@ -1,8 +1,9 @@
-// Adam with L2 weight decay, as torch.optim.Adam computes it, over named parameters so that its state
-// saves into safetensors under the parameters' own names (portable across LibTorch versions, unlike the
-// optimizer archives of torch::optim).
+// The trainer's optimiser: LibTorch's torch::optim::Adam (L2 weight decay, amsgrad off) over named parameters,
+// so that its state saves into our safetensors checkpoints under the parameters' own names (docs/building.md:
+// torch::optim's own archives depend on LibTorch's serializer and its internal keys).
 #pragma once
 
+#include <torch/optim/adam.h>
 #include <torch/types.h>
 
 #include <string>
@@ -13,29 +14,27 @@ namespace hv::nn {
 
 class Adam {
  public:
-  Adam(std::vector<std::pair<std::string, torch::Tensor>> parameters, double learningRate, double weightDecay,
-       double beta1 = 0.9, double beta2 = 0.999, double eps = 1e-8);
+  Adam(std::vector<std::pair<std::string, torch::Tensor>> parameters, double learningRate, double weightDecay);
 
+  // Gradients back to none (torch::optim's zero_grad in LibTorch 1.13 zeroes them instead, and Adam would then
+  // move a parameter that got no gradient this step); step() leaves parameters without one alone.
   void zeroGrad();
-  void step();  // parameters without a gradient are left alone
-  void setLearningRate(double lr) { lr_ = lr; }
-  double learningRate() const { return lr_; }
-  std::int64_t stepCount() const { return steps_; }
+  void step();
+  void setLearningRate(double lr);
+  double learningRate() const;
 
-  // "adam.m.<name>", "adam.v.<name>" (CPU copies) and the step count, for checkpoints.
+  // "adam.m.<name>", "adam.v.<name>" (CPU copies; zeros for a parameter that has had no step yet).
   std::vector<std::pair<std::string, torch::Tensor>> state() const;
-  // Restores what state() gave; hv::Error naming `what` when a tensor is missing or has another shape.
+  // Restores what state() gave as of `steps` steps; hv::Error naming `what` when a tensor is missing or has
+  // another shape.
   void loadState(const std::vector<std::pair<std::string, torch::Tensor>>& tensors, std::int64_t steps,
                  const std::string& what);
 
  private:
-  struct Slot {
-    std::string name;
-    torch::Tensor param, m, v;
-  };
-  std::vector<Slot> slots_;
-  double lr_, weightDecay_, beta1_, beta2_, eps_;
-  std::int64_t steps_ = 0;
+  const torch::optim::AdamParamState* stateOf(const torch::Tensor& parameter) const;
+
+  std::vector<std::pair<std::string, torch::Tensor>> parameters_;
+  torch::optim::Adam adam_;
 };
 
 }  // namespace hv::nn
