@@ -6,6 +6,7 @@
 find_package(Torch REQUIRED)
 
 set(HV_TORCH_RUNTIME_DIR "")
+set(HV_TORCH_RUNTIME_LIBRARY "")  # the patched copy, which `cmake --install` puts in lib/handview
 find_library(HV_TORCH_CPU_LIBRARY torch_cpu HINTS ${TORCH_INSTALL_PREFIX}/lib NO_CACHE)
 find_program(HV_PATCHELF patchelf)
 if(HV_TORCH_CPU_LIBRARY AND HV_PATCHELF)
@@ -30,15 +31,21 @@ if(HV_TORCH_CPU_LIBRARY AND HV_PATCHELF)
       endif()
       file(RENAME ${_hv_copy}.tmp ${_hv_copy})
     endif()
+    set(HV_TORCH_RUNTIME_LIBRARY ${_hv_copy})
     message(STATUS "HandView: running against ${_hv_copy} without its OpenCV dependencies")
   endif()
 endif()
 
-# Every HandView program links through this so that it finds the patched copy first.
+# Every HandView program links through this so that it finds the patched copy first: in the build tree from
+# torch-runtime/, installed from lib/handview beside its bin/ (a relative RPATH, so the installed tree or the
+# package may live under any prefix).
+file(RELATIVE_PATH _hv_private_lib_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/handview)
+set(HV_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/handview)
 function(hv_program_defaults target)
   hv_target_defaults(${target})
   if(HV_TORCH_RUNTIME_DIR)
     set_property(TARGET ${target} APPEND PROPERTY BUILD_RPATH ${HV_TORCH_RUNTIME_DIR})
+    set_property(TARGET ${target} PROPERTY INSTALL_RPATH "$ORIGIN/${_hv_private_lib_from_bindir}")
     target_link_options(${target} PRIVATE -Wl,--disable-new-dtags)
   endif()
 endfunction()

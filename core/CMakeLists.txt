@@ -25,6 +25,7 @@ add_library(hv_core STATIC
   src/Evaluation.cpp
   src/HandCrop.cpp
   src/HandLocator.cpp
+  src/InstalledData.cpp
   src/Json.cpp
   src/JointLayout.cpp
   src/Log.cpp
@@ -95,6 +96,11 @@ if(HV_HAVE_CUDA)
   message(STATUS "HandView: LibTorch CUDA runtime (streams, CUDA graphs): ${HV_C10_CUDA_LIBRARY}")
 endif()
 target_compile_definitions(hv_core PUBLIC HV_VERSION="${PROJECT_VERSION}")
+# Where installed programs find share/handview from their own folder, and the source tree for programs run
+# from the build tree (on this one file only, so that moving the tree rebuilds nothing else).
+file(RELATIVE_PATH _hv_data_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/handview)
+set_property(SOURCE src/InstalledData.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             HV_DATA_FROM_BINDIR="${_hv_data_from_bindir}" HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The internals (networks, safetensors, the batch renderer, the folded networks, the GPU path) for tests
 # and benchmarks that check or time them directly; applications use hv_core's public headers only.

@@ -34,6 +34,5 @@ add_library(hv_widgets STATIC
 set_target_properties(hv_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(hv_widgets PUBLIC include)
 target_link_libraries(hv_widgets PUBLIC hv_core hv_io Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent ${VTK_LIBRARIES})
-target_compile_definitions(hv_widgets PRIVATE HV_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/handview-synth-r18")
 vtk_module_autoinit(TARGETS hv_widgets MODULES ${VTK_LIBRARIES})
 hv_target_defaults(hv_widgets)

@@ -4,6 +4,7 @@
 #include "hv/core/CameraIntrinsics.h"
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
+#include "hv/core/InstalledData.h"
 #include "hv/core/Json.h"
 #include "hv/core/ModelBundle.h"
 #include "hv/core/Pipeline.h"
@@ -59,10 +60,7 @@ std::pair<int, int> shardOf(const std::string& text) {
 
 }  // namespace
 
-std::string defaultModelDirectory() {
-  if (const char* env = std::getenv("HANDVIEW_MODEL")) return env;
-  return HV_DEFAULT_MODEL_DIR;
-}
+std::string defaultModelDirectory() { return hv::InstalledData::bundledModelDirectory(); }
 
 AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
   command_ = app.add_subcommand("analyze", "Estimate the pose in every frame of a recording");

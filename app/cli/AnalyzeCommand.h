@@ -36,5 +36,5 @@ class MergeCommand {
   std::string out_;
 };
 
-// The bundled model: $HANDVIEW_MODEL, else models/handview-synth-r18 of the source tree.
+// The bundled model: $HANDVIEW_MODEL, else the installed one (hv::InstalledData).
 std::string defaultModelDirectory();

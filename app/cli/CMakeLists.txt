@@ -12,5 +12,3 @@ endif()
 add_executable(handview main.cpp AnalyzeCommand.cpp AnnotationsCommand.cpp BenchCommand.cpp ConvertCommand.cpp GpuPathOptions.cpp ProgressLine.cpp TrainCommand.cpp)
 target_link_libraries(handview PRIVATE hv_core hv_io CLI11::CLI11)
 hv_program_defaults(handview)
-target_compile_definitions(handview PRIVATE HV_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/handview-synth-r18"
-                           HV_CONVERTER_SCRIPT="${PROJECT_SOURCE_DIR}/tools/convert_official_checkpoint.py")

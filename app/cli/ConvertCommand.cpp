@@ -2,6 +2,7 @@
 
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
+#include "hv/core/InstalledData.h"
 #include "hv/core/Json.h"
 #include "hv/core/ModelBundle.h"
 
@@ -108,7 +109,7 @@ int ConvertCommand::run() const {
     // Replacing means deleting: never a folder that holds anything but a bundle.
     if (!bundle && !emptyFolder(target)) throw hv::Error(target + ": not empty and not a model bundle; choose another --out");
   }
-  const std::string script = HV_CONVERTER_SCRIPT;
+  const std::string script = hv::InstalledData::converterScript();
   if (!hv::FileSystem::isFile(script)) throw hv::Error(script + ": the converter script is missing from this installation");
   const std::string python = pythonWithTorch(python_);
 

@@ -2,6 +2,7 @@
 #include "hv/core/Error.h"
 #include "hv/core/Evaluation.h"
 #include "hv/core/FileSystem.h"
+#include "hv/core/InstalledData.h"
 #include "hv/core/HandCrop.h"
 #include "hv/core/HandLocator.h"
 #include "hv/core/Json.h"
@@ -346,7 +347,9 @@ int main(int argc, char** argv) {
   try {
     if (version) {
       std::cout << "handview " << hv::handViewVersion() << " (LibTorch " << hv::torchVersion() << ", CUDA kernels "
-                << (hv::builtWithCuda() ? "built" : "not built") << ")\n";
+                << (hv::builtWithCuda() ? "built" : "not built") << ")\n"
+                << "  bundled model  " << hv::InstalledData::bundledModelDirectory() << "\n"
+                << "  demo recording " << hv::InstalledData::demoRecordingDirectory() << "\n";
       return 0;
     }
     if (*infoCommand) return info(infoPath, infoJson);

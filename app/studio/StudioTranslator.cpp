@@ -1,5 +1,7 @@
 #include "StudioTranslator.h"
 
+#include "hv/core/InstalledData.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QLibraryInfo>
@@ -12,6 +14,17 @@ namespace {
 const char* const kResourceDir = ":/i18n";
 const char* const kTranslatorTag = "hvStudioTranslator";
 const char* const kLanguageKey = "language";
+
+// The installed .qm files (share/handview/translations) come first, so that a translation can be updated or
+// added there without a rebuild; the ones embedded at build time are always there behind them.
+QStringList translationDirectories() {
+  QStringList directories;
+  const std::string installed = InstalledData::translationsDirectory();
+  if (!installed.empty() && QDir(QString::fromStdString(installed)).exists()) {
+    directories << QString::fromStdString(installed);
+  }
+  return directories << kResourceDir;
+}
 }  // namespace
 
 QLocale StudioTranslator::chosenLocale(const QString& requested) {
@@ -29,9 +42,13 @@ QString StudioTranslator::rememberedLanguage() { return QSettings().value(kLangu
 QStringList StudioTranslator::availableLanguages() {
   const QString prefix = "handview_", suffix = ".qm";
   QStringList languages;
-  for (const QString& file : QDir(kResourceDir).entryList({prefix + "*" + suffix}, QDir::Files, QDir::Name)) {
-    languages << file.mid(prefix.size()).chopped(suffix.size());
+  for (const QString& directory : translationDirectories()) {
+    for (const QString& file : QDir(directory).entryList({prefix + "*" + suffix}, QDir::Files, QDir::Name)) {
+      languages << file.mid(prefix.size()).chopped(suffix.size());
+    }
   }
+  languages.removeDuplicates();
+  languages.sort();
   return languages;
 }
 
@@ -41,7 +58,13 @@ QString StudioTranslator::install(QCoreApplication& app, const QLocale& locale) 
   // the first file shipped; English is the source text and needs none.
   auto* studio = new QTranslator(&app);
   studio->setObjectName(kTranslatorTag);
-  if (locale.language() == QLocale::English || !studio->load(locale, "handview", "_", kResourceDir)) {
+  bool loaded = false;
+  if (locale.language() != QLocale::English) {
+    for (const QString& directory : translationDirectories()) {
+      if ((loaded = studio->load(locale, "handview", "_", directory))) break;
+    }
+  }
+  if (!loaded) {
     delete studio;
     return {};
   }

@@ -3,6 +3,7 @@
 
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
+#include "hv/core/InstalledData.h"
 #include "hv/core/JointLayout.h"
 #include "hv/core/PipelineOptions.h"
 #include "hv/widgets/AnnotationDocument.h"
@@ -80,8 +81,7 @@ std::optional<Eigen::MatrixX3d> StudioDocument::groundTruth() const {
 }
 
 void StudioDocument::loadDefaultModel() {
-  const char* env = std::getenv("HANDVIEW_MODEL");
-  const std::string directory = env ? env : HV_DEFAULT_MODEL_DIR;
+  const std::string directory = InstalledData::bundledModelDirectory();
   std::string why = "no trained model in " + directory;
   if (FileSystem::isFile(FileSystem::join(directory, "model.json"))) {
     try {

@@ -51,7 +51,7 @@ class StudioDocument : public QObject {
   std::optional<Eigen::MatrixX3d> groundTruth() const;
 
   // --- the model
-  // The bundled model ($HANDVIEW_MODEL, else the build's default), or random weights, said plainly.
+  // The bundled model ($HANDVIEW_MODEL, else the installed one), or random weights, said plainly.
   void loadDefaultModel();
   // Throws hv::Error naming the folder; the previous model stays then.
   void loadModel(const QString& directory);
