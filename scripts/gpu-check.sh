@@ -12,8 +12,9 @@
 #      to compare with models/handview-synth-r18/MODEL_CARD.md.
 # Usage: scripts/gpu-check.sh [--table] [--out DIR] [-- CMAKE_ARGS...]
 # The report goes to stdout and DIR/report.txt (default build/gpu-check). Where Debian's packages are not
-# installed, pass GoogleTest, Google Benchmark and CLI11 to CMake (docs/building.md), e.g.
-#   scripts/gpu-check.sh -- -DHV_GTEST_SOURCE_DIR=/usr/src/googletest -DHV_CLI11_INCLUDE_DIR=$HOME/cli11
+# installed, pass GoogleTest, Google Benchmark, CLI11 and nlohmann-json to CMake (docs/building.md), e.g.
+#   scripts/gpu-check.sh -- -DHV_GTEST_SOURCE_DIR=/usr/src/googletest -DHV_CLI11_INCLUDE_DIR=$HOME/cli11 \
+#     -DHV_NLOHMANN_JSON_INCLUDE_DIR=$HOME/nlohmann-json
 # docs/performance.md says which figures this reproduces.
 set -euo pipefail
 cd "$(dirname "$0")/.."
