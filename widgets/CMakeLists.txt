@@ -16,6 +16,8 @@ add_library(hv_widgets STATIC
   include/hv/widgets/AnnotationEditCommand.h src/AnnotationEditCommand.cpp
   include/hv/widgets/AnnotationPanel.h src/AnnotationPanel.cpp
   include/hv/widgets/BackgroundTask.h src/BackgroundTask.cpp
+  include/hv/widgets/ConfidenceColorMap.h src/ConfidenceColorMap.cpp
+  include/hv/widgets/SkeletonStyle.h
   include/hv/widgets/FrameAnalysisQueue.h src/FrameAnalysisQueue.cpp
   include/hv/widgets/FrameFilterBox.h src/FrameFilterBox.cpp
   include/hv/widgets/FrameInfoPanel.h src/FrameInfoPanel.cpp
