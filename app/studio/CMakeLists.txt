@@ -8,11 +8,13 @@ add_library(hv_studio_lib STATIC
   behaviors/DropToOpenBehavior.cpp behaviors/DropToOpenBehavior.h
   behaviors/LibraryMessagesBehavior.cpp behaviors/LibraryMessagesBehavior.h
   behaviors/PlaybackBehavior.cpp behaviors/PlaybackBehavior.h
+  behaviors/TeachingSceneBehavior.cpp behaviors/TeachingSceneBehavior.h
   behaviors/UnsavedChangesBehavior.cpp behaviors/UnsavedChangesBehavior.h
   behaviors/WindowStateBehavior.cpp behaviors/WindowStateBehavior.h
   reactions/AboutReaction.cpp reactions/AboutReaction.h
   reactions/AnalyseAllReaction.cpp reactions/AnalyseAllReaction.h
   reactions/CameraPresetReaction.cpp reactions/CameraPresetReaction.h
+  reactions/CropHighlightReaction.cpp reactions/CropHighlightReaction.h
   reactions/ExportCorrectionsReaction.cpp reactions/ExportCorrectionsReaction.h
   reactions/ExportResultsReaction.cpp reactions/ExportResultsReaction.h
   reactions/ExportScreenshotReaction.cpp reactions/ExportScreenshotReaction.h
@@ -20,6 +22,7 @@ add_library(hv_studio_lib STATIC
   reactions/FrameStepReaction.cpp reactions/FrameStepReaction.h
   reactions/ImportComparisonReaction.cpp reactions/ImportComparisonReaction.h
   reactions/LanguageMenuReaction.cpp reactions/LanguageMenuReaction.h
+  reactions/LookThroughViewReaction.cpp reactions/LookThroughViewReaction.h
   reactions/NextMatchReaction.cpp reactions/NextMatchReaction.h
   reactions/NextWorstReaction.cpp reactions/NextWorstReaction.h
   reactions/OpenModelReaction.cpp reactions/OpenModelReaction.h

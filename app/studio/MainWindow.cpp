@@ -8,6 +8,7 @@
 #include "behaviors/PlaybackBehavior.h"
 #include "behaviors/UnsavedChangesBehavior.h"
 #include "behaviors/WindowStateBehavior.h"
+#include "behaviors/TeachingSceneBehavior.h"
 #include "hv/core/Version.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
@@ -26,6 +27,8 @@
 #include "reactions/AboutReaction.h"
 #include "reactions/AnalyseAllReaction.h"
 #include "reactions/CameraPresetReaction.h"
+#include "reactions/CropHighlightReaction.h"
+#include "reactions/LookThroughViewReaction.h"
 #include "reactions/ExportCorrectionsReaction.h"
 #include "reactions/ExportResultsReaction.h"
 #include "reactions/ExportScreenshotReaction.h"
@@ -181,8 +184,9 @@ void MainWindow::createViewMenu() {
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   viewMenu_->setObjectName("viewMenu");
   using Preset = CameraPresetReaction::Preset;
-  QAction* reset = viewMenu_->addAction(tr("&Reset Camera"));
-  reset->setShortcut(QKeySequence(tr("Ctrl+R")));
+  QAction* reset = viewMenu_->addAction(tr("&Rig Overview (Reset Camera)"));
+  // A plain R as well, as in ParaView and F3D: window-wide, so that it works whichever dock has the focus.
+  reset->setShortcuts({QKeySequence(tr("R")), QKeySequence(tr("Ctrl+R")), QKeySequence(tr("Ctrl+1"))});
   new CameraPresetReaction(reset, scene_, document_, reporter_, Preset::Reset);
   QAction* original = viewMenu_->addAction(tr("&Original Camera"));
   original->setShortcut(QKeySequence(tr("Ctrl+0")));
@@ -191,6 +195,18 @@ void MainWindow::createViewMenu() {
   through->setShortcut(QKeySequence(tr("Ctrl+L")));
   through->setToolTip(tr("Click a view in the gallery first"));
   new CameraPresetReaction(through, scene_, document_, reporter_, Preset::PickedView);
+  QAction* side = viewMenu_->addAction(tr("&Side View"));
+  side->setShortcut(QKeySequence(tr("Ctrl+2")));
+  new CameraPresetReaction(side, scene_, document_, reporter_, Preset::Side);
+  QAction* top = viewMenu_->addAction(tr("To&p View"));
+  top->setShortcut(QKeySequence(tr("Ctrl+3")));
+  new CameraPresetReaction(top, scene_, document_, reporter_, Preset::Top);
+  QAction* lookThrough = viewMenu_->addAction(tr("Look Through &View\u2026"));
+  lookThrough->setShortcut(QKeySequence(tr("Ctrl+Shift+L")));
+  new LookThroughViewReaction(lookThrough, scene_, document_, reporter_);
+  QAction* crop = viewMenu_->addAction(tr("&Hide Points Outside the Crop"));
+  crop->setShortcut(QKeySequence(tr("Ctrl+Shift+H")));
+  new CropHighlightReaction(crop, scene_);
   viewMenu_->addSeparator();
   QMenu* skeletons = viewMenu_->addMenu(tr("&Skeletons"));
   using Skeleton = widgets::SceneView::Skeleton;
@@ -308,6 +324,7 @@ void MainWindow::createTeachingDock() {
   dock->setObjectName("pipelineDock");
   auto* strip = new widgets::PipelineStrip(document_, dock);
   dock->setWidget(strip);
+  new TeachingSceneBehavior(strip, scene_, dock);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   splitDockWidget(findChild<QDockWidget*>("timelineDock"), dock, Qt::Vertical);  // under the timeline, full width
   dock->hide();

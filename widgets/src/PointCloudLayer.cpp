@@ -33,26 +33,56 @@ void PointCloudLayer::addTo(vtkRenderer* renderer) { renderer->AddActor(actor_);
 
 void PointCloudLayer::setPoints(const std::vector<Eigen::Vector3f>& xyz,
                                 const std::vector<std::array<unsigned char, 3>>& rgb) {
+  xyz_ = xyz;
+  rgb_ = rgb;
+  rgb_.resize(xyz_.size(), {255, 255, 255});
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(xyz.size()));
+  points->SetNumberOfPoints(static_cast<vtkIdType>(xyz_.size()));
+  for (size_t i = 0; i < xyz_.size(); ++i) points->SetPoint(static_cast<vtkIdType>(i), xyz_[i].x(), xyz_[i].y(), xyz_[i].z());
+  cloud_->SetPoints(points);
+  applyEmphasis();
+}
+
+void PointCloudLayer::setEmphasisBox(const std::optional<std::array<double, 6>>& box, Outside outside,
+                                     const std::array<unsigned char, 3>& background) {
+  box_ = box;
+  outside_ = outside;
+  background_ = background;
+  applyEmphasis();
+}
+
+void PointCloudLayer::applyEmphasis() {
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetNumberOfComponents(3);
   colours->SetName("colour");
-  colours->SetNumberOfTuples(static_cast<vtkIdType>(xyz.size()));
+  colours->SetNumberOfTuples(static_cast<vtkIdType>(xyz_.size()));
   vtkNew<vtkCellArray> vertices;
-  for (size_t i = 0; i < xyz.size(); ++i) {
-    points->SetPoint(static_cast<vtkIdType>(i), xyz[i].x(), xyz[i].y(), xyz[i].z());
-    const auto& c = i < rgb.size() ? rgb[i] : std::array<unsigned char, 3>{255, 255, 255};
-    colours->SetTypedTuple(static_cast<vtkIdType>(i), c.data());
+  vertices->AllocateExact(static_cast<vtkIdType>(xyz_.size()), static_cast<vtkIdType>(xyz_.size()));
+  auto inside = [this](const Eigen::Vector3f& p) {
+    const std::array<double, 6>& b = *box_;
+    return p.x() >= b[0] && p.x() <= b[1] && p.y() >= b[2] && p.y() <= b[3] && p.z() >= b[4] && p.z() <= b[5];
+  };
+  for (size_t i = 0; i < xyz_.size(); ++i) {
     const vtkIdType id = static_cast<vtkIdType>(i);
+    std::array<unsigned char, 3> c = rgb_[i];
+    if (box_ && !inside(xyz_[i])) {
+      if (outside_ == Outside::Hide) {
+        colours->SetTypedTuple(id, c.data());
+        continue;
+      }
+      // A quarter of the point's colour over the background: the surroundings stay legible as context.
+      for (int k = 0; k < 3; ++k) c[k] = static_cast<unsigned char>((c[k] + 3 * background_[k]) / 4);
+    }
+    colours->SetTypedTuple(id, c.data());
     vertices->InsertNextCell(1, &id);
   }
-  cloud_->SetPoints(points);
   cloud_->SetVerts(vertices);
   cloud_->GetPointData()->SetScalars(colours);
   cloud_->Modified();
 }
+
+int PointCloudLayer::drawnPointCount() const { return static_cast<int>(cloud_->GetNumberOfVerts()); }
 
 void PointCloudLayer::setDepthFrame(const DepthFrame& frame, float nearMm, float farMm) {
   std::vector<Eigen::Vector3f> xyz;

@@ -1,15 +1,32 @@
 // The studio's 3D scene.
 #include "hv/widgets/SceneView.h"
 
-#include "hv/widgets/CameraRigLayer.h"
 #include "hv/core/JointLayout.h"
-#include "hv/widgets/PointCloudLayer.h"
-#include "hv/widgets/SkeletonLayer.h"
 #include "hv/core/TeacherStudentComparison.h"
 #include "hv/core/VirtualCameraRig.h"
 #include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/CameraRigLayer.h"
+#include "hv/widgets/ConfidenceColorMap.h"
+#include "hv/widgets/PipelineStrip.h"
+#include "hv/widgets/PointCloudLayer.h"
+#include "hv/widgets/SceneOverlayImage.h"
+#include "hv/widgets/SkeletonLayer.h"
+#include "hv/widgets/SkeletonStyle.h"
 #include "hv/widgets/StudioDocument.h"
 
+#include <Eigen/Geometry>
+#include <QEasingCurve>
+#include <QFontMetrics>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QSettings>
+#include <QTimer>
+#include <QToolTip>
+#include <QVariantAnimation>
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -17,51 +34,119 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <QLabel>
-#include <QMouseEvent>
-#include <QPainter>
-#include <QPixmap>
-#include <QToolTip>
-#include <algorithm>
-#include <array>
-#include <cmath>
 
 namespace hv::widgets {
 
 namespace {
 constexpr double kPi = 3.14159265358979;
+constexpr std::array<unsigned char, 3> kBackground{31, 33, 38};
+using Rgb = std::array<unsigned char, 3>;
 
-// Confidence (0..1 of the largest) -> a ramp from dim blue to warm yellow; unselected views darkened.
-std::array<unsigned char, 3> confidenceColour(double t, bool selected) {
-  t = std::clamp(t, 0.0, 1.0);
-  const double r = 40 + t * 215, g = 70 + t * 150, b = 140 - t * 90;
-  const double k = selected ? 1.0 : 0.45;
-  return {static_cast<unsigned char>(r * k), static_cast<unsigned char>(g * k), static_cast<unsigned char>(b * k)};
+constexpr Rgb kBothPicked{255, 255, 255}, kTeacherPicked{60, 220, 255}, kStudentPicked{255, 150, 40},
+    kUncoloured{130, 138, 150};
+
+// `rgb` moved `keep` of the way from the background: how the views that are not selected recede.
+Rgb faded(const Rgb& rgb, double keep) {
+  Rgb out{};
+  for (int k = 0; k < 3; ++k) out[k] = static_cast<unsigned char>(std::lround(kBackground[k] + keep * (rgb[k] - kBackground[k])));
+  return out;
 }
 
-constexpr std::array<unsigned char, 3> kBothPicked{255, 255, 255}, kTeacherPicked{60, 220, 255},
-    kStudentPicked{255, 150, 40};
+bool contains(const std::vector<int>& views, int v) { return std::find(views.begin(), views.end(), v) != views.end(); }
 
-// The legend of the camera colours: the ramp from low to high confidence, for the scene's corner.
-QPixmap confidenceLegend() {
-  QPixmap pixmap(150, 34);
-  pixmap.fill(QColor(20, 21, 24, 200));
-  QPainter p(&pixmap);
-  for (int x = 0; x < 130; ++x) {
-    const auto c = confidenceColour(x / 129.0, true);
-    p.fillRect(10 + x, 4, 1, 12, QColor(c[0], c[1], c[2]));
+// The overview's direction (from the hand towards the eye, original camera frame: x right, y down, z
+// away from the camera): from the right, above, and on the cameras' side, so that the cap shows as a
+// curved sheet whose rays converge on the hand.
+const Eigen::Vector3d kOverviewDirection = Eigen::Vector3d(1.0, -0.65, -0.55).normalized();
+const Eigen::Vector3d kUp(0, -1, 0);
+
+struct LegendRow {
+  enum Kind { Swatch, Line, FingerLine } kind;
+  Rgb rgb;
+  double widthPx;
+  QString text;
+};
+
+// The legend: the confidence ramp (unless `ramp` is empty) and one row per colour the scene uses.
+QImage paintLegend(const QString& ramp, const std::vector<LegendRow>& rows, QFont font, double scale) {
+  font.setPixelSize(std::max(9, int(std::lround(12 * scale))));
+  const QFontMetrics metrics(font);
+  const int pad = int(std::lround(8 * scale)), lineH = metrics.height(), gap = int(std::lround(4 * scale));
+  const int sampleW = int(std::lround(26 * scale)), rampW = int(std::lround(150 * scale)),
+            rampH = int(std::lround(10 * scale));
+  int textW = rampW;
+  for (const LegendRow& row : rows) textW = std::max(textW, sampleW + gap + metrics.horizontalAdvance(row.text));
+  if (!ramp.isEmpty()) textW = std::max(textW, metrics.horizontalAdvance(ramp));
+  const int height =
+      2 * pad + (ramp.isEmpty() ? 0 : lineH + rampH + lineH + gap) + int(rows.size()) * (lineH + gap) - (rows.empty() ? 0 : gap);
+  QImage image(textW + 2 * pad, std::max(height, 2 * pad), QImage::Format_ARGB32_Premultiplied);
+  image.fill(Qt::transparent);
+  QPainter p(&image);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(16, 17, 20, 215));
+  p.drawRoundedRect(QRectF(image.rect()), 5 * scale, 5 * scale);
+  p.setFont(font);
+  int y = pad;
+  if (!ramp.isEmpty()) {
+    p.setPen(QColor(235, 235, 235));
+    p.drawText(QRect(pad, y, textW, lineH), Qt::AlignLeft | Qt::AlignVCenter, ramp);
+    y += lineH;
+    p.drawImage(QRect(pad, y, rampW, rampH), ConfidenceColorMap::legendImage(rampW, rampH));
+    y += rampH;
+    p.setPen(QColor(200, 200, 200));
+    p.drawText(QRect(pad, y, rampW, lineH), Qt::AlignLeft | Qt::AlignVCenter, ConfidenceColorMap::lowLabel());
+    p.drawText(QRect(pad, y, rampW, lineH), Qt::AlignRight | Qt::AlignVCenter, ConfidenceColorMap::highLabel());
+    y += lineH + gap;
   }
-  p.setPen(QColor(220, 220, 220));
-  QFont f = p.font();
-  f.setPixelSize(10);
-  p.setFont(f);
-  p.drawText(QRect(6, 17, 140, 14), Qt::AlignLeft, SceneView::tr("low"));
-  p.drawText(QRect(6, 17, 140, 14), Qt::AlignHCenter, SceneView::tr("view confidence"));
-  p.drawText(QRect(6, 17, 140, 14), Qt::AlignRight, SceneView::tr("high"));
-  return pixmap;
+  for (const LegendRow& row : rows) {
+    const QRect sample(pad, y, sampleW, lineH);
+    const QColor colour(row.rgb[0], row.rgb[1], row.rgb[2]);
+    if (row.kind == LegendRow::Swatch) {
+      p.setPen(QPen(colour.lighter(130), 1));
+      p.setBrush(colour);
+      const int s = int(lineH * 0.7);
+      p.drawRect(QRect(sample.center() - QPoint(s / 2, s / 2), QSize(s, s)));
+    } else if (row.kind == LegendRow::Line) {
+      p.setPen(QPen(colour, std::max(1.0, row.widthPx * scale), Qt::SolidLine, Qt::RoundCap));
+      p.drawLine(sample.left() + 2, sample.center().y(), sample.right() - 2, sample.center().y());
+    } else {  // the fused skeleton's finger palette, one stretch per finger
+      const Finger fingers[] = {Finger::Thumb, Finger::Index, Finger::Middle, Finger::Ring, Finger::Little};
+      const double w = (sample.width() - 4) / 5.0;
+      for (int f = 0; f < 5; ++f) {
+        const auto c = fingerColour(fingers[f]);
+        p.setPen(QPen(QColor(c[0], c[1], c[2]), std::max(1.0, row.widthPx * scale), Qt::SolidLine, Qt::FlatCap));
+        p.drawLine(QPointF(sample.left() + 2 + f * w, sample.center().y()),
+                   QPointF(sample.left() + 2 + (f + 1) * w, sample.center().y()));
+      }
+    }
+    p.setPen(QColor(225, 225, 225));
+    p.drawText(QRect(pad + sampleW + gap, y, textW - sampleW - gap, lineH), Qt::AlignLeft | Qt::AlignVCenter, row.text);
+    y += lineH + gap;
+  }
+  return image;
 }
 
-double cameraSize(const Eigen::Vector3d& centreXyzMm) { return 0.07 * centreXyzMm.norm(); }
+// A selected camera's label: its index and fusion weight on a dark tag.
+QImage paintLabel(const QString& text, const Rgb& accent, QFont font, double scale) {
+  font.setPixelSize(std::max(9, int(std::lround(12 * scale))));
+  font.setBold(true);
+  const QFontMetrics metrics(font);
+  const int padX = int(std::lround(5 * scale)), padY = int(std::lround(2 * scale));
+  QImage image(metrics.horizontalAdvance(text) + 2 * padX, metrics.height() + 2 * padY,
+               QImage::Format_ARGB32_Premultiplied);
+  image.fill(Qt::transparent);
+  QPainter p(&image);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(QPen(QColor(accent[0], accent[1], accent[2]), std::max(1.0, scale)));
+  p.setBrush(QColor(12, 13, 16, 225));
+  p.drawRoundedRect(QRectF(image.rect()).adjusted(0.5, 0.5, -0.5, -0.5), 3 * scale, 3 * scale);
+  p.setFont(font);
+  p.setPen(QColor(250, 250, 250));
+  p.drawText(image.rect(), Qt::AlignCenter, text);
+  return image;
+}
+
 }  // namespace
 
 SceneView::SceneView(StudioDocument* document, QWidget* parent)
@@ -69,45 +154,64 @@ SceneView::SceneView(StudioDocument* document, QWidget* parent)
       document_(document),
       cloud_(std::make_unique<PointCloudLayer>()),
       rig_(std::make_unique<CameraRigLayer>()),
-      truth_(std::make_unique<SkeletonLayer>(2, 0.55)),
-      fused_(std::make_unique<SkeletonLayer>(4, 1.0)),
-      picked_(std::make_unique<SkeletonLayer>(3, 0.8)),
-      corrected_(std::make_unique<SkeletonLayer>(5, 1.0)) {
+      truth_(std::make_unique<SkeletonLayer>(skeletonStyle(SkeletonRole::Truth))),
+      fused_(std::make_unique<SkeletonLayer>(skeletonStyle(SkeletonRole::Fused))),
+      picked_(std::make_unique<SkeletonLayer>(skeletonStyle(SkeletonRole::Picked))),
+      corrected_(std::make_unique<SkeletonLayer>(skeletonStyle(SkeletonRole::Corrected))),
+      legend_(std::make_unique<SceneOverlayImage>()),
+      animation_(new QVariantAnimation(this)),
+      orbit_(new QTimer(this)) {
   setObjectName("sceneView");
   setMouseTracking(true);  // hovering the cameras
-  renderer()->SetBackground(0.12, 0.13, 0.15);
+  animationMs_ = QSettings().value("scene/cameraAnimationMs", 400).toInt();
+  renderer()->SetBackground(kBackground[0] / 255.0, kBackground[1] / 255.0, kBackground[2] / 255.0);
   cloud_->addTo(renderer());
   rig_->addTo(renderer());
   rig_->setVisible(false);
   // Skeletons lie inside the hand, behind the surface points the sensor saw: they are drawn in an overlay
-  // layer with its own depth buffer, over the cloud, from the same camera.
+  // layer with its own depth buffer, over the cloud, from the same camera. The labels and the legend go
+  // there too, over everything.
   vtkNew<vtkRenderer> overlay;
   overlay->SetLayer(1);
   overlay->InteractiveOff();
   overlay->SetActiveCamera(renderer()->GetActiveCamera());
   renderWindow()->SetNumberOfLayers(2);
   renderWindow()->AddRenderer(overlay);
-  truth_->addTo(overlay);
+  overlay_ = overlay;
+  // Drawn in this order: the picked view's and the ground truth over the fused estimate, the corrections on top.
   fused_->addTo(overlay);
+  truth_->addTo(overlay);
   picked_->addTo(overlay);
-  corrected_->setUniformColour({255, 80, 220});
   corrected_->addTo(overlay);
+  for (int v = 0; v < VirtualCameraRig::kGridViews; ++v) {
+    labels_.push_back(std::make_unique<SceneOverlayImage>());
+    labels_.back()->addTo(overlay);
+  }
+  legend_->addTo(overlay);
   vtkNew<vtkOutlineSource> outline;
   vtkNew<vtkPolyDataMapper> outlineMapper;
   outlineMapper->SetInputConnection(outline->GetOutputPort());
   vtkNew<vtkActor> cube;
   cube->SetMapper(outlineMapper);
-  cube->GetProperty()->SetColor(0.9, 0.9, 0.9);
+  cube->GetProperty()->SetColor(0.75, 0.75, 0.78);
   cube->GetProperty()->LightingOff();
   cube->VisibilityOff();
   renderer()->AddActor(cube);
   cubeActor_ = cube;
   cubeOutline_ = outline;
-  auto* legend = new QLabel(this);
-  legend->setObjectName("confidenceLegend");
-  legend->setPixmap(confidenceLegend());
-  legend->move(8, 8);
 
+  animation_->setStartValue(0.0);
+  animation_->setEndValue(1.0);
+  animation_->setEasingCurve(QEasingCurve::InOutCubic);
+  orbit_->setInterval(33);
+  connect(orbit_, &QTimer::timeout, this, [this] {
+    // The cloud turning about the hand centre, a full turn in about 20 s.
+    renderer()->GetActiveCamera()->Azimuth(0.6);
+    renderer()->ResetCameraClippingRange();
+    update();
+  });
+
+  connect(document_, &StudioDocument::recordingOpened, this, [this] { cameraPlaced_ = false; });
   connect(document_, &StudioDocument::frameChanged, this, &SceneView::showFrame);
   connect(document_, &StudioDocument::analysisReady, this, [this](int index) {
     if (index == document_->frameIndex()) showAnalysis();
@@ -116,16 +220,57 @@ SceneView::SceneView(StudioDocument* document, QWidget* parent)
   connect(document_->annotations(), &AnnotationDocument::frameChanged, this, [this](int frame) {
     if (frame < 0 || frame == document_->frameIndex()) showCorrection();
   });
+  showLegend();
 }
 
 SceneView::~SceneView() = default;
 
 int SceneView::pointCount() const { return cloud_->pointCount(); }
+int SceneView::drawnPointCount() const { return cloud_->drawnPointCount(); }
+std::vector<int> SceneView::labelledViews() const { return labelled_; }
+double SceneView::pixelScale() const { return devicePixelRatioF(); }
+
+QRect SceneView::legendRect() const {
+  if (!legend_->isVisible()) return {};
+  const int margin = int(std::lround(8 * pixelScale()));
+  return QRect(QPoint(margin, margin), legend_->size());
+}
 
 void SceneView::setSkeletonVisible(Skeleton skeleton, bool visible) {
   SkeletonLayer* layers[] = {truth_.get(), fused_.get(), picked_.get(), corrected_.get()};
   layers[static_cast<int>(skeleton)]->setVisible(visible);
+  showLegend();
   update();
+}
+
+bool SceneView::isSkeletonShown(Skeleton skeleton) const {
+  const SkeletonLayer* layers[] = {truth_.get(), fused_.get(), picked_.get(), corrected_.get()};
+  return layers[static_cast<int>(skeleton)]->isVisible();
+}
+
+void SceneView::setCameraAnimationMs(int ms) { animationMs_ = std::max(0, ms); }
+bool SceneView::isCameraMoving() const {
+  return animation_->state() == QAbstractAnimation::Running || orbit_->isActive();
+}
+
+void SceneView::setHideOutsideCrop(bool hide) {
+  hideOutside_ = hide;
+  updateCloudEmphasis();
+  update();
+}
+
+void SceneView::updateCloudEmphasis() {
+  const FrameAnalysis* a = document_->currentAnalysis();
+  // The depth image stage shows the whole frame as the sensor saw it.
+  if (!a || stage_ == PipelineStrip::Depth) {
+    cloud_->setEmphasisBox(std::nullopt, PointCloudLayer::Outside::Dim, kBackground);
+    return;
+  }
+  const Eigen::Vector3d& c = a->crop.centreXyzMm;
+  const Eigen::Vector3d h = a->crop.cubeMm / 2;
+  cloud_->setEmphasisBox(std::array<double, 6>{c.x() - h.x(), c.x() + h.x(), c.y() - h.y(), c.y() + h.y(),
+                                               c.z() - h.z(), c.z() + h.z()},
+                         hideOutside_ ? PointCloudLayer::Outside::Hide : PointCloudLayer::Outside::Dim, kBackground);
 }
 
 void SceneView::showFrame() {
@@ -134,36 +279,37 @@ void SceneView::showFrame() {
   // The crop cube and the cameras are where the analysis put them: hidden until it has.
   cubeActor_->VisibilityOff();
   rig_->setVisible(false);
+  for (auto& label : labels_) label->setVisible(false);
+  labelled_.clear();
   if (frame.groundTruthXyzMm)
     truth_->setJoints(JointLayout::byName(frame.layoutName), *frame.groundTruthXyzMm);
   else
     truth_->setJoints(JointLayout::handView21(), Eigen::MatrixX3d());
   fused_->setJoints(JointLayout::handView21(), Eigen::MatrixX3d());
   picked_->setJoints(JointLayout::handView21(), Eigen::MatrixX3d());
-  cameraPlaced_ = false;
-  placeCamera();
+  placeInitialCamera();
   showCorrection();
   showAnalysis();  // at once when the frame's analysis is kept
 }
 
-void SceneView::placeCamera() {
-  const FrameAnalysis* a = document_->currentAnalysis();
+void SceneView::placeInitialCamera() {
+  // Once per recording: the overview as soon as there is a rig to show, the original camera fitted to
+  // the cloud until then. After it the camera is the user's, whatever the frame.
   if (cameraPlaced_) return;
-  // The original camera (at the origin, looking along +z with y pointing down the image), fitted to the
-  // cloud and, once analysed, the rig.
+  if (document_->currentAnalysis()) {
+    if (const std::optional<Pose> pose = viewpointPose(Viewpoint::Overview)) {
+      stopCameraMotion();
+      applyPose(*pose);
+      cameraPlaced_ = true;
+    }
+    return;
+  }
   vtkCamera* camera = renderer()->GetActiveCamera();
   camera->SetPosition(0, 0, 0);
   camera->SetFocalPoint(0, 0, 1);
   camera->SetViewUp(0, -1, 0);
-  resetCamera();
-  if (!a) return;
-  cameraPlaced_ = true;
-  // A three-quarter view of the hand and its cameras: straight from the original camera they hide it.
-  camera->SetFocalPoint(a->crop.centreXyzMm.data());
-  camera->Azimuth(40);
-  camera->Elevation(-25);
-  camera->Dolly(2.4);  // the rig spans the sphere; the hand is what the eye should land on
-  camera->OrthogonalizeViewUp();
+  camera->SetViewAngle(30);
+  renderer()->ResetCamera();
   renderer()->ResetCameraClippingRange();
 }
 
@@ -172,48 +318,76 @@ void SceneView::showAnalysis() {
   const FrameAnalysis* a = document_->currentAnalysis();
   const std::optional<Estimate> estimate = document_->currentEstimate();
   if (!a || !estimate) {
+    showLegend();
     update();
     return;
   }
+  const bool teaching = stage_ >= 0;
   const Eigen::Vector3d& c = a->crop.centreXyzMm;
-  const double h = a->crop.cubeMm.x() / 2;
-  cubeOutline_->SetBounds(c.x() - h, c.x() + h, c.y() - h, c.y() + h, c.z() - a->crop.cubeMm.z() / 2,
-                          c.z() + a->crop.cubeMm.z() / 2);
-  cubeActor_->VisibilityOn();
+  const Eigen::Vector3d h = a->crop.cubeMm / 2;
+  cubeOutline_->SetBounds(c.x() - h.x(), c.x() + h.x(), c.y() - h.y(), c.y() + h.y(), c.z() - h.z(), c.z() + h.z());
+  cubeActor_->SetVisibility(!teaching || stage_ >= PipelineStrip::Crop);
+  updateCloudEmphasis();
+
   const SelectionOptions& options = document_->selectionOptions();
   const std::vector<double> confidence = StudioDocument::confidences(*a, options);
-  const double best = *std::max_element(confidence.begin(), confidence.end());
-  std::vector<std::array<unsigned char, 3>> colours;
-  for (size_t v = 0; v < confidence.size(); ++v) {
-    const bool selected = std::count(estimate->views.begin(), estimate->views.end(), static_cast<int>(v)) > 0;
-    colours.push_back(confidenceColour(confidence[v] / best, selected));
-  }
+  const auto [lo, hi] = std::minmax_element(confidence.begin(), confidence.end());
+  const double range = *hi - *lo;
+  auto mapped = [&](int v) {
+    return ConfidenceColorMap::rgb(range > 0 ? (confidence[size_t(v)] - *lo) / range : 1.0);
+  };
+  const int views = static_cast<int>(confidence.size());
+  std::vector<Rgb> colours(size_t(views), kUncoloured);
+  std::vector<bool> emphasised(size_t(views), false);
+  std::vector<int> labelled;
   const std::optional<TeacherStudentComparison> comparison =
-      document_->compareMode() ? TeacherStudentComparison::of(*a, options) : std::nullopt;
-  if (comparison) {
-    // Both top-N on the rig at once: the cameras both pick white, the teacher's alone cyan, the student's orange.
-    const std::vector<int>& t = comparison->teacher.views;
-    const std::vector<int>& s = comparison->student.views;
-    for (size_t v = 0; v < colours.size(); ++v) {
-      const bool byTeacher = std::count(t.begin(), t.end(), static_cast<int>(v)) > 0;
-      const bool byStudent = std::count(s.begin(), s.end(), static_cast<int>(v)) > 0;
-      if (byTeacher && byStudent)
-        colours[v] = kBothPicked;
-      else if (byTeacher)
-        colours[v] = kTeacherPicked;
-      else if (byStudent)
-        colours[v] = kStudentPicked;
-      else
-        colours[v] = confidenceColour(confidence[v] / best, false);
+      document_->compareMode() && !teaching ? TeacherStudentComparison::of(*a, options) : std::nullopt;
+  const bool coloured = !teaching || stage_ >= PipelineStrip::Confidences;
+  const bool selection = !teaching || stage_ >= PipelineStrip::TopN;
+  for (int v = 0; v < views; ++v) {
+    if (comparison) {
+      // Both top-N on the rig at once: the cameras both pick white, the teacher's alone cyan, the student's orange.
+      const bool byTeacher = contains(comparison->teacher.views, v), byStudent = contains(comparison->student.views, v);
+      colours[size_t(v)] = byTeacher && byStudent ? kBothPicked
+                           : byTeacher            ? kTeacherPicked
+                           : byStudent            ? kStudentPicked
+                                                  : faded(mapped(v), 0.6);
+      emphasised[size_t(v)] = byTeacher || byStudent;
+      continue;
     }
+    if (!coloured) continue;
+    const bool selected = selection && contains(estimate->views, v);
+    // The selected views in full colour; the others recede (further in the teaching stage that is about it).
+    colours[size_t(v)] = !selection || selected ? mapped(v) : faded(mapped(v), stage_ >= PipelineStrip::TopN ? 0.45 : 0.6);
+    emphasised[size_t(v)] = selected;
+    if (selected) labelled.push_back(v);
   }
-  rig_->setRig(VirtualCameraRig::grid25(), c, colours, cameraSize(c));
-  rig_->setVisible(true);
+  const VirtualCameraRig rig = VirtualCameraRig::grid25();
+  rig_->setPixelScale(pixelScale());
+  rig_->setRig(rig, c, colours, CameraRigLayer::glyphSizeMm(c), emphasised);
+  rig_->setVisible(!teaching || stage_ >= PipelineStrip::Cameras);
+
+  // The selected cameras' labels: index and fusion weight, over the camera, in its colour's frame.
+  labelled_.clear();
+  for (auto& label : labels_) label->setVisible(false);
+  for (size_t i = 0; i < labelled.size() && i < estimate->weights.size(); ++i) {
+    const int v = labelled[i];
+    const size_t rank = size_t(std::find(estimate->views.begin(), estimate->views.end(), v) - estimate->views.begin());
+    SceneOverlayImage& label = *labels_[size_t(v)];
+    label.setImage(paintLabel(tr("%1 \u00b7 %2%").arg(v).arg(100 * estimate->weights[rank], 0, 'f', 0), mapped(v),
+                              font(), pixelScale()));
+    label.setAnchor(CameraRigLayer::cameraCentre(rig, v, c), 6 * pixelScale());
+    label.setVisible(true);
+    labelled_.push_back(v);
+  }
+
   const JointLayout& layout = JointLayout::byName(document_->bundle().info().jointLayout);
   fused_->setJoints(layout, estimate->xyzMm);
-  const int picked = document_->pickedView();
+  int picked = document_->pickedView();
+  if (teaching && stage_ == PipelineStrip::Poses && picked < 0 && !estimate->views.empty()) picked = estimate->views.front();
   picked_->setJoints(layout, picked >= 0 ? a->views[static_cast<size_t>(picked)].xyzMm : Eigen::MatrixX3d());
-  placeCamera();
+  showLegend();
+  placeInitialCamera();  // after the legend: the overview leaves room for it
   update();
 }
 
@@ -226,35 +400,294 @@ void SceneView::showCorrection() {
     corrected_->setJoints(JointLayout::byName(annotations->set().jointLayout),
                           a.jointsXyzMm ? *a.jointsXyzMm : Eigen::MatrixX3d());
   }
+  showLegend();
   update();
+}
+
+void SceneView::showLegend() {
+  const double scale = pixelScale();
+  for (SkeletonLayer* layer : {truth_.get(), fused_.get(), picked_.get(), corrected_.get()}) layer->setPixelScale(scale);
+  const bool analysed = document_->isOpen() && document_->currentAnalysis() != nullptr;
+  const bool teaching = stage_ >= 0;
+  std::vector<LegendRow> rows;
+  QString ramp;
+  if (analysed && (!teaching || stage_ >= PipelineStrip::Confidences)) {
+    ramp = ConfidenceColorMap::title();
+    if (document_->compareMode() && !teaching) {
+      rows.push_back({LegendRow::Swatch, kBothPicked, 0, tr("picked by both networks")});
+      rows.push_back({LegendRow::Swatch, kTeacherPicked, 0, tr("picked by the teacher only")});
+      rows.push_back({LegendRow::Swatch, kStudentPicked, 0, tr("picked by the student only")});
+    } else if (!teaching || stage_ >= PipelineStrip::TopN) {
+      rows.push_back({LegendRow::Swatch, {255, 255, 255}, 0, tr("selected view (index \u00b7 weight)")});
+    }
+  }
+  for (const SkeletonLayer* layer : {truth_.get(), fused_.get(), picked_.get(), corrected_.get()}) {
+    if (!layer->isVisible()) continue;
+    const SkeletonStyle& style = layer->style();
+    rows.push_back({style.perFinger ? LegendRow::FingerLine : LegendRow::Line, style.rgb,
+                    std::max<double>(style.lineWidthPx, 2.0), style.name()});
+  }
+  if (ramp.isEmpty() && rows.empty()) {
+    legend_->setVisible(false);
+    return;
+  }
+  legend_->setImage(paintLegend(ramp, rows, font(), scale));
+  const int margin = int(std::lround(8 * scale));
+  legend_->setTopLeft(margin, margin, renderWindow()->GetSize()[1]);
+  legend_->setVisible(true);
+}
+
+void SceneView::resizeGL(int width, int height) {
+  VtkViewWidget::resizeGL(width, height);
+  showLegend();
+}
+
+// --- the camera ---------------------------------------------------------------------------------------
+
+SceneView::Pose SceneView::currentPose() const {
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  Pose pose;
+  camera->GetPosition(pose.position.data());
+  camera->GetFocalPoint(pose.focal.data());
+  camera->GetViewUp(pose.up.data());
+  pose.viewAngleDeg = camera->GetViewAngle();
+  return pose;
+}
+
+void SceneView::applyPose(const Pose& pose) {
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  camera->SetPosition(pose.position.data());
+  camera->SetFocalPoint(pose.focal.data());
+  camera->SetViewUp(pose.up.data());
+  camera->SetViewAngle(pose.viewAngleDeg);
+  camera->OrthogonalizeViewUp();
+  renderer()->ResetCameraClippingRange();
+  emit cameraChanged();
+  update();
+}
+
+void SceneView::stopCameraMotion() {
+  animation_->stop();
+  animation_->disconnect(this);
+  orbit_->stop();
+}
+
+void SceneView::moveTo(const Pose& target, int ms) {
+  stopCameraMotion();
+  if (ms <= 0 || !isVisible()) {
+    applyPose(target);
+    return;
+  }
+  // The eye swings around the focal point (its direction turned on the sphere, its distance scaled) while
+  // the focal point slides: the scene stays in view all the way, as a camera on a crane would move.
+  const Pose start = currentPose();
+  const Eigen::Vector3d from = start.position - start.focal, to = target.position - target.focal;
+  const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(from, to);
+  animation_->setDuration(ms);
+  connect(animation_, &QVariantAnimation::valueChanged, this, [=](const QVariant& value) {
+    const double t = value.toDouble();
+    Pose pose;
+    pose.focal = (1 - t) * start.focal + t * target.focal;
+    const double distance = std::exp((1 - t) * std::log(from.norm()) + t * std::log(to.norm()));
+    pose.position = pose.focal + distance * (Eigen::Quaterniond::Identity().slerp(t, turn) * from.normalized());
+    pose.up = ((1 - t) * start.up + t * target.up).normalized();
+    if (!pose.up.allFinite() || pose.up.norm() < 0.5) pose.up = target.up;
+    pose.viewAngleDeg = (1 - t) * start.viewAngleDeg + t * target.viewAngleDeg;
+    applyPose(pose);
+  });
+  connect(animation_, &QVariantAnimation::finished, this, [this, target] { applyPose(target); });
+  animation_->start();
+}
+
+SceneView::Pose SceneView::framing(const Eigen::Vector3d& towardsEye, const Eigen::Vector3d& upHint,
+                                   const std::vector<Eigen::Vector3d>& points, double viewAngleDeg) const {
+  const Eigen::Vector3d back = towardsEye.normalized();
+  Eigen::Vector3d up = upHint - upHint.dot(back) * back;
+  if (up.norm() < 1e-6) up = back.unitOrthogonal();
+  up.normalize();
+  const Eigen::Vector3d right = (-back).cross(up);
+  Eigen::Vector3d lo = points.front(), hi = points.front();
+  for (const Eigen::Vector3d& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  // The focal point where the points' silhouette is centred: their bounds in the view's own axes.
+  double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
+  const Eigen::Vector3d middle = (lo + hi) / 2;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d o = p - middle;
+    minX = std::min(minX, o.dot(right)), maxX = std::max(maxX, o.dot(right));
+    minY = std::min(minY, o.dot(up)), maxY = std::max(maxY, o.dot(up));
+  }
+  const Eigen::Vector3d focal = middle + (minX + maxX) / 2 * right + (minY + maxY) / 2 * up;
+  // The legend covers the top of the picture: the points go in the part below it.
+  const double legendShare = std::clamp(legendReserve() / std::max(1.0, double(renderWindow()->GetSize()[1])), 0.0, 0.4);
+  const double aspect = std::max(0.2, double(std::max(1, width())) / std::max(1, height()));
+  const double margin = 0.92;  // of the half-height: the labels need room at the edges
+  const double tanFull = std::tan(viewAngleDeg * kPi / 360);
+  const double tanV = tanFull * margin * (1 - legendShare), tanH = tanFull * margin * aspect;
+  double distance = 1;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d o = p - focal;
+    const double z = o.dot(back);
+    distance = std::max({distance, z + std::abs(o.dot(right)) / tanH, z + std::abs(o.dot(up)) / tanV});
+  }
+  const Eigen::Vector3d lift = legendShare * distance * tanFull * up;
+  return Pose{focal + distance * back + lift, focal + lift, up, viewAngleDeg};
+}
+
+double SceneView::legendReserve() const {
+  // Device pixels from the top: the legend's height and its margin when it shows the confidences.
+  if (!legend_->isVisible()) return 0;
+  return legend_->size().height() + 16 * pixelScale();
+}
+
+std::vector<Eigen::Vector3d> SceneView::cubeCorners() const {
+  std::vector<Eigen::Vector3d> corners;
+  const FrameAnalysis* a = document_->currentAnalysis();
+  if (!a) return corners;
+  const Eigen::Vector3d h = a->crop.cubeMm / 2;
+  for (int k = 0; k < 8; ++k)
+    corners.push_back(a->crop.centreXyzMm + Eigen::Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
+  return corners;
+}
+
+std::vector<Eigen::Vector3d> SceneView::rigAndHandPoints() const {
+  std::vector<Eigen::Vector3d> points = cubeCorners();
+  const FrameAnalysis* a = document_->currentAnalysis();
+  if (!a) return points;
+  const VirtualCameraRig rig = VirtualCameraRig::grid25();
+  const Eigen::Vector3d& c = a->crop.centreXyzMm;
+  const double size = CameraRigLayer::glyphSizeMm(c);
+  for (int v = 0; v < rig.size(); ++v) {
+    const Eigen::Vector3d apex = CameraRigLayer::cameraCentre(rig, v, c);
+    points.push_back(apex);
+    // The frustum's far end, and a label's height above the apex.
+    points.push_back(apex + size * rig.rotation(v).transpose().col(2));
+    points.push_back(apex + 0.4 * size * kUp);
+  }
+  return points;
+}
+
+std::optional<SceneView::Pose> SceneView::virtualCameraPose(int view) const {
+  const FrameAnalysis* a = document_->currentAnalysis();
+  if (!a || view < 0 || view >= VirtualCameraRig::kGridViews) return std::nullopt;
+  // p_virtual = R (p - c) + c: the virtual camera sits at R^T (0 - c) + c with up R^T (-e_y).
+  const Eigen::Vector3d& c = a->crop.centreXyzMm;
+  const VirtualCameraRig rig = VirtualCameraRig::grid25();
+  const DepthFrame& frame = document_->frame();
+  // The original camera's vertical field of view, so that the scene looks as the depth image does.
+  return Pose{CameraRigLayer::cameraCentre(rig, view, c), c, rig.rotation(view).transpose() * kUp,
+              2 * std::atan(frame.height() / (2 * frame.intrinsics.fy)) * 180 / kPi};
+}
+
+std::optional<SceneView::Pose> SceneView::viewpointPose(Viewpoint viewpoint) const {
+  const FrameAnalysis* a = document_->currentAnalysis();
+  if (!a) return std::nullopt;
+  switch (viewpoint) {
+    case Viewpoint::OriginalCamera: return virtualCameraPose(VirtualCameraRig::kOriginalView);
+    case Viewpoint::Overview: return framing(kOverviewDirection, kUp, rigAndHandPoints());
+    // From the right, level with the hand: the cap's profile is an arc, the rays a fan.
+    case Viewpoint::Side: return framing(Eigen::Vector3d(1, 0, 0), kUp, rigAndHandPoints());
+    // From above, the cameras' side at the bottom of the picture.
+    case Viewpoint::Top: return framing(kUp, Eigen::Vector3d(0, 0, 1), rigAndHandPoints());
+  }
+  return std::nullopt;
+}
+
+void SceneView::showViewpoint(Viewpoint viewpoint) {
+  const std::optional<Pose> pose = viewpointPose(viewpoint);
+  if (!pose) {
+    if (viewpoint == Viewpoint::Overview) placeInitialCamera();  // the cloud from the original camera
+    update();
+    return;
+  }
+  moveTo(*pose, animationMs_);
+  const QString names[] = {tr("Rig overview"), tr("Looking through the original camera"), tr("Side view"),
+                           tr("Top view")};
+  emit message(names[static_cast<int>(viewpoint)]);
+}
+
+void SceneView::resetCamera() {
+  if (!document_->isOpen() || !document_->currentAnalysis()) {
+    VtkViewWidget::resetCamera();
+    return;
+  }
+  showViewpoint(Viewpoint::Overview);
 }
 
 void SceneView::lookThroughOriginalCamera() { lookThroughVirtualCamera(VirtualCameraRig::kOriginalView); }
 
 void SceneView::lookThroughVirtualCamera(int view) {
-  const FrameAnalysis* a = document_->currentAnalysis();
-  if (!a) return;
-  // p_virtual = R (p - c) + c: the virtual camera sits at R^T (0 - c) + c with up R^T (-e_y).
-  const Eigen::Vector3d& c = a->crop.centreXyzMm;
-  const VirtualCameraRig rig = VirtualCameraRig::grid25();
-  const Eigen::Vector3d position = CameraRigLayer::cameraCentre(rig, view, c);
-  const Eigen::Vector3d up = rig.rotation(view).transpose() * Eigen::Vector3d(0, -1, 0);
-  vtkCamera* camera = renderer()->GetActiveCamera();
-  camera->SetPosition(position.data());
-  camera->SetFocalPoint(c.data());
-  camera->SetViewUp(up.data());
-  // The original camera's vertical field of view, so that the scene looks as the depth image does.
-  const DepthFrame& frame = document_->frame();
-  camera->SetViewAngle(2 * std::atan(frame.height() / (2 * frame.intrinsics.fy)) * 180 / kPi);
-  renderer()->ResetCameraClippingRange();
-  update();
+  const std::optional<Pose> pose = virtualCameraPose(view);
+  if (!pose) return;
+  moveTo(*pose, animationMs_);
   emit message(view == VirtualCameraRig::kOriginalView ? tr("Looking through the original camera")
                                                        : tr("Looking through virtual camera %1").arg(view));
 }
 
+// --- teaching mode ---------------------------------------------------------------------------------------
+
+void SceneView::showTeachingStage(int stage) {
+  stopCameraMotion();
+  SkeletonLayer* layers[] = {truth_.get(), fused_.get(), picked_.get(), corrected_.get()};
+  const int previous = stage_;
+  stage_ = stage < 0 ? -1 : std::min(stage, int(PipelineStrip::StageCount) - 1);
+  // The stages show and hide skeletons; the user's own choice comes back with the end of teaching mode.
+  if (previous < 0 && stage_ >= 0) {
+    for (int k = 0; k < 4; ++k) userSkeletons_[size_t(k)] = layers[k]->isWanted();
+  } else if (previous >= 0 && stage_ < 0) {
+    for (int k = 0; k < 4; ++k) layers[k]->setVisible(userSkeletons_[size_t(k)]);
+  }
+  showAnalysis();
+  updateCloudEmphasis();
+  const bool analysed = document_->currentAnalysis() != nullptr;
+  if (stage_ < 0 || !analysed) {
+    if (stage_ == PipelineStrip::Depth) lookThroughOriginalCamera();
+    showLegend();
+    update();
+    return;
+  }
+  const FrameAnalysis* a = document_->currentAnalysis();
+  const Eigen::Vector3d& c = a->crop.centreXyzMm;
+  const Eigen::Vector3d closeUp = Eigen::Vector3d(0.8, -0.5, -1.0).normalized();  // three-quarter, near the original camera
+  const std::optional<Estimate> estimate = document_->currentEstimate();
+  const int shown = document_->pickedView() >= 0                ? document_->pickedView()
+                    : estimate && !estimate->views.empty() ? estimate->views.front()
+                                                              : VirtualCameraRig::kOriginalView;
+  const int slow = std::max(animationMs_, 3 * animationMs_);
+  switch (stage_) {
+    case PipelineStrip::Depth: lookThroughOriginalCamera(); break;
+    case PipelineStrip::Crop: moveTo(framing(-c, kUp, cubeCorners()), animationMs_); break;
+    case PipelineStrip::PointCloud:
+      // The cloud turning: the eye circles the hand until the next stage or the user's hand takes over.
+      moveTo(framing(closeUp, kUp, cubeCorners()), animationMs_);
+      connect(animation_, &QVariantAnimation::finished, orbit_, qOverload<>(&QTimer::start));
+      if (animationMs_ <= 0 || !isVisible()) orbit_->start();
+      break;
+    case PipelineStrip::Cameras:
+    case PipelineStrip::Confidences:
+    case PipelineStrip::TopN: showViewpoint(Viewpoint::Overview); break;
+    case PipelineStrip::Views:
+      // From the original camera to the virtual one whose rendering the gallery shows.
+      if (const std::optional<Pose> original = virtualCameraPose(VirtualCameraRig::kOriginalView)) applyPose(*original);
+      if (const std::optional<Pose> target = virtualCameraPose(shown)) moveTo(*target, slow);
+      emit message(tr("Flying to virtual camera %1").arg(shown));
+      break;
+    case PipelineStrip::Poses:
+    case PipelineStrip::Fused: moveTo(framing(closeUp, kUp, cubeCorners()), animationMs_); break;
+    default: break;
+  }
+  // Each stage shows only what it explains: the skeletons of the later stages wait for them.
+  const bool poses = stage_ == PipelineStrip::Poses, fused = stage_ == PipelineStrip::Fused;
+  for (auto [layer, on] : {std::pair{picked_.get(), poses}, {fused_.get(), fused}, {truth_.get(), fused}})
+    layer->setVisible(on);
+  showLegend();
+  update();
+}
+
+// --- picking and hovering ----------------------------------------------------------------------------------
+
 int SceneView::cameraAt(const QPoint& point) const {
   const FrameAnalysis* a = document_->currentAnalysis();
-  if (!a) return -1;
+  if (!a || !rig_->actor()->GetVisibility()) return -1;
   const VirtualCameraRig rig = VirtualCameraRig::grid25();
   const double ratio = devicePixelRatioF();
   int best = -1;
@@ -291,8 +724,14 @@ QString SceneView::cameraDescription(int view) const {
 }
 
 void SceneView::mousePressEvent(QMouseEvent* event) {
+  stopCameraMotion();  // the user's hand takes over from an animation or the orbit
   press_ = event->position().toPoint();
   VtkViewWidget::mousePressEvent(event);
+}
+
+void SceneView::wheelEvent(QWheelEvent* event) {
+  stopCameraMotion();
+  VtkViewWidget::wheelEvent(event);
 }
 
 void SceneView::mouseReleaseEvent(QMouseEvent* event) {

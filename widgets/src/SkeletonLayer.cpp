@@ -1,6 +1,7 @@
+// Skeleton actor: bones as lines drawn as tubes and joints as points drawn as spheres, unlit so that the
+// style's colour is exact on screen.
 #include "hv/widgets/SkeletonLayer.h"
 
-#include <algorithm>
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -13,23 +14,27 @@
 
 namespace hv {
 
-SkeletonLayer::SkeletonLayer(double lineWidth, double brightness) : brightness_(brightness) {
+SkeletonLayer::SkeletonLayer(const widgets::SkeletonStyle& style) : style_(style) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(lines_);
   mapper->SetColorModeToDirectScalars();
   mapper->SetScalarModeToUseCellData();
   actor_->SetMapper(mapper);
   actor_->GetProperty()->LightingOff();
-  actor_->GetProperty()->SetLineWidth(static_cast<float>(lineWidth));
-  actor_->GetProperty()->SetPointSize(static_cast<float>(lineWidth * 2));
   actor_->GetProperty()->SetRenderLinesAsTubes(true);
   actor_->GetProperty()->SetRenderPointsAsSpheres(true);
+  setPixelScale(1);
   actor_->VisibilityOff();
 }
 
 SkeletonLayer::~SkeletonLayer() = default;
 
 void SkeletonLayer::addTo(vtkRenderer* renderer) { renderer->AddActor(actor_); }
+
+void SkeletonLayer::setPixelScale(double scale) {
+  actor_->GetProperty()->SetLineWidth(static_cast<float>(style_.lineWidthPx * scale));
+  actor_->GetProperty()->SetPointSize(static_cast<float>(style_.jointSizePx * scale));
+}
 
 void SkeletonLayer::setVisible(bool visible) {
   wanted_ = visible;
@@ -48,9 +53,7 @@ void SkeletonLayer::setJoints(const JointLayout& layout, const Eigen::MatrixX3d&
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetNumberOfComponents(3);
   auto colourOf = [&](int joint) {
-    std::array<unsigned char, 3> c = uniform_ ? *uniform_ : fingerColour(layout.jointFingers[static_cast<size_t>(joint)]);
-    for (unsigned char& v : c) v = static_cast<unsigned char>(std::min(255.0, v * brightness_));
-    return c;
+    return style_.perFinger ? fingerColour(layout.jointFingers[static_cast<size_t>(joint)]) : style_.rgb;
   };
   // Cell data is ordered vertices first, then lines, whatever order they are inserted in.
   for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {

@@ -12,14 +12,13 @@ namespace hv::studio {
 CameraPresetReaction::CameraPresetReaction(QAction* action, widgets::SceneView* scene,
                                            widgets::StudioDocument* document, StatusReporter* reporter, Preset preset)
     : QObject(action) {
+  using Viewpoint = widgets::SceneView::Viewpoint;
   connect(action, &QAction::triggered, this, [=] {
     switch (preset) {
-      case Preset::Reset:
-        scene->resetCamera();
-        break;
-      case Preset::OriginalCamera:
-        scene->lookThroughOriginalCamera();
-        break;
+      case Preset::Reset: scene->resetCamera(); break;
+      case Preset::OriginalCamera: scene->lookThroughOriginalCamera(); break;
+      case Preset::Side: scene->showViewpoint(Viewpoint::Side); break;
+      case Preset::Top: scene->showViewpoint(Viewpoint::Top); break;
       case Preset::PickedView:
         if (document->pickedView() >= 0)
           scene->lookThroughVirtualCamera(document->pickedView());

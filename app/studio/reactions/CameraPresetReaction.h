@@ -1,4 +1,5 @@
-// View › Reset Camera, Original Camera, Look Through Picked View: where the scene's camera goes.
+// View › Rig Overview (r), Original Camera, Side, Top, Look Through Picked View: where the scene's camera
+// goes, with a short flight there.
 #pragma once
 
 #include <QObject>
@@ -18,7 +19,7 @@ class CameraPresetReaction : public QObject {
   Q_OBJECT
 
  public:
-  enum class Preset { Reset, OriginalCamera, PickedView };
+  enum class Preset { Reset, OriginalCamera, PickedView, Side, Top };
   CameraPresetReaction(QAction* action, widgets::SceneView* scene, widgets::StudioDocument* document,
                        StatusReporter* reporter, Preset preset);
 };

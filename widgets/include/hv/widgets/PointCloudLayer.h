@@ -1,8 +1,10 @@
-// A coloured point cloud in a VTK scene (the hand's depth points, or any test cloud).
+// A coloured point cloud in a VTK scene (the hand's depth points, or any test cloud), optionally with the
+// points inside a box (the hand's crop cube) standing out and the rest dimmed or hidden.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <vector>
 #include <vtkNew.h>
 
@@ -25,10 +27,23 @@ class PointCloudLayer {
   // Back-projects every measured pixel with depth in [nearMm, farMm], coloured from near (warm) to far (cool).
   void setDepthFrame(const DepthFrame& frame, float nearMm = 1, float farMm = 10000);
   void setPointSize(float pixels);
+  // Points outside `box` (xmin, xmax, ymin, ymax, zmin, zmax in mm) drawn dimmed towards `background`, or
+  // not at all; no box: every point in its own colour.
+  enum class Outside { Dim, Hide };
+  void setEmphasisBox(const std::optional<std::array<double, 6>>& box, Outside outside,
+                      const std::array<unsigned char, 3>& background);
+  // Points drawn (all of them, or only those inside the box while the outside is hidden).
+  int drawnPointCount() const;
   int pointCount() const;
   vtkActor* actor() const;
 
  private:
+  void applyEmphasis();
+  std::vector<Eigen::Vector3f> xyz_;
+  std::vector<std::array<unsigned char, 3>> rgb_;
+  std::optional<std::array<double, 6>> box_;
+  Outside outside_ = Outside::Dim;
+  std::array<unsigned char, 3> background_{0, 0, 0};
   vtkNew<vtkPolyData> cloud_;
   vtkNew<vtkActor> actor_;
 };

@@ -1,21 +1,33 @@
-// The studio's 3D scene of the document's current frame: its point cloud, the crop cube, the 25 virtual
-// cameras coloured by the active network's confidence (or, in compare mode, by who picks them) and four
-// skeletons (ground truth, fused, the picked view's, the corrected joints) drawn over the cloud.
-// Hovering a camera describes it; a click on one picks that view in the document.
+// The studio's 3D scene of the document's current frame: its point cloud (the crop cube's points standing
+// out), the crop cube, the 25 virtual cameras on their sphere cap coloured by the active network's
+// confidence (or, in compare mode, by who picks them) with the selected ones labelled, four skeletons
+// (ground truth, fused, the picked view's, the corrected joints) and a legend, all drawn by VTK so that
+// exports keep them. The camera stays where the user put it across frames; named viewpoints and the
+// teaching mode's stages move it with a short animation. Hovering a camera describes it; a click on one
+// picks that view in the document.
 #pragma once
 
 #include "hv/widgets/VtkViewWidget.h"
 
+#include <Eigen/Core>
 #include <QPoint>
+#include <QRect>
 #include <QString>
+#include <array>
 #include <memory>
+#include <optional>
+#include <vector>
 
+class QTimer;
+class QVariantAnimation;
 class vtkActor;
 class vtkOutlineSource;
+class vtkRenderer;
 
 namespace hv {
 class CameraRigLayer;
 class PointCloudLayer;
+class SceneOverlayImage;
 class SkeletonLayer;
 }  // namespace hv
 
@@ -28,42 +40,99 @@ class SceneView : public VtkViewWidget {
 
  public:
   enum class Skeleton { Truth, Fused, Picked, Corrected };
+  // Where the named viewpoints look from. Overview is the default view and `r`: the hand and all 25
+  // cameras from one oblique direction, the same from wherever the camera was.
+  enum class Viewpoint { Overview, OriginalCamera, Side, Top };
 
   explicit SceneView(StudioDocument* document, QWidget* parent = nullptr);
   ~SceneView() override;
 
   void setSkeletonVisible(Skeleton skeleton, bool visible);
+  bool isSkeletonShown(Skeleton skeleton) const;
+  // Moves the camera to a named viewpoint (nothing before the frame's analysis but the original camera).
+  void showViewpoint(Viewpoint viewpoint);
+  // `r`, View › Reset Camera: the overview.
+  void resetCamera() override;
   // The original camera, or looking through virtual camera `view` of the rig (from its place on the
   // sphere towards the hand centre, as that view was rendered); nothing before the frame's analysis.
   void lookThroughOriginalCamera();
   void lookThroughVirtualCamera(int view);
+  // Camera moves last `ms` milliseconds (0: at once, as tests want); the setting scene/cameraAnimationMs.
+  void setCameraAnimationMs(int ms);
+  int cameraAnimationMs() const { return animationMs_; }
+  bool isCameraMoving() const;
+  // Points outside the crop cube hidden (true) or dimmed (false, the default).
+  void setHideOutsideCrop(bool hide);
+  bool hidesOutsideCrop() const { return hideOutside_; }
+  // Teaching mode: shows stage `stage` of the method (PipelineStrip::Stage); -1 leaves teaching mode and
+  // shows everything again, leaving the camera where it is.
+  void showTeachingStage(int stage);
+  int teachingStage() const { return stage_; }
+
   // The rig camera drawn nearest to widget point `point` (within a few pixels), or -1.
   int cameraAt(const QPoint& point) const;
   QString cameraDescription(int view) const;
   int pointCount() const;
+  int drawnPointCount() const;
+  // For tests and benchmarks: the views labelled in the scene, the legend's rectangle (device pixels,
+  // y down) and the rig layer.
+  std::vector<int> labelledViews() const;
+  QRect legendRect() const;
+  const CameraRigLayer* rigLayer() const { return rig_.get(); }
 
  signals:
   void message(const QString& text);  // for the status bar
 
  protected:
+  void resizeGL(int width, int height) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
 
  private:
+  struct Pose {
+    Eigen::Vector3d position, focal, up;
+    double viewAngleDeg;
+  };
   void showFrame();
   void showAnalysis();
   void showCorrection();
-  void placeCamera();
+  void showLegend();
+  void placeInitialCamera();
+  void updateCloudEmphasis();
+  Pose currentPose() const;
+  void applyPose(const Pose& pose);
+  void moveTo(const Pose& pose, int ms);
+  void stopCameraMotion();
+  // The camera looking along -`towardsEye` with `up`, far enough that every point is in the picture.
+  Pose framing(const Eigen::Vector3d& towardsEye, const Eigen::Vector3d& up,
+               const std::vector<Eigen::Vector3d>& points, double viewAngleDeg = 30) const;
+  std::vector<Eigen::Vector3d> rigAndHandPoints() const;
+  std::vector<Eigen::Vector3d> cubeCorners() const;
+  std::optional<Pose> viewpointPose(Viewpoint viewpoint) const;
+  std::optional<Pose> virtualCameraPose(int view) const;
+  double pixelScale() const;
+  double legendReserve() const;
 
   StudioDocument* document_;
   std::unique_ptr<PointCloudLayer> cloud_;
   std::unique_ptr<CameraRigLayer> rig_;
   std::unique_ptr<SkeletonLayer> truth_, fused_, picked_, corrected_;
+  std::unique_ptr<SceneOverlayImage> legend_;
+  std::vector<std::unique_ptr<SceneOverlayImage>> labels_;
+  std::vector<int> labelled_;
+  vtkRenderer* overlay_ = nullptr;
   vtkActor* cubeActor_ = nullptr;
   vtkOutlineSource* cubeOutline_ = nullptr;
+  QVariantAnimation* animation_ = nullptr;
+  QTimer* orbit_ = nullptr;
+  int animationMs_ = 400;
+  bool hideOutside_ = false;
+  int stage_ = -1;
+  std::array<bool, 4> userSkeletons_{true, true, true, true};  // outside teaching mode
   QPoint press_;               // where a click began (a drag rotates instead of picking)
-  bool cameraPlaced_ = false;  // the frame's three-quarter view has been set up
+  bool cameraPlaced_ = false;  // the recording's first overview has been set up; after it, the user's
 };
 
 }  // namespace hv::widgets

@@ -1,10 +1,9 @@
-// A hand skeleton in the 3D scene: one line per bone, coloured by finger, and a ball per joint.
+// A hand skeleton in the 3D scene: one line per bone and a ball per joint, drawn in one of the four
+// skeleton styles (hv/widgets/SkeletonStyle.h).
 #pragma once
 
-#include <array>
-#include <optional>
-
 #include "hv/core/JointLayout.h"
+#include "hv/widgets/SkeletonStyle.h"
 
 #include <Eigen/Core>
 #include <vtkNew.h>
@@ -17,21 +16,23 @@ namespace hv {
 
 class SkeletonLayer {
  public:
-  // `brightness` scales the finger colours (ground truth is drawn dimmer than the estimate).
-  explicit SkeletonLayer(double lineWidth = 4, double brightness = 1.0);
+  explicit SkeletonLayer(const widgets::SkeletonStyle& style);
   ~SkeletonLayer();
 
   void addTo(vtkRenderer* renderer);
   // Joints (rows, original camera mm) in `layout`; an empty matrix hides the skeleton.
   void setJoints(const JointLayout& layout, const Eigen::MatrixX3d& jointsMm);
   void setVisible(bool visible);
+  // Shown: wanted and with joints to draw.
   bool isVisible() const;
-  // One colour for every bone instead of the finger colours (the annotator's corrected skeleton).
-  void setUniformColour(const std::array<unsigned char, 3>& rgb) { uniform_ = rgb; }
+  bool hasJoints() const { return hasJoints_; }
+  bool isWanted() const { return wanted_; }
+  // Line widths and joint sizes are in device pixels: scale them by the widget's device pixel ratio.
+  void setPixelScale(double scale);
+  const widgets::SkeletonStyle& style() const { return style_; }
 
  private:
-  double brightness_;
-  std::optional<std::array<unsigned char, 3>> uniform_;
+  widgets::SkeletonStyle style_;
   vtkNew<vtkPolyData> lines_;
   vtkNew<vtkActor> actor_;
   bool wanted_ = true, hasJoints_ = false;

@@ -28,7 +28,7 @@ class VtkViewWidget : public QOpenGLWidget {
   vtkRenderer* renderer() const;
   vtkGenericOpenGLRenderWindow* renderWindow() const;
   // Fits the camera to everything visible (also bound to the 'r' key).
-  void resetCamera();
+  virtual void resetCamera();
   // Renders now and returns the widget's pixels (device pixels), e.g. for screenshots.
   QImage grabImage();
 
