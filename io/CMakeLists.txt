@@ -1,6 +1,7 @@
 # hv_io: recordings, result files and exports. Image codecs come from OpenCV; without it (HV_WITH_OPENCV=OFF,
 # the GPU machine) the image readers and writers report that they are unavailable.
 add_library(hv_io STATIC
+  src/AnalysedFrame.cpp
   src/AnnotationSet.cpp
   src/DepthImageCamera.cpp
   src/FrameResultsFile.cpp

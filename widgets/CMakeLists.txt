@@ -13,6 +13,7 @@ add_library(hv_widgets STATIC
   src/CameraRigLayer.cpp
   src/SkeletonLayer.cpp
   include/hv/widgets/SceneOverlayImage.h src/SceneOverlayImage.cpp
+  include/hv/widgets/AnalysisStore.h src/AnalysisStore.cpp
   include/hv/widgets/AnnotationDocument.h src/AnnotationDocument.cpp
   include/hv/widgets/AnnotationEditCommand.h src/AnnotationEditCommand.cpp
   include/hv/widgets/AnnotationPanel.h src/AnnotationPanel.cpp

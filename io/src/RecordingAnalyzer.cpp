@@ -140,7 +140,7 @@ void RecordingAnalyzer::finish(FrameResult& result, const DepthFrame& frame, con
   ++analyzed_;
 }
 
-FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
+FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut, std::optional<Eigen::MatrixX3d>* truthOut) {
   FrameResult result;
   DepthFrame frame;
   try {
@@ -150,7 +150,17 @@ FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut) {
     return result;
   }
   estimateOne(result, frame, analysisOut);
+  if (truthOut && frame.groundTruthXyzMm && frame.layoutName == pipeline_.bundle().info().jointLayout)
+    *truthOut = *frame.groundTruthXyzMm;
   return result;
+}
+
+AnalysedFrame RecordingAnalyzer::analyzeAndKeep(int index) {
+  FrameAnalysis analysis;
+  std::optional<Eigen::MatrixX3d> truth;
+  FrameResult r = analyze(index, &analysis, &truth);
+  if (!r.ok()) return AnalysedFrame::failed(index, r.name, r.error);
+  return AnalysedFrame::keep(index, r.name, std::move(analysis), std::move(truth));
 }
 
 void RecordingAnalyzer::estimateOne(FrameResult& result, const DepthFrame& frame, FrameAnalysis* analysisOut) {

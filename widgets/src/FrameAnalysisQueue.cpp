@@ -1,13 +1,15 @@
 // The studio's frame analyses on a worker thread.
 #include "hv/widgets/FrameAnalysisQueue.h"
 
+#include "hv/core/Error.h"
 #include "hv/io/RecordingAnalyzer.h"
+#include "hv/widgets/AnalysisStore.h"
 
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace hv::widgets {
 
-FrameAnalysisQueue::FrameAnalysisQueue(QObject* parent) : QObject(parent) {
+FrameAnalysisQueue::FrameAnalysisQueue(AnalysisStore* store, QObject* parent) : QObject(parent), store_(store) {
   connect(&watcher_, &QFutureWatcherBase::finished, this, &FrameAnalysisQueue::finished);
 }
 
@@ -18,8 +20,7 @@ void FrameAnalysisQueue::reset(std::shared_ptr<const Pipeline> pipeline,
   // A running analysis holds its own references and finishes unseen (its generation is over): the GUI
   // does not wait for it.
   ++generation_;
-  cache_.clear();
-  failures_.clear();
+  rendered_.clear();
   recent_.clear();
   pending_.reset();
   analyzer_.reset();
@@ -27,26 +28,52 @@ void FrameAnalysisQueue::reset(std::shared_ptr<const Pipeline> pipeline,
   recording_ = std::move(recording);
   // The analyzer's options are the command line's defaults: the ground-truth centre where the frame has
   // one, else the automatic locator with the model's cube, so that the studio shows what `analyze` writes.
+  options_ = RecordingAnalyzerOptions();
   if (pipeline_ && recording_)
-    analyzer_ = std::make_shared<RecordingAnalyzer>(*pipeline_, *recording_, RecordingAnalyzerOptions());
+    analyzer_ = std::make_shared<RecordingAnalyzer>(*pipeline_, *recording_, options_);
 }
 
 const FrameAnalysis* FrameAnalysisQueue::analysis(int index) const {
-  const auto it = cache_.find(index);
-  return it == cache_.end() ? nullptr : it->second.get();
+  const auto it = rendered_.find(index);
+  return it != rendered_.end() ? it->second.get() : store_->analysis(index);
 }
 
 QString FrameAnalysisQueue::failure(int index) const {
-  const auto it = failures_.find(index);
-  return it == failures_.end() ? QString() : it->second;
+  const AnalysedFrame* kept = store_->get(index);
+  return kept && !kept->ok() ? QString::fromStdString(kept->error) : QString();
 }
 
-void FrameAnalysisQueue::request(int index) {
+void FrameAnalysisQueue::remember(int index, std::shared_ptr<FrameAnalysis> analysis) {
+  rendered_[index] = std::move(analysis);
+  recent_.remove(index);
+  recent_.push_front(index);
+  while (static_cast<int>(recent_.size()) > kRenderedFrames) {
+    rendered_.erase(recent_.back());
+    recent_.pop_back();
+  }
+}
+
+void FrameAnalysisQueue::request(int index, const DepthFrame* frame) {
   if (!analyzer_) return;
-  if (cache_.count(index)) {
-    recent_.remove(index);
-    recent_.push_front(index);
+  if (rendered_.count(index)) {
+    remember(index, rendered_[index]);
     emit analysisReady(index);
+    return;
+  }
+  if (const AnalysedFrame* kept = store_->get(index)) {
+    if (!kept->ok()) {
+      emit analysisFailed(index, QString::fromStdString(kept->error));
+      return;
+    }
+    try {
+      const FrameAnalysis full = frame ? kept->rerender(*frame, options_.prefilter)
+                                       : kept->rerender(recording_->frame(index), options_.prefilter);
+      remember(index, std::make_shared<FrameAnalysis>(full));
+      emit analysisReady(index);
+    } catch (const Error& e) {
+      // The numbers stay; only the views could not be drawn again (the frame changed or cannot be read).
+      emit analysisFailed(index, QString::fromStdString(e.what()));
+    }
     return;
   }
   if (watcher_.isRunning()) {
@@ -64,13 +91,16 @@ void FrameAnalysisQueue::start(int index) {
     Outcome out;
     try {
       auto analysis = std::make_shared<FrameAnalysis>();
-      const FrameResult result = analyzer->analyze(index, analysis.get());
-      if (result.ok())
+      std::optional<Eigen::MatrixX3d> truth;
+      const FrameResult result = analyzer->analyze(index, analysis.get(), &truth);
+      if (result.ok()) {
+        out.kept = AnalysedFrame::keep(index, result.name, *analysis, std::move(truth));
         out.analysis = std::move(analysis);
-      else
-        out.error = result.error;
+      } else {
+        out.kept = AnalysedFrame::failed(index, result.name, result.error);
+      }
     } catch (const std::exception& e) {
-      out.error = e.what();
+      out.kept = AnalysedFrame::failed(index, "frame " + std::to_string(index), e.what());
     }
     return out;
   }));
@@ -78,35 +108,28 @@ void FrameAnalysisQueue::start(int index) {
 }
 
 void FrameAnalysisQueue::finished() {
-  const Outcome outcome = watcher_.result();
+  Outcome outcome = watcher_.result();
   const int index = running_;
   const bool current = runningGeneration_ == generation_;
+  const QString error = QString::fromStdString(outcome.kept.error);
   if (current) {
-    if (outcome.analysis) {
-      cache_[index] = outcome.analysis;
-      failures_.erase(index);
-      recent_.remove(index);
-      recent_.push_front(index);
-      while (static_cast<int>(recent_.size()) > kCacheFrames) {
-        cache_.erase(recent_.back());
-        recent_.pop_back();
-      }
-    } else {
-      failures_[index] = QString::fromStdString(outcome.error);
-    }
+    store_->put(std::move(outcome.kept));
+    if (outcome.analysis) remember(index, outcome.analysis);
   }
   if (pending_) {
     const int next = *pending_;
     pending_.reset();
-    start(next);
-  } else {
-    emit busyChanged(false);
+    if (store_->has(next) || rendered_.count(next))
+      request(next);
+    else
+      start(next);
   }
+  if (!watcher_.isRunning()) emit busyChanged(false);
   if (!current) return;
   if (outcome.analysis)
     emit analysisReady(index);
   else
-    emit analysisFailed(index, failures_[index]);
+    emit analysisFailed(index, error);
 }
 
 }  // namespace hv::widgets

@@ -1,15 +1,18 @@
-// Analyse All: every frame of a recording on a worker thread.
+// Analyse All: the frames the store lacks, on several workers.
 #include "hv/widgets/RecordingSweep.h"
 
-#include "hv/io/RecordingAnalyzer.h"
+#include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/BackgroundTask.h"
 
-#include <cmath>
-#include <limits>
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 namespace hv::widgets {
 
-RecordingSweep::RecordingSweep(QObject* parent) : QObject(parent) {}
+RecordingSweep::RecordingSweep(AnalysisStore* store, QObject* parent) : QObject(parent), store_(store) {}
 
 RecordingSweep::~RecordingSweep() { clear(); }
 
@@ -19,37 +22,49 @@ void RecordingSweep::cancel() {
 
 bool RecordingSweep::running() const { return task_ && task_->running(); }
 
-int RecordingSweep::done() const { return task_ ? task_->progress().done() : 0; }
+int RecordingSweep::done() const { return store_->keptCount(); }
+
+int RecordingSweep::total() const { return started_ || store_->keptCount() > 0 ? store_->frameCount() : 0; }
 
 void RecordingSweep::clear() {
-  delete task_;  // cancels the work and waits for it: frames_ is the worker's until then
+  delete task_;  // cancels the work and waits for it
   task_ = nullptr;
-  frames_.clear();
-  total_ = 0;
+  started_ = false;
 }
 
-void RecordingSweep::start(std::shared_ptr<const Pipeline> pipeline, std::shared_ptr<const RecordingSource> recording) {
+void RecordingSweep::start(std::shared_ptr<const Pipeline> pipeline, std::shared_ptr<const RecordingSource> recording,
+                           const RecordingAnalyzerOptions& options, int workers) {
   clear();
-  total_ = recording->frameCount();
-  frames_.assign(static_cast<size_t>(total_), Frame());
-  auto work = [this, pipeline, recording](TaskProgress& progress) {
-    progress.setTotal(total_);
-    RecordingAnalyzerOptions options;
-    RecordingAnalyzer analyzer(*pipeline, *recording, options);
-    const std::string layout = pipeline->bundle().info().jointLayout;
-    for (int i = 0; i < total_ && !progress.cancelled(); ++i, progress.advance()) {
-      FrameAnalysis a;
-      if (!analyzer.analyze(i, &a).ok()) continue;
-      a.renderedViewsMm.clear();
-      a.renderedViewsMm.shrink_to_fit();
-      Frame& f = frames_[static_cast<size_t>(i)];
+  started_ = true;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  workers_ = workers > 0 ? workers : std::max(1, cores / 2);
+  const std::vector<int> todo = store_->missing();
+  auto work = [store = store_, pipeline, recording, options, todo, workers = workers_](TaskProgress& progress) {
+    const int total = store->frameCount();
+    progress.setTotal(total);
+    for (int i = total - static_cast<int>(todo.size()); i > 0; --i) progress.advance();
+    // Each worker takes the next frame in order, so that an automatic locator mostly follows the hand.
+    std::atomic<size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failureMutex;
+    auto run = [&] {
       try {
-        const DepthFrame frame = recording->frame(i);
-        if (frame.groundTruthXyzMm && frame.layoutName == layout) f.truth = *frame.groundTruthXyzMm;
-      } catch (const std::exception&) {
+        RecordingAnalyzer analyzer(*pipeline, *recording, options);
+        for (size_t k = next++; k < todo.size() && !progress.cancelled(); k = next++) {
+          store->put(analyzer.analyzeAndKeep(todo[k]));
+          progress.advance();
+        }
+      } catch (...) {
+        std::lock_guard lock(failureMutex);
+        if (!failure) failure = std::current_exception();
+        next = todo.size();
       }
-      f.analysis = std::move(a);
-    }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < std::min<int>(workers, static_cast<int>(todo.size())); ++t) threads.emplace_back(run);
+    run();
+    for (std::thread& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
   };
   task_ = BackgroundTask::start(tr("Analysing every frame\u2026"), work, nullptr, this);
   connect(task_, &BackgroundTask::progressed, this, &RecordingSweep::progress);
@@ -57,33 +72,11 @@ void RecordingSweep::start(std::shared_ptr<const Pipeline> pipeline, std::shared
 }
 
 std::vector<double> RecordingSweep::frameErrors(const SelectionOptions& options) const {
-  std::vector<double> out(frames_.size(), std::numeric_limits<double>::quiet_NaN());
-  if (running()) return out;  // the worker is still filling frames_
-  for (size_t i = 0; i < frames_.size(); ++i) {
-    const Frame& f = frames_[i];
-    if (!f.analysis || !f.truth) continue;
-    try {
-      out[i] = (select(*f.analysis, options).xyzMm - *f.truth).rowwise().norm().mean();
-    } catch (const std::exception&) {
-    }
-  }
-  return out;
+  return store_->frameErrors(options);
 }
 
 std::optional<MethodEvaluation> RecordingSweep::evaluation(const SelectionOptions& options) const {
-  if (running()) return std::nullopt;
-  std::vector<Eigen::MatrixX3d> truth, predicted;
-  for (const Frame& f : frames_) {
-    if (!f.analysis || !f.truth) continue;
-    try {
-      predicted.push_back(select(*f.analysis, options).xyzMm);
-    } catch (const std::exception&) {
-      continue;
-    }
-    truth.push_back(*f.truth);
-  }
-  if (truth.empty()) return std::nullopt;
-  return Evaluation::evaluate("HandView", truth, predicted);
+  return store_->evaluation(options, "HandView");
 }
 
 }  // namespace hv::widgets

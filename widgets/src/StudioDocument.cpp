@@ -5,6 +5,7 @@
 #include "hv/core/FileSystem.h"
 #include "hv/core/JointLayout.h"
 #include "hv/core/PipelineOptions.h"
+#include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/FrameAnalysisQueue.h"
 #include "hv/widgets/RecordingSweep.h"
@@ -18,17 +19,28 @@ namespace hv::widgets {
 
 StudioDocument::StudioDocument(QObject* parent)
     : QObject(parent),
-      queue_(new FrameAnalysisQueue(this)),
-      sweep_(new RecordingSweep(this)),
+      store_(std::make_unique<AnalysisStore>()),
+      queue_(new FrameAnalysisQueue(store_.get(), this)),
+      sweep_(new RecordingSweep(store_.get(), this)),
       annotations_(new AnnotationDocument(this)) {
+  // A frame newly kept changes the errors the timeline and the metrics show, as the sweep's do.
+  auto kept = [this] {
+    if (store_->revision() == storeRevisionSeen_) return;
+    storeRevisionSeen_ = store_->revision();
+    emit sweepChanged();
+  };
   connect(queue_, &FrameAnalysisQueue::analysisReady, this, &StudioDocument::analysisReady);
   connect(queue_, &FrameAnalysisQueue::analysisFailed, this, &StudioDocument::analysisFailed);
+  connect(queue_, &FrameAnalysisQueue::analysisReady, this, kept);
+  connect(queue_, &FrameAnalysisQueue::analysisFailed, this, kept);
   connect(queue_, &FrameAnalysisQueue::busyChanged, this, &StudioDocument::analysingChanged);
   connect(sweep_, &RecordingSweep::progress, this, &StudioDocument::sweepChanged);
   connect(sweep_, &RecordingSweep::finished, this, &StudioDocument::sweepChanged);
 }
 
-StudioDocument::~StudioDocument() = default;
+StudioDocument::~StudioDocument() {
+  sweep_->clear();  // its workers write into the store, which goes before the QObject children do
+}
 
 int StudioDocument::frameCount() const { return recording_ ? recording_->frameCount() : 0; }
 
@@ -54,7 +66,7 @@ void StudioDocument::open(const QString& path) {
   emit sweepChanged();
   emit comparisonsChanged();
   emit frameChanged(frameIndex_);
-  queue_->request(frameIndex_);
+  queue_->request(frameIndex_, &*frame_);
 }
 
 void StudioDocument::showFrame(int index) {
@@ -63,7 +75,7 @@ void StudioDocument::showFrame(int index) {
   frame_ = recording_->frame(index);
   frameIndex_ = index;
   emit frameChanged(index);
-  queue_->request(index);
+  queue_->request(index, &*frame_);
 }
 
 void StudioDocument::goToFrame(int index) {
@@ -112,11 +124,18 @@ void StudioDocument::setBundle(std::shared_ptr<ModelBundle> bundle) {
   emit sweepChanged();
   if (isOpen()) {
     emit frameChanged(frameIndex_);
-    queue_->request(frameIndex_);
+    queue_->request(frameIndex_, &*frame_);
   }
 }
 
-void StudioDocument::restartAnalyses() { queue_->reset(pipeline_, recording_); }
+void StudioDocument::restartAnalyses() {
+  sweep_->clear();
+  store_->reset(frameCount());
+  storeRevisionSeen_ = store_->revision();
+  queue_->reset(pipeline_, recording_);
+}
+
+const RecordingAnalyzerOptions& StudioDocument::analyzerOptions() const { return queue_->options(); }
 
 QString StudioDocument::modelDescription() const {
   if (!bundle_) return tr("no model");
@@ -134,9 +153,11 @@ bool StudioDocument::analysing() const { return queue_->busy(); }
 
 void StudioDocument::analyseAllFrames() {
   if (!isOpen()) return;
-  sweep_->start(pipeline_, recording_);
+  sweep_->start(pipeline_, recording_, queue_->options());
   emit sweepChanged();
 }
+
+void StudioDocument::cancelAnalyseAll() { sweep_->cancel(); }
 
 void StudioDocument::setSelectionOptions(const SelectionOptions& options) {
   options_ = options;

@@ -4,11 +4,13 @@
 #include "StatusReporter.h"
 #include "reactions/RecordingRequired.h"
 #include "hv/io/RecordingAnalyzer.h"
+#include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/BackgroundTask.h"
 #include "hv/widgets/StudioDocument.h"
 
 #include <QAction>
 #include <QFileDialog>
+#include <map>
 
 namespace hv::studio {
 
@@ -38,14 +40,25 @@ void ExportResultsReaction::exportTo(const QString& path) {
   const std::shared_ptr<const Pipeline> pipeline = document_->pipeline();
   const int first = frames_ == Frames::All ? 0 : document_->frameIndex();
   const int last = frames_ == Frames::All ? document_->frameCount() : first + 1;
-  // The task keeps the recording alive: opening another one meanwhile does not pull it away.
+  options.locator = document_->analyzerOptions().locator;
+  options.prefilter = document_->analyzerOptions().prefilter;
+  // The task keeps the recording alive: opening another one meanwhile does not pull it away. The frames
+  // already analysed are written from what the studio keeps; only the others are analysed.
   std::shared_ptr<const RecordingSource> recording = document_->sharedRecording();
-  auto work = [pipeline, recording, options, first, last, file = path.toStdString()](widgets::TaskProgress& progress) {
+  std::map<int, std::shared_ptr<const AnalysedFrame>> kept;
+  for (auto& f : document_->store().frames()) {
+    if (f->frame >= first && f->frame < last) kept.emplace(f->frame, std::move(f));
+  }
+  auto work = [pipeline, recording, options, first, last, kept = std::move(kept),
+               file = path.toStdString()](widgets::TaskProgress& progress) {
     progress.setTotal(last - first);
     RecordingAnalyzer analyzer(*pipeline, *recording, options);
     FrameResults results = analyzer.header();
-    for (int i = first; i < last && !progress.cancelled(); ++i, progress.advance())
-      results.frames.push_back(analyzer.analyze(i));
+    for (int i = first; i < last && !progress.cancelled(); ++i, progress.advance()) {
+      const auto it = kept.find(i);
+      results.frames.push_back(it != kept.end() ? it->second->result(options.selection, options.fullAnalysis)
+                                                : analyzer.analyze(i));
+    }
     if (!progress.cancelled()) results.write(file);
   };
   widgets::BackgroundTask* task = widgets::BackgroundTask::start(

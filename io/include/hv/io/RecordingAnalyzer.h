@@ -7,6 +7,7 @@
 #include "hv/core/HandLocator.h"
 #include "hv/core/Pipeline.h"
 #include "hv/core/ViewSelection.h"
+#include "hv/io/AnalysedFrame.h"
 #include "hv/io/CropOutlierFilter.h"
 #include "hv/io/FrameResultsFile.h"
 #include "hv/io/RecordingSource.h"
@@ -38,8 +39,12 @@ class RecordingAnalyzer {
   RecordingAnalyzer& operator=(const RecordingAnalyzer&) = delete;
 
   // Frame `index`; a frame that cannot be read or has no hand in view gets a result with `error` set
-  // (the message names the frame). `analysis` receives the full analysis when it ran.
-  FrameResult analyze(int index, FrameAnalysis* analysis = nullptr);
+  // (the message names the frame). `analysis` receives the full analysis when it ran, `truthXyzMm` the
+  // frame's ground truth when it has one in the model's joint layout (what errorMm was measured against).
+  FrameResult analyze(int index, FrameAnalysis* analysis = nullptr, std::optional<Eigen::MatrixX3d>* truthXyzMm = nullptr);
+  // analyze() kept as numbers (AnalysedFrame::keep), a failure with its reason.
+  AnalysedFrame analyzeAndKeep(int index);
+  const RecordingAnalyzerOptions& options() const { return options_; }
   // Frames `indices` in order, as analyze() gives them one by one. Their frames are read on every core
   // (the recording's frame() must allow that); with the pipeline on CUDA (and no full analysis asked for)
   // their crops go through the GPU together (Pipeline::startBatch), in its batch precision, split in equal

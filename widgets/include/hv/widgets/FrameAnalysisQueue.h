@@ -1,10 +1,13 @@
 // Analyses frames of the open recording off the GUI thread, one at a time, the newest request winning,
-// through the same RecordingAnalyzer as `handview analyze`; the visited frames' full analyses are kept
-// (bounded: each holds its 25 rendered views), so that a change of N, selector or fusion re-selects at once.
+// through the same RecordingAnalyzer as `handview analyze`. Every analysis goes into the document's
+// AnalysisStore, kept for the whole recording; a frame already there is never analysed again: its views
+// are re-rendered from its kept crop (a few milliseconds) and it is ready at once.
 #pragma once
 
 #include "hv/core/FrameAnalysis.h"
 #include "hv/core/Pipeline.h"
+#include "hv/io/AnalysedFrame.h"
+#include "hv/io/RecordingAnalyzer.h"
 #include "hv/io/RecordingSource.h"
 
 #include <QFutureWatcher>
@@ -15,28 +18,31 @@
 #include <memory>
 #include <optional>
 
-namespace hv {
-class RecordingAnalyzer;
-}
-
 namespace hv::widgets {
+
+class AnalysisStore;
 
 class FrameAnalysisQueue : public QObject {
   Q_OBJECT
 
  public:
-  explicit FrameAnalysisQueue(QObject* parent = nullptr);
+  // Analyses go into `store`, which outlives the queue.
+  explicit FrameAnalysisQueue(AnalysisStore* store, QObject* parent = nullptr);
   ~FrameAnalysisQueue() override;
 
-  // What the analyses run on; forgets every analysis. Null: nothing to analyse.
+  // What the analyses run on; forgets the rendered views it holds (the store is its owner's to reset).
+  // Null: nothing to analyse.
   void reset(std::shared_ptr<const Pipeline> pipeline, std::shared_ptr<const RecordingSource> recording);
-  // Frame `index`: analysisReady(index) at once when it is kept, else once the worker has it.
-  void request(int index);
+  // Frame `index`: analysisReady(index) at once when it is kept (`frame`, when given, is that frame as
+  // read, so that it is not read again), else once the worker has it.
+  void request(int index, const DepthFrame* frame = nullptr);
+  // The analysis with its rendered views for the frames last shown, else the kept numbers, else null.
   const FrameAnalysis* analysis(int index) const;
   QString failure(int index) const;  // why frame `index` has no analysis, or empty
   bool busy() const { return watcher_.isRunning(); }
+  const RecordingAnalyzerOptions& options() const { return options_; }
 
-  static constexpr int kCacheFrames = 24;  // ~3.4 MB each (the 25 rendered views)
+  static constexpr int kRenderedFrames = 4;  // ~3.4 MB each (the 25 rendered views)
 
  signals:
   void analysisReady(int index);
@@ -46,19 +52,21 @@ class FrameAnalysisQueue : public QObject {
  private:
   struct Outcome {
     std::shared_ptr<FrameAnalysis> analysis;
-    std::string error;
+    AnalysedFrame kept;
   };
   void start(int index);
   void finished();
+  void remember(int index, std::shared_ptr<FrameAnalysis> analysis);
 
+  AnalysisStore* store_;
   std::shared_ptr<const Pipeline> pipeline_;
   std::shared_ptr<const RecordingSource> recording_;
   std::shared_ptr<RecordingAnalyzer> analyzer_;  // used by one worker at a time
+  RecordingAnalyzerOptions options_;
   QFutureWatcher<Outcome> watcher_;
   int running_ = -1;
   std::optional<int> pending_;
-  std::map<int, std::shared_ptr<FrameAnalysis>> cache_;
-  std::map<int, QString> failures_;
+  std::map<int, std::shared_ptr<FrameAnalysis>> rendered_;
   std::list<int> recent_;  // most recent first
   int generation_ = 0, runningGeneration_ = 0;
 };

@@ -1,13 +1,13 @@
-// Analyses every frame of the open recording in the background (cancellable), keeping per frame only
-// what re-selection needs (per-view joints and both nets' logits, not the rendered views: ~25 KB a frame),
-// so that the timeline's error strip and the metrics follow any change of N, selector or fusion at once.
+// Analyse All: every frame of the open recording not yet in the document's AnalysisStore, in the
+// background on several workers, each frame kept as it finishes (the timeline and the metrics follow at
+// once); cancel stops it with the finished frames kept, and starting again resumes with the rest.
 #pragma once
 
 #include "hv/core/Evaluation.h"
-#include "hv/core/FrameAnalysis.h"
 #include "hv/core/Pipeline.h"
-#include "hv/io/RecordingSource.h"
 #include "hv/core/ViewSelection.h"
+#include "hv/io/RecordingAnalyzer.h"
+#include "hv/io/RecordingSource.h"
 
 #include <QObject>
 #include <memory>
@@ -16,26 +16,33 @@
 
 namespace hv::widgets {
 
+class AnalysisStore;
 class BackgroundTask;
 
 class RecordingSweep : public QObject {
   Q_OBJECT
 
  public:
-  explicit RecordingSweep(QObject* parent = nullptr);
+  // Frames go into `store`, which outlives the sweep.
+  explicit RecordingSweep(AnalysisStore* store, QObject* parent = nullptr);
   ~RecordingSweep() override;
 
-  void start(std::shared_ptr<const Pipeline> pipeline, std::shared_ptr<const RecordingSource> recording);
+  // Analyses the frames the store lacks with `options` (the frame queue's, so that both give the same
+  // numbers) on `workers` analyzers side by side (0: one per two cores, at least one).
+  void start(std::shared_ptr<const Pipeline> pipeline, std::shared_ptr<const RecordingSource> recording,
+             const RecordingAnalyzerOptions& options = {}, int workers = 0);
   void cancel();
+  // Stops the work (waiting for it); the store keeps what it has.
   void clear();
   bool running() const;
-  int done() const;
-  int total() const { return total_; }
+  int done() const;   // frames kept (analysed or failed), this run's and earlier ones
+  int total() const;  // the recording's frames once any is kept or a run started, else 0
+  int workers() const { return workers_; }
 
   // Per frame: the fused error (mm) under `options`, NaN where there is no analysis or no ground truth.
   std::vector<double> frameErrors(const SelectionOptions& options) const;
   // The community's metrics (hv::Evaluation) of the frames with ground truth under `options`; nothing
-  // while running or when no analysed frame has ground truth.
+  // when no analysed frame has ground truth.
   std::optional<MethodEvaluation> evaluation(const SelectionOptions& options) const;
 
  signals:
@@ -43,13 +50,10 @@ class RecordingSweep : public QObject {
   void finished();
 
  private:
-  struct Frame {
-    std::optional<FrameAnalysis> analysis;
-    std::optional<Eigen::MatrixX3d> truth;
-  };
-  std::vector<Frame> frames_;  // written by the task's worker while it runs
+  AnalysisStore* store_;
   BackgroundTask* task_ = nullptr;
-  int total_ = 0;
+  bool started_ = false;
+  int workers_ = 0;
 };
 
 }  // namespace hv::widgets

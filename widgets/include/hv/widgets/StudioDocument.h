@@ -8,6 +8,7 @@
 #include "hv/core/FrameAnalysis.h"
 #include "hv/core/ModelBundle.h"
 #include "hv/core/Pipeline.h"
+#include "hv/io/RecordingAnalyzer.h"
 #include "hv/io/RecordingSource.h"
 #include "hv/core/ViewSelection.h"
 
@@ -20,6 +21,7 @@
 
 namespace hv::widgets {
 
+class AnalysisStore;
 class AnnotationDocument;
 class FrameAnalysisQueue;
 class RecordingSweep;
@@ -59,13 +61,22 @@ class StudioDocument : public QObject {
   std::shared_ptr<const Pipeline> pipeline() const { return pipeline_; }
   QString modelDescription() const;
 
-  // --- the analyses (one path for every frame: RecordingAnalyzer, as `handview analyze`)
+  // --- the analyses (one path for every frame: RecordingAnalyzer, as `handview analyze`), kept for the
+  // whole recording in the store: a frame analysed once is never analysed again.
+  // Frame `index`'s analysis as soon as it is known (at once for every kept frame): with its rendered
+  // views for the frames last shown, as numbers only (no renderedViewsMm) for the others; null before.
   const FrameAnalysis* analysis(int index) const;
+  // The current frame's, with its rendered views.
   const FrameAnalysis* currentAnalysis() const { return isOpen() ? analysis(frameIndex_) : nullptr; }
   QString analysisFailure(int index) const;
   bool analysing() const;
+  const AnalysisStore& store() const { return *store_; }
+  // The options every analysis of the studio runs with (the command line's defaults).
+  const RecordingAnalyzerOptions& analyzerOptions() const;
   RecordingSweep* sweep() const { return sweep_; }
+  // Analyses the frames not yet kept (resuming a cancelled run); cancelAnalyseAll keeps what finished.
   void analyseAllFrames();
+  void cancelAnalyseAll();
 
   // --- the selection
   const SelectionOptions& selectionOptions() const { return options_; }
@@ -108,6 +119,8 @@ class StudioDocument : public QObject {
   QString path_;
   std::shared_ptr<ModelBundle> bundle_;
   std::shared_ptr<const Pipeline> pipeline_;
+  std::unique_ptr<AnalysisStore> store_;  // before the queue and the sweep, which fill it
+  long storeRevisionSeen_ = -1;
   FrameAnalysisQueue* queue_;
   RecordingSweep* sweep_;
   AnnotationDocument* annotations_;
