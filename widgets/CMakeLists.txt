@@ -34,6 +34,7 @@ add_library(hv_widgets STATIC
   include/hv/widgets/SweepStatusLabel.h src/SweepStatusLabel.cpp
   include/hv/widgets/TimelineWidget.h src/TimelineWidget.cpp
   include/hv/widgets/ViewGallery.h src/ViewGallery.cpp
+  include/hv/widgets/ViewInspector.h src/ViewInspector.cpp
 )
 set_target_properties(hv_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(hv_widgets PUBLIC include)

@@ -11,6 +11,10 @@ function(hv_widget_test name source timeout)
 endfunction()
 hv_widget_test(hv_widgets_vtk_view_test VtkViewWidgetTest.cpp 120)
 hv_widget_test(hv_widgets_view_gallery_test ViewGalleryTest.cpp 120)
+# The gallery's label zones again with the studio's --scale 2.
+add_test(NAME hv_widgets_view_gallery_scale2_test COMMAND hv_widgets_view_gallery_test labelsKeepTheirZones)
+set_tests_properties(hv_widgets_view_gallery_scale2_test PROPERTIES LABELS "widgets;gui" TIMEOUT 120
+                     ENVIRONMENT QT_SCALE_FACTOR=2)
 hv_widget_test(hv_widgets_timeline_test TimelineWidgetTest.cpp 120)
 hv_widget_test(hv_widgets_metrics_test MetricsWidgetTest.cpp 120)
 hv_widget_test(hv_widgets_selection_panel_test SelectionPanelTest.cpp 120)

@@ -7,6 +7,7 @@
 #include "hv/widgets/JointCorrectionTool.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewGallery.h"
+#include "hv/widgets/ViewInspector.h"
 
 #include <QApplication>
 #include <QPushButton>
@@ -137,6 +138,39 @@ class JointCorrectionToolTest : public QObject {
     QCOMPARE(f.annotations()->undoStack()->count(), 1);
     f.annotations()->undoStack()->undo();
     QVERIFY(!f.annotations()->frame(0).jointsXyzMm);
+  }
+
+  // The large view of a double-click corrects as the gallery does: dragging a corrected joint there moves
+  // it in the document, in that view, at its depth there, as one undo step.
+  void dragInTheLargeViewMovesTheJoint() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    QVERIFY(f.tool.start("truth"));
+    const Eigen::MatrixX3d truth = *f.document.groundTruth();
+    const hv::ViewGeometry geometry = *f.gallery.geometry();
+    const int view = 13, joint = 12;
+    QTest::mouseDClick(&f.gallery, Qt::LeftButton, {}, f.gallery.cellLayout(view).image.center());
+    QTRY_VERIFY(f.gallery.inspector() && f.gallery.inspector()->isVisible());
+    hv::widgets::ViewInspector& inspector = *f.gallery.inspector();
+    QVERIFY(QTest::qWaitForWindowExposed(&inspector));
+    QCOMPARE(inspector.view(), view);
+    const Eigen::Vector3d before = geometry.originalXyzToCrop(view, truth.row(joint).transpose());
+    const QPoint from = inspector.widgetPosition(before.head<2>()).toPoint(), to = from + QPoint(30, -20);
+    QTest::mousePress(&inspector, Qt::LeftButton, {}, from);
+    QTest::mouseMove(&inspector, from + QPoint(10, -7));
+    QTest::mouseMove(&inspector, to);
+    QTest::mouseRelease(&inspector, Qt::LeftButton, {}, to);
+    const Eigen::MatrixX3d& moved = *f.annotations()->frame(0).jointsXyzMm;
+    const Eigen::Vector3d after = geometry.originalXyzToCrop(view, moved.row(joint).transpose());
+    QVERIFY2((after.head<2>() - *inspector.cropPosition(to)).norm() < 1e-6,
+             qPrintable(QString("joint at (%1, %2)").arg(after.x()).arg(after.y())));
+    QVERIFY((after.head<2>() - before.head<2>()).norm() > 5);
+    QVERIFY(std::abs(after.z() - before.z()) < 1e-9);
+    for (int j = 0; j < 21; ++j) {
+      if (j != joint) QVERIFY(moved.row(j) == truth.row(j));
+    }
+    QCOMPARE(f.annotations()->undoStack()->count(), 2);
+    QCOMPARE(f.panel.selectedJoint(), joint);
   }
 };
 

@@ -1,13 +1,17 @@
-// ViewGallery on a real document: the 25 rendered views in their cells, the gold frames of the selected
-// views, picking a view with a click, picking points, and corrected joints drawn magenta and dragged.
+// ViewGallery on a real document: the 25 rendered views in cells that fill the widget, labels in zones
+// of their own at every size, the gold frames of the selected views, hover text, picking a view with a
+// click, picking points, corrected joints drawn magenta and dragged, and the large view of a double-click.
 #include "WidgetTestData.h"
 #include "hv/core/HandCrop.h"
 #include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewGallery.h"
+#include "hv/widgets/ViewInspector.h"
 
 #include <QApplication>
+#include <QHelpEvent>
+#include <QToolTip>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -19,7 +23,7 @@ class ViewGalleryTest : public QObject {
   Q_OBJECT
 
   QTemporaryDir dir_;
-  const QColor kGold{255, 200, 40}, kMagenta{255, 80, 220}, kNoDepth{38, 40, 44};
+  const QColor kGold = ViewGallery::selectedColour(), kMagenta = ViewGallery::correctedColour(), kNoDepth{38, 40, 44};
 
   // A 500x500 gallery (cells of 100 pixels) showing frame 0 of a 3-frame recording, analysed.
   struct Fixture {
@@ -33,7 +37,7 @@ class ViewGalleryTest : public QObject {
     if (!t::openOnTinyModel(f.document, dir_, t::synthRecording(dir_, name, 3))) return false;
     return t::waitForAnalysis(f.document, 0) && QTest::qWaitFor([&] { return f.gallery.geometry().has_value(); });
   }
-  // The cell of `view` in widget pixels, from the public mapping of crop pixels (corners of the crop).
+  // The image of `view` in widget pixels, from the public mapping of crop pixels (corners of the crop).
   static QRect cellOf(const ViewGallery& g, int view) {
     const QPointF a = g.widgetPosition(view, {0, 0}),
                   b = g.widgetPosition(view, {hv::HandCrop::kSize, hv::HandCrop::kSize});
@@ -115,7 +119,7 @@ class ViewGalleryTest : public QObject {
       const QImage image = f.gallery.grab().toImage();
       for (int v = 0; v < 25; ++v) {
         const bool selected = std::count(kept.begin(), kept.end(), v) > 0;
-        const int gold = t::countColour(image, kGold, cellOf(f.gallery, v));
+        const int gold = t::countColour(image, kGold, f.gallery.cellLayout(v).cell);
         QVERIFY2(selected ? gold > 100 : gold == 0, qPrintable(QString("N=%1, view %2 (%3): %4 gold pixels")
                                                                    .arg(n)
                                                                    .arg(v)
@@ -125,15 +129,16 @@ class ViewGalleryTest : public QObject {
     }
   }
 
-  // A click picks the view under it in the document (a dashed white frame marks it), a second click on it
-  // unpicks it, and a click beside the grid changes nothing.
+  // A click picks the view under it in the document (a dashed white frame on the cell's edge marks it), a
+  // second click on it unpicks it, and a click on a label changes nothing.
   void clickPicksAndUnpicksAView() {
     Fixture f;
     QVERIFY(setUp(f));
-    f.gallery.resize(600, 500);  // the grid keeps to the left 500 pixels
+    f.gallery.resize(500, 600);  // 5 x 5 cells of 100 x 120
     QSignalSpy changed(&f.document, &StudioDocument::selectionChanged);
     const QRect cell = cellOf(f.gallery, 7);
-    const QRect dashRow(cell.left() + 8, cell.top() + 3, cell.width() - 16, 4);
+    const QRect edge = f.gallery.cellLayout(7).cell;
+    const QRect dashRow(edge.left() + 8, edge.top(), edge.width() - 16, 3);
     const int whiteBefore = t::countColour(f.gallery.grab().toImage(), Qt::white, dashRow);
     QTest::mouseClick(&f.gallery, Qt::LeftButton, {}, cell.center() + QPoint(0, 10));
     QCOMPARE(f.document.pickedView(), 7);
@@ -143,7 +148,7 @@ class ViewGalleryTest : public QObject {
              qPrintable(QString("white pixels on the frame's top edge: %1 -> %2").arg(whiteBefore).arg(whiteAfter)));
     QTest::mouseClick(&f.gallery, Qt::LeftButton, {}, cell.center() + QPoint(0, 10));
     QCOMPARE(f.document.pickedView(), -1);
-    QTest::mouseClick(&f.gallery, Qt::LeftButton, {}, {560, 250});
+    QTest::mouseClick(&f.gallery, Qt::LeftButton, {}, f.gallery.cellLayout(7).header.center());  // a label, no view
     QCOMPARE(f.document.pickedView(), -1);
     QCOMPARE(changed.count(), 2);
   }
@@ -231,6 +236,187 @@ class ViewGalleryTest : public QObject {
     a.visible.clear();
     annotations->change(0, a, "clear");
     QCOMPARE(t::countColour(f.gallery.grab().toImage(), kMagenta), 0);
+  }
+
+  // The cells fill the widget: the images grow with it (square), the grid reaches its bottom edge (no empty
+  // band under it) and its sides, whatever the dock's shape.
+  void cellSizeFollowsTheDockSize() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    int previous = 0;
+    for (const QSize size : {QSize(300, 380), QSize(420, 690), QSize(640, 800), QSize(1100, 420)}) {
+      f.gallery.resize(size);
+      QTRY_COMPARE(f.gallery.size(), size);
+      const QRect first = f.gallery.cellLayout(0).cell, last = f.gallery.cellLayout(24).cell;
+      const QRect image = f.gallery.cellLayout(0).image;
+      const QString where = QString("%1x%2: cells %3x%4, images %5x%6, %7 columns")
+                                .arg(size.width())
+                                .arg(size.height())
+                                .arg(first.width())
+                                .arg(first.height())
+                                .arg(image.width())
+                                .arg(image.height())
+                                .arg(f.gallery.columns());
+      QVERIFY2(image.width() == image.height(), qPrintable(where));
+      const int rows = (25 + f.gallery.columns() - 1) / f.gallery.columns();
+      QVERIFY2(rows * first.height() >= size.height() - rows, qPrintable(where));  // at most a pixel a row left
+      QVERIFY2(f.gallery.columns() * first.width() >= size.width() - f.gallery.columns(), qPrintable(where));
+      QVERIFY2(last.bottom() >= size.height() - rows - 1, qPrintable(where));
+      // The image takes most of what the cell's labels leave.
+      const int spare = std::min(first.width(), first.height() - (f.gallery.cellLayout(0).header.height() +
+                                                                   f.gallery.cellLayout(0).footer.height()));
+      QVERIFY2(image.width() >= spare - 24, qPrintable(where));
+      if (size == QSize(640, 800)) QVERIFY2(image.width() > previous * 1.4, qPrintable(where));
+      previous = image.width();
+    }
+    f.gallery.resize(420, 690);  // the studio's dock at 1280x800: the rig's 5 x 5 grid, larger than 78 pixels
+    QTRY_COMPARE(f.gallery.size(), QSize(420, 690));
+    QCOMPARE(f.gallery.columns(), 5);
+    QVERIFY(f.gallery.cellLayout(0).image.width() >= 74);
+    QVERIFY(f.gallery.cellLayout(24).cell.bottom() >= 680);
+  }
+
+  // Every label has its own zone: index and confidence above the image, error and rank badge below it, none
+  // overlapping another, the image, the selection frame or the cell's edge (where the picked view's frame
+  // runs), and every text fitting its zone, at three sizes (run again at QT_SCALE_FACTOR=2 by CTest).
+  void labelsKeepTheirZones() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    hv::SelectionOptions options = f.document.selectionOptions();
+    options.views = 9;
+    f.document.setSelectionOptions(options);
+    int checked = 0;
+    for (const QSize size : {QSize(300, 420), QSize(420, 690), QSize(900, 1000)}) {
+      f.gallery.resize(size);
+      QTRY_COMPARE(f.gallery.size(), size);
+      for (int v = 0; v < 25; ++v) {
+        const ViewGallery::Cell c = f.gallery.cellLayout(v);
+        const ViewGallery::View& view = f.gallery.views()[size_t(v)];
+        const QString where = QString("%1x%2 view %3").arg(size.width()).arg(size.height()).arg(v);
+        QVERIFY2(c.fontPx >= 6, qPrintable(where));
+        QFont plain = f.gallery.font(), bold = plain;
+        plain.setPixelSize(c.fontPx);
+        bold.setPixelSize(c.fontPx);
+        bold.setBold(true);
+        const QFontMetrics pm(plain), bm(bold);
+        const QRect inside = c.cell.adjusted(2, 2, -2, -2);  // the picked frame runs on the outer 2 pixels
+        std::vector<std::pair<QString, QRect>> zones{{"index", c.indexLabel}, {"bar", c.confidenceBar}};
+        QVERIFY2(bm.horizontalAdvance(QString::number(v)) + 4 +
+                         pm.horizontalAdvance(QString::number(100 * view.confidence, 'f', 1) + "%") <=
+                     c.indexLabel.width(),
+                 qPrintable(where + ": index and confidence do not fit"));
+        QVERIFY2(bm.height() <= c.indexLabel.height(), qPrintable(where));
+        if (view.errorMm >= 0) {
+          zones.emplace_back("error", c.errorLabel);
+          QVERIFY2(pm.horizontalAdvance(QString::number(view.errorMm, 'f', view.errorMm < 100 ? 1 : 0) + " mm") <= c.errorLabel.width(),
+                   qPrintable(where + ": the error does not fit"));
+        } else {
+          QVERIFY(c.errorLabel.isEmpty());
+        }
+        if (view.rank >= 0) {
+          zones.emplace_back("rank", c.rankBadge);
+          QVERIFY2(bm.horizontalAdvance("#" + QString::number(view.rank + 1)) < c.rankBadge.width(),
+                   qPrintable(where + ": the rank does not fit"));
+        } else {
+          QVERIFY(c.rankBadge.isEmpty());
+        }
+        for (size_t a = 0; a < zones.size(); ++a) {
+          QVERIFY2(inside.contains(zones[a].second), qPrintable(where + ": " + zones[a].first + " on the cell's edge"));
+          QVERIFY2(!zones[a].second.intersects(c.selectionFrame),
+                   qPrintable(where + ": " + zones[a].first + " under the selection frame"));
+          for (size_t b = a + 1; b < zones.size(); ++b)
+            QVERIFY2(!zones[a].second.intersects(zones[b].second),
+                     qPrintable(where + ": " + zones[a].first + " overlaps " + zones[b].first));
+        }
+        QVERIFY2(inside.contains(c.selectionFrame), qPrintable(where));
+        QVERIFY2(c.selectionFrame.contains(c.image), qPrintable(where));
+        ++checked;
+      }
+    }
+    QCOMPARE(checked, 75);
+    // The picked view's frame runs on the cell's edge: its labels look the same picked or not.
+    const ViewGallery::Cell c = f.gallery.cellLayout(12);
+    const QImage before = f.gallery.grab().toImage();
+    f.document.setPickedView(12);
+    const QImage after = f.gallery.grab().toImage();
+    const qreal ratio = after.devicePixelRatio();
+    auto device = [&](const QRect& r) { return QRect((QRectF(r).topLeft() * ratio).toPoint(), r.size() * ratio); };
+    for (const QRect& zone : {c.indexLabel, c.errorLabel, c.rankBadge}) {
+      if (!zone.isEmpty()) QCOMPARE(after.copy(device(zone)), before.copy(device(zone)));
+    }
+    QVERIFY(after.copy(device(c.cell)) != before.copy(device(c.cell)));
+  }
+
+  // Hovering a view says its numbers: index, confidence, rank and weight when selected, and its error.
+  void hoverSaysTheNumbers() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    const hv::Estimate estimate = *f.document.currentEstimate();
+    const int top = estimate.views.front();
+    const ViewGallery::View& v = f.gallery.views()[size_t(top)];
+    const QPoint at = f.gallery.cellLayout(top).image.center();
+    QHelpEvent help(QEvent::ToolTip, at, f.gallery.mapToGlobal(at));
+    QApplication::sendEvent(&f.gallery, &help);
+    QTRY_VERIFY(QToolTip::isVisible());
+    const QString text = QToolTip::text();
+    QVERIFY2(text.contains(QString("View %1").arg(top)), qPrintable(text));
+    QVERIFY2(text.contains(QString::number(100 * v.confidence, 'f', 1) + "%"), qPrintable(text));
+    QVERIFY2(text.contains(QString("rank 1 of %1").arg(estimate.views.size())), qPrintable(text));
+    QVERIFY2(text.contains(QString::number(estimate.weights.front(), 'f', 3)), qPrintable(text));
+    QVERIFY2(v.errorMm > 0 && text.contains(QString::number(v.errorMm, 'f', 1) + " mm"), qPrintable(text));
+    int other = 0;
+    while (v.rank >= 0 && f.gallery.views()[size_t(other)].rank >= 0) ++other;
+    QVERIFY2(f.gallery.toolTipText(other).contains("Not selected"), qPrintable(f.gallery.toolTipText(other)));
+    QToolTip::hideText();
+  }
+
+  // A double-click opens the view large: its estimate (amber) and the ground truth (near-white) in its
+  // pixels, the joints' names on hover; the picked view is the one shown.
+  void doubleClickOpensTheLargeView() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    QVERIFY(!f.gallery.inspector());
+    const QPoint at = f.gallery.cellLayout(12).image.center();
+    QTest::mouseDClick(&f.gallery, Qt::LeftButton, {}, at);
+    QTRY_VERIFY(f.gallery.inspector() && f.gallery.inspector()->isVisible());
+    hv::widgets::ViewInspector& inspector = *f.gallery.inspector();
+    QVERIFY(QTest::qWaitForWindowExposed(&inspector));
+    QCOMPARE(inspector.view(), 12);
+    QCOMPARE(f.document.pickedView(), 12);
+    QVERIFY(inspector.canvas().width() >= 300);
+    const QImage image = inspector.grab().toImage();
+    const qreal ratio = image.devicePixelRatio();
+    const QRect canvas((QPointF(inspector.canvas().topLeft()) * ratio).toPoint(), inspector.canvas().size() * ratio);
+    const int amber = t::countColour(image, ViewGallery::estimateColour(), canvas, 30);
+    const int white = t::countColour(image, ViewGallery::truthColour(), canvas, 12);
+    QVERIFY2(amber > 20 && white > 150, qPrintable(QString("amber %1, near-white %2 pixels").arg(amber).arg(white)));
+    // The depth under them is grey: neither colour is the rendering's.
+    QCOMPARE(t::countColour(f.gallery.views()[12].image, ViewGallery::estimateColour(), {}, 30), 0);
+    QCOMPARE(t::countColour(f.gallery.views()[12].image, ViewGallery::truthColour(), {}, 12), 0);
+    // Hover: the name of the joint under the pointer.
+    // (the ground truth joint farthest from every other joint drawn, so that only it is under the pointer)
+    const ViewGallery::View& shown = f.gallery.views()[12];
+    auto widget = [&](const QPointF& uv) { return inspector.widgetPosition({uv.x(), uv.y()}); };
+    int clearest = -1;
+    double clearance = 0;
+    for (size_t j = 0; j < shown.truth.size(); ++j) {
+      double nearest = 1e9;
+      for (size_t k = 0; k < shown.truth.size(); ++k) {
+        if (k != j) nearest = std::min(nearest, QLineF(widget(shown.truth[j]), widget(shown.truth[k])).length());
+      }
+      for (const QPointF& e : shown.joints) nearest = std::min(nearest, QLineF(widget(shown.truth[j]), widget(e)).length());
+      if (nearest > clearance) clearance = nearest, clearest = int(j);
+    }
+    QVERIFY2(clearance > 20, qPrintable(QString("joint %1 is %2 pixels clear").arg(clearest).arg(clearance)));
+    QTest::mouseMove(&inspector, widget(shown.truth[size_t(clearest)]).toPoint());
+    QTRY_VERIFY2(inspector.hoverText().contains(f.gallery.jointName(clearest)), qPrintable(inspector.hoverText()));
+    QVERIFY(inspector.hoverText().contains("ground truth"));
+    QVERIFY(!f.gallery.jointName(clearest).isEmpty());
+    // A new frame: the large view follows.
+    f.document.goToFrame(1);
+    QVERIFY(t::waitForAnalysis(f.document, 1));
+    QTRY_VERIFY(inspector.windowTitle().contains("2"));
+    QVERIFY(inspector.grab().toImage() != image);
   }
 };
 
