@@ -32,8 +32,11 @@ class FrameInfoPanelTest : public QObject {
     QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "info", 3)));
     const hv::DepthFrame& frame = document.frame();
     QString text = info.text();
-    QVERIFY2(text.contains(QString::fromStdString(frame.name)), qPrintable(text));
+    QVERIFY2(text.contains(QString::fromStdString(document.recording()->name())), qPrintable(text));
     QVERIFY(text.contains("frame 1 of 3"));
+    // One frame number, counted from 1: the recording's own 0-based frame name is not shown beside it.
+    QVERIFY2(QString::fromStdString(frame.name).contains("frame 0"), frame.name.c_str());
+    QVERIFY2(!text.contains("frame 0"), qPrintable(text));
     QVERIFY(text.contains(QString("%1 \u00d7 %2 pixels").arg(frame.width()).arg(frame.height())));
     QVERIFY(text.contains(QString("camera fx %1, fy %2").arg(frame.intrinsics.fx).arg(frame.intrinsics.fy)));
     QVERIFY(scene.pointCount() > 0);

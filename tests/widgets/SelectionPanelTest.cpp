@@ -139,9 +139,11 @@ class SelectionPanelTest : public QObject {
     QStringList chosen;
     for (size_t k = 0; k < estimate.views.size(); ++k)
       chosen << QString("%1 (%2%)").arg(estimate.views[k]).arg(100 * estimate.weights[k], 0, 'f', 0);
-    QVERIFY2(text.contains("views " + chosen.join(", ")), qPrintable(text));
+    QVERIFY2(text.contains("Views " + chosen.join(", ")), qPrintable(text));
     const double errorMm = (estimate.xyzMm - *document.groundTruth()).rowwise().norm().mean();
     QVERIFY2(text.contains(QString("Fused error: <b>%1 mm</b>").arg(errorMm, 0, 'f', 1)), qPrintable(text));
+    // The error comes before the list of views, which at N = 25 runs over several lines.
+    QVERIFY2(text.indexOf("Fused error") < text.indexOf("Views "), qPrintable(text));
     QVERIFY(text.contains("rank correlation"));
     QVERIFY(!text.contains("Picked view"));
     document.setPickedView(17);

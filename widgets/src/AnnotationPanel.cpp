@@ -8,6 +8,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -22,6 +23,24 @@
 #include <QVBoxLayout>
 
 namespace hv::widgets {
+
+namespace {
+// The default vocabulary (AnnotationSet::defaultTags), marked for lupdate: files keep the English tag,
+// people read it in their language.
+[[maybe_unused]] const char* const kDefaultTagNames[] = {
+    QT_TRANSLATE_NOOP("hv::widgets::AnnotationPanel", "occlusion"),
+    QT_TRANSLATE_NOOP("hv::widgets::AnnotationPanel", "missing depth"),
+    QT_TRANSLATE_NOOP("hv::widgets::AnnotationPanel", "wrong crop"),
+    QT_TRANSLATE_NOOP("hv::widgets::AnnotationPanel", "self-contact"),
+    QT_TRANSLATE_NOOP("hv::widgets::AnnotationPanel", "sensor noise"),
+    QT_TRANSLATE_NOOP("hv::widgets::AnnotationPanel", "bad label"),
+    QT_TRANSLATE_NOOP("hv::widgets::AnnotationPanel", "object in hand")};
+constexpr int kTagRole = Qt::UserRole;  // the tag as stored, whatever the language shown
+}  // namespace
+
+QString AnnotationPanel::tagDisplayName(const std::string& tag) {
+  return QCoreApplication::translate("hv::widgets::AnnotationPanel", tag.c_str());
+}
 
 AnnotationPanel::AnnotationPanel(StudioDocument* studio, QWidget* parent)
     : QWidget(parent), studio_(studio), document_(studio->annotations()) {
@@ -81,6 +100,9 @@ AnnotationPanel::AnnotationPanel(StudioDocument* studio, QWidget* parent)
   joints_->setSelectionBehavior(QAbstractItemView::SelectRows);
   joints_->setSelectionMode(QAbstractItemView::SingleSelection);
   joints_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  // Eight joints in view at least: the dock scrolls before the table shrinks to a slit.
+  joints_->setMinimumHeight(joints_->horizontalHeader()->sizeHint().height() +
+                            8 * joints_->verticalHeader()->defaultSectionSize() + 2 * joints_->frameWidth());
   c->addWidget(joints_, 1);
   place_ = new QPushButton(tr("Place Selected Joint in Two Views"), correction);
   place_->setObjectName("placeInTwoViews");
@@ -106,7 +128,7 @@ AnnotationPanel::AnnotationPanel(StudioDocument* studio, QWidget* parent)
   connect(tags_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
     if (updating_ || frame_ < 0) return;
     FrameAnnotation a = document_->frame(frame_);
-    const std::string tag = item->text().toStdString();
+    const std::string tag = item->data(kTagRole).toString().toStdString();
     if (item->checkState() == Qt::Checked)
       a.tags.insert(tag);
     else
@@ -209,7 +231,8 @@ void AnnotationPanel::refreshTags() {
     if (std::find(shown.begin(), shown.end(), t) == shown.end()) shown.push_back(t);
   }
   for (const std::string& t : shown) {
-    auto* item = new QListWidgetItem(QString::fromStdString(t), tags_);
+    auto* item = new QListWidgetItem(tagDisplayName(t), tags_);
+    item->setData(kTagRole, QString::fromStdString(t));
     item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
     item->setCheckState(a.tags.count(t) ? Qt::Checked : Qt::Unchecked);
   }
@@ -226,7 +249,7 @@ void AnnotationPanel::refresh() {
   if (note_->toPlainText().toStdString() != a.note) note_->setPlainText(QString::fromStdString(a.note));
   for (int i = 0; i < tags_->count(); ++i) {
     QListWidgetItem* item = tags_->item(i);
-    item->setCheckState(a.tags.count(item->text().toStdString()) ? Qt::Checked : Qt::Unchecked);
+    item->setCheckState(a.tags.count(item->data(kTagRole).toString().toStdString()) ? Qt::Checked : Qt::Unchecked);
   }
   const int selected = joints_->currentRow();
   joints_->setRowCount(layout_.jointCount());

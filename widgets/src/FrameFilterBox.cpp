@@ -2,6 +2,7 @@
 #include "hv/widgets/FrameFilterBox.h"
 
 #include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/AnnotationPanel.h"
 
 #include <algorithm>
 
@@ -28,7 +29,7 @@ void FrameFilterBox::rebuild() {
     addItem(tr("Flagged"), "flagged");
     addItem(tr("Corrected"), "corrected");
     for (const std::string& t : annotations_->set().tagList) {
-      addItem(tr("Tag: %1").arg(QString::fromStdString(t)), "tag:" + QString::fromStdString(t));
+      addItem(tr("Tag: %1").arg(AnnotationPanel::tagDisplayName(t)), "tag:" + QString::fromStdString(t));
     }
     setCurrentIndex(std::max(0, findData(current)));
   }

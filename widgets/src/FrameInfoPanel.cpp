@@ -4,6 +4,8 @@
 #include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"
 
+#include <QRegularExpression>
+
 namespace hv::widgets {
 
 FrameInfoPanel::FrameInfoPanel(StudioDocument* document, const SceneView* scene, QWidget* parent)
@@ -31,9 +33,15 @@ void FrameInfoPanel::refresh() {
     const QString failure = document_->analysisFailure(document_->frameIndex());
     hand = failure.isEmpty() ? tr("locating the hand\u2026") : failure;
   }
+  // People count frames from 1, the recordings' own frame names from 0: the name is shown only where it
+  // says something else (a file's name), so that one frame never carries two numbers.
+  const QString recordingName = QString::fromStdString(document_->recording()->name());
+  QString frameName = QString::fromStdString(frame.name);
+  if (frameName.contains(QRegularExpression("\\bframe \\d+")) || frameName == recordingName) frameName.clear();
   setText(tr("<b>%1</b><br>frame %8 of %9 (PgUp/PgDn)<br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>"
              "%6 points<br>%7")
-              .arg(QString::fromStdString(frame.name))
+              .arg(frameName.isEmpty() ? recordingName.toHtmlEscaped()
+                                       : tr("%1 \u00b7 %2").arg(recordingName.toHtmlEscaped(), frameName.toHtmlEscaped()))
               .arg(frame.width())
               .arg(frame.height())
               .arg(frame.intrinsics.fx)

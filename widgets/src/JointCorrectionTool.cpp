@@ -121,12 +121,13 @@ void JointCorrectionTool::pick(int view, const Eigen::Vector2d& uvCrop) {
   }
   const QString name = QString::fromStdString(layout.jointNames[static_cast<size_t>(joint)]);
   a.jointsXyzMm->row(joint) = point.transpose();
-  annotations->change(index, a, tr("Place %1 from Views %2 and %3").arg(name).arg(firstPickView_).arg(view));
+  const int firstView = firstPickView_;  // ending the placement below forgets it
+  annotations->change(index, a, tr("Place %1 from Views %2 and %3").arg(name).arg(firstView).arg(view));
   firstPick_.reset();
   panel_->setPlacing(false);
   panel_->setStatus(tr("Placed %1 where the rays of views %2 and %3 meet (%4 mm apart).")
                         .arg(name)
-                        .arg(firstPickView_)
+                        .arg(firstView)
                         .arg(view)
                         .arg(gap, 0, 'f', 1));
 }

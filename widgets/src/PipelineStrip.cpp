@@ -6,6 +6,7 @@
 #include "hv/widgets/StudioDocument.h"
 
 #include <QButtonGroup>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
@@ -81,7 +82,9 @@ QString PipelineStrip::explanation(int stage) {
 PipelineStrip::PipelineStrip(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
   setObjectName("pipelineStrip");
   auto* layout = new QVBoxLayout(this);
-  auto* row = new QHBoxLayout;
+  // The stages wrap onto more rows where one row would be wider than the strip (large type, Chinese).
+  rows_ = new QVBoxLayout;
+  rows_->setSpacing(2);
   buttons_ = new QButtonGroup(this);
   buttons_->setExclusive(true);
   for (int s = 0; s < StageCount; ++s) {
@@ -91,14 +94,11 @@ PipelineStrip::PipelineStrip(StudioDocument* document, QWidget* parent) : QWidge
     b->setCheckable(true);
     b->setToolTip(explanation(s));
     buttons_->addButton(b, s);
-    row->addWidget(b);
   }
-  row->addStretch(1);
-  layout->addLayout(row);
+  layout->addLayout(rows_);
   auto* body = new QHBoxLayout;
   image_ = new QLabel(this);
   image_->setObjectName("stagePicture");
-  image_->setFixedSize(264, 198);
   image_->setAlignment(Qt::AlignCenter);
   text_ = new QLabel(this);
   text_->setObjectName("stageText");
@@ -109,12 +109,66 @@ PipelineStrip::PipelineStrip(StudioDocument* document, QWidget* parent) : QWidge
   layout->addLayout(body);
   connect(buttons_, &QButtonGroup::idClicked, this, &PipelineStrip::showStage);
   buttons_->button(Depth)->setChecked(true);
+  fitToFont();
   connect(document_, &StudioDocument::frameChanged, this, &PipelineStrip::refreshFrame);
   connect(document_, &StudioDocument::analysisReady, this, [this](int index) {
     if (index == document_->frameIndex()) refreshAnalysis();
   });
   connect(document_, &StudioDocument::selectionChanged, this, &PipelineStrip::refreshAnalysis);
   refresh();
+}
+
+void PipelineStrip::fitToFont() {
+  // The picture grows with the type (presenter mode) and keeps the confidence plot's 4:3.
+  const int width = std::clamp(14 * fontMetrics().height(), 176, 600);
+  image_->setFixedSize(width, width * 3 / 4);
+  rowOf_.clear();
+  layOutButtons();
+  if (!picture_.isNull()) refresh();
+}
+
+void PipelineStrip::layOutButtons() {
+  // Row by row, as many stages as fit in the strip's width.
+  // Before the strip is shown its width means nothing: it will span the window, as under the scene.
+  const int width = isVisible() ? contentsRect().width() : window()->width();
+  const int spacing = 4, available = std::max(1, width - 24);
+  std::vector<int> rowOf(StageCount);
+  int row = 0, used = 0;
+  for (int s = 0; s < StageCount; ++s) {
+    const int w = buttons_->button(s)->sizeHint().width();
+    if (used > 0 && used + spacing + w > available) ++row, used = 0;
+    used += (used > 0 ? spacing : 0) + w;
+    rowOf[static_cast<size_t>(s)] = row;
+  }
+  if (rowOf == rowOf_) return;
+  rowOf_ = rowOf;
+  while (QLayoutItem* item = rows_->takeAt(0)) delete item;  // the row layouts; the buttons stay
+  QHBoxLayout* line = nullptr;
+  for (int s = 0; s < StageCount; ++s) {
+    if (!line || (s > 0 && rowOf[static_cast<size_t>(s)] != rowOf[static_cast<size_t>(s - 1)])) {
+      if (line) line->addStretch(1);
+      line = new QHBoxLayout;
+      line->setSpacing(spacing);
+      rows_->addLayout(line);
+    }
+    line->addWidget(buttons_->button(s));
+  }
+  line->addStretch(1);
+}
+
+void PipelineStrip::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  layOutButtons();
+}
+
+void PipelineStrip::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  layOutButtons();
+}
+
+void PipelineStrip::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() == QEvent::FontChange) fitToFont();
 }
 
 void PipelineStrip::refreshFrame() {

@@ -9,7 +9,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSettings>
@@ -32,14 +32,22 @@ int nearestUniform(int n) {
 
 SelectionPanel::SelectionPanel(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
   auto* layout = new QVBoxLayout(this);
-  auto* form = new QFormLayout();
+  // A grid rather than a form: a form in a scrolled, word-wrapping panel let its rows be squashed.
+  auto* form = new QGridLayout();
+  auto addRow = [this, form](const QString& label, QWidget* field, QLayout* fields = nullptr) {
+    const int row = form->rowCount();
+    form->addWidget(new QLabel(label, this), row, 0);
+    if (field) form->addWidget(field, row, 1);
+    if (fields) form->addLayout(fields, row, 1);
+  };
+  form->setColumnStretch(1, 1);
   selector_ = new QComboBox(this);
   selector_->setObjectName("selector");
   selector_->addItem(tr("Student (LIGHT)"), "student");
   selector_->addItem(tr("Teacher (SELECT)"), "teacher");
   selector_->addItem(tr("Uniform"), "uniform");
   selector_->addItem(tr("Random"), "random");
-  form->addRow(tr("Selector"), selector_);
+  addRow(tr("Selector"), selector_);
   auto* row = new QHBoxLayout();
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setRange(1, VirtualCameraRig::kGridViews);
@@ -48,16 +56,16 @@ SelectionPanel::SelectionPanel(StudioDocument* document, QWidget* parent) : QWid
   views_->setRange(1, VirtualCameraRig::kGridViews);
   row->addWidget(slider_);
   row->addWidget(views_);
-  form->addRow(tr("Views N"), row);
+  addRow(tr("Views N"), nullptr, row);
   fusion_ = new QComboBox(this);
   fusion_->setObjectName("fusion");
   fusion_->addItem(tr("Confidence-weighted"), "confidence");
   fusion_->addItem(tr("Plain mean"), "mean");
-  form->addRow(tr("Fusion"), fusion_);
-  compare_ = new QCheckBox(tr("Compare teacher and student on the rig"), this);
+  addRow(tr("Fusion"), fusion_);
+  compare_ = new QCheckBox(tr("Compare teacher and student"), this);
   compare_->setObjectName("compareMode");
   compare_->setToolTip(tr("Cameras both pick: white; only the teacher: cyan; only the student: orange"));
-  form->addRow(compare_);
+  form->addWidget(compare_, form->rowCount(), 0, 1, 2);
   layout->addLayout(form);
   result_ = new QLabel(this);
   result_->setObjectName("selectionResult");
@@ -158,11 +166,10 @@ void SelectionPanel::refreshResult() {
   for (size_t k = 0; k < estimate.views.size(); ++k) {
     chosen << tr("%1 (%2%)").arg(estimate.views[k]).arg(100 * estimate.weights[k], 0, 'f', 0);
   }
-  QString text = tr("<b>%1-%2</b>: views %3")
-                     .arg(QString::fromStdString(selectorName(options.selector)).toUpper())
-                     .arg(options.views)
-                     .arg(chosen.join(", "));
+  // The numbers a reader looks for first come first: at N = 25 the list of views runs over several lines.
+  QString text = tr("<b>%1-%2</b>").arg(QString::fromStdString(selectorName(options.selector)).toUpper()).arg(options.views);
   if (truth) text += tr("<br>Fused error: <b>%1 mm</b>").arg(errorMm(estimate), 0, 'f', 1);
+  text += tr("<br>Views %1").arg(chosen.join(", "));
   if (comparison) {
     text += tr("<br>Teacher vs student: %1 of %2 views shared, rank correlation of the 25 confidences %3")
                 .arg(comparison->sharedViews)

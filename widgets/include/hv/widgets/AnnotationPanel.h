@@ -6,6 +6,7 @@
 #include "hv/core/JointLayout.h"
 
 #include <QWidget>
+#include <string>
 
 class QCheckBox;
 class QComboBox;
@@ -35,6 +36,8 @@ class AnnotationPanel : public QWidget {
   bool placing() const;
   void setPlacing(bool on);
   void setStatus(const QString& text);
+  // A tag as the user reads it: the default vocabulary translated, the user's own tags as typed.
+  static QString tagDisplayName(const std::string& tag);
 
  signals:
   void startRequested(const QString& source);  // "fused", "truth" or "previous"

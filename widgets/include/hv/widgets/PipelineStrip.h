@@ -11,8 +11,10 @@
 #include <QImage>
 #include <QWidget>
 #include <optional>
+#include <vector>
 
 class QButtonGroup;
+class QVBoxLayout;
 class QLabel;
 
 namespace hv::widgets {
@@ -31,6 +33,11 @@ class PipelineStrip : public QWidget {
   static QString explanation(int stage);
   QImage picture() const { return picture_; }
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  void changeEvent(QEvent* event) override;
+
  signals:
   // Stages whose product lives elsewhere in the window (the scene, the gallery) ask for it to be shown.
   void stageChosen(int stage);
@@ -39,8 +46,12 @@ class PipelineStrip : public QWidget {
   void refreshFrame();
   void refreshAnalysis();
   void refresh();
+  void fitToFont();
+  void layOutButtons();
   StudioDocument* document_;
   QButtonGroup* buttons_;
+  QVBoxLayout* rows_;
+  std::vector<int> rowOf_;  // each stage's row of buttons
   QLabel* image_;
   QLabel* text_;
   int stage_ = Depth;
