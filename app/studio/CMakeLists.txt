@@ -14,6 +14,7 @@ add_library(hv_studio_lib STATIC
   reactions/AboutReaction.cpp reactions/AboutReaction.h
   reactions/AnalyseAllReaction.cpp reactions/AnalyseAllReaction.h
   reactions/CameraPresetReaction.cpp reactions/CameraPresetReaction.h
+  reactions/DialogFolder.cpp reactions/DialogFolder.h
   reactions/CropHighlightReaction.cpp reactions/CropHighlightReaction.h
   reactions/ExportCorrectionsReaction.cpp reactions/ExportCorrectionsReaction.h
   reactions/ExportResultsReaction.cpp reactions/ExportResultsReaction.h
@@ -27,10 +28,14 @@ add_library(hv_studio_lib STATIC
   reactions/NextWorstReaction.cpp reactions/NextWorstReaction.h
   reactions/OpenModelReaction.cpp reactions/OpenModelReaction.h
   reactions/OpenRecordingReaction.cpp reactions/OpenRecordingReaction.h
+  reactions/PresenterModeReaction.cpp reactions/PresenterModeReaction.h
   reactions/RecentFilesReaction.cpp reactions/RecentFilesReaction.h
   reactions/RecordingRequired.cpp reactions/RecordingRequired.h
   reactions/SaveAnnotationsReaction.cpp reactions/SaveAnnotationsReaction.h
-  reactions/SkeletonVisibilityReaction.cpp reactions/SkeletonVisibilityReaction.h)
+  reactions/ShortcutsReaction.cpp reactions/ShortcutsReaction.h
+  reactions/SkeletonVisibilityReaction.cpp reactions/SkeletonVisibilityReaction.h
+  reactions/TeachingModeReaction.cpp reactions/TeachingModeReaction.h
+  reactions/UserGuideReaction.cpp reactions/UserGuideReaction.h)
 set_target_properties(hv_studio_lib PROPERTIES AUTOMOC ON)
 target_include_directories(hv_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt6 REQUIRED COMPONENTS Concurrent LinguistTools)
@@ -47,6 +52,9 @@ list(TRANSFORM _hv_studio_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 qt_add_translations(hv_studio_lib TS_FILES ${HV_STUDIO_TS_FILES} RESOURCE_PREFIX /i18n
                     SOURCES ${_hv_studio_sources} ${_hv_widget_sources} LUPDATE_OPTIONS -no-obsolete -locations none)
 hv_target_defaults(hv_studio_lib)
+# Help › User Guide shows docs/ as built into the program: the same guide from the build tree and an install.
+file(GLOB _hv_guide_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md ${PROJECT_SOURCE_DIR}/docs/images/*.png)
+qt_add_resources(hv_studio_lib user_guide PREFIX /guide BASE ${PROJECT_SOURCE_DIR}/docs FILES ${_hv_guide_files})
 
 add_executable(handview-studio main.cpp)
 target_link_libraries(handview-studio PRIVATE hv_studio_lib)

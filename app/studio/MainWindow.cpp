@@ -40,9 +40,13 @@
 #include "reactions/NextWorstReaction.h"
 #include "reactions/OpenModelReaction.h"
 #include "reactions/OpenRecordingReaction.h"
+#include "reactions/PresenterModeReaction.h"
 #include "reactions/RecentFilesReaction.h"
 #include "reactions/SaveAnnotationsReaction.h"
+#include "reactions/ShortcutsReaction.h"
 #include "reactions/SkeletonVisibilityReaction.h"
+#include "reactions/TeachingModeReaction.h"
+#include "reactions/UserGuideReaction.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -61,11 +65,26 @@ namespace hv::studio {
 
 using widgets::StudioDocument;
 
+namespace {
+// News fades: a message says what just happened, not what the window shows now.
+constexpr int kStatusMs = 8000;
+
+// A dock's panel that scrolls when the dock is shorter than the panel: its text is never squashed.
+QScrollArea* scrolled(QWidget* panel, QWidget* parent) {
+  auto* scroll = new QScrollArea(parent);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // text wraps to the dock's width instead
+  scroll->setWidget(panel);
+  return scroll;
+}
+}  // namespace
+
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), document_(new StudioDocument(this)), reporter_(new StatusReporter(this)) {
   setWindowTitle(tr("HandView Studio[*]"));
   connect(reporter_, &StatusReporter::statusChanged, statusBar(),
-          [this](const QString& m) { statusBar()->showMessage(m); });
+          [this](const QString& m) { statusBar()->showMessage(m, kStatusMs); });
   connect(document_, &StudioDocument::problem, reporter_, &StatusReporter::error);
   createScene();
   createFileMenu();
@@ -75,11 +94,17 @@ MainWindow::MainWindow(QWidget* parent)
   createTimelineDock();
   createAnnotationDock();
   createTeachingDock();
-  new AboutReaction(menuBar()->addMenu(tr("&Help"))->addAction(tr("&About HandView Studio")), this);
+  windowState_ = new WindowStateBehavior(this, {1200, 800});
+  new TeachingModeReaction(teachingAction_, findChild<QDockWidget*>("pipelineDock"), windowState_);
+  QAction* presenter = viewMenu_->addAction(tr("&Presenter Mode"));
+  presenter->setObjectName("presenterMode");
+  presenter->setShortcut(QKeySequence(Qt::Key_F11));
+  new PresenterModeReaction(presenter, this, windowState_);
+  createHelpMenu();
 
   auto* device = new QLabel(cudaUsable() ? tr("Device: CUDA") : tr("Device: CPU"), this);
   statusBar()->addPermanentWidget(device);
-  statusBar()->showMessage(tr("Ready"));
+  statusBar()->showMessage(tr("Ready"), kStatusMs);
   connect(document_, &StudioDocument::analysisReady, device, [this, device](int index) {
     if (index != document_->frameIndex()) return;
     const double ms = document_->analysis(index)->timings.totalMs();
@@ -92,11 +117,14 @@ MainWindow::MainWindow(QWidget* parent)
       statusBar()->clearMessage();
   });
   connect(document_, &StudioDocument::frameChanged, this, [this] {
-    setWindowTitle(tr("%1[*] \u2014 HandView Studio").arg(QString::fromStdString(document_->frame().name)));
+    statusBar()->clearMessage();  // what was said was about the frame before
+    setWindowTitle(tr("%1, frame %2 of %3[*] \u2014 HandView Studio")
+                       .arg(QString::fromStdString(document_->recording()->name()))
+                       .arg(document_->frameIndex() + 1)
+                       .arg(document_->frameCount()));
     centre_->setCurrentWidget(scene_);
   });
 
-  new WindowStateBehavior(this, {1200, 800});
   auto* save = findChild<SaveAnnotationsReaction*>();
   new UnsavedChangesBehavior(this, document_, save, reporter_);  // after the window state: its filter runs first
   new DropToOpenBehavior(this, document_, reporter_);
@@ -116,7 +144,7 @@ bool MainWindow::openModel(const QString& directory) {
 }
 
 void MainWindow::showTeachingMode(int stage) {
-  findChild<QDockWidget*>("pipelineDock")->show();
+  teachingAction_->setChecked(true);
   findChild<widgets::PipelineStrip*>()->showStage(stage);
 }
 
@@ -161,7 +189,7 @@ void MainWindow::createFileMenu() {
   file->addSeparator();
   QAction* screenshot = file->addAction(tr("Export &Screenshot\u2026"));
   screenshot->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
-  new ExportScreenshotReaction(screenshot, scene_, reporter_);
+  new ExportScreenshotReaction(screenshot, scene_, document_, reporter_);
   new ExportVideoReaction(file->addAction(tr("Export &Video\u2026")), document_, reporter_);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
@@ -228,6 +256,18 @@ void MainWindow::createViewMenu() {
   viewMenu_->addSeparator();
 }
 
+void MainWindow::createHelpMenu() {
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* guide = help->addAction(tr("&User Guide"));
+  guide->setShortcut(QKeySequence::HelpContents);
+  new UserGuideReaction(guide, this);
+  QAction* keys = help->addAction(tr("&Keyboard Shortcuts"));
+  keys->setShortcut(QKeySequence(tr("Ctrl+/")));
+  new ShortcutsReaction(keys, this);
+  help->addSeparator();
+  new AboutReaction(help->addAction(tr("&About HandView Studio")), this);
+}
+
 void MainWindow::createDocks() {
   auto dock = [this](const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
@@ -238,8 +278,10 @@ void MainWindow::createDocks() {
     viewMenu_->addAction(d->toggleViewAction());
     return d;
   };
-  dock(tr("Frame"), "frameDock", new widgets::FrameInfoPanel(document_, scene_), Qt::RightDockWidgetArea);
-  dock(tr("Selection"), "selectionDock", new widgets::SelectionPanel(document_), Qt::RightDockWidgetArea);
+  dock(tr("Frame"), "frameDock", scrolled(new widgets::FrameInfoPanel(document_, scene_), this),
+       Qt::RightDockWidgetArea);
+  dock(tr("Selection"), "selectionDock", scrolled(new widgets::SelectionPanel(document_), this),
+       Qt::RightDockWidgetArea);
   dock(tr("Virtual Views"), "galleryDock", new widgets::ViewGallery(document_), Qt::LeftDockWidgetArea);
 }
 
@@ -256,7 +298,9 @@ void MainWindow::createTimelineDock() {
   play->setShortcut(QKeySequence(Qt::Key_Space));
   auto* loop = new QCheckBox(tr("Loop"), panel);
   loop->setChecked(true);
-  new PlaybackBehavior(play, loop, document_);
+  auto* rate = new QLabel(panel);
+  rate->setObjectName("playbackRate");
+  new PlaybackBehavior(play, loop, rate, document_);
   auto* timeline = new widgets::TimelineWidget(document_, panel);
   auto* filter = new widgets::FrameFilterBox(document_->annotations(), panel);
   connect(filter, &widgets::FrameFilterBox::filterChanged, timeline, &widgets::TimelineWidget::setMarkFilter);
@@ -279,6 +323,7 @@ void MainWindow::createTimelineDock() {
   new AnalyseAllReaction(analyseAction, document_);
   row->addWidget(play);
   row->addWidget(loop);
+  row->addWidget(rate);
   row->addWidget(new widgets::FrameSpinBox(document_, panel));
   row->addWidget(timeline, 1);
   row->addWidget(filter);
@@ -300,12 +345,8 @@ void MainWindow::createTimelineDock() {
 void MainWindow::createAnnotationDock() {
   auto* dock = new QDockWidget(tr("Annotation"), this);
   dock->setObjectName("annotationDock");
-  auto* scroll = new QScrollArea(dock);  // the panel is tall: scrolled rather than forcing a tall window
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* panel = new widgets::AnnotationPanel(document_, scroll);
-  scroll->setWidget(panel);
-  dock->setWidget(scroll);
+  auto* panel = new widgets::AnnotationPanel(document_);
+  dock->setWidget(scrolled(panel, dock));  // the panel is tall: scrolled rather than forcing a tall window
   addDockWidget(Qt::RightDockWidgetArea, dock);
   // A tab beside the metrics: the right column stays short enough for small screens.
   auto* metrics = findChild<QDockWidget*>("metricsDock");
@@ -328,10 +369,11 @@ void MainWindow::createTeachingDock() {
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   splitDockWidget(findChild<QDockWidget*>("timelineDock"), dock, Qt::Vertical);  // under the timeline, full width
   dock->hide();
-  QAction* teaching = dock->toggleViewAction();
-  teaching->setText(tr("&Teaching Mode"));
-  teaching->setShortcut(QKeySequence(tr("Ctrl+T")));
-  viewMenu_->addAction(teaching);
+  // Its own action rather than the dock's toggle: teaching mode lays the window out for a while
+  // (TeachingModeReaction), and the dock's toggle only shows it.
+  teachingAction_ = viewMenu_->addAction(tr("&Teaching Mode"));
+  teachingAction_->setObjectName("teachingMode");
+  teachingAction_->setShortcut(QKeySequence(tr("Ctrl+T")));
   connect(strip, &widgets::PipelineStrip::stageChosen, this, [this](int stage) {
     if (stage == widgets::PipelineStrip::Views || stage == widgets::PipelineStrip::Poses)
       findChild<QDockWidget*>("galleryDock")->raise();

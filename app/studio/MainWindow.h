@@ -15,6 +15,7 @@ class StudioDocument;
 namespace hv::studio {
 
 class StatusReporter;
+class WindowStateBehavior;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -26,6 +27,7 @@ class MainWindow : public QMainWindow {
   widgets::StudioDocument* document() const { return document_; }
   widgets::SceneView* sceneView() const { return scene_; }
   StatusReporter* reporter() const { return reporter_; }
+  WindowStateBehavior* windowState() const { return windowState_; }
   // Batch mode (--screenshot, tests): no dialogs, errors go to stderr.
   void setBatchMode(bool batch);
   // What the command line and tests open; on failure the reason is reported and false returned.
@@ -43,7 +45,10 @@ class MainWindow : public QMainWindow {
   void createTimelineDock();
   void createAnnotationDock();
   void createTeachingDock();
+  void createHelpMenu();
   QMenu* viewMenu_ = nullptr;
+  QAction* teachingAction_ = nullptr;
+  WindowStateBehavior* windowState_ = nullptr;
   widgets::StudioDocument* document_;
   StatusReporter* reporter_;
   QStackedWidget* centre_ = nullptr;

@@ -4,22 +4,60 @@
 #include "hv/widgets/StudioDocument.h"
 
 #include <QAbstractButton>
+#include <QLabel>
 #include <QTimer>
+#include <algorithm>
 
 namespace hv::studio {
 
-PlaybackBehavior::PlaybackBehavior(QAbstractButton* play, QAbstractButton* loop, widgets::StudioDocument* document)
-    : QObject(play), play_(play), loop_(loop), document_(document), timer_(new QTimer(this)) {
-  timer_->setInterval(100);
-  connect(play_, &QAbstractButton::toggled, this, [this](bool on) {
-    play_->setText(on ? tr("Pause") : tr("Play"));
-    on ? timer_->start() : timer_->stop();
-  });
-  connect(timer_, &QTimer::timeout, this, &PlaybackBehavior::step);
+namespace {
+constexpr size_t kRateWindow = 12;  // frames the shown rate is taken over
 }
 
-void PlaybackBehavior::step() {
-  if (!document_->isOpen() || document_->analysing()) return;
+PlaybackBehavior::PlaybackBehavior(QAbstractButton* play, QAbstractButton* loop, QLabel* rate,
+                                   widgets::StudioDocument* document)
+    : QObject(play), play_(play), loop_(loop), rate_(rate), document_(document), timer_(new QTimer(this)) {
+  timer_->setSingleShot(true);
+  connect(play_, &QAbstractButton::toggled, this, [this](bool on) { on ? start() : stop(); });
+  connect(timer_, &QTimer::timeout, this, &PlaybackBehavior::advance);
+  connect(document_, &widgets::StudioDocument::analysisReady, this, &PlaybackBehavior::arrived);
+  connect(document_, &widgets::StudioDocument::analysisFailed, this, &PlaybackBehavior::arrived);
+  connect(document_, &widgets::StudioDocument::recordingOpened, this, [this] { play_->setChecked(false); });
+  // A frame chosen elsewhere while playing (the timeline, a key) is where playback goes on from.
+  connect(document_, &widgets::StudioDocument::frameChanged, this, [this](int index) {
+    if (playing() && !inStep_) awaiting_ = index;
+  });
+}
+
+bool PlaybackBehavior::playing() const { return play_->isChecked(); }
+
+double PlaybackBehavior::framesPerSecond() const {
+  if (shownAtMs_.size() < 2) return 0;
+  return 1000.0 * static_cast<double>(shownAtMs_.size() - 1) /
+         static_cast<double>(std::max<qint64>(1, shownAtMs_.back() - shownAtMs_.front()));
+}
+
+void PlaybackBehavior::start() {
+  play_->setText(tr("Pause"));
+  shownAtMs_.clear();
+  clock_.start();
+  if (!document_->isOpen()) {
+    play_->setChecked(false);
+    return;
+  }
+  rate_->setText(tr("starting\u2026"));
+  timer_->start(0);
+}
+
+void PlaybackBehavior::stop() {
+  play_->setText(tr("Play"));
+  timer_->stop();
+  awaiting_ = -1;
+  rate_->clear();
+}
+
+void PlaybackBehavior::advance() {
+  if (!playing() || !document_->isOpen()) return;
   int next = document_->frameIndex() + 1;
   if (next >= document_->frameCount()) {
     if (!loop_->isChecked()) {
@@ -28,7 +66,42 @@ void PlaybackBehavior::step() {
     }
     next = 0;
   }
+  awaiting_ = next;
+  // A kept frame's analysisReady comes during goToFrame; any later one means playback waited for it.
+  waited_ = true;
+  inStep_ = true;
   document_->goToFrame(next);
+  inStep_ = false;
+  if (document_->frameIndex() != next) play_->setChecked(false);  // unreadable: said so as a problem
+}
+
+void PlaybackBehavior::arrived(int index) {
+  if (!playing() || index != awaiting_ || index != document_->frameIndex()) return;
+  awaiting_ = -1;
+  if (inStep_) waited_ = false;
+  shownAtMs_.push_back(clock_.elapsed());
+  while (shownAtMs_.size() > kRateWindow) shownAtMs_.pop_front();
+  emit frameShown(index);
+  showRate();
+  scheduleNext();
+}
+
+void PlaybackBehavior::scheduleNext() {
+  // The frame's widgets repaint in this turn of the event loop; the next frame waits out the rest of
+  // its time slot after that.
+  const qint64 slotMs = 1000 / kFramesPerSecond;
+  const qint64 sinceMs = shownAtMs_.size() >= 2 ? clock_.elapsed() - shownAtMs_[shownAtMs_.size() - 2] : 0;
+  timer_->start(static_cast<int>(std::clamp<qint64>(slotMs - sinceMs, 0, slotMs)));
+}
+
+void PlaybackBehavior::showRate() {
+  const double fps = framesPerSecond();
+  if (fps <= 0) return;
+  const QString number = QString::number(fps, 'f', fps < 10 ? 1 : 0);
+  // One analysed frame in the window is enough to say so: its wait dominates the rate.
+  rate_->setText(waited_ ? tr("analysing as it plays, %1 fps").arg(number) : tr("playing %1 fps").arg(number));
+  rate_->setToolTip(waited_ ? tr("Frames not analysed yet are analysed as playback reaches them; none is skipped.")
+                            : tr("Every frame is shown with its kept analysis."));
 }
 
 }  // namespace hv::studio

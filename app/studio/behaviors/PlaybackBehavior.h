@@ -1,10 +1,15 @@
-// Play (Space): steps through the frames at 10 frames/s, each frame waiting for its analysis; Loop
-// starts again at the first frame, otherwise playback stops at the last.
+// Play (Space): steps through every frame in order at up to kFramesPerSecond. A frame whose analysis is
+// kept shows at once; one that is not is analysed first and playback waits for it, so no frame is ever
+// skipped. The rate label says which of the two is happening ("playing 24 fps" or "analysing as it
+// plays, 0.4 fps"). Loop starts again at the first frame, otherwise playback stops at the last.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QObject>
+#include <deque>
 
 class QAbstractButton;
+class QLabel;
 class QTimer;
 
 namespace hv::widgets {
@@ -17,14 +22,32 @@ class PlaybackBehavior : public QObject {
   Q_OBJECT
 
  public:
-  PlaybackBehavior(QAbstractButton* play, QAbstractButton* loop, widgets::StudioDocument* document);
+  static constexpr int kFramesPerSecond = 25;
+  PlaybackBehavior(QAbstractButton* play, QAbstractButton* loop, QLabel* rate, widgets::StudioDocument* document);
+  bool playing() const;
+  double framesPerSecond() const;  // over the last frames shown; 0 before two
+  bool waitedForAnalysis() const { return waited_; }
+
+ signals:
+  void frameShown(int index);  // playback moved on to `index`, its analysis (or its failure) drawn
 
  private:
-  void step();
+  void start();
+  void stop();
+  void advance();
+  void arrived(int index);
+  void scheduleNext();
+  void showRate();
   QAbstractButton* play_;
   QAbstractButton* loop_;
+  QLabel* rate_;
   widgets::StudioDocument* document_;
   QTimer* timer_;
+  QElapsedTimer clock_;
+  std::deque<qint64> shownAtMs_;
+  int awaiting_ = -1;  // the frame whose analysis playback waits for
+  bool waited_ = false;
+  bool inStep_ = false;
 };
 
 }  // namespace hv::studio

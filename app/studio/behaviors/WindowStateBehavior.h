@@ -1,6 +1,9 @@
-// The window's size, position and dock layout, restored at start and saved when it closes.
+// The window's size, position and dock layout, restored at start and saved when it closes; layouts shown
+// for a while (teaching mode, presenter mode) give the user's layout back when they end and are never
+// saved as the user's.
 #pragma once
 
+#include <QByteArray>
 #include <QObject>
 #include <QSize>
 
@@ -15,11 +18,25 @@ class WindowStateBehavior : public QObject {
   // Restores the saved state now (the docks must exist); `firstSize` when nothing was saved.
   WindowStateBehavior(QMainWindow* window, QSize firstSize);
 
+  // Before a temporary layout changes the docks: returns the layout as it is now, which the closing
+  // endTemporaryLayout() puts back. The first of several nested ones keeps it as the user's.
+  QByteArray beginTemporaryLayout();
+  void endTemporaryLayout(const QByteArray& layout);
+  bool inTemporaryLayout() const { return temporaries_ > 0; }
+  // What would be saved now: the user's layout, also while a temporary one is shown.
+  QByteArray userState() const;
+  QByteArray userGeometry() const;
+
+ signals:
+  void layoutRestored(const QByteArray& layout);  // after endTemporaryLayout() put `layout` back
+
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   QMainWindow* window_;
+  int temporaries_ = 0;
+  QByteArray savedState_, savedGeometry_;
 };
 
 }  // namespace hv::studio

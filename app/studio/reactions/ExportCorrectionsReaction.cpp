@@ -2,6 +2,7 @@
 #include "reactions/ExportCorrectionsReaction.h"
 
 #include "StatusReporter.h"
+#include "reactions/DialogFolder.h"
 #include "reactions/RecordingRequired.h"
 #include "hv/core/Error.h"
 #include "hv/widgets/AnnotationDocument.h"
@@ -18,8 +19,10 @@ ExportCorrectionsReaction::ExportCorrectionsReaction(QAction* action, widgets::S
   enableOnceARecordingIsOpen(action, document_);
   connect(action, &QAction::triggered, this, [this] {
     const QString path =
-        QFileDialog::getSaveFileName(reporter_->window(), tr("Export Corrected Joints"), "corrected.txt",
+        QFileDialog::getSaveFileName(reporter_->window(), tr("Export Corrected Joints"),
+                                     DialogFolder::start("corrections", document_, "corrected.txt"),
                                      tr("UVD text (*.txt);;HandView recording (folder)"));
+    DialogFolder::remember("corrections", path);
     if (!path.isEmpty()) exportTo(path);
   });
 }

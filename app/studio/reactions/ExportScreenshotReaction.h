@@ -9,7 +9,8 @@ class QAction;
 
 namespace hv::widgets {
 class SceneView;
-}
+class StudioDocument;
+}  // namespace hv::widgets
 
 namespace hv::studio {
 
@@ -20,13 +21,15 @@ class ExportScreenshotReaction : public QObject {
 
  public:
   enum class Capture { Window, Scene };
-  ExportScreenshotReaction(QAction* action, widgets::SceneView* scene, StatusReporter* reporter);
+  ExportScreenshotReaction(QAction* action, widgets::SceneView* scene, const widgets::StudioDocument* document,
+                           StatusReporter* reporter);
   // Writes `capture` to `path` (.png added when missing); false (having said why) when it cannot.
   bool save(QString path, Capture capture);
   QImage image(Capture capture) const;
 
  private:
   widgets::SceneView* scene_;
+  const widgets::StudioDocument* document_;
   StatusReporter* reporter_;
 };
 

@@ -2,6 +2,7 @@
 #include "reactions/ImportComparisonReaction.h"
 
 #include "StatusReporter.h"
+#include "reactions/DialogFolder.h"
 #include "reactions/RecordingRequired.h"
 #include "hv/io/UvdResultScoring.h"
 #include "hv/widgets/BackgroundTask.h"
@@ -18,8 +19,11 @@ ImportComparisonReaction::ImportComparisonReaction(QAction* action, widgets::Stu
     : QObject(action), document_(document), reporter_(reporter) {
   enableOnceARecordingIsOpen(action, document_);
   connect(action, &QAction::triggered, this, [this] {
-    import(QFileDialog::getOpenFileNames(reporter_->window(), tr("Import Results for Comparison"), QString(),
-                                         tr("UVD text (*.txt);;All files (*)")));
+    const QStringList paths =
+        QFileDialog::getOpenFileNames(reporter_->window(), tr("Import Results for Comparison"),
+                                      DialogFolder::start("comparison", document_), tr("UVD text (*.txt);;All files (*)"));
+    if (!paths.isEmpty()) DialogFolder::remember("comparison", paths.first());
+    import(paths);
   });
 }
 

@@ -2,6 +2,7 @@
 #include "reactions/OpenModelReaction.h"
 
 #include "StatusReporter.h"
+#include "reactions/DialogFolder.h"
 #include "hv/core/Error.h"
 #include "hv/widgets/StudioDocument.h"
 
@@ -13,7 +14,9 @@ namespace hv::studio {
 OpenModelReaction::OpenModelReaction(QAction* action, widgets::StudioDocument* document, StatusReporter* reporter)
     : QObject(action) {
   connect(action, &QAction::triggered, this, [document, reporter] {
-    const QString path = QFileDialog::getExistingDirectory(reporter->window(), tr("Open Model Bundle"));
+    const QString path = QFileDialog::getExistingDirectory(reporter->window(), tr("Open Model Bundle"),
+                                                           DialogFolder::start("model", document));
+    DialogFolder::remember("model", path);
     if (!path.isEmpty()) open(document, reporter, path);
   });
 }

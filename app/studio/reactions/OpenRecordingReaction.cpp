@@ -2,6 +2,7 @@
 #include "reactions/OpenRecordingReaction.h"
 
 #include "StatusReporter.h"
+#include "reactions/DialogFolder.h"
 #include "hv/core/Error.h"
 #include "hv/widgets/StudioDocument.h"
 #include "reactions/RecentFilesReaction.h"
@@ -15,10 +16,12 @@ OpenRecordingReaction::OpenRecordingReaction(QAction* action, widgets::StudioDoc
                                              StatusReporter* reporter, Kind kind)
     : QObject(action) {
   connect(action, &QAction::triggered, this, [document, reporter, kind] {
+    const QString start = DialogFolder::start("recording", document);
     const QString path = kind == Kind::Folder
-                             ? QFileDialog::getExistingDirectory(reporter->window(), tr("Open Recording Folder"))
-                             : QFileDialog::getOpenFileName(reporter->window(), tr("Open Depth Image"), QString(),
+                             ? QFileDialog::getExistingDirectory(reporter->window(), tr("Open Recording Folder"), start)
+                             : QFileDialog::getOpenFileName(reporter->window(), tr("Open Depth Image"), start,
                                                             tr("Depth images (*.png);;All files (*)"));
+    DialogFolder::remember("recording", path);
     if (!path.isEmpty()) open(document, reporter, path);
   });
 }

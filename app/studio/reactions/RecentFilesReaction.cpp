@@ -15,19 +15,38 @@ RecentFilesReaction::RecentFilesReaction(QMenu* menu, widgets::StudioDocument* d
   rebuild();
 }
 
+QString RecentFilesReaction::canonical(const QString& path) {
+  // resources/demo, ./resources/demo/, a symbolic link to it: one recording, one entry.
+  const QFileInfo info(path);
+  const QString canonical = info.canonicalFilePath();
+  return canonical.isEmpty() ? info.absoluteFilePath() : canonical;
+}
+
 void RecentFilesReaction::remember(const QString& path) {
   QSettings settings;
-  QStringList files = settings.value("recentFiles").toStringList();
-  const QString absolute = QFileInfo(path).absoluteFilePath();
-  files.removeAll(absolute);
-  files.prepend(absolute);
+  const QString file = canonical(path);
+  QStringList files;
+  files << file;
+  for (const QString& f : settings.value("recentFiles").toStringList()) {
+    const QString c = canonical(f);
+    if (!files.contains(c)) files << c;  // lists saved by older studios may hold one recording twice
+  }
   while (files.size() > 10) files.removeLast();
   settings.setValue("recentFiles", files);
 }
 
+QStringList RecentFilesReaction::files() {
+  QStringList out;
+  for (const QString& f : QSettings().value("recentFiles").toStringList()) {
+    const QString c = canonical(f);
+    if (!out.contains(c)) out << c;
+  }
+  return out;
+}
+
 void RecentFilesReaction::rebuild() {
   menu_->clear();
-  const QStringList files = QSettings().value("recentFiles").toStringList();
+  const QStringList files = RecentFilesReaction::files();
   for (const QString& file : files) {
     QAction* action = menu_->addAction(QFileInfo(file).fileName());
     action->setToolTip(file);

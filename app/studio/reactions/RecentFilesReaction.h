@@ -3,6 +3,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 class QMenu;
 
@@ -20,6 +21,9 @@ class RecentFilesReaction : public QObject {
  public:
   RecentFilesReaction(QMenu* menu, widgets::StudioDocument* document, StatusReporter* reporter);
   static void remember(const QString& path);
+  // The recent recordings, newest first, each once, by its canonical path.
+  static QStringList files();
+  static QString canonical(const QString& path);
 
  private:
   void rebuild();
