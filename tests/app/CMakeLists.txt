@@ -16,3 +16,12 @@ hv_gtest(hv_app_cli_test app CliTest.cpp)
 target_compile_definitions(hv_app_cli_test PRIVATE HV_CLI_BINARY="$<TARGET_FILE:handview>")
 target_link_libraries(hv_app_cli_test PRIVATE hv_io)
 add_dependencies(hv_app_cli_test handview)
+
+# Every visible text of the studio's window fits, at three sizes, in both languages, N = 1 and 25.
+add_executable(hv_app_layout_test StudioLayoutTest.cpp)
+set_target_properties(hv_app_layout_test PROPERTIES AUTOMOC ON)
+target_link_libraries(hv_app_layout_test PRIVATE hv_studio_lib Qt6::Test)
+target_compile_definitions(hv_app_layout_test PRIVATE HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hv_program_defaults(hv_app_layout_test)
+add_test(NAME hv_app_layout_test COMMAND hv_app_layout_test)
+set_tests_properties(hv_app_layout_test PROPERTIES LABELS "app;gui;layout" TIMEOUT 300)
