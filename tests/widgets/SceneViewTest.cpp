@@ -1,20 +1,27 @@
-// SceneView on a real document: the frame's point cloud, the 25 rig cameras in their confidence colours
-// (and the compare-mode colours), picking a camera with a click, looking through a virtual camera, and
-// the skeletons shown and hidden, all checked on the rendered pixels.
+// SceneView on a real document: the frame's point cloud with the crop cube's points standing out, the 25
+// rig cameras on their sphere cap in their confidence colours (and the compare-mode colours) with the
+// selected ones labelled, the default view and the camera kept across frames, named viewpoints, picking a
+// camera with a click, looking through a virtual camera, the skeletons in their styles, the legend in the
+// exported image and the teaching stages, all checked on the rendered pixels.
 #include "WidgetTestData.h"
 #include "hv/widgets/CameraRigLayer.h"
 #include "hv/core/TeacherStudentComparison.h"
 #include "hv/core/VirtualCameraRig.h"
 #include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/ConfidenceColorMap.h"
+#include "hv/widgets/PipelineStrip.h"
 #include "hv/widgets/SceneView.h"
+#include "hv/widgets/SkeletonStyle.h"
 #include "hv/widgets/StudioDocument.h"
 
 #include <vtkCamera.h>
+#include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <QApplication>
 #include <QSignalSpy>
 #include <QTest>
+#include <map>
 
 using hv::widgets::SceneView;
 using hv::widgets::StudioDocument;
@@ -26,15 +33,16 @@ class SceneViewTest : public QObject {
 
   QTemporaryDir dir_;
   int recordings_ = 0;
-  const QColor kBackground{31, 33, 38}, kMagenta{255, 80, 220};
+  const QColor kBackground{31, 33, 38}, kMagenta{255, 60, 200};
 
   struct Fixture {
     StudioDocument document;
     SceneView scene{&document};
   };
   // A shown 640x480 scene of frame 0 of its own recording; with `analysed`, once the analysis is there.
-  bool setUp(Fixture& f, bool analysed = true) {
-    f.scene.resize(640, 480);
+  bool setUp(Fixture& f, bool analysed = true, QSize size = {640, 480}) {
+    f.scene.setCameraAnimationMs(0);
+    f.scene.resize(size);
     f.scene.show();
     if (!QTest::qWaitForWindowExposed(&f.scene)) return false;
     if (!t::openOnTinyModel(f.document, dir_, t::synthRecording(dir_, QString("scene-%1").arg(++recordings_), 2)))
@@ -44,6 +52,22 @@ class SceneViewTest : public QObject {
     options.views = 3;
     f.document.setSelectionOptions(options);
     return !analysed || t::waitForAnalysis(f.document, 0);
+  }
+  static double luma(const QColor& c) { return 0.2126 * c.red() + 0.7152 * c.green() + 0.0722 * c.blue(); }
+  struct Pose {
+    Eigen::Vector3d position, focal, up;
+  };
+  static Pose pose(SceneView& scene) {
+    Pose p;
+    vtkCamera* camera = scene.renderer()->GetActiveCamera();
+    camera->GetPosition(p.position.data());
+    camera->GetFocalPoint(p.focal.data());
+    camera->GetViewUp(p.up.data());
+    return p;
+  }
+  static bool same(const Pose& a, const Pose& b, double tolerance = 1e-6) {
+    return (a.position - b.position).norm() < tolerance && (a.focal - b.focal).norm() < tolerance &&
+           (a.up - b.up).norm() < tolerance;
   }
   static void hideSkeletons(SceneView& scene) {
     for (Skeleton s : {Skeleton::Truth, Skeleton::Fused, Skeleton::Picked, Skeleton::Corrected})
@@ -70,15 +94,26 @@ class SceneViewTest : public QObject {
     const QPoint at(int(std::lround(d[0])), image.height() - 1 - int(std::lround(d[1])));
     return image.rect().contains(at) ? std::optional(at) : std::nullopt;
   }
-  // What the scene draws for view `v`'s camera: the pixel of a point inside its frustum, halfway from its
-  // apex along its axis (inside the pyramid, so inside its silhouette from any side).
+  // What the scene draws for view `v`'s camera: the pixel of a point inside its frustum, most of the way
+  // from its apex along its axis and towards the bottom of its image (inside the pyramid, so inside its
+  // silhouette from any side; below the apex, away from the label over a selected camera).
   static QColor cameraColour(Fixture& f, int v, const QImage& image) {
     const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
     const Eigen::Vector3d c = f.document.currentAnalysis()->crop.centreXyzMm;
-    const Eigen::Vector3d inside =
-        hv::CameraRigLayer::cameraCentre(rig, v, c) + 0.5 * 0.07 * c.norm() * rig.rotation(v).transpose().col(2);
+    const Eigen::Matrix3d axes = rig.rotation(v).transpose();
+    const Eigen::Vector3d inside = hv::CameraRigLayer::cameraCentre(rig, v, c) +
+                                   hv::CameraRigLayer::glyphSizeMm(c) * (0.85 * axes.col(2) + 0.3 * axes.col(1));
     const std::optional<QPoint> at = project(f.scene, inside, image);
-    return at ? image.pixelColor(*at) : QColor();
+    if (!at) return QColor();
+    // The commonest colour around it: a frustum's outline or a guide line may cross the very pixel.
+    std::map<QRgb, int> counts;
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) {
+        const QPoint q = *at + QPoint(dx, dy);
+        if (image.rect().contains(q)) ++counts[image.pixel(q)];
+      }
+    }
+    return QColor(std::max_element(counts.begin(), counts.end(), [](auto& x, auto& y) { return x.second < y.second; })->first);
   }
 
  private slots:
@@ -110,6 +145,7 @@ class SceneViewTest : public QObject {
     Fixture f;
     QVERIFY(setUp(f));
     hideSkeletons(f.scene);
+    f.scene.setCameraLabelsVisible(false);  // from behind, a label may cover a neighbouring camera
     lookFromBehind(f);
     const QImage image = f.scene.grabImage();
     const std::vector<double> confidence =
@@ -122,22 +158,27 @@ class SceneViewTest : public QObject {
       QVERIFY2(!t::near(colour[size_t(v)], kBackground, 6), qPrintable(QString("camera %1 is not drawn").arg(v)));
     }
     auto isKept = [&](int v) { return std::count(kept.begin(), kept.end(), v) > 0; };
-    auto brightness = [&](int v) {
-      return colour[size_t(v)].red() + colour[size_t(v)].green() + colour[size_t(v)].blue();
-    };
+    auto brightness = [&](int v) { return luma(colour[size_t(v)]); };
     for (int a = 0; a < 25; ++a) {
       for (int b = 0; b < 25; ++b) {
         if (isKept(a) && !isKept(b)) {
           QVERIFY2(brightness(a) > brightness(b),
-                   qPrintable(QString("kept camera %1 is not brighter than camera %2").arg(a).arg(b)));
+                   qPrintable(QString("kept camera %1 (%3) is not brighter than camera %2 (%4)")
+                                  .arg(a)
+                                  .arg(b)
+                                  .arg(colour[size_t(a)].name())
+                                  .arg(colour[size_t(b)].name())));
         }
+        // The map is viridis: its lightness, not any one channel, rises with the value.
         if (isKept(a) == isKept(b) && confidence[size_t(a)] > confidence[size_t(b)]) {
-          QVERIFY2(colour[size_t(a)].red() >= colour[size_t(b)].red() - 3,
-                   qPrintable(QString("camera %1 (%2) is dimmer than camera %3 (%4)")
+          QVERIFY2(luma(colour[size_t(a)]) >= luma(colour[size_t(b)]) - 2,
+                   qPrintable(QString("camera %1 (%2, %5) is dimmer than camera %3 (%4, %6)")
                                   .arg(a)
                                   .arg(confidence[size_t(a)])
                                   .arg(b)
-                                  .arg(confidence[size_t(b)])));
+                                  .arg(confidence[size_t(b)])
+                                  .arg(colour[size_t(a)].name())
+                                  .arg(colour[size_t(b)].name())));
         }
       }
     }
@@ -267,10 +308,12 @@ class SceneViewTest : public QObject {
              qPrintable(QString("%1 of %2 corrected joints drawn magenta").arg(drawn).arg(inView)));
     f.scene.setSkeletonVisible(Skeleton::Corrected, false);
     QCOMPARE(f.scene.grabImage(), none);
-    auto differing = [](const QImage& x, const QImage& y) {
+    // Pixels that differ outside the legend (which lists the skeletons shown).
+    auto differing = [&f](const QImage& x, const QImage& y) {
+      const QRect legend = f.scene.legendRect().adjusted(-2, -2, 2, 2);
       int n = 0;
       for (int yy = 0; yy < x.height(); ++yy) {
-        for (int xx = 0; xx < x.width(); ++xx) n += x.pixel(xx, yy) != y.pixel(xx, yy);
+        for (int xx = 0; xx < x.width(); ++xx) n += x.pixel(xx, yy) != y.pixel(xx, yy) && !legend.contains(xx, yy);
       }
       return n;
     };
@@ -288,6 +331,343 @@ class SceneViewTest : public QObject {
     QCOMPARE(f.scene.grabImage(), none);
     f.document.setPickedView(3);
     QVERIFY2(differing(f.scene.grabImage(), none) > 30, "the picked view's skeleton is not drawn");
+  }
+
+  // The default view: all 25 cameras and the hand's cube in the picture, none under the legend, from an
+  // oblique direction (neither the original camera's axis nor any rig camera's).
+  void defaultViewFramesTheRigAndTheHand() {
+    for (QSize size : {QSize(640, 480), QSize(480, 640)}) {
+      Fixture f;
+      QVERIFY(setUp(f, true, size));
+      const QImage image = f.scene.grabImage();
+      const hv::FrameAnalysis& a = *f.document.currentAnalysis();
+      const Eigen::Vector3d c = a.crop.centreXyzMm;
+      const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
+      const QRect legend = f.scene.legendRect();
+      QVERIFY2(!legend.isEmpty(), "no legend");
+      for (int v = 0; v < 25; ++v) {
+        const std::optional<QPoint> at = project(f.scene, hv::CameraRigLayer::cameraCentre(rig, v, c), image);
+        QVERIFY2(at, qPrintable(QString("camera %1 is outside the %2x%3 picture").arg(v).arg(size.width()).arg(size.height())));
+        QVERIFY2(!legend.contains(*at), qPrintable(QString("camera %1 is under the legend").arg(v)));
+      }
+      QVERIFY(project(f.scene, c, image));
+      // Oblique: off the original camera's axis, neither from the side nor from above.
+      const Pose p = pose(f.scene);
+      const Eigen::Vector3d direction = (p.position - p.focal).normalized();
+      QVERIFY(std::abs(direction.dot(-c.normalized())) < 0.9);
+      QVERIFY(std::abs(direction.x()) > 0.2 && std::abs(direction.y()) > 0.2 && std::abs(direction.z()) > 0.2);
+    }
+  }
+
+  // `r` (and View > Rig Overview) gives the same view wherever the camera was.
+  void resetGivesTheSameViewFromAnywhere() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    const Pose first = pose(f.scene);
+    for (int k = 0; k < 3; ++k) {
+      if (k == 0) lookFromBehind(f);
+      if (k == 1) f.scene.lookThroughVirtualCamera(3);
+      if (k == 2) f.scene.showViewpoint(SceneView::Viewpoint::Top);
+      QVERIFY(!same(pose(f.scene), first, 1));
+      QTest::keyClick(&f.scene, Qt::Key_R);
+      QVERIFY2(same(pose(f.scene), first), qPrintable(QString("r from place %1 gives another view").arg(k)));
+    }
+  }
+
+  // The user's camera stays through frame steps (and so Play and video export) and selection changes.
+  void cameraSurvivesFrameStepsAndSelectionChanges() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    lookFromBehind(f);
+    f.scene.renderer()->GetActiveCamera()->Azimuth(17);
+    const Pose mine = pose(f.scene);
+    f.document.showFrame(1);
+    QVERIFY(t::waitForAnalysis(f.document, 1));
+    QCoreApplication::processEvents();
+    f.scene.grabImage();
+    QVERIFY2(same(pose(f.scene), mine), "a frame step moved the camera");
+    hv::SelectionOptions options = f.document.selectionOptions();
+    options.views = 5;
+    f.document.setSelectionOptions(options);
+    f.document.setCompareMode(true);
+    f.document.setPickedView(2);
+    f.scene.grabImage();
+    QVERIFY2(same(pose(f.scene), mine), "a selection change moved the camera");
+    f.document.showFrame(0);
+    QVERIFY(t::waitForAnalysis(f.document, 0));
+    QVERIFY(same(pose(f.scene), mine));
+  }
+
+  // The sphere cap: one arc per rig row and column through the camera centres, drawn where its midpoints
+  // land; a ray from every camera to the hand centre.
+  void capGridAndRaysAreDrawn() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    hideSkeletons(f.scene);
+    const hv::CameraRigLayer* rig = f.scene.rigLayer();
+    QCOMPARE(const_cast<vtkPolyData*>(rig->capGrid())->GetNumberOfLines(), vtkIdType(10));
+    QCOMPARE(const_cast<vtkPolyData*>(rig->rays())->GetNumberOfLines(), vtkIdType(25));
+    QVERIFY(rig->guidesVisible());
+    const QImage image = f.scene.grabImage();
+    const hv::VirtualCameraRig grid = hv::VirtualCameraRig::grid25();
+    const Eigen::Vector3d c = f.document.currentAnalysis()->crop.centreXyzMm;
+    auto drawnNear = [&](const Eigen::Vector3d& p) {
+      const std::optional<QPoint> at = project(f.scene, p, image);
+      if (!at) return false;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const QPoint q = *at + QPoint(dx, dy);
+          if (image.rect().contains(q) && !t::near(image.pixelColor(q), kBackground, 8)) return true;
+        }
+      }
+      return false;
+    };
+    int rays = 0, arcs = 0;
+    for (int v = 0; v < 25; ++v) {
+      const Eigen::Vector3d camera = hv::CameraRigLayer::cameraCentre(grid, v, c);
+      rays += drawnNear(camera + 0.55 * (c - camera));
+      if (v % 5 < 4) {
+        // Halfway along the arc to the next camera of the row: on the sphere, not on the chord.
+        const Eigen::Vector3d next = hv::CameraRigLayer::cameraCentre(grid, v + 1, c);
+        const Eigen::Vector3d mid = c + (c - camera).norm() * ((camera + next) / 2 - c).normalized();
+        arcs += drawnNear(mid);
+      }
+    }
+    qInfo() << "ray midpoints drawn:" << rays << "of 25, row arc midpoints drawn:" << arcs << "of 20";
+    QVERIFY(rays >= 22);
+    QVERIFY(arcs >= 17);
+  }
+
+  // The selected cameras carry labels (index and weight) in the scene: one per selected view, light text
+  // just above each camera.
+  void selectedCamerasAreLabelled() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    hideSkeletons(f.scene);
+    for (int n : {3, 5}) {
+      hv::SelectionOptions options = f.document.selectionOptions();
+      options.views = n;
+      f.document.setSelectionOptions(options);
+      std::vector<int> expected = f.document.currentEstimate()->views, labelled = f.scene.labelledViews();
+      std::sort(expected.begin(), expected.end());
+      std::sort(labelled.begin(), labelled.end());
+      QCOMPARE(labelled, expected);
+      const QImage image = f.scene.grabImage();
+      const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
+      const Eigen::Vector3d c = f.document.currentAnalysis()->crop.centreXyzMm;
+      const double ratio = f.scene.devicePixelRatioF();
+      for (int v : expected) {
+        const std::optional<QPoint> at = project(f.scene, hv::CameraRigLayer::cameraCentre(rig, v, c), image);
+        QVERIFY(at);
+        const QRect above(at->x() - int(25 * ratio), at->y() - int(30 * ratio), int(50 * ratio), int(24 * ratio));
+        int text = 0;
+        for (int y = std::max(0, above.top()); y <= std::min(image.height() - 1, above.bottom()); ++y) {
+          for (int x = std::max(0, above.left()); x <= std::min(image.width() - 1, above.right()); ++x) {
+            const QColor p = image.pixelColor(x, y);
+            text += p.red() > 235 && p.green() > 235 && p.blue() > 235;
+          }
+        }
+        QVERIFY2(text > 10, qPrintable(QString("no label over camera %1 (%2 light pixels)").arg(v).arg(text)));
+      }
+    }
+    f.document.setCompareMode(true);  // both selections are marked by colour, and the labels give way
+    QVERIFY(f.scene.labelledViews().empty());
+  }
+
+  // The least confident camera, not selected, still stands out from the background; the map's low end
+  // does too, as does a colour of the map's every part.
+  void lowestConfidenceStaysVisible() {
+    const QColor background = kBackground;
+    for (double v : {0.0, 0.1, 0.5, 1.0})
+      QVERIFY2(luma(hv::widgets::ConfidenceColorMap::colour(v)) > luma(background) + 40, qPrintable(QString::number(v)));
+    Fixture f;
+    QVERIFY(setUp(f));
+    hideSkeletons(f.scene);
+    lookFromBehind(f);
+    const QImage image = f.scene.grabImage();
+    const std::vector<double> confidence =
+        StudioDocument::confidences(*f.document.currentAnalysis(), f.document.selectionOptions());
+    const int lowest = int(std::min_element(confidence.begin(), confidence.end()) - confidence.begin());
+    const QColor c = cameraColour(f, lowest, image);
+    qInfo() << "least confident camera" << lowest << c << "luma" << luma(c) << "background" << luma(background);
+    QVERIFY2(luma(c) > luma(background) + 20, "the least confident camera melts into the background");
+  }
+
+  // Points inside the crop cube keep their colours; the rest are dimmed towards the background, or hidden.
+  void pointsOutsideTheCropAreDimmedOrHidden() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    hideSkeletons(f.scene);
+    const hv::FrameAnalysis& a = *f.document.currentAnalysis();
+    const hv::DepthFrame& frame = f.document.frame();
+    const Eigen::Vector3d lo = a.crop.centreXyzMm - a.crop.cubeMm / 2, hi = a.crop.centreXyzMm + a.crop.cubeMm / 2;
+    int inside = 0;
+    std::optional<Eigen::Vector3d> outsidePoint, insidePoint;
+    for (int v = 0; v < frame.height(); ++v) {
+      for (int u = 0; u < frame.width(); ++u) {
+        const float d = frame.at(u, v);
+        if (d < 1 || d > 10000) continue;
+        const Eigen::Vector3d p = frame.intrinsics.uvdToXyz({double(u), double(v), double(d)}).cast<float>().cast<double>();
+        const bool in = (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+        inside += in;
+        // The outside point farthest from the hand: its neighbours in the picture are outside too.
+        const bool central = u > 60 && u < frame.width() - 60 && v > 60 && v < frame.height() - 60;
+        if (!in && central && (!outsidePoint || (p - a.crop.centreXyzMm).norm() > (*outsidePoint - a.crop.centreXyzMm).norm()))
+          outsidePoint = p;
+      }
+    }
+    qInfo() << "points" << f.scene.pointCount() << "inside the crop" << inside;
+    QVERIFY(inside > 100);
+    QCOMPARE(f.scene.drawnPointCount(), f.scene.pointCount());  // dimmed, not gone
+    f.scene.lookThroughOriginalCamera();
+    const QImage dimmed = f.scene.grabImage();
+    f.scene.setHideOutsideCrop(true);
+    QCOMPARE(f.scene.drawnPointCount(), inside);
+    const QImage hidden = f.scene.grabImage();
+    if (inside < f.scene.pointCount()) {
+      QVERIFY(outsidePoint);
+      const std::optional<QPoint> at = project(f.scene, *outsidePoint, dimmed);
+      QVERIFY(at);
+      const QColor d = dimmed.pixelColor(*at), h = hidden.pixelColor(*at);
+      qInfo() << "an outside point: dimmed" << d << "hidden" << h;
+      QVERIFY2(!t::near(d, kBackground, 3) && t::near(d, kBackground, 60), "an outside point is not dimmed");
+      QVERIFY2(t::near(h, kBackground, 3), "an outside point is not hidden");
+    }
+    f.scene.setHideOutsideCrop(false);
+    QCOMPARE(f.scene.drawnPointCount(), f.scene.pointCount());
+  }
+
+  // Each skeleton in its own style: at its joints the picture has its colour (ground truth near-white,
+  // the picked view's amber, corrected magenta, the fused estimate its finger colours).
+  void eachSkeletonHasItsColour() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    hideSkeletons(f.scene);
+    f.document.setPickedView(5);
+    hv::FrameAnnotation corrected = f.document.annotations()->frame(0);
+    corrected.jointsXyzMm = *f.document.groundTruth() + Eigen::MatrixX3d::Constant(21, 3, 4.0);
+    corrected.visible.assign(21, true);
+    f.document.annotations()->change(0, corrected, "correct");
+    f.scene.lookThroughOriginalCamera();
+    using hv::widgets::SkeletonRole;
+    const hv::FrameAnalysis& a = *f.document.currentAnalysis();
+    const hv::JointLayout& layout = hv::JointLayout::handView21();
+    const struct {
+      Skeleton skeleton;
+      SkeletonRole role;
+      Eigen::MatrixX3d joints;
+    } cases[] = {{Skeleton::Truth, SkeletonRole::Truth, *f.document.groundTruth()},
+                 {Skeleton::Picked, SkeletonRole::Picked, a.views[5].xyzMm},
+                 {Skeleton::Corrected, SkeletonRole::Corrected, *corrected.jointsXyzMm},
+                 {Skeleton::Fused, SkeletonRole::Fused, f.document.currentEstimate()->xyzMm}};
+    for (const auto& k : cases) {
+      f.scene.setSkeletonVisible(k.skeleton, true);
+      const QImage image = f.scene.grabImage();
+      const hv::widgets::SkeletonStyle& style = hv::widgets::skeletonStyle(k.role);
+      int inView = 0, matching = 0;
+      for (int j = 0; j < 21; ++j) {
+        const std::optional<QPoint> at = project(f.scene, k.joints.row(j).transpose(), image);
+        if (!at) continue;
+        ++inView;
+        const auto rgb = style.perFinger ? hv::fingerColour(layout.jointFingers[size_t(j)]) : style.rgb;
+        matching += t::countColour(image, QColor(rgb[0], rgb[1], rgb[2]), QRect(*at - QPoint(2, 2), QSize(5, 5)), 10) > 0;
+      }
+      qInfo() << style.name() << matching << "of" << inView << "joints in its colour";
+      QVERIFY(inView >= 15);
+      if (style.perFinger) {
+        // Random weights may put the fused joints on top of one another: each finger's colour still shows.
+        for (hv::Finger finger : {hv::Finger::Thumb, hv::Finger::Index, hv::Finger::Middle, hv::Finger::Ring, hv::Finger::Little}) {
+          const auto rgb = hv::fingerColour(finger);
+          QVERIFY2(t::countColour(image, QColor(rgb[0], rgb[1], rgb[2]), {}, 10) > 3, qPrintable(QString("finger %1").arg(int(finger))));
+        }
+      } else {
+        QVERIFY2(matching >= inView - 1, qPrintable(QString("%1: %2 of %3").arg(style.name()).arg(matching).arg(inView)));
+      }
+      f.scene.setSkeletonVisible(k.skeleton, false);
+    }
+  }
+
+  // The legend is drawn by VTK: the image the screenshot export takes (grabImage) carries the colour
+  // map's ramp and, in compare mode, the three pick colours.
+  void legendIsInTheExportedImage() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    const QImage image = f.scene.grabImage();
+    const QRect legend = f.scene.legendRect();
+    QVERIFY(!legend.isEmpty() && image.rect().contains(legend));
+    for (double v : {0.0, 0.5, 1.0}) {
+      const QColor c = hv::widgets::ConfidenceColorMap::colour(v);
+      QVERIFY2(t::countColour(image, c, legend, 4) >= 10, qPrintable(QString("the ramp's %1 is not in the image").arg(v)));
+    }
+    QCOMPARE(t::countColour(image, QColor(60, 220, 255), legend, 4), 0);
+    f.document.setCompareMode(true);
+    const QImage compared = f.scene.grabImage();
+    for (const QColor& c : {QColor(255, 255, 255), QColor(60, 220, 255), QColor(255, 150, 40)})
+      QVERIFY2(t::countColour(compared, c, f.scene.legendRect(), 4) >= 20, qPrintable(c.name()));
+  }
+
+  // Named viewpoints and looking through a camera move there in a short animation, then stop there.
+  void viewpointsAnimateThere() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    f.scene.setCameraAnimationMs(300);
+    f.scene.lookThroughVirtualCamera(20);
+    QVERIFY(f.scene.isCameraMoving());
+    const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
+    const Eigen::Vector3d c = f.document.currentAnalysis()->crop.centreXyzMm;
+    const Eigen::Vector3d target = hv::CameraRigLayer::cameraCentre(rig, 20, c);
+    QVERIFY((pose(f.scene).position - target).norm() > 1);
+    QTRY_VERIFY_WITH_TIMEOUT(!f.scene.isCameraMoving(), 2000);
+    QVERIFY((pose(f.scene).position - target).norm() < 1e-6);
+    f.scene.setCameraAnimationMs(0);
+    f.scene.showViewpoint(SceneView::Viewpoint::Side);
+    const Pose side = pose(f.scene);
+    QVERIFY(std::abs((side.position - side.focal).normalized().x()) > 0.99);  // from the side, level
+    f.scene.showViewpoint(SceneView::Viewpoint::Top);
+    const Pose top = pose(f.scene);
+    QVERIFY((top.position - top.focal).normalized().y() < -0.99);  // from above: -y is up in the camera frame
+  }
+
+  // Teaching mode moves the scene from stage to stage: the depth image from the original camera, the
+  // cloud turning, the rig overview, the flight to a virtual camera, and back to the user's view settings
+  // at the end.
+  void teachingStagesMoveTheCamera() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    using Stage = hv::widgets::PipelineStrip::Stage;
+    f.scene.showTeachingStage(Stage::Depth);
+    QVERIFY(pose(f.scene).position.norm() < 1e-6);  // the original camera, at the origin
+    QCOMPARE(f.scene.cameraAt(QPoint(320, 240)), -1);
+    f.scene.showTeachingStage(Stage::PointCloud);
+    const Pose turning = pose(f.scene);
+    QVERIFY(f.scene.isCameraMoving());
+    QTest::qWait(250);
+    QVERIFY2(!same(pose(f.scene), turning, 1), "the cloud does not turn");
+    f.scene.showTeachingStage(Stage::Cameras);
+    QVERIFY(!f.scene.isCameraMoving());
+    const Pose cameras = pose(f.scene);
+    f.scene.showTeachingStage(-1);
+    QTest::keyClick(&f.scene, Qt::Key_R);
+    // The overview's direction (its distance leaves room for whichever legend the stage shows).
+    const Pose overview = pose(f.scene);
+    QVERIFY2(((cameras.position - cameras.focal).normalized() - (overview.position - overview.focal).normalized()).norm() < 1e-6,
+             "the cameras stage is not the rig overview");
+    f.scene.showTeachingStage(Stage::Views);
+    const int shown = f.document.currentEstimate()->views.front();
+    const Eigen::Vector3d c = f.document.currentAnalysis()->crop.centreXyzMm;
+    QVERIFY((pose(f.scene).position - hv::CameraRigLayer::cameraCentre(hv::VirtualCameraRig::grid25(), shown, c)).norm() < 1e-6);
+    f.scene.showTeachingStage(Stage::TopN);
+    QVERIFY(!f.scene.labelledViews().empty());
+    f.scene.showTeachingStage(Stage::Confidences);
+    QVERIFY(f.scene.labelledViews().empty());  // the top-N lights up in its own stage
+    f.scene.showTeachingStage(Stage::Fused);
+    QVERIFY(f.scene.isSkeletonShown(Skeleton::Fused));
+    QVERIFY(!f.scene.isSkeletonShown(Skeleton::Picked));
+    f.scene.setSkeletonVisible(Skeleton::Fused, false);
+    f.scene.showTeachingStage(-1);
+    QVERIFY(f.scene.isSkeletonShown(Skeleton::Fused));  // the user's choice from before teaching mode
+    QVERIFY(f.scene.isSkeletonShown(Skeleton::Truth));
+    QVERIFY(!f.scene.isCameraMoving());
   }
 };
 

@@ -253,6 +253,11 @@ bool SceneView::isCameraMoving() const {
   return animation_->state() == QAbstractAnimation::Running || orbit_->isActive();
 }
 
+void SceneView::setCameraLabelsVisible(bool visible) {
+  labelsWanted_ = visible;
+  showAnalysis();
+}
+
 void SceneView::setHideOutsideCrop(bool hide) {
   hideOutside_ = hide;
   updateCloudEmphasis();
@@ -370,7 +375,7 @@ void SceneView::showAnalysis() {
   // The selected cameras' labels: index and fusion weight, over the camera, in its colour's frame.
   labelled_.clear();
   for (auto& label : labels_) label->setVisible(false);
-  for (size_t i = 0; i < labelled.size() && i < estimate->weights.size(); ++i) {
+  for (size_t i = 0; labelsWanted_ && i < labelled.size() && i < estimate->weights.size(); ++i) {
     const int v = labelled[i];
     const size_t rank = size_t(std::find(estimate->views.begin(), estimate->views.end(), v) - estimate->views.begin());
     SceneOverlayImage& label = *labels_[size_t(v)];

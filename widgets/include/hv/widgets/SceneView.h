@@ -64,6 +64,8 @@ class SceneView : public VtkViewWidget {
   // Points outside the crop cube hidden (true) or dimmed (false, the default).
   void setHideOutsideCrop(bool hide);
   bool hidesOutsideCrop() const { return hideOutside_; }
+  // The selected cameras' labels (index, weight); on by default.
+  void setCameraLabelsVisible(bool visible);
   // Teaching mode: shows stage `stage` of the method (PipelineStrip::Stage); -1 leaves teaching mode and
   // shows everything again, leaving the camera where it is.
   void showTeachingStage(int stage);
@@ -129,6 +131,7 @@ class SceneView : public VtkViewWidget {
   QTimer* orbit_ = nullptr;
   int animationMs_ = 400;
   bool hideOutside_ = false;
+  bool labelsWanted_ = true;
   int stage_ = -1;
   std::array<bool, 4> userSkeletons_{true, true, true, true};  // outside teaching mode
   QPoint press_;               // where a click began (a drag rotates instead of picking)
