@@ -12,6 +12,7 @@ add_library(hv_io STATIC
   src/MsraRecording.cpp
   src/PngSequenceRecording.cpp
   src/RecordingAnalyzer.cpp
+  src/RunComparison.cpp
   src/SyntheticRecordingSource.cpp
   src/UvdResultFile.cpp
   src/UvdResultScoring.cpp
@@ -24,6 +25,17 @@ hv_target_defaults(hv_io)
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(MATIO IMPORTED_TARGET matio)
+endif()
+# The large-run results and the studio's analysis cache are HDF5 (libhdf5-dev, serial); without it they
+# say they are unavailable.
+if(PkgConfig_FOUND)
+  pkg_check_modules(HDF5_SERIAL IMPORTED_TARGET hdf5-serial)
+endif()
+if(HDF5_SERIAL_FOUND)
+  target_sources(hv_io PRIVATE src/AnalysisFile.cpp)
+  target_link_libraries(hv_io PRIVATE PkgConfig::HDF5_SERIAL)
+else()
+  target_sources(hv_io PRIVATE src/AnalysisFileUnavailable.cpp)
 endif()
 if(MATIO_FOUND)
   target_sources(hv_io PRIVATE src/NyuRecording.cpp)

@@ -8,7 +8,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   libvtk9-dev libpcl-dev libopencv-dev
   libtorch-dev libopenblas0-pthread libeigen3-dev
-  nlohmann-json3-dev libcli11-dev libmatio-dev libbenchmark-dev googletest libgtest-dev
+  nlohmann-json3-dev libcli11-dev libmatio-dev libhdf5-dev libbenchmark-dev googletest libgtest-dev
   xvfb xauth mesa-utils libgl1-mesa-dri libgl-dev fonts-dejavu-core fonts-wqy-microhei
   patchelf python3 python3-torch
 )

@@ -8,6 +8,7 @@
 #include "hv/core/ModelBundle.h"
 #include "hv/core/Pipeline.h"
 #include "hv/core/VirtualCameraRig.h"
+#include "hv/io/AnalysisFile.h"
 #include "hv/io/FrameResultsFile.h"
 #include "hv/io/RecordingAnalyzer.h"
 
@@ -16,6 +17,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 namespace {
@@ -88,9 +90,9 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
   command_->add_option("--prefilter", prefilter_, "Flying-pixel removal on the crop: none, statistical or radius (PCL)")
       ->check(CLI::IsMember({"none", "statistical", "radius"}));
   command_->add_option("--camera", camera_, "Camera preset for PNG folders")->check(CLI::IsMember(hv::datasetNames()));
-  command_->add_option("--out", out_, "Per-frame results: .json, .csv or .txt (UVD)");
-  command_->add_option("--format", format_, "json, csv or uvd (default: from the --out extension)")
-      ->check(CLI::IsMember({"json", "csv", "uvd"}));
+  command_->add_option("--out", out_, "Per-frame results: .json, .csv, .txt (UVD) or .h5 (every frame's full analysis, HDF5)");
+  command_->add_option("--format", format_, "json, csv, uvd or h5 (default: from the --out extension)")
+      ->check(CLI::IsMember({"json", "csv", "uvd", "h5"}));
   command_->add_option("--batch", batch_, "CUDA: frames per GPU batch (default 32); the CPU goes frame by frame")
       ->check(CLI::PositiveNumber);
   gpu_.addTo(*command_);
@@ -118,10 +120,13 @@ int AnalyzeCommand::run() const {
   std::string format = format_;
   if (!out_.empty() && format.empty()) {
     const std::string ext = hv::FileSystem::extension(out_);
-    format = ext == ".csv" ? "csv" : ext == ".txt" ? "uvd" : ext == ".json" ? "json" : "";
-    if (format.empty()) throw CLI::ValidationError("--out", out_ + ": use .json, .csv or .txt, or say --format");
+    format = ext == ".csv" ? "csv" : ext == ".txt" ? "uvd" : ext == ".json" ? "json" : ext == ".h5" ? "h5" : "";
+    if (format.empty()) throw CLI::ValidationError("--out", out_ + ": use .json, .h5, .csv or .txt, or say --format");
   }
   if (!format.empty() && out_.empty()) throw CLI::ValidationError("--format", "needs --out FILE");
+  // The large-run file holds every frame's full analysis: what the studio needs for any selector and N.
+  const bool h5 = format == "h5";
+  if (h5) options.fullAnalysis = true;
 
   const auto [shard, shards] = shardOf(shard_);
   std::optional<hv::CameraIntrinsics> camera;
@@ -139,6 +144,19 @@ int AnalyzeCommand::run() const {
   if (shards > 1) results.shard = shard_;
   std::vector<int> indices;
   for (int i = first + shard; i < last; i += shards) indices.push_back(i);
+  std::unique_ptr<hv::AnalysisFileWriter> h5Writer;
+  if (h5) {
+    hv::AnalysisFileHeader header;
+    header.recording = results.recording;
+    header.model = results.model;
+    header.jointLayout = results.jointLayout;
+    header.camera = results.camera;
+    header.options = results.options;
+    header.shard = results.shard;
+    header.recordingFrames = recording->frameCount();
+    header.joints = bundle->jointCount();
+    h5Writer = std::make_unique<hv::AnalysisFileWriter>(out_, header);
+  }
 
   // Table: the mean error of each (selector, N) over the frames with ground truth.
   std::map<std::pair<hv::Selector, int>, double> tableSum;
@@ -148,7 +166,7 @@ int AnalyzeCommand::run() const {
   int failed = 0;
   // The table needs every frame's full analysis; otherwise frames go in chunks of a batch per batch in flight.
   const size_t batch =
-      table_ || full_ ? 1 : static_cast<size_t>(batch_) * static_cast<size_t>(pipeline.batchesInFlight());
+      table_ || options.fullAnalysis ? 1 : static_cast<size_t>(batch_) * static_cast<size_t>(pipeline.batchesInFlight());
   const auto chunkAt = [&](size_t k) {
     return std::vector<int>(indices.begin() + static_cast<long>(std::min(indices.size(), k)),
                             indices.begin() + static_cast<long>(std::min(indices.size(), k + batch)));
@@ -158,8 +176,17 @@ int AnalyzeCommand::run() const {
     const std::vector<int> chunk = chunkAt(k);
     std::vector<hv::FrameResult> chunkResults;
     hv::FrameAnalysis analysis;
-    if (table_) chunkResults.push_back(analyzer.analyze(chunk[0], &analysis));
-    else chunkResults = analyzer.analyzeBatch(chunk, chunkAt(k + batch));  // the next chunk is read meanwhile
+    if (h5) {
+      // One frame's analysis kept as numbers, written to the file and summarised by the same result().
+      hv::AnalysedFrame kept = analyzer.analyzeAndKeep(chunk[0]);
+      h5Writer->append(kept);
+      if (table_) analysis = kept.analysis;
+      chunkResults.push_back(kept.result(options.selection, false));
+    } else if (table_) {
+      chunkResults.push_back(analyzer.analyze(chunk[0], &analysis));
+    } else {
+      chunkResults = analyzer.analyzeBatch(chunk, chunkAt(k + batch));  // the next chunk is read meanwhile
+    }
     if (analyzer.gpuBatchLimit() != gpuBatchLimit) {
       const size_t tried = gpuBatchLimit > 0 ? static_cast<size_t>(gpuBatchLimit) : static_cast<size_t>(batch_);
       gpuBatchLimit = analyzer.gpuBatchLimit();
@@ -195,6 +222,7 @@ int AnalyzeCommand::run() const {
     if (format == "json") hv::FrameResults::writeJson(out_, results);
     if (format == "csv") hv::FrameResults::writeCsv(out_, results);
     if (format == "uvd") hv::FrameResults::writeUvd(out_, results);
+    if (h5) h5Writer->commit();
   }
   const double mean = results.meanErrorMm();
   progress.finish(std::to_string(results.frames.size() - failed) + " of " + std::to_string(results.frames.size()) +
@@ -252,15 +280,27 @@ int AnalyzeCommand::run() const {
 }
 
 MergeCommand::MergeCommand(CLI::App& app) {
-  command_ = app.add_subcommand("merge", "Join the JSON results of analyze --shard runs into one file, in frame order");
-  command_->footer("Example:\n  handview merge part0.json part1.json part2.json part3.json --out all.json   # or all.csv, all.txt");
-  command_->add_option("SHARD_FILES", shards_, "JSON results of analyze --shard i/n")->required();
-  command_->add_option("--out", out_, "The merged results: .json, .csv or .txt (UVD)")->required();
+  command_ = app.add_subcommand("merge", "Join the results of analyze --shard runs into one file, in frame order");
+  command_->footer(
+      "Examples:\n  handview merge part0.json part1.json part2.json part3.json --out all.json   # or all.csv, all.txt\n"
+      "  handview merge part0.h5 part1.h5 --out all.h5                               # large runs (or all.json)");
+  command_->add_option("SHARD_FILES", shards_, "Results of analyze --shard i/n: all JSON or all .h5")->required();
+  command_->add_option("--out", out_, "The merged results: .json, .csv or .txt (UVD); .h5 from .h5 shards")->required();
 }
 
 int MergeCommand::run() const {
+  size_t h5 = 0;
+  for (const std::string& path : shards_) h5 += hv::AnalysisFileReader::isHdf5(path);
+  if (h5 != 0 && h5 != shards_.size()) throw hv::Error("merge: the shards must all be JSON or all .h5, not both");
+  if (hv::FileSystem::extension(out_) == ".h5") {
+    if (h5 == 0) throw hv::Error(out_ + ": an .h5 result is merged from .h5 shards (analyze --out part.h5)");
+    hv::mergeAnalysisFiles(shards_, out_);
+    std::cerr << "merge: " << hv::AnalysisFileReader(out_).size() << " frames from " << shards_.size() << " files into " << out_ << "\n";
+    return 0;
+  }
   std::vector<hv::FrameResults> parts;
-  for (const std::string& path : shards_) parts.push_back(hv::FrameResults::readJson(path));
+  for (const std::string& path : shards_)
+    parts.push_back(h5 ? hv::resultsOf(hv::AnalysisFileReader(path), true) : hv::FrameResults::readJson(path));
   const hv::FrameResults merged = hv::FrameResults::merge(parts, shards_);
   merged.write(out_);
   std::cerr << "merge: " << merged.frames.size() << " frames from " << parts.size() << " files into " << out_ << "\n";

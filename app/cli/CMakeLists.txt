@@ -9,7 +9,7 @@ if(NOT CLI11_FOUND)
   add_library(CLI11::CLI11 INTERFACE IMPORTED)
   set_target_properties(CLI11::CLI11 PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${HV_CLI11_INCLUDE_DIR})
 endif()
-add_executable(handview main.cpp AnalyzeCommand.cpp AnnotationsCommand.cpp BenchCommand.cpp ConvertCommand.cpp GpuPathOptions.cpp ProgressLine.cpp TrainCommand.cpp)
+add_executable(handview main.cpp AnalyzeCommand.cpp AnnotationsCommand.cpp BenchCommand.cpp CompareCommand.cpp ConvertCommand.cpp GpuPathOptions.cpp ProgressLine.cpp TrainCommand.cpp)
 target_link_libraries(handview PRIVATE hv_core hv_io CLI11::CLI11)
 hv_program_defaults(handview)
 target_compile_definitions(handview PRIVATE HV_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/handview-synth-r18"

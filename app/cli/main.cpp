@@ -24,6 +24,7 @@
 #include "AnalyzeCommand.h"
 #include "AnnotationsCommand.h"
 #include "BenchCommand.h"
+#include "CompareCommand.h"
 #include "ConvertCommand.h"
 #include "TrainCommand.h"
 
@@ -332,6 +333,7 @@ int main(int argc, char** argv) {
 
   AnalyzeCommand analyze(app);
   MergeCommand merge(app);
+  CompareCommand compare(app);
   BenchCommand bench(app);
   TrainCommand train(app);
   AnnotationsCommand annotations(app);
@@ -355,6 +357,7 @@ int main(int argc, char** argv) {
       return synth(synthOut, synthFrames, synthSeed, synthSequence, synthCamera, synthForce, synthQuiet);
     if (analyze.chosen()) return analyze.run();
     if (merge.chosen()) return merge.run();
+    if (compare.chosen()) return compare.run();
     if (bench.chosen()) return bench.run();
     if (train.chosen()) return train.run();
     if (annotations.chosen()) return annotations.run();

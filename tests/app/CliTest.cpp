@@ -312,3 +312,62 @@ TEST(Cli, CorrectedJointsExportedAsGroundTruthEvaluateToZero) {
   EXPECT_EQ(mismatch.code, 1) << mismatch.output;
   EXPECT_EQ(run("annotations " + dir.file("nowhere")).code, 1);
 }
+
+namespace {
+// A random model with the tiny backbone (and a student): analyses take a fraction of a second.
+std::string tinyModel(const hv::test::TempDir& dir) {
+  const std::string path = dir.file("tiny");
+  if (!hv::FileSystem::exists(path + "/model.json")) {
+    hv::ModelBundleInfo info;
+    info.name = "cli-test-tiny";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18-tiny";
+    hv::ModelBundle::createRandom(info, 5)->save(path);
+  }
+  return path;
+}
+std::string framesOf(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return hv::JsonValue::parse(s.str()).at("frames", path).dump();
+}
+}  // namespace
+
+// The large-run format: analyze --out x.h5 holds what --full JSON holds (exactly: the JSON written from
+// the .h5 equals analyze's own), shards merge into .h5 or JSON, and a damaged file is refused by name.
+TEST(Cli, AnalyzeWritesAndMergesTheLargeRunFormat) {
+  hv::test::TempDir dir("hv_cli_h5");
+  const std::string recording = "synth:1000003:5";
+  const std::string opts = " --model " + tinyModel(dir) + " --device cpu --selector student --views 3 --quiet";
+  ASSERT_EQ(run("analyze " + recording + opts + " --full --out " + dir.file("all.json")).code, 0);
+  const Result h5 = run("analyze " + recording + opts + " --out " + dir.file("all.h5"));
+  ASSERT_EQ(h5.code, 0) << h5.output;
+  ASSERT_EQ(run("analyze " + recording + opts + " --shard 0/2 --out " + dir.file("p0.h5")).code, 0);
+  ASSERT_EQ(run("analyze " + recording + opts + " --shard 1/2 --out " + dir.file("p1.h5")).code, 0);
+  const Result merged = run("merge " + dir.file("p1.h5") + " " + dir.file("p0.h5") + " --out " + dir.file("m.h5"));
+  ASSERT_EQ(merged.code, 0) << merged.output;
+  ASSERT_EQ(run("merge " + dir.file("m.h5") + " --out " + dir.file("whole.json")).code, 1);  // not a shard
+  ASSERT_EQ(run("merge " + dir.file("p0.h5") + " " + dir.file("p1.h5") + " --out " + dir.file("m.json")).code, 0);
+  EXPECT_EQ(framesOf(dir.file("m.json")), framesOf(dir.file("all.json")));
+  // The merged .h5 is the whole run's, frame for frame: compare's mean difference is zero.
+  const Result same = run("compare " + dir.file("all.h5") + " " + dir.file("m.h5") + " --json");
+  ASSERT_EQ(same.code, 0) << same.output;
+  const hv::JsonValue summary = hv::JsonValue::parse(same.output.substr(same.output.find('{')));
+  EXPECT_EQ(summary.at("frames", "json").asInteger("frames"), 5);
+  EXPECT_EQ(summary.at("mean_difference_mm", "json").asNumber("mean"), 0.0);
+  // A lost shard, a mix of formats, and a damaged file.
+  const Result lost = run("merge " + dir.file("p1.h5") + " --out " + dir.file("lost.h5"));
+  EXPECT_EQ(lost.code, 1);
+  EXPECT_NE(lost.output.find("shard 0/2 is missing"), std::string::npos) << lost.output;
+  EXPECT_FALSE(hv::FileSystem::exists(dir.file("lost.h5")));
+  EXPECT_EQ(run("merge " + dir.file("p0.h5") + " " + dir.file("all.json") + " --out " + dir.file("lost.json")).code, 1);
+  {
+    std::ifstream in(dir.file("all.h5"), std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir.file("broken.h5"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  const Result broken = run("compare " + dir.file("broken.h5") + " " + dir.file("all.h5"));
+  EXPECT_EQ(broken.code, 1);
+  EXPECT_NE(broken.output.find("broken.h5"), std::string::npos) << broken.output;
+}

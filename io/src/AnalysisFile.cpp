@@ -1,0 +1,593 @@
+// The HDF5 analysis file: one dataset per quantity, frames along the first axis, chunked by frame.
+#include "hv/io/AnalysisFile.h"
+
+#include "hv/core/AtomicFile.h"
+#include "hv/core/Error.h"
+#include "hv/core/FileSystem.h"
+#include "hv/core/VirtualCameraRig.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace hv {
+namespace {
+
+constexpr const char* kFormat = "handview-analysis";
+constexpr int kVersion = 1;
+constexpr hsize_t kChunkFrames = 256;
+constexpr int kViews = VirtualCameraRig::kGridViews;
+const int kUniformSizes[] = {1, 3, 9, 15, 25};
+constexpr int kUniformLogits = 1 + 3 + 9 + 15 + 25;
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Library code never prints: HDF5's own error stack printing is switched off once.
+void quietHdf5() {
+  static const bool once = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)once;
+}
+
+// An HDF5 handle closed when it goes.
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept {
+    std::swap(id_, o.id_);
+    std::swap(close_, o.close_);
+    return *this;
+  }
+  ~Handle() {
+    if (id_ >= 0 && close_) close_(id_);
+  }
+  hid_t get() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+Handle stringType() {
+  Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(t.get(), H5T_VARIABLE);
+  H5Tset_cset(t.get(), H5T_CSET_UTF8);
+  return t;
+}
+
+void check(herr_t status, const std::string& path, const std::string& what) {
+  if (status < 0) throw Error(path + ": HDF5 could not " + what);
+}
+
+void writeStringAttribute(hid_t object, const std::string& name, const std::string& value, const std::string& path) {
+  Handle type = stringType();
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attr(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  const char* text = value.c_str();
+  if (!attr.ok()) throw Error(path + ": HDF5 could not create attribute " + name);
+  check(H5Awrite(attr.get(), type.get(), &text), path, "write attribute " + name);
+}
+
+void writeNumberAttribute(hid_t object, const std::string& name, const std::vector<double>& values, const std::string& path) {
+  const hsize_t n = values.size();
+  Handle space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle attr(H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.ok()) throw Error(path + ": HDF5 could not create attribute " + name);
+  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, values.data()), path, "write attribute " + name);
+}
+
+std::string readStringAttribute(hid_t object, const std::string& name, const std::string& path, bool required = true) {
+  if (H5Aexists(object, name.c_str()) <= 0) {
+    if (required) throw Error(path + ": not a HandView analysis file (no '" + name + "' attribute)");
+    return {};
+  }
+  Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle type = stringType();
+  char* text = nullptr;
+  check(H5Aread(attr.get(), type.get(), &text), path, "read attribute " + name);
+  std::string out = text ? text : "";
+  H5free_memory(text);
+  return out;
+}
+
+std::vector<double> readNumberAttribute(hid_t object, const std::string& name, const std::string& path) {
+  if (H5Aexists(object, name.c_str()) <= 0) throw Error(path + ": damaged analysis file (no '" + name + "' attribute)");
+  Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle space(H5Aget_space(attr.get()), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n <= 0 || n > 64) throw Error(path + ": damaged analysis file (attribute '" + name + "')");
+  std::vector<double> out(static_cast<size_t>(n));
+  check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, out.data()), path, "read attribute " + name);
+  return out;
+}
+
+// One quantity: frames along the first axis, `tail` the shape of one frame's value.
+struct Column {
+  const char* name;
+  hid_t fileType, memType;
+  std::vector<hsize_t> tail;
+  hsize_t perFrame() const {
+    hsize_t n = 1;
+    for (hsize_t d : tail) n *= d;
+    return n;
+  }
+};
+
+std::vector<Column> columns(int joints, int selected) {
+  const hsize_t j = static_cast<hsize_t>(joints), v = kViews, n = static_cast<hsize_t>(selected);
+  return {
+      {"frame", H5T_STD_I32LE, H5T_NATIVE_INT, {}},
+      {"name", -1, -1, {}},
+      {"error", -1, -1, {}},
+      {"centre_uvd", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3}},
+      {"centre_xyz_mm", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3}},
+      {"cube_mm", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3}},
+      {"crop_trans", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {3, 3}},
+      {"valid_pixels", H5T_STD_I32LE, H5T_NATIVE_INT, {}},
+      {"teacher_logits", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {v}},
+      {"student_logits", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {v}},
+      {"uniform_teacher_logits", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {kUniformLogits}},
+      {"view_xyz_mm", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {v, j, 3}},
+      {"truth_xyz_mm", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {j, 3}},
+      {"xyz_mm", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {j, 3}},
+      {"views", H5T_STD_I32LE, H5T_NATIVE_INT, {n}},
+      {"weights", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}},
+      {"error_mm", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}},
+  };
+}
+
+std::string utcNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return text;
+}
+
+SelectionOptions selectionFrom(const JsonValue& options) {
+  SelectionOptions s;
+  if (!options.isObject()) return s;
+  if (options.contains("selector")) s.selector = selectorFromName(options.at("selector", "options").asString("selector"));
+  if (options.contains("views")) s.views = static_cast<int>(options.at("views", "options").asInteger("views"));
+  if (options.contains("fusion")) s.fusion = fusionFromName(options.at("fusion", "options").asString("fusion"));
+  if (options.contains("random_seed"))
+    s.randomSeed = static_cast<std::uint64_t>(options.at("random_seed", "options").asInteger("random_seed"));
+  return s;
+}
+
+}  // namespace
+
+SelectionOptions AnalysisFileHeader::selection() const { return selectionFrom(options); }
+
+// ---- writing
+
+struct AnalysisFileWriter::State {
+  std::string path, temporary;
+  AnalysisFileHeader header;
+  SelectionOptions selection;
+  std::vector<Column> cols;
+  Handle file;
+  std::map<std::string, Handle> datasets;
+  // The frames not yet written, one buffer per numeric column (strings apart).
+  std::map<std::string, std::vector<char>> buffers;
+  std::vector<std::string> names, errors;
+  hsize_t buffered = 0, written = 0;
+  bool committed = false;
+
+  template <typename T>
+  void push(const char* column, const T* values, size_t n) {
+    std::vector<char>& b = buffers[column];
+    const char* bytes = reinterpret_cast<const char*>(values);
+    b.insert(b.end(), bytes, bytes + n * sizeof(T));
+  }
+  void flush();
+};
+
+AnalysisFileWriter::AnalysisFileWriter(const std::string& path, AnalysisFileHeader header)
+    : state_(std::make_unique<State>()) {
+  quietHdf5();
+  State& s = *state_;
+  s.path = path;
+  s.header = std::move(header);
+  if (s.header.joints <= 0) throw Error(path + ": an analysis file needs the model's joint count");
+  if (s.header.created.empty()) s.header.created = utcNow();
+  s.selection = s.header.selection();
+  s.selection.validate();
+  s.cols = columns(s.header.joints, s.selection.views);
+  s.temporary = AtomicFile::temporaryPath(path, ".part.h5");
+  s.file = Handle(H5Fcreate(s.temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  if (!s.file.ok()) throw Error(path + ": cannot be written (HDF5 could not create " + s.temporary + ")");
+  const hid_t root = s.file.get();
+  const AnalysisFileHeader& h = s.header;
+  writeStringAttribute(root, "format", kFormat, path);
+  writeNumberAttribute(root, "version", {double(kVersion)}, path);
+  writeStringAttribute(root, "recording", h.recording, path);
+  writeStringAttribute(root, "model", h.model, path);
+  writeStringAttribute(root, "joint_layout", h.jointLayout, path);
+  writeNumberAttribute(root, "camera", {h.camera.fx, h.camera.fy, h.camera.u0, h.camera.v0, double(h.camera.width), double(h.camera.height)}, path);
+  writeStringAttribute(root, "options", (h.options.isNull() ? JsonValue(JsonValue::Object()) : h.options).dump(), path);
+  writeStringAttribute(root, "shard", h.shard, path);
+  writeNumberAttribute(root, "recording_frames", {double(h.recordingFrames)}, path);
+  writeNumberAttribute(root, "joints", {double(h.joints)}, path);
+  writeStringAttribute(root, "recording_key", h.recordingKey, path);
+  writeStringAttribute(root, "model_key", h.modelKey, path);
+  writeStringAttribute(root, "created", h.created, path);
+  for (const Column& c : s.cols) {
+    std::vector<hsize_t> dims{0}, max{H5S_UNLIMITED}, chunk{kChunkFrames};
+    for (hsize_t d : c.tail) dims.push_back(d), max.push_back(d), chunk.push_back(d);
+    Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max.data()), H5Sclose);
+    Handle properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data());
+    Handle type = c.fileType >= 0 ? Handle(H5Tcopy(c.fileType), H5Tclose) : stringType();
+    Handle ds(H5Dcreate2(root, c.name, type.get(), space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT), H5Dclose);
+    if (!ds.ok()) throw Error(path + ": HDF5 could not create dataset " + c.name);
+    s.datasets.emplace(c.name, std::move(ds));
+  }
+}
+
+AnalysisFileWriter::~AnalysisFileWriter() {
+  if (!state_->committed) {
+    state_->datasets.clear();
+    state_->file = Handle();
+    std::remove(state_->temporary.c_str());
+  }
+}
+
+int AnalysisFileWriter::written() const { return static_cast<int>(state_->written + state_->buffered); }
+
+void AnalysisFileWriter::append(const AnalysedFrame& f) {
+  State& s = *state_;
+  const int j = s.header.joints, n = s.selection.views;
+  const int frame = f.frame;
+  s.push("frame", &frame, 1);
+  s.names.push_back(f.name);
+  s.errors.push_back(f.error);
+  std::vector<double> nan3(3, kNaN);
+  const FrameAnalysis& a = f.analysis;
+  const bool ok = f.ok();
+  if (ok && (a.views.size() != size_t(kViews) || a.teacherLogits.size() != size_t(kViews)))
+    throw Error(s.path + ": frame " + std::to_string(frame) + " has no full analysis of 25 views");
+  s.push("centre_uvd", ok ? a.crop.centreUvd.data() : nan3.data(), 3);
+  s.push("centre_xyz_mm", ok ? a.crop.centreXyzMm.data() : nan3.data(), 3);
+  s.push("cube_mm", ok ? a.crop.cubeMm.data() : nan3.data(), 3);
+  Eigen::Matrix<float, 3, 3, Eigen::RowMajor> trans = a.crop.cropTrans;
+  if (!ok) trans.setConstant(std::numeric_limits<float>::quiet_NaN());
+  s.push("crop_trans", trans.data(), 9);
+  const int valid = ok ? a.crop.validPixels : 0;
+  s.push("valid_pixels", &valid, 1);
+  std::vector<double> logits(kViews, kNaN);
+  s.push("teacher_logits", ok ? a.teacherLogits.data() : logits.data(), kViews);
+  s.push("student_logits", ok && a.studentLogits.size() == size_t(kViews) ? a.studentLogits.data() : logits.data(), kViews);
+  std::vector<double> uniform;
+  for (int size : kUniformSizes) {
+    const auto it = a.uniformTeacherLogits.find(size);
+    for (int k = 0; k < size; ++k)
+      uniform.push_back(ok && it != a.uniformTeacherLogits.end() && it->second.size() == size_t(size) ? it->second[k] : kNaN);
+  }
+  s.push("uniform_teacher_logits", uniform.data(), uniform.size());
+  std::vector<double> views(static_cast<size_t>(kViews * j * 3), kNaN);
+  for (int v = 0; ok && v < kViews; ++v) {
+    const Eigen::MatrixX3d& m = a.views[static_cast<size_t>(v)].xyzMm;
+    if (m.rows() != j) throw Error(s.path + ": frame " + std::to_string(frame) + " has " + std::to_string(m.rows()) + " joints, not " + std::to_string(j));
+    for (int r = 0; r < j; ++r)
+      for (int k = 0; k < 3; ++k) views[static_cast<size_t>((v * j + r) * 3 + k)] = m(r, k);
+  }
+  s.push("view_xyz_mm", views.data(), views.size());
+  auto rows = [j](const std::optional<Eigen::MatrixX3d>& m) {
+    std::vector<double> out(static_cast<size_t>(j * 3), kNaN);
+    if (m && m->rows() == j)
+      for (int r = 0; r < j; ++r)
+        for (int k = 0; k < 3; ++k) out[static_cast<size_t>(r * 3 + k)] = (*m)(r, k);
+    return out;
+  };
+  s.push("truth_xyz_mm", rows(f.truthXyzMm).data(), static_cast<size_t>(j * 3));
+  std::optional<FrameResult> fused;
+  if (ok) {
+    try {
+      fused = f.result(s.selection, false);
+    } catch (const Error&) {
+    }
+  }
+  s.push("xyz_mm", rows(fused ? std::optional<Eigen::MatrixX3d>(fused->xyzMm) : std::nullopt).data(), static_cast<size_t>(j * 3));
+  std::vector<int> selected(static_cast<size_t>(n), -1);
+  std::vector<double> weights(static_cast<size_t>(n), kNaN);
+  if (fused) {
+    std::copy(fused->views.begin(), fused->views.end(), selected.begin());
+    std::copy(fused->weights.begin(), fused->weights.end(), weights.begin());
+  }
+  s.push("views", selected.data(), selected.size());
+  s.push("weights", weights.data(), weights.size());
+  const double error = fused && fused->errorMm ? *fused->errorMm : kNaN;
+  s.push("error_mm", &error, 1);
+  if (++s.buffered >= kChunkFrames) s.flush();
+}
+
+void AnalysisFileWriter::State::flush() {
+  if (buffered == 0) return;
+  for (const Column& c : cols) {
+    const hid_t ds = datasets.at(c.name).get();
+    std::vector<hsize_t> size{written + buffered}, start{written}, count{buffered};
+    for (hsize_t d : c.tail) size.push_back(d), start.push_back(0), count.push_back(d);
+    check(H5Dset_extent(ds, size.data()), path, std::string("extend ") + c.name);
+    Handle fileSpace(H5Dget_space(ds), H5Sclose);
+    H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+    Handle memSpace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose);
+    if (c.fileType < 0) {
+      const std::vector<std::string>& text = std::string(c.name) == "name" ? names : errors;
+      std::vector<const char*> pointers;
+      for (const std::string& t : text) pointers.push_back(t.c_str());
+      Handle type = stringType();
+      check(H5Dwrite(ds, type.get(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, pointers.data()), path, std::string("write ") + c.name);
+    } else {
+      check(H5Dwrite(ds, c.memType, memSpace.get(), fileSpace.get(), H5P_DEFAULT, buffers[c.name].data()), path, std::string("write ") + c.name);
+    }
+  }
+  written += buffered;
+  buffered = 0;
+  buffers.clear();
+  names.clear();
+  errors.clear();
+}
+
+void AnalysisFileWriter::commit() {
+  State& s = *state_;
+  s.flush();
+  s.datasets.clear();
+  if (H5Fclose(s.file.get()) < 0) {
+    s.file = Handle();
+    AtomicFile::abandon(s.temporary, s.path, "HDF5 could not finish the file");
+  }
+  s.file = Handle(-1, nullptr);
+  AtomicFile::commit(s.temporary, s.path);
+  s.committed = true;
+}
+
+// ---- reading
+
+struct AnalysisFileReader::State {
+  std::string path;
+  AnalysisFileHeader header;
+  Handle file;
+  std::vector<int> frames;
+  std::vector<Column> cols;
+  int selected = 0;
+
+  template <typename T>
+  std::vector<T> column(const Column& c, hsize_t at, hsize_t n) const {
+    std::vector<T> out(static_cast<size_t>(n * c.perFrame()));
+    Handle ds(H5Dopen2(file.get(), c.name, H5P_DEFAULT), H5Dclose);
+    if (!ds.ok()) throw Error(path + ": damaged analysis file (no dataset " + c.name + ")");
+    Handle fileSpace(H5Dget_space(ds.get()), H5Sclose);
+    std::vector<hsize_t> dims(static_cast<size_t>(H5Sget_simple_extent_ndims(fileSpace.get())));
+    H5Sget_simple_extent_dims(fileSpace.get(), dims.data(), nullptr);
+    std::vector<hsize_t> start{at}, count{n};
+    for (hsize_t d : c.tail) start.push_back(0), count.push_back(d);
+    if (dims.size() != count.size() || dims[0] < at + n || !std::equal(dims.begin() + 1, dims.end(), count.begin() + 1))
+      throw Error(path + ": damaged analysis file (dataset " + std::string(c.name) + " has the wrong shape)");
+    if (n == 0) return out;
+    H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+    Handle memSpace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose);
+    check(H5Dread(ds.get(), c.memType, memSpace.get(), fileSpace.get(), H5P_DEFAULT, out.data()), path,
+          std::string("read ") + c.name + " (the file is damaged)");
+    return out;
+  }
+  std::vector<std::string> strings(const Column& c, hsize_t at, hsize_t n) const {
+    Handle ds(H5Dopen2(file.get(), c.name, H5P_DEFAULT), H5Dclose);
+    if (!ds.ok()) throw Error(path + ": damaged analysis file (no dataset " + c.name + ")");
+    std::vector<std::string> out;
+    if (n == 0) return out;
+    Handle fileSpace(H5Dget_space(ds.get()), H5Sclose);
+    H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, &at, nullptr, &n, nullptr);
+    Handle memSpace(H5Screate_simple(1, &n, nullptr), H5Sclose);
+    Handle type = stringType();
+    std::vector<char*> text(static_cast<size_t>(n), nullptr);
+    check(H5Dread(ds.get(), type.get(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, text.data()), path,
+          std::string("read ") + c.name + " (the file is damaged)");
+    for (char* t : text) out.emplace_back(t ? t : "");
+    H5Dvlen_reclaim(type.get(), memSpace.get(), H5P_DEFAULT, text.data());
+    return out;
+  }
+  const Column& col(const char* name) const {
+    for (const Column& c : cols)
+      if (std::string(c.name) == name) return c;
+    throw Error(std::string("no column ") + name);
+  }
+};
+
+bool AnalysisFileReader::isHdf5(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char signature[8] = {};
+  in.read(signature, 8);
+  return in && std::string(signature, 8) == std::string("\x89HDF\r\n\x1a\n", 8);
+}
+
+AnalysisFileReader::AnalysisFileReader(const std::string& path) : state_(std::make_unique<State>()) {
+  quietHdf5();
+  State& s = *state_;
+  s.path = path;
+  if (!FileSystem::isFile(path)) throw Error(path + ": missing or unreadable");
+  if (!isHdf5(path)) throw Error(path + ": not an HDF5 file");
+  s.file = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!s.file.ok()) throw Error(path + ": damaged HDF5 file (HDF5 cannot open it)");
+  const hid_t root = s.file.get();
+  if (readStringAttribute(root, "format", path) != kFormat) throw Error(path + ": not a HandView analysis file");
+  const int version = static_cast<int>(readNumberAttribute(root, "version", path).at(0));
+  if (version != kVersion) throw Error(path + ": unsupported analysis file version " + std::to_string(version));
+  AnalysisFileHeader& h = s.header;
+  h.recording = readStringAttribute(root, "recording", path);
+  h.model = readStringAttribute(root, "model", path);
+  h.jointLayout = readStringAttribute(root, "joint_layout", path);
+  const std::vector<double> cam = readNumberAttribute(root, "camera", path);
+  if (cam.size() != 6) throw Error(path + ": damaged analysis file (camera)");
+  h.camera = {cam[0], cam[1], cam[2], cam[3], static_cast<int>(cam[4]), static_cast<int>(cam[5])};
+  h.options = JsonValue::parse(readStringAttribute(root, "options", path), path + ": options");
+  h.shard = readStringAttribute(root, "shard", path, false);
+  h.recordingFrames = static_cast<int>(readNumberAttribute(root, "recording_frames", path).at(0));
+  h.joints = static_cast<int>(readNumberAttribute(root, "joints", path).at(0));
+  h.recordingKey = readStringAttribute(root, "recording_key", path, false);
+  h.modelKey = readStringAttribute(root, "model_key", path, false);
+  h.created = readStringAttribute(root, "created", path, false);
+  if (h.joints <= 0 || h.joints > 1000) throw Error(path + ": damaged analysis file (joints)");
+  try {
+    s.selected = h.selection().views;
+    h.selection().validate();
+  } catch (const Error& e) {
+    throw Error(path + ": damaged analysis file (options: " + e.what() + ")");
+  }
+  s.cols = columns(h.joints, s.selected);
+  Handle ds(H5Dopen2(root, "frame", H5P_DEFAULT), H5Dclose);
+  if (!ds.ok()) throw Error(path + ": damaged analysis file (no frame index)");
+  Handle space(H5Dget_space(ds.get()), H5Sclose);
+  hsize_t n = 0;
+  if (H5Sget_simple_extent_ndims(space.get()) != 1) throw Error(path + ": damaged analysis file (frame index)");
+  H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+  s.frames = s.column<int>(s.col("frame"), 0, n);
+  for (const Column& c : s.cols) {
+    if (c.fileType >= 0) s.column<char>(Column{c.name, c.fileType, c.memType, c.tail}, 0, 0);  // shape check only
+  }
+}
+
+AnalysisFileReader::~AnalysisFileReader() = default;
+
+const AnalysisFileHeader& AnalysisFileReader::header() const { return state_->header; }
+const std::string& AnalysisFileReader::path() const { return state_->path; }
+int AnalysisFileReader::size() const { return static_cast<int>(state_->frames.size()); }
+int AnalysisFileReader::frameAt(int slot) const { return state_->frames.at(static_cast<size_t>(slot)); }
+
+std::vector<AnalysedFrame> AnalysisFileReader::read(int slot, int count) const {
+  const State& s = *state_;
+  if (slot < 0 || count < 0 || slot + count > size()) throw Error(s.path + ": frames outside the file asked for");
+  const hsize_t at = static_cast<hsize_t>(slot), n = static_cast<hsize_t>(count);
+  const int j = s.header.joints;
+  const auto names = s.strings(s.col("name"), at, n), errors = s.strings(s.col("error"), at, n);
+  const auto centre = s.column<double>(s.col("centre_uvd"), at, n), centreXyz = s.column<double>(s.col("centre_xyz_mm"), at, n),
+             cube = s.column<double>(s.col("cube_mm"), at, n), teacher = s.column<double>(s.col("teacher_logits"), at, n),
+             student = s.column<double>(s.col("student_logits"), at, n),
+             uniform = s.column<double>(s.col("uniform_teacher_logits"), at, n),
+             views = s.column<double>(s.col("view_xyz_mm"), at, n), truth = s.column<double>(s.col("truth_xyz_mm"), at, n);
+  const auto trans = s.column<float>(s.col("crop_trans"), at, n);
+  const auto valid = s.column<int>(s.col("valid_pixels"), at, n);
+  std::vector<AnalysedFrame> out;
+  out.reserve(static_cast<size_t>(count));
+  for (size_t k = 0; k < static_cast<size_t>(count); ++k) {
+    const int frame = s.frames[static_cast<size_t>(slot) + k];
+    if (!errors[k].empty()) {
+      out.push_back(AnalysedFrame::failed(frame, names[k], errors[k]));
+      continue;
+    }
+    AnalysedFrame f;
+    f.frame = frame;
+    f.name = names[k];
+    FrameAnalysis& a = f.analysis;
+    a.intrinsics = s.header.camera;
+    a.crop.centreUvd = Eigen::Vector3d(centre.data() + 3 * k);
+    a.crop.centreXyzMm = Eigen::Vector3d(centreXyz.data() + 3 * k);
+    a.crop.cubeMm = Eigen::Vector3d(cube.data() + 3 * k);
+    a.crop.cropTrans = Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(trans.data() + 9 * k);
+    a.crop.validPixels = valid[k];
+    a.teacherLogits.assign(teacher.begin() + static_cast<long>(kViews * k), teacher.begin() + static_cast<long>(kViews * (k + 1)));
+    if (!std::isnan(student[kViews * k]))
+      a.studentLogits.assign(student.begin() + static_cast<long>(kViews * k), student.begin() + static_cast<long>(kViews * (k + 1)));
+    size_t u = kUniformLogits * k;
+    for (int size : kUniformSizes) {
+      if (!std::isnan(uniform[u])) a.uniformTeacherLogits[size].assign(uniform.begin() + static_cast<long>(u), uniform.begin() + static_cast<long>(u) + size);
+      u += static_cast<size_t>(size);
+    }
+    a.views.resize(kViews);
+    for (int v = 0; v < kViews; ++v) {
+      Eigen::MatrixX3d& m = a.views[static_cast<size_t>(v)].xyzMm;
+      m.resize(j, 3);
+      const double* p = views.data() + (k * kViews + static_cast<size_t>(v)) * static_cast<size_t>(j) * 3;
+      for (int r = 0; r < j; ++r)
+        for (int c = 0; c < 3; ++c) m(r, c) = p[r * 3 + c];
+    }
+    const double* t = truth.data() + k * static_cast<size_t>(j) * 3;
+    if (!std::isnan(t[0])) {
+      Eigen::MatrixX3d m(j, 3);
+      for (int r = 0; r < j; ++r)
+        for (int c = 0; c < 3; ++c) m(r, c) = t[r * 3 + c];
+      f.truthXyzMm = m;
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+FrameResults resultsOf(const AnalysisFileReader& file, bool full) {
+  const AnalysisFileHeader& h = file.header();
+  FrameResults r;
+  r.recording = h.recording;
+  r.model = h.model;
+  r.jointLayout = h.jointLayout;
+  r.camera = h.camera;
+  r.options = h.options;
+  r.shard = h.shard;
+  const SelectionOptions selection = h.selection();
+  for (int slot = 0; slot < file.size(); slot += static_cast<int>(kChunkFrames)) {
+    for (const AnalysedFrame& f : file.read(slot, std::min<int>(static_cast<int>(kChunkFrames), file.size() - slot))) {
+      try {
+        r.frames.push_back(f.result(selection, full));
+      } catch (const Error& e) {
+        r.frames.push_back(AnalysedFrame::failed(f.frame, f.name, e.what()).result(selection, full));
+      }
+    }
+  }
+  return r;
+}
+
+void mergeAnalysisFiles(const std::vector<std::string>& shards, const std::string& out) {
+  if (shards.empty()) throw Error("nothing to merge");
+  std::vector<std::unique_ptr<AnalysisFileReader>> files;
+  std::vector<FrameResults> headers;  // frames left empty: FrameResults::merge checks the split's rules
+  for (const std::string& path : shards) {
+    files.push_back(std::make_unique<AnalysisFileReader>(path));
+    const AnalysisFileHeader& h = files.back()->header();
+    FrameResults r;
+    r.recording = h.recording;
+    r.model = h.model;
+    r.jointLayout = h.jointLayout;
+    r.options = h.options;
+    r.shard = h.shard;
+    headers.push_back(std::move(r));
+  }
+  FrameResults::merge(headers, shards);
+  // Frame order across the shards, each shard read a chunk at a time.
+  std::vector<std::tuple<int, size_t, int>> order;  // frame, shard, slot
+  for (size_t s = 0; s < files.size(); ++s) {
+    for (int slot = 0; slot < files[s]->size(); ++slot) order.emplace_back(files[s]->frameAt(slot), s, slot);
+  }
+  std::sort(order.begin(), order.end());
+  for (size_t k = 1; k < order.size(); ++k) {
+    if (std::get<0>(order[k]) == std::get<0>(order[k - 1]))
+      throw Error(shards.at(std::get<1>(order[k])) + ": frame " + std::to_string(std::get<0>(order[k])) + " is in two shards");
+  }
+  AnalysisFileHeader header = files.front()->header();
+  header.shard.clear();
+  header.created.clear();
+  AnalysisFileWriter writer(out, header);
+  std::vector<std::pair<int, std::vector<AnalysedFrame>>> buffer(files.size(), {-1, {}});
+  for (const auto& [frame, s, slot] : order) {
+    auto& [first, frames] = buffer[s];
+    if (first < 0 || slot < first || slot >= first + static_cast<int>(frames.size())) {
+      first = slot;
+      frames = files[s]->read(slot, std::min<int>(static_cast<int>(kChunkFrames), files[s]->size() - slot));
+    }
+    writer.append(frames[static_cast<size_t>(slot - first)]);
+  }
+  writer.commit();
+}
+
+}  // namespace hv
