@@ -27,7 +27,7 @@ class MainWindow : public QMainWindow {
   widgets::StudioDocument* document() const { return document_; }
   widgets::SceneView* sceneView() const { return scene_; }
   StatusReporter* reporter() const { return reporter_; }
-  WindowStateBehavior* windowState() const { return windowState_; }
+  WindowStateBehavior* windowStateBehavior() const { return windowState_; }
   // Batch mode (--screenshot, tests): no dialogs, errors go to stderr.
   void setBatchMode(bool batch);
   // What the command line and tests open; on failure the reason is reported and false returned.

@@ -7,6 +7,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QEvent>
 #include <QTimer>
 #include <chrono>
 #include <cstdio>
@@ -58,9 +59,11 @@ int main(int argc, char** argv) {
   hv::studio::MainWindow window;
   const bool batch = parser.isSet(screenshot);
   window.setBatchMode(batch);
+  QSize requested;
   if (batch) {
     const QStringList wh = parser.value(size).split('x');
-    if (wh.size() == 2 && wh[0].toInt() > 0 && wh[1].toInt() > 0) window.resize(wh[0].toInt(), wh[1].toInt());
+    if (wh.size() == 2 && wh[0].toInt() > 0 && wh[1].toInt() > 0) requested = QSize(wh[0].toInt(), wh[1].toInt());
+    if (requested.isValid()) window.resize(requested);
   }
   window.show();
   const QStringList files = parser.positionalArguments();
@@ -72,9 +75,21 @@ int main(int argc, char** argv) {
   if (batch) {
     // The picture shows the frame's analysis (on a CPU it takes a second or two): taken once it is there,
     // or once the frame is known to have none, and after three minutes at the latest.
-    auto shoot = [&window, out = parser.value(screenshot), taken = std::make_shared<bool>(false)] {
+    auto shoot = [&window, requested, out = parser.value(screenshot), taken = std::make_shared<bool>(false)] {
       if (*taken) return;
       *taken = true;
+      // The picture is of the window as a user sees it once it settles: the size asked for (showing a
+      // dock may have grown it) and every layout that new text asked for done, not half done.
+      for (int pass = 0; pass < 3; ++pass) {
+        if (requested.isValid() && window.size() != requested) window.resize(requested);
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        QCoreApplication::processEvents();
+      }
+      if (requested.isValid() && window.size() != requested) {
+        std::fprintf(stderr, "handview-studio: the window cannot be %dx%d: it needs at least %dx%d\n",
+                     requested.width(), requested.height(), window.minimumSizeHint().width(),
+                     window.minimumSizeHint().height());
+      }
       const QImage image = window.grab().toImage();
       if (image.isNull() || !image.save(out, "PNG")) {
         std::fprintf(stderr, "handview-studio: %s: cannot write the screenshot\n", out.toLocal8Bit().constData());

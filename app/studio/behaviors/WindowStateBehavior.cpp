@@ -26,7 +26,7 @@ QByteArray WindowStateBehavior::beginTemporaryLayout() {
 void WindowStateBehavior::endTemporaryLayout(const QByteArray& layout) {
   if (temporaries_ == 0) return;
   --temporaries_;
-  window_->restoreState(layout);
+  if (!layout.isEmpty()) window_->restoreState(layout);
   emit layoutRestored(layout);
 }
 

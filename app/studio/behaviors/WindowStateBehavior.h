@@ -19,7 +19,8 @@ class WindowStateBehavior : public QObject {
   WindowStateBehavior(QMainWindow* window, QSize firstSize);
 
   // Before a temporary layout changes the docks: returns the layout as it is now, which the closing
-  // endTemporaryLayout() puts back. The first of several nested ones keeps it as the user's.
+  // endTemporaryLayout() puts back (an empty one: the temporary layout gives the docks back itself).
+  // The first of several nested ones keeps it as the user's.
   QByteArray beginTemporaryLayout();
   void endTemporaryLayout(const QByteArray& layout);
   bool inTemporaryLayout() const { return temporaries_ > 0; }
@@ -28,7 +29,8 @@ class WindowStateBehavior : public QObject {
   QByteArray userGeometry() const;
 
  signals:
-  void layoutRestored(const QByteArray& layout);  // after endTemporaryLayout() put `layout` back
+  // After endTemporaryLayout() put `layout` back (empty: the temporary layout gave back the docks itself).
+  void layoutRestored(const QByteArray& layout);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

@@ -20,7 +20,7 @@ void PresenterModeReaction::setOn(bool on) {
   if (on == on_) return;
   on_ = on;
   if (on) {
-    layout_ = windowState_->beginTemporaryLayout();
+    windowState_->beginTemporaryLayout();
     geometry_ = window_->saveGeometry();
     windowStates_ = window_->windowState();
     font_ = QApplication::font();
@@ -30,17 +30,27 @@ void PresenterModeReaction::setOn(bool on) {
     else
       larger.setPixelSize(qRound(larger.pixelSize() * kFontScale));
     QApplication::setFont(larger);
-    // What a room reads: the scene, the views and what was chosen; the frame's details, the metrics and
-    // the annotation tools wait on the desk.
-    for (const char* name : {"frameDock", "metricsDock", "annotationDock"}) {
-      if (auto* dock = window_->findChild<QDockWidget*>(name)) dock->hide();
+    // What a room reads: the scene, the views, what was chosen and how well it did; the frame's details
+    // and the annotation tools wait on the desk. They are hidden and shown again by hand: restoring a
+    // saved state here crashed Qt 6.4 inside QMainWindow::restoreState.
+    hidden_.clear();
+    for (const char* name : {"frameDock", "annotationDock"}) {
+      auto* dock = window_->findChild<QDockWidget*>(name);
+      if (dock && !dock->isHidden()) {
+        hidden_ << dock;
+        dock->hide();
+      }
     }
     window_->showFullScreen();
   } else {
+    for (QDockWidget* dock : hidden_) {
+      if (dock) dock->show();
+    }
+    hidden_.clear();
     QApplication::setFont(font_);
     window_->setWindowState(windowStates_);
     window_->restoreGeometry(geometry_);
-    windowState_->endTemporaryLayout(layout_);
+    windowState_->endTemporaryLayout({});
   }
 }
 

@@ -1,13 +1,16 @@
 // View › Presenter Mode (F11): for a projector, full screen with larger type, the scene, the gallery,
-// the selection and the teaching strip laid out for the room; leaving it restores the window, its font
-// and the user's layout as they were.
+// the selection, the metrics and the teaching strip laid out for the room; leaving it restores the
+// window, its font and the docks as they were.
 #pragma once
 
 #include <QByteArray>
 #include <QFont>
+#include <QList>
 #include <QObject>
+#include <QPointer>
 
 class QAction;
+class QDockWidget;
 class QMainWindow;
 
 namespace hv::studio {
@@ -26,7 +29,8 @@ class PresenterModeReaction : public QObject {
   QMainWindow* window_;
   WindowStateBehavior* windowState_;
   bool on_ = false;
-  QByteArray layout_, geometry_;
+  QByteArray geometry_;
+  QList<QPointer<QDockWidget>> hidden_;
   Qt::WindowStates windowStates_;
   QFont font_;
 };

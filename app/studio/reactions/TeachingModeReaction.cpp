@@ -6,6 +6,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QLayout>
+#include <QMainWindow>
 
 namespace hv::studio {
 
@@ -17,11 +18,17 @@ TeachingModeReaction::TeachingModeReaction(QAction* action, QDockWidget* dock, W
   connect(dock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
     if (!visible && on_ && dock_->isHidden()) action_->setChecked(false);
   });
-  // Presenter mode ending puts back the layout it found, which may predate teaching mode: the strip
-  // comes back, and ending teaching mode later returns to that layout.
+  // Another temporary layout (presenter mode) that began before teaching mode ended: the layout to
+  // return to is now the one it left, without the strip.
   connect(windowState_, &WindowStateBehavior::layoutRestored, this, [this](const QByteArray& layout) {
-    if (!on_ || !dock_->isHidden()) return;
-    before_ = layout;
+    if (!on_) return;
+    if (!layout.isEmpty() && dock_->isHidden()) {
+      before_ = layout;
+    } else if (layout.isEmpty()) {
+      const QSignalBlocker quiet(dock_);
+      dock_->hide();
+      before_ = qobject_cast<QMainWindow*>(dock_->window())->saveState();
+    }
     showKeepingWindowSize();
   });
   dock_->hide();  // a layout saved by an older studio with the strip open is the user's without it
