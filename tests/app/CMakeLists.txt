@@ -25,3 +25,13 @@ target_compile_definitions(hv_app_layout_test PRIVATE HV_SOURCE_DIR="${PROJECT_S
 hv_program_defaults(hv_app_layout_test)
 add_test(NAME hv_app_layout_test COMMAND hv_app_layout_test)
 set_tests_properties(hv_app_layout_test PROPERTIES LABELS "app;gui;layout" TIMEOUT 300)
+
+# The studio's window: teaching and presenter modes, playback, status, help and the small defects.
+add_executable(hv_app_window_test StudioWindowTest.cpp)
+set_target_properties(hv_app_window_test PROPERTIES AUTOMOC ON)
+target_link_libraries(hv_app_window_test PRIVATE hv_studio_lib Qt6::Test)
+target_compile_definitions(hv_app_window_test PRIVATE HV_STUDIO_BINARY="$<TARGET_FILE:handview-studio>")
+hv_program_defaults(hv_app_window_test)
+add_dependencies(hv_app_window_test handview-studio)
+add_test(NAME hv_app_window_test COMMAND hv_app_window_test)
+set_tests_properties(hv_app_window_test PROPERTIES LABELS "app;gui" TIMEOUT 400)

@@ -1,0 +1,393 @@
+// The studio's window as a user works it: teaching and presenter modes that give the layout back,
+// playback that plays every frame, the status line, the help, and the small things a user trips over
+// (recent files, dialog folders, frame numbers, tag names, the two-view placement message, the size of
+// a --screenshot).
+#include "MainWindow.h"
+#include "StatusReporter.h"
+#include "StudioTranslator.h"
+#include "behaviors/PlaybackBehavior.h"
+#include "behaviors/WindowStateBehavior.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/ViewGeometry.h"
+#include "hv/core/VirtualCameraRig.h"
+#include "hv/io/HandViewRecording.h"
+#include "hv/io/RecordingSource.h"
+#include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/AnnotationPanel.h"
+#include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/ViewGallery.h"
+#include "hv/widgets/VtkViewWidget.h"
+#include "reactions/DialogFolder.h"
+#include "reactions/ExportScreenshotReaction.h"
+#include "reactions/RecentFilesReaction.h"
+#include "reactions/ShortcutsReaction.h"
+#include "reactions/UserGuideReaction.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDialog>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QLabel>
+#include <QListWidget>
+#include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+#include <QToolButton>
+#include <QTranslator>
+#include <cstdio>
+#include <set>
+
+class StudioWindowTest : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+
+  QString recording(const QString& name, int frames) {
+    const QString path = dir_.filePath(name);
+    if (!QFile::exists(path)) {
+      const auto source = hv::openRecording("synth:7:" + std::to_string(frames));
+      hv::HandViewRecording::write(path.toStdString(), "window test " + name.toStdString(), frames,
+                                   [&](int i) { return source->frame(i); });
+    }
+    return path;
+  }
+  QString tinyModel() {
+    const QString model = dir_.filePath("tiny-model");
+    if (!QFile::exists(model + "/model.json")) {
+      hv::ModelBundleInfo info;
+      info.name = "tiny";
+      info.jointLayout = "handview21";
+      info.backbone = "resnet18-tiny";
+      hv::ModelBundle::createRandom(info, 4)->save(model.toStdString());
+    }
+    return model;
+  }
+  bool open(hv::studio::MainWindow& window, const QString& path, QSize size = {1280, 800}) {
+    window.setBatchMode(true);
+    window.resize(size);
+    window.show();
+    return QTest::qWaitForWindowExposed(&window) && window.openModel(tinyModel()) && window.openRecording(path);
+  }
+  static QAction* action(QWidget& window, const char* name) { return window.findChild<QAction*>(name); }
+  static QSize dockSize(QWidget& window, const char* name) { return window.findChild<QDockWidget*>(name)->size(); }
+  static void settle() {
+    for (int i = 0; i < 3; ++i) {
+      QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+      QCoreApplication::processEvents();
+    }
+  }
+
+ private slots:
+  void initTestCase() {
+    QApplication::setOrganizationName("HandViewWindowTests");  // keep the user's settings out of it
+    QVERIFY(dir_.isValid());
+    QSettings().clear();
+  }
+
+  // Teaching mode takes room from the other docks while it is on; off, they are as they were, and a
+  // window closed while it is on saves the layout from before it.
+  void teachingModeGivesTheLayoutBack() {
+    QSettings().clear();
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("taught", 3)));
+    settle();
+    const QSize metrics = dockSize(window, "metricsDock"), selection = dockSize(window, "selectionDock");
+    const QByteArray before = window.saveState();
+    QAction* teaching = action(window, "teachingMode");
+    QVERIFY(teaching && teaching->isCheckable());
+    teaching->setChecked(true);
+    settle();
+    QVERIFY(window.findChild<QDockWidget*>("pipelineDock")->isVisible());
+    QCOMPARE(window.size(), QSize(1280, 800));  // the strip does not grow the window
+    QVERIFY(window.windowStateBehavior()->inTemporaryLayout());
+    QCOMPARE(window.windowStateBehavior()->userState(), before);
+    teaching->setChecked(false);
+    settle();
+    QVERIFY(!window.findChild<QDockWidget*>("pipelineDock")->isVisible());
+    QCOMPARE(dockSize(window, "metricsDock"), metrics);
+    QCOMPARE(dockSize(window, "selectionDock"), selection);
+
+    const QByteArray without = window.saveState();
+    teaching->setChecked(true);  // closed while teaching: what is saved is the layout without the strip
+    settle();
+    QVERIFY(window.close());
+    QCOMPARE(QSettings().value("window/state").toByteArray(), without);
+  }
+
+  // Presenter mode: full screen, larger type, the desk-only docks away; leaving it restores all of it.
+  void presenterModeEnlargesAndRestores() {
+    QSettings().clear();
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("presented", 3), {1200, 800}));
+    settle();
+    const QFont font = QApplication::font();
+    QAction* presenter = action(window, "presenterMode");
+    QVERIFY(presenter);
+    QCOMPARE(presenter->shortcut(), QKeySequence(Qt::Key_F11));
+    presenter->setChecked(true);
+    settle();
+    QVERIFY(window.isFullScreen() || (window.windowState() & Qt::WindowFullScreen));
+    QVERIFY2(QApplication::font().pointSizeF() > 1.5 * font.pointSizeF(),
+             qPrintable(QString::number(QApplication::font().pointSizeF())));
+    QVERIFY(window.findChild<QLabel*>("selectionResult")->fontMetrics().height() >
+            QFontMetrics(font).height() * 1.4);
+    QVERIFY(!window.findChild<QDockWidget*>("frameDock")->isVisible());
+    QVERIFY(window.findChild<QDockWidget*>("galleryDock")->isVisible());
+    action(window, "teachingMode")->setChecked(true);  // a lecture: the strip in presenter mode
+    settle();
+    QVERIFY(window.findChild<QDockWidget*>("pipelineDock")->isVisible());
+    presenter->setChecked(false);
+    settle();
+    QCOMPARE(QApplication::font(), font);
+    QVERIFY(!(window.windowState() & Qt::WindowFullScreen));
+    QVERIFY(window.findChild<QDockWidget*>("frameDock")->isVisible());
+    // Teaching mode, still on, stays; ending it too gives the first layout back.
+    QVERIFY(window.findChild<QDockWidget*>("pipelineDock")->isVisible());
+    action(window, "teachingMode")->setChecked(false);
+    settle();
+    QVERIFY(!window.findChild<QDockWidget*>("pipelineDock")->isVisible());
+    QVERIFY(window.findChild<QDockWidget*>("frameDock")->isVisible());
+    QVERIFY(window.findChild<QDockWidget*>("metricsDock")->isVisible());
+    QTRY_COMPARE(window.size(), QSize(1200, 800));
+  }
+
+  // Play on frames not analysed yet: every frame in order, each waiting for its analysis, and the rate
+  // shown says so; the second time round they are kept and play at 20 frames/s or more.
+  void playsEveryFrameAndSaysHowFast() {
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("played", 12), {1000, 700}));
+    hv::widgets::StudioDocument* document = window.document();
+    QTRY_VERIFY_WITH_TIMEOUT(document->currentAnalysis() != nullptr, 120000);
+    auto* play = window.findChild<QToolButton*>("play");
+    auto* rate = window.findChild<QLabel*>("playbackRate");
+    auto* playback = window.findChild<hv::studio::PlaybackBehavior*>();
+    QVERIFY(play && rate && playback);
+    std::vector<int> shown;
+    std::vector<bool> analysed;
+    QStringList rates;
+    connect(playback, &hv::studio::PlaybackBehavior::frameShown, this, [&](int index) {
+      shown.push_back(index);
+      analysed.push_back(document->analysis(index) != nullptr);
+      rates << rate->text();
+    });
+    play->click();
+    QVERIFY(play->isChecked());
+    QTRY_VERIFY_WITH_TIMEOUT(shown.size() >= 11, 180000);  // frames 1 ... 11, each analysed as reached
+    for (size_t k = 0; k < shown.size(); ++k) {
+      QCOMPARE(shown[k], static_cast<int>(k) + 1);
+      QVERIFY(analysed[k]);  // shown with its analysis, never before it
+    }
+    QVERIFY2(rates.last().startsWith("analysing as it plays"), qPrintable(rates.join(" | ")));
+    // Round again (Loop is on): now every frame is kept.
+    shown.clear();
+    rates.clear();
+    QTRY_VERIFY_WITH_TIMEOUT(shown.size() >= 13, 60000);
+    play->click();
+    QVERIFY(!play->isChecked());
+    for (size_t k = 1; k < shown.size(); ++k) QCOMPARE(shown[k], (shown[k - 1] + 1) % 12);
+    QVERIFY2(rates.last().startsWith("playing"), qPrintable(rates.join(" | ")));
+    std::printf("playback of kept frames at 1000x700: %s\n", qPrintable(rates.last()));
+    QVERIFY2(playback->framesPerSecond() >= 20, qPrintable(rates.last()));
+  }
+
+  // A status message is news: gone when the frame changes, and after a while on its own.
+  void statusMessagesDoNotGoStale() {
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("status", 3)));
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);
+    window.reporter()->status("about frame 1");
+    QCOMPARE(window.statusBar()->currentMessage(), QString("about frame 1"));
+    window.document()->goToFrame(1);
+    QVERIFY(!window.statusBar()->currentMessage().contains("about frame 1"));
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);
+    window.reporter()->status("a passing remark");
+    QTRY_VERIFY_WITH_TIMEOUT(window.statusBar()->currentMessage().isEmpty(), 15000);
+  }
+
+  // Saving a screenshot says where it went and how large it is.
+  void screenshotIsConfirmed() {
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("shot", 3)));
+    auto* reaction = window.findChild<hv::studio::ExportScreenshotReaction*>();
+    QVERIFY(reaction);
+    const QString path = dir_.filePath("window.png");
+    QVERIFY(reaction->save(path, hv::studio::ExportScreenshotReaction::Capture::Window));
+    const QString message = window.statusBar()->currentMessage();
+    QVERIFY2(message.contains(path) && message.contains("Saved"), qPrintable(message));
+    QVERIFY2(message.contains(QString("%1 \u00d7 %2").arg(window.width()).arg(window.height())), qPrintable(message));
+  }
+
+  // One recording is one entry in Open Recent, however its path was written.
+  void recentFilesListARecordingOnce() {
+    QSettings().remove("recentFiles");
+    const QString demo = recording("recent", 2);
+    const QString relative = QDir::current().relativeFilePath(demo);
+    hv::studio::RecentFilesReaction::remember(demo);
+    hv::studio::RecentFilesReaction::remember(demo + "/");
+    hv::studio::RecentFilesReaction::remember(relative);
+    hv::studio::RecentFilesReaction::remember(dir_.filePath("./recent/../recent"));
+    QCOMPARE(hv::studio::RecentFilesReaction::files(), QStringList{QFileInfo(demo).canonicalFilePath()});
+    // A list an older studio saved with the same recording twice shows it once.
+    QSettings().setValue("recentFiles", QStringList{demo, demo + "/"});
+    QCOMPARE(hv::studio::RecentFilesReaction::files().size(), 1);
+  }
+
+  // File dialogs start where the user was, not in the working directory.
+  void fileDialogsStartInTheRecordingsOrTheLastFolder() {
+    QSettings().remove("dialogFolders");
+    hv::studio::MainWindow window;
+    const QString path = recording("dialogs", 2);
+    QVERIFY(open(window, path));
+    using hv::studio::DialogFolder;
+    QCOMPARE(DialogFolder::start("screenshot", window.document(), "x.png"), QDir(path).filePath("x.png"));
+    QCOMPARE(DialogFolder::start("recording", window.document()), QFileInfo(path).absolutePath());
+    QVERIFY(DialogFolder::start("screenshot", window.document()) != QDir::currentPath());
+    const QString elsewhere = dir_.filePath("shots");
+    QVERIFY(QDir().mkpath(elsewhere));
+    DialogFolder::remember("screenshot", elsewhere + "/first.png");
+    QCOMPARE(DialogFolder::start("screenshot", window.document(), "x.png"), elsewhere + "/x.png");
+    QCOMPARE(DialogFolder::start("results", window.document()), path);  // each kind its own
+    QCOMPARE(DialogFolder::start("model", nullptr), QDir::homePath());
+  }
+
+  // People count frames from 1: the window's title and the frame panel agree with the frame box.
+  void framesAreNumberedFromOne() {
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("numbered", 3)));
+    window.document()->goToFrame(1);
+    QVERIFY2(window.windowTitle().contains("frame 2 of 3"), qPrintable(window.windowTitle()));
+    const QString info = window.findChild<QLabel*>("frameInfo")->text();
+    QVERIFY2(info.contains("frame 2 of 3") && !info.contains("frame 1 "), qPrintable(info));
+    QVERIFY(window.document()->frame().name.find("frame 1") != std::string::npos);  // the recording's own, 0-based
+  }
+
+  // Placing a joint from two views names the two views clicked.
+  void placementNamesBothViews() {
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("placed", 2), {1500, 1000}));
+    auto* gallery = window.findChild<hv::widgets::ViewGallery*>();
+    QTRY_VERIFY_WITH_TIMEOUT(gallery->geometry().has_value(), 120000);
+    window.findChild<QPushButton*>("startFromTruth")->click();
+    const Eigen::Vector3d target = window.document()->frame().groundTruthXyzMm->row(8).transpose();
+    const hv::ViewGeometry geometry = *gallery->geometry();
+    window.findChild<hv::widgets::AnnotationPanel*>()->selectJoint(8);
+    window.findChild<QPushButton*>("placeInTwoViews")->click();
+    for (int view : {6, 18}) {
+      QTest::mouseClick(gallery, Qt::LeftButton, {},
+                        gallery->widgetPosition(view, geometry.originalXyzToCrop(view, target).head<2>()).toPoint());
+    }
+    const QString status = window.findChild<QLabel*>("annotationStatus")->text();
+    QVERIFY2(status.contains("views 6 and 18"), qPrintable(status));
+  }
+
+  // The default tags go through the translator; what is stored stays the English tag.
+  void defaultTagsGoThroughTheTranslator() {
+    struct Pirate : QTranslator {
+      QString translate(const char* context, const char* source, const char*, int) const override {
+        return QByteArray(context) == "hv::widgets::AnnotationPanel" && QByteArray(source) == "occlusion"
+                   ? QStringLiteral("hidden, arr")
+                   : QString();
+      }
+    } pirate;
+    QCOMPARE(hv::widgets::AnnotationPanel::tagDisplayName("occlusion"), QString("occlusion"));
+    QCoreApplication::installTranslator(&pirate);
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("tagged", 2)));
+    auto* tags = window.findChild<QListWidget*>("annotationTags");
+    QVERIFY(tags && tags->count() > 0);
+    QCOMPARE(tags->item(0)->text(), QString("hidden, arr"));
+    QCOMPARE(tags->item(0)->data(Qt::UserRole).toString(), QString("occlusion"));
+    tags->item(0)->setCheckState(Qt::Checked);
+    QCOMPARE(window.document()->annotations()->frame(0).tags, std::set<std::string>{"occlusion"});
+    QCoreApplication::removeTranslator(&pirate);
+  }
+
+  // ... and the shipped Chinese translation has them (until lupdate and a translator have been at the
+  // new strings, this one fails, as the translation test of hv_app_studio_test does).
+  void defaultTagsAreTranslated() {
+    hv::studio::StudioTranslator::install(*qApp, QLocale("zh_CN"));
+    struct BackToEnglish {
+      ~BackToEnglish() { hv::studio::StudioTranslator::uninstall(*qApp); }
+    } guard;
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("tagged", 2)));
+    auto* tags = window.findChild<QListWidget*>("annotationTags");
+    QVERIFY(tags && tags->count() > 0);
+    QCOMPARE(tags->item(0)->data(Qt::UserRole).toString(), QString("occlusion"));
+    QVERIFY2(tags->item(0)->text() != "occlusion", qPrintable(tags->item(0)->text()));
+  }
+
+  // Help: the shortcuts dialog is the window's actions; the user guide opens with its pictures.
+  void helpListsTheShortcutsAndOpensTheGuide() {
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("helped", 2)));
+    const auto entries = hv::studio::ShortcutsReaction::entries(&window);
+    auto listed = [&](const QKeySequence& key) {
+      for (const auto& e : entries) {
+        if (e.keys.split(", ").contains(key.toString(QKeySequence::NativeText))) return true;
+      }
+      return false;
+    };
+    int expected = 0;
+    for (QAction* a : window.findChildren<QAction*>()) {
+      if (a->shortcut().isEmpty() || !a->isVisible()) continue;
+      ++expected;
+      QVERIFY2(listed(a->shortcut()), qPrintable(a->text() + " " + a->shortcut().toString()));
+    }
+    QVERIFY(expected >= 10);
+    QVERIFY(listed(QKeySequence(Qt::Key_Space)));  // Play, a button's own key
+    QVERIFY(listed(QKeySequence(Qt::Key_F11)));
+    QAction* keys = nullptr;
+    QAction* guide = nullptr;
+    for (QAction* a : window.findChildren<QAction*>()) {
+      if (a->text().remove('&') == "Keyboard Shortcuts") keys = a;
+      if (a->text().remove('&') == "User Guide") guide = a;
+    }
+    QVERIFY(keys && guide);
+    keys->trigger();
+    auto* table = window.findChild<QTableWidget*>("shortcutsTable");
+    QVERIFY(table);
+    QCOMPARE(table->rowCount(), static_cast<int>(entries.size()));
+    guide->trigger();
+    auto* browser = window.findChild<QTextBrowser*>("userGuideText");
+    QVERIFY(browser);
+    QVERIFY2(browser->toPlainText().contains("HandView Studio"), qPrintable(browser->toPlainText().left(200)));
+    const QVariant picture =
+        browser->loadResource(QTextDocument::ImageResource, QUrl("qrc:/guide/images/studio.png"));
+    QVERIFY(!picture.isNull());
+  }
+
+  // --screenshot gives exactly the size asked for, in Chinese and with the teaching strip too.
+  void screenshotHasTheSizeAsked() {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_CONFIG_HOME", dir_.filePath("config"));
+    for (const QStringList& extra : {QStringList{"--language", "zh_CN"}, QStringList{"--teaching", "3"}}) {
+      const QString out = dir_.filePath("sized.png");
+      QFile::remove(out);
+      QProcess studio;
+      studio.setProcessEnvironment(env);
+      studio.start(HV_STUDIO_BINARY, QStringList{"--screenshot", out, "--size", "1024x640"} + extra +
+                                         QStringList{recording("sized", 2)});
+      QVERIFY(studio.waitForFinished(180000));
+      QCOMPARE(studio.exitCode(), 0);
+      QCOMPARE(QImage(out).size(), QSize(1024, 640));
+    }
+  }
+};
+
+int main(int argc, char** argv) {
+  hv::VtkViewWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  StudioWindowTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "StudioWindowTest.moc"
