@@ -4,7 +4,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent)
 find_package(MPI QUIET COMPONENTS C)  # Debian's VTK config looks for it
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms FiltersSources
-  RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)
+  RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
+  ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D)
 
 add_library(hv_widgets STATIC
   include/hv/widgets/VtkViewWidget.h

@@ -1,16 +1,27 @@
-// MetricsWidget on a real document: the per-joint bars and the success curve drawn from the sweep's
-// hv::Evaluation under the selection options, and the curves of imported comparisons.
+// MetricsWidget on a real document: VTK charts of the sweep's hv::Evaluation under the selection options
+// (a bar per joint with the model's joint names, success curves 0-80 mm in per cent) with the imported
+// comparisons as further series, axes with ticks and units, and values on hover.
 #include "WidgetTestData.h"
 #include "hv/core/Evaluation.h"
 #include "hv/core/JointLayout.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/MetricsWidget.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QSignalSpy>
+#include <QStackedWidget>
+#include <QTabWidget>
 #include <QTest>
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkDataArray.h>
+#include <vtkPlot.h>
+#include <vtkRenderer.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
 
 using hv::widgets::MetricsWidget;
 using hv::widgets::StudioDocument;
@@ -21,15 +32,13 @@ class MetricsWidgetTest : public QObject {
 
   QTemporaryDir dir_;
   static constexpr int kFrames = 5;
-  const QColor kOurs{90, 200, 255};
-  static inline const QColor kAxisGrey{120, 120, 120};
 
   struct Fixture {
     StudioDocument document;
     MetricsWidget metrics{&document};
   };
-  bool setUp(Fixture& f, bool sweep) {
-    f.metrics.resize(480, 420);
+  bool setUp(Fixture& f, bool sweep, QSize size = {360, 420}) {
+    f.metrics.resize(size);
     f.metrics.show();
     if (!QTest::qWaitForWindowExposed(&f.metrics)) return false;
     if (!t::openOnTinyModel(f.document, dir_, t::synthRecording(dir_, "metrics", kFrames))) return false;
@@ -41,47 +50,33 @@ class MetricsWidgetTest : public QObject {
     f.document.analyseAllFrames();
     return finished.wait(60000);
   }
-  static QColor finger(hv::Finger finger) {
-    const auto c = hv::fingerColour(finger);
-    return {c[0], c[1], c[2]};
+  // Where `value` on `axis` is in the scene (VTK pixels, y up).
+  static double along(vtkAxis* axis, double value, bool vertical) {
+    const float* a = axis->GetPoint1();
+    const float* b = axis->GetPoint2();
+    const double f = (value - axis->GetMinimum()) / (axis->GetMaximum() - axis->GetMinimum());
+    return vertical ? a[1] + f * (b[1] - a[1]) : a[0] + f * (b[0] - a[0]);
   }
-  struct Bar {
-    int left, right, height;
-    QColor colour;
-  };
-  // The bars of the upper plot, left to right: runs of columns holding a finger colour above the axis line
-  // (the row of the upper half with the most axis-grey pixels).
-  static std::vector<Bar> bars(const QImage& image) {
-    int axis = 0, most = 0;
-    for (int y = 0; y < image.height() / 2; ++y) {
-      const int n =
-          t::countColour(image, kAxisGrey, QRect(0, y, image.width(), 1), 50);  // antialiased: half on two rows
-      if (n > most) most = n, axis = y;
-    }
-    if (most < image.width() * 7 / 10) return {};  // no axis across the plot: no plot (text rows have fewer)
-    std::vector<QColor> fingers;
-    for (hv::Finger f : {hv::Finger::Thumb, hv::Finger::Index, hv::Finger::Middle, hv::Finger::Ring, hv::Finger::Little,
-                         hv::Finger::Palm})
-      fingers.push_back(finger(f));
-    std::vector<Bar> out;
-    bool inBar = false;
-    for (int x = 0; x < image.width(); ++x) {
-      int height = 0;
-      QColor colour;
-      for (const QColor& c : fingers) {
-        const int n = t::countColour(image, c, QRect(x, 22, 1, axis - 22));
-        if (n > height) height = n, colour = c;
-      }
-      if (height == 0) {
-        inBar = false;
-        continue;
-      }
-      if (!inBar) out.push_back({x, x, 0, colour});
-      inBar = true;
-      out.back().right = x;
-      out.back().height = std::max(out.back().height, height);
-    }
+  // The widget point of scene point (x, y) of `view`.
+  static QPoint widgetPoint(hv::VtkViewWidget* view, double x, double y) {
+    const double ratio = view->devicePixelRatioF();
+    return QPoint(int(x / ratio), int((view->height() * ratio - 1 - y) / ratio));
+  }
+  static QStringList tickLabels(vtkAxis* axis) {
+    QStringList out;
+    vtkStringArray* labels = axis->GetTickLabels();
+    for (vtkIdType i = 0; labels && i < labels->GetNumberOfValues(); ++i)
+      out << QString::fromStdString(labels->GetValue(i));
     return out;
+  }
+  static void addBoundingComparisons(StudioDocument& document) {
+    std::vector<Eigen::MatrixX3d> truth, off;
+    for (int i = 0; i < kFrames; ++i) {
+      truth.push_back(*document.recording()->frame(i).groundTruthXyzMm);
+      off.push_back(truth.back().array() + 20.0);
+    }
+    document.addComparison(hv::Evaluation::evaluate("perfect", truth, truth));
+    document.addComparison(hv::Evaluation::evaluate("20 mm off", truth, off));
   }
 
  private slots:
@@ -91,114 +86,201 @@ class MetricsWidgetTest : public QObject {
     t::isolateSettings(dir_);
   }
 
-  // Before the sweep only the hint is drawn: no bars, no curve.
+  // Before the sweep only the hint shows: no charts, no series.
   void nothingIsPlottedBeforeTheSweep() {
     Fixture f;
     QVERIFY(setUp(f, false));
-    const QImage image = f.metrics.grab().toImage();
-    QVERIFY(bars(image).empty());
-    QCOMPARE(t::countColour(image, kOurs), 0);
+    QVERIFY(f.metrics.series().empty());
+    QCOMPARE(f.metrics.jointChart()->GetNumberOfPlots(), 0);
+    QCOMPARE(f.metrics.successChart()->GetNumberOfPlots(), 0);
+    QVERIFY(!f.metrics.tabs()->isVisible());
   }
 
-  // One bar per joint in its finger's colour, their heights in the proportions of the evaluation's mean
-  // per-joint errors; another N re-evaluates and the bars follow.
-  void barsShowThePerJointErrors() {
+  // One bar per joint, the model's joint names on the axis beside them, each as long as the evaluation's
+  // mean error of its joint (read in the pixels along its row); another N re-evaluates and the bars follow.
+  void barsPerJointWithTheirNames() {
     Fixture f;
     QVERIFY(setUp(f, true));
+    QVERIFY(f.metrics.tabs()->isVisible());
     const hv::JointLayout& layout = hv::JointLayout::handView21();
+    hv::VtkViewWidget* view = f.metrics.jointView();
+    vtkChartXY* chart = f.metrics.jointChart();
     for (int n : {3, 25}) {
       hv::SelectionOptions options = f.document.selectionOptions();
       options.views = n;
       f.document.setSelectionOptions(options);
-      const std::optional<hv::MethodEvaluation> evaluation = f.document.sweep()->evaluation(options);
-      QVERIFY(evaluation);
-      QCOMPARE(evaluation->frames, kFrames);
-      const std::vector<double>& errors = evaluation->perJointErrorMm;
-      const std::vector<Bar> shown = bars(f.metrics.grab().toImage());
-      QCOMPARE(int(shown.size()), layout.jointCount());
-      const size_t top = size_t(std::max_element(errors.begin(), errors.end()) - errors.begin());
-      QVERIFY(shown[top].height > 50);
-      for (size_t j = 0; j < shown.size(); ++j) {
-        QCOMPARE(shown[j].colour, finger(layout.jointFingers[j]));
-        const double expected = shown[top].height * errors[j] / errors[top];
-        QVERIFY2(std::abs(shown[j].height - expected) <= 2.5,
-                 qPrintable(QString("N=%1 joint %2: bar %3 pixels, %4 expected from %5 mm")
+      const std::vector<double> errors = f.document.sweep()->evaluation(options)->perJointErrorMm;
+      QCOMPARE(chart->GetNumberOfPlots(), 1);
+      const QImage image = view->grabImage();
+      QStringList names;
+      for (const std::string& name : layout.jointNames) names << QString::fromStdString(name);
+      QCOMPARE(tickLabels(chart->GetAxis(vtkAxis::LEFT)), names);
+      vtkAxis* value = chart->GetAxis(vtkAxis::BOTTOM);
+      vtkAxis* category = chart->GetAxis(vtkAxis::LEFT);
+      const double zero = along(value, 0, false);
+      int checked = 0;
+      for (int j = 0; j < layout.jointCount(); ++j) {
+        const double y = along(category, layout.jointCount() - 1 - j, true);
+        const double end = along(value, errors[size_t(j)], false);
+        const QPoint inside = widgetPoint(view, (zero + end) / 2, y), beyond = widgetPoint(view, end + 4, y);
+        const double ratio = view->devicePixelRatioF();
+        const QColor in = image.pixelColor((QPointF(inside) * ratio).toPoint());
+        const QColor out = image.pixelColor((QPointF(beyond) * ratio).toPoint());
+        QVERIFY2(t::near(in, MetricsWidget::oursColour(), 8) && !t::near(out, MetricsWidget::oursColour(), 40),
+                 qPrintable(QString("N=%1 joint %2 (%3 mm): %4 inside, %5 beyond the bar's end")
                                 .arg(n)
                                 .arg(j)
-                                .arg(shown[j].height)
-                                .arg(expected)
-                                .arg(errors[j])));
+                                .arg(errors[size_t(j)])
+                                .arg(in.name())
+                                .arg(out.name())));
+        ++checked;
       }
+      QCOMPARE(checked, 21);
     }
   }
 
-  // The success curve rises with the threshold and lies between two imported comparisons that bound it:
-  // a perfect method (every frame within 0 mm: the top edge) and one 200 mm off (no frame: the bottom edge).
-  void successCurveLiesBetweenBoundingComparisons() {
+  // Both charts' axes carry tick labels and units; the success chart's runs 0-80 mm and 0-100 %, with
+  // "100 %" inside the chart (not cut off at its top edge).
+  void axesHaveTicksAndUnits() {
     Fixture f;
-    QVERIFY(setUp(f, false));
-    std::vector<Eigen::MatrixX3d> truth, off;
+    QVERIFY(setUp(f, true));
+    vtkChartXY* joints = f.metrics.jointChart();
+    vtkChartXY* success = f.metrics.successChart();
+    f.metrics.tabs()->setCurrentIndex(1);
+    QVERIFY(QTest::qWaitForWindowExposed(f.metrics.successView()));
+    f.metrics.successView()->grabImage();
+    f.metrics.tabs()->setCurrentIndex(0);
+    f.metrics.jointView()->grabImage();
+    QVERIFY(QString::fromStdString(joints->GetAxis(vtkAxis::BOTTOM)->GetTitle()).contains("mm"));
+    QVERIFY2(tickLabels(joints->GetAxis(vtkAxis::BOTTOM)).size() >= 3,
+             qPrintable(tickLabels(joints->GetAxis(vtkAxis::BOTTOM)).join(", ")));
+    QVERIFY(QString::fromStdString(success->GetAxis(vtkAxis::BOTTOM)->GetTitle()).contains("mm"));
+    QVERIFY(QString::fromStdString(success->GetAxis(vtkAxis::LEFT)->GetTitle()).contains("%"));
+    QCOMPARE(tickLabels(success->GetAxis(vtkAxis::BOTTOM)), QStringList({"0", "20", "40", "60", "80"}));
+    QCOMPARE(tickLabels(success->GetAxis(vtkAxis::LEFT)).last(), QString("100 %"));
+    QCOMPARE(success->GetAxis(vtkAxis::LEFT)->GetMaximum(), 100.0);
+    QCOMPARE(success->GetAxis(vtkAxis::BOTTOM)->GetMaximum(), 80.0);
+    const double top = success->GetAxis(vtkAxis::LEFT)->GetPoint2()[1];
+    const double height = f.metrics.successView()->height() * f.metrics.successView()->devicePixelRatioF();
+    QVERIFY2(top + 12 < height, qPrintable(QString("the 100 % tick at %1 of %2 pixels").arg(top).arg(height)));
+  }
+
+  // Each imported comparison is one more series in both charts, with its name in the legend; opening
+  // another recording drops them.
+  void seriesFollowTheComparisons() {
+    Fixture f;
+    QVERIFY(setUp(f, true));
+    QCOMPARE(f.metrics.jointChart()->GetNumberOfPlots(), 1);
+    addBoundingComparisons(f.document);
+    QCOMPARE(int(f.metrics.series().size()), 3);
+    for (vtkChartXY* chart : {f.metrics.jointChart(), f.metrics.successChart()}) {
+      QCOMPARE(chart->GetNumberOfPlots(), 3);
+      QVERIFY(chart->GetShowLegend());
+      QCOMPARE(QString::fromStdString(chart->GetPlot(1)->GetLabel()), QString("perfect"));
+      QCOMPARE(QString::fromStdString(chart->GetPlot(2)->GetLabel()), QString("20 mm off"));
+    }
+    const QImage bars = f.metrics.jointView()->grabImage();
+    QVERIFY(t::countColour(bars, MetricsWidget::comparisonColour(1), {}, 8) > 100);  // 20 mm for every joint
+    f.document.open(t::synthRecording(dir_, "metrics-other", 2, 9));
+    QCOMPARE(int(f.metrics.series().size()), 0);
+    QCOMPARE(f.metrics.successChart()->GetNumberOfPlots(), 0);
+  }
+
+  // Hovering a bar shows its joint and value; hovering the success curve its share of frames and threshold.
+  void hoverShowsTheValues() {
+    Fixture f;
+    QVERIFY(setUp(f, true));
+    const hv::JointLayout& layout = hv::JointLayout::handView21();
+    const std::vector<double> errors = f.metrics.series().front().evaluation.perJointErrorMm;
+    hv::VtkViewWidget* view = f.metrics.jointView();
+    vtkChartXY* chart = f.metrics.jointChart();
+    view->grabImage();
+    const int joint = 5;
+    const double y = along(chart->GetAxis(vtkAxis::LEFT), layout.jointCount() - 1 - joint, true);
+    const double x = along(chart->GetAxis(vtkAxis::BOTTOM), errors[joint] / 2, false);
+    QTest::mouseMove(view, widgetPoint(view, x, y));
+    QTRY_VERIFY(!MetricsWidget::toolTipText(chart).isEmpty());
+    const QString bar = MetricsWidget::toolTipText(chart);
+    QVERIFY2(bar.contains(QString::fromStdString(layout.jointNames[joint])), qPrintable(bar));
+    QVERIFY2(bar.contains(QString::number(errors[joint], 'f', 1) + " mm"), qPrintable(bar));
+
+    // A comparison with three frames of five exact: 60 % at every threshold.
+    std::vector<Eigen::MatrixX3d> truth, half;
     for (int i = 0; i < kFrames; ++i) {
       truth.push_back(*f.document.recording()->frame(i).groundTruthXyzMm);
-      off.push_back(truth.back().array() + 200.0);
+      half.push_back(i < 3 ? truth.back() : Eigen::MatrixX3d(truth.back().array() + 200.0));
     }
-    f.document.addComparison(hv::Evaluation::evaluate("perfect", truth, truth));
-    f.document.addComparison(hv::Evaluation::evaluate("far off", truth, off));
-    // The bounds' rows, seen before our curve can cover one of them: where most of each colour is in the
-    // lower half.
-    const QImage bounds = f.metrics.grab().toImage();
-    QCOMPARE(t::countColour(bounds, kOurs), 0);
-    auto rowOf = [&](const QColor& c) {
-      int best = -1, most = 0;
-      for (int y = bounds.height() / 2; y < bounds.height(); ++y) {
-        const int n = t::countColour(bounds, c, QRect(0, y, bounds.width(), 1), 60);
-        if (n > most) most = n, best = y;
-      }
-      return std::pair{best, most};
-    };
-    const auto [perfectRow, perfectPixels] = rowOf(MetricsWidget::comparisonColour(0));
-    const auto [offRow, offPixels] = rowOf(MetricsWidget::comparisonColour(1));
-    QVERIFY2(perfectPixels > 100 && offPixels > 100, "the comparisons' curves are not drawn");
-    QVERIFY(perfectRow < offRow - 50);
-    QSignalSpy finished(f.document.sweep(), &hv::widgets::RecordingSweep::finished);
-    f.document.analyseAllFrames();
-    QVERIFY(finished.wait(60000));
-    QCOMPARE(int(f.document.comparisons().size()), 2);  // the sweep keeps them
-    const QImage image = f.metrics.grab().toImage();
-    // Our curve, column by column: its topmost pixel never falls towards larger thresholds. Its legend
-    // ("HandView (current options)", in its colour) takes the rows just under the top edge: skipped.
-    const int legendBottom = perfectRow + 21;
-    int previous = image.height(), columns = 0;
-    for (int x = 0; x < image.width(); ++x) {
-      int top = -1;
-      for (int y = legendBottom; y <= offRow + 2 && top < 0; ++y) {
-        if (t::near(image.pixelColor(x, y), kOurs, 0)) top = y;
-      }
-      if (top < 0) continue;
-      ++columns;
-      QVERIFY2(top <= previous + 2, qPrintable(QString("the success curve falls at x = %1").arg(x)));
-      previous = std::min(previous, top);
+    f.document.addComparison(hv::Evaluation::evaluate("three of five", truth, half));
+    f.metrics.tabs()->setCurrentIndex(1);
+    hv::VtkViewWidget* curveView = f.metrics.successView();
+    QVERIFY(QTest::qWaitForWindowExposed(curveView));
+    vtkChartXY* curve = f.metrics.successChart();
+    curveView->grabImage();
+    const QPoint on = widgetPoint(curveView, along(curve->GetAxis(vtkAxis::BOTTOM), 40, false),
+                                  along(curve->GetAxis(vtkAxis::LEFT), 60, true));
+    // (the scene's rows and the widget's may differ by the few pixels of the hit tolerance: the pointer
+    // goes down over the curve)
+    for (int dy = -12; dy <= 12 && MetricsWidget::toolTipText(curve).isEmpty(); dy += 2) {
+      QTest::mouseMove(curveView, on + QPoint(0, dy));
+      QTest::qWait(10);
     }
-    QVERIFY(columns > 100);
-    // The curve ends at 80 mm: as high between the bounds as the share of frames within 80 mm.
-    const double share = f.document.sweep()->evaluation(f.document.selectionOptions())->successRate(80);
-    qInfo() << "share of frames within 80 mm:" << share << "curve ends at row" << previous << "between" << perfectRow
-            << offRow;
-    const double expectedRow = offRow - share * (offRow - perfectRow);
-    QVERIFY2(
-        std::abs(previous - expectedRow) <= 3,
-        qPrintable(QString("curve ends at row %1, %2 expected (share %3)").arg(previous).arg(expectedRow).arg(share)));
+    QVERIFY(!MetricsWidget::toolTipText(curve).isEmpty());
+    const QString point = MetricsWidget::toolTipText(curve);
+    QVERIFY2(point.contains("three of five") && point.contains("60 % of frames within") && point.contains(" mm"),
+             qPrintable(point));
   }
 
-  // Comparisons alone (nothing analysed yet) are drawn at once, and opening another recording drops them.
-  void comparisonsShowWithoutASweepAndGoWithTheRecording() {
+  // The success curves rise with the threshold and stay in 0-100 %, drawn in the chart; the perfect
+  // comparison is at 100 % from 0 mm, the one 20 mm off reaches 100 % only at 20 mm.
+  void successCurvesAreMonotoneInPercent() {
     Fixture f;
-    QVERIFY(setUp(f, false));
-    std::vector<Eigen::MatrixX3d> truth{*f.document.groundTruth()};
-    f.document.addComparison(hv::Evaluation::evaluate("perfect", truth, truth));
-    QVERIFY(t::countColour(f.metrics.grab().toImage(), MetricsWidget::comparisonColour(0), {}, 60) > 100);
-    f.document.open(t::synthRecording(dir_, "metrics-other", 2, 9));
-    QCOMPARE(t::countColour(f.metrics.grab().toImage(), MetricsWidget::comparisonColour(0), {}, 60), 0);
+    QVERIFY(setUp(f, true));
+    addBoundingComparisons(f.document);
+    vtkChartXY* chart = f.metrics.successChart();
+    QCOMPARE(chart->GetNumberOfPlots(), 3);
+    for (vtkIdType p = 0; p < chart->GetNumberOfPlots(); ++p) {
+      vtkTable* table = chart->GetPlot(p)->GetInput();
+      vtkDataArray* x = vtkDataArray::SafeDownCast(table->GetColumnByName("threshold"));
+      vtkDataArray* y = vtkDataArray::SafeDownCast(table->GetColumn(1 + p));
+      QVERIFY(x && y);
+      QCOMPARE(x->GetNumberOfTuples(), vtkIdType(MetricsWidget::kMaxThresholdMm + 1));
+      QCOMPARE(x->GetTuple1(x->GetNumberOfTuples() - 1), 80.0);
+      double previous = 0;
+      for (vtkIdType i = 0; i < y->GetNumberOfTuples(); ++i) {
+        const double v = y->GetTuple1(i);
+        QVERIFY2(v >= 0 && v <= 100 && v >= previous - 1e-9, qPrintable(QString("plot %1 at %2 mm: %3").arg(p).arg(i).arg(v)));
+        previous = v;
+      }
+    }
+    vtkTable* table = chart->GetPlot(1)->GetInput();
+    QCOMPARE(table->GetColumn(2)->GetVariantValue(0).ToDouble(), 100.0);
+    QCOMPARE(table->GetColumn(3)->GetVariantValue(19).ToDouble(), 0.0);
+    QCOMPARE(table->GetColumn(3)->GetVariantValue(80).ToDouble(), 100.0);
+    f.metrics.tabs()->setCurrentIndex(1);
+    QVERIFY(QTest::qWaitForWindowExposed(f.metrics.successView()));
+    const QImage image = f.metrics.successView()->grabImage();
+    QVERIFY(t::countColour(image, MetricsWidget::oursColour(), {}, 20) > 50);
+    QVERIFY(t::countColour(image, MetricsWidget::comparisonColour(0), {}, 20) > 50);
+  }
+
+  // In the dock's sizes at 1024x640 and 1280x800 the bars keep a row each, wide enough to read.
+  void readsInTheDocksSize() {
+    Fixture f;
+    QVERIFY(setUp(f, true, {300, 260}));
+    for (const QSize size : {QSize(300, 260), QSize(350, 310)}) {
+      f.metrics.resize(size);
+      QTRY_COMPARE(f.metrics.size(), size);
+      f.metrics.jointView()->grabImage();
+      vtkAxis* category = f.metrics.jointChart()->GetAxis(vtkAxis::LEFT);
+      const double row = std::abs(along(category, 1, true) - along(category, 0, true));
+      vtkAxis* value = f.metrics.jointChart()->GetAxis(vtkAxis::BOTTOM);
+      const double width = std::abs(value->GetPoint2()[0] - value->GetPoint1()[0]);
+      QVERIFY2(row >= 7 && width > 100, qPrintable(QString("%1x%2: rows of %3 pixels, bars up to %4 pixels")
+                                                        .arg(size.width())
+                                                        .arg(size.height())
+                                                        .arg(row)
+                                                        .arg(width)));
+    }
   }
 };
 

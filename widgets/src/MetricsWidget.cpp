@@ -1,41 +1,157 @@
-// The metrics dock's two plots.
+// The metrics dock's two charts, on VTK's Charts module.
 #include "hv/widgets/MetricsWidget.h"
 
 #include "hv/core/JointLayout.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
-#include <QPainter>
-#include <QPainterPath>
+#include <QLabel>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QVBoxLayout>
 #include <algorithm>
-#include <numeric>
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextInteractorStyle.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotBar.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+#include <vtkTooltipItem.h>
 
 namespace hv::widgets {
+namespace {
+constexpr int kFontPx = 12;
 
-MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
+void styleText(vtkTextProperty* text, bool bold = false) {
+  text->SetColor(0.86, 0.87, 0.9);
+  text->SetFontSize(kFontPx);
+  text->SetBold(bold);
+}
+
+void styleAxis(vtkAxis* axis, const QString& title) {
+  axis->SetTitle(title.toStdString());
+  styleText(axis->GetLabelProperties());
+  styleText(axis->GetTitleProperties());
+  axis->GetPen()->SetColor(150, 152, 160);
+  axis->GetGridPen()->SetColor(58, 60, 66);
+  axis->SetBehavior(vtkAxis::FIXED);
+}
+
+void styleChart(vtkChartXY* chart) {
+  chart->SetShowLegend(true);
+  vtkChartLegend* legend = chart->GetLegend();
+  legend->SetLabelSize(kFontPx);
+  styleText(legend->GetLabelProperties());
+  legend->GetBrush()->SetColor(36, 37, 42, 230);
+  legend->GetPen()->SetColor(90, 92, 100);
+  vtkTooltipItem* tip = chart->GetTooltip();
+  styleText(tip->GetTextProperties());
+  tip->GetTextProperties()->SetColor(1, 1, 1);
+  tip->GetBrush()->SetColor(20, 20, 24, 235);
+  tip->GetPen()->SetColor(200, 200, 200);
+}
+
+// Hosts `chart` in `view`: its scene drawn by the renderer, the mouse driving the scene (hover, tooltips).
+void host(VtkViewWidget* view, vtkContextActor* actor, vtkChartXY* chart, vtkContextInteractorStyle* style) {
+  view->renderer()->SetBackground(28 / 255.0, 29 / 255.0, 32 / 255.0);
+  actor->GetScene()->AddItem(chart);
+  actor->GetScene()->SetRenderer(view->renderer());
+  view->renderer()->AddActor(actor);
+  style->SetScene(actor->GetScene());
+  view->renderWindow()->GetInteractor()->SetInteractorStyle(style);
+}
+
+vtkSmartPointer<vtkFloatArray> column(const char* name, vtkIdType rows) {
+  auto a = vtkSmartPointer<vtkFloatArray>::New();
+  a->SetName(name);
+  a->SetNumberOfValues(rows);
+  return a;
+}
+}  // namespace
+
+MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
   setObjectName("metrics");
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->setSpacing(4);
+  title_ = new QLabel(this);
+  title_->setObjectName("metricsTitle");
+  title_->setWordWrap(true);
+  layout->addWidget(title_);
+  stack_ = new QStackedWidget(this);
+  empty_ = new QLabel(
+      tr("Analyse the recording (Timeline \u203a Analyse All) to see per-joint errors and the success curve."), stack_);
+  empty_->setAlignment(Qt::AlignCenter);
+  empty_->setWordWrap(true);
+  stack_->addWidget(empty_);
+  tabs_ = new QTabWidget(stack_);
+  tabs_->setObjectName("metricsTabs");
+  tabs_->setDocumentMode(true);
+  jointView_ = new VtkViewWidget(tabs_);
+  jointView_->setObjectName("jointErrorChart");
+  successView_ = new VtkViewWidget(tabs_);
+  successView_->setObjectName("successChart");
+  tabs_->addTab(jointView_, tr("Error per joint"));
+  tabs_->addTab(successView_, tr("Success curve"));
+  stack_->addWidget(tabs_);
+  layout->addWidget(stack_, 1);
+  host(jointView_, jointActor_, joints_, jointStyle_);
+  host(successView_, successActor_, success_, successStyle_);
+  styleChart(joints_);
+  styleChart(success_);
+  // Horizontal bars: the joints' names read on the vertical axis even in a narrow dock.
+  styleAxis(joints_->GetAxis(vtkAxis::LEFT), QString());
+  styleAxis(joints_->GetAxis(vtkAxis::BOTTOM), tr("mean error (mm)"));
+  joints_->GetAxis(vtkAxis::LEFT)->SetGridVisible(false);
+  joints_->SetBarWidthFraction(0.8f);
+  styleAxis(success_->GetAxis(vtkAxis::BOTTOM), tr("error threshold (mm)"));
+  styleAxis(success_->GetAxis(vtkAxis::LEFT), tr("frames with every joint within it (%)"));
+  success_->GetAxis(vtkAxis::BOTTOM)->SetRange(0, kMaxThresholdMm);
+  success_->GetAxis(vtkAxis::LEFT)->SetRange(0, 100);
+  {
+    vtkNew<vtkDoubleArray> at;
+    vtkNew<vtkStringArray> labels;
+    for (int t = 0; t <= kMaxThresholdMm; t += 20) at->InsertNextValue(t), labels->InsertNextValue(std::to_string(t));
+    success_->GetAxis(vtkAxis::BOTTOM)->SetCustomTickPositions(at, labels);
+    vtkNew<vtkDoubleArray> percent;
+    vtkNew<vtkStringArray> percentLabels;
+    for (int p = 0; p <= 100; p += 25)
+      percent->InsertNextValue(p), percentLabels->InsertNextValue(std::to_string(p) + " %");
+    success_->GetAxis(vtkAxis::LEFT)->SetCustomTickPositions(percent, percentLabels);
+  }
+  // A success curve rises from the bottom left to the top right: the legend takes the empty top-left corner.
+  success_->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+  success_->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  joints_->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  joints_->GetLegend()->SetVerticalAlignment(vtkChartLegend::BOTTOM);
+
   connect(document_, &StudioDocument::sweepChanged, this, &MetricsWidget::refresh);
   connect(document_, &StudioDocument::selectionChanged, this, &MetricsWidget::refresh);
   connect(document_, &StudioDocument::modelChanged, this, &MetricsWidget::refresh);
-  connect(document_, &StudioDocument::comparisonsChanged, this, qOverload<>(&QWidget::update));
+  connect(document_, &StudioDocument::comparisonsChanged, this, &MetricsWidget::refresh);
+  refresh();
 }
 
-void MetricsWidget::refresh() {
-  const SelectionOptions options = document_->selectionOptions();
-  ours_ = document_->sweep()->evaluation(options);
-  colours_.clear();
-  for (Finger f : JointLayout::byName(document_->bundle().info().jointLayout).jointFingers) {
-    const auto c = fingerColour(f);
-    colours_.emplace_back(c[0], c[1], c[2]);
-  }
-  title_ = ours_ ? tr("%1-%2 over %3 frames: mean %4 mm")
-                       .arg(QString::fromStdString(selectorName(options.selector)).toUpper())
-                       .arg(options.views)
-                       .arg(ours_->frames)
-                       .arg(ours_->meanErrorMm, 0, 'f', 1)
-                 : QString();
-  update();
-}
+MetricsWidget::~MetricsWidget() = default;
+
+vtkChartXY* MetricsWidget::jointChart() const { return joints_; }
+vtkChartXY* MetricsWidget::successChart() const { return success_; }
+
+QColor MetricsWidget::oursColour() { return {90, 200, 255}; }
 
 QColor MetricsWidget::comparisonColour(int index) {
   static const QColor colours[] = {QColor(255, 150, 60), QColor(150, 230, 110), QColor(230, 110, 230),
@@ -43,71 +159,112 @@ QColor MetricsWidget::comparisonColour(int index) {
   return colours[index % 5];
 }
 
-namespace {
-QPainterPath successCurve(const MethodEvaluation& evaluation, const QRect& box) {
-  QPainterPath path;
-  for (int t = 0; t <= 80; ++t) {
-    const double share = evaluation.successRate(t);
-    const QPointF at(box.left() + box.width() * t / 80.0, box.bottom() - box.height() * share);
-    t == 0 ? path.moveTo(at) : path.lineTo(at);
-  }
-  return path;
+QString MetricsWidget::toolTipText(vtkChartXY* chart) {
+  vtkTooltipItem* tip = chart->GetTooltip();
+  return tip && tip->GetVisible() ? QString::fromStdString(tip->GetText()) : QString();
 }
-}  // namespace
 
-void MetricsWidget::paintEvent(QPaintEvent*) {
-  QPainter p(this);
-  p.fillRect(rect(), QColor(28, 29, 32));
-  p.setPen(QColor(220, 220, 220));
+void MetricsWidget::refresh() {
+  const SelectionOptions options = document_->selectionOptions();
+  series_.clear();
+  jointNames_.clear();
+  if (document_->pipeline()) jointNames_ = JointLayout::byName(document_->bundle().info().jointLayout).jointNames;
+  const QString ours = QString::fromStdString(selectorName(options.selector)).toUpper() + "-" +
+                       QString::number(options.views);
+  const std::optional<MethodEvaluation> evaluation =
+      document_->pipeline() ? document_->sweep()->evaluation(options) : std::nullopt;
+  if (evaluation) series_.push_back({tr("HandView %1").arg(ours), oursColour(), *evaluation});
   const std::vector<MethodEvaluation>& comparisons = document_->comparisons();
-  static const std::vector<double> none;
-  const std::vector<double>& joints = ours_ ? ours_->perJointErrorMm : none;
-  if (joints.empty() && comparisons.empty()) {
-    p.drawText(
-        rect(), Qt::AlignCenter | Qt::TextWordWrap,
-        tr("Analyse the recording (Timeline \u203a Analyse all) to see per-joint errors and the success curve."));
-    return;
+  for (size_t m = 0; m < comparisons.size(); ++m)
+    series_.push_back({QString::fromStdString(comparisons[m].name), comparisonColour(static_cast<int>(m)),
+                       comparisons[m]});
+  QStringList title;
+  if (evaluation)
+    title << tr("%1 over %2 frames: mean %3 mm").arg(ours).arg(evaluation->frames).arg(evaluation->meanErrorMm, 0, 'f', 1);
+  else if (!comparisons.empty())
+    title << tr("Not analysed yet (Analyse All)");
+  for (const MethodEvaluation& c : comparisons)
+    title << tr("%1: mean %2 mm").arg(QString::fromStdString(c.name)).arg(c.meanErrorMm, 0, 'f', 1);
+  title_->setText(title.join('\n'));
+  title_->setVisible(!title.isEmpty());
+  stack_->setCurrentIndex(series_.empty() ? 0 : 1);
+  rebuild();
+}
+
+void MetricsWidget::rebuild() {
+  joints_->ClearPlots();
+  success_->ClearPlots();
+  if (series_.empty()) return;
+  // Per joint: joint 0 at the top, one column per series (vtkChartXY sets bar plots side by side).
+  const vtkIdType count = static_cast<vtkIdType>(jointNames_.size());
+  vtkNew<vtkTable> bars;
+  auto position = column("joint", count);
+  for (vtkIdType j = 0; j < count; ++j) position->SetValue(j, static_cast<float>(count - 1 - j));
+  bars->AddColumn(position);
+  vtkNew<vtkStringArray> names;
+  for (const std::string& n : jointNames_) names->InsertNextValue(n);
+  double worst = 1;
+  for (size_t s = 0; s < series_.size(); ++s) {
+    auto values = column(("series" + std::to_string(s)).c_str(), count);
+    const std::vector<double>& e = series_[s].evaluation.perJointErrorMm;
+    for (vtkIdType j = 0; j < count; ++j) {
+      const double v = j < static_cast<vtkIdType>(e.size()) ? e[static_cast<size_t>(j)] : 0;
+      values->SetValue(j, static_cast<float>(v));
+      worst = std::max(worst, v);
+    }
+    bars->AddColumn(values);
   }
-  p.setRenderHint(QPainter::Antialiasing);
-  p.drawText(QRect(6, 2, width() - 12, 18), Qt::AlignLeft,
-             joints.empty() ? tr("Not analysed yet (Analyse All)") : title_);
-  // Per-joint bars.
-  const QRect bars(34, 24, width() - 44, height() / 2 - 40);
-  const double top = joints.empty() ? 1.0 : std::max(1.0, *std::max_element(joints.begin(), joints.end())) * 1.1;
-  const double w = bars.width() / static_cast<double>(joints.size());
-  p.setPen(QColor(120, 120, 120));
-  p.drawLine(bars.bottomLeft(), bars.bottomRight());
-  p.drawText(QRect(0, bars.top() - 4, 32, 14), Qt::AlignRight, QString::number(top, 'f', 0));
-  p.drawText(QRect(0, bars.bottom() - 10, 32, 14), Qt::AlignRight, "0");
-  for (size_t j = 0; j < joints.size(); ++j) {
-    const double h = bars.height() * joints[j] / top;
-    p.fillRect(QRectF(bars.left() + j * w + 1, bars.bottom() - h, std::max(1.0, w - 2), h),
-               j < colours_.size() ? colours_[j] : QColor(180, 180, 180));
+  for (size_t s = 0; s < series_.size(); ++s) {
+    auto* plot = vtkPlotBar::SafeDownCast(joints_->AddPlot(vtkChart::BAR));
+    plot->SetOrientation(vtkPlotBar::HORIZONTAL);
+    plot->SetInputData(bars, "joint", ("series" + std::to_string(s)).c_str());
+    const QColor c = series_[s].colour;
+    plot->SetColor(static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
+                   static_cast<unsigned char>(c.blue()), 255);
+    plot->SetLabel(series_[s].name.toStdString());
+    plot->SetIndexedLabels(names);
+    plot->SetTooltipLabelFormat(tr("%i\n%l: %y mm").toStdString());
+    plot->SetTooltipNotation(vtkAxis::FIXED_NOTATION);
+    plot->SetTooltipPrecision(1);
   }
-  p.setPen(QColor(200, 200, 200));
-  p.drawText(QRect(bars.left(), bars.bottom() + 2, bars.width(), 14), Qt::AlignCenter, tr("mean error per joint (mm)"));
-  // Success curve: 0..80 mm.
-  const QRect curve(34, height() / 2 + 4, width() - 44, height() / 2 - 30);
-  p.setPen(QColor(120, 120, 120));
-  p.drawRect(curve);
-  for (size_t m = 0; m < comparisons.size(); ++m) {
-    p.setPen(QPen(comparisonColour(static_cast<int>(m)), 1.5));
-    p.drawPath(successCurve(comparisons[m], curve));
-    p.drawText(
-        QRect(curve.left() + 6, curve.top() + 4 + 14 * static_cast<int>(m + 1), curve.width() - 12, 14), Qt::AlignRight,
-        tr("%1: %2 mm").arg(QString::fromStdString(comparisons[m].name)).arg(comparisons[m].meanErrorMm, 0, 'f', 2));
+  vtkNew<vtkDoubleArray> at;
+  vtkNew<vtkStringArray> labels;
+  for (vtkIdType j = 0; j < count; ++j)
+    at->InsertNextValue(static_cast<double>(count - 1 - j)), labels->InsertNextValue(jointNames_[static_cast<size_t>(j)]);
+  vtkAxis* category = joints_->GetAxis(vtkAxis::LEFT);
+  category->SetCustomTickPositions(at, labels);
+  category->SetRange(-0.6, static_cast<double>(count) - 0.4);
+  joints_->GetAxis(vtkAxis::BOTTOM)->SetRange(0, worst * 1.08);
+
+  // Success curves: t = 0..80 mm, per cent of frames.
+  vtkNew<vtkTable> curves;
+  auto threshold = column("threshold", kMaxThresholdMm + 1);
+  for (int t = 0; t <= kMaxThresholdMm; ++t) threshold->SetValue(t, static_cast<float>(t));
+  curves->AddColumn(threshold);
+  for (size_t s = 0; s < series_.size(); ++s) {
+    auto share = column(("series" + std::to_string(s)).c_str(), kMaxThresholdMm + 1);
+    for (int t = 0; t <= kMaxThresholdMm; ++t)
+      share->SetValue(t, static_cast<float>(100 * series_[s].evaluation.successRate(t)));
+    curves->AddColumn(share);
   }
-  if (ours_) {
-    p.setPen(QPen(QColor(90, 200, 255), 2));
-    p.drawPath(successCurve(*ours_, curve));
-    if (!comparisons.empty())
-      p.drawText(QRect(curve.left() + 6, curve.top() + 4, curve.width() - 12, 14), Qt::AlignRight,
-                 tr("HandView (current options)"));
+  for (size_t s = 0; s < series_.size(); ++s) {
+    vtkPlot* plot = success_->AddPlot(vtkChart::LINE);
+    plot->SetInputData(curves, "threshold", ("series" + std::to_string(s)).c_str());
+    const QColor c = series_[s].colour;
+    plot->SetColor(static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
+                   static_cast<unsigned char>(c.blue()), 255);
+    plot->SetWidth(2.5f);
+    plot->SetLabel(series_[s].name.toStdString());
+    plot->SetTooltipLabelFormat(tr("%l\n%y % of frames within %x mm").toStdString());
+    plot->SetTooltipNotation(vtkAxis::FIXED_NOTATION);
+    plot->SetTooltipPrecision(0);
   }
-  p.setPen(QColor(200, 200, 200));
-  p.drawText(QRect(0, curve.top() - 4, 32, 14), Qt::AlignRight, "100%");
-  p.drawText(QRect(curve.left(), curve.bottom() + 2, curve.width(), 14), Qt::AlignCenter,
-             tr("frames with every joint within t (t = 0…80 mm)"));
+  success_->GetAxis(vtkAxis::BOTTOM)->SetRange(0, kMaxThresholdMm);
+  success_->GetAxis(vtkAxis::LEFT)->SetRange(0, 100);
+  joints_->Update();
+  success_->Update();
+  jointView_->update();
+  successView_->update();
 }
 
 }  // namespace hv::widgets

@@ -1,13 +1,27 @@
-// Metrics of the analysed recording under the current options: mean error per joint (bars, coloured by
-// finger) and the success-frame curve (share of frames whose worst joint is within t mm), drawn with QPainter from
-// hv::Evaluation's numbers.
+// Metrics of the analysed recording under the current options, beside the results imported for
+// comparison: the mean error of each joint (horizontal bars, the model's joint names on the axis) and the
+// success curves (share of frames whose every joint is within a threshold, 0-80 mm, in per cent), drawn
+// with VTK's Charts module in our VtkViewWidget, with axes, units, legends and values on hover.
 #pragma once
 
 #include "hv/core/Evaluation.h"
 
+#include <QColor>
+#include <QString>
 #include <QWidget>
-#include <optional>
 #include <vector>
+#include <vtkNew.h>
+
+class QLabel;
+class QStackedWidget;
+class QTabWidget;
+class vtkChartXY;
+class vtkContextActor;
+class vtkContextInteractorStyle;
+
+namespace hv {
+class VtkViewWidget;
+}
 
 namespace hv::widgets {
 
@@ -17,20 +31,47 @@ class MetricsWidget : public QWidget {
   Q_OBJECT
 
  public:
+  // One method's numbers as drawn: ours under the current options first, then each comparison.
+  struct Series {
+    QString name;
+    QColor colour;
+    MethodEvaluation evaluation;
+  };
   // The document's sweep evaluated under its selection options, beside the results imported for comparison.
   explicit MetricsWidget(StudioDocument* document, QWidget* parent = nullptr);
+  ~MetricsWidget() override;
   static QColor comparisonColour(int index);
-  QSize sizeHint() const override { return {360, 380}; }
+  static QColor oursColour();
+  // The thresholds of the success curves, in mm.
+  static constexpr int kMaxThresholdMm = 80;
 
- protected:
-  void paintEvent(QPaintEvent* event) override;
+  const std::vector<Series>& series() const { return series_; }
+  vtkChartXY* jointChart() const;
+  vtkChartXY* successChart() const;
+  VtkViewWidget* jointView() const { return jointView_; }
+  VtkViewWidget* successView() const { return successView_; }
+  QTabWidget* tabs() const { return tabs_; }
+  // The text the chart shows in its tooltip now (empty when it shows none).
+  static QString toolTipText(vtkChartXY* chart);
+  QSize sizeHint() const override { return {360, 380}; }
+  QSize minimumSizeHint() const override { return {240, 220}; }
 
  private:
   void refresh();
+  void rebuild();
+
   StudioDocument* document_;
-  std::optional<MethodEvaluation> ours_;
-  std::vector<QColor> colours_;
-  QString title_;
+  std::vector<Series> series_;
+  std::vector<std::string> jointNames_;
+  QLabel* title_;
+  QStackedWidget* stack_;
+  QLabel* empty_;
+  QTabWidget* tabs_;
+  VtkViewWidget* jointView_;
+  VtkViewWidget* successView_;
+  vtkNew<vtkContextActor> jointActor_, successActor_;
+  vtkNew<vtkChartXY> joints_, success_;
+  vtkNew<vtkContextInteractorStyle> jointStyle_, successStyle_;
 };
 
 }  // namespace hv::widgets
