@@ -14,6 +14,7 @@ add_library(hv_widgets STATIC
   src/CameraRigLayer.cpp
   src/SkeletonLayer.cpp
   include/hv/widgets/SceneOverlayImage.h src/SceneOverlayImage.cpp
+  include/hv/widgets/AnalysisCache.h src/AnalysisCache.cpp
   include/hv/widgets/AnalysisStore.h src/AnalysisStore.cpp
   include/hv/widgets/AnnotationDocument.h src/AnnotationDocument.cpp
   include/hv/widgets/AnnotationEditCommand.h src/AnnotationEditCommand.cpp

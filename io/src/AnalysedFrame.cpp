@@ -33,6 +33,28 @@ AnalysedFrame AnalysedFrame::failed(int frame, std::string name, std::string err
   return f;
 }
 
+AnalysedFrame AnalysedFrame::fromResult(const FrameResult& r, const CameraIntrinsics& camera,
+                                        const Eigen::Vector3d& cubeMm, std::optional<Eigen::MatrixX3d> truthXyzMm) {
+  if (!r.ok()) return failed(r.frame, r.name, r.error);
+  const size_t views = VirtualCameraRig::kGridViews;
+  if (r.teacherLogits.size() != views || r.viewXyzMm.size() != views)
+    throw Error(r.name + ": holds no full analysis (all 25 views' joints and logits): write it with analyze --full");
+  AnalysedFrame f;
+  f.frame = r.frame;
+  f.name = r.name;
+  FrameAnalysis& a = f.analysis;
+  a.intrinsics = camera;
+  a.crop.centreUvd = r.centreUvd;
+  a.crop.centreXyzMm = camera.uvdToXyz(r.centreUvd);
+  a.crop.cubeMm = cubeMm;
+  a.teacherLogits = r.teacherLogits;
+  a.uniformTeacherLogits[static_cast<int>(views)] = r.teacherLogits;  // the teacher over all 25 is uniform-25
+  if (r.studentLogits.size() == views) a.studentLogits = r.studentLogits;
+  for (const Eigen::MatrixX3d& m : r.viewXyzMm) a.views.push_back(ViewJoints{Eigen::MatrixX3d(), m});
+  f.truthXyzMm = std::move(truthXyzMm);
+  return f;
+}
+
 FrameResult AnalysedFrame::result(const SelectionOptions& selection, bool full) const {
   FrameResult r;
   r.frame = frame;

@@ -2,7 +2,11 @@
 // a kept frame is ready at once with views re-rendered exactly as the pipeline rendered them, and Analyse
 // All keeps frames as they finish, cancels without losing them and resumes with the rest.
 #include "WidgetTestData.h"
+#include "hv/io/AnalysisFile.h"
+#include "hv/io/HandViewRecording.h"
 #include "hv/io/RecordingAnalyzer.h"
+#include "hv/core/Error.h"
+#include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/FrameAnalysisQueue.h"
 #include "hv/widgets/RecordingSweep.h"
@@ -11,6 +15,8 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
 #include <QSignalSpy>
 #include <QTest>
 #include <cmath>
@@ -118,6 +124,158 @@ class StudioDocumentTest : public QObject {
     // A new model's numbers are another model's: nothing is kept across it.
     document.loadModel(t::tinyModel(dir_));
     QVERIFY(document.store().keptCount() <= 1);
+  }
+
+  // The analyses survive a restart through the cache beside the recording; a rewritten recording's or a
+  // damaged cache is refused with a message (and written anew), and the annotations are untouched.
+  void cacheSurvivesARestartAndRefusesWhatDoesNotMatch() {
+    const QString recording = t::synthRecording(dir_, "cached", 4);
+    std::vector<hv::FrameResult> before;
+    hv::SelectionOptions teacher;
+    teacher.selector = hv::Selector::Teacher;
+    QString cache;
+    {
+      StudioDocument document;
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      cache = document.cachePath();
+      QVERIFY2(cache.startsWith(QFileInfo(recording).absolutePath()), qPrintable(cache));
+      QVERIFY(sweepFinishes(document));
+      hv::FrameAnnotation note;
+      note.note = "kept across the cache's troubles";
+      document.annotations()->change(1, note, "note");
+      QVERIFY(document.annotations()->save() == hv::widgets::AnnotationDocument::SaveResult::Saved);
+      for (int i = 0; i < 4; ++i) before.push_back(document.store().get(i)->result(teacher, true));
+    }
+    QVERIFY(QFile::exists(cache));
+    {
+      StudioDocument document;
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      QCOMPARE(document.store().keptCount(), 4);  // before any analysis could have run
+      QVERIFY(document.analysisSource().contains(cache));
+      for (int i = 0; i < 4; ++i) {
+        const hv::FrameResult again = document.store().get(i)->result(teacher, true);
+        QCOMPARE(again.views, before[static_cast<size_t>(i)].views);
+        QVERIFY(again.xyzMm == before[static_cast<size_t>(i)].xyzMm);  // bit for bit
+        QCOMPARE(*again.errorMm, *before[static_cast<size_t>(i)].errorMm);
+      }
+      QVERIFY(t::waitForAnalysis(document, 0));
+      QCOMPARE(document.currentAnalysis()->renderedViewsMm.size(), size_t(25 * 176 * 176));
+    }
+    // Damaged: refused with a message, the annotations read as saved.
+    {
+      QFile file(cache);
+      QVERIFY(file.open(QIODevice::ReadWrite));
+      const QByteArray head = file.read(4096);
+      file.resize(0);
+      file.write(head);
+    }
+    {
+      StudioDocument document;
+      QSignalSpy problems(&document, &StudioDocument::problem);
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      QVERIFY(document.store().keptCount() <= 1);
+      QVERIFY(!problems.isEmpty());
+      QVERIFY2(problems.first().first().toString().contains("could not be read"), qPrintable(problems.first().first().toString()));
+      QCOMPARE(document.annotations()->frame(1).note, std::string("kept across the cache's troubles"));
+      QVERIFY(sweepFinishes(document));  // written anew
+    }
+    // The recording rewritten under the same name: its old cache is not mixed in.
+    const auto other = hv::openRecording("synth:99:4");
+    hv::HandViewRecording::write(recording.toStdString(), "cached", 4, [&](int i) { return other->frame(i); }, true);
+    {
+      StudioDocument document;
+      QSignalSpy problems(&document, &StudioDocument::problem);
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      QVERIFY(document.store().keptCount() <= 1);
+      QVERIFY(!problems.isEmpty());
+      QVERIFY2(problems.first().first().toString().contains("another version"), qPrintable(problems.first().first().toString()));
+    }
+  }
+
+  // analyze --full output, JSON or .h5, fills the store: every frame known without a network, the same
+  // numbers as the analysis that wrote it; another recording's, layout's or camera's file is refused.
+  void openedResultsFillTheStoreAndOthersAreRefused() {
+    StudioDocument document;
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "opened", 5)));
+    QVERIFY(t::waitForAnalysis(document, 0));
+    hv::RecordingAnalyzerOptions options;
+    options.fullAnalysis = true;
+    options.selection.selector = hv::Selector::Teacher;
+    hv::RecordingAnalyzer analyzer(*document.pipeline(), *document.recording(), options);
+    hv::FrameResults json = analyzer.header();
+    hv::AnalysisFileHeader header;
+    header.recording = json.recording;
+    header.model = json.model;
+    header.jointLayout = json.jointLayout;
+    header.camera = json.camera;
+    header.options = json.options;
+    header.recordingFrames = 5;
+    header.joints = document.bundle().jointCount();
+    const QString h5 = dir_.filePath("opened.h5"), jsonPath = dir_.filePath("opened.json");
+    {
+      hv::AnalysisFileWriter writer(h5.toStdString(), header);
+      for (int i = 0; i < 5; ++i) {
+        const hv::AnalysedFrame kept = analyzer.analyzeAndKeep(i);
+        writer.append(kept);
+        json.frames.push_back(kept.result(options.selection, true));
+      }
+      writer.commit();
+    }
+    hv::FrameResults::writeJson(jsonPath.toStdString(), json);
+    const hv::FrameResults written = hv::FrameResults::readJson(jsonPath.toStdString());
+    for (const QString& path : {jsonPath, h5}) {
+      // Another run's frames start from nothing: no frames kept, no cache.
+      document.writeCacheNow();
+      QFile::remove(document.cachePath());
+      document.loadModel(t::tinyModel(dir_));
+      QVERIFY(t::waitForAnalysis(document, 0));
+      QVERIFY(document.store().keptCount() <= 1);
+      document.openResults(path);
+      QCOMPARE(document.store().keptCount(), 5);
+      QVERIFY(document.analysisSource().contains(path));
+      for (int i = 0; i < 5; ++i) {
+        const hv::FrameResult r = document.store().get(i)->result(options.selection, true);
+        QCOMPARE(r.views, written.frames[static_cast<size_t>(i)].views);
+        QVERIFY((r.xyzMm - written.frames[static_cast<size_t>(i)].xyzMm).cwiseAbs().maxCoeff() < 1e-9);
+        QVERIFY(std::abs(*r.errorMm - *written.frames[static_cast<size_t>(i)].errorMm) < 1e-9);
+      }
+      document.goToFrame(3);
+      QVERIFY(!document.analysing());  // nothing to run: the frame's numbers are known
+      QVERIFY(document.currentAnalysis() && !document.currentAnalysis()->renderedViewsMm.empty());
+      // The opened numbers fill the cache: the next session has them without the file.
+      document.writeCacheNow();
+      StudioDocument next;
+      QVERIFY(t::openOnTinyModel(next, dir_, document.path()));
+      QCOMPARE(next.store().keptCount(), 5);
+      QVERIFY(next.store().get(4)->result(options.selection, true).xyzMm == document.store().get(4)->result(options.selection, true).xyzMm);
+      document.goToFrame(0);
+    }
+    hv::SelectionOptions uniform;
+    uniform.selector = hv::Selector::Uniform;
+    uniform.views = 9;
+    QVERIFY(document.store().get(2)->errorMm(uniform).has_value());  // the .h5 has the subsets' logits
+    auto refusedWith = [&](hv::FrameResults r, const char* reason) {
+      const QString path = dir_.filePath("refused.json");
+      hv::FrameResults::writeJson(path.toStdString(), r);
+      try {
+        document.openResults(path);
+      } catch (const hv::Error& e) {
+        return QString(e.what()).contains(reason);
+      }
+      return false;
+    };
+    hv::FrameResults other = json;
+    other.recording = "another recording";
+    QVERIFY(refusedWith(other, "is of recording"));
+    other = json;
+    other.jointLayout = "nyu14";
+    QVERIFY(refusedWith(other, "joint layout"));
+    other = json;
+    other.camera.fx += 1;
+    QVERIFY(refusedWith(other, "another camera"));
+    other = json;
+    for (hv::FrameResult& f : other.frames) f.viewXyzMm.clear();
+    QVERIFY(refusedWith(other, "no full analysis"));
   }
 };
 

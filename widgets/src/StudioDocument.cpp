@@ -5,12 +5,15 @@
 #include "hv/core/FileSystem.h"
 #include "hv/core/JointLayout.h"
 #include "hv/core/PipelineOptions.h"
+#include "hv/io/AnalysisFile.h"
+#include "hv/widgets/AnalysisCache.h"
 #include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/FrameAnalysisQueue.h"
 #include "hv/widgets/RecordingSweep.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <numeric>
 #include <thread>
@@ -22,11 +25,17 @@ StudioDocument::StudioDocument(QObject* parent)
       store_(std::make_unique<AnalysisStore>()),
       queue_(new FrameAnalysisQueue(store_.get(), this)),
       sweep_(new RecordingSweep(store_.get(), this)),
-      annotations_(new AnnotationDocument(this)) {
+      annotations_(new AnnotationDocument(this)),
+      cacheTimer_(new QTimer(this)) {
+  // Frames are written to the cache a moment after they are kept, at most that often while a sweep runs.
+  cacheTimer_->setSingleShot(true);
+  cacheTimer_->setInterval(1500);
+  connect(cacheTimer_, &QTimer::timeout, this, &StudioDocument::writeCacheNow);
   // A frame newly kept changes the errors the timeline and the metrics show, as the sweep's do.
   auto kept = [this] {
     if (store_->revision() == storeRevisionSeen_) return;
     storeRevisionSeen_ = store_->revision();
+    scheduleCacheWrite();
     emit sweepChanged();
   };
   connect(queue_, &FrameAnalysisQueue::analysisReady, this, &StudioDocument::analysisReady);
@@ -36,10 +45,13 @@ StudioDocument::StudioDocument(QObject* parent)
   connect(queue_, &FrameAnalysisQueue::busyChanged, this, &StudioDocument::analysingChanged);
   connect(sweep_, &RecordingSweep::progress, this, &StudioDocument::sweepChanged);
   connect(sweep_, &RecordingSweep::finished, this, &StudioDocument::sweepChanged);
+  connect(sweep_, &RecordingSweep::progress, this, &StudioDocument::scheduleCacheWrite);
+  connect(sweep_, &RecordingSweep::finished, this, &StudioDocument::writeCacheNow);
 }
 
 StudioDocument::~StudioDocument() {
   sweep_->clear();  // its workers write into the store, which goes before the QObject children do
+  if (cacheTimer_->isActive()) writeCacheNow();
 }
 
 int StudioDocument::frameCount() const { return recording_ ? recording_->frameCount() : 0; }
@@ -48,7 +60,9 @@ void StudioDocument::open(const QString& path) {
   if (!bundle_) loadDefaultModel();  // the annotations and the analyses need the model's joint layout
   std::shared_ptr<const RecordingSource> recording = openRecording(path.toStdString());
   DepthFrame first = recording->frame(0);
+  if (cacheTimer_->isActive()) writeCacheNow();  // the previous recording's last frames
   sweep_->clear();
+  recordingKey_ = AnalysisCache::recordingKey(*recording);
   recording_ = std::move(recording);
   frame_ = std::move(first);
   frameIndex_ = 0;
@@ -113,8 +127,10 @@ void StudioDocument::loadDefaultModel() {
 void StudioDocument::loadModel(const QString& directory) { setBundle(ModelBundle::load(directory.toStdString())); }
 
 void StudioDocument::setBundle(std::shared_ptr<ModelBundle> bundle) {
+  if (cacheTimer_->isActive()) writeCacheNow();
   sweep_->clear();
   bundle_ = std::move(bundle);
+  modelKey_ = AnalysisCache::modelKey(*bundle_);
   // The command line's set-up for the fastest device (on CUDA: fp16, channels-last, fused convolutions).
   pipeline_ = std::make_shared<Pipeline>(bundle_, PipelineOptions::fastest(fastestDevice()));
   // The networks take all cores but one: the GUI thread keeps one, so the window stays responsive.
@@ -130,9 +146,97 @@ void StudioDocument::setBundle(std::shared_ptr<ModelBundle> bundle) {
 
 void StudioDocument::restartAnalyses() {
   sweep_->clear();
+  cacheTimer_->stop();
   store_->reset(frameCount());
-  storeRevisionSeen_ = store_->revision();
   queue_->reset(pipeline_, recording_);
+  analysisSource_ = tr("analysed in the studio");
+  loadCache();
+  storeRevisionSeen_ = store_->revision();
+  cacheRevisionWritten_ = store_->revision();
+}
+
+void StudioDocument::loadCache() {
+  cachePath_ = isOpen() && pipeline_ ? AnalysisCache::pathFor(path_, modelKey_) : QString();
+  if (cachePath_.isEmpty()) return;
+  AnalysisCache::Loaded loaded = AnalysisCache::load(cachePath_, recordingKey_, modelKey_,
+                                                     AnalysisCache::optionsKey(queue_->options()), frameCount());
+  if (!loaded.problem.isEmpty()) emit problem(loaded.problem);
+  for (AnalysedFrame& f : loaded.frames) store_->put(std::move(f));
+  if (!loaded.frames.empty()) analysisSource_ = tr("analysed in the studio (cache: %1)").arg(cachePath_);
+}
+
+void StudioDocument::openResults(const QString& path) {
+  if (!isOpen()) throw Error(path.toStdString() + ": open the recording these results are of first");
+  const std::string file = path.toStdString();
+  const ModelBundleInfo& model = bundle().info();
+  const CameraIntrinsics camera = recording_->intrinsics();
+  auto refuse = [&](const std::string& why) { throw Error(file + ": " + why); };
+  auto check = [&](const std::string& recording, const std::string& layout, const CameraIntrinsics& c) {
+    if (recording != recording_->name())
+      refuse("is of recording '" + recording + "', not of the open '" + recording_->name() + "'");
+    if (layout != model.jointLayout) refuse("has joint layout " + layout + "; the model's is " + model.jointLayout);
+    if (std::abs(c.fx - camera.fx) > 1e-6 || std::abs(c.fy - camera.fy) > 1e-6 || std::abs(c.u0 - camera.u0) > 1e-6 ||
+        std::abs(c.v0 - camera.v0) > 1e-6 || c.width != camera.width || c.height != camera.height)
+      refuse("was made with another camera than the open recording's");
+  };
+  std::vector<AnalysedFrame> frames;
+  QString source;
+  if (AnalysisFileReader::isHdf5(file)) {
+    const AnalysisFileReader reader(file);
+    const AnalysisFileHeader& h = reader.header();
+    check(h.recording, h.jointLayout, h.camera);
+    if (h.joints != bundle_->jointCount()) refuse("holds " + std::to_string(h.joints) + " joints a frame; the model has " + std::to_string(bundle_->jointCount()));
+    if (h.recordingFrames != frameCount()) refuse("is of a recording of " + std::to_string(h.recordingFrames) + " frames; the open one has " + std::to_string(frameCount()));
+    frames = reader.readAll();
+    source = tr("%1: model %2, options %3, written %4")
+                 .arg(path, QString::fromStdString(h.model), QString::fromStdString(h.options.dump()), QString::fromStdString(h.created));
+  } else {
+    const FrameResults r = FrameResults::readJson(file);
+    check(r.recording, r.jointLayout, r.camera);
+    for (const FrameResult& f : r.frames) {
+      if (f.frame < 0 || f.frame >= frameCount()) refuse("holds frame " + std::to_string(f.frame) + ", beyond the recording's " + std::to_string(frameCount()));
+      std::optional<Eigen::MatrixX3d> truth;
+      if (f.ok()) {
+        const DepthFrame d = recording_->frame(f.frame);
+        if (d.groundTruthXyzMm && d.layoutName == model.jointLayout) truth = *d.groundTruthXyzMm;
+      }
+      frames.push_back(AnalysedFrame::fromResult(f, camera, model.cubeMm, std::move(truth)));
+    }
+    source = tr("%1: model %2, options %3").arg(path, QString::fromStdString(r.model), QString::fromStdString(r.options.dump()));
+  }
+  for (const AnalysedFrame& f : frames) {
+    if (f.frame < 0 || f.frame >= frameCount()) refuse("holds frame " + std::to_string(f.frame) + ", beyond the recording's " + std::to_string(frameCount()));
+  }
+  for (AnalysedFrame& f : frames) store_->put(std::move(f));
+  analysisSource_ = source;
+  queue_->reset(pipeline_, recording_);  // the current frame's views follow the opened numbers
+  storeRevisionSeen_ = store_->revision();
+  scheduleCacheWrite();
+  emit sweepChanged();
+  emit frameChanged(frameIndex_);
+  queue_->request(frameIndex_, &*frame_);
+}
+
+void StudioDocument::scheduleCacheWrite() {
+  if (!cachePath_.isEmpty() && !cacheTimer_->isActive()) cacheTimer_->start();
+}
+
+void StudioDocument::writeCacheNow() {
+  cacheTimer_->stop();
+  if (cachePath_.isEmpty() || !isOpen() || store_->revision() == cacheRevisionWritten_) return;
+  const long revision = store_->revision();
+  const auto frames = store_->frames();
+  if (frames.empty()) return;
+  try {
+    FrameResults header = RecordingAnalyzer(*pipeline_, *recording_, queue_->options()).header();
+    header.options["studio"] = JsonValue(AnalysisCache::optionsKey(queue_->options()).toStdString());
+    AnalysisCache::write(cachePath_, frames, header, frameCount(), bundle_->jointCount(), recordingKey_, modelKey_);
+    cacheRevisionWritten_ = revision;
+  } catch (const Error& e) {
+    emit problem(tr("The analysis cache could not be written (the analyses stay in memory): %1")
+                     .arg(QString::fromStdString(e.what())));
+    cachePath_.clear();  // said once, not after every frame
+  }
 }
 
 const RecordingAnalyzerOptions& StudioDocument::analyzerOptions() const { return queue_->options(); }

@@ -27,6 +27,11 @@ struct AnalysedFrame {
   static AnalysedFrame keep(int frame, std::string name, FrameAnalysis analysis,
                             std::optional<Eigen::MatrixX3d> truthXyzMm);
   static AnalysedFrame failed(int frame, std::string name, std::string error);
+  // A frame of `handview analyze --full` JSON output (its logits and per-view joints; the crop around its
+  // centre with `cubeMm`). Without the teacher's subset logits, uniform selection is not offered for it.
+  // hv::Error when the result holds no full analysis.
+  static AnalysedFrame fromResult(const FrameResult& result, const CameraIntrinsics& camera, const Eigen::Vector3d& cubeMm,
+                                  std::optional<Eigen::MatrixX3d> truthXyzMm);
 
   // The result `RecordingAnalyzer::analyze` gives for this frame under `selection` (with `full`: the
   // logits and per-view joints too). Throws hv::Error when the selection cannot follow the analysis.

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <QObject>
+#include <QTimer>
 #include <QString>
 #include <memory>
 #include <optional>
@@ -77,6 +78,16 @@ class StudioDocument : public QObject {
   // Analyses the frames not yet kept (resuming a cancelled run); cancelAnalyseAll keeps what finished.
   void analyseAllFrames();
   void cancelAnalyseAll();
+  // The analysis cache of this recording and model (empty for random weights, which are not cached);
+  // written a moment after frames are kept, and when the document closes.
+  QString cachePath() const { return cachePath_; }
+  void writeCacheNow();
+  // Fills the store from `handview analyze --full` output (.json, merged shards included, or .h5), so
+  // that every frame in it is known without running a network. Throws hv::Error with the reason when the
+  // file is of another recording, joint layout or camera, or holds no full analysis; nothing changes then.
+  void openResults(const QString& path);
+  // Where the kept numbers came from: this studio's analyses, or a results file (model, options, date).
+  QString analysisSource() const { return analysisSource_; }
 
   // --- the selection
   const SelectionOptions& selectionOptions() const { return options_; }
@@ -112,6 +123,8 @@ class StudioDocument : public QObject {
  private:
   void setBundle(std::shared_ptr<ModelBundle> bundle);
   void restartAnalyses();
+  void loadCache();
+  void scheduleCacheWrite();
 
   std::shared_ptr<const RecordingSource> recording_;
   std::optional<DepthFrame> frame_;
@@ -121,9 +134,12 @@ class StudioDocument : public QObject {
   std::shared_ptr<const Pipeline> pipeline_;
   std::unique_ptr<AnalysisStore> store_;  // before the queue and the sweep, which fill it
   long storeRevisionSeen_ = -1;
+  QString recordingKey_, modelKey_, cachePath_, analysisSource_;
+  long cacheRevisionWritten_ = -1;
   FrameAnalysisQueue* queue_;
   RecordingSweep* sweep_;
   AnnotationDocument* annotations_;
+  QTimer* cacheTimer_;
   SelectionOptions options_;
   bool compare_ = false;
   int pickedView_ = -1;
