@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
   QCommandLineOption teaching(
       "teaching", "Start in teaching mode, showing pipeline stage <stage> (0 = depth ... 8 = fused pose).", "stage");
   parser.addOption(teaching);
-  QCommandLineOption frame("frame", "Open the recording at frame <index> (from 0).", "index", "0");
+  QCommandLineOption frame("frame", "Open the recording at frame <number> (counted from 1, as the studio shows it).",
+                           "number", "1");
   parser.addOption(screenshot);
   parser.addOption(size);
   parser.addOption(frame);
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty() && !window.openRecording(files.first()) && batch) return 1;
   hv::widgets::StudioDocument* document = window.document();
-  if (!files.isEmpty() && parser.value(frame).toInt() > 0) document->goToFrame(parser.value(frame).toInt());
+  if (!files.isEmpty() && parser.value(frame).toInt() > 1) document->goToFrame(parser.value(frame).toInt() - 1);
   if (parser.isSet(teaching)) window.showTeachingMode(parser.value(teaching).toInt());
 
   if (batch) {
