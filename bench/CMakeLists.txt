@@ -26,3 +26,12 @@ target_link_libraries(hv_bench_render PRIVATE OpenMP::OpenMP_CXX)
 add_executable(hv_bench_networks NetworkBench.cpp)
 target_link_libraries(hv_bench_networks PRIVATE hv_core_internal benchmark::benchmark)
 hv_program_defaults(hv_bench_networks)
+
+# The studio scene (issue 25's speed targets); needs a display: xvfb-run -a build/release/bench/hv_bench_scene
+if(TARGET hv_widgets)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  add_executable(hv_bench_scene SceneViewBench.cpp)
+  target_link_libraries(hv_bench_scene PRIVATE hv_widgets Qt6::Test benchmark::benchmark)
+  target_compile_definitions(hv_bench_scene PRIVATE HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  hv_program_defaults(hv_bench_scene)
+endif()

@@ -669,6 +669,23 @@ class SceneViewTest : public QObject {
     QVERIFY(f.scene.isSkeletonShown(Skeleton::Truth));
     QVERIFY(!f.scene.isCameraMoving());
   }
+
+  // A stage chosen before the frame's analysis (the studio's --teaching) takes the scene there once the
+  // analysis comes, instead of the default overview; its skeletons wait for their stage from the start.
+  void aStageChosenEarlyTakesEffectWithTheAnalysis() {
+    Fixture f;
+    QVERIFY(setUp(f, false));
+    using Stage = hv::widgets::PipelineStrip::Stage;
+    f.scene.showTeachingStage(Stage::Views);
+    QVERIFY(!f.scene.isSkeletonShown(Skeleton::Truth));  // ground truth comes with the frame, shown at Fused only
+    QVERIFY(t::waitForAnalysis(f.document, 0));
+    QCoreApplication::processEvents();
+    const int shown = f.document.currentEstimate()->views.front();
+    const Eigen::Vector3d c = f.document.currentAnalysis()->crop.centreXyzMm;
+    QVERIFY2((pose(f.scene).position - hv::CameraRigLayer::cameraCentre(hv::VirtualCameraRig::grid25(), shown, c)).norm() < 1e-6,
+             "the early stage's camera was not applied when the analysis came");
+    QVERIFY(!f.scene.isSkeletonShown(Skeleton::Fused));
+  }
 };
 
 int main(int argc, char** argv) {

@@ -392,6 +392,13 @@ void SceneView::showAnalysis() {
   if (teaching && stage_ == PipelineStrip::Poses && picked < 0 && !estimate->views.empty()) picked = estimate->views.front();
   picked_->setJoints(layout, picked >= 0 ? a->views[static_cast<size_t>(picked)].xyzMm : Eigen::MatrixX3d());
   showLegend();
+  if (stagePending_ && !applyingStage_) {
+    stagePending_ = false;
+    applyingStage_ = true;
+    showTeachingStage(stage_);
+    applyingStage_ = false;
+    return;
+  }
   placeInitialCamera();  // after the legend: the overview leaves room for it
   update();
 }
@@ -632,6 +639,7 @@ void SceneView::lookThroughVirtualCamera(int view) {
 
 void SceneView::showTeachingStage(int stage) {
   stopCameraMotion();
+  stagePending_ = false;
   SkeletonLayer* layers[] = {truth_.get(), fused_.get(), picked_.get(), corrected_.get()};
   const int previous = stage_;
   stage_ = stage < 0 ? -1 : std::min(stage, int(PipelineStrip::StageCount) - 1);
@@ -643,13 +651,21 @@ void SceneView::showTeachingStage(int stage) {
   }
   showAnalysis();
   updateCloudEmphasis();
+  // Each stage shows only what it explains: the skeletons of the later stages wait for them.
+  if (stage_ >= 0) {
+    const bool poses = stage_ == PipelineStrip::Poses, fused = stage_ == PipelineStrip::Fused;
+    for (auto [layer, on] : {std::pair{picked_.get(), poses}, {fused_.get(), fused}, {truth_.get(), fused}, {corrected_.get(), false}})
+      layer->setVisible(on);
+  }
   const bool analysed = document_->currentAnalysis() != nullptr;
+  // Before the frame's analysis there is no rig to move to: the stage's camera waits for it.
+  stagePending_ = stage_ >= 0 && !analysed;
   if (stage_ < 0 || !analysed) {
-    if (stage_ == PipelineStrip::Depth) lookThroughOriginalCamera();
     showLegend();
     update();
     return;
   }
+  cameraPlaced_ = true;  // the stage's camera, not the overview, when the analysis comes
   const FrameAnalysis* a = document_->currentAnalysis();
   const Eigen::Vector3d& c = a->crop.centreXyzMm;
   const Eigen::Vector3d closeUp = Eigen::Vector3d(0.8, -0.5, -1.0).normalized();  // three-quarter, near the original camera
@@ -680,10 +696,6 @@ void SceneView::showTeachingStage(int stage) {
     case PipelineStrip::Fused: moveTo(framing(closeUp, kUp, cubeCorners()), animationMs_); break;
     default: break;
   }
-  // Each stage shows only what it explains: the skeletons of the later stages wait for them.
-  const bool poses = stage_ == PipelineStrip::Poses, fused = stage_ == PipelineStrip::Fused;
-  for (auto [layer, on] : {std::pair{picked_.get(), poses}, {fused_.get(), fused}, {truth_.get(), fused}})
-    layer->setVisible(on);
   showLegend();
   update();
 }

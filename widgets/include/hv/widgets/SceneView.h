@@ -133,6 +133,8 @@ class SceneView : public VtkViewWidget {
   bool hideOutside_ = false;
   bool labelsWanted_ = true;
   int stage_ = -1;
+  bool stagePending_ = false;
+  bool applyingStage_ = false;  // a teaching stage chosen before the frame's analysis came
   std::array<bool, 4> userSkeletons_{true, true, true, true};  // outside teaching mode
   QPoint press_;               // where a click began (a drag rotates instead of picking)
   bool cameraPlaced_ = false;  // the recording's first overview has been set up; after it, the user's
