@@ -11,7 +11,9 @@
 #include "hv/widgets/FrameAnalysisQueue.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/TimelineWidget.h"
 #include "hv/widgets/VtkViewWidget.h"
+#include "hv/io/RunComparison.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -33,6 +35,28 @@ class StudioDocumentTest : public QObject {
     QSignalSpy finished(document.sweep(), &hv::widgets::RecordingSweep::finished);
     document.analyseAllFrames();
     return finished.wait(120000);
+  }
+
+
+  // One run of `model` over `recording` written as analyze --out x.h5 writes it (teacher, N = 3).
+  static void writeRun(const std::shared_ptr<hv::ModelBundle>& model, const hv::RecordingSource& recording, const QString& path) {
+    const hv::Pipeline pipeline(model);
+    hv::RecordingAnalyzerOptions options;
+    options.fullAnalysis = true;
+    options.selection.selector = hv::Selector::Teacher;
+    hv::RecordingAnalyzer analyzer(pipeline, recording, options);
+    const hv::FrameResults r = analyzer.header();
+    hv::AnalysisFileHeader header;
+    header.recording = r.recording;
+    header.model = r.model;
+    header.jointLayout = r.jointLayout;
+    header.camera = r.camera;
+    header.options = r.options;
+    header.recordingFrames = recording.frameCount();
+    header.joints = model->jointCount();
+    hv::AnalysisFileWriter writer(path.toStdString(), header);
+    for (int i = 0; i < recording.frameCount(); ++i) writer.append(analyzer.analyzeAndKeep(i));
+    writer.commit();
   }
 
  private slots:
@@ -276,6 +300,51 @@ class StudioDocumentTest : public QObject {
     other = json;
     for (hv::FrameResult& f : other.frames) f.viewXyzMm.clear();
     QVERIFY(refusedWith(other, "no full analysis"));
+  }
+
+  // A second run: the timeline shows the per-frame difference, Next Biggest Disagreement walks it from
+  // the largest down, the charts get its metrics, and the numbers are handview compare's.
+  void secondRunIsComparedFrameByFrame() {
+    StudioDocument document;
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "compared", 5)));
+    hv::ModelBundleInfo info;
+    info.name = "widget-test-tiny-b";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18-tiny";
+    const QString a = dir_.filePath("run-a.h5"), b = dir_.filePath("run-b.h5");
+    writeRun(hv::ModelBundle::load(t::tinyModel(dir_).toStdString()), *document.recording(), a);
+    writeRun(hv::ModelBundle::createRandom(info, 11), *document.recording(), b);
+    hv::widgets::TimelineWidget timeline(&document);
+    timeline.resize(500, 30);
+    timeline.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&timeline));
+    document.openResults(a);
+    QSignalSpy changed(&document, &StudioDocument::secondRunChanged);
+    document.openSecondRun(b);
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(document.hasSecondRun() && timeline.showsDifferences());
+    hv::SelectionOptions teacher;
+    teacher.selector = hv::Selector::Teacher;
+    document.setSelectionOptions(teacher);
+    const std::vector<double> d = document.runDifferences(teacher);
+    const hv::RunComparison c = hv::RunComparison::of(hv::readResultsFile(a.toStdString()), hv::readResultsFile(b.toStdString()), "a", "b");
+    QCOMPARE(c.frames.size(), size_t(5));
+    for (const hv::RunComparison::Frame& f : c.frames) QVERIFY(std::abs(d[static_cast<size_t>(f.frame)] - f.differenceMm) < 1e-9);
+    const int biggest = c.frames[c.largest(1).front()].frame;
+    QCOMPARE(timeline.nextBiggestDisagreement(document.frameIndex()), biggest);
+    const int second = c.frames[c.largest(2).back()].frame;
+    QCOMPARE(timeline.nextBiggestDisagreement(biggest), second);
+    QVERIFY(document.secondRunEstimate().has_value());
+    QVERIFY(!(document.secondRunEstimate()->xyzMm == document.currentEstimate()->xyzMm));
+    QCOMPARE(document.comparisons().size(), size_t(1));  // the charts draw the second run beside ours
+    // The strip is violet where the runs disagree most.
+    const QImage strip = timeline.grab().toImage();
+    const int x = static_cast<int>((biggest + 0.5) * strip.width() / 5.0);
+    const QColor c0 = strip.pixelColor(x + 3 < strip.width() ? x + 3 : x - 3, strip.height() / 2);
+    QVERIFY2(c0.hueF() > 0.7 && c0.hueF() < 0.86 && c0.saturationF() > 0.6, qPrintable(c0.name()));
+    document.closeSecondRun();
+    QVERIFY(!timeline.showsDifferences());
+    QCOMPARE(document.comparisons().size(), size_t(0));
   }
 };
 

@@ -23,6 +23,7 @@ namespace hv::widgets {
 StudioDocument::StudioDocument(QObject* parent)
     : QObject(parent),
       store_(std::make_unique<AnalysisStore>()),
+      secondRun_(std::make_unique<AnalysisStore>()),
       queue_(new FrameAnalysisQueue(store_.get(), this)),
       sweep_(new RecordingSweep(store_.get(), this)),
       annotations_(new AnnotationDocument(this)),
@@ -69,6 +70,9 @@ void StudioDocument::open(const QString& path) {
   path_ = path;
   pickedView_ = -1;
   comparisons_.clear();  // they were scored against another recording
+  secondRunComparison_ = -1;
+  secondRun_->reset(0);
+  secondRunSource_.clear();
   try {
     annotations_->open(path, frameCount(), bundle().info().jointLayout);
   } catch (const Error& e) {
@@ -79,6 +83,7 @@ void StudioDocument::open(const QString& path) {
   emit recordingOpened();
   emit sweepChanged();
   emit comparisonsChanged();
+  emit secondRunChanged();
   emit frameChanged(frameIndex_);
   queue_->request(frameIndex_, &*frame_);
 }
@@ -165,7 +170,7 @@ void StudioDocument::loadCache() {
   if (!loaded.frames.empty()) analysisSource_ = tr("analysed in the studio (cache: %1)").arg(cachePath_);
 }
 
-void StudioDocument::openResults(const QString& path) {
+std::vector<AnalysedFrame> StudioDocument::readRun(const QString& path, QString* sourceOut) const {
   if (!isOpen()) throw Error(path.toStdString() + ": open the recording these results are of first");
   const std::string file = path.toStdString();
   const ModelBundleInfo& model = bundle().info();
@@ -207,6 +212,13 @@ void StudioDocument::openResults(const QString& path) {
   for (const AnalysedFrame& f : frames) {
     if (f.frame < 0 || f.frame >= frameCount()) refuse("holds frame " + std::to_string(f.frame) + ", beyond the recording's " + std::to_string(frameCount()));
   }
+  *sourceOut = source;
+  return frames;
+}
+
+void StudioDocument::openResults(const QString& path) {
+  QString source;
+  std::vector<AnalysedFrame> frames = readRun(path, &source);
   for (AnalysedFrame& f : frames) store_->put(std::move(f));
   analysisSource_ = source;
   queue_->reset(pipeline_, recording_);  // the current frame's views follow the opened numbers
@@ -215,6 +227,64 @@ void StudioDocument::openResults(const QString& path) {
   emit sweepChanged();
   emit frameChanged(frameIndex_);
   queue_->request(frameIndex_, &*frame_);
+}
+
+void StudioDocument::openSecondRun(const QString& path) {
+  QString source;
+  std::vector<AnalysedFrame> frames = readRun(path, &source);
+  secondRun_->reset(frameCount());
+  for (AnalysedFrame& f : frames) secondRun_->put(std::move(f));
+  secondRunSource_ = source;
+  refreshSecondRunComparison();
+  emit secondRunChanged();
+}
+
+void StudioDocument::closeSecondRun() {
+  if (!hasSecondRun()) return;
+  secondRun_->reset(0);
+  secondRunSource_.clear();
+  refreshSecondRunComparison();
+  emit secondRunChanged();
+}
+
+// The second run's metrics under the current options, among the comparisons the charts draw beside ours.
+void StudioDocument::refreshSecondRunComparison() {
+  if (secondRunComparison_ >= 0 && secondRunComparison_ < static_cast<int>(comparisons_.size()))
+    comparisons_.erase(comparisons_.begin() + secondRunComparison_);
+  secondRunComparison_ = -1;
+  if (hasSecondRun()) {
+    if (std::optional<MethodEvaluation> e = secondRun_->evaluation(options_, tr("second run").toStdString())) {
+      comparisons_.push_back(std::move(*e));
+      secondRunComparison_ = static_cast<int>(comparisons_.size()) - 1;
+    }
+  }
+  emit comparisonsChanged();
+}
+
+std::optional<Estimate> StudioDocument::secondRunEstimate() const {
+  if (!isOpen() || !hasSecondRun()) return std::nullopt;
+  const FrameAnalysis* a = secondRun_->analysis(frameIndex_);
+  if (!a) return std::nullopt;
+  try {
+    return select(*a, options_);
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
+std::vector<double> StudioDocument::runDifferences(const SelectionOptions& options) const {
+  std::vector<double> out(static_cast<size_t>(frameCount()), std::nan(""));
+  if (!hasSecondRun()) return out;
+  for (const auto& b : secondRun_->frames()) {
+    const FrameAnalysis* a = store_->analysis(b->frame);
+    if (!a || !b->ok() || b->frame >= frameCount()) continue;
+    try {
+      out[static_cast<size_t>(b->frame)] =
+          (select(*a, options).xyzMm - select(b->analysis, options).xyzMm).rowwise().norm().mean();
+    } catch (const Error&) {
+    }
+  }
+  return out;
 }
 
 void StudioDocument::scheduleCacheWrite() {
@@ -265,6 +335,7 @@ void StudioDocument::cancelAnalyseAll() { sweep_->cancel(); }
 
 void StudioDocument::setSelectionOptions(const SelectionOptions& options) {
   options_ = options;
+  if (hasSecondRun()) refreshSecondRunComparison();
   emit selectionChanged();
 }
 

@@ -28,8 +28,15 @@ TimelineWidget::TimelineWidget(StudioDocument* document, QWidget* parent) : QWid
   });
   connect(document_, &StudioDocument::sweepChanged, this, &TimelineWidget::refreshErrors);
   connect(document_, &StudioDocument::selectionChanged, this, &TimelineWidget::refreshErrors);
+  connect(document_, &StudioDocument::secondRunChanged, this, &TimelineWidget::refreshDifferences);
   connect(document_->annotations(), &AnnotationDocument::frameChanged, this, &TimelineWidget::refreshMarks);
   connect(document_->annotations(), &AnnotationDocument::tagListChanged, this, &TimelineWidget::refreshMarks);
+  if (document_->isOpen()) {  // made after the recording opened
+    setFrameCount(document_->frameCount());
+    current_ = document_->frameIndex();
+    refreshErrors();
+    refreshMarks();
+  }
 }
 
 void TimelineWidget::setMarkFilter(const QString& filter) {
@@ -53,6 +60,21 @@ void TimelineWidget::refreshErrors() {
                                [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); });
   if (!same) lastWorst_ = -1;
   errors_ = std::move(errors);
+  refreshDifferences();
+}
+
+void TimelineWidget::refreshDifferences() {
+  if (!document_->hasSecondRun()) {
+    differences_.clear();
+  } else {
+    differences_ = document_->runDifferences(document_->selectionOptions());
+    differences_.resize(static_cast<size_t>(count_), std::nan(""));
+  }
+  lastDisagreement_ = -1;
+  setToolTip(differences_.empty()
+                 ? tr("Fused error per frame (green: small, red: large, grey: unknown). Click to jump.")
+                 : tr("How far the two runs' fused poses are apart per frame (light: close, deep violet: far, grey: "
+                      "unknown). Click to jump."));
   update();
 }
 
@@ -63,17 +85,21 @@ void TimelineWidget::setFrameCount(int count) {
   update();
 }
 
-int TimelineWidget::nextWorst(int from) {
+int TimelineWidget::nextWorst(int from) { return nextLargest(errors_, from, lastWorst_); }
+
+int TimelineWidget::nextBiggestDisagreement(int from) { return nextLargest(differences_, from, lastDisagreement_); }
+
+int TimelineWidget::nextLargest(const std::vector<double>& values, int from, int& last) {
   std::vector<int> order;
-  for (int i = 0; i < count_; ++i) {
-    if (std::isfinite(errors_[static_cast<size_t>(i)])) order.push_back(i);
+  for (int i = 0; i < static_cast<int>(values.size()); ++i) {
+    if (std::isfinite(values[static_cast<size_t>(i)])) order.push_back(i);
   }
   if (order.empty()) return -1;
   std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return errors_[static_cast<size_t>(a)] > errors_[static_cast<size_t>(b)]; });
+                   [&](int a, int b) { return values[static_cast<size_t>(a)] > values[static_cast<size_t>(b)]; });
   const auto it = std::find(order.begin(), order.end(), from);
-  lastWorst_ = from == lastWorst_ && it != order.end() && it + 1 != order.end() ? *(it + 1) : order.front();
-  return lastWorst_;
+  last = from == last && it != order.end() && it + 1 != order.end() ? *(it + 1) : order.front();
+  return last;
 }
 
 int TimelineWidget::nextMarked(int from) const {
@@ -95,17 +121,20 @@ void TimelineWidget::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(30, 31, 34));
   if (count_ <= 0) return;
+  const bool differences = !differences_.empty();
+  const std::vector<double>& values = differences ? differences_ : errors_;
   double worst = 0;
-  for (double e : errors_) {
+  for (double e : values) {
     if (std::isfinite(e)) worst = std::max(worst, e);
   }
   const double w = width() / static_cast<double>(count_);
   for (int i = 0; i < count_; ++i) {
-    const double e = errors_[static_cast<size_t>(i)];
+    const double e = values[static_cast<size_t>(i)];
     QColor c(70, 70, 74);
     if (std::isfinite(e) && worst > 0) {
       const double t = std::clamp(e / worst, 0.0, 1.0);
-      c = QColor::fromHsvF(static_cast<float>((1 - t) * 0.33), 0.85f, 0.9f);  // green -> red
+      c = differences ? QColor::fromHsvF(0.78f, static_cast<float>(0.15 + 0.85 * t), static_cast<float>(1.0 - 0.35 * t))
+                      : QColor::fromHsvF(static_cast<float>((1 - t) * 0.33), 0.85f, 0.9f);  // green -> red
     }
     p.fillRect(QRectF(i * w, 4, std::max(1.0, w), height() - 8), c);
   }

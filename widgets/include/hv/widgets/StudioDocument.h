@@ -89,6 +89,20 @@ class StudioDocument : public QObject {
   // Where the kept numbers came from: this studio's analyses, or a results file (model, options, date).
   QString analysisSource() const { return analysisSource_; }
 
+  // --- a second run to compare with (another model, fp16 against fp32, before and after fine-tuning)
+  // Loads `path` (as openResults checks it) as the second run; hv::Error with the reason, nothing changed.
+  void openSecondRun(const QString& path);
+  void closeSecondRun();
+  bool hasSecondRun() const { return !secondRunSource_.isEmpty(); }
+  QString secondRunSource() const { return secondRunSource_; }
+  const AnalysisStore& secondRun() const { return *secondRun_; }
+  // The second run's fused estimate of the current frame under the selection options (the scene and the
+  // gallery draw it beside ours); nothing without a second run or its analysis of this frame.
+  std::optional<Estimate> secondRunEstimate() const;
+  // Per frame: the mean distance (mm) between the two runs' fused joints under `options`, NaN where
+  // either run lacks the frame.
+  std::vector<double> runDifferences(const SelectionOptions& options) const;
+
   // --- the selection
   const SelectionOptions& selectionOptions() const { return options_; }
   void setSelectionOptions(const SelectionOptions& options);
@@ -117,6 +131,7 @@ class StudioDocument : public QObject {
   void modelChanged();
   void sweepChanged();  // progress, finished or cleared
   void comparisonsChanged();
+  void secondRunChanged();  // loaded, closed, or its comparison redone for new options
   // Something the user should know that did not stop the action (a damaged annotation sidecar, ...).
   void problem(const QString& message);
 
@@ -124,6 +139,8 @@ class StudioDocument : public QObject {
   void setBundle(std::shared_ptr<ModelBundle> bundle);
   void restartAnalyses();
   void loadCache();
+  std::vector<AnalysedFrame> readRun(const QString& path, QString* source) const;
+  void refreshSecondRunComparison();
   void scheduleCacheWrite();
 
   std::shared_ptr<const RecordingSource> recording_;
@@ -134,7 +151,9 @@ class StudioDocument : public QObject {
   std::shared_ptr<const Pipeline> pipeline_;
   std::unique_ptr<AnalysisStore> store_;  // before the queue and the sweep, which fill it
   long storeRevisionSeen_ = -1;
-  QString recordingKey_, modelKey_, cachePath_, analysisSource_;
+  QString recordingKey_, modelKey_, cachePath_, analysisSource_, secondRunSource_;
+  std::unique_ptr<AnalysisStore> secondRun_;
+  int secondRunComparison_ = -1;  // its entry in comparisons_
   long cacheRevisionWritten_ = -1;
   FrameAnalysisQueue* queue_;
   RecordingSweep* sweep_;

@@ -1,5 +1,6 @@
 // The frame timeline: one column per frame coloured by its fused error (green to red; grey where unknown)
-// so that the worst frames stand out, the current frame marked; a click or drag jumps there.
+// so that the worst frames stand out, the current frame marked; a click or drag jumps there. With a second
+// run loaded it shows, per frame, how far the two runs' fused poses are apart (light to deep violet).
 #pragma once
 
 #include <QWidget>
@@ -19,6 +20,10 @@ class TimelineWidget : public QWidget {
   // Repeated calls walk the frames from the largest error down: the worst frame, unless `from` is where
   // the last call led, then the next in descending-error order (wrapping). -1 without errors.
   int nextWorst(int from);
+  // The same walk over the two runs' per-frame difference (StudioDocument::runDifferences); -1 without
+  // a second run or common frames.
+  int nextBiggestDisagreement(int from);
+  bool showsDifferences() const { return !differences_.empty(); }
   // Frames whose annotation matches `filter` (FrameAnnotation::matches) get a magenta tick above them.
   void setMarkFilter(const QString& filter);
   // The next marked frame after `from` (wrapping); -1 when none is marked.
@@ -33,12 +38,15 @@ class TimelineWidget : public QWidget {
  private:
   void setFrameCount(int count);
   void refreshErrors();
+  void refreshDifferences();
+  static int nextLargest(const std::vector<double>& values, int from, int& last);
   void refreshMarks();
   int frameAt(int x) const;
   StudioDocument* document_;
   QString filter_ = "all";
   int count_ = 0, current_ = 0, lastWorst_ = -1;
-  std::vector<double> errors_;
+  std::vector<double> errors_, differences_;  // differences_: empty without a second run
+  int lastDisagreement_ = -1;
   std::vector<bool> marks_;
 };
 
