@@ -25,7 +25,9 @@ add_library(hv_studio_lib STATIC
   reactions/LanguageMenuReaction.cpp reactions/LanguageMenuReaction.h
   reactions/LookThroughViewReaction.cpp reactions/LookThroughViewReaction.h
   reactions/NextMatchReaction.cpp reactions/NextMatchReaction.h
+  reactions/NextDisagreementReaction.cpp reactions/NextDisagreementReaction.h
   reactions/NextWorstReaction.cpp reactions/NextWorstReaction.h
+  reactions/OpenResultsReaction.cpp reactions/OpenResultsReaction.h
   reactions/OpenModelReaction.cpp reactions/OpenModelReaction.h
   reactions/OpenRecordingReaction.cpp reactions/OpenRecordingReaction.h
   reactions/PresenterModeReaction.cpp reactions/PresenterModeReaction.h

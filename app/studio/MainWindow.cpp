@@ -37,9 +37,11 @@
 #include "reactions/ImportComparisonReaction.h"
 #include "reactions/LanguageMenuReaction.h"
 #include "reactions/NextMatchReaction.h"
+#include "reactions/NextDisagreementReaction.h"
 #include "reactions/NextWorstReaction.h"
 #include "reactions/OpenModelReaction.h"
 #include "reactions/OpenRecordingReaction.h"
+#include "reactions/OpenResultsReaction.h"
 #include "reactions/PresenterModeReaction.h"
 #include "reactions/RecentFilesReaction.h"
 #include "reactions/SaveAnnotationsReaction.h"
@@ -181,6 +183,10 @@ void MainWindow::createFileMenu() {
   new ExportResultsReaction(file->addAction(tr("Export Results of &All Frames\u2026")), document_, reporter_,
                             Frames::All);
   new ImportComparisonReaction(file->addAction(tr("&Import Results for Comparison\u2026")), document_, reporter_);
+  new OpenResultsReaction(file->addAction(tr("Open &Results\u2026")), document_, reporter_,
+                          OpenResultsReaction::Kind::Results);
+  new OpenResultsReaction(file->addAction(tr("Compare with R&un\u2026")), document_, reporter_,
+                          OpenResultsReaction::Kind::SecondRun);
   file->addSeparator();
   QAction* saveAnnotations = file->addAction(tr("Save &Annotations"));
   saveAnnotations->setShortcut(QKeySequence::Save);
@@ -319,6 +325,9 @@ void MainWindow::createTimelineDock() {
   new NextMatchReaction(matchAction, document_, timeline, filter, reporter_);
   auto [worstAction, worst] = button(tr("Next Worst"), "nextWorst", QKeySequence(tr("Ctrl+W")));
   new NextWorstReaction(worstAction, document_, timeline, reporter_);
+  QAction* disagreement = viewMenu_->addAction(tr("Next Biggest &Disagreement"));
+  disagreement->setShortcut(QKeySequence(tr("Ctrl+D")));
+  new NextDisagreementReaction(disagreement, document_, timeline, reporter_);
   auto [analyseAction, analyse] = button(tr("Analyse All"), "analyseAll", QKeySequence());
   new AnalyseAllReaction(analyseAction, document_);
   row->addWidget(play);

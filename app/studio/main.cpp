@@ -1,5 +1,6 @@
 // handview-studio: the inspection, teaching and demo GUI.
 #include "MainWindow.h"
+#include "hv/core/Error.h"
 #include "StudioTranslator.h"
 #include "hv/core/Version.h"
 #include "hv/widgets/VtkViewWidget.h"
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
                               "View > Language or the system's.",
                               "code");
   parser.addOption(language);
+  QCommandLineOption results("results", "Open handview analyze --full output (<file>, .h5 or .json) for the recording.",
+                             "file");
+  parser.addOption(results);
   parser.addPositionalArgument("recording", "A depth recording or image to open.", "[recording]");
   parser.process(app);
   hv::studio::StudioTranslator::install(app, hv::studio::StudioTranslator::chosenLocale(parser.value(language)));
@@ -70,6 +74,14 @@ int main(int argc, char** argv) {
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty() && !window.openRecording(files.first()) && batch) return 1;
   hv::widgets::StudioDocument* document = window.document();
+  if (!files.isEmpty() && parser.isSet(results) && document->isOpen()) {
+    try {
+      document->openResults(parser.value(results));
+    } catch (const hv::Error& e) {
+      std::fprintf(stderr, "handview-studio: %s\n", e.what());
+      if (batch) return 1;
+    }
+  }
   if (!files.isEmpty() && parser.value(frame).toInt() > 1) document->goToFrame(parser.value(frame).toInt() - 1);
   if (parser.isSet(teaching)) window.showTeachingMode(parser.value(teaching).toInt());
 
