@@ -213,11 +213,15 @@ void ViewGallery::setAnalysis(const FrameAnalysis& a, const JointLayout& layout,
   const float nearMm = static_cast<float>(a.crop.centreUvd.z() - a.crop.cubeMm.z() / 2);
   const float farMm = static_cast<float>(a.crop.centreUvd.z() + a.crop.cubeMm.z() / 2);
   views_.assign(static_cast<size_t>(count), View());
+  // A kept analysis may come without its rendered views (they follow with analysisReady): its views show
+  // no depth until then, and their joints and numbers already.
+  const bool rendered = a.renderedViewsMm.size() >= static_cast<size_t>(count) * size * size;
   for (int v = 0; v < count; ++v) {
     View& out = views_[static_cast<size_t>(v)];
     out.image = QImage(size, size, QImage::Format_RGB32);
-    const std::int32_t* depth = a.renderedViewsMm.data() + static_cast<size_t>(v) * size * size;
-    for (int y = 0; y < size; ++y) {
+    out.image.fill(kNoDepth);
+    const std::int32_t* depth = rendered ? a.renderedViewsMm.data() + static_cast<size_t>(v) * size * size : nullptr;
+    for (int y = 0; depth && y < size; ++y) {
       auto* row = reinterpret_cast<QRgb*>(out.image.scanLine(y));
       for (int x = 0; x < size; ++x) {
         const std::int32_t d = depth[y * size + x];
@@ -231,7 +235,8 @@ void ViewGallery::setAnalysis(const FrameAnalysis& a, const JointLayout& layout,
         const Eigen::Vector3d p = geometry.originalXyzToCrop(v, truth->row(j).transpose());
         out.truth.emplace_back(p.x(), p.y());
       }
-      out.errorMm = (a.views[static_cast<size_t>(v)].xyzMm - *truth).rowwise().norm().mean();
+      const Eigen::MatrixX3d& xyz = a.views[static_cast<size_t>(v)].xyzMm;
+      if (xyz.rows() == truth->rows() && xyz.rows() > 0) out.errorMm = (xyz - *truth).rowwise().norm().mean();
     }
     out.confidence = v < static_cast<int>(confidence.size()) ? confidence[static_cast<size_t>(v)] : 0;
   }
