@@ -10,6 +10,7 @@
 #include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QStackedWidget>
 #include <QTabWidget>
@@ -114,7 +115,7 @@ class MetricsWidgetTest : public QObject {
       const QImage image = view->grabImage();
       QStringList names;
       for (const std::string& name : layout.jointNames) names << QString::fromStdString(name);
-      QCOMPARE(tickLabels(chart->GetAxis(vtkAxis::LEFT)), names);
+      QCOMPARE(tickLabels(chart->GetAxis(vtkAxis::LEFT)), names);  // tall enough for every name
       vtkAxis* value = chart->GetAxis(vtkAxis::BOTTOM);
       vtkAxis* category = chart->GetAxis(vtkAxis::LEFT);
       const double zero = along(value, 0, false);
@@ -173,9 +174,11 @@ class MetricsWidgetTest : public QObject {
     QCOMPARE(f.metrics.jointChart()->GetNumberOfPlots(), 1);
     addBoundingComparisons(f.document);
     QCOMPARE(int(f.metrics.series().size()), 3);
+    QVERIFY(f.metrics.successChart()->GetShowLegend());
+    const QString title = f.metrics.findChild<QLabel*>("metricsTitle")->text();  // the bars' legend
+    QVERIFY2(title.contains("perfect") && title.contains("20 mm off") && title.contains("TEACHER-3"), qPrintable(title));
     for (vtkChartXY* chart : {f.metrics.jointChart(), f.metrics.successChart()}) {
       QCOMPARE(chart->GetNumberOfPlots(), 3);
-      QVERIFY(chart->GetShowLegend());
       QCOMPARE(QString::fromStdString(chart->GetPlot(1)->GetLabel()), QString("perfect"));
       QCOMPARE(QString::fromStdString(chart->GetPlot(2)->GetLabel()), QString("20 mm off"));
     }
@@ -263,11 +266,12 @@ class MetricsWidgetTest : public QObject {
     QVERIFY(t::countColour(image, MetricsWidget::comparisonColour(0), {}, 20) > 50);
   }
 
-  // In the dock's sizes at 1024x640 and 1280x800 the bars keep a row each, wide enough to read.
+  // In the dock's sizes at 1024x640 and 1280x800 the bars keep a row each, wide enough to read, and the
+  // joints' names never overlap.
   void readsInTheDocksSize() {
     Fixture f;
-    QVERIFY(setUp(f, true, {300, 260}));
-    for (const QSize size : {QSize(300, 260), QSize(350, 310)}) {
+    QVERIFY(setUp(f, true, {300, 200}));
+    for (const QSize size : {QSize(300, 200), QSize(350, 310)}) {
       f.metrics.resize(size);
       QTRY_COMPARE(f.metrics.size(), size);
       f.metrics.jointView()->grabImage();
@@ -275,7 +279,12 @@ class MetricsWidgetTest : public QObject {
       const double row = std::abs(along(category, 1, true) - along(category, 0, true));
       vtkAxis* value = f.metrics.jointChart()->GetAxis(vtkAxis::BOTTOM);
       const double width = std::abs(value->GetPoint2()[0] - value->GetPoint1()[0]);
-      QVERIFY2(row >= 7 && width > 100, qPrintable(QString("%1x%2: rows of %3 pixels, bars up to %4 pixels")
+      // Names only where they do not overlap: every k-th when the rows are lower than a line.
+      const QStringList names = tickLabels(category);
+      QVERIFY(names.size() >= 5 && names.first() == "wrist");
+      const double labelGap = row * (21.0 - 1) / std::max(1, int(names.size()) - 1);
+      QVERIFY2(labelGap >= 12, qPrintable(QString("%1 names %2 pixels apart").arg(names.size()).arg(labelGap)));
+      QVERIFY2(row >= 4 && width > 100, qPrintable(QString("%1x%2: rows of %3 pixels, bars up to %4 pixels")
                                                         .arg(size.width())
                                                         .arg(size.height())
                                                         .arg(row)

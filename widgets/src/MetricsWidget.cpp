@@ -10,7 +10,9 @@
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QVBoxLayout>
+#include <QEvent>
 #include <algorithm>
+#include <cmath>
 #include <vtkAxis.h>
 #include <vtkBrush.h>
 #include <vtkChartLegend.h>
@@ -91,6 +93,7 @@ MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent)
   title_ = new QLabel(this);
   title_->setObjectName("metricsTitle");
   title_->setWordWrap(true);
+  title_->setTextFormat(Qt::RichText);
   layout->addWidget(title_);
   stack_ = new QStackedWidget(this);
   empty_ = new QLabel(
@@ -110,6 +113,7 @@ MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent)
   stack_->addWidget(tabs_);
   layout->addWidget(stack_, 1);
   host(jointView_, jointActor_, joints_, jointStyle_);
+  jointView_->installEventFilter(this);
   host(successView_, successActor_, success_, successStyle_);
   styleChart(joints_);
   styleChart(success_);
@@ -136,8 +140,8 @@ MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent)
   // A success curve rises from the bottom left to the top right: the legend takes the empty top-left corner.
   success_->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
   success_->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  joints_->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  joints_->GetLegend()->SetVerticalAlignment(vtkChartLegend::BOTTOM);
+  // Bars leave no corner free: their legend is the title's, above the chart, in the series' colours.
+  joints_->SetShowLegend(false);
 
   connect(document_, &StudioDocument::sweepChanged, this, &MetricsWidget::refresh);
   connect(document_, &StudioDocument::selectionChanged, this, &MetricsWidget::refresh);
@@ -179,16 +183,43 @@ void MetricsWidget::refresh() {
     series_.push_back({QString::fromStdString(comparisons[m].name), comparisonColour(static_cast<int>(m)),
                        comparisons[m]});
   QStringList title;
+  auto swatch = [](const QColor& c) { return QString("<span style=\"color:%1\">\u25a0</span> ").arg(c.name()); };
   if (evaluation)
-    title << tr("%1 over %2 frames: mean %3 mm").arg(ours).arg(evaluation->frames).arg(evaluation->meanErrorMm, 0, 'f', 1);
+    title << swatch(oursColour()) + tr("%1 over %2 frames: mean %3 mm")
+                                        .arg(ours)
+                                        .arg(evaluation->frames)
+                                        .arg(evaluation->meanErrorMm, 0, 'f', 1)
+                                        .toHtmlEscaped();
   else if (!comparisons.empty())
-    title << tr("Not analysed yet (Analyse All)");
-  for (const MethodEvaluation& c : comparisons)
-    title << tr("%1: mean %2 mm").arg(QString::fromStdString(c.name)).arg(c.meanErrorMm, 0, 'f', 1);
-  title_->setText(title.join('\n'));
+    title << tr("Not analysed yet (Analyse All)").toHtmlEscaped();
+  for (size_t m = 0; m < comparisons.size(); ++m)
+    title << swatch(comparisonColour(static_cast<int>(m))) + tr("%1: mean %2 mm")
+                                                                 .arg(QString::fromStdString(comparisons[m].name))
+                                                                 .arg(comparisons[m].meanErrorMm, 0, 'f', 1)
+                                                                 .toHtmlEscaped();
+  title_->setText(title.join("<br>"));
   title_->setVisible(!title.isEmpty());
   stack_->setCurrentIndex(series_.empty() ? 0 : 1);
   rebuild();
+}
+
+bool MetricsWidget::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == jointView_ && event->type() == QEvent::Resize) jointTicks();
+  return QWidget::eventFilter(watched, event);
+}
+
+void MetricsWidget::jointTicks() {
+  // Every joint named where the rows are tall enough; else every k-th (the tooltip names them all).
+  const int count = static_cast<int>(jointNames_.size());
+  if (count == 0) return;
+  const double rowPx = std::max(1.0, (jointView_->height() - 3.5 * kFontPx) / count);
+  const int step = std::max(1, static_cast<int>(std::ceil((kFontPx + 1) / rowPx)));
+  vtkNew<vtkDoubleArray> at;
+  vtkNew<vtkStringArray> labels;
+  for (int j = 0; j < count; j += step)
+    at->InsertNextValue(static_cast<double>(count - 1 - j)), labels->InsertNextValue(jointNames_[static_cast<size_t>(j)]);
+  joints_->GetAxis(vtkAxis::LEFT)->SetCustomTickPositions(at, labels);
+  jointView_->update();
 }
 
 void MetricsWidget::rebuild() {
@@ -227,13 +258,8 @@ void MetricsWidget::rebuild() {
     plot->SetTooltipNotation(vtkAxis::FIXED_NOTATION);
     plot->SetTooltipPrecision(1);
   }
-  vtkNew<vtkDoubleArray> at;
-  vtkNew<vtkStringArray> labels;
-  for (vtkIdType j = 0; j < count; ++j)
-    at->InsertNextValue(static_cast<double>(count - 1 - j)), labels->InsertNextValue(jointNames_[static_cast<size_t>(j)]);
-  vtkAxis* category = joints_->GetAxis(vtkAxis::LEFT);
-  category->SetCustomTickPositions(at, labels);
-  category->SetRange(-0.6, static_cast<double>(count) - 0.4);
+  jointTicks();
+  joints_->GetAxis(vtkAxis::LEFT)->SetRange(-0.6, static_cast<double>(count) - 0.4);
   joints_->GetAxis(vtkAxis::BOTTOM)->SetRange(0, worst * 1.08);
 
   // Success curves: t = 0..80 mm, per cent of frames.

@@ -56,9 +56,13 @@ class MetricsWidget : public QWidget {
   QSize sizeHint() const override { return {360, 380}; }
   QSize minimumSizeHint() const override { return {240, 220}; }
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
   void refresh();
   void rebuild();
+  void jointTicks();
 
   StudioDocument* document_;
   std::vector<Series> series_;
