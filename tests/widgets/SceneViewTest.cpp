@@ -15,7 +15,10 @@
 #include "hv/widgets/SkeletonStyle.h"
 #include "hv/widgets/StudioDocument.h"
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkDataSet.h>
+#include <vtkMapper.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <QApplication>
@@ -269,6 +272,8 @@ class SceneViewTest : public QObject {
       QVERIFY((Eigen::Vector3d(position[0], position[1], position[2]) - hv::CameraRigLayer::cameraCentre(rig, v, c))
                   .norm() < 1e-6);
       QVERIFY((Eigen::Vector3d(focal[0], focal[1], focal[2]) - c).norm() < 1e-6);
+      // The camera looked through has no frustum: from its apex the eye would see only its faces.
+      QCOMPARE(f.scene.rigLayer()->actor()->GetMapper()->GetInput()->GetNumberOfCells(), vtkIdType(24 * 4));
       const QImage image = f.scene.grabImage();
       const QPoint middle(image.width() / 2, image.height() / 2);
       int hand = 0;
@@ -280,6 +285,8 @@ class SceneViewTest : public QObject {
                qPrintable(QString("view %1: the hand is not in the middle (%2 of 49 samples)").arg(v).arg(hand)));
     }
     QCOMPARE(message.count(), 3);
+    QTest::mouseClick(&f.scene, Qt::LeftButton, {}, QPoint(3, 3));  // the user's hand: every frustum back
+    QCOMPARE(f.scene.rigLayer()->actor()->GetMapper()->GetInput()->GetNumberOfCells(), vtkIdType(25 * 4));
   }
 
   // The corrected joints are drawn magenta over the cloud where they are; each skeleton can be hidden,

@@ -94,7 +94,7 @@ double CameraRigLayer::glyphSizeMm(const Eigen::Vector3d& centreXyzMm) { return 
 
 void CameraRigLayer::setRig(const VirtualCameraRig& rig, const Eigen::Vector3d& c,
                             const std::vector<std::array<unsigned char, 3>>& rgb, double sizeMm,
-                            const std::vector<bool>& emphasised) {
+                            const std::vector<bool>& emphasised, int omitted) {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> faces, edges, emphasisEdges;
   vtkNew<vtkUnsignedCharArray> faceColours, edgeColours;
@@ -116,7 +116,7 @@ void CameraRigLayer::setRig(const VirtualCameraRig& rig, const Eigen::Vector3d& 
     std::array<unsigned char, 3> edge{};
     for (int k = 0; k < 3; ++k) edge[k] = static_cast<unsigned char>(std::min(255, colour[k] + (255 - colour[k]) / 3));
     const bool strong = v < static_cast<int>(emphasised.size()) && emphasised[v];
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 4 && v != omitted; ++k) {
       const vtkIdType triangle[3] = {base, base + 1 + k, base + 1 + (k + 1) % 4};
       faces->InsertNextCell(3, triangle);
       faceColours->InsertNextTypedTuple(colour.data());

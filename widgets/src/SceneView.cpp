@@ -369,7 +369,7 @@ void SceneView::showAnalysis() {
   }
   const VirtualCameraRig rig = VirtualCameraRig::grid25();
   rig_->setPixelScale(pixelScale());
-  rig_->setRig(rig, c, colours, CameraRigLayer::glyphSizeMm(c), emphasised);
+  rig_->setRig(rig, c, colours, CameraRigLayer::glyphSizeMm(c), emphasised, throughView_);
   rig_->setVisible(!teaching || stage_ >= PipelineStrip::Cameras);
 
   // The selected cameras' labels: index and fusion weight, over the camera, in its colour's frame.
@@ -484,8 +484,13 @@ void SceneView::stopCameraMotion() {
   orbit_->stop();
 }
 
-void SceneView::moveTo(const Pose& target, int ms) {
+void SceneView::moveTo(const Pose& target, int ms, int throughView) {
   stopCameraMotion();
+  // From inside its own frustum glyph the eye would see nothing but its faces.
+  if (throughView != throughView_) {
+    throughView_ = throughView;
+    showAnalysis();
+  }
   if (ms <= 0 || !isVisible()) {
     applyPose(target);
     return;
@@ -611,7 +616,7 @@ void SceneView::showViewpoint(Viewpoint viewpoint) {
     update();
     return;
   }
-  moveTo(*pose, animationMs_);
+  moveTo(*pose, animationMs_, viewpoint == Viewpoint::OriginalCamera ? VirtualCameraRig::kOriginalView : -1);
   const QString names[] = {tr("Rig overview"), tr("Looking through the original camera"), tr("Side view"),
                            tr("Top view")};
   emit message(names[static_cast<int>(viewpoint)]);
@@ -630,7 +635,7 @@ void SceneView::lookThroughOriginalCamera() { lookThroughVirtualCamera(VirtualCa
 void SceneView::lookThroughVirtualCamera(int view) {
   const std::optional<Pose> pose = virtualCameraPose(view);
   if (!pose) return;
-  moveTo(*pose, animationMs_);
+  moveTo(*pose, animationMs_, view);
   emit message(view == VirtualCameraRig::kOriginalView ? tr("Looking through the original camera")
                                                        : tr("Looking through virtual camera %1").arg(view));
 }
@@ -689,7 +694,7 @@ void SceneView::showTeachingStage(int stage) {
     case PipelineStrip::Views:
       // From the original camera to the virtual one whose rendering the gallery shows.
       if (const std::optional<Pose> original = virtualCameraPose(VirtualCameraRig::kOriginalView)) applyPose(*original);
-      if (const std::optional<Pose> target = virtualCameraPose(shown)) moveTo(*target, slow);
+      if (const std::optional<Pose> target = virtualCameraPose(shown)) moveTo(*target, slow, shown);
       emit message(tr("Flying to virtual camera %1").arg(shown));
       break;
     case PipelineStrip::Poses:
@@ -742,6 +747,10 @@ QString SceneView::cameraDescription(int view) const {
 
 void SceneView::mousePressEvent(QMouseEvent* event) {
   stopCameraMotion();  // the user's hand takes over from an animation or the orbit
+  if (throughView_ >= 0) {
+    throughView_ = -1;
+    showAnalysis();
+  }
   press_ = event->position().toPoint();
   VtkViewWidget::mousePressEvent(event);
 }

@@ -24,10 +24,10 @@ class CameraRigLayer {
   void addTo(vtkRenderer* renderer);
   // One frustum per view, apex at the virtual camera's centre, looking at the hand centre, `sizeMm` deep,
   // coloured by `rgb` (one colour per view; missing colours are grey). Views with `emphasised` set get a
-  // white outline (the selected views).
+  // white outline (the selected views). View `omitted` gets no frustum: the eye is looking through it.
   void setRig(const VirtualCameraRig& rig, const Eigen::Vector3d& centreXyzMm,
               const std::vector<std::array<unsigned char, 3>>& rgb, double sizeMm = 30,
-              const std::vector<bool>& emphasised = {});
+              const std::vector<bool>& emphasised = {}, int omitted = -1);
   void setVisible(bool visible);
   // The cap grid and the rays (drawn with the frustums unless turned off).
   void setGuidesVisible(bool visible);

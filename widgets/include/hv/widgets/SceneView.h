@@ -105,7 +105,8 @@ class SceneView : public VtkViewWidget {
   void updateCloudEmphasis();
   Pose currentPose() const;
   void applyPose(const Pose& pose);
-  void moveTo(const Pose& pose, int ms);
+  // `throughView`: the rig camera the pose looks through (its frustum is not drawn), or -1.
+  void moveTo(const Pose& pose, int ms, int throughView = -1);
   void stopCameraMotion();
   // The camera looking along -`towardsEye` with `up`, far enough that every point is in the picture.
   Pose framing(const Eigen::Vector3d& towardsEye, const Eigen::Vector3d& up,
@@ -133,6 +134,7 @@ class SceneView : public VtkViewWidget {
   bool hideOutside_ = false;
   bool labelsWanted_ = true;
   int stage_ = -1;
+  int throughView_ = -1;
   bool stagePending_ = false;
   bool applyingStage_ = false;  // a teaching stage chosen before the frame's analysis came
   std::array<bool, 4> userSkeletons_{true, true, true, true};  // outside teaching mode
