@@ -611,6 +611,25 @@ class StudioTest : public QObject {
     QVERIFY(!QFile::exists(dir_.filePath("playback.gif")));
   }
 
+  // After a video export the gallery still follows the frames: stepping shows the new frame's views.
+  void galleryFollowsFramesAfterAVideoExport() {
+    hv::studio::MainWindow window;
+    QVERIFY(openOnTinyModel(window, annotationRecording("filmed-then-stepped"), {1000, 700}));
+    window.setBatchMode(false);  // the progress dialog as a user has it
+    QVERIFY(exportVideo(window, dir_.filePath("stepped.avi"), 0, 2));
+    QCOMPARE(window.document()->frameIndex(), 1);
+    const QImage filmed = gallery(window)->grab().toImage();
+    window.document()->goToFrame(2);
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->analysis(2) != nullptr, 120000);
+    QTRY_VERIFY(gallery(window)->geometry().has_value());
+    const hv::FrameAnalysis& a = *window.document()->analysis(2);
+    const hv::ViewGeometry expected(a.crop, a.intrinsics, hv::VirtualCameraRig::grid25());
+    const Eigen::Vector3d centre = a.crop.centreXyzMm;
+    QVERIFY((gallery(window)->geometry()->originalXyzToCrop(7, centre) - expected.originalXyzToCrop(7, centre)).norm() <
+            1e-9);
+    QVERIFY(gallery(window)->grab().toImage() != filmed);
+  }
+
   // Teaching mode: every stage of the strip shows its product for the frame and says what it does.
   void teachingModeWalksThroughThePipeline() {
     hv::studio::MainWindow window;
