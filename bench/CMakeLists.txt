@@ -27,6 +27,11 @@ add_executable(hv_bench_networks NetworkBench.cpp)
 target_link_libraries(hv_bench_networks PRIVATE hv_core_internal benchmark::benchmark)
 hv_program_defaults(hv_bench_networks)
 
+# The studio at Hands2019's size (issue 26's targets): hv_bench_scale [FRAMES] [DIR]
+add_executable(hv_bench_scale ScaleBench.cpp)
+target_link_libraries(hv_bench_scale PRIVATE hv_widgets)
+hv_program_defaults(hv_bench_scale)
+
 # The studio scene (issue 25's speed targets); needs a display: xvfb-run -a build/release/bench/hv_bench_scene
 if(TARGET hv_widgets)
   find_package(Qt6 REQUIRED COMPONENTS Test)
