@@ -4,7 +4,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent)
 find_package(MPI QUIET COMPONENTS C)  # Debian's VTK config looks for it
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms FiltersSources
-  RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)
+  RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
+  ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D)
 
 add_library(hv_widgets STATIC
   include/hv/widgets/VtkViewWidget.h
@@ -12,10 +13,15 @@ add_library(hv_widgets STATIC
   src/PointCloudLayer.cpp
   src/CameraRigLayer.cpp
   src/SkeletonLayer.cpp
+  include/hv/widgets/SceneOverlayImage.h src/SceneOverlayImage.cpp
+  include/hv/widgets/AnalysisCache.h src/AnalysisCache.cpp
+  include/hv/widgets/AnalysisStore.h src/AnalysisStore.cpp
   include/hv/widgets/AnnotationDocument.h src/AnnotationDocument.cpp
   include/hv/widgets/AnnotationEditCommand.h src/AnnotationEditCommand.cpp
   include/hv/widgets/AnnotationPanel.h src/AnnotationPanel.cpp
   include/hv/widgets/BackgroundTask.h src/BackgroundTask.cpp
+  include/hv/widgets/ConfidenceColorMap.h src/ConfidenceColorMap.cpp
+  include/hv/widgets/SkeletonStyle.h
   include/hv/widgets/FrameAnalysisQueue.h src/FrameAnalysisQueue.cpp
   include/hv/widgets/FrameFilterBox.h src/FrameFilterBox.cpp
   include/hv/widgets/FrameInfoPanel.h src/FrameInfoPanel.cpp
@@ -30,6 +36,7 @@ add_library(hv_widgets STATIC
   include/hv/widgets/SweepStatusLabel.h src/SweepStatusLabel.cpp
   include/hv/widgets/TimelineWidget.h src/TimelineWidget.cpp
   include/hv/widgets/ViewGallery.h src/ViewGallery.cpp
+  include/hv/widgets/ViewInspector.h src/ViewInspector.cpp
 )
 set_target_properties(hv_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(hv_widgets PUBLIC include)

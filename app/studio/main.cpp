@@ -1,5 +1,6 @@
 // handview-studio: the inspection, teaching and demo GUI.
 #include "MainWindow.h"
+#include "hv/core/Error.h"
 #include "StudioTranslator.h"
 #include "hv/core/Version.h"
 #include "hv/widgets/VtkViewWidget.h"
@@ -7,6 +8,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QEvent>
 #include <QTimer>
 #include <chrono>
 #include <cstdio>
@@ -42,7 +44,8 @@ int main(int argc, char** argv) {
   QCommandLineOption teaching(
       "teaching", "Start in teaching mode, showing pipeline stage <stage> (0 = depth ... 8 = fused pose).", "stage");
   parser.addOption(teaching);
-  QCommandLineOption frame("frame", "Open the recording at frame <index> (from 0).", "index", "0");
+  QCommandLineOption frame("frame", "Open the recording at frame <number> (counted from 1, as the studio shows it).",
+                           "number", "1");
   parser.addOption(screenshot);
   parser.addOption(size);
   parser.addOption(frame);
@@ -51,6 +54,9 @@ int main(int argc, char** argv) {
                               "View > Language or the system's.",
                               "code");
   parser.addOption(language);
+  QCommandLineOption results("results", "Open handview analyze --full output (<file>, .h5 or .json) for the recording.",
+                             "file");
+  parser.addOption(results);
   parser.addPositionalArgument("recording", "A depth recording or image to open.", "[recording]");
   parser.process(app);
   hv::studio::StudioTranslator::install(app, hv::studio::StudioTranslator::chosenLocale(parser.value(language)));
@@ -58,23 +64,45 @@ int main(int argc, char** argv) {
   hv::studio::MainWindow window;
   const bool batch = parser.isSet(screenshot);
   window.setBatchMode(batch);
+  QSize requested;
   if (batch) {
     const QStringList wh = parser.value(size).split('x');
-    if (wh.size() == 2 && wh[0].toInt() > 0 && wh[1].toInt() > 0) window.resize(wh[0].toInt(), wh[1].toInt());
+    if (wh.size() == 2 && wh[0].toInt() > 0 && wh[1].toInt() > 0) requested = QSize(wh[0].toInt(), wh[1].toInt());
+    if (requested.isValid()) window.resize(requested);
   }
   window.show();
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty() && !window.openRecording(files.first()) && batch) return 1;
   hv::widgets::StudioDocument* document = window.document();
-  if (!files.isEmpty() && parser.value(frame).toInt() > 0) document->goToFrame(parser.value(frame).toInt());
+  if (!files.isEmpty() && parser.isSet(results) && document->isOpen()) {
+    try {
+      document->openResults(parser.value(results));
+    } catch (const hv::Error& e) {
+      std::fprintf(stderr, "handview-studio: %s\n", e.what());
+      if (batch) return 1;
+    }
+  }
+  if (!files.isEmpty() && parser.value(frame).toInt() > 1) document->goToFrame(parser.value(frame).toInt() - 1);
   if (parser.isSet(teaching)) window.showTeachingMode(parser.value(teaching).toInt());
 
   if (batch) {
     // The picture shows the frame's analysis (on a CPU it takes a second or two): taken once it is there,
     // or once the frame is known to have none, and after three minutes at the latest.
-    auto shoot = [&window, out = parser.value(screenshot), taken = std::make_shared<bool>(false)] {
+    auto shoot = [&window, requested, out = parser.value(screenshot), taken = std::make_shared<bool>(false)] {
       if (*taken) return;
       *taken = true;
+      // The picture is of the window as a user sees it once it settles: the size asked for (showing a
+      // dock may have grown it) and every layout that new text asked for done, not half done.
+      for (int pass = 0; pass < 3; ++pass) {
+        if (requested.isValid() && window.size() != requested) window.resize(requested);
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        QCoreApplication::processEvents();
+      }
+      if (requested.isValid() && window.size() != requested) {
+        std::fprintf(stderr, "handview-studio: the window cannot be %dx%d: it needs at least %dx%d\n",
+                     requested.width(), requested.height(), window.minimumSizeHint().width(),
+                     window.minimumSizeHint().height());
+      }
       const QImage image = window.grab().toImage();
       if (image.isNull() || !image.save(out, "PNG")) {
         std::fprintf(stderr, "handview-studio: %s: cannot write the screenshot\n", out.toLocal8Bit().constData());

@@ -8,11 +8,13 @@
 #include "hv/core/FrameAnalysis.h"
 #include "hv/core/ModelBundle.h"
 #include "hv/core/Pipeline.h"
+#include "hv/io/RecordingAnalyzer.h"
 #include "hv/io/RecordingSource.h"
 #include "hv/core/ViewSelection.h"
 
 #include <Eigen/Core>
 #include <QObject>
+#include <QTimer>
 #include <QString>
 #include <memory>
 #include <optional>
@@ -20,6 +22,7 @@
 
 namespace hv::widgets {
 
+class AnalysisStore;
 class AnnotationDocument;
 class FrameAnalysisQueue;
 class RecordingSweep;
@@ -59,13 +62,46 @@ class StudioDocument : public QObject {
   std::shared_ptr<const Pipeline> pipeline() const { return pipeline_; }
   QString modelDescription() const;
 
-  // --- the analyses (one path for every frame: RecordingAnalyzer, as `handview analyze`)
+  // --- the analyses (one path for every frame: RecordingAnalyzer, as `handview analyze`), kept for the
+  // whole recording in the store: a frame analysed once is never analysed again.
+  // Frame `index`'s analysis as soon as it is known (at once for every kept frame): with its rendered
+  // views for the frames last shown, as numbers only (no renderedViewsMm) for the others; null before.
   const FrameAnalysis* analysis(int index) const;
+  // The current frame's, with its rendered views.
   const FrameAnalysis* currentAnalysis() const { return isOpen() ? analysis(frameIndex_) : nullptr; }
   QString analysisFailure(int index) const;
   bool analysing() const;
+  const AnalysisStore& store() const { return *store_; }
+  // The options every analysis of the studio runs with (the command line's defaults).
+  const RecordingAnalyzerOptions& analyzerOptions() const;
   RecordingSweep* sweep() const { return sweep_; }
+  // Analyses the frames not yet kept (resuming a cancelled run); cancelAnalyseAll keeps what finished.
   void analyseAllFrames();
+  void cancelAnalyseAll();
+  // The analysis cache of this recording and model (empty for random weights, which are not cached);
+  // written a moment after frames are kept, and when the document closes.
+  QString cachePath() const { return cachePath_; }
+  void writeCacheNow();
+  // Fills the store from `handview analyze --full` output (.json, merged shards included, or .h5), so
+  // that every frame in it is known without running a network. Throws hv::Error with the reason when the
+  // file is of another recording, joint layout or camera, or holds no full analysis; nothing changes then.
+  void openResults(const QString& path);
+  // Where the kept numbers came from: this studio's analyses, or a results file (model, options, date).
+  QString analysisSource() const { return analysisSource_; }
+
+  // --- a second run to compare with (another model, fp16 against fp32, before and after fine-tuning)
+  // Loads `path` (as openResults checks it) as the second run; hv::Error with the reason, nothing changed.
+  void openSecondRun(const QString& path);
+  void closeSecondRun();
+  bool hasSecondRun() const { return !secondRunSource_.isEmpty(); }
+  QString secondRunSource() const { return secondRunSource_; }
+  const AnalysisStore& secondRun() const { return *secondRun_; }
+  // The second run's fused estimate of the current frame under the selection options (the scene and the
+  // gallery draw it beside ours); nothing without a second run or its analysis of this frame.
+  std::optional<Estimate> secondRunEstimate() const;
+  // Per frame: the mean distance (mm) between the two runs' fused joints under `options`, NaN where
+  // either run lacks the frame.
+  std::vector<double> runDifferences(const SelectionOptions& options) const;
 
   // --- the selection
   const SelectionOptions& selectionOptions() const { return options_; }
@@ -95,12 +131,17 @@ class StudioDocument : public QObject {
   void modelChanged();
   void sweepChanged();  // progress, finished or cleared
   void comparisonsChanged();
+  void secondRunChanged();  // loaded, closed, or its comparison redone for new options
   // Something the user should know that did not stop the action (a damaged annotation sidecar, ...).
   void problem(const QString& message);
 
  private:
   void setBundle(std::shared_ptr<ModelBundle> bundle);
   void restartAnalyses();
+  void loadCache();
+  std::vector<AnalysedFrame> readRun(const QString& path, QString* source) const;
+  void refreshSecondRunComparison();
+  void scheduleCacheWrite();
 
   std::shared_ptr<const RecordingSource> recording_;
   std::optional<DepthFrame> frame_;
@@ -108,9 +149,16 @@ class StudioDocument : public QObject {
   QString path_;
   std::shared_ptr<ModelBundle> bundle_;
   std::shared_ptr<const Pipeline> pipeline_;
+  std::unique_ptr<AnalysisStore> store_;  // before the queue and the sweep, which fill it
+  long storeRevisionSeen_ = -1;
+  QString recordingKey_, modelKey_, cachePath_, analysisSource_, secondRunSource_;
+  std::unique_ptr<AnalysisStore> secondRun_;
+  int secondRunComparison_ = -1;  // its entry in comparisons_
+  long cacheRevisionWritten_ = -1;
   FrameAnalysisQueue* queue_;
   RecordingSweep* sweep_;
   AnnotationDocument* annotations_;
+  QTimer* cacheTimer_;
   SelectionOptions options_;
   bool compare_ = false;
   int pickedView_ = -1;

@@ -1,0 +1,358 @@
+// StudioDocument's analyses on a real tiny model: every frame's analysis is kept for the whole recording,
+// a kept frame is ready at once with views re-rendered exactly as the pipeline rendered them, and Analyse
+// All keeps frames as they finish, cancels without losing them and resumes with the rest.
+#include "WidgetTestData.h"
+#include "hv/io/AnalysisFile.h"
+#include "hv/io/HandViewRecording.h"
+#include "hv/io/RecordingAnalyzer.h"
+#include "hv/core/Error.h"
+#include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/AnalysisStore.h"
+#include "hv/widgets/FrameAnalysisQueue.h"
+#include "hv/widgets/RecordingSweep.h"
+#include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/TimelineWidget.h"
+#include "hv/widgets/VtkViewWidget.h"
+#include "hv/io/RunComparison.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QSignalSpy>
+#include <QTest>
+#include <cmath>
+
+using hv::widgets::StudioDocument;
+namespace t = hv::widgets::test;
+
+class StudioDocumentTest : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+
+  static bool sweepFinishes(StudioDocument& document) {
+    QSignalSpy finished(document.sweep(), &hv::widgets::RecordingSweep::finished);
+    document.analyseAllFrames();
+    return finished.wait(120000);
+  }
+
+
+  // One run of `model` over `recording` written as analyze --out x.h5 writes it (teacher, N = 3).
+  static void writeRun(const std::shared_ptr<hv::ModelBundle>& model, const hv::RecordingSource& recording, const QString& path) {
+    const hv::Pipeline pipeline(model);
+    hv::RecordingAnalyzerOptions options;
+    options.fullAnalysis = true;
+    options.selection.selector = hv::Selector::Teacher;
+    hv::RecordingAnalyzer analyzer(pipeline, recording, options);
+    const hv::FrameResults r = analyzer.header();
+    hv::AnalysisFileHeader header;
+    header.recording = r.recording;
+    header.model = r.model;
+    header.jointLayout = r.jointLayout;
+    header.camera = r.camera;
+    header.options = r.options;
+    header.recordingFrames = recording.frameCount();
+    header.joints = model->jointCount();
+    hv::AnalysisFileWriter writer(path.toStdString(), header);
+    for (int i = 0; i < recording.frameCount(); ++i) writer.append(analyzer.analyzeAndKeep(i));
+    writer.commit();
+  }
+
+ private slots:
+  void initTestCase() {
+    QApplication::setOrganizationName("HandViewTests");
+    QVERIFY(dir_.isValid());
+    t::isolateSettings(dir_);
+  }
+
+  // A frame shown long ago comes back at once, its views drawn again equal to the pipeline's.
+  void keptFrameIsReadyAtOnceWithTheSameViews() {
+    StudioDocument document;
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "kept", 8)));
+    QVERIFY(t::waitForAnalysis(document, 0));
+    const hv::FrameAnalysis first = *document.currentAnalysis();
+    QCOMPARE(first.renderedViewsMm.size(), size_t(25 * 176 * 176));
+    // More frames than the queue keeps pixels for: frame 0's rendered views are dropped meanwhile.
+    for (int i = 1; i <= hv::widgets::FrameAnalysisQueue::kRenderedFrames + 1; ++i) {
+      document.goToFrame(i);
+      QVERIFY(t::waitForAnalysis(document, i));
+    }
+    QVERIFY(document.store().analysis(0) != nullptr);
+    QVERIFY(document.store().analysis(0)->renderedViewsMm.empty());  // numbers only in the store
+    QSignalSpy ready(&document, &StudioDocument::analysisReady);
+    QElapsedTimer clock;
+    clock.start();
+    document.goToFrame(0);
+    QCOMPARE(ready.count(), 1);  // at once: no worker ran
+    QVERIFY(!document.analysing());
+    std::printf("kept frame shown again in %lld ms\n", static_cast<long long>(clock.elapsed()));
+    const hv::FrameAnalysis& again = *document.currentAnalysis();
+    QVERIFY(again.renderedViewsMm == first.renderedViewsMm);
+    QVERIFY(again.crop.depthMm == first.crop.depthMm);
+    QCOMPARE(again.teacherLogits, first.teacherLogits);
+    for (size_t v = 0; v < first.views.size(); ++v) {
+      QVERIFY(again.views[v].xyzMm == first.views[v].xyzMm);
+      QVERIFY(again.views[v].uvdCrop == first.views[v].uvdCrop);
+    }
+  }
+
+  // Analyse All keeps each frame as it finishes: the errors appear before it ends, every frame is
+  // kept afterwards, and the kept numbers are what RecordingAnalyzer gives for that frame.
+  void analyseAllKeepsEveryFrameAsItFinishes() {
+    StudioDocument document;
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "all", 8)));
+    int partial = 0;
+    connect(&document, &StudioDocument::sweepChanged, this, [&] {
+      if (!document.sweep()->running()) return;
+      int known = 0;
+      for (double e : document.sweep()->frameErrors(document.selectionOptions())) known += std::isfinite(e);
+      if (known > 0 && known < 8) ++partial;
+    });
+    QVERIFY(sweepFinishes(document));
+    QCOMPARE(document.store().keptCount(), 8);
+    QVERIFY2(partial > 0, "the errors showed only at the end");
+    for (int i = 0; i < 8; ++i) QVERIFY(document.analysis(i) != nullptr);
+
+    const hv::RecordingAnalyzerOptions options = document.analyzerOptions();
+    hv::RecordingAnalyzer analyzer(*document.pipeline(), *document.recording(), options);
+    hv::SelectionOptions teacher;
+    teacher.selector = hv::Selector::Teacher;
+    for (int i : {2, 5}) {
+      const hv::AnalysedFrame fresh = analyzer.analyzeAndKeep(i);
+      const hv::FrameResult a = fresh.result(teacher, true), b = document.store().get(i)->result(teacher, true);
+      QCOMPARE(a.views, b.views);
+      QVERIFY((a.xyzMm - b.xyzMm).cwiseAbs().maxCoeff() < 1e-3);
+      QVERIFY(std::abs(*a.errorMm - *b.errorMm) < 1e-3);
+    }
+  }
+
+  // Cancel keeps what finished; Analyse All again analyses only the rest.
+  void cancelKeepsFinishedFramesAndResumeDoesTheRest() {
+    StudioDocument document;
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "resume", 10)));
+    QSignalSpy finished(document.sweep(), &hv::widgets::RecordingSweep::finished);
+    document.analyseAllFrames();
+    QVERIFY(QTest::qWaitFor([&] { return document.store().keptCount() >= 3; }, 120000));
+    document.cancelAnalyseAll();
+    QVERIFY(finished.wait(60000));
+    const int kept = document.store().keptCount();
+    QVERIFY2(kept < 10, "the sweep ended before it was cancelled");
+    std::vector<const hv::AnalysedFrame*> before;
+    for (int i = 0; i < 10; ++i) before.push_back(document.store().get(i));
+    QVERIFY(sweepFinishes(document));
+    QCOMPARE(document.store().keptCount(), 10);
+    for (int i = 0; i < 10; ++i) {
+      if (before[static_cast<size_t>(i)]) QCOMPARE(document.store().get(i), before[static_cast<size_t>(i)]);  // not redone
+    }
+    // A new model's numbers are another model's: nothing is kept across it.
+    document.loadModel(t::tinyModel(dir_));
+    QVERIFY(document.store().keptCount() <= 1);
+  }
+
+  // The analyses survive a restart through the cache beside the recording; a rewritten recording's or a
+  // damaged cache is refused with a message (and written anew), and the annotations are untouched.
+  void cacheSurvivesARestartAndRefusesWhatDoesNotMatch() {
+    const QString recording = t::synthRecording(dir_, "cached", 4);
+    std::vector<hv::FrameResult> before;
+    hv::SelectionOptions teacher;
+    teacher.selector = hv::Selector::Teacher;
+    QString cache;
+    {
+      StudioDocument document;
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      cache = document.cachePath();
+      QVERIFY2(cache.startsWith(QFileInfo(recording).absolutePath()), qPrintable(cache));
+      QVERIFY(sweepFinishes(document));
+      hv::FrameAnnotation note;
+      note.note = "kept across the cache's troubles";
+      document.annotations()->change(1, note, "note");
+      QVERIFY(document.annotations()->save() == hv::widgets::AnnotationDocument::SaveResult::Saved);
+      for (int i = 0; i < 4; ++i) before.push_back(document.store().get(i)->result(teacher, true));
+    }
+    QVERIFY(QFile::exists(cache));
+    {
+      StudioDocument document;
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      QCOMPARE(document.store().keptCount(), 4);  // before any analysis could have run
+      QVERIFY(document.analysisSource().contains(cache));
+      for (int i = 0; i < 4; ++i) {
+        const hv::FrameResult again = document.store().get(i)->result(teacher, true);
+        QCOMPARE(again.views, before[static_cast<size_t>(i)].views);
+        QVERIFY(again.xyzMm == before[static_cast<size_t>(i)].xyzMm);  // bit for bit
+        QCOMPARE(*again.errorMm, *before[static_cast<size_t>(i)].errorMm);
+      }
+      QVERIFY(t::waitForAnalysis(document, 0));
+      QCOMPARE(document.currentAnalysis()->renderedViewsMm.size(), size_t(25 * 176 * 176));
+    }
+    // Damaged: refused with a message, the annotations read as saved.
+    {
+      QFile file(cache);
+      QVERIFY(file.open(QIODevice::ReadWrite));
+      const QByteArray head = file.read(4096);
+      file.resize(0);
+      file.write(head);
+    }
+    {
+      StudioDocument document;
+      QSignalSpy problems(&document, &StudioDocument::problem);
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      QVERIFY(document.store().keptCount() <= 1);
+      QVERIFY(!problems.isEmpty());
+      QVERIFY2(problems.first().first().toString().contains("could not be read"), qPrintable(problems.first().first().toString()));
+      QCOMPARE(document.annotations()->frame(1).note, std::string("kept across the cache's troubles"));
+      QVERIFY(sweepFinishes(document));  // written anew
+    }
+    // The recording rewritten under the same name: its old cache is not mixed in.
+    const auto other = hv::openRecording("synth:99:4");
+    hv::HandViewRecording::write(recording.toStdString(), "cached", 4, [&](int i) { return other->frame(i); }, true);
+    {
+      StudioDocument document;
+      QSignalSpy problems(&document, &StudioDocument::problem);
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      QVERIFY(document.store().keptCount() <= 1);
+      QVERIFY(!problems.isEmpty());
+      QVERIFY2(problems.first().first().toString().contains("another version"), qPrintable(problems.first().first().toString()));
+    }
+  }
+
+  // analyze --full output, JSON or .h5, fills the store: every frame known without a network, the same
+  // numbers as the analysis that wrote it; another recording's, layout's or camera's file is refused.
+  void openedResultsFillTheStoreAndOthersAreRefused() {
+    StudioDocument document;
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "opened", 5)));
+    QVERIFY(t::waitForAnalysis(document, 0));
+    hv::RecordingAnalyzerOptions options;
+    options.fullAnalysis = true;
+    options.selection.selector = hv::Selector::Teacher;
+    hv::RecordingAnalyzer analyzer(*document.pipeline(), *document.recording(), options);
+    hv::FrameResults json = analyzer.header();
+    hv::AnalysisFileHeader header;
+    header.recording = json.recording;
+    header.model = json.model;
+    header.jointLayout = json.jointLayout;
+    header.camera = json.camera;
+    header.options = json.options;
+    header.recordingFrames = 5;
+    header.joints = document.bundle().jointCount();
+    const QString h5 = dir_.filePath("opened.h5"), jsonPath = dir_.filePath("opened.json");
+    {
+      hv::AnalysisFileWriter writer(h5.toStdString(), header);
+      for (int i = 0; i < 5; ++i) {
+        const hv::AnalysedFrame kept = analyzer.analyzeAndKeep(i);
+        writer.append(kept);
+        json.frames.push_back(kept.result(options.selection, true));
+      }
+      writer.commit();
+    }
+    hv::FrameResults::writeJson(jsonPath.toStdString(), json);
+    const hv::FrameResults written = hv::FrameResults::readJson(jsonPath.toStdString());
+    for (const QString& path : {jsonPath, h5}) {
+      // Another run's frames start from nothing: no frames kept, no cache.
+      document.writeCacheNow();
+      QFile::remove(document.cachePath());
+      document.loadModel(t::tinyModel(dir_));
+      QVERIFY(t::waitForAnalysis(document, 0));
+      QVERIFY(document.store().keptCount() <= 1);
+      document.openResults(path);
+      QCOMPARE(document.store().keptCount(), 5);
+      QVERIFY(document.analysisSource().contains(path));
+      for (int i = 0; i < 5; ++i) {
+        const hv::FrameResult r = document.store().get(i)->result(options.selection, true);
+        QCOMPARE(r.views, written.frames[static_cast<size_t>(i)].views);
+        QVERIFY((r.xyzMm - written.frames[static_cast<size_t>(i)].xyzMm).cwiseAbs().maxCoeff() < 1e-9);
+        QVERIFY(std::abs(*r.errorMm - *written.frames[static_cast<size_t>(i)].errorMm) < 1e-9);
+      }
+      document.goToFrame(3);
+      QVERIFY(!document.analysing());  // nothing to run: the frame's numbers are known
+      QVERIFY(document.currentAnalysis() && !document.currentAnalysis()->renderedViewsMm.empty());
+      // The opened numbers fill the cache: the next session has them without the file.
+      document.writeCacheNow();
+      StudioDocument next;
+      QVERIFY(t::openOnTinyModel(next, dir_, document.path()));
+      QCOMPARE(next.store().keptCount(), 5);
+      QVERIFY(next.store().get(4)->result(options.selection, true).xyzMm == document.store().get(4)->result(options.selection, true).xyzMm);
+      document.goToFrame(0);
+    }
+    hv::SelectionOptions uniform;
+    uniform.selector = hv::Selector::Uniform;
+    uniform.views = 9;
+    QVERIFY(document.store().get(2)->errorMm(uniform).has_value());  // the .h5 has the subsets' logits
+    auto refusedWith = [&](hv::FrameResults r, const char* reason) {
+      const QString path = dir_.filePath("refused.json");
+      hv::FrameResults::writeJson(path.toStdString(), r);
+      try {
+        document.openResults(path);
+      } catch (const hv::Error& e) {
+        return QString(e.what()).contains(reason);
+      }
+      return false;
+    };
+    hv::FrameResults other = json;
+    other.recording = "another recording";
+    QVERIFY(refusedWith(other, "is of recording"));
+    other = json;
+    other.jointLayout = "nyu14";
+    QVERIFY(refusedWith(other, "joint layout"));
+    other = json;
+    other.camera.fx += 1;
+    QVERIFY(refusedWith(other, "another camera"));
+    other = json;
+    for (hv::FrameResult& f : other.frames) f.viewXyzMm.clear();
+    QVERIFY(refusedWith(other, "no full analysis"));
+  }
+
+  // A second run: the timeline shows the per-frame difference, Next Biggest Disagreement walks it from
+  // the largest down, the charts get its metrics, and the numbers are handview compare's.
+  void secondRunIsComparedFrameByFrame() {
+    StudioDocument document;
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "compared", 5)));
+    hv::ModelBundleInfo info;
+    info.name = "widget-test-tiny-b";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18-tiny";
+    const QString a = dir_.filePath("run-a.h5"), b = dir_.filePath("run-b.h5");
+    writeRun(hv::ModelBundle::load(t::tinyModel(dir_).toStdString()), *document.recording(), a);
+    writeRun(hv::ModelBundle::createRandom(info, 11), *document.recording(), b);
+    hv::widgets::TimelineWidget timeline(&document);
+    timeline.resize(500, 30);
+    timeline.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&timeline));
+    document.openResults(a);
+    QSignalSpy changed(&document, &StudioDocument::secondRunChanged);
+    document.openSecondRun(b);
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(document.hasSecondRun() && timeline.showsDifferences());
+    hv::SelectionOptions teacher;
+    teacher.selector = hv::Selector::Teacher;
+    document.setSelectionOptions(teacher);
+    const std::vector<double> d = document.runDifferences(teacher);
+    const hv::RunComparison c = hv::RunComparison::of(hv::readResultsFile(a.toStdString()), hv::readResultsFile(b.toStdString()), "a", "b");
+    QCOMPARE(c.frames.size(), size_t(5));
+    for (const hv::RunComparison::Frame& f : c.frames) QVERIFY(std::abs(d[static_cast<size_t>(f.frame)] - f.differenceMm) < 1e-9);
+    const int biggest = c.frames[c.largest(1).front()].frame;
+    QCOMPARE(timeline.nextBiggestDisagreement(document.frameIndex()), biggest);
+    const int second = c.frames[c.largest(2).back()].frame;
+    QCOMPARE(timeline.nextBiggestDisagreement(biggest), second);
+    QVERIFY(document.secondRunEstimate().has_value());
+    QVERIFY(!(document.secondRunEstimate()->xyzMm == document.currentEstimate()->xyzMm));
+    QCOMPARE(document.comparisons().size(), size_t(1));  // the charts draw the second run beside ours
+    // The strip is violet where the runs disagree most.
+    const QImage strip = timeline.grab().toImage();
+    const int x = static_cast<int>((biggest + 0.5) * strip.width() / 5.0);
+    const QColor c0 = strip.pixelColor(x + 3 < strip.width() ? x + 3 : x - 3, strip.height() / 2);
+    QVERIFY2(c0.hueF() > 0.7 && c0.hueF() < 0.86 && c0.saturationF() > 0.6, qPrintable(c0.name()));
+    document.closeSecondRun();
+    QVERIFY(!timeline.showsDifferences());
+    QCOMPARE(document.comparisons().size(), size_t(0));
+  }
+};
+
+int main(int argc, char** argv) {
+  hv::VtkViewWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  StudioDocumentTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "StudioDocumentTest.moc"
