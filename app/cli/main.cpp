@@ -239,11 +239,12 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
 
 // `handview synth`: a recording of the procedural hand with exact ground truth.
 int synth(const std::string& outDir, int frames, std::uint64_t seed, bool sequence, const std::string& cameraName,
-          bool force, bool quiet) {
+          const std::string& clutter, bool force, bool quiet) {
   hv::SyntheticRecordingOptions options;
   options.frames = frames;
   options.seed = seed;
   options.sequence = sequence;
+  options.clutter = hv::SceneClutter::fromNames(clutter);
   options.camera = hv::datasetFromName(cameraName);
   const hv::SyntheticRecording recording(options);
   hv::HandViewRecording::write(
@@ -317,8 +318,10 @@ int main(int argc, char** argv) {
   renderCommand->add_flag("--json", renderJson, "Print one JSON document");
 
   CLI::App* synthCommand = app.add_subcommand("synth", "Write a recording of the procedural hand with ground truth");
-  synthCommand->footer("Example:\n  handview synth --out demo --frames 150 --seed 1 --sequence");
-  std::string synthOut, synthCamera = "nyu";
+  synthCommand->footer(
+      "Examples:\n  handview synth --out demo --frames 150 --seed 1 --sequence\n"
+      "  handview synth --out hard --frames 200 --seed 2 --sequence --clutter all   # or synth:2:200:sequence:clutter=all");
+  std::string synthOut, synthCamera = "nyu", synthClutter = "none";
   int synthFrames = 100;
   std::uint64_t synthSeed = 0;
   bool synthSequence = false, synthForce = false, synthQuiet = false;
@@ -327,6 +330,17 @@ int main(int argc, char** argv) {
   synthCommand->add_option("--seed", synthSeed, "Random seed: the same seed gives the same recording");
   synthCommand->add_flag("--sequence", synthSequence, "Smooth motion (for demos) instead of independent poses");
   synthCommand->add_option("--camera", synthCamera, "Camera preset")->check(CLI::IsMember(hv::datasetNames()));
+  synthCommand->add_option("--clutter", synthClutter,
+                           "What makes the hand hard to find: none, all, or a comma list of forearm, torso, table, "
+                           "second-hand, border, holes")
+      ->check([](const std::string& names) {
+        try {
+          hv::SceneClutter::fromNames(names);
+          return std::string();
+        } catch (const hv::Error& e) {
+          return std::string(e.what());
+        }
+      });
   synthCommand->add_flag("--force", synthForce, "Write over a recording already in --out");
   synthCommand->add_flag("--quiet", synthQuiet, "No progress on stderr");
 
@@ -352,7 +366,7 @@ int main(int argc, char** argv) {
     if (*infoCommand) return info(infoPath, infoJson);
     if (*evalCommand) return eval(evalDataset, evalGt, evalPred, evalJson, evalCsv, evalPlot);
     if (*synthCommand)
-      return synth(synthOut, synthFrames, synthSeed, synthSequence, synthCamera, synthForce, synthQuiet);
+      return synth(synthOut, synthFrames, synthSeed, synthSequence, synthCamera, synthClutter, synthForce, synthQuiet);
     if (analyze.chosen()) return analyze.run();
     if (merge.chosen()) return merge.run();
     if (bench.chosen()) return bench.run();

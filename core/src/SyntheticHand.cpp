@@ -120,7 +120,9 @@ std::vector<SyntheticHand::Capsule> SyntheticHand::capsules(const HandPose& pose
   c.push_back({at(1), at(5), 9 * s});  // the web between thumb and index
   // The forearm leaves the wrist opposite the unbent hand's fingers.
   const Eigen::Matrix3d toCamera = pose.rotation.normalized().toRotationMatrix();
-  c.push_back({at(0), at(0) + toCamera * Eigen::Vector3d(0, -260 * s, 0), 27 * s});
+  const Eigen::Vector3d forearm = pose.forearmDirection.squaredNorm() > 1e-12 ? Eigen::Vector3d(pose.forearmDirection.normalized())
+                                                                            : Eigen::Vector3d(toCamera * Eigen::Vector3d(0, -1, 0));
+  c.push_back({at(0), at(0) + pose.forearmLengthMm * s * forearm, 27 * s});
   return c;
 }
 

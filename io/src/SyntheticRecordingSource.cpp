@@ -11,9 +11,22 @@ std::unique_ptr<SyntheticRecordingSource> SyntheticRecordingSource::fromUri(cons
   std::vector<std::string> parts;
   std::stringstream s(uri);
   for (std::string part; std::getline(s, part, ':');) parts.push_back(part);
-  const bool sequence = parts.size() == 4 && parts[3] == "sequence";
-  if (parts.size() < 3 || parts.size() > 4 || parts[0] != "synth" || (parts.size() == 4 && !sequence)) {
-    throw Error(uri + ": a synthetic recording is written synth:SEED:FRAMES or synth:SEED:FRAMES:sequence");
+  const std::string usage = ": a synthetic recording is written synth:SEED:FRAMES[:sequence][:clutter=LIST]";
+  if (parts.size() < 3 || parts.size() > 5 || parts[0] != "synth") throw Error(uri + usage);
+  bool sequence = false;
+  SceneClutter clutter;
+  for (size_t k = 3; k < parts.size(); ++k) {
+    if (parts[k] == "sequence" && k == 3) {
+      sequence = true;
+    } else if (parts[k].rfind("clutter=", 0) == 0 && k + 1 == parts.size()) {
+      try {
+        clutter = SceneClutter::fromNames(parts[k].substr(8));
+      } catch (const Error& e) {
+        throw Error(uri + ": " + e.what());
+      }
+    } else {
+      throw Error(uri + usage);
+    }
   }
   SyntheticRecordingOptions o;
   try {
@@ -26,6 +39,7 @@ std::unique_ptr<SyntheticRecordingSource> SyntheticRecordingSource::fromUri(cons
     throw Error(uri + ": SEED and FRAMES must be whole numbers, FRAMES at least 1");
   }
   o.sequence = sequence;
+  o.clutter = clutter;
   return std::make_unique<SyntheticRecordingSource>(o);
 }
 

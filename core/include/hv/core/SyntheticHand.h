@@ -21,6 +21,9 @@ struct HandPose {
   double wristFlex = 0, wristDeviation = 0;  // degrees
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  // hand frame -> camera frame
   Eigen::Vector3d centreMm{0, 0, 450};                           // where the palm's centre goes (camera frame)
+  // The forearm, from the wrist (camera frame, unit length); zero: straight on from the unbent hand.
+  Eigen::Vector3d forearmDirection = Eigen::Vector3d::Zero();
+  double forearmLengthMm = 260;  // for a 190 mm hand; scaled with the hand
 };
 
 struct HandShape {

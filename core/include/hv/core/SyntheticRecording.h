@@ -7,10 +7,27 @@
 #include "hv/core/SyntheticHand.h"
 
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
 namespace hv {
+
+// What makes the hand hard to find in real recordings, each drawn per frame from the seed and the frame
+// index (per key pose in a sequence), so a recording stays a pure function of its options. Off: today's
+// lone hand with a straight forearm, well inside the image. docs/synthetic-hand.md shows each.
+struct SceneClutter {
+  bool forearm = false;     // the forearm at any angle to the hand, long enough to leave the image
+  bool torso = false;       // a body behind the hand
+  bool table = false;       // a table top the hand rests on, with an object on it beside the hand
+  bool secondHand = false;  // another hand partly in view
+  bool border = false;      // the hand at the image border, partly outside it
+  bool holes = false;       // patches without depth, on the hand and around it
+  bool any() const { return forearm || torso || table || secondHand || border || holes; }
+  // "none", "all" or a comma list of forearm, torso, table, second-hand, border, holes; hv::Error otherwise.
+  static SceneClutter fromNames(const std::string& names);
+  std::string names() const;  // the inverse: "none", "all" or the comma list
+};
 
 struct SyntheticRecordingOptions {
   int frames = 100;
@@ -20,6 +37,7 @@ struct SyntheticRecordingOptions {
   bool sequence = false;
   Dataset camera = Dataset::Nyu;
   SensorModel sensor;
+  SceneClutter clutter;
 };
 
 class SyntheticRecording {
@@ -35,6 +53,7 @@ class SyntheticRecording {
   HandPose pose(int index) const;
 
  private:
+  void arrange(HandPose& pose, std::mt19937_64& rng) const;
   SyntheticRecordingOptions options_;
   CameraIntrinsics camera_;
   HandShape sequenceShape_;

@@ -10,7 +10,8 @@ namespace hv {
 class SyntheticRecordingSource : public RecordingSource {
  public:
   explicit SyntheticRecordingSource(SyntheticRecordingOptions options) : recording_(options) {}
-  // "synth:SEED:FRAMES[:sequence]"; hv::Error naming the text when it is malformed.
+  // "synth:SEED:FRAMES[:sequence][:clutter=LIST]" (SceneClutter::fromNames); hv::Error naming the text
+  // when it is malformed.
   static std::unique_ptr<SyntheticRecordingSource> fromUri(const std::string& uri);
   static bool isUri(const std::string& path) { return path.rfind("synth:", 0) == 0; }
 
