@@ -26,3 +26,8 @@ target_link_libraries(hv_bench_render PRIVATE OpenMP::OpenMP_CXX)
 add_executable(hv_bench_networks NetworkBench.cpp)
 target_link_libraries(hv_bench_networks PRIVATE hv_core_internal benchmark::benchmark)
 hv_program_defaults(hv_bench_networks)
+
+add_executable(hv_bench_centre CentreRefinerBench.cpp)
+target_link_libraries(hv_bench_centre PRIVATE hv_core_internal benchmark::benchmark)
+hv_program_defaults(hv_bench_centre)
+target_compile_definitions(hv_bench_centre PRIVATE HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

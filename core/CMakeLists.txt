@@ -6,6 +6,8 @@ add_library(hv_core STATIC
   src/AtomicFile.cpp
   src/BoneLengthCheck.cpp
   src/CameraIntrinsics.cpp
+  src/CentreRefiner.cpp
+  src/CentreTrainer.cpp
   src/CudaKernelTensor.cpp
   src/DepthColourMap.cpp
   src/DepthFrame.cpp

@@ -3,6 +3,7 @@
 add_library(hv_io STATIC
   src/AnnotationSet.cpp
   src/DepthImageCamera.cpp
+  src/CentreFile.cpp
   src/FrameResultsFile.cpp
   src/HandViewRecording.cpp
   src/Hands2019Recording.cpp

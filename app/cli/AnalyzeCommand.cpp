@@ -11,6 +11,7 @@
 #include "hv/io/FrameResultsFile.h"
 #include "hv/io/RecordingAnalyzer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -57,6 +58,61 @@ std::pair<int, int> shardOf(const std::string& text) {
   }
 }
 
+// What a user checks first on a recording with ground truth: the joint error's spread and, when the
+// crop was not centred on the ground truth, how far its centre was from the ground-truth rule's.
+struct ErrorSummary {
+  std::vector<double> joint, centreMm, centrePx;
+  void add(const hv::FrameResult& r, const hv::CameraIntrinsics& camera) {
+    if (!r.ok()) return;
+    if (r.errorMm) joint.push_back(*r.errorMm);
+    if (r.truthCentreUvd && r.centreBy != "gt") {
+      centreMm.push_back((camera.uvdToXyz(r.centreUvd) - camera.uvdToXyz(*r.truthCentreUvd)).norm());
+      centrePx.push_back((r.centreUvd - *r.truthCentreUvd).head<2>().norm());
+    }
+  }
+  static double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n == 0 ? std::nan("") : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  }
+  static double mean(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? std::nan("") : s / static_cast<double>(v.size());
+  }
+  int jointUnder(double mm) const {
+    return static_cast<int>(std::count_if(joint.begin(), joint.end(), [&](double e) { return e < mm; }));
+  }
+  void describe(hv::JsonValue& out) const {
+    if (!joint.empty()) {
+      out["median_error_mm"] = hv::JsonValue(median(joint));
+      out["frames_under_15mm"] = hv::JsonValue(jointUnder(15));
+    }
+    if (centreMm.empty()) return;
+    out["centre_error"]["frames"] = hv::JsonValue(static_cast<int>(centreMm.size()));
+    out["centre_error"]["mean_mm"] = hv::JsonValue(mean(centreMm));
+    out["centre_error"]["median_mm"] = hv::JsonValue(median(centreMm));
+    out["centre_error"]["max_mm"] = hv::JsonValue(*std::max_element(centreMm.begin(), centreMm.end()));
+    out["centre_error"]["mean_px"] = hv::JsonValue(mean(centrePx));
+    out["centre_error"]["median_px"] = hv::JsonValue(median(centrePx));
+    out["centre_error"]["max_px"] = hv::JsonValue(*std::max_element(centrePx.begin(), centrePx.end()));
+  }
+  // What the summary line adds: the joint error's median and frames under 15 mm, then the centre error.
+  std::string line() const {
+    std::string s;
+    if (!joint.empty()) {
+      s += " (median " + ProgressLine::fixed(median(joint), 2) + " mm, " + std::to_string(jointUnder(15)) + " of " +
+           std::to_string(joint.size()) + " frames under 15 mm)";
+    }
+    if (!centreMm.empty()) {
+      s += "; crop centre " + ProgressLine::fixed(median(centreMm), 1) + " mm (" + ProgressLine::fixed(median(centrePx), 1) +
+           " px) from the ground truth's (median; mean " + ProgressLine::fixed(mean(centreMm), 1) + " mm, max " +
+           ProgressLine::fixed(*std::max_element(centreMm.begin(), centreMm.end()), 1) + " mm)";
+    }
+    return s;
+  }
+};
+
 }  // namespace
 
 std::string defaultModelDirectory() {
@@ -83,8 +139,17 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
   command_->add_option("--views", views_, "N, the views fused")->check(CLI::Range(1, 25));
   command_->add_option("--fusion", fusion_, "confidence or mean")->check(CLI::IsMember({"confidence", "mean"}));
   command_->add_option("--random-seed", randomSeed_, "Seed of the random selector");
-  command_->add_option("--locator", locator_, "gt (ground-truth centre, the official rule) or auto (default: gt when present)")
-      ->check(CLI::IsMember({"default", "gt", "auto"}));
+  command_->add_option("--locator", locator_,
+                       "gt (ground-truth centre, the official rule), auto, or file:PATH (one centre per frame, "
+                       "V2V-PoseNet's format) (default: gt when present)")
+      ->check([](const std::string& name) {
+        try {
+          hv::locatorModeFromName(name);
+          return std::string();
+        } catch (const hv::Error& e) {
+          return std::string(e.what());
+        }
+      });
   command_->add_option("--prefilter", prefilter_, "Flying-pixel removal on the crop: none, statistical or radius (PCL)")
       ->check(CLI::IsMember({"none", "statistical", "radius"}));
   command_->add_option("--camera", camera_, "Camera preset for PNG folders")->check(CLI::IsMember(hv::datasetNames()));
@@ -107,7 +172,7 @@ int AnalyzeCommand::run() const {
   options.selection.views = views_;
   options.selection.fusion = hv::fusionFromName(fusion_);
   options.selection.randomSeed = randomSeed_;
-  options.locator = hv::locatorModeFromName(locator_);
+  options.setLocator(locator_);
   options.fullAnalysis = full_ || table_;
   options.prefilter.method = hv::CropOutlierFilterOptions::methodFromName(prefilter_);
   try {
@@ -136,6 +201,7 @@ int AnalyzeCommand::run() const {
   const hv::Pipeline pipeline(bundle, gpu_.pipelineOptions(device, false));
   hv::RecordingAnalyzer analyzer(pipeline, *recording, options);
   hv::FrameResults results = analyzer.header();
+  ErrorSummary summary;
   if (shards > 1) results.shard = shard_;
   std::vector<int> indices;
   for (int i = first + shard; i < last; i += shards) indices.push_back(i);
@@ -145,6 +211,11 @@ int AnalyzeCommand::run() const {
   int tableFrames = 0;
   const bool hasStudent = bundle->info().hasStudent;
   ProgressLine progress("analyze", static_cast<long>(indices.size()), quiet_);
+  const bool automatic = options.locator == hv::LocatorMode::Automatic ||
+                         (options.locator == hv::LocatorMode::Default && recording->jointLayout().empty());
+  if (automatic && !analyzer.refinesCentres()) {
+    progress.note(bundle->directory() + " has no learned centre refinement: the hand is found from depth alone");
+  }
   int failed = 0;
   // The table needs every frame's full analysis; otherwise frames go in chunks of a batch per batch in flight.
   const size_t batch =
@@ -167,6 +238,7 @@ int AnalyzeCommand::run() const {
                     " frames; going on with batches of " + std::to_string(gpuBatchLimit) + " (--batch sets it)");
     }
     for (hv::FrameResult& r : chunkResults) {
+      summary.add(r, recording->intrinsics());
       if (!r.ok()) {
         ++failed;
         progress.note("no estimate for " + r.error);
@@ -212,6 +284,7 @@ int AnalyzeCommand::run() const {
     out["frames"] = hv::JsonValue(static_cast<int>(results.frames.size()));
     out["failed_frames"] = hv::JsonValue(failed);
     if (std::isfinite(mean)) out["mean_error_mm"] = hv::JsonValue(mean);
+    summary.describe(out);
     out["timings_ms"]["crop"] = hv::JsonValue(t.cropMs / analyzed);
     out["timings_ms"]["render"] = hv::JsonValue(t.renderMs / analyzed);
     out["timings_ms"]["a2j"] = hv::JsonValue(t.a2jMs / analyzed);
@@ -231,7 +304,8 @@ int AnalyzeCommand::run() const {
     if (!out_.empty()) out["out"] = hv::JsonValue(out_);
     std::cout << out.dump(2) << "\n";
   } else if (table_) {
-    std::cout << "mean joint error (mm) over " << tableFrames << " frames, " << bundle->info().name << "\n";
+    std::cout << "mean joint error (mm) over " << tableFrames << " frames, " << bundle->info().name << ", crops centred by "
+              << results.options.at("locator", "options").asString("locator") << summary.line() << "\n";
     std::cout << std::left << std::setw(10) << "N";
     for (int n : kTableViews) std::cout << std::right << std::setw(9) << n;
     std::cout << "\n";
@@ -244,6 +318,7 @@ int AnalyzeCommand::run() const {
   } else {
     std::cout << results.frames.size() - failed << " of " << results.frames.size() << " frames estimated";
     if (std::isfinite(mean)) std::cout << ", mean joint error " << ProgressLine::fixed(mean, 2) << " mm";
+    std::cout << summary.line();
     std::cout << ", " << ProgressLine::fixed(t.totalMs() / analyzed, 1) << " ms per frame on " << hv::deviceName(device);
     if (!out_.empty()) std::cout << "; results in " << out_;
     std::cout << "\n";

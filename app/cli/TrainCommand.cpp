@@ -1,10 +1,12 @@
 #include "TrainCommand.h"
 
 #include "ProgressLine.h"
+#include "hv/core/CentreRefiner.h"
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
 #include "hv/core/JointLayout.h"
 #include "hv/core/Json.h"
+#include "hv/core/ModelBundle.h"
 #include "hv/core/SyntheticRecording.h"
 #include "hv/core/Trainer.h"
 #include "hv/io/RecordingSource.h"
@@ -24,12 +26,14 @@ constexpr std::uint64_t kHeldOutSeed = 1000003;
 constexpr std::uint64_t kValidationSeed = 1000004;
 
 hv::TrainingSet loadSet(const std::string& what, int frames, std::uint64_t seed, const std::string& camera,
-                        const std::string& layout, const Eigen::Vector3d& cube, double jitterMm = 0) {
+                        const std::string& layout, const Eigen::Vector3d& cube, double jitterMm = 0,
+                        const std::string& clutter = "none") {
   if (what == "synth") {  // generated on every core at once; synth:SEED:FRAMES goes through openRecording
     hv::SyntheticRecordingOptions o;
     o.frames = frames;
     o.seed = seed;
     o.camera = hv::datasetFromName(camera);
+    o.clutter = hv::SceneClutter::fromNames(clutter);
     return hv::TrainingSet::fromSynthetic(hv::SyntheticRecording(o), cube, 0, frames, jitterMm);
   }
   const auto recording = hv::openRecording(what);
@@ -50,9 +54,23 @@ TrainCommand::TrainCommand(CLI::App& app) {
       "  handview train --stage teacher --data synth --frames 12000 --steps 3000 --out runs/teacher --device cuda\n"
       "  handview train --stage student --model runs/teacher --data synth --steps 1500 --out runs/bundle\n"
       "  handview train --stage teacher --out runs/teacher --resume      # continue an interrupted run\n"
+      "  handview train --stage centre --model runs/bundle --frames 3000 --steps 3000 --out runs/with-centre\n"
       "OUT receives checkpoint.safetensors (weights, Adam state, step), training_log.csv and the bundle.");
-  command_->add_option("--stage", stage_, "teacher (A2J + teacher, L_A2J + 0.1 L_J) or student (L_light)")
-      ->check(CLI::IsMember({"teacher", "student"}));
+  command_->add_option("--stage", stage_,
+                       "teacher (A2J + teacher, L_A2J + 0.1 L_J), student (L_light) or centre (the hand-centre "
+                       "refinement, added to the --model bundle)")
+      ->check(CLI::IsMember({"teacher", "student", "centre"}));
+  command_->add_option("--clutter", clutter_,
+                       "Synthetic data: none, all, or a comma list of forearm, torso, table, second-hand, border, holes "
+                       "(default: none; all for the centre stage)")
+      ->check([](const std::string& names) {
+        try {
+          hv::SceneClutter::fromNames(names);
+          return std::string();
+        } catch (const hv::Error& e) {
+          return std::string(e.what());
+        }
+      });
   command_->add_option("--data", data_, "synth (the procedural hand, generated up front) or a recording with ground truth");
   command_->add_option("--out", out_, "Output folder")->required();
   command_->add_option("--model", model_, "Student stage: the trained teacher bundle. Teacher stage: weights to start from");
@@ -89,7 +107,81 @@ TrainCommand::TrainCommand(CLI::App& app) {
   command_->add_flag("--json", json_, "Print a JSON summary");
 }
 
+// The centre stage: the learned hand-centre refinement, trained on cluttered synthetic frames and added to
+// a copy of the --model bundle (its other networks unchanged).
+int TrainCommand::runCentre() const {
+  if (model_.empty()) throw CLI::ValidationError("--model", "the centre stage adds the refinement to a bundle: name it");
+  if (data_ != "synth") throw CLI::ValidationError("--data", "the centre stage trains on synthetic frames (synth) only");
+  const auto bundle = hv::ModelBundle::load(model_);
+  if (bundle->info().jointLayout != hv::JointLayout::handView21().name) {
+    throw hv::Error(model_ + ": the centre stage learns the HandView-21 centre rule; this model predicts " +
+                    bundle->info().jointLayout);
+  }
+  hv::CentreTrainingOptions o;
+  o.frames = frames_;
+  o.seed = seed_;
+  o.steps = steps_;
+  if (batch_ > 0) o.batch = batch_;
+  if (command_->get_option("--lr")->count() > 0) o.learningRate = lr_;
+  o.locatorCubeMm = bundle->info().cubeMm.x();
+  o.cubeMm = std::round(bundle->info().cubeMm.x() * 1.1);
+  o.heldOutFrames = evalFrames_;
+  o.maxTimeS = maxTime_;
+  o.clutter = clutter_.empty() ? "all" : clutter_;
+  hv::FileSystem::makeDirectories(out_);
+  o.logPath = hv::FileSystem::join(out_, "training_log_centre.csv");
+  ProgressLine progress("train", steps_, quiet_);
+  progress.note("preparing the crops of " + std::to_string(frames_) + " synthetic frames (clutter: " + o.clutter + ")");
+  const hv::CentreTrainingResult r = hv::trainCentreRefiner(o, [&](const hv::CentreTrainingProgress& p) {
+    if (p.phase == "train") progress.update(p.step, "loss " + ProgressLine::fixed(p.loss, 5));
+    if (p.phase == "eval") progress.note("held-out evaluation on " + std::to_string(o.heldOutFrames) + " frames");
+  });
+  bundle->setCentreRefiner(r.refiner);
+  hv::ModelBundleInfo info = bundle->info();
+  if (!name_.empty()) info.name = name_;
+  hv::JsonValue source;
+  source["trainer"] = hv::JsonValue("handview train");
+  source["stage"] = hv::JsonValue("centre");
+  source["steps"] = hv::JsonValue(r.steps);
+  source["training_frames"] = hv::JsonValue(frames_);
+  source["training_crops"] = hv::JsonValue(r.trainingCrops);
+  source["clutter"] = hv::JsonValue(o.clutter);
+  source["seed"] = hv::JsonValue(static_cast<std::int64_t>(seed_));
+  source["device"] = hv::JsonValue("cpu");
+  source["wall_time_s"] = hv::JsonValue(r.wallTimeS);
+  source["parameters"] = hv::JsonValue(static_cast<std::int64_t>(r.refiner->parameterCount()));
+  info.source["centre"] = source;
+  if (r.heldOutFrames > 0) {
+    info.metrics["heldout_centre_frames"] = hv::JsonValue(r.heldOutFrames);
+    info.metrics["heldout_centre_depth_median_mm"] = hv::JsonValue(r.coarseMedianMm);
+    info.metrics["heldout_centre_refined_median_mm"] = hv::JsonValue(r.refinedMedianMm);
+    info.metrics["heldout_centre_refined_mean_mm"] = hv::JsonValue(r.refinedMeanMm);
+  }
+  bundle->setInfo(info);
+  bundle->save(out_);
+  progress.finish("centre refinement trained to step " + std::to_string(r.steps) + " in " + ProgressLine::fixed(r.wallTimeS, 0) +
+                  " s; held-out centre error (median) " + ProgressLine::fixed(r.coarseMedianMm, 1) + " mm from depth, " +
+                  ProgressLine::fixed(r.refinedMedianMm, 1) + " mm refined; bundle written to " + out_);
+  if (json_) {
+    hv::JsonValue out;
+    out["stage"] = hv::JsonValue("centre");
+    out["steps"] = hv::JsonValue(r.steps);
+    out["training_crops"] = hv::JsonValue(r.trainingCrops);
+    out["wall_time_s"] = hv::JsonValue(r.wallTimeS);
+    out["heldout"]["frames"] = hv::JsonValue(r.heldOutFrames);
+    out["heldout"]["failures"] = hv::JsonValue(r.heldOutFailures);
+    out["heldout"]["depth_median_mm"] = hv::JsonValue(r.coarseMedianMm);
+    out["heldout"]["depth_mean_mm"] = hv::JsonValue(r.coarseMeanMm);
+    out["heldout"]["refined_median_mm"] = hv::JsonValue(r.refinedMedianMm);
+    out["heldout"]["refined_mean_mm"] = hv::JsonValue(r.refinedMeanMm);
+    out["out"] = hv::JsonValue(out_);
+    std::cout << out.dump(2) << "\n";
+  }
+  return 0;
+}
+
 int TrainCommand::run() const {
+  if (stage_ == "centre") return runCentre();
   hv::TrainingOptions options;
   options.stage = hv::trainingStageFromName(stage_);
   options.steps = steps_;
@@ -151,7 +243,8 @@ int TrainCommand::run() const {
   ProgressLine progress("train", steps_, quiet_);
   const Eigen::Vector3d cube = bundle->info().cubeMm;
   progress.note("preparing " + (data_ == "synth" ? std::to_string(frames_) + " synthetic frames" : data_));
-  const hv::TrainingSet train = loadSet(data_, frames_, seed_, camera_, bundle->info().jointLayout, cube, jitter_);
+  const hv::TrainingSet train = loadSet(data_, frames_, seed_, camera_, bundle->info().jointLayout, cube, jitter_,
+                                       clutter_.empty() ? "none" : clutter_);
   std::string heldOutSource = heldOut_.empty() && data_ == "synth" ? "synth" : heldOut_;
   std::optional<hv::TrainingSet> heldOut;
   if (!heldOutSource.empty()) {

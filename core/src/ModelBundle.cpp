@@ -3,6 +3,7 @@
 
 #include "SafetensorsFile.h"
 #include "hv/core/AtomicFile.h"
+#include "hv/core/CentreRefiner.h"
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
 #include "hv/core/JointLayout.h"
@@ -23,6 +24,7 @@ namespace {
 constexpr const char* kFormat = "handview-model-bundle";
 constexpr const char* kTeacherFile = "teacher.safetensors";
 constexpr const char* kStudentFile = "student.safetensors";
+constexpr const char* kCentreFile = "centre.safetensors";
 
 std::unique_ptr<nn::ModelNetworks> makeNetworks(const ModelBundleInfo& info, int joints) {
   auto networks = std::make_unique<nn::ModelNetworks>();
@@ -150,6 +152,13 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
     const std::string studentFile = files.at("student", who + ": networks").asString(who + ": networks.student");
     nn::loadModuleState(*n.student, SafetensorsFile::read(FileSystem::join(dir, studentFile)), "");
   }
+  for (const auto& [key, value] : files.asObject(who + ": networks")) {
+    if (key != "teacher" && key != "student" && key != "centre") throw Error(who + ": unknown network '" + key + "'");
+  }
+  if (files.contains("centre")) {
+    const std::string centreFile = files.at("centre", who + ": networks").asString(who + ": networks.centre");
+    bundle->centreRefiner_ = CentreRefiner::load(FileSystem::join(dir, centreFile));
+  }
   return bundle;
 }
 
@@ -179,6 +188,10 @@ void ModelBundle::save(const std::string& directory, bool halfPrecision) const {
   JsonValue files;
   files["teacher"] = JsonValue(kTeacherFile);
   if (networks_->student) files["student"] = JsonValue(kStudentFile);
+  if (centreRefiner_) {
+    centreRefiner_->save(FileSystem::join(dir, kCentreFile), halfPrecision);
+    files["centre"] = JsonValue(kCentreFile);
+  }
   json["networks"] = files;
   json["random_weights"] = JsonValue(info_.randomWeights);
   if (!info_.source.isNull()) json["source"] = info_.source;

@@ -1,5 +1,6 @@
 #include "hv/io/RecordingAnalyzer.h"
 
+#include "hv/core/CentreRefiner.h"
 #include "hv/core/Error.h"
 #include "hv/core/HandCrop.h"
 #include "hv/core/JointLayout.h"
@@ -19,13 +20,20 @@ LocatorMode locatorModeFromName(const std::string& name) {
   if (name == "default") return LocatorMode::Default;
   if (name == "gt") return LocatorMode::GroundTruth;
   if (name == "auto") return LocatorMode::Automatic;
-  throw Error("unknown hand locator '" + name + "' (known: gt, auto)");
+  if (name.rfind("file:", 0) == 0 && name.size() > 5) return LocatorMode::File;
+  throw Error("unknown hand locator '" + name + "' (known: gt, auto, file:PATH)");
+}
+
+void RecordingAnalyzerOptions::setLocator(const std::string& name) {
+  locator = locatorModeFromName(name);
+  centreFile = locator == LocatorMode::File ? name.substr(5) : std::string();
 }
 
 std::string locatorModeName(LocatorMode mode) {
   switch (mode) {
     case LocatorMode::GroundTruth: return "gt";
     case LocatorMode::Automatic: return "auto";
+    case LocatorMode::File: return "file";
     case LocatorMode::Default: break;
   }
   return "default";
@@ -50,7 +58,10 @@ RecordingAnalyzer::RecordingAnalyzer(const Pipeline& pipeline, const RecordingSo
   if (options_.locator == LocatorMode::GroundTruth && recording_.jointLayout().empty()) {
     throw Error(recording_.name() + ": has no ground truth, so --locator gt cannot centre the crops (use auto)");
   }
+  if (options_.locator == LocatorMode::File) centres_ = CentreFile::read(options_.centreFile, recording_.frameCount());
 }
+
+bool RecordingAnalyzer::refinesCentres() const { return pipeline_.bundle().centreRefiner() != nullptr; }
 
 FrameResults RecordingAnalyzer::header() const {
   FrameResults r;
@@ -61,7 +72,8 @@ FrameResults RecordingAnalyzer::header() const {
   r.options["selector"] = JsonValue(selectorName(options_.selection.selector));
   r.options["views"] = JsonValue(options_.selection.views);
   r.options["fusion"] = JsonValue(fusionName(options_.selection.fusion));
-  r.options["locator"] = JsonValue(locatorModeName(options_.locator));
+  r.options["locator"] = JsonValue(options_.locator == LocatorMode::File ? "file:" + options_.centreFile
+                                                                         : locatorModeName(options_.locator));
   if (options_.prefilter.method != CropOutlierFilterOptions::Method::None) {
     r.options["prefilter"] = JsonValue(options_.prefilter.method == CropOutlierFilterOptions::Method::Statistical ? "statistical" : "radius");
   }
@@ -107,13 +119,29 @@ RecordingAnalyzer::FramesRead RecordingAnalyzer::readAll(const std::vector<int>&
 HandCrop RecordingAnalyzer::centreAndCrop(FrameResult& result, const DepthFrame& frame) {
   const int index = result.frame;
   Eigen::Vector3d centre;
-  const bool useTruth = options_.locator != LocatorMode::Automatic && frame.groundTruthXyzMm;
+  if (frame.groundTruthXyzMm && !frame.layoutName.empty()) {
+    result.truthCentreUvd = HandLocator::fromGroundTruth(frame, JointLayout::byName(frame.layoutName));
+  }
+  const bool useTruth = (options_.locator == LocatorMode::Default || options_.locator == LocatorMode::GroundTruth) &&
+                        result.truthCentreUvd;
   if (useTruth) {
-    centre = HandLocator::fromGroundTruth(frame, JointLayout::byName(frame.layoutName));
+    centre = *result.truthCentreUvd;
+    result.centreBy = "gt";
+  } else if (options_.locator == LocatorMode::GroundTruth) {
+    throw Error(frame.name + ": has no ground truth to centre on");
+  } else if (options_.locator == LocatorMode::File) {
+    const auto c = centres_->uvd(index, frame.intrinsics);
+    if (!c) throw Error(frame.name + ": " + centres_->path() + ":" + std::to_string(index + 1) + " says invalid (no centre)");
+    centre = *c;
+    result.centreBy = "file";
   } else {
-    if (options_.locator == LocatorMode::GroundTruth) throw Error(frame.name + ": has no ground truth to centre on");
     const bool follow = previousCentre_ && previousIndex_ == index - 1;
     centre = locator_.locate(frame, follow ? previousCentre_ : std::nullopt);
+    result.centreBy = "depth";
+    if (const auto& refiner = pipeline_.bundle().centreRefiner()) {
+      centre = refiner->refine(frame, centre);
+      result.centreBy = "refined";
+    }
   }
   previousCentre_ = centre;
   previousIndex_ = index;

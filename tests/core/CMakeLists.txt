@@ -11,6 +11,7 @@ hv_gtest(hv_core_folded_networks_test core FoldedNetworksTest.cpp)
 hv_gtest(hv_core_log_test core LogTest.cpp)
 hv_gtest(hv_core_tensor_fusion_test core TensorFusionTest.cpp)
 hv_gtest(hv_core_inspection_test core InspectionTest.cpp)
+hv_gtest(hv_core_centre_refiner_test core CentreRefinerTest.cpp)
 # They check hv_core's internals (networks, safetensors, the batch renderer, folded networks) directly.
 foreach(test hv_core_view_renderer_test hv_core_network_golden_test hv_core_safetensors_test
         hv_core_pipeline_test hv_core_trainer_test hv_core_folded_networks_test hv_core_tensor_fusion_test)

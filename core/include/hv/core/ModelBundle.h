@@ -14,6 +14,7 @@ namespace hv {
 namespace nn {
 struct ModelNetworks;
 }
+class CentreRefiner;  // hv/core/CentreRefiner.h
 
 struct ModelBundleInfo {
   std::string name = "untitled";
@@ -61,11 +62,18 @@ class ModelBundle {
   const nn::ModelNetworks& networks() const { return *networks_; }
   nn::ModelNetworks& networks() { return *networks_; }
 
+  // The learned refinement of the automatic hand centre (model.json: networks.centre), or null: a bundle
+  // without one leaves the automatic locator to HandLocator's depth rule alone.
+  const std::shared_ptr<const CentreRefiner>& centreRefiner() const { return centreRefiner_; }
+  // The trainer's centre stage: save() then writes it too.
+  void setCentreRefiner(std::shared_ptr<const CentreRefiner> refiner) { centreRefiner_ = std::move(refiner); }
+
  private:
   ModelBundle() = default;
   ModelBundleInfo info_;
   std::string directory_;
   std::unique_ptr<nn::ModelNetworks> networks_;
+  std::shared_ptr<const CentreRefiner> centreRefiner_;
 };
 
 }  // namespace hv

@@ -17,6 +17,8 @@ struct FrameResult {
   std::string name;
   std::string error;             // why the frame has no estimate (no hand found, ...); empty when it has one
   Eigen::Vector3d centreUvd = Eigen::Vector3d::Zero();
+  std::string centreBy;          // what placed the crop: gt, file, depth (HandLocator) or refined (+ tracked)
+  std::optional<Eigen::Vector3d> truthCentreUvd;  // the ground-truth rule's centre, when the frame has ground truth
   std::vector<int> views;        // selected views, rig order indices
   std::vector<double> weights;   // their fusion weights
   Eigen::MatrixX3d xyzMm;        // fused joints, original camera (mm)

@@ -7,6 +7,7 @@
 #include "hv/core/HandLocator.h"
 #include "hv/core/Pipeline.h"
 #include "hv/core/ViewSelection.h"
+#include "hv/io/CentreFile.h"
 #include "hv/io/CropOutlierFilter.h"
 #include "hv/io/FrameResultsFile.h"
 #include "hv/io/RecordingSource.h"
@@ -19,13 +20,17 @@
 
 namespace hv {
 
-enum class LocatorMode { Default, GroundTruth, Automatic };  // Default: ground truth when the frame has it
-LocatorMode locatorModeFromName(const std::string& name);   // "default", "gt", "auto"
+// Default: ground truth when the frame has it. File: a per-frame centre file (CentreFile).
+enum class LocatorMode { Default, GroundTruth, Automatic, File };
+LocatorMode locatorModeFromName(const std::string& name);   // "default", "gt", "auto", "file:PATH"
 std::string locatorModeName(LocatorMode mode);
 
 struct RecordingAnalyzerOptions {
   SelectionOptions selection;
   LocatorMode locator = LocatorMode::Default;
+  std::string centreFile;  // LocatorMode::File: its path
+  // "default", "gt", "auto" or "file:PATH": sets locator and centreFile; hv::Error for anything else.
+  void setLocator(const std::string& name);
   bool fullAnalysis = false;  // all 25 views, both nets' logits and per-view joints in every result
   CropOutlierFilterOptions prefilter;  // flying-pixel removal on the crop before its views are rendered
 };
@@ -50,6 +55,8 @@ class RecordingAnalyzer {
   // An empty FrameResults with this run's header (recording, model, layout, camera, options).
   FrameResults header() const;
   const StageTimings& totalTimings() const { return timings_; }
+  // Whether the automatic locator refines its centres with the model's learned refinement (else depth alone).
+  bool refinesCentres() const;
   int analyzedFrames() const { return analyzed_; }
   // 0, or the most frames analyzeBatch() sends to the GPU at once since a larger batch found too little
   // GPU memory (it was then retried in halves).
@@ -77,6 +84,7 @@ class RecordingAnalyzer {
   const RecordingSource& recording_;
   RecordingAnalyzerOptions options_;
   HandLocator locator_;
+  std::optional<CentreFile> centres_;  // LocatorMode::File
   std::optional<Eigen::Vector3d> previousCentre_;  // automatic locator: follow the hand
   int previousIndex_ = -2;
   StageTimings timings_;
