@@ -60,7 +60,7 @@ Eigen::Vector3d HandLocator::fromGroundTruth(const DepthFrame& frame, const Join
 // band of one cube behind the seed (so a forearm or a table does not pull the centre far away), then
 // moves the centre to the mean of the surface points inside the cube around it until it settles.
 Eigen::Vector3d HandLocator::refineFromSeed(const DepthFrame& frame, int seed, std::vector<unsigned char>& visited,
-                                            int& surfacePixels) const {
+                                            int& surfacePixels, const Eigen::Vector3d* startXyz) const {
   const int w = frame.width(), h = frame.height();
   const CameraIntrinsics& K = frame.intrinsics;
   const double seedDepth = frame.depthMm[seed];
@@ -99,6 +99,11 @@ Eigen::Vector3d HandLocator::refineFromSeed(const DepthFrame& frame, int seed, s
   // along a forearm the way the mean of the whole surface is.
   Eigen::Vector3d centre = pixelXyz(frame, seed);
   const double radius = options_.palmRadiusMm;
+  if (startXyz) {
+    const bool near = std::any_of(points.begin(), points.end(),
+                                  [&](const Eigen::Vector3d& p) { return (p - *startXyz).squaredNorm() <= radius * radius; });
+    if (near) centre = *startXyz;
+  }
   for (int iteration = 0; iteration < options_.maxIterations; ++iteration) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int count = 0;
@@ -196,16 +201,29 @@ Eigen::Vector3d HandLocator::locate(const DepthFrame& frame, const std::optional
 
   Eigen::Vector3d centre;
   if (previousUvd && previousUvd->allFinite() && previousUvd->z() > 0) {
-    // Follow the hand: seeds inside last frame's cube first.
+    // Follow the hand: seeds inside last frame's cube, nearest to last frame's centre first (not nearest
+    // to the camera: a forearm or a body that comes nearer must not take the hand's place), and the climb
+    // to the palm starts from that centre.
     const Eigen::Vector3d c = K.uvdToXyz(*previousUvd);
+    const Eigen::Vector3d surface = K.uvdToXyz(*previousUvd - Eigen::Vector3d(0, 0, options_.surfaceToCentreMm));
     const double half = options_.cubeMm / 2;
     const double halfU = half * K.fx / c.z(), halfV = half * K.fy / c.z();
-    const auto seeds = nearestFirst(frame, std::max(options_.nearMm, c.z() - half), std::min(options_.farMm, c.z() + half),
-                                    [&](int i) {
-                                      return std::abs(i % w - previousUvd->x()) <= halfU &&
-                                             std::abs(i / w - previousUvd->y()) <= halfV;
-                                    });
-    if (firstHandSurface(seeds, centre)) return centre;
+    std::vector<int> seeds = nearestFirst(frame, std::max(options_.nearMm, c.z() - half), std::min(options_.farMm, c.z() + half),
+                                          [&](int i) {
+                                            return std::abs(i % w - previousUvd->x()) <= halfU &&
+                                                   std::abs(i / w - previousUvd->y()) <= halfV;
+                                          });
+    std::vector<std::pair<double, int>> byDistance;
+    byDistance.reserve(seeds.size());
+    for (int i : seeds) byDistance.emplace_back((pixelXyz(frame, i) - surface).squaredNorm(), i);
+    std::sort(byDistance.begin(), byDistance.end());
+    for (size_t k = 0; k < seeds.size(); ++k) seeds[k] = byDistance[k].second;
+    for (int seed : seeds) {
+      if (visited[seed]) continue;
+      int pixels = 0;
+      centre = refineFromSeed(frame, seed, visited, pixels, &surface);
+      if (pixels > 0) return centre;
+    }
     std::fill(visited.begin(), visited.end(), 0);
   }
   if (firstHandSurface(nearestFirst(frame, options_.nearMm, options_.farMm, [](int) { return true; }), centre)) {

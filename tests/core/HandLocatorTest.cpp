@@ -88,3 +88,46 @@ TEST(HandLocator, FindPrefersGroundTruth) {
   frame.layoutName = "nyu14";
   EXPECT_LT(errorMm(HandLocator().find(frame), Eigen::Vector3d(0, 0, 700)), 1e-9);
 }
+
+namespace {
+// The hand blob with a second hand-sized blob (a forearm raised, the other hand) nearer to the camera.
+DepthFrame withNearerBlob(const Eigen::Vector3d& hand, const Eigen::Vector3d& other) {
+  test::BlobScene a;
+  a.centreMm = hand;
+  test::BlobScene b;
+  b.centreMm = other;
+  DepthFrame frame = test::renderBlobScene(a, kNyu);
+  const DepthFrame nearer = test::renderBlobScene(b, kNyu);
+  for (size_t i = 0; i < frame.depthMm.size(); ++i) {
+    if (nearer.depthMm[i] > 0 && (frame.depthMm[i] <= 0 || nearer.depthMm[i] < frame.depthMm[i])) frame.depthMm[i] = nearer.depthMm[i];
+  }
+  return frame;
+}
+}  // namespace
+
+TEST(HandLocator, TrackingKeepsTheHandWhenSomethingNearerComesIntoItsCube) {
+  HandLocator::Options options;
+  options.cubeMm = 280;
+  const HandLocator locator(options);
+  const Eigen::Vector3d hand(0, 0, 520), other(110, 20, 430);
+  const DepthFrame frame = withNearerBlob(hand, other);
+  // Without history the nearer blob wins (it is nearest and hand-sized) ...
+  EXPECT_LT(errorMm(locator.locate(frame), other), 10.0);
+  // ... but following the hand from the last frame keeps it, though the other blob lies inside its cube.
+  const Eigen::Vector3d last = kNyu.xyzToUvd(hand + Eigen::Vector3d(-12, 8, 5));
+  EXPECT_LT(errorMm(locator.locate(frame, last), hand), 10.0);
+}
+
+TEST(HandLocator, TrackingRecoversWhenTheHandLeavesAndComesBack) {
+  HandLocator::Options options;
+  options.cubeMm = 280;
+  const HandLocator locator(options);
+  test::BlobScene away;
+  away.centreMm = {260, -40, 560};  // back in view far from where it was lost
+  const DepthFrame frame = test::renderBlobScene(away, kNyu);
+  const Eigen::Vector3d lost = kNyu.xyzToUvd(Eigen::Vector3d(-150, 30, 480));
+  EXPECT_LT(errorMm(locator.locate(frame, lost), away.centreMm), 10.0);
+  DepthFrame empty = frame;
+  std::fill(empty.depthMm.begin(), empty.depthMm.end(), 0.0f);
+  EXPECT_THROW(locator.locate(empty, lost), Error);  // out of view: no hand, not a stale centre
+}

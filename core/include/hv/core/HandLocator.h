@@ -36,14 +36,17 @@ class HandLocator {
   Eigen::Vector3d fromSeedPixel(const DepthFrame& frame, int u, int v) const;
 
   // Fully automatic: the nearest sizeable surface, refined inside the cube; with `previousUvd`
-  // it first tries to follow the hand from the previous frame. Throws hv::Error when no hand is found.
+  // it first follows the hand from the previous frame: the hand-sized surface nearest to last frame's
+  // centre, climbed from there (so it does not jump to a nearer forearm or body), and only when there is
+  // none inside last frame's cube the full search. Throws hv::Error when no hand is found.
   Eigen::Vector3d locate(const DepthFrame& frame, const std::optional<Eigen::Vector3d>& previousUvd = std::nullopt) const;
 
   const Options& options() const { return options_; }
 
  private:
+  // `startXyz`: where the climb to the palm starts (tracking: last frame's centre); null: at the seed.
   Eigen::Vector3d refineFromSeed(const DepthFrame& frame, int seedIndex, std::vector<unsigned char>& visited,
-                                 int& surfacePixels) const;
+                                 int& surfacePixels, const Eigen::Vector3d* startXyz = nullptr) const;
   Options options_;
 };
 
