@@ -40,3 +40,8 @@ if(TARGET hv_widgets)
   target_compile_definitions(hv_bench_scene PRIVATE HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hv_program_defaults(hv_bench_scene)
 endif()
+
+add_executable(hv_bench_centre CentreRefinerBench.cpp)
+target_link_libraries(hv_bench_centre PRIVATE hv_core_internal benchmark::benchmark)
+hv_program_defaults(hv_bench_centre)
+target_compile_definitions(hv_bench_centre PRIVATE HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@ add_library(hv_io STATIC
   src/AnalysedFrame.cpp
   src/AnnotationSet.cpp
   src/DepthImageCamera.cpp
+  src/CentreFile.cpp
   src/FrameResultsFile.cpp
   src/HandViewRecording.cpp
   src/Hands2019Recording.cpp

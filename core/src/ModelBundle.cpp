@@ -3,6 +3,7 @@
 
 #include "SafetensorsFile.h"
 #include "hv/core/AtomicFile.h"
+#include "hv/core/CentreRefiner.h"
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
 #include "hv/core/JointLayout.h"
@@ -23,6 +24,7 @@ namespace {
 constexpr const char* kFormat = "handview-model-bundle";
 constexpr const char* kTeacherFile = "teacher.safetensors";
 constexpr const char* kStudentFile = "student.safetensors";
+constexpr const char* kCentreFile = "centre.safetensors";
 
 std::unique_ptr<nn::ModelNetworks> makeNetworks(const ModelBundleInfo& info, int joints) {
   auto networks = std::make_unique<nn::ModelNetworks>();
@@ -105,7 +107,7 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
     if (!known.count(key)) throw Error(who + ": unknown field '" + key + "'");
   }
   ModelBundleInfo info;
-  std::string camera, teacherFile, studentFile;
+  std::string camera, teacherFile, studentFile, centreFile;
   readJson(who, [&] {
     if (jsonField<std::string>(json, "format") != kFormat) throw Error(who + ": not a HandView model bundle");
     if (jsonField<std::int64_t>(json, "version") != 1) throw Error(who + ": unsupported bundle version");
@@ -122,6 +124,12 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
     teacherFile = jsonField<std::string>(files, "teacher");
     info.hasStudent = files.contains("student");
     if (info.hasStudent) studentFile = jsonField<std::string>(files, "student");
+    for (const auto& item : files.items()) {
+      if (item.key() != "teacher" && item.key() != "student" && item.key() != "centre") {
+        throw Error(who + ": unknown network '" + item.key() + "'");
+      }
+    }
+    if (files.contains("centre")) centreFile = jsonField<std::string>(files, "centre");
     info.randomWeights = jsonField(json, "random_weights", false);
   });
   try {
@@ -154,6 +162,7 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
   if (info.hasStudent) {
     nn::loadModuleState(*n.student, SafetensorsFile::read(FileSystem::join(dir, studentFile)), "");
   }
+  if (!centreFile.empty()) bundle->centreRefiner_ = CentreRefiner::load(FileSystem::join(dir, centreFile));
   return bundle;
 }
 
@@ -172,6 +181,10 @@ void ModelBundle::save(const std::string& directory, bool halfPrecision) const {
 
   Json networks = {{"teacher", kTeacherFile}};
   if (networks_->student) networks["student"] = kStudentFile;
+  if (centreRefiner_) {
+    centreRefiner_->save(FileSystem::join(dir, kCentreFile), halfPrecision);
+    networks["centre"] = kCentreFile;
+  }
   Json json = {{"format", kFormat},
                {"version", 1},
                {"name", info_.name},
