@@ -78,6 +78,8 @@ QScrollArea* scrolled(QWidget* panel, QWidget* parent) {
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // text wraps to the dock's width instead
   scroll->setWidget(panel);
+  // Two lines of text at least, not the scroll bar's own minimum: docks share small screens' height.
+  scroll->setMinimumHeight(2 * scroll->fontMetrics().height() + 4);
   return scroll;
 }
 }  // namespace
@@ -372,8 +374,8 @@ void MainWindow::createTeachingDock() {
   // Teaching mode: the method's stages as a strip under the scene, off until asked for.
   auto* dock = new QDockWidget(tr("Pipeline (Teaching Mode)"), this);
   dock->setObjectName("pipelineDock");
-  auto* strip = new widgets::PipelineStrip(document_, dock);
-  dock->setWidget(strip);
+  auto* strip = new widgets::PipelineStrip(document_);
+  dock->setWidget(scrolled(strip, dock));  // on a small screen the strip scrolls rather than growing the window
   new TeachingSceneBehavior(strip, scene_, dock);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   splitDockWidget(findChild<QDockWidget*>("timelineDock"), dock, Qt::Vertical);  // under the timeline, full width

@@ -28,6 +28,7 @@
 #include <QDialog>
 #include <QDir>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QListWidget>
@@ -149,6 +150,12 @@ class StudioWindowTest : public QObject {
     QCOMPARE(QApplication::font(), font);
     QVERIFY(!(window.windowState() & Qt::WindowFullScreen));
     QVERIFY(window.findChild<QDockWidget*>("frameDock")->isVisible());
+    QTRY_VERIFY2(window.size() == QSize(1200, 800),
+                 qPrintable(QString("%1x%2, at least %3x%4")
+                                .arg(window.width())
+                                .arg(window.height())
+                                .arg(window.minimumSizeHint().width())
+                                .arg(window.minimumSizeHint().height())));
     // Teaching mode, still on, stays; ending it too gives the first layout back.
     QVERIFY(window.findChild<QDockWidget*>("pipelineDock")->isVisible());
     action(window, "teachingMode")->setChecked(false);
@@ -182,7 +189,7 @@ class StudioWindowTest : public QObject {
     QVERIFY(play->isChecked());
     QTRY_VERIFY_WITH_TIMEOUT(shown.size() >= 11, 180000);  // frames 1 ... 11, each analysed as reached
     for (size_t k = 0; k < shown.size(); ++k) {
-      QCOMPARE(shown[k], static_cast<int>(k) + 1);
+      QCOMPARE(shown[k], (static_cast<int>(k) + 1) % 12);
       QVERIFY(analysed[k]);  // shown with its analysis, never before it
     }
     QVERIFY2(rates.last().startsWith("analysing as it plays"), qPrintable(rates.join(" | ")));
@@ -195,6 +202,13 @@ class StudioWindowTest : public QObject {
     for (size_t k = 1; k < shown.size(); ++k) QCOMPARE(shown[k], (shown[k - 1] + 1) % 12);
     QVERIFY2(rates.last().startsWith("playing"), qPrintable(rates.join(" | ")));
     std::printf("playback of kept frames at 1000x700: %s\n", qPrintable(rates.last()));
+    QElapsedTimer step;  // where a kept frame's time goes: the document and its widgets, then the paint
+    step.start();
+    document->goToFrame(3);
+    const qint64 documentMs = step.restart();
+    QCoreApplication::processEvents();
+    std::printf("a kept frame: goToFrame %lld ms, repaint %lld ms\n", static_cast<long long>(documentMs),
+                static_cast<long long>(step.elapsed()));
     QVERIFY2(playback->framesPerSecond() >= 20, qPrintable(rates.last()));
   }
 
@@ -377,8 +391,10 @@ class StudioWindowTest : public QObject {
       studio.start(HV_STUDIO_BINARY, QStringList{"--screenshot", out, "--size", "1024x640"} + extra +
                                          QStringList{recording("sized", 2)});
       QVERIFY(studio.waitForFinished(180000));
-      QCOMPARE(studio.exitCode(), 0);
-      QCOMPARE(QImage(out).size(), QSize(1024, 640));
+      const QString errors = QString::fromLocal8Bit(studio.readAllStandardError());
+      QVERIFY2(studio.exitCode() == 0, qPrintable(errors));
+      QVERIFY2(QImage(out).size() == QSize(1024, 640),
+               qPrintable(QString("%1x%2 %3: %4").arg(QImage(out).width()).arg(QImage(out).height()).arg(extra.join(' '), errors)));
     }
   }
 };

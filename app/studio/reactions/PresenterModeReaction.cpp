@@ -6,6 +6,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QEvent>
 #include <QMainWindow>
 
 namespace hv::studio {
@@ -22,6 +23,7 @@ void PresenterModeReaction::setOn(bool on) {
   if (on) {
     windowState_->beginTemporaryLayout();
     geometry_ = window_->saveGeometry();
+    normalSize_ = window_->size();
     windowStates_ = window_->windowState();
     font_ = QApplication::font();
     QFont larger = font_;
@@ -43,13 +45,18 @@ void PresenterModeReaction::setOn(bool on) {
     }
     window_->showFullScreen();
   } else {
+    // The type first: the docks shown again then ask for the room of normal type, not of large.
+    QApplication::setFont(font_);
     for (QDockWidget* dock : hidden_) {
       if (dock) dock->show();
     }
     hidden_.clear();
-    QApplication::setFont(font_);
+    // The layouts take the normal type before the window is sized: with the large type's minimum still
+    // in force it would come back taller than it was.
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
     window_->setWindowState(windowStates_);
     window_->restoreGeometry(geometry_);
+    if (!(windowStates_ & (Qt::WindowMaximized | Qt::WindowFullScreen))) window_->resize(normalSize_);
     windowState_->endTemporaryLayout({});
   }
 }

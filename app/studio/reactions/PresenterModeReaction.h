@@ -8,6 +8,7 @@
 #include <QList>
 #include <QObject>
 #include <QPointer>
+#include <QSize>
 
 class QAction;
 class QDockWidget;
@@ -30,6 +31,7 @@ class PresenterModeReaction : public QObject {
   WindowStateBehavior* windowState_;
   bool on_ = false;
   QByteArray geometry_;
+  QSize normalSize_;
   QList<QPointer<QDockWidget>> hidden_;
   Qt::WindowStates windowStates_;
   QFont font_;

@@ -24,12 +24,17 @@ TeachingModeReaction::TeachingModeReaction(QAction* action, QDockWidget* dock, W
     if (!on_) return;
     if (!layout.isEmpty() && dock_->isHidden()) {
       before_ = layout;
+      showKeepingWindowSize();
     } else if (layout.isEmpty()) {
+      QWidget* window = dock_->window();
+      const QSize size = window->size();
       const QSignalBlocker quiet(dock_);
       dock_->hide();
-      before_ = qobject_cast<QMainWindow*>(dock_->window())->saveState();
+      before_ = qobject_cast<QMainWindow*>(window)->saveState();
+      dock_->show();
+      if (window->layout()) window->layout()->activate();
+      window->resize(size);
     }
-    showKeepingWindowSize();
   });
   dock_->hide();  // a layout saved by an older studio with the strip open is the user's without it
 }
