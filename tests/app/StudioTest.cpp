@@ -522,6 +522,7 @@ class StudioTest : public QObject {
     vtkCamera* camera = window.sceneView()->renderer()->GetActiveCamera();
     QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);
     const Eigen::Vector3d c = window.document()->currentAnalysis()->crop.centreXyzMm;
+    window.sceneView()->setCameraAnimationMs(0);  // there at once, not after the short flight
     window.sceneView()->lookThroughOriginalCamera();
     QVERIFY(Eigen::Map<const Eigen::Vector3d>(camera->GetPosition()).norm() < 1e-6);
     window.sceneView()->lookThroughVirtualCamera(
@@ -530,7 +531,7 @@ class StudioTest : public QObject {
     QVERIFY(std::abs((position - c).norm() - c.norm()) < 1e-6);
     QVERIFY(position.norm() > 100);
     QVERIFY((Eigen::Map<const Eigen::Vector3d>(camera->GetFocalPoint()) - c).norm() < 1e-6);
-    QVERIFY(window.findChild<QLabel*>("confidenceLegend") != nullptr);
+    QVERIFY(!window.sceneView()->legendRect().isEmpty());  // drawn by VTK, so that exports keep it
 
     // A click on a camera in the scene picks that view in the gallery; hovering describes it.
     window.openModel(tinyModel());
