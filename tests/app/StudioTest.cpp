@@ -670,9 +670,17 @@ class StudioTest : public QObject {
     teacher.selector = hv::Selector::Teacher;
     student.selector = hv::Selector::Student;
     const std::vector<int> t = hv::select(a, teacher).views, s = hv::select(a, student).views;
-    const QImage scene = sceneImage(window);
     vtkRenderer* renderer = window.sceneView()->renderer();
     const Eigen::Vector3d c = a.crop.centreXyzMm;
+    // From behind the original camera, on the line through the hand: no rig camera hides another (the
+    // default overview looks across the cap, where neighbours overlap).
+    const Eigen::Vector3d eye = -3 * c;
+    renderer->GetActiveCamera()->SetPosition(eye.data());
+    renderer->GetActiveCamera()->SetFocalPoint(c.data());
+    renderer->GetActiveCamera()->SetViewUp(0, -1, 0);
+    renderer->GetActiveCamera()->SetViewAngle(35);
+    renderer->ResetCameraClippingRange();
+    const QImage scene = sceneImage(window);
     const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
     int checked = 0;
     for (int v = 0; v < 25; ++v) {

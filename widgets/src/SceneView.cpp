@@ -400,6 +400,7 @@ void SceneView::showAnalysis() {
     return;
   }
   placeInitialCamera();  // after the legend: the overview leaves room for it
+  renderer()->ResetCameraClippingRange();  // the rig's glyphs change: none may fall before the near plane
   update();
 }
 
