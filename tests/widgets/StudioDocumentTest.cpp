@@ -146,7 +146,12 @@ class StudioDocumentTest : public QObject {
       if (before[static_cast<size_t>(i)]) QCOMPARE(document.store().get(i), before[static_cast<size_t>(i)]);  // not redone
     }
     // A new model's numbers are another model's: nothing is kept across it.
-    document.loadModel(t::tinyModel(dir_));
+    hv::ModelBundleInfo info;
+    info.name = "widget-test-tiny-other";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18-tiny";
+    hv::ModelBundle::createRandom(info, 9)->save(dir_.filePath("other-model").toStdString());
+    document.loadModel(dir_.filePath("other-model"));
     QVERIFY(document.store().keptCount() <= 1);
   }
 

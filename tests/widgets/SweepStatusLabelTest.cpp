@@ -43,7 +43,13 @@ class SweepStatusLabelTest : public QObject {
       QVERIFY2(s == QString("starting\u2026") || s.contains(QRegularExpression("^\\d+/6$")) || s == "6 analysed",
                qPrintable(s));
     }
-    document.loadModel(t::tinyModel(dir_));  // a new model clears the sweep
+    // Another model's analyses are not these: a new model clears the sweep.
+    hv::ModelBundleInfo info;
+    info.name = "widget-test-tiny-other";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18-tiny";
+    hv::ModelBundle::createRandom(info, 9)->save(dir_.filePath("other-model").toStdString());
+    document.loadModel(dir_.filePath("other-model"));
     QVERIFY(label.text().isEmpty());
   }
 };

@@ -8,6 +8,8 @@
 #include "hv/widgets/TimelineWidget.h"
 
 #include <QApplication>
+#include <QDir>
+#include <QFile>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
@@ -34,6 +36,8 @@ class TimelineWidgetTest : public QObject {
     f.timeline.resize(600, 40);
     f.timeline.show();
     if (!QTest::qWaitForWindowExposed(&f.timeline)) return false;
+    // Each test starts with nothing analysed: no analysis cache left beside the recording by an earlier one.
+    for (const QString& cache : QDir(dir_.path()).entryList({name + ".analysis-*.h5"})) QFile::remove(dir_.filePath(cache));
     if (!t::openOnTinyModel(f.document, dir_, t::synthRecording(dir_, name, kFrames))) return false;
     hv::SelectionOptions options;
     options.selector = hv::Selector::Teacher;
