@@ -522,6 +522,7 @@ class StudioTest : public QObject {
     vtkCamera* camera = window.sceneView()->renderer()->GetActiveCamera();
     QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);
     const Eigen::Vector3d c = window.document()->currentAnalysis()->crop.centreXyzMm;
+    window.sceneView()->setCameraAnimationMs(0);  // there at once, not after the short flight
     window.sceneView()->lookThroughOriginalCamera();
     QVERIFY(Eigen::Map<const Eigen::Vector3d>(camera->GetPosition()).norm() < 1e-6);
     window.sceneView()->lookThroughVirtualCamera(
@@ -530,7 +531,7 @@ class StudioTest : public QObject {
     QVERIFY(std::abs((position - c).norm() - c.norm()) < 1e-6);
     QVERIFY(position.norm() > 100);
     QVERIFY((Eigen::Map<const Eigen::Vector3d>(camera->GetFocalPoint()) - c).norm() < 1e-6);
-    QVERIFY(window.findChild<QLabel*>("confidenceLegend") != nullptr);
+    QVERIFY(!window.sceneView()->legendRect().isEmpty());  // drawn by VTK, so that exports keep it
 
     // A click on a camera in the scene picks that view in the gallery; hovering describes it.
     window.openModel(tinyModel());
@@ -669,9 +670,17 @@ class StudioTest : public QObject {
     teacher.selector = hv::Selector::Teacher;
     student.selector = hv::Selector::Student;
     const std::vector<int> t = hv::select(a, teacher).views, s = hv::select(a, student).views;
-    const QImage scene = sceneImage(window);
     vtkRenderer* renderer = window.sceneView()->renderer();
     const Eigen::Vector3d c = a.crop.centreXyzMm;
+    // From behind the original camera, on the line through the hand: no rig camera hides another (the
+    // default overview looks across the cap, where neighbours overlap).
+    const Eigen::Vector3d eye = -3 * c;
+    renderer->GetActiveCamera()->SetPosition(eye.data());
+    renderer->GetActiveCamera()->SetFocalPoint(c.data());
+    renderer->GetActiveCamera()->SetViewUp(0, -1, 0);
+    renderer->GetActiveCamera()->SetViewAngle(35);
+    renderer->ResetCameraClippingRange();
+    const QImage scene = sceneImage(window);
     const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
     int checked = 0;
     for (int v = 0; v < 25; ++v) {
