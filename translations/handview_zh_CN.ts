@@ -28,6 +28,17 @@
     </message>
 </context>
 <context>
+    <name>hv::studio::AnalyseAllReaction</name>
+    <message>
+        <source>Stop analysing (the analysed frames are kept)</source>
+        <translation>停止分析（已分析的帧会保留）</translation>
+    </message>
+    <message>
+        <source>Analyse every frame not yet analysed</source>
+        <translation>分析所有尚未分析的帧</translation>
+    </message>
+</context>
+<context>
     <name>hv::studio::AnnotationRecoveryBehavior</name>
     <message>
         <source>Annotations of this recording were not saved when the studio last closed. Recover them?</source>
@@ -122,8 +133,8 @@
         <translation>%1：无法写入截图</translation>
     </message>
     <message>
-        <source>Saved the screenshot to %1</source>
-        <translation>截图已保存到 %1</translation>
+        <source>Saved the screenshot (%1 × %2 pixels) to %3</source>
+        <translation>截图已保存（%1 × %2 像素）：%3</translation>
     </message>
 </context>
 <context>
@@ -197,6 +208,21 @@
     <message>
         <source>&amp;System Default</source>
         <translation>系统默认(&amp;S)</translation>
+    </message>
+</context>
+<context>
+    <name>hv::studio::LookThroughViewReaction</name>
+    <message>
+        <source>The frame has no virtual cameras until it is analysed.</source>
+        <translation>本帧分析完成之前没有虚拟相机。</translation>
+    </message>
+    <message>
+        <source>Look Through View</source>
+        <translation>从视图观察</translation>
+    </message>
+    <message>
+        <source>Virtual camera (0–24):</source>
+        <translation>虚拟相机（0–24）：</translation>
     </message>
 </context>
 <context>
@@ -362,10 +388,6 @@
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <source>&amp;Reset Camera</source>
-        <translation>重置相机(&amp;R)</translation>
-    </message>
-    <message>
         <source>Ctrl+R</source>
         <translation>Ctrl+R</translation>
     </message>
@@ -438,16 +460,99 @@
         <translation>虚拟视图</translation>
     </message>
     <message>
-        <source>%1[*] — HandView Studio</source>
-        <translation>%1[*] — HandView Studio</translation>
-    </message>
-    <message>
         <source>Device: %1 · analysis %2 ms</source>
         <translation>设备：%1 · 分析 %2 ms</translation>
     </message>
     <message>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Presenter Mode</source>
+        <translation>演示模式(&amp;P)</translation>
+    </message>
+    <message>
+        <source>%1, frame %2 of %3[*] — HandView Studio</source>
+        <translation>%1，第 %2 帧 / 共 %3 帧[*] — HandView Studio</translation>
+    </message>
+    <message>
+        <source>Open &amp;Results…</source>
+        <translation>打开结果(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Compare with R&amp;un…</source>
+        <translation>与另一次运行比较(&amp;U)…</translation>
+    </message>
+    <message>
+        <source>&amp;Rig Overview (Reset Camera)</source>
+        <translation>相机阵列总览（重置视角）(&amp;R)</translation>
+    </message>
+    <message>
+        <source>R</source>
+        <translation>R</translation>
+    </message>
+    <message>
+        <source>Ctrl+1</source>
+        <translation>Ctrl+1</translation>
+    </message>
+    <message>
+        <source>&amp;Side View</source>
+        <translation>侧视图(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Ctrl+2</source>
+        <translation>Ctrl+2</translation>
+    </message>
+    <message>
+        <source>To&amp;p View</source>
+        <translation>俯视图(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Ctrl+3</source>
+        <translation>Ctrl+3</translation>
+    </message>
+    <message>
+        <source>Look Through &amp;View…</source>
+        <translation>从视图观察(&amp;V)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+L</source>
+        <translation>Ctrl+Shift+L</translation>
+    </message>
+    <message>
+        <source>&amp;Hide Points Outside the Crop</source>
+        <translation>隐藏裁剪框外的点(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+H</source>
+        <translation>Ctrl+Shift+H</translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation>用户指南(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>键盘快捷键(&amp;K)</translation>
+    </message>
+    <message>
+        <source>Ctrl+/</source>
+        <translation>Ctrl+/</translation>
+    </message>
+    <message>
+        <source>Next Biggest &amp;Disagreement</source>
+        <translation>下一个最大分歧(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Ctrl+D</source>
+        <translation>Ctrl+D</translation>
+    </message>
+</context>
+<context>
+    <name>hv::studio::NextDisagreementReaction</name>
+    <message>
+        <source>Open a second run (File › Compare with Run…) with frames in common first.</source>
+        <translation>请先打开与本录制有共同帧的另一次运行（文件 › 与另一次运行比较…）。</translation>
     </message>
 </context>
 <context>
@@ -491,6 +596,29 @@
     </message>
 </context>
 <context>
+    <name>hv::studio::OpenResultsReaction</name>
+    <message>
+        <source>Open Results</source>
+        <translation>打开结果</translation>
+    </message>
+    <message>
+        <source>Compare with Run</source>
+        <translation>与另一次运行比较</translation>
+    </message>
+    <message>
+        <source>HandView results (*.h5 *.json);;All files (*)</source>
+        <translation>HandView 结果 (*.h5 *.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>%1 frames known; numbers from %2</source>
+        <translation>已知 %1 帧；数据来自 %2</translation>
+    </message>
+    <message>
+        <source>Comparing with %1: the timeline shows how far the runs are apart</source>
+        <translation>正在与 %1 比较：时间轴显示两次运行相差多远</translation>
+    </message>
+</context>
+<context>
     <name>hv::studio::PlaybackBehavior</name>
     <message>
         <source>Pause</source>
@@ -499,6 +627,26 @@
     <message>
         <source>Play</source>
         <translation>播放</translation>
+    </message>
+    <message>
+        <source>starting…</source>
+        <translation>正在开始…</translation>
+    </message>
+    <message>
+        <source>analysing as it plays, %1 fps</source>
+        <translation>边播放边分析，%1 帧/秒</translation>
+    </message>
+    <message>
+        <source>playing %1 fps</source>
+        <translation>正在播放 %1 帧/秒</translation>
+    </message>
+    <message>
+        <source>Frames not analysed yet are analysed as playback reaches them; none is skipped.</source>
+        <translation>尚未分析的帧在播放到时进行分析；不会跳过任何帧。</translation>
+    </message>
+    <message>
+        <source>Every frame is shown with its kept analysis.</source>
+        <translation>每一帧都以其保存的分析结果显示。</translation>
     </message>
 </context>
 <context>
@@ -528,6 +676,25 @@
     </message>
 </context>
 <context>
+    <name>hv::studio::ShortcutsReaction</name>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>键盘快捷键</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>按键</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>操作</translation>
+    </message>
+    <message>
+        <source>Where</source>
+        <translation>位置</translation>
+    </message>
+</context>
+<context>
     <name>hv::studio::StatusReporter</name>
     <message>
         <source>HandView Studio</source>
@@ -543,6 +710,24 @@
     <message>
         <source>Save the changed annotations?</source>
         <translation>保存已更改的标注吗？</translation>
+    </message>
+</context>
+<context>
+    <name>hv::studio::UserGuideReaction</name>
+    <message>
+        <source>HandView Studio User Guide</source>
+        <translation>HandView Studio 用户指南</translation>
+    </message>
+</context>
+<context>
+    <name>hv::widgets::AnalysisCache</name>
+    <message>
+        <source>The analysis cache %1 is of another version of this recording: it is not used, and is written anew as frames are analysed.</source>
+        <translation>分析缓存 %1 属于此录制的另一个版本：不予使用，并会在分析各帧时重新写入。</translation>
+    </message>
+    <message>
+        <source>The analysis cache could not be read (%1): it is not used, and is written anew as frames are analysed. The annotations are not affected.</source>
+        <translation>无法读取分析缓存（%1）：不予使用，并会在分析各帧时重新写入。标注不受影响。</translation>
     </message>
 </context>
 <context>
@@ -666,6 +851,34 @@
         <source>&lt;b&gt;Bone lengths off by more than 25 %&lt;/b&gt; from %1: %2</source>
         <translation>&lt;b&gt;骨长与%1相差超过 25%&lt;/b&gt;：%2</translation>
     </message>
+    <message>
+        <source>occlusion</source>
+        <translation>遮挡</translation>
+    </message>
+    <message>
+        <source>missing depth</source>
+        <translation>深度缺失</translation>
+    </message>
+    <message>
+        <source>wrong crop</source>
+        <translation>裁剪错误</translation>
+    </message>
+    <message>
+        <source>self-contact</source>
+        <translation>自接触</translation>
+    </message>
+    <message>
+        <source>sensor noise</source>
+        <translation>传感器噪声</translation>
+    </message>
+    <message>
+        <source>bad label</source>
+        <translation>标签错误</translation>
+    </message>
+    <message>
+        <source>object in hand</source>
+        <translation>手中有物体</translation>
+    </message>
 </context>
 <context>
     <name>hv::widgets::BackgroundTask</name>
@@ -718,6 +931,10 @@
     <message>
         <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;frame %8 of %9 (PgUp/PgDn)&lt;br&gt;%2 × %3 pixels&lt;br&gt;camera fx %4, fy %5&lt;br&gt;%6 points&lt;br&gt;%7</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;第 %8 帧，共 %9 帧（PgUp/PgDn）&lt;br&gt;%2 × %3 像素&lt;br&gt;相机 fx %4，fy %5&lt;br&gt;%6 个点&lt;br&gt;%7</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
     </message>
 </context>
 <context>
@@ -773,32 +990,56 @@
 <context>
     <name>hv::widgets::MetricsWidget</name>
     <message>
-        <source>%1-%2 over %3 frames: mean %4 mm</source>
-        <translation>%1-%2，共 %3 帧：平均 %4 mm</translation>
-    </message>
-    <message>
-        <source>Analyse the recording (Timeline › Analyse all) to see per-joint errors and the success curve.</source>
-        <translation>分析录制（时间轴 › 全部分析）以查看各关节误差和成功率曲线。</translation>
-    </message>
-    <message>
         <source>Not analysed yet (Analyse All)</source>
         <translation>尚未分析（全部分析）</translation>
     </message>
     <message>
-        <source>mean error per joint (mm)</source>
-        <translation>各关节平均误差（mm）</translation>
+        <source>Analyse the recording (Timeline › Analyse All) to see per-joint errors and the success curve.</source>
+        <translation>分析录制（时间轴 › 全部分析）以查看各关节误差和成功率曲线。</translation>
     </message>
     <message>
-        <source>%1: %2 mm</source>
-        <translation>%1：%2 mm</translation>
+        <source>Error per joint</source>
+        <translation>各关节误差</translation>
     </message>
     <message>
-        <source>HandView (current options)</source>
-        <translation>HandView（当前选项）</translation>
+        <source>Success curve</source>
+        <translation>成功率曲线</translation>
     </message>
     <message>
-        <source>frames with every joint within t (t = 0…80 mm)</source>
-        <translation>所有关节误差都在 t 以内的帧（t = 0…80 mm）</translation>
+        <source>mean error (mm)</source>
+        <translation>平均误差 (mm)</translation>
+    </message>
+    <message>
+        <source>error threshold (mm)</source>
+        <translation>误差阈值 (mm)</translation>
+    </message>
+    <message>
+        <source>frames with every joint within it (%)</source>
+        <translation>所有关节都在阈值内的帧 (%)</translation>
+    </message>
+    <message>
+        <source>HandView %1</source>
+        <translation>HandView %1</translation>
+    </message>
+    <message>
+        <source>%1 over %2 frames: mean %3 mm</source>
+        <translation>%1，共 %2 帧：平均 %3 mm</translation>
+    </message>
+    <message>
+        <source>%1: mean %2 mm</source>
+        <translation>%1：平均 %2 mm</translation>
+    </message>
+    <message>
+        <source>%i
+%l: %y mm</source>
+        <translation>%i
+%l：%y mm</translation>
+    </message>
+    <message>
+        <source>%l
+%y % of frames within %x mm</source>
+        <translation>%l
+%y % 的帧在 %x mm 以内</translation>
     </message>
 </context>
 <context>
@@ -922,18 +1163,6 @@
 <context>
     <name>hv::widgets::SceneView</name>
     <message>
-        <source>low</source>
-        <translation>低</translation>
-    </message>
-    <message>
-        <source>view confidence</source>
-        <translation>视图置信度</translation>
-    </message>
-    <message>
-        <source>high</source>
-        <translation>高</translation>
-    </message>
-    <message>
         <source>Looking through the original camera</source>
         <translation>正在通过原始相机观察</translation>
     </message>
@@ -952,6 +1181,42 @@
     <message>
         <source>, error %1 mm</source>
         <translation>，误差 %1 mm</translation>
+    </message>
+    <message>
+        <source>%1 · %2%</source>
+        <translation>%1 · %2%</translation>
+    </message>
+    <message>
+        <source>picked by both networks</source>
+        <translation>两个网络都选中</translation>
+    </message>
+    <message>
+        <source>picked by the teacher only</source>
+        <translation>仅教师网络选中</translation>
+    </message>
+    <message>
+        <source>picked by the student only</source>
+        <translation>仅学生网络选中</translation>
+    </message>
+    <message>
+        <source>selected view (index · weight)</source>
+        <translation>选中的视图（编号 · 权重）</translation>
+    </message>
+    <message>
+        <source>Rig overview</source>
+        <translation>相机阵列总览</translation>
+    </message>
+    <message>
+        <source>Side view</source>
+        <translation>侧视图</translation>
+    </message>
+    <message>
+        <source>Top view</source>
+        <translation>俯视图</translation>
+    </message>
+    <message>
+        <source>Flying to virtual camera %1</source>
+        <translation>正在飞往虚拟相机 %1</translation>
     </message>
 </context>
 <context>
@@ -993,10 +1258,6 @@
         <translation>融合</translation>
     </message>
     <message>
-        <source>Compare teacher and student on the rig</source>
-        <translation>在相机阵列上比较教师与学生</translation>
-    </message>
-    <message>
         <source>Cameras both pick: white; only the teacher: cyan; only the student: orange</source>
         <translation>两者都选的相机：白色；仅教师：青色；仅学生：橙色</translation>
     </message>
@@ -1021,10 +1282,6 @@
         <translation>%1（%2%）</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1-%2&lt;/b&gt;: views %3</source>
-        <translation>&lt;b&gt;%1-%2&lt;/b&gt;：视图 %3</translation>
-    </message>
-    <message>
         <source>&lt;br&gt;Fused error: &lt;b&gt;%1 mm&lt;/b&gt;</source>
         <translation>&lt;br&gt;融合误差：&lt;b&gt;%1 mm&lt;/b&gt;</translation>
     </message>
@@ -1040,6 +1297,37 @@
         <source>&lt;br&gt;Picked view %1 shown in 3D</source>
         <translation>&lt;br&gt;所选视图 %1 显示在三维中</translation>
     </message>
+    <message>
+        <source>Compare teacher and student</source>
+        <translation>比较教师与学生</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1-%2&lt;/b&gt;</source>
+        <translation>&lt;b&gt;%1-%2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;Views %1</source>
+        <translation>&lt;br&gt;视图 %1</translation>
+    </message>
+</context>
+<context>
+    <name>hv::widgets::SkeletonStyle</name>
+    <message>
+        <source>ground truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <source>fused estimate</source>
+        <translation>融合估计</translation>
+    </message>
+    <message>
+        <source>picked view</source>
+        <translation>选中的视图</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>已校正</translation>
+    </message>
 </context>
 <context>
     <name>hv::widgets::StudioDocument</name>
@@ -1054,6 +1342,30 @@
     <message>
         <source> — RANDOM, UNTRAINED WEIGHTS: the poses mean nothing</source>
         <translation> —— 随机、未训练的权重：姿态没有意义</translation>
+    </message>
+    <message>
+        <source>analysed in the studio</source>
+        <translation>在 Studio 中分析</translation>
+    </message>
+    <message>
+        <source>analysed in the studio (cache: %1)</source>
+        <translation>在 Studio 中分析（缓存：%1）</translation>
+    </message>
+    <message>
+        <source>%1: model %2, options %3, written %4</source>
+        <translation>%1：模型 %2，选项 %3，写于 %4</translation>
+    </message>
+    <message>
+        <source>%1: model %2, options %3</source>
+        <translation>%1：模型 %2，选项 %3</translation>
+    </message>
+    <message>
+        <source>second run</source>
+        <translation>第二次运行</translation>
+    </message>
+    <message>
+        <source>The analysis cache could not be written (the analyses stay in memory): %1</source>
+        <translation>无法写入分析缓存（分析结果保留在内存中）：%1</translation>
     </message>
 </context>
 <context>
@@ -1077,12 +1389,79 @@
         <source>Fused error per frame (green: small, red: large, grey: unknown). Click to jump.</source>
         <translation>每帧的融合误差（绿：小，红：大，灰：未知）。点击跳转。</translation>
     </message>
+    <message>
+        <source>How far the two runs&apos; fused poses are apart per frame (light: close, deep violet: far, grey: unknown). Click to jump.</source>
+        <translation>每帧两次运行的融合姿态相差多远（浅色：接近，深紫：相差远，灰色：未知）。点击跳转。</translation>
+    </message>
 </context>
 <context>
     <name>hv::widgets::ViewGallery</name>
     <message>
         <source>The 25 virtual views appear here once the frame is analysed.</source>
         <translation>帧分析完成后，25 个虚拟视图将显示在这里。</translation>
+    </message>
+    <message>
+        <source>View %1</source>
+        <translation>视图 %1</translation>
+    </message>
+    <message>
+        <source>Confidence: %1%</source>
+        <translation>置信度：%1%</translation>
+    </message>
+    <message>
+        <source>Selected: rank %1 of %2, fusion weight %3</source>
+        <translation>已选中：第 %1 名 / 共 %2，融合权重 %3</translation>
+    </message>
+    <message>
+        <source>Not selected</source>
+        <translation>未选中</translation>
+    </message>
+    <message>
+        <source>Error: %1 mm (mean over the joints)</source>
+        <translation>误差：%1 mm（各关节平均）</translation>
+    </message>
+    <message>
+        <source>Error: no ground truth</source>
+        <translation>误差：无真值</translation>
+    </message>
+    <message>
+        <source>Double-click to open it large</source>
+        <translation>双击放大查看</translation>
+    </message>
+</context>
+<context>
+    <name>hv::widgets::ViewInspector</name>
+    <message>
+        <source>Virtual View %1 — frame %2</source>
+        <translation>虚拟视图 %1 — 第 %2 帧</translation>
+    </message>
+    <message>
+        <source>This frame is not analysed yet.</source>
+        <translation>本帧尚未分析。</translation>
+    </message>
+    <message>
+        <source>this view&apos;s estimate</source>
+        <translation>本视图的估计</translation>
+    </message>
+    <message>
+        <source>ground truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <source>corrected (drag to move)</source>
+        <translation>已校正（拖动以移动）</translation>
+    </message>
+    <message>
+        <source>Hover a joint for its name · ← → other views</source>
+        <translation>悬停关节查看名称 · ← → 切换视图</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>已校正</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
     </message>
 </context>
 </TS>
