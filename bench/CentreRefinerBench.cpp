@@ -8,8 +8,8 @@
 #include "hv/core/SyntheticRecording.h"
 
 #include <benchmark/benchmark.h>
-#include <cstdlib>
 #include <torch/torch.h>
+#include <cstdlib>
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include "nn/ModelNetworks.h"
 
 #include <benchmark/benchmark.h>
-#include <cstdlib>
 #include <torch/cuda.h>
 #include <torch/torch.h>
+#include <cstdlib>
 
 namespace {
 
@@ -57,7 +57,8 @@ void A2J(benchmark::State& state) {
     benchmark::DoNotOptimize(f.bundle->networks().a2j->forward(input).joints.data_ptr());
     f.sync();
   }
-  state.counters["views/s"] = benchmark::Counter(double(state.iterations()) * state.range(0), benchmark::Counter::kIsRate);
+  state.counters["views/s"] =
+      benchmark::Counter(double(state.iterations()) * state.range(0), benchmark::Counter::kIsRate);
 }
 BENCHMARK(A2J)->Arg(1)->Arg(25)->Unit(benchmark::kMillisecond)->UseRealTime();
 

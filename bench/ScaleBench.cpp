@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
   results.camera = header.camera;
   results.options = header.options;
   std::mt19937 rng2(7);
-  for (int i = 0; i < jsonFrames; ++i) results.frames.push_back(syntheticFrame(i, joints, rng2).result(header.selection(), true));
+  for (int i = 0; i < jsonFrames; ++i)
+    results.frames.push_back(syntheticFrame(i, joints, rng2).result(header.selection(), true));
   start = std::chrono::steady_clock::now();
   hv::FrameResults::writeJson(json.toStdString(), results);
   const double jsonWrite = seconds(start) * frames / jsonFrames;
@@ -147,11 +148,16 @@ int main(int argc, char** argv) {
 
   std::printf("frames %d, joints %d, every frame's full analysis\n", frames, joints);
   std::printf("HDF5  %9.0f MB   write %6.1f s   read %6.1f s (all frames to results)\n", h5Mb, h5Write, h5Read);
-  std::printf("JSON  %9.0f MB   write %6.1f s   read %6.1f s (scaled from %d frames)\n", jsonMb, jsonWrite, jsonRead, jsonFrames);
-  std::printf("studio: open results %.2f s; Next Worst %.1f ms (first, errors computed) then %.1f ms; "
-              "new selector %.2f s; a frame step %.1f ms (frame %d, then %d)\n",
-              open, firstWorst * 1e3, nextWorst * 1e3, reselect, step * 1e3, worst, second);
+  std::printf("JSON  %9.0f MB   write %6.1f s   read %6.1f s (scaled from %d frames)\n", jsonMb, jsonWrite, jsonRead,
+              jsonFrames);
+  std::printf(
+      "studio: open results %.2f s; Next Worst %.1f ms (first, errors computed) then %.1f ms; "
+      "new selector %.2f s; a frame step %.1f ms (frame %d, then %d)\n",
+      open, firstWorst * 1e3, nextWorst * 1e3, reselect, step * 1e3, worst, second);
   std::printf("resident: %ld MB before the studio opened them, %ld MB after (peak %ld MB)\n", beforeMb,
               residentMb("VmRSS:"), residentMb("VmHWM:"));
-  return reread.frames.size() == static_cast<size_t>(jsonFrames) && h5Results.frames.size() == static_cast<size_t>(frames) ? 0 : 1;
+  return reread.frames.size() == static_cast<size_t>(jsonFrames) &&
+                 h5Results.frames.size() == static_cast<size_t>(frames)
+             ? 0
+             : 1;
 }

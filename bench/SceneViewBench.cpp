@@ -4,16 +4,16 @@
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/VtkViewWidget.h"
 
+#include <benchmark/benchmark.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
-#include <benchmark/benchmark.h>
 #include <memory>
-#include <vtkCamera.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkRenderer.h>
 
 namespace {
 
@@ -35,7 +35,8 @@ struct Demo {
       document.showFrame(i);
       QElapsedTimer waited;
       waited.start();
-      while (!document.analysis(i) && waited.elapsed() < 300000) QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+      while (!document.analysis(i) && waited.elapsed() < 300000)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     }
     scene.grabImage();
   }

@@ -5,8 +5,8 @@
 
 #include <ATen/ATen.h>
 #include <benchmark/benchmark.h>
-#include <cmath>
 #include <omp.h>
+#include <cmath>
 
 #ifdef HV_BENCH_CUDA_SYNC
 #include <cuda_runtime.h>
@@ -40,7 +40,8 @@ struct Batch {
 Batch makeBatch(int frames) {
   const hv::DepthFrame frame = handLikeFrame();
   const hv::HandCrop crop = hv::HandCrop::fromFrame(frame, {320, 240, 490}, Eigen::Vector3d::Constant(280));
-  std::vector<hv::ViewGeometry> geometries(frames, hv::ViewGeometry(crop, frame.intrinsics, hv::VirtualCameraRig::grid25()));
+  std::vector<hv::ViewGeometry> geometries(frames,
+                                           hv::ViewGeometry(crop, frame.intrinsics, hv::VirtualCameraRig::grid25()));
   Batch b;
   b.crops = at::from_blob(const_cast<float*>(crop.depthMm.data()), {1, 176, 176}, at::kFloat).repeat({frames, 1, 1});
   b.params = hv::ViewBatchRenderer::renderParams(geometries, hv::VirtualCameraRig::uniformSubset(25));

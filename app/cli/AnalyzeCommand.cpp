@@ -40,7 +40,8 @@ std::pair<int, int> frameRange(const std::string& text, int count) {
     const int a = colon == 0 ? 0 : std::stoi(text.substr(0, colon));
     const int b = colon + 1 == text.size() ? count : std::stoi(text.substr(colon + 1));
     if (a < 0 || b > count || a >= b) {
-      throw CLI::ValidationError("--frames", text + " is not a range inside the recording's " + std::to_string(count) + " frames");
+      throw CLI::ValidationError("--frames",
+                                 text + " is not a range inside the recording's " + std::to_string(count) + " frames");
     }
     return {a, b};
   } catch (const std::logic_error&) {
@@ -108,8 +109,9 @@ struct ErrorSummary {
            std::to_string(joint.size()) + " frames under 15 mm)";
     }
     if (!centreMm.empty()) {
-      s += "; crop centre " + ProgressLine::fixed(median(centreMm), 1) + " mm (" + ProgressLine::fixed(median(centrePx), 1) +
-           " px) from the ground truth's (median; mean " + ProgressLine::fixed(mean(centreMm), 1) + " mm, max " +
+      s += "; crop centre " + ProgressLine::fixed(median(centreMm), 1) + " mm (" +
+           ProgressLine::fixed(median(centrePx), 1) + " px) from the ground truth's (median; mean " +
+           ProgressLine::fixed(mean(centreMm), 1) + " mm, max " +
            ProgressLine::fixed(*std::max_element(centreMm.begin(), centreMm.end()), 1) + " mm)";
     }
     return s;
@@ -133,15 +135,17 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
   command_->add_option("RECORDING", recording_, "A recording folder, a folder of depth PNGs or one PNG")->required();
   command_->add_option("--frames", frames_, "Frames A:B (B exclusive)");
   command_->add_option("--model", model_, "Model bundle (default: the bundled one)");
-  command_->add_option("--device", device_, "cpu or cuda (default: the fastest available)")->check(CLI::IsMember({"cpu", "cuda"}));
+  command_->add_option("--device", device_, "cpu or cuda (default: the fastest available)")
+      ->check(CLI::IsMember({"cpu", "cuda"}));
   command_->add_option("--selector", selector_, "uniform, teacher, student or random")
       ->check(CLI::IsMember({"uniform", "teacher", "student", "random"}));
   command_->add_option("--views", views_, "N, the views fused")->check(CLI::Range(1, 25));
   command_->add_option("--fusion", fusion_, "confidence or mean")->check(CLI::IsMember({"confidence", "mean"}));
   command_->add_option("--random-seed", randomSeed_, "Seed of the random selector");
-  command_->add_option("--locator", locator_,
-                       "gt (ground-truth centre, the official rule), auto, or file:PATH (one centre per frame, "
-                       "V2V-PoseNet's format) (default: gt when present)")
+  command_
+      ->add_option("--locator", locator_,
+                   "gt (ground-truth centre, the official rule), auto, or file:PATH (one centre per frame, "
+                   "V2V-PoseNet's format) (default: gt when present)")
       ->check([](const std::string& name) {
         try {
           hv::locatorModeFromName(name);
@@ -153,7 +157,8 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
   command_->add_option("--prefilter", prefilter_, "Flying-pixel removal on the crop: none, statistical or radius (PCL)")
       ->check(CLI::IsMember({"none", "statistical", "radius"}));
   command_->add_option("--camera", camera_, "Camera preset for PNG folders")->check(CLI::IsMember(hv::datasetNames()));
-  command_->add_option("--out", out_, "Per-frame results: .json, .csv, .txt (UVD) or .h5 (every frame's full analysis, HDF5)");
+  command_->add_option("--out", out_,
+                       "Per-frame results: .json, .csv, .txt (UVD) or .h5 (every frame's full analysis, HDF5)");
   command_->add_option("--format", format_, "json, csv, uvd or h5 (default: from the --out extension)")
       ->check(CLI::IsMember({"json", "csv", "uvd", "h5"}));
   command_->add_option("--batch", batch_, "CUDA: frames per GPU batch (default 32); the CPU goes frame by frame")
@@ -161,7 +166,8 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& app) {
   gpu_.addTo(*command_);
   command_->add_flag("--full", full_, "Put both nets' logits and all 25 views' joints into the JSON results");
   command_->add_option("--shard", shard_, "i/n: only frames A+i, A+i+n, ... (merge the parts with handview merge)");
-  command_->add_flag("--table", table_, "Mean error of UNIFORM, SELECT and LIGHT for N = 1, 3, 9, 15, 25 (needs ground truth)");
+  command_->add_flag("--table", table_,
+                     "Mean error of UNIFORM, SELECT and LIGHT for N = 1, 3, 9, 15, 25 (needs ground truth)");
   command_->add_flag("--json", json_, "Print one JSON document");
   command_->add_flag("--quiet", quiet_, "No progress on stderr");
 }
@@ -234,8 +240,9 @@ int AnalyzeCommand::run() const {
   }
   int failed = 0;
   // The table needs every frame's full analysis; otherwise frames go in chunks of a batch per batch in flight.
-  const size_t batch =
-      table_ || options.fullAnalysis ? 1 : static_cast<size_t>(batch_) * static_cast<size_t>(pipeline.batchesInFlight());
+  const size_t batch = table_ || options.fullAnalysis
+                           ? 1
+                           : static_cast<size_t>(batch_) * static_cast<size_t>(pipeline.batchesInFlight());
   const auto chunkAt = [&](size_t k) {
     return std::vector<int>(indices.begin() + static_cast<long>(std::min(indices.size(), k)),
                             indices.begin() + static_cast<long>(std::min(indices.size(), k + batch)));
@@ -286,7 +293,8 @@ int AnalyzeCommand::run() const {
       results.frames.push_back(std::move(r));
     }
     const double mean = results.meanErrorMm();
-    progress.update(static_cast<long>(results.frames.size()), std::isfinite(mean) ? "mean error " + ProgressLine::fixed(mean, 2) + " mm" : "");
+    progress.update(static_cast<long>(results.frames.size()),
+                    std::isfinite(mean) ? "mean error " + ProgressLine::fixed(mean, 2) + " mm" : "");
   }
   if (!out_.empty()) {
     if (format == "json") hv::FrameResults::writeJson(out_, results);
@@ -296,8 +304,10 @@ int AnalyzeCommand::run() const {
   }
   const double mean = results.meanErrorMm();
   progress.finish(std::to_string(results.frames.size() - failed) + " of " + std::to_string(results.frames.size()) +
-                  " frames estimated" + (std::isfinite(mean) ? ", mean error " + ProgressLine::fixed(mean, 2) + " mm" : ""));
-  if (table_ && tableFrames == 0) throw hv::Error(recording_ + ": --table needs frames with ground truth in the model's layout");
+                  " frames estimated" +
+                  (std::isfinite(mean) ? ", mean error " + ProgressLine::fixed(mean, 2) + " mm" : ""));
+  if (table_ && tableFrames == 0)
+    throw hv::Error(recording_ + ": --table needs frames with ground truth in the model's layout");
 
   const int analyzed = std::max(1, analyzer.analyzedFrames());
   const hv::StageTimings& t = analyzer.totalTimings();
@@ -330,22 +340,26 @@ int AnalyzeCommand::run() const {
     if (!out_.empty()) out["out"] = out_;
     std::cout << out.dump(2) << "\n";
   } else if (table_) {
-    std::cout << "mean joint error (mm) over " << tableFrames << " frames, " << bundle->info().name << ", crops centred by "
-              << hv::readJson("options", [&] { return hv::jsonField<std::string>(results.options, "locator"); }) << summary.line() << "\n";
+    std::cout << "mean joint error (mm) over " << tableFrames << " frames, " << bundle->info().name
+              << ", crops centred by "
+              << hv::readJson("options", [&] { return hv::jsonField<std::string>(results.options, "locator"); })
+              << summary.line() << "\n";
     std::cout << std::left << std::setw(10) << "N";
     for (int n : kTableViews) std::cout << std::right << std::setw(9) << n;
     std::cout << "\n";
     for (hv::Selector s : kTableSelectors) {
       if (s == hv::Selector::Student && !hasStudent) continue;
       std::cout << std::left << std::setw(10) << paperName(s);
-      for (int n : kTableViews) std::cout << std::right << std::setw(9) << ProgressLine::fixed(tableSum[{s, n}] / tableFrames, 2);
+      for (int n : kTableViews)
+        std::cout << std::right << std::setw(9) << ProgressLine::fixed(tableSum[{s, n}] / tableFrames, 2);
       std::cout << "\n";
     }
   } else {
     std::cout << results.frames.size() - failed << " of " << results.frames.size() << " frames estimated";
     if (std::isfinite(mean)) std::cout << ", mean joint error " << ProgressLine::fixed(mean, 2) << " mm";
     std::cout << summary.line();
-    std::cout << ", " << ProgressLine::fixed(t.totalMs() / analyzed, 1) << " ms per frame on " << hv::deviceName(device);
+    std::cout << ", " << ProgressLine::fixed(t.totalMs() / analyzed, 1) << " ms per frame on "
+              << hv::deviceName(device);
     if (!out_.empty()) std::cout << "; results in " << out_;
     std::cout << "\n";
   }
@@ -368,7 +382,8 @@ int MergeCommand::run() const {
   if (hv::FileSystem::extension(out_) == ".h5") {
     if (h5 == 0) throw hv::Error(out_ + ": an .h5 result is merged from .h5 shards (analyze --out part.h5)");
     hv::mergeAnalysisFiles(shards_, out_);
-    std::cerr << "merge: " << hv::AnalysisFileReader(out_).size() << " frames from " << shards_.size() << " files into " << out_ << "\n";
+    std::cerr << "merge: " << hv::AnalysisFileReader(out_).size() << " frames from " << shards_.size() << " files into "
+              << out_ << "\n";
     return 0;
   }
   std::vector<hv::FrameResults> parts;

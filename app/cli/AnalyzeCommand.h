@@ -17,7 +17,7 @@ class AnalyzeCommand {
  private:
   CLI::App* command_;
   std::string recording_, frames_, model_, device_, selector_ = "student", fusion_ = "confidence", locator_ = "default",
-              out_, format_, shard_, camera_, prefilter_ = "none";
+                                                    out_, format_, shard_, camera_, prefilter_ = "none";
   GpuPathOptions gpu_;
   int views_ = 3, batch_ = 32;
   std::uint64_t randomSeed_ = 0;

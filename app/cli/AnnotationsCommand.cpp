@@ -11,7 +11,8 @@
 #include <map>
 
 AnnotationsCommand::AnnotationsCommand(CLI::App& app) {
-  command_ = app.add_subcommand("annotations", "Summarise a recording's annotations; export corrected joints as ground truth");
+  command_ =
+      app.add_subcommand("annotations", "Summarise a recording's annotations; export corrected joints as ground truth");
   command_->footer(
       "The studio keeps annotations in RECORDING.annotations.json (docs/formats.md).\n"
       "Examples:\n  handview annotations recordings/session1 --tag occlusion       # the frames tagged 'occlusion'\n"
@@ -21,13 +22,15 @@ AnnotationsCommand::AnnotationsCommand(CLI::App& app) {
   command_->add_option("--sidecar", sidecar_, "The annotation file (default: RECORDING.annotations.json)");
   command_->add_option("--tag", tag_, "List the frames with this tag");
   command_->add_option("--uvd", uvd_, "Write the corrected joints as UVD text (one line per corrected frame)");
-  command_->add_option("--recording-out", recordingOut_, "Write the corrected frames as a HandView recording with them as ground truth");
+  command_->add_option("--recording-out", recordingOut_,
+                       "Write the corrected frames as a HandView recording with them as ground truth");
   command_->add_flag("--json", json_, "Print one JSON document");
 }
 
 int AnnotationsCommand::run() const {
   const std::string path = sidecar_.empty() ? hv::AnnotationSet::sidecarPath(recording_) : sidecar_;
-  if (!hv::FileSystem::exists(path)) throw hv::Error(path + ": no annotations (annotate in handview-studio, or pass --sidecar)");
+  if (!hv::FileSystem::exists(path))
+    throw hv::Error(path + ": no annotations (annotate in handview-studio, or pass --sidecar)");
   const hv::AnnotationSet set = hv::AnnotationSet::read(path);
   std::map<std::string, int> perTag;
   int flagged = 0;

@@ -77,11 +77,14 @@ BenchCommand::BenchCommand(CLI::App& app) {
       "  handview bench --device cuda --precision bf16      # random ResNet-50 weights, as the official figures\n"
       "  handview bench --device cpu --model models/handview-synth-r18 --batch 8 --json\n"
       "Frames are synthetic hand crops in host memory; a frame's time runs from its crop to its fused joints.");
-  command_->add_option("--device", device_, "cpu or cuda (default: the fastest available)")->check(CLI::IsMember({"cpu", "cuda"}));
-  command_->add_option("--model", model_, "A model bundle (default: random weights with --backbone, as the official figures)");
+  command_->add_option("--device", device_, "cpu or cuda (default: the fastest available)")
+      ->check(CLI::IsMember({"cpu", "cuda"}));
+  command_->add_option("--model", model_,
+                       "A model bundle (default: random weights with --backbone, as the official figures)");
   command_->add_option("--backbone", backbone_, "Backbone of the random-weight model")
       ->check(CLI::IsMember({"resnet18", "resnet34", "resnet50"}));
-  command_->add_option("--batch", batch_, "Largest batch tried: 1, 8, then doubling up to it")->check(CLI::PositiveNumber);
+  command_->add_option("--batch", batch_, "Largest batch tried: 1, 8, then doubling up to it")
+      ->check(CLI::PositiveNumber);
   command_->add_option("--frames", frames_, "Distinct frames cycled through")->check(CLI::PositiveNumber);
   command_->add_option("--seconds", seconds_, "Time per measurement (at least one batch)")->check(CLI::PositiveNumber);
   command_->add_option("--columns", columns_, "Only these columns, comma-separated: " + optionNames(", "))
@@ -105,13 +108,15 @@ int BenchCommand::run() const {
     info.backbone = backbone_;
     bundle = hv::ModelBundle::createRandom(info, 0);
   }
-  if (!bundle->info().hasStudent) throw hv::Error(model_ + ": the benchmark needs a bundle with a student (LIGHT columns)");
+  if (!bundle->info().hasStudent)
+    throw hv::Error(model_ + ": the benchmark needs a bundle with a student (LIGHT columns)");
   const hv::Pipeline pipeline(bundle, gpu_.pipelineOptions(device, true));  // a benchmark measures the steady state
 
   hv::SyntheticRecordingOptions o;
   o.frames = frames_;
   o.seed = 1000003;
-  const hv::TrainingSet set = hv::TrainingSet::fromSynthetic(hv::SyntheticRecording(o), bundle->info().cubeMm, 0, frames_);
+  const hv::TrainingSet set =
+      hv::TrainingSet::fromSynthetic(hv::SyntheticRecording(o), bundle->info().cubeMm, 0, frames_);
   if (set.empty()) throw hv::Error("no synthetic frame had a hand in the cube");
 
   std::vector<Column> columns;
@@ -126,8 +131,9 @@ int BenchCommand::run() const {
   if (device == hv::Device::Cpu) batches.resize(std::min<size_t>(batches.size(), 2));  // the CPU runs frame by frame
 
   hv::Json rows = hv::Json::array();
-  std::cerr << "bench: " << bundle->info().backbone << " (" << (bundle->info().randomWeights ? "random weights" : bundle->info().name)
-            << "), " << hv::deviceName(device) << ", " << gpu_.summary(pipeline) << ", " << set.size() << " frames\n";
+  std::cerr << "bench: " << bundle->info().backbone << " ("
+            << (bundle->info().randomWeights ? "random weights" : bundle->info().name) << "), "
+            << hv::deviceName(device) << ", " << gpu_.summary(pipeline) << ", " << set.size() << " frames\n";
   if (!json_) {
     std::cout << std::left << std::setw(7) << "batch";
     for (const Column& c : columns) std::cout << std::right << std::setw(13) << c.name;
@@ -192,7 +198,9 @@ int BenchCommand::run() const {
       }
       const double fps = done / elapsed;
       row[c.name] = fps;
-      if (!json_) std::cout << std::right << std::setw(13) << std::fixed << std::setprecision(fps < 100 ? 1 : 0) << fps << std::flush;
+      if (!json_)
+        std::cout << std::right << std::setw(13) << std::fixed << std::setprecision(fps < 100 ? 1 : 0) << fps
+                  << std::flush;
     }
     if (!json_) std::cout << "\n";
     rows.push_back(row);

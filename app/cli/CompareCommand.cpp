@@ -3,8 +3,8 @@
 #include "ProgressLine.h"
 #include "hv/core/AtomicFile.h"
 #include "hv/core/Error.h"
-#include "hv/core/Json.h"
 #include "hv/core/JointLayout.h"
+#include "hv/core/Json.h"
 #include "hv/io/RunComparison.h"
 
 #include <iomanip>
@@ -12,7 +12,8 @@
 #include <sstream>
 
 CompareCommand::CompareCommand(CLI::App& app) {
-  command_ = app.add_subcommand("compare", "Where two runs over one recording disagree: frames, joints, mean difference");
+  command_ =
+      app.add_subcommand("compare", "Where two runs over one recording disagree: frames, joints, mean difference");
   command_->footer(
       "Examples:\n"
       "  handview compare ours.h5 official.h5                  # the 10 frames and the joints that differ most\n"
@@ -22,7 +23,9 @@ CompareCommand::CompareCommand(CLI::App& app) {
   command_->add_option("B", b_, "Results of the second run, same recording (.json or .h5)")->required();
   command_->add_option("--top", top_, "How many frames to list (default 10)")->check(CLI::NonNegativeNumber);
   command_->add_flag("--json", json_, "Print one JSON document");
-  command_->add_option("--csv", csv_, "Also write every common frame: frame,name,difference_mm,worst_joint,worst_joint_mm,error_a_mm,error_b_mm");
+  command_->add_option(
+      "--csv", csv_,
+      "Also write every common frame: frame,name,difference_mm,worst_joint,worst_joint_mm,error_a_mm,error_b_mm");
 }
 
 int CompareCommand::run() const {
@@ -104,13 +107,15 @@ int CompareCommand::run() const {
   if (c.meanErrorAMm)
     std::cout << "; mean error A " << ProgressLine::fixed(*c.meanErrorAMm, 2) << " mm, B "
               << ProgressLine::fixed(*c.meanErrorBMm, 2) << " mm";
-  std::cout << "\n\n" << std::left << std::setw(8) << "frame" << std::right << std::setw(12) << "diff mm" << "  "
-            << std::left << std::setw(18) << "worst joint" << std::right << std::setw(10) << "its mm" << "\n";
+  std::cout << "\n\n"
+            << std::left << std::setw(8) << "frame" << std::right << std::setw(12) << "diff mm"
+            << "  " << std::left << std::setw(18) << "worst joint" << std::right << std::setw(10) << "its mm"
+            << "\n";
   for (size_t k : top) {
     const hv::RunComparison::Frame& f = c.frames[k];
-    std::cout << std::left << std::setw(8) << f.frame << std::right << std::setw(12) << ProgressLine::fixed(f.differenceMm, 2)
-              << "  " << std::left << std::setw(18) << jointName(f.worstJoint) << std::right << std::setw(10)
-              << ProgressLine::fixed(f.worstJointMm, 2) << "\n";
+    std::cout << std::left << std::setw(8) << f.frame << std::right << std::setw(12)
+              << ProgressLine::fixed(f.differenceMm, 2) << "  " << std::left << std::setw(18) << jointName(f.worstJoint)
+              << std::right << std::setw(10) << ProgressLine::fixed(f.worstJointMm, 2) << "\n";
   }
   std::cout << "\njoints, largest mean difference first:\n";
   for (size_t k = 0; k < joints.size() && k < 5; ++k)

@@ -6,15 +6,15 @@
 #include "hv/core/Json.h"
 #include "hv/core/ModelBundle.h"
 
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
 #include <dirent.h>
 #include <fcntl.h>
-#include <iostream>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
 #include <vector>
 
 extern char** environ;
@@ -80,19 +80,23 @@ ConvertCommand::ConvertCommand(CLI::App& app) {
   command_ = app.add_subcommand("convert", "Turn the official checkpoints (.pth) into a model bundle");
   command_->footer(
       "Examples:\n"
-      "  handview convert --teacher 25select3.pth --student 25select3_light.pth --dataset nyu --out models/official-nyu\n"
+      "  handview convert --teacher 25select3.pth --student 25select3_light.pth --dataset nyu --out "
+      "models/official-nyu\n"
       "  handview convert --teacher icvl_25select3.pth --dataset icvl --out models/official-icvl --half\n"
       "Runs tools/convert_official_checkpoint.py with a python3 that has torch (checkpoints are read without\n"
       "running any code in them), then loads the bundle back strictly; an existing bundle is replaced only with\n"
       "--force, and only once the new one has loaded.");
   command_->add_option("--teacher", teacher_, "Teacher checkpoint of train_a2j.py (A2J + confidence net)")->required();
   command_->add_option("--student", student_, "Student checkpoint of view_select_a2j.py (ConfNet)");
-  command_->add_option("--dataset", dataset_, "nyu or icvl (joints, camera, cube)")->required()->check(CLI::IsMember({"nyu", "icvl"}));
+  command_->add_option("--dataset", dataset_, "nyu or icvl (joints, camera, cube)")
+      ->required()
+      ->check(CLI::IsMember({"nyu", "icvl"}));
   command_->add_option("--out", out_, "Bundle folder to write")->required();
   command_->add_option("--name", name_, "Bundle name (default: from the file names)");
   command_->add_flag("--half", half_, "Store the weights as F16 (half the size)");
   command_->add_flag("--force", force_, "Replace a bundle already in --out");
-  command_->add_option("--python", python_, "python3 with torch (default: $HANDVIEW_PYTHON, python3, /usr/bin/python3)");
+  command_->add_option("--python", python_,
+                       "python3 with torch (default: $HANDVIEW_PYTHON, python3, /usr/bin/python3)");
   command_->add_flag("--json", json_, "Print one JSON document");
 }
 
@@ -107,10 +111,12 @@ int ConvertCommand::run() const {
     const bool bundle = hv::FileSystem::exists(hv::FileSystem::join(target, "model.json"));
     if (bundle && !force_) throw hv::Error(target + ": already holds a model bundle (pass --force to replace it)");
     // Replacing means deleting: never a folder that holds anything but a bundle.
-    if (!bundle && !emptyFolder(target)) throw hv::Error(target + ": not empty and not a model bundle; choose another --out");
+    if (!bundle && !emptyFolder(target))
+      throw hv::Error(target + ": not empty and not a model bundle; choose another --out");
   }
   const std::string script = hv::InstalledData::converterScript();
-  if (!hv::FileSystem::isFile(script)) throw hv::Error(script + ": the converter script is missing from this installation");
+  if (!hv::FileSystem::isFile(script))
+    throw hv::Error(script + ": the converter script is missing from this installation");
   const std::string python = pythonWithTorch(python_);
 
   // Written beside the target and moved there only once it loads: a failed conversion leaves --out as it was.
@@ -123,7 +129,8 @@ int ConvertCommand::run() const {
   const int code = runProgram(argv, /*quiet=*/false);
   std::shared_ptr<hv::ModelBundle> loaded;
   try {
-    if (code != 0) throw hv::Error(teacher_ + ": the converter failed (exit " + std::to_string(code) + "; its message is above)");
+    if (code != 0)
+      throw hv::Error(teacher_ + ": the converter failed (exit " + std::to_string(code) + "; its message is above)");
     loaded = hv::ModelBundle::load(staging);
   } catch (...) {
     hv::FileSystem::removeAll(staging);
@@ -144,8 +151,8 @@ int ConvertCommand::run() const {
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << target << ": bundle " << info.name << ", " << info.jointLayout << " (" << loaded->jointCount()
-              << " joints), " << info.backbone << (info.hasStudent ? ", with student" : ", no student (LIGHT unavailable)")
-              << "\n";
+              << " joints), " << info.backbone
+              << (info.hasStudent ? ", with student" : ", no student (LIGHT unavailable)") << "\n";
   }
   return 0;
 }

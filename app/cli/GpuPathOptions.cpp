@@ -12,18 +12,22 @@ GpuPathOptions::GpuPathOptions() {
 }
 
 void GpuPathOptions::addTo(CLI::App& command) {
-  command.add_option("--precision", precision_,
-                     "CUDA batches: A2J in fp16 (the default; a batch that overflows it reruns in fp32), bf16 or fp32")
+  command
+      .add_option("--precision", precision_,
+                  "CUDA batches: A2J in fp16 (the default; a batch that overflows it reruns in fp32), bf16 or fp32")
       ->check(CLI::IsMember({"fp32", "bf16", "fp16"}));
-  command.add_option("--graphs", graphs_,
-                     "CUDA batches: on runs each batch shape as one captured CUDA graph; auto (the default) turns "
-                     "them on in bench, where their one-off set-up is not timed, and off in analyze")
+  command
+      .add_option("--graphs", graphs_,
+                  "CUDA batches: on runs each batch shape as one captured CUDA graph; auto (the default) turns "
+                  "them on in bench, where their one-off set-up is not timed, and off in analyze")
       ->check(CLI::IsMember({"auto", "on", "off"}));
-  command.add_option("--channels-last", channelsLast_, "CUDA: on (the default) keeps convolution weights in NHWC order")
+  command
+      .add_option("--channels-last", channelsLast_, "CUDA: on (the default) keeps convolution weights in NHWC order")
       ->check(CLI::IsMember({"on", "off"}));
-  command.add_option("--fused-conv", fusedConv_,
-                     "CUDA batches: on folds every batch norm into its convolution and runs convolution, bias, "
-                     "residual and ReLU as one cuDNN kernel (the default); off runs the networks' own layers")
+  command
+      .add_option("--fused-conv", fusedConv_,
+                  "CUDA batches: on folds every batch norm into its convolution and runs convolution, bias, "
+                  "residual and ReLU as one cuDNN kernel (the default); off runs the networks' own layers")
       ->check(CLI::IsMember({"on", "off"}));
   command
       .add_option("--in-flight", inFlight_,

@@ -1,18 +1,21 @@
 #include "ProgressLine.h"
 
+#include <unistd.h>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 namespace {
 std::string duration(double s) {
   std::ostringstream out;
   const long t = static_cast<long>(s + 0.5);
-  if (t >= 3600) out << t / 3600 << "h" << (t % 3600) / 60 << "m";
-  else if (t >= 60) out << t / 60 << "m" << t % 60 << "s";
-  else out << t << "s";
+  if (t >= 3600)
+    out << t / 3600 << "h" << (t % 3600) / 60 << "m";
+  else if (t >= 60)
+    out << t / 60 << "m" << t % 60 << "s";
+  else
+    out << t << "s";
   return out.str();
 }
 }  // namespace

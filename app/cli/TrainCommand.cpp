@@ -39,10 +39,12 @@ hv::TrainingSet loadSet(const std::string& what, int frames, std::uint64_t seed,
   const auto recording = hv::openRecording(what);
   if (recording->jointLayout().empty()) throw hv::Error(what + ": has no ground truth to train on");
   if (recording->jointLayout() != layout) {
-    throw hv::Error(what + ": its joints are in the " + recording->jointLayout() + " layout, the model predicts " + layout);
+    throw hv::Error(what + ": its joints are in the " + recording->jointLayout() + " layout, the model predicts " +
+                    layout);
   }
   const int count = frames > 0 ? std::min(frames, recording->frameCount()) : recording->frameCount();
-  return hv::TrainingSet::fromFrames(count, [&](int i) { return recording->frame(i); }, layout, cube, jitterMm);
+  return hv::TrainingSet::fromFrames(
+      count, [&](int i) { return recording->frame(i); }, layout, cube, jitterMm);
 }
 
 }  // namespace
@@ -56,13 +58,15 @@ TrainCommand::TrainCommand(CLI::App& app) {
       "  handview train --stage teacher --out runs/teacher --resume      # continue an interrupted run\n"
       "  handview train --stage centre --model runs/bundle --frames 3000 --steps 3000 --out runs/with-centre\n"
       "OUT receives checkpoint.safetensors (weights, Adam state, step), training_log.csv and the bundle.");
-  command_->add_option("--stage", stage_,
-                       "teacher (A2J + teacher, L_A2J + 0.1 L_J), student (L_light) or centre (the hand-centre "
-                       "refinement, added to the --model bundle)")
+  command_
+      ->add_option("--stage", stage_,
+                   "teacher (A2J + teacher, L_A2J + 0.1 L_J), student (L_light) or centre (the hand-centre "
+                   "refinement, added to the --model bundle)")
       ->check(CLI::IsMember({"teacher", "student", "centre"}));
-  command_->add_option("--clutter", clutter_,
-                       "Synthetic data: none, all, or a comma list of forearm, torso, table, second-hand, border, holes "
-                       "(default: none; all for the centre stage)")
+  command_
+      ->add_option("--clutter", clutter_,
+                   "Synthetic data: none, all, or a comma list of forearm, torso, table, second-hand, border, holes "
+                   "(default: none; all for the centre stage)")
       ->check([](const std::string& names) {
         try {
           hv::SceneClutter::fromNames(names);
@@ -71,34 +75,47 @@ TrainCommand::TrainCommand(CLI::App& app) {
           return std::string(e.what());
         }
       });
-  command_->add_option("--data", data_, "synth (the procedural hand, generated up front) or a recording with ground truth");
+  command_->add_option("--data", data_,
+                       "synth (the procedural hand, generated up front) or a recording with ground truth");
   command_->add_option("--out", out_, "Output folder")->required();
-  command_->add_option("--model", model_, "Student stage: the trained teacher bundle. Teacher stage: weights to start from");
+  command_->add_option("--model", model_,
+                       "Student stage: the trained teacher bundle. Teacher stage: weights to start from");
   command_->add_flag("--resume", resume_, "Continue from OUT/checkpoint.safetensors");
-  command_->add_option("--device", device_, "cpu or cuda (default: the fastest available)")->check(CLI::IsMember({"cpu", "cuda"}));
-  command_->add_option("--backbone", backbone_, "A2J backbone for a new model: resnet18, resnet34, resnet50, resnet18-tiny")
+  command_->add_option("--device", device_, "cpu or cuda (default: the fastest available)")
+      ->check(CLI::IsMember({"cpu", "cuda"}));
+  command_
+      ->add_option("--backbone", backbone_, "A2J backbone for a new model: resnet18, resnet34, resnet50, resnet18-tiny")
       ->check(CLI::IsMember({"resnet18", "resnet34", "resnet50", "resnet18-tiny"}));
-  command_->add_option("--steps", steps_, "Total optimisation steps (a resumed run continues up to it)")->check(CLI::PositiveNumber);
+  command_->add_option("--steps", steps_, "Total optimisation steps (a resumed run continues up to it)")
+      ->check(CLI::PositiveNumber);
   command_->add_option("--batch", batch_, "Frames per step (default: 10 teacher, 32 student, as the official configs)");
   command_->add_option("--lr", lr_, "Adam learning rate (official 5e-4)")->check(CLI::PositiveNumber);
   command_->add_option("--gamma", gamma_, "Learning-rate decay factor (official 0.95) ...");
   command_->add_option("--decay-every", decayEvery_, "... applied every this many steps")->check(CLI::PositiveNumber);
-  command_->add_option("--select", select_, "Teacher stage: L_J fuses the top-N views (official default 3)")->check(CLI::Range(1, 25));
+  command_->add_option("--select", select_, "Teacher stage: L_J fuses the top-N views (official default 3)")
+      ->check(CLI::Range(1, 25));
   command_->add_option("--frames", frames_, "Training frames (synth: generated; a recording: the first N, 0 = all)");
-  command_->add_option("--seed", seed_, "Seed of the synthetic training frames, the batch order and the initial weights");
-  command_->add_option("--heldout", heldOut_, "Held-out frames: synth (seed 1000003, the default with --data synth; with "
+  command_->add_option("--seed", seed_,
+                       "Seed of the synthetic training frames, the batch order and the initial weights");
+  command_->add_option("--heldout", heldOut_,
+                       "Held-out frames: synth (seed 1000003, the default with --data synth; with "
                        "--keep-best the validation seed 1000004) or a recording");
-  command_->add_flag("--keep-best", keepBest_, "Ship the weights of the best held-out evaluation (SELECT-N, LIGHT-N for "
+  command_->add_flag("--keep-best", keepBest_,
+                     "Ship the weights of the best held-out evaluation (SELECT-N, LIGHT-N for "
                      "the student), kept in best.safetensors, not the last step's");
   command_->add_option("--eval-every", evalEvery_, "Held-out evaluation every N steps (0: only at the end)");
   command_->add_option("--eval-frames", evalFrames_, "Held-out frames per evaluation")->check(CLI::PositiveNumber);
   command_->add_option("--checkpoint-every", checkpointEvery_, "Checkpoint every N steps (and at the end)");
-  command_->add_option("--max-time", maxTime_, "Stop after this many seconds of training (checkpointed; --resume continues)");
+  command_->add_option("--max-time", maxTime_,
+                       "Stop after this many seconds of training (checkpointed; --resume continues)");
   command_->add_flag("--fp32", fp32_, "No bf16 mixed precision on CUDA");
-  command_->add_option("--rotate", rotate_, "Augmentation: in-plane rotation up to +-DEG (off by default, as officially)");
+  command_->add_option("--rotate", rotate_,
+                       "Augmentation: in-plane rotation up to +-DEG (off by default, as officially)");
   command_->add_option("--scale", scale_, "Augmentation: scale range A:B (default 1:1, off)");
   command_->add_option("--depth-noise", depthNoise_, "Augmentation: Gaussian depth noise (mm) on the hand");
-  command_->add_option("--jitter", jitter_, "Augmentation: crop centres moved up to this far (mm) from the ground truth's, fixed per frame")
+  command_
+      ->add_option("--jitter", jitter_,
+                   "Augmentation: crop centres moved up to this far (mm) from the ground truth's, fixed per frame")
       ->check(CLI::Range(0.0, 100.0));
   command_->add_option("--name", name_, "Name of the bundle written");
   command_->add_option("--camera", camera_, "Synthetic data: camera preset")->check(CLI::IsMember(hv::datasetNames()));
@@ -110,8 +127,10 @@ TrainCommand::TrainCommand(CLI::App& app) {
 // The centre stage: the learned hand-centre refinement, trained on cluttered synthetic frames and added to
 // a copy of the --model bundle (its other networks unchanged).
 int TrainCommand::runCentre() const {
-  if (model_.empty()) throw CLI::ValidationError("--model", "the centre stage adds the refinement to a bundle: name it");
-  if (data_ != "synth") throw CLI::ValidationError("--data", "the centre stage trains on synthetic frames (synth) only");
+  if (model_.empty())
+    throw CLI::ValidationError("--model", "the centre stage adds the refinement to a bundle: name it");
+  if (data_ != "synth")
+    throw CLI::ValidationError("--data", "the centre stage trains on synthetic frames (synth) only");
   const auto bundle = hv::ModelBundle::load(model_);
   if (bundle->info().jointLayout != hv::JointLayout::handView21().name) {
     throw hv::Error(model_ + ": the centre stage learns the HandView-21 centre rule; this model predicts " +
@@ -159,8 +178,9 @@ int TrainCommand::runCentre() const {
   }
   bundle->setInfo(info);
   bundle->save(out_);
-  progress.finish("centre refinement trained to step " + std::to_string(r.steps) + " in " + ProgressLine::fixed(r.wallTimeS, 0) +
-                  " s; held-out centre error (median) " + ProgressLine::fixed(r.coarseMedianMm, 1) + " mm from depth, " +
+  progress.finish("centre refinement trained to step " + std::to_string(r.steps) + " in " +
+                  ProgressLine::fixed(r.wallTimeS, 0) + " s; held-out centre error (median) " +
+                  ProgressLine::fixed(r.coarseMedianMm, 1) + " mm from depth, " +
                   ProgressLine::fixed(r.refinedMedianMm, 1) + " mm refined; bundle written to " + out_);
   if (json_) {
     hv::Json out;
@@ -230,11 +250,14 @@ int TrainCommand::run() const {
     bundle = hv::ModelBundle::createRandom(info, seed_);
   }
   hv::ModelBundleInfo info = bundle->info();
-  if (!name_.empty()) info.name = name_;
-  else if (info.randomWeights) info.name = "handview-" + (data_ == "synth" ? std::string("synth") : hv::FileSystem::stem(data_)) + "-" + info.backbone;
-  info.description = "Trained by handview train on " +
-                     (data_ == "synth" ? std::to_string(frames_) + " synthetic frames (seed " + std::to_string(seed_) + ")"
-                                       : data_);
+  if (!name_.empty())
+    info.name = name_;
+  else if (info.randomWeights)
+    info.name =
+        "handview-" + (data_ == "synth" ? std::string("synth") : hv::FileSystem::stem(data_)) + "-" + info.backbone;
+  info.description =
+      "Trained by handview train on " +
+      (data_ == "synth" ? std::to_string(frames_) + " synthetic frames (seed " + std::to_string(seed_) + ")" : data_);
   bundle->setInfo(info);
 
   if (keepBest_ && heldOut_.empty() && data_ != "synth") {
@@ -244,7 +267,7 @@ int TrainCommand::run() const {
   const Eigen::Vector3d cube = bundle->info().cubeMm;
   progress.note("preparing " + (data_ == "synth" ? std::to_string(frames_) + " synthetic frames" : data_));
   const hv::TrainingSet train = loadSet(data_, frames_, seed_, camera_, bundle->info().jointLayout, cube, jitter_,
-                                       clutter_.empty() ? "none" : clutter_);
+                                        clutter_.empty() ? "none" : clutter_);
   std::string heldOutSource = heldOut_.empty() && data_ == "synth" ? "synth" : heldOut_;
   std::optional<hv::TrainingSet> heldOut;
   if (!heldOutSource.empty()) {
@@ -252,25 +275,29 @@ int TrainCommand::run() const {
                       bundle->info().jointLayout, cube);
   }
   progress.note(std::to_string(train.size()) + " training frames (" + std::to_string(train.skipped()) +
-                " without a valid hand skipped)" + (heldOut ? ", " + std::to_string(heldOut->size()) + " held out" : ""));
+                " without a valid hand skipped)" +
+                (heldOut ? ", " + std::to_string(heldOut->size()) + " held out" : ""));
 
   hv::Trainer trainer(bundle, options, out_);
   if (resume_) {
     const int step = trainer.resume();
-    progress.note(step > 0 ? "resuming at step " + std::to_string(step) : "no checkpoint in " + out_ + ": starting afresh");
+    progress.note(step > 0 ? "resuming at step " + std::to_string(step)
+                           : "no checkpoint in " + out_ + ": starting afresh");
   }
   hv::TrainingProgress last;
   trainer.run(train, heldOut ? &*heldOut : nullptr, [&](const hv::TrainingProgress& p) {
     last = p;
     std::string detail = "loss " + ProgressLine::fixed(p.loss, 4);
-    if (options.stage == hv::TrainingStage::Teacher) detail += " (a2j " + ProgressLine::fixed(p.lossA2J, 4) + ", joint " + ProgressLine::fixed(p.lossJoint, 3) + ")";
+    if (options.stage == hv::TrainingStage::Teacher)
+      detail += " (a2j " + ProgressLine::fixed(p.lossA2J, 4) + ", joint " + ProgressLine::fixed(p.lossJoint, 3) + ")";
     detail += ", " + ProgressLine::fixed(p.framesPerS, 0) + " frames/s";
     if (p.evaluated) {
       const hv::HeldOutErrors& h = p.heldOut;
       std::string text = "step " + std::to_string(p.step) + ": held-out select-" + std::to_string(select_) + " " +
-                         ProgressLine::fixed(h.selectMm, 2) + " mm, centre view " + ProgressLine::fixed(h.centreMm, 2) + " mm, mean of 25 " +
-                         ProgressLine::fixed(h.uniformMm, 2) + " mm";
-      if (std::isfinite(h.lightMm)) text += ", light-" + std::to_string(select_) + " " + ProgressLine::fixed(h.lightMm, 2) + " mm";
+                         ProgressLine::fixed(h.selectMm, 2) + " mm, centre view " + ProgressLine::fixed(h.centreMm, 2) +
+                         " mm, mean of 25 " + ProgressLine::fixed(h.uniformMm, 2) + " mm";
+      if (std::isfinite(h.lightMm))
+        text += ", light-" + std::to_string(select_) + " " + ProgressLine::fixed(h.lightMm, 2) + " mm";
       progress.note(text);
     }
     progress.update(p.step, detail);

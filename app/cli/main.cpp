@@ -2,9 +2,9 @@
 #include "hv/core/Error.h"
 #include "hv/core/Evaluation.h"
 #include "hv/core/FileSystem.h"
-#include "hv/core/InstalledData.h"
 #include "hv/core/HandCrop.h"
 #include "hv/core/HandLocator.h"
+#include "hv/core/InstalledData.h"
 #include "hv/core/Json.h"
 #include "hv/core/Log.h"
 #include "hv/core/ModelBundle.h"
@@ -50,8 +50,7 @@ int info(const std::string& path, bool json) {
     out["joint_layout"] = i.jointLayout;
     out["joints"] = bundle->jointCount();
     out["camera"] = hv::datasetName(i.camera);
-    out["cube_mm"] = hv::Json::array({i.cubeMm.x(), i.cubeMm.y(),
-                                                        i.cubeMm.z()});
+    out["cube_mm"] = hv::Json::array({i.cubeMm.x(), i.cubeMm.y(), i.cubeMm.z()});
     out["backbone"] = i.backbone;
     out["views"] = i.views;
     out["student"] = i.hasStudent;
@@ -80,8 +79,7 @@ int info(const std::string& path, bool json) {
     out["frames"] = recording->frameCount();
     out["width"] = K.width;
     out["height"] = K.height;
-    out["camera"] = hv::Json::array({K.fx, K.fy, K.u0,
-                                                       K.v0});
+    out["camera"] = hv::Json::array({K.fx, K.fy, K.u0, K.v0});
     out["joint_layout"] = recording->jointLayout();
     for (int i = 0; i < recording->frameCount(); ++i) recording->frame(i).validate();  // strict: every frame
     if (!json) {
@@ -118,8 +116,8 @@ int info(const std::string& path, bool json) {
 }
 
 // `handview eval`: each prediction file against the ground truth, as the community toolkit computes it.
-int eval(const std::string& datasetName, const std::string& gtPath, const std::vector<std::string>& predPaths, bool json,
-         const std::string& csvPath, const std::string& plotPath) {
+int eval(const std::string& datasetName, const std::string& gtPath, const std::vector<std::string>& predPaths,
+         bool json, const std::string& csvPath, const std::string& plotPath) {
   const hv::Dataset dataset = hv::datasetFromName(datasetName);
   hv::CameraIntrinsics K = hv::Evaluation::toolkitIntrinsics(dataset);
   std::vector<Eigen::MatrixX3d> gt;
@@ -157,8 +155,7 @@ int eval(const std::string& datasetName, const std::string& gtPath, const std::v
       list.push_back(std::move(entry));
     }
     out["dataset"] = datasetName;
-    out["intrinsics"] = hv::Json::array({K.fx, K.fy, K.u0,
-                                                           K.v0});
+    out["intrinsics"] = hv::Json::array({K.fx, K.fy, K.u0, K.v0});
     out["methods"] = std::move(list);
     std::cout << out.dump(2) << "\n";
   } else {
@@ -166,8 +163,8 @@ int eval(const std::string& datasetName, const std::string& gtPath, const std::v
                 K.fx, K.fy, K.u0, K.v0);
     std::printf("%-32s %10s %8s %8s %8s %8s\n", "method", "mean (mm)", "S@10", "S@20", "S@30", "S@40");
     for (const auto& m : methods) {
-      std::printf("%-32s %10.3f %7.2f%% %7.2f%% %7.2f%% %7.2f%%\n", m.name.c_str(), m.meanErrorMm, 100 * m.successRate(10),
-                  100 * m.successRate(20), 100 * m.successRate(30), 100 * m.successRate(40));
+      std::printf("%-32s %10.3f %7.2f%% %7.2f%% %7.2f%% %7.2f%%\n", m.name.c_str(), m.meanErrorMm,
+                  100 * m.successRate(10), 100 * m.successRate(20), 100 * m.successRate(30), 100 * m.successRate(40));
     }
   }
   if (!csvPath.empty()) {
@@ -216,17 +213,17 @@ int render(const std::string& path, int frameIndex, const std::string& outDir, c
     const std::int32_t* view = views.data() + static_cast<size_t>(n) * kSize * kSize;
     char name[32];
     std::snprintf(name, sizeof name, "view%02d", n);
-    hv::ViewImageWriter::writeDepth16(hv::FileSystem::join(outDir, std::string(name) + "_depth.png"), view, kSize, kSize);
-    hv::ViewImageWriter::writeColour(hv::FileSystem::join(outDir, std::string(name) + "_colour.png"), view, kSize, kSize,
-                                     nearMm, farMm);
+    hv::ViewImageWriter::writeDepth16(hv::FileSystem::join(outDir, std::string(name) + "_depth.png"), view, kSize,
+                                      kSize);
+    hv::ViewImageWriter::writeColour(hv::FileSystem::join(outDir, std::string(name) + "_colour.png"), view, kSize,
+                                     kSize, nearMm, farMm);
   }
   hv::ViewImageWriter::writeContactSheet(hv::FileSystem::join(outDir, "views.png"), views, rig.size(), kSize, 5, nearMm,
                                          farMm);
   if (json) {
     hv::Json out;
     out["image"] = path;
-    out["hand_centre_uvd"] = hv::Json::array({centre.x(), centre.y(),
-                                                                centre.z()});
+    out["hand_centre_uvd"] = hv::Json::array({centre.x(), centre.y(), centre.z()});
     out["views"] = rig.size();
     out["prefilter_removed_pixels"] = removed;
     if (!cloudPath.empty()) out["cloud"] = cloudPath;
@@ -265,20 +262,21 @@ int synth(const std::string& outDir, int frames, std::uint64_t seed, bool sequen
 
 int main(int argc, char** argv) {
   // The libraries report through hv::Log and never print; the command line says what they say on stderr.
-  hv::Log::setSink([](hv::LogLevel, const std::string& message) {
-    std::fprintf(stderr, "handview: %s\n", message.c_str());
-  });
-  CLI::App app{"handview: 3D hand pose from depth images with virtual view selection.\n"
-               "Examples:\n"
-               "  handview --version\n"
-               "  handview info models/official-nyu      # what a model bundle holds\n"
-               "  handview info frame.png --json",
-               "handview"};
+  hv::Log::setSink(
+      [](hv::LogLevel, const std::string& message) { std::fprintf(stderr, "handview: %s\n", message.c_str()); });
+  CLI::App app{
+      "handview: 3D hand pose from depth images with virtual view selection.\n"
+      "Examples:\n"
+      "  handview --version\n"
+      "  handview info models/official-nyu      # what a model bundle holds\n"
+      "  handview info frame.png --json",
+      "handview"};
   bool version = false;
   app.add_flag("--version", version, "Print the versions of HandView and its libraries");
   app.require_subcommand(0, 1);
 
-  CLI::App* infoCommand = app.add_subcommand("info", "What a model bundle, recording or depth image holds (loads it strictly)");
+  CLI::App* infoCommand =
+      app.add_subcommand("info", "What a model bundle, recording or depth image holds (loads it strictly)");
   infoCommand->footer("Example:\n  handview info models/official-nyu --json");
   std::string infoPath;
   bool infoJson = false;
@@ -286,32 +284,40 @@ int main(int argc, char** argv) {
   infoCommand->add_flag("--json", infoJson, "Print one JSON document");
 
   CLI::App* evalCommand = app.add_subcommand("eval", "Evaluate result files against ground truth (community protocol)");
-  evalCommand->footer("Example:\n  handview eval --dataset nyu --gt nyu_test_groundtruth_label.txt \\\n"
-                      "      --pred CVPR18_NYU_V2V_PoseNet.txt ours.txt --csv table.csv --plot curves.png");
+  evalCommand->footer(
+      "Example:\n  handview eval --dataset nyu --gt nyu_test_groundtruth_label.txt \\\n"
+      "      --pred CVPR18_NYU_V2V_PoseNet.txt ours.txt --csv table.csv --plot curves.png");
   std::string evalDataset, evalGt, evalCsv, evalPlot;
   std::vector<std::string> evalPred;
   bool evalJson = false;
   evalCommand->add_option("--dataset", evalDataset, "nyu, icvl, hands2019, msra or generic (sets the toolkit camera)")
       ->required()
       ->check(CLI::IsMember(hv::datasetNames()));
-  evalCommand->add_option("--gt", evalGt, "Ground truth: UVD text (one frame per line), or a recording with ground truth "
-                                          "(its own camera then reads the predictions)")->required();
+  evalCommand
+      ->add_option("--gt", evalGt,
+                   "Ground truth: UVD text (one frame per line), or a recording with ground truth "
+                   "(its own camera then reads the predictions)")
+      ->required();
   evalCommand->add_option("--pred", evalPred, "One or more predictions, UVD text")->required();
   evalCommand->add_flag("--json", evalJson, "Print one JSON document");
   evalCommand->add_option("--csv", evalCsv, "Also write per-joint errors and the success curve as CSV");
   evalCommand->add_option("--plot", evalPlot, "Also write the success curves as a PNG plot");
 
   CLI::App* renderCommand = app.add_subcommand("render", "Write the 25 virtual views of a frame as PNG images");
-  renderCommand->footer("Example:\n  handview render frame.png --out views/   # views/view00_depth.png ... views/views.png");
+  renderCommand->footer(
+      "Example:\n  handview render frame.png --out views/   # views/view00_depth.png ... views/views.png");
   std::string renderPath, renderOut, renderCamera;
   int renderFrame = 0;
   double renderCube = 250;
   bool renderJson = false;
-  renderCommand->add_option("RECORDING", renderPath, "A recording folder, a folder of depth PNGs or one PNG")->required();
+  renderCommand->add_option("RECORDING", renderPath, "A recording folder, a folder of depth PNGs or one PNG")
+      ->required();
   std::string renderPrefilter = "none", renderCloud;
-  renderCommand->add_option("--prefilter", renderPrefilter, "Flying-pixel removal before rendering: none, statistical, radius")
+  renderCommand
+      ->add_option("--prefilter", renderPrefilter, "Flying-pixel removal before rendering: none, statistical, radius")
       ->check(CLI::IsMember({"none", "statistical", "radius"}));
-  renderCommand->add_option("--cloud", renderCloud, "Also write the crop's point cloud (.pcd or .ply, original camera, mm)");
+  renderCommand->add_option("--cloud", renderCloud,
+                            "Also write the crop's point cloud (.pcd or .ply, original camera, mm)");
   renderCommand->add_option("--frame", renderFrame, "Frame index, from 0");
   renderCommand->add_option("--out", renderOut, "Folder for the images")->required();
   renderCommand->add_option("--camera", renderCamera, "Camera preset (default: from the image size)")
@@ -322,7 +328,8 @@ int main(int argc, char** argv) {
   CLI::App* synthCommand = app.add_subcommand("synth", "Write a recording of the procedural hand with ground truth");
   synthCommand->footer(
       "Examples:\n  handview synth --out demo --frames 150 --seed 1 --sequence\n"
-      "  handview synth --out hard --frames 200 --seed 2 --sequence --clutter all   # or synth:2:200:sequence:clutter=all");
+      "  handview synth --out hard --frames 200 --seed 2 --sequence --clutter all   # or "
+      "synth:2:200:sequence:clutter=all");
   std::string synthOut, synthCamera = "nyu", synthClutter = "none";
   int synthFrames = 100;
   std::uint64_t synthSeed = 0;
@@ -332,9 +339,10 @@ int main(int argc, char** argv) {
   synthCommand->add_option("--seed", synthSeed, "Random seed: the same seed gives the same recording");
   synthCommand->add_flag("--sequence", synthSequence, "Smooth motion (for demos) instead of independent poses");
   synthCommand->add_option("--camera", synthCamera, "Camera preset")->check(CLI::IsMember(hv::datasetNames()));
-  synthCommand->add_option("--clutter", synthClutter,
-                           "What makes the hand hard to find: none, all, or a comma list of forearm, torso, table, "
-                           "second-hand, border, holes")
+  synthCommand
+      ->add_option("--clutter", synthClutter,
+                   "What makes the hand hard to find: none, all, or a comma list of forearm, torso, table, "
+                   "second-hand, border, holes")
       ->check([](const std::string& names) {
         try {
           hv::SceneClutter::fromNames(names);
@@ -380,7 +388,8 @@ int main(int argc, char** argv) {
     if (annotations.chosen()) return annotations.run();
     if (convert.chosen()) return convert.run();
     if (*renderCommand) {
-      return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson, renderPrefilter, renderCloud);
+      return render(renderPath, renderFrame, renderOut, renderCamera, renderCube, renderJson, renderPrefilter,
+                    renderCloud);
     }
   } catch (const CLI::ParseError& e) {  // a combination of options only the command itself can judge
     std::cerr << "handview: " << e.what() << "\n";

@@ -33,8 +33,10 @@ QLocale StudioTranslator::chosenLocale(const QString& requested) {
 }
 
 void StudioTranslator::rememberLanguage(const QString& code) {
-  if (code.isEmpty()) QSettings().remove(kLanguageKey);
-  else QSettings().setValue(kLanguageKey, code);
+  if (code.isEmpty())
+    QSettings().remove(kLanguageKey);
+  else
+    QSettings().setValue(kLanguageKey, code);
 }
 
 QString StudioTranslator::rememberedLanguage() { return QSettings().value(kLanguageKey).toString(); }

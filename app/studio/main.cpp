@@ -1,10 +1,10 @@
 // handview-studio: the inspection, teaching and demo GUI.
 #include "MainWindow.h"
-#include "hv/core/Error.h"
 #include "StudioTranslator.h"
+#include "hv/core/Error.h"
 #include "hv/core/Version.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

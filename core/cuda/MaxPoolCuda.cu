@@ -17,8 +17,8 @@ constexpr int kBytesPerThread = 16;  // one 128-bit load of adjacent channels pe
 
 // One thread: kLanes adjacent channels of one output pixel. A NaN wins, as in LibTorch's max pool.
 template <typename T>
-__global__ void maxPool3x3Stride2(const T* __restrict__ in, T* __restrict__ out, int height, int width,
-                                  int channels, int outHeight, int outWidth, long long jobs) {
+__global__ void maxPool3x3Stride2(const T* __restrict__ in, T* __restrict__ out, int height, int width, int channels,
+                                  int outHeight, int outWidth, long long jobs) {
   constexpr int kLanes = kBytesPerThread / sizeof(T);
   const long long job = static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x;
   if (job >= jobs) return;

@@ -4,11 +4,11 @@
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
 
+#include <fcntl.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace hv {
 
@@ -41,7 +41,8 @@ void AtomicFile::writeText(const std::string& path, const std::string& text) {
     left -= static_cast<size_t>(written);
   }
   // On disk before the rename: otherwise a power cut can leave the new name pointing at no data.
-  if (::fsync(fd) != 0 || ::close(fd) != 0) abandon(temporary, path, std::string("writing failed (") + std::strerror(errno) + ")");
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    abandon(temporary, path, std::string("writing failed (") + std::strerror(errno) + ")");
   commit(temporary, path);
 }
 

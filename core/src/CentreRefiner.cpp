@@ -1,10 +1,10 @@
 // DeepPrior++-style centre refinement; what it is trained on and how well it does: docs/hand-locator.md.
 #include "hv/core/CentreRefiner.h"
 
+#include "SafetensorsFile.h"
 #include "hv/core/Error.h"
 #include "nn/CentreRefinerNetwork.h"
 #include "nn/ModuleWeights.h"
-#include "SafetensorsFile.h"
 
 #include <torch/nn/functional/activation.h>
 #include <torch/torch.h>
@@ -110,10 +110,12 @@ std::vector<float> CentreRefiner::input(const DepthFrame& frame, const Eigen::Ve
 
 Eigen::MatrixX3d CentreRefiner::offsetsMm(const std::vector<float>& inputs, int count) const {
   if (inputs.size() != static_cast<size_t>(count) * kInputSize * kInputSize) {
-    throw Error("centre refiner: " + std::to_string(inputs.size()) + " input values for " + std::to_string(count) + " crops");
+    throw Error("centre refiner: " + std::to_string(inputs.size()) + " input values for " + std::to_string(count) +
+                " crops");
   }
   torch::NoGradGuard noGrad;
-  const torch::Tensor x = torch::from_blob(const_cast<float*>(inputs.data()), {count, 1, kInputSize, kInputSize}, torch::kFloat);
+  const torch::Tensor x =
+      torch::from_blob(const_cast<float*>(inputs.data()), {count, 1, kInputSize, kInputSize}, torch::kFloat);
   const torch::Tensor y = network_->net->forward(x).contiguous();
   const float* p = y.data_ptr<float>();
   Eigen::MatrixX3d out(count, 3);

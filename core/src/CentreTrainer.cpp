@@ -2,13 +2,13 @@
 // labelled with the offset to the ground-truth rule's centre; docs/training.md.
 #include "hv/core/CentreRefiner.h"
 
+#include "SeedMix.h"
 #include "hv/core/AtomicFile.h"
 #include "hv/core/Error.h"
 #include "hv/core/HandLocator.h"
 #include "hv/core/JointLayout.h"
 #include "hv/core/SyntheticRecording.h"
 #include "nn/CentreRefinerNetwork.h"
-#include "SeedMix.h"
 
 #include <torch/torch.h>
 #include <algorithm>
@@ -121,7 +121,8 @@ CentreTrainingResult trainCentreRefiner(const CentreTrainingOptions& o,
   CentreNetImpl& net = *refiner->network().net;
   net.train();
   torch::optim::Adam adam(net.parameters(), torch::optim::AdamOptions(o.learningRate));
-  const torch::Tensor allInputs = torch::from_blob(inputs.data(), {static_cast<long>(crops), 1, side, side}, torch::kFloat);
+  const torch::Tensor allInputs =
+      torch::from_blob(inputs.data(), {static_cast<long>(crops), 1, side, side}, torch::kFloat);
   const torch::Tensor allTargets = torch::from_blob(targets.data(), {static_cast<long>(crops), 3}, torch::kFloat);
   std::ostringstream log;
   log << "step,loss,lr,elapsed_s\n";

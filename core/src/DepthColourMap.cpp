@@ -12,7 +12,8 @@ std::array<unsigned char, 3> depthColour(float t) {
   const int i = std::min(2, static_cast<int>(t));
   const float f = t - i;
   std::array<unsigned char, 3> c{};
-  for (int k = 0; k < 3; ++k) c[k] = static_cast<unsigned char>(std::lround(stops[i][k] * (1 - f) + stops[i + 1][k] * f));
+  for (int k = 0; k < 3; ++k)
+    c[k] = static_cast<unsigned char>(std::lround(stops[i][k] * (1 - f) + stops[i + 1][k] * f));
   return c;
 }
 

@@ -18,8 +18,8 @@ void DepthFrame::validate() const {
   for (size_t i = 0; i < depthMm.size(); ++i) {
     const float d = depthMm[i];
     if (!std::isfinite(d) || d < 0) {
-      throw Error(who + ": invalid depth " + std::to_string(d) + " at pixel (" +
-                  std::to_string(i % intrinsics.width) + ", " + std::to_string(i / intrinsics.width) + ")");
+      throw Error(who + ": invalid depth " + std::to_string(d) + " at pixel (" + std::to_string(i % intrinsics.width) +
+                  ", " + std::to_string(i / intrinsics.width) + ")");
     }
   }
   if (groundTruthXyzMm && !groundTruthXyzMm->allFinite()) throw Error(who + ": ground-truth joints contain NaN or inf");

@@ -6,9 +6,9 @@
 #include "hv/core/ViewGeometry.h"
 #include "nn/ModelNetworks.h"
 
-#include <chrono>
 #include <torch/cuda.h>
 #include <torch/torch.h>
+#include <chrono>
 
 namespace hv {
 namespace {
@@ -184,10 +184,10 @@ Estimate EagerPipeline::estimate(const HandCrop& crop, const CameraIntrinsics& i
   }
   if (options.selector == Selector::Uniform && options.fusion == Fusion::Confidence) {
     Stage stage(device_, t.teacherMs);
-    logits = logitsOf(nets_.teacher
-                          ->forward(heads.classification.unsqueeze(0), heads.regression.unsqueeze(0),
-                                    heads.depth.unsqueeze(0))
-                          .logits);
+    logits = logitsOf(
+        nets_.teacher
+            ->forward(heads.classification.unsqueeze(0), heads.regression.unsqueeze(0), heads.depth.unsqueeze(0))
+            .logits);
   }
   Stage stage(device_, t.fusionMs);
   std::vector<Eigen::MatrixX3d> xyzMm;

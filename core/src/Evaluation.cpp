@@ -10,10 +10,17 @@ namespace hv {
 CameraIntrinsics Evaluation::toolkitIntrinsics(Dataset dataset) {
   CameraIntrinsics K = CameraIntrinsics::preset(dataset);
   switch (dataset) {
-    case Dataset::Nyu: K.fy = -587.07; break;  // y up, as NYU's own joints; errors do not change
-    case Dataset::Icvl: K.fx = 240.99, K.fy = 240.96; break;
-    case Dataset::Msra: K.fx = K.fy = 241.42; break;
-    default: break;
+    case Dataset::Nyu:
+      K.fy = -587.07;
+      break;  // y up, as NYU's own joints; errors do not change
+    case Dataset::Icvl:
+      K.fx = 240.99, K.fy = 240.96;
+      break;
+    case Dataset::Msra:
+      K.fx = K.fy = 241.42;
+      break;
+    default:
+      break;
   }
   return K;
 }
@@ -43,8 +50,8 @@ MethodEvaluation Evaluation::evaluate(const std::string& name, const std::vector
   for (size_t i = 0; i < gt.size(); ++i) {
     if (gt[i].rows() != joints || pred[i].rows() != joints) {
       throw Error(name + ": frame " + std::to_string(i + 1) + " has " + std::to_string(pred[i].rows()) +
-                  " joints, the ground truth " + std::to_string(gt[i].rows()) + " (expected " +
-                  std::to_string(joints) + ")");
+                  " joints, the ground truth " + std::to_string(gt[i].rows()) + " (expected " + std::to_string(joints) +
+                  ")");
     }
     const Eigen::VectorXd errors = (pred[i] - gt[i]).rowwise().norm();
     for (Eigen::Index j = 0; j < joints; ++j) e.perJointErrorMm[j] += errors[j];

@@ -3,15 +3,15 @@
 
 #include "hv/core/Error.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstdlib>
-#include <algorithm>
-#include <cstring>
 #include <dirent.h>
 #include <ftw.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 namespace hv {
 
@@ -41,7 +41,7 @@ std::uint64_t FileSystem::fileSize(const std::string& path) {
 }
 
 void FileSystem::makeDirectories(const std::string& path) {
-  for (size_t slash = path.find('/', 1); ; slash = path.find('/', slash + 1)) {
+  for (size_t slash = path.find('/', 1);; slash = path.find('/', slash + 1)) {
     const std::string prefix = path.substr(0, slash);
     if (!prefix.empty() && ::mkdir(prefix.c_str(), 0777) != 0 && errno != EEXIST) {
       throw Error(prefix + ": cannot create the folder (" + std::strerror(errno) + ")");
@@ -97,8 +97,8 @@ std::vector<std::string> FileSystem::listFiles(const std::string& folder, const 
   std::vector<std::string> names;
   while (const dirent* entry = ::readdir(dir)) {
     const std::string name = entry->d_name;
-    if (name.size() > extension.size() && name.compare(name.size() - extension.size(), extension.size(), extension) == 0 &&
-        isFile(join(folder, name))) {
+    if (name.size() > extension.size() &&
+        name.compare(name.size() - extension.size(), extension.size(), extension) == 0 && isFile(join(folder, name))) {
       names.push_back(name);
     }
   }

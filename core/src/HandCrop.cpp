@@ -68,15 +68,14 @@ HandCrop HandCrop::fromFrame(const DepthFrame& frame, const Eigen::Vector3d& cen
   crop.validPixels = valid;
   const double minValid = std::max(40.0, 0.01 * kSize * kSize);
   if (valid < minValid) {
-    throw Error(who + ": no valid hand in the crop: " + std::to_string(valid) +
-                " pixels inside the cube around (u " + std::to_string(u) + ", v " + std::to_string(v) + ", d " +
-                std::to_string(z) + " mm), at least " + std::to_string(static_cast<int>(std::ceil(minValid))) +
-                " needed");
+    throw Error(who + ": no valid hand in the crop: " + std::to_string(valid) + " pixels inside the cube around (u " +
+                std::to_string(u) + ", v " + std::to_string(v) + ", d " + std::to_string(z) + " mm), at least " +
+                std::to_string(static_cast<int>(std::ceil(minValid))) + " needed");
   }
 
   const double s = static_cast<double>(kSize) / std::max(wb, hb);
   crop.cropTrans << static_cast<float>(s), 0.0f, static_cast<float>(xoff - s * xstart),  //
-      0.0f, static_cast<float>(s), static_cast<float>(yoff - s * ystart),                  //
+      0.0f, static_cast<float>(s), static_cast<float>(yoff - s * ystart),                //
       0.0f, 0.0f, 1.0f;
   return crop;
 }

@@ -26,8 +26,8 @@ Eigen::Vector3d pixelXyz(const DepthFrame& frame, int index) {
 // True (not projected) area of a surface: |dP/du x dP/dv| per pixel from neighbours on the same surface,
 // so that a table seen at a grazing angle counts with its real size. `onSurface` marks the surface's pixels
 // (and earlier surfaces); a pixel without four continuous neighbours counts its fronto-parallel footprint.
-double surfaceAreaMm2(const DepthFrame& frame, const std::vector<int>& pixels, const std::vector<unsigned char>& onSurface,
-                      double continuityMm) {
+double surfaceAreaMm2(const DepthFrame& frame, const std::vector<int>& pixels,
+                      const std::vector<unsigned char>& onSurface, double continuityMm) {
   const int w = frame.width(), h = frame.height();
   const CameraIntrinsics& K = frame.intrinsics;
   double area = 0;
@@ -37,7 +37,8 @@ double surfaceAreaMm2(const DepthFrame& frame, const std::vector<int>& pixels, c
     const double footprint = (d / K.fx) * (d / K.fy);
     const int l = u > 0 ? i - 1 : i, r = u + 1 < w ? i + 1 : i, t = v > 0 ? i - w : i, b = v + 1 < h ? i + w : i;
     bool neighbours = l != r && t != b;
-    for (int n : {l, r, t, b}) neighbours = neighbours && onSurface[n] && std::abs(frame.depthMm[n] - d) <= continuityMm;
+    for (int n : {l, r, t, b})
+      neighbours = neighbours && onSurface[n] && std::abs(frame.depthMm[n] - d) <= continuityMm;
     if (!neighbours) {
       area += footprint;
       continue;
@@ -100,8 +101,9 @@ Eigen::Vector3d HandLocator::refineFromSeed(const DepthFrame& frame, int seed, s
   Eigen::Vector3d centre = pixelXyz(frame, seed);
   const double radius = options_.palmRadiusMm;
   if (startXyz) {
-    const bool near = std::any_of(points.begin(), points.end(),
-                                  [&](const Eigen::Vector3d& p) { return (p - *startXyz).squaredNorm() <= radius * radius; });
+    const bool near = std::any_of(points.begin(), points.end(), [&](const Eigen::Vector3d& p) {
+      return (p - *startXyz).squaredNorm() <= radius * radius;
+    });
     if (near) centre = *startXyz;
   }
   for (int iteration = 0; iteration < options_.maxIterations; ++iteration) {
@@ -153,8 +155,8 @@ Eigen::Vector3d HandLocator::fromSeedPixel(const DepthFrame& frame, int u, int v
     }
   }
   if (seed < 0) {
-    throw Error(frameName(frame) + ": no depth measured near pixel (" + std::to_string(u) + ", " +
-                std::to_string(v) + ")");
+    throw Error(frameName(frame) + ": no depth measured near pixel (" + std::to_string(u) + ", " + std::to_string(v) +
+                ")");
   }
   std::vector<unsigned char> visited(frame.depthMm.size(), 0);
   int pixels = 0;
@@ -208,11 +210,10 @@ Eigen::Vector3d HandLocator::locate(const DepthFrame& frame, const std::optional
     const Eigen::Vector3d surface = K.uvdToXyz(*previousUvd - Eigen::Vector3d(0, 0, options_.surfaceToCentreMm));
     const double half = options_.cubeMm / 2;
     const double halfU = half * K.fx / c.z(), halfV = half * K.fy / c.z();
-    std::vector<int> seeds = nearestFirst(frame, std::max(options_.nearMm, c.z() - half), std::min(options_.farMm, c.z() + half),
-                                          [&](int i) {
-                                            return std::abs(i % w - previousUvd->x()) <= halfU &&
-                                                   std::abs(i / w - previousUvd->y()) <= halfV;
-                                          });
+    std::vector<int> seeds = nearestFirst(
+        frame, std::max(options_.nearMm, c.z() - half), std::min(options_.farMm, c.z() + half), [&](int i) {
+          return std::abs(i % w - previousUvd->x()) <= halfU && std::abs(i / w - previousUvd->y()) <= halfV;
+        });
     std::vector<std::pair<double, int>> byDistance;
     byDistance.reserve(seeds.size());
     for (int i : seeds) byDistance.emplace_back((pixelXyz(frame, i) - surface).squaredNorm(), i);

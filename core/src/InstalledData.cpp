@@ -2,8 +2,8 @@
 
 #include "hv/core/FileSystem.h"
 
-#include <cstdlib>
 #include <unistd.h>
+#include <cstdlib>
 #include <vector>
 
 namespace hv {

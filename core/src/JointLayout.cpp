@@ -21,8 +21,8 @@ JointLayout makeNyu14() {
                   "index mid",  "thumb tip",  "thumb mid", "thumb root", "wrist back", "wrist",      "palm"};
   l.jointFingers = {F::Little, F::Little, F::Ring,  F::Ring,  F::Middle, F::Middle, F::Index,
                     F::Index,  F::Thumb,  F::Thumb, F::Thumb, F::Palm,   F::Palm,   F::Palm};
-  l.bones = {{13, 1}, {1, 0}, {13, 3}, {3, 2}, {13, 5}, {5, 4}, {13, 7}, {7, 6},
-             {13, 10}, {10, 9}, {9, 8}, {13, 11}, {13, 12}};
+  l.bones = {{13, 1}, {1, 0},   {13, 3}, {3, 2}, {13, 5},  {5, 4},  {13, 7},
+             {7, 6},  {13, 10}, {10, 9}, {9, 8}, {13, 11}, {13, 12}};
   l.centreJoints = allJoints(14);  // the official NYU centre: mean of all 14
   return l;
 }
@@ -140,12 +140,18 @@ const std::array<int, 21>& JointLayout::hands2019ToHandView21() {
 
 std::array<unsigned char, 3> fingerColour(Finger finger) {
   switch (finger) {
-    case Finger::Thumb: return {230, 60, 60};
-    case Finger::Index: return {240, 170, 40};
-    case Finger::Middle: return {60, 190, 80};
-    case Finger::Ring: return {50, 140, 230};
-    case Finger::Little: return {170, 80, 220};
-    case Finger::Palm: return {200, 200, 200};
+    case Finger::Thumb:
+      return {230, 60, 60};
+    case Finger::Index:
+      return {240, 170, 40};
+    case Finger::Middle:
+      return {60, 190, 80};
+    case Finger::Ring:
+      return {50, 140, 230};
+    case Finger::Little:
+      return {170, 80, 220};
+    case Finger::Palm:
+      return {200, 200, 200};
   }
   return {200, 200, 200};
 }

@@ -24,13 +24,16 @@ Json parseJson(const std::string& text, const std::string& what) {
         if (level >= kMaxDepth) throw Error(what + ": nested deeper than " + std::to_string(kMaxDepth) + " levels");
         if (event == Json::parse_event_t::object_start) keys.emplace_back();
         break;
-      case Json::parse_event_t::object_end: keys.pop_back(); break;
+      case Json::parse_event_t::object_end:
+        keys.pop_back();
+        break;
       case Json::parse_event_t::key:
         if (!keys.back().insert(parsed.get<std::string>()).second) {
           throw Error(what + ": the key '" + parsed.get<std::string>() + "' appears twice in one object");
         }
         break;
-      default: break;
+      default:
+        break;
     }
     return true;
   };

@@ -10,10 +10,10 @@
 #include "nn/ModelNetworks.h"
 #include "nn/ModuleWeights.h"
 
+#include <torch/torch.h>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <torch/torch.h>
 
 namespace hv {
 
@@ -100,9 +100,9 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
   const std::string& who = manifestPath;
   const Json json = parseJson(readFile(manifestPath), who);
   if (!json.is_object()) throw Error(who + ": must be a JSON object");
-  static const std::set<std::string> known = {"format", "version", "name", "description", "joint_layout", "camera",
-                                              "cube_mm", "backbone", "views", "networks", "random_weights", "source",
-                                              "metrics"};
+  static const std::set<std::string> known = {"format",         "version", "name",     "description", "joint_layout",
+                                              "camera",         "cube_mm", "backbone", "views",       "networks",
+                                              "random_weights", "source",  "metrics"};
   for (const auto& [key, value] : json.items()) {
     if (!known.count(key)) throw Error(who + ": unknown field '" + key + "'");
   }
@@ -142,7 +142,8 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
   for (int i = 0; i < 3; ++i) {
     if (!(info.cubeMm[i] > 0)) throw Error(who + ": cube_mm must be positive");
   }
-  if (info.views != 25) throw Error(who + ": views must be 25 (the official 5x5 grid), not " + std::to_string(info.views));
+  if (info.views != 25)
+    throw Error(who + ": views must be 25 (the official 5x5 grid), not " + std::to_string(info.views));
   if (json.contains("source")) info.source = json.at("source");
   if (json.contains("metrics")) info.metrics = json.at("metrics");
 
@@ -176,7 +177,8 @@ void ModelBundle::save(const std::string& directory, bool halfPrecision) const {
   teacher.insert(teacher.end(), conf.begin(), conf.end());
   SafetensorsFile::write(FileSystem::join(dir, kTeacherFile), teacher, metadata, floatType);
   if (networks_->student) {
-    SafetensorsFile::write(FileSystem::join(dir, kStudentFile), nn::moduleState(*networks_->student, ""), metadata, floatType);
+    SafetensorsFile::write(FileSystem::join(dir, kStudentFile), nn::moduleState(*networks_->student, ""), metadata,
+                           floatType);
   }
 
   Json networks = {{"teacher", kTeacherFile}};

@@ -8,10 +8,10 @@
 #include "hv/core/Version.h"
 #include "nn/ModelNetworks.h"
 
+#include <torch/torch.h>
 #include <algorithm>
 #include <chrono>
 #include <thread>
-#include <torch/torch.h>
 
 namespace hv {
 namespace {

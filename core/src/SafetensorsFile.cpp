@@ -22,7 +22,8 @@ struct Dtype {
   at::ScalarType type;
   int bytes;
 };
-constexpr Dtype kDtypes[] = {{"F32", at::kFloat, 4}, {"F16", at::kHalf, 2}, {"BF16", at::kBFloat16, 2}, {"I64", at::kLong, 8}};
+constexpr Dtype kDtypes[] = {
+    {"F32", at::kFloat, 4}, {"F16", at::kHalf, 2}, {"BF16", at::kBFloat16, 2}, {"I64", at::kLong, 8}};
 
 const Dtype* dtypeByName(const std::string& name) {
   for (const Dtype& d : kDtypes) {
@@ -69,7 +70,8 @@ SafetensorsFile SafetensorsFile::read(const std::string& path) {
   std::vector<std::pair<std::string, const Json*>> entries;
   for (const auto& [name, entry] : json.items()) {
     if (name == "__metadata__") {
-      file.metadata_ = readJson(path + ": __metadata__", [&] { return entry.get<std::map<std::string, std::string>>(); });
+      file.metadata_ =
+          readJson(path + ": __metadata__", [&] { return entry.get<std::map<std::string, std::string>>(); });
       continue;
     }
     entries.emplace_back(name, &entry);
@@ -82,7 +84,8 @@ SafetensorsFile SafetensorsFile::read(const std::string& path) {
     const std::string who = path + ": tensor '" + name + "'";
     if (!entry->is_object()) throw Error(who + " must be an object");
     for (const auto& [key, value] : entry->items()) {
-      if (key != "dtype" && key != "shape" && key != "data_offsets") throw Error(who + " has an unknown field '" + key + "'");
+      if (key != "dtype" && key != "shape" && key != "data_offsets")
+        throw Error(who + " has an unknown field '" + key + "'");
     }
     std::string dtypeName;
     std::vector<std::int64_t> shape;
@@ -105,12 +108,12 @@ SafetensorsFile SafetensorsFile::read(const std::string& path) {
       count *= static_cast<std::uint64_t>(n);
     }
     if (begin < 0 || end < begin || static_cast<std::uint64_t>(end) > dataBytes) {
-      throw Error(who + ": data_offsets [" + std::to_string(begin) + ", " + std::to_string(end) +
-                  "] lie outside the " + std::to_string(dataBytes) + " data bytes");
+      throw Error(who + ": data_offsets [" + std::to_string(begin) + ", " + std::to_string(end) + "] lie outside the " +
+                  std::to_string(dataBytes) + " data bytes");
     }
     if (static_cast<std::uint64_t>(end - begin) != count * dtype->bytes) {
-      throw Error(who + ": " + std::to_string(end - begin) + " bytes do not hold its shape of " + std::to_string(count) +
-                  " " + dtypeName + " values");
+      throw Error(who + ": " + std::to_string(end - begin) + " bytes do not hold its shape of " +
+                  std::to_string(count) + " " + dtypeName + " values");
     }
     spans.push_back({static_cast<std::uint64_t>(begin), static_cast<std::uint64_t>(end), name});
     at::Tensor t = at::empty(shape, at::TensorOptions().dtype(dtype->type));
@@ -135,9 +138,7 @@ const at::Tensor& SafetensorsFile::tensor(const std::string& name) const {
 namespace {
 // F16 tops out at 65504. A batch-norm variance over raw mm depth (the student's first layer) passes that, and
 // as F16 it would read back as infinity and silence those channels: such tensors stay F32.
-bool exceedsHalfRange(const at::Tensor& t) {
-  return t.numel() > 0 && t.abs().max().item<double>() > 65504.0;
-}
+bool exceedsHalfRange(const at::Tensor& t) { return t.numel() > 0 && t.abs().max().item<double>() > 65504.0; }
 }  // namespace
 
 void SafetensorsFile::write(const std::string& path, const std::vector<std::pair<std::string, at::Tensor>>& tensors,

@@ -24,8 +24,12 @@ constexpr double kThumbMetacarpal = 46, kThumbProximal = 32, kThumbDistal = 24;
 const Eigen::Vector3d kThumbCmc(22, 12, 6);
 const Eigen::Vector3d kPalmar(0, 0, 1);
 
-Eigen::Matrix3d rotationZ(double deg) { return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
-Eigen::Matrix3d rotationX(double deg) { return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
+Eigen::Matrix3d rotationZ(double deg) {
+  return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+Eigen::Matrix3d rotationX(double deg) {
+  return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
 
 double capsuleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) {
   const Eigen::Vector3d ab = b - a;
@@ -66,7 +70,9 @@ Eigen::MatrixX3d SyntheticHand::joints(const HandPose& pose) const {
     const Eigen::Vector3d mcp(x, std::sqrt(length * length - x * x), 0);
     const double abduct = (f < 2 ? -1 : 1) * pose.mcpAbduct[f] + kSplayDeg[f];
     const Eigen::Vector3d along = rotationZ(abduct) * Eigen::Vector3d::UnitY();
-    auto direction = [&](double flexDeg) { return std::cos(flexDeg * kDeg) * along + std::sin(flexDeg * kDeg) * kPalmar; };
+    auto direction = [&](double flexDeg) {
+      return std::cos(flexDeg * kDeg) * along + std::sin(flexDeg * kDeg) * kPalmar;
+    };
     const double f1 = pose.mcpFlex[f], f2 = f1 + pose.pipFlex[f], f3 = f2 + pose.dipFlex[f];
     const int base = 5 + 4 * f;
     hand.row(base) = mcp.transpose();
@@ -120,8 +126,9 @@ std::vector<SyntheticHand::Capsule> SyntheticHand::capsules(const HandPose& pose
   c.push_back({at(1), at(5), 9 * s});  // the web between thumb and index
   // The forearm leaves the wrist opposite the unbent hand's fingers.
   const Eigen::Matrix3d toCamera = pose.rotation.normalized().toRotationMatrix();
-  const Eigen::Vector3d forearm = pose.forearmDirection.squaredNorm() > 1e-12 ? Eigen::Vector3d(pose.forearmDirection.normalized())
-                                                                            : Eigen::Vector3d(toCamera * Eigen::Vector3d(0, -1, 0));
+  const Eigen::Vector3d forearm = pose.forearmDirection.squaredNorm() > 1e-12
+                                      ? Eigen::Vector3d(pose.forearmDirection.normalized())
+                                      : Eigen::Vector3d(toCamera * Eigen::Vector3d(0, -1, 0));
   c.push_back({at(0), at(0) + pose.forearmLengthMm * s * forearm, 27 * s});
   return c;
 }
@@ -179,7 +186,8 @@ DepthFrame SyntheticHand::render(const HandPose& pose, const CameraIntrinsics& K
 
 #pragma omp parallel for schedule(dynamic, 4) if (!serialRows)
   for (int v = 0; v < K.height; ++v) {
-    std::mt19937_64 rng(noiseSeed * 1000003u + static_cast<std::uint64_t>(v));  // per row: same result on any thread count
+    std::mt19937_64 rng(noiseSeed * 1000003u +
+                        static_cast<std::uint64_t>(v));  // per row: same result on any thread count
     std::normal_distribution<double> gauss(0, 1);
     for (int u = 0; u < K.width; ++u) {
       const Eigen::Vector3d ray = Eigen::Vector3d((u - K.u0) / K.fx, (v - K.v0) / K.fy, 1).normalized();
@@ -224,10 +232,11 @@ DepthFrame SyntheticHand::render(const HandPose& pose, const CameraIntrinsics& K
         if (hand) {
           const double h = 0.5;
           auto f = [&](const Eigen::Vector3d& p) { return sdf(p, near, nearCount); };
-          const Eigen::Vector3d n = Eigen::Vector3d(f(hit + Eigen::Vector3d(h, 0, 0)) - f(hit - Eigen::Vector3d(h, 0, 0)),
-                                                    f(hit + Eigen::Vector3d(0, h, 0)) - f(hit - Eigen::Vector3d(0, h, 0)),
-                                                    f(hit + Eigen::Vector3d(0, 0, h)) - f(hit - Eigen::Vector3d(0, 0, h)))
-                                        .normalized();
+          const Eigen::Vector3d n =
+              Eigen::Vector3d(f(hit + Eigen::Vector3d(h, 0, 0)) - f(hit - Eigen::Vector3d(h, 0, 0)),
+                              f(hit + Eigen::Vector3d(0, h, 0)) - f(hit - Eigen::Vector3d(0, h, 0)),
+                              f(hit + Eigen::Vector3d(0, 0, h)) - f(hit - Eigen::Vector3d(0, 0, h)))
+                  .normalized();
           if (std::abs(n.dot(ray)) < cosGrazing) continue;  // grazing angle and silhouette: no return
         }
         depth += sensor.noiseAt500Mm * (depth / 500) * (depth / 500) * gauss(rng);
@@ -258,15 +267,17 @@ HandPose SyntheticHand::samplePose(std::mt19937_64& rng, const Eigen::Vector3d& 
   const double curl = kind < 0.2 ? 5 : kind < 0.35 ? 85 : uniform(0, 70);
   for (int f = 0; f < 4; ++f) {
     double mcp = curl + wobble(rng), pip = curl * 1.15 + wobble(rng);
-    if (kind >= 0.35 && kind < 0.5 && f == 0) mcp = pip = uniform(0, 10);       // point: the index stays straight
-    if (kind >= 0.5 && kind < 0.65 && f == 0) mcp = 45, pip = 35;             // pinch: index curls to the thumb
+    if (kind >= 0.35 && kind < 0.5 && f == 0) mcp = pip = uniform(0, 10);  // point: the index stays straight
+    if (kind >= 0.5 && kind < 0.65 && f == 0) mcp = 45, pip = 35;          // pinch: index curls to the thumb
     if (kind >= 0.35 && kind < 0.5 && f > 0) mcp = 85 + wobble(rng), pip = 100 + wobble(rng);
     p.mcpFlex[f] = std::clamp(mcp, L.mcpFlexMin, L.mcpFlexMax);
     p.pipFlex[f] = std::clamp(pip, 0.0, L.pipMax);
     p.dipFlex[f] = std::clamp(p.pipFlex[f] * 2.0 / 3.0 + wobble(rng) * 0.5, L.dipMin, L.dipMax);  // DIP ~ 2/3 PIP
-    p.mcpAbduct[f] = std::clamp(uniform(-0.5, 1.0) * L.abductMax[f] * (1 - curl / 120), -L.abductMax[f], L.abductMax[f]);
+    p.mcpAbduct[f] =
+        std::clamp(uniform(-0.5, 1.0) * L.abductMax[f] * (1 - curl / 120), -L.abductMax[f], L.abductMax[f]);
   }
-  p.thumbCmcFlex = std::clamp(kind >= 0.5 && kind < 0.65 ? 40 : uniform(L.thumbCmcFlexMin, L.thumbCmcFlexMax), L.thumbCmcFlexMin, L.thumbCmcFlexMax);
+  p.thumbCmcFlex = std::clamp(kind >= 0.5 && kind < 0.65 ? 40 : uniform(L.thumbCmcFlexMin, L.thumbCmcFlexMax),
+                              L.thumbCmcFlexMin, L.thumbCmcFlexMax);
   p.thumbCmcAbduct = uniform(0, L.thumbCmcAbductMax);
   p.thumbMcpFlex = uniform(0, L.thumbMcpMax * (0.3 + 0.7 * curl / 90));
   p.thumbIpFlex = std::clamp(uniform(L.thumbIpMin, L.thumbIpMax) * (0.3 + 0.7 * curl / 90), L.thumbIpMin, L.thumbIpMax);

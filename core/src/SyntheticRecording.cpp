@@ -43,7 +43,6 @@ HandPose blend(const HandPose& a, const HandPose& b, double t) {
   return p;
 }
 
-
 Eigen::Vector3d unitVector(std::mt19937_64& rng) {
   std::normal_distribution<double> gauss(0, 1);
   Eigen::Vector3d v(gauss(rng), gauss(rng), gauss(rng));
@@ -113,7 +112,8 @@ Scene sampleScene(const SceneClutter& clutter, std::mt19937_64& rng, const Eigen
   s.objectHi = objectAt + Eigen::Vector3d(objectSize / 2, 0, objectSize / 2);
   s.otherShape = SyntheticHand::sampleShape(rng);
   const double otherSide = unit(rng) < 0.5 ? -1 : 1;
-  const Eigen::Vector3d otherAt = handCentre + Eigen::Vector3d(otherSide * uniform(190, 280), uniform(-60, 60), uniform(-60, 120));
+  const Eigen::Vector3d otherAt =
+      handCentre + Eigen::Vector3d(otherSide * uniform(190, 280), uniform(-60, 60), uniform(-60, 120));
   s.otherPose = SyntheticHand::samplePose(rng, otherAt);
   s.torso = clutter.torso;
   s.object = clutter.table;
@@ -179,13 +179,21 @@ SceneClutter SceneClutter::fromNames(const std::string& names) {
   if (names == "all") return {true, true, true, true, true, true};
   std::stringstream list(names);
   for (std::string name; std::getline(list, name, ',');) {
-    if (name == "forearm") c.forearm = true;
-    else if (name == "torso") c.torso = true;
-    else if (name == "table") c.table = true;
-    else if (name == "second-hand") c.secondHand = true;
-    else if (name == "border") c.border = true;
-    else if (name == "holes") c.holes = true;
-    else throw Error("unknown scene clutter '" + name + "' (known: forearm, torso, table, second-hand, border, holes, all, none)");
+    if (name == "forearm")
+      c.forearm = true;
+    else if (name == "torso")
+      c.torso = true;
+    else if (name == "table")
+      c.table = true;
+    else if (name == "second-hand")
+      c.secondHand = true;
+    else if (name == "border")
+      c.border = true;
+    else if (name == "holes")
+      c.holes = true;
+    else
+      throw Error("unknown scene clutter '" + name +
+                  "' (known: forearm, torso, table, second-hand, border, holes, all, none)");
   }
   return c;
 }
@@ -194,7 +202,7 @@ std::string SceneClutter::names() const {
   if (!any()) return "none";
   if (forearm && torso && table && secondHand && border && holes) return "all";
   std::string out;
-  const std::pair<bool, const char*> parts[] = {{forearm, "forearm"}, {torso, "torso"}, {table, "table"},
+  const std::pair<bool, const char*> parts[] = {{forearm, "forearm"},        {torso, "torso"},   {table, "table"},
                                                 {secondHand, "second-hand"}, {border, "border"}, {holes, "holes"}};
   for (const auto& [on, name] : parts) {
     if (on) out += (out.empty() ? "" : ",") + std::string(name);
@@ -208,7 +216,8 @@ SyntheticRecording::SyntheticRecording(SyntheticRecordingOptions options)
   if (options_.sequence) {
     std::mt19937_64 rng(options_.seed);
     sequenceShape_ = SyntheticHand::sampleShape(rng);
-    for (int k = 0; k <= options_.frames / 30 + 1; ++k) keys_.push_back(SyntheticHand::samplePose(rng, randomCentre(rng)));
+    for (int k = 0; k <= options_.frames / 30 + 1; ++k)
+      keys_.push_back(SyntheticHand::samplePose(rng, randomCentre(rng)));
     if (options_.clutter.forearm || options_.clutter.border || options_.clutter.table) {
       for (size_t k = 0; k < keys_.size(); ++k) {
         std::mt19937_64 keyRng(mixSeed(options_.seed ^ 0xf0a3ull, k));
@@ -272,7 +281,8 @@ DepthFrame SyntheticRecording::frame(int index) const {
   DepthFrame f = SyntheticHand(shape).render(p, camera_, options_.sensor, noiseSeed, tableY);
   if (clutter.torso || clutter.table || clutter.secondHand || clutter.holes) {
     // A sequence keeps its body, object and second hand where the first key pose put them.
-    std::mt19937_64 sceneRng(mixSeed(options_.seed ^ 0x5ce7eull, options_.sequence ? 0u : static_cast<std::uint64_t>(index)));
+    std::mt19937_64 sceneRng(
+        mixSeed(options_.seed ^ 0x5ce7eull, options_.sequence ? 0u : static_cast<std::uint64_t>(index)));
     Scene scene = sampleScene(clutter, sceneRng, options_.sequence ? keys_[0].centreMm : p.centreMm);
     if (scene.object && tableY > 0) {
       // The object stands on the table beside the hand.
@@ -281,7 +291,8 @@ DepthFrame SyntheticRecording::frame(int index) const {
     }
     addSurfaces(f, scene, options_.sensor, noiseSeed ^ 0x7035011ull);
     if (scene.secondHand) {
-      composite(f, SyntheticHand(scene.otherShape).render(scene.otherPose, camera_, options_.sensor, noiseSeed ^ 0x5ec0dull));
+      composite(
+          f, SyntheticHand(scene.otherShape).render(scene.otherPose, camera_, options_.sensor, noiseSeed ^ 0x5ec0dull));
     }
     if (clutter.holes) {
       std::mt19937_64 holeRng(mixSeed(options_.seed ^ 0x401e5ull, static_cast<std::uint64_t>(index)));

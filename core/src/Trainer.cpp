@@ -17,12 +17,12 @@
 #include "train/TrainingLog.h"
 #include "train/TrainingLoss.h"
 
+#include <torch/torch.h>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <tuple>
-#include <torch/torch.h>
 
 namespace hv {
 namespace {
@@ -222,7 +222,8 @@ TrainingProgress Trainer::trainStep(const TrainingSet& set, const std::vector<in
     loss = studentStageLoss(studentLogits(m.nets, b.crops, m.autocast()), targets);
   }
   if (!std::isfinite(loss.item<double>())) {
-    throw Error("training diverged at step " + std::to_string(m.step) + " (loss is not finite): lower the learning rate");
+    throw Error("training diverged at step " + std::to_string(m.step) +
+                " (loss is not finite): lower the learning rate");
   }
   loss.backward();
   m.adam->step();
@@ -248,11 +249,13 @@ HeldOutErrors Trainer::evaluate(const TrainingSet& set, int maxFrames) const {
     for (int f = first; f < std::min(e.frames, first + chunk); ++f) frames.push_back(f);
     const TrainingBatch b = m.batcher.make(set, frames, false, 0);
     const TrainingForward fw = forwardViews(m.nets, b, m.autocast());
-    select += batch::meanJointError(batch::fuseTopK(fw.logits, fw.xyz, m.options.selectViews), b.gtXyz).sum().item<double>();
+    select +=
+        batch::meanJointError(batch::fuseTopK(fw.logits, fw.xyz, m.options.selectViews), b.gtXyz).sum().item<double>();
     centre += batch::meanJointError(fw.xyz.select(1, VirtualCameraRig::kOriginalView), b.gtXyz).sum().item<double>();
     uniform += batch::meanJointError(fw.xyz.mean(1), b.gtXyz).sum().item<double>();
     if (m.nets.student) {
-      const torch::Tensor fused = batch::fuseTopK(studentLogits(m.nets, b.crops, m.autocast()), fw.xyz, m.options.selectViews);
+      const torch::Tensor fused =
+          batch::fuseTopK(studentLogits(m.nets, b.crops, m.autocast()), fw.xyz, m.options.selectViews);
       light += batch::meanJointError(fused, b.gtXyz).sum().item<double>();
     }
   }
@@ -268,17 +271,22 @@ void Trainer::run(const TrainingSet& train, const TrainingSet* heldOut,
   Impl& m = *impl_;
   if (train.empty()) throw Error("the training set is empty");
   if (train.layoutName() != m.bundle->info().jointLayout) {
-    throw Error("the training frames use the " + train.layoutName() + " layout, the model " + m.bundle->info().jointLayout);
+    throw Error("the training frames use the " + train.layoutName() + " layout, the model " +
+                m.bundle->info().jointLayout);
   }
   const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return m.elapsedBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto elapsed = [&] {
+    return m.elapsedBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   const int firstStep = m.step;
   HeldOutErrors last;
   bool haveHeldOut = false;
   // A fresh run starts its own record; a resumed one continues the record of the run it resumes.
-  auto [bestStep, best] = m.options.keepBest && m.step > 0 ? m.checkpoint.readBest() : std::pair<int, HeldOutErrors>{-1, {}};
+  auto [bestStep, best] =
+      m.options.keepBest && m.step > 0 ? m.checkpoint.readBest() : std::pair<int, HeldOutErrors>{-1, {}};
   while (m.step < m.options.steps) {
-    TrainingProgress p = trainStep(train, TrainingBatcher::framesForStep(m.step, train.size(), m.batch, m.options.seed));
+    TrainingProgress p =
+        trainStep(train, TrainingBatcher::framesForStep(m.step, train.size(), m.batch, m.options.seed));
     p.elapsedS = elapsed();
     p.framesPerS = (p.step - firstStep) * static_cast<double>(m.batch) / std::max(1e-9, p.elapsedS - m.elapsedBefore);
     const bool outOfTime = m.options.maxSeconds > 0 && p.elapsedS - m.elapsedBefore >= m.options.maxSeconds;

@@ -18,11 +18,14 @@
 namespace hv {
 namespace {
 
-std::optional<TrainingSample> sampleOf(const DepthFrame& frame, const std::string& layoutName, const Eigen::Vector3d& cubeMm,
+std::optional<TrainingSample> sampleOf(const DepthFrame& frame, const std::string& layoutName,
+                                       const Eigen::Vector3d& cubeMm,
                                        const Eigen::Vector3d& jitterMm = Eigen::Vector3d::Zero()) {
-  if (!frame.groundTruthXyzMm) throw Error(frame.name + ": training needs ground-truth joints, and this frame has none");
+  if (!frame.groundTruthXyzMm)
+    throw Error(frame.name + ": training needs ground-truth joints, and this frame has none");
   if (frame.layoutName != layoutName) {
-    throw Error(frame.name + ": its joints are in the " + frame.layoutName + " layout, but the model predicts " + layoutName);
+    throw Error(frame.name + ": its joints are in the " + frame.layoutName + " layout, but the model predicts " +
+                layoutName);
   }
   Eigen::Vector3d centre = HandLocator::fromGroundTruth(frame, JointLayout::byName(layoutName));
   if (!jitterMm.isZero()) centre = frame.intrinsics.xyzToUvd(frame.intrinsics.uvdToXyz(centre) + jitterMm);
@@ -77,7 +80,8 @@ TrainingSet TrainingSet::fromSynthetic(const SyntheticRecording& recording, cons
     SyntheticHand::SerialScope serial;
     for (int i = next++; i < count; i = next++) {
       try {
-        made[static_cast<size_t>(i)] = sampleOf(recording.frame(first + i), layout, cubeMm, centreJitter(first + i, centreJitterMm));
+        made[static_cast<size_t>(i)] =
+            sampleOf(recording.frame(first + i), layout, cubeMm, centreJitter(first + i, centreJitterMm));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failureLock);
         failure = std::current_exception();
@@ -85,7 +89,8 @@ TrainingSet TrainingSet::fromSynthetic(const SyntheticRecording& recording, cons
     }
   };
   std::vector<std::thread> threads;
-  const unsigned workers = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), static_cast<unsigned>(count)));
+  const unsigned workers =
+      std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), static_cast<unsigned>(count)));
   for (unsigned t = 1; t < workers; ++t) threads.emplace_back(work);
   work();
   for (std::thread& t : threads) t.join();
@@ -102,7 +107,8 @@ TrainingSet TrainingSet::fromSynthetic(const SyntheticRecording& recording, cons
 }
 
 TrainingSet TrainingSet::fromFrames(int count, const std::function<DepthFrame(int)>& frameAt,
-                                    const std::string& layoutName, const Eigen::Vector3d& cubeMm, double centreJitterMm) {
+                                    const std::string& layoutName, const Eigen::Vector3d& cubeMm,
+                                    double centreJitterMm) {
   TrainingSet set(layoutName, cubeMm);
   for (int i = 0; i < count; ++i) set.add(frameAt(i), centreJitter(i, centreJitterMm));
   return set;

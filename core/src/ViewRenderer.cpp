@@ -34,7 +34,8 @@ void ViewRenderer::renderCpu(const float* cropsMm, int frames, const ViewRenderP
     for (int i = 0; i < kPixels; ++i) zbuffer[i] = INT_MAX;
     for (int i : sources[f]) {
       int z;
-      const int target = render::projectCropPixel(p, i % kSize, i / kSize, static_cast<int>(std::nearbyint(crop[i])), &z);
+      const int target =
+          render::projectCropPixel(p, i % kSize, i / kSize, static_cast<int>(std::nearbyint(crop[i])), &z);
       if (target >= 0 && z < zbuffer[target]) zbuffer[target] = z;
     }
     for (int i = 0; i < kPixels; ++i) {

@@ -13,10 +13,14 @@ namespace hv {
 
 std::string selectorName(Selector s) {
   switch (s) {
-    case Selector::Uniform: return "uniform";
-    case Selector::Teacher: return "teacher";
-    case Selector::Student: return "student";
-    case Selector::Random: return "random";
+    case Selector::Uniform:
+      return "uniform";
+    case Selector::Teacher:
+      return "teacher";
+    case Selector::Student:
+      return "student";
+    case Selector::Random:
+      return "random";
   }
   return "student";
 }
@@ -96,7 +100,8 @@ Estimate select(const FrameAnalysis& analysis, const SelectionOptions& options) 
     case Selector::Uniform: {
       estimate.views = VirtualCameraRig::uniformSubset(n);
       const auto it = analysis.uniformTeacherLogits.find(n);
-      if (it == analysis.uniformTeacherLogits.end()) throw Error("the analysis has no teacher logits for uniform-" + std::to_string(n));
+      if (it == analysis.uniformTeacherLogits.end())
+        throw Error("the analysis has no teacher logits for uniform-" + std::to_string(n));
       subsetLogits = it->second;
       break;
     }

@@ -37,10 +37,14 @@ VirtualCameraRig VirtualCameraRig::random(int count, std::uint64_t seed) {
 
 std::vector<int> VirtualCameraRig::uniformSubset(int viewCount) {
   switch (viewCount) {
-    case 1: return {12};
-    case 3: return {10, 12, 14};
-    case 9: return {0, 2, 4, 10, 12, 14, 20, 22, 24};
-    case 15: return {0, 1, 2, 3, 4, 10, 11, 12, 13, 14, 20, 21, 22, 23, 24};
+    case 1:
+      return {12};
+    case 3:
+      return {10, 12, 14};
+    case 9:
+      return {0, 2, 4, 10, 12, 14, 20, 22, 24};
+    case 15:
+      return {0, 1, 2, 3, 4, 10, 11, 12, 13, 14, 20, 21, 22, 23, 24};
     case 25: {
       std::vector<int> all(25);
       for (int i = 0; i < 25; ++i) all[i] = i;

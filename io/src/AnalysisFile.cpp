@@ -80,7 +80,8 @@ void writeStringAttribute(hid_t object, const std::string& name, const std::stri
   check(H5Awrite(attr.get(), type.get(), &text), path, "write attribute " + name);
 }
 
-void writeNumberAttribute(hid_t object, const std::string& name, const std::vector<double>& values, const std::string& path) {
+void writeNumberAttribute(hid_t object, const std::string& name, const std::vector<double>& values,
+                          const std::string& path) {
   const hsize_t n = values.size();
   Handle space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
   Handle attr(H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
@@ -218,7 +219,9 @@ AnalysisFileWriter::AnalysisFileWriter(const std::string& path, AnalysisFileHead
   writeStringAttribute(root, "recording", h.recording, path);
   writeStringAttribute(root, "model", h.model, path);
   writeStringAttribute(root, "joint_layout", h.jointLayout, path);
-  writeNumberAttribute(root, "camera", {h.camera.fx, h.camera.fy, h.camera.u0, h.camera.v0, double(h.camera.width), double(h.camera.height)}, path);
+  writeNumberAttribute(
+      root, "camera",
+      {h.camera.fx, h.camera.fy, h.camera.u0, h.camera.v0, double(h.camera.width), double(h.camera.height)}, path);
   writeStringAttribute(root, "options", (h.options.is_null() ? Json::object() : h.options).dump(), path);
   writeStringAttribute(root, "shard", h.shard, path);
   writeNumberAttribute(root, "recording_frames", {double(h.recordingFrames)}, path);
@@ -271,18 +274,22 @@ void AnalysisFileWriter::append(const AnalysedFrame& f) {
   s.push("valid_pixels", &valid, 1);
   std::vector<double> logits(kViews, kNaN);
   s.push("teacher_logits", ok ? a.teacherLogits.data() : logits.data(), kViews);
-  s.push("student_logits", ok && a.studentLogits.size() == size_t(kViews) ? a.studentLogits.data() : logits.data(), kViews);
+  s.push("student_logits", ok && a.studentLogits.size() == size_t(kViews) ? a.studentLogits.data() : logits.data(),
+         kViews);
   std::vector<double> uniform;
   for (int size : kUniformSizes) {
     const auto it = a.uniformTeacherLogits.find(size);
     for (int k = 0; k < size; ++k)
-      uniform.push_back(ok && it != a.uniformTeacherLogits.end() && it->second.size() == size_t(size) ? it->second[k] : kNaN);
+      uniform.push_back(ok && it != a.uniformTeacherLogits.end() && it->second.size() == size_t(size) ? it->second[k]
+                                                                                                      : kNaN);
   }
   s.push("uniform_teacher_logits", uniform.data(), uniform.size());
   std::vector<double> views(static_cast<size_t>(kViews * j * 3), kNaN);
   for (int v = 0; ok && v < kViews; ++v) {
     const Eigen::MatrixX3d& m = a.views[static_cast<size_t>(v)].xyzMm;
-    if (m.rows() != j) throw Error(s.path + ": frame " + std::to_string(frame) + " has " + std::to_string(m.rows()) + " joints, not " + std::to_string(j));
+    if (m.rows() != j)
+      throw Error(s.path + ": frame " + std::to_string(frame) + " has " + std::to_string(m.rows()) + " joints, not " +
+                  std::to_string(j));
     for (int r = 0; r < j; ++r)
       for (int k = 0; k < 3; ++k) views[static_cast<size_t>((v * j + r) * 3 + k)] = m(r, k);
   }
@@ -302,7 +309,8 @@ void AnalysisFileWriter::append(const AnalysedFrame& f) {
     } catch (const Error&) {
     }
   }
-  s.push("xyz_mm", rows(fused ? std::optional<Eigen::MatrixX3d>(fused->xyzMm) : std::nullopt).data(), static_cast<size_t>(j * 3));
+  s.push("xyz_mm", rows(fused ? std::optional<Eigen::MatrixX3d>(fused->xyzMm) : std::nullopt).data(),
+         static_cast<size_t>(j * 3));
   std::vector<int> selected(static_cast<size_t>(n), -1);
   std::vector<double> weights(static_cast<size_t>(n), kNaN);
   if (fused) {
@@ -331,9 +339,11 @@ void AnalysisFileWriter::State::flush() {
       std::vector<const char*> pointers;
       for (const std::string& t : text) pointers.push_back(t.c_str());
       Handle type = stringType();
-      check(H5Dwrite(ds, type.get(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, pointers.data()), path, std::string("write ") + c.name);
+      check(H5Dwrite(ds, type.get(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, pointers.data()), path,
+            std::string("write ") + c.name);
     } else {
-      check(H5Dwrite(ds, c.memType, memSpace.get(), fileSpace.get(), H5P_DEFAULT, buffers[c.name].data()), path, std::string("write ") + c.name);
+      check(H5Dwrite(ds, c.memType, memSpace.get(), fileSpace.get(), H5P_DEFAULT, buffers[c.name].data()), path,
+            std::string("write ") + c.name);
     }
   }
   written += buffered;
@@ -474,11 +484,14 @@ std::vector<AnalysedFrame> AnalysisFileReader::read(int slot, int count) const {
   const hsize_t at = static_cast<hsize_t>(slot), n = static_cast<hsize_t>(count);
   const int j = s.header.joints;
   const auto names = s.strings(s.col("name"), at, n), errors = s.strings(s.col("error"), at, n);
-  const auto centre = s.column<double>(s.col("centre_uvd"), at, n), centreXyz = s.column<double>(s.col("centre_xyz_mm"), at, n),
-             cube = s.column<double>(s.col("cube_mm"), at, n), teacher = s.column<double>(s.col("teacher_logits"), at, n),
+  const auto centre = s.column<double>(s.col("centre_uvd"), at, n),
+             centreXyz = s.column<double>(s.col("centre_xyz_mm"), at, n),
+             cube = s.column<double>(s.col("cube_mm"), at, n),
+             teacher = s.column<double>(s.col("teacher_logits"), at, n),
              student = s.column<double>(s.col("student_logits"), at, n),
              uniform = s.column<double>(s.col("uniform_teacher_logits"), at, n),
-             views = s.column<double>(s.col("view_xyz_mm"), at, n), truth = s.column<double>(s.col("truth_xyz_mm"), at, n);
+             views = s.column<double>(s.col("view_xyz_mm"), at, n),
+             truth = s.column<double>(s.col("truth_xyz_mm"), at, n);
   const auto trans = s.column<float>(s.col("crop_trans"), at, n);
   const auto valid = s.column<int>(s.col("valid_pixels"), at, n);
   std::vector<AnalysedFrame> out;
@@ -499,12 +512,16 @@ std::vector<AnalysedFrame> AnalysisFileReader::read(int slot, int count) const {
     a.crop.cubeMm = Eigen::Vector3d(cube.data() + 3 * k);
     a.crop.cropTrans = Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(trans.data() + 9 * k);
     a.crop.validPixels = valid[k];
-    a.teacherLogits.assign(teacher.begin() + static_cast<long>(kViews * k), teacher.begin() + static_cast<long>(kViews * (k + 1)));
+    a.teacherLogits.assign(teacher.begin() + static_cast<long>(kViews * k),
+                           teacher.begin() + static_cast<long>(kViews * (k + 1)));
     if (!std::isnan(student[kViews * k]))
-      a.studentLogits.assign(student.begin() + static_cast<long>(kViews * k), student.begin() + static_cast<long>(kViews * (k + 1)));
+      a.studentLogits.assign(student.begin() + static_cast<long>(kViews * k),
+                             student.begin() + static_cast<long>(kViews * (k + 1)));
     size_t u = kUniformLogits * k;
     for (int size : kUniformSizes) {
-      if (!std::isnan(uniform[u])) a.uniformTeacherLogits[size].assign(uniform.begin() + static_cast<long>(u), uniform.begin() + static_cast<long>(u) + size);
+      if (!std::isnan(uniform[u]))
+        a.uniformTeacherLogits[size].assign(uniform.begin() + static_cast<long>(u),
+                                            uniform.begin() + static_cast<long>(u) + size);
       u += static_cast<size_t>(size);
     }
     a.views.resize(kViews);
@@ -573,7 +590,8 @@ void mergeAnalysisFiles(const std::vector<std::string>& shards, const std::strin
   std::sort(order.begin(), order.end());
   for (size_t k = 1; k < order.size(); ++k) {
     if (std::get<0>(order[k]) == std::get<0>(order[k - 1]))
-      throw Error(shards.at(std::get<1>(order[k])) + ": frame " + std::to_string(std::get<0>(order[k])) + " is in two shards");
+      throw Error(shards.at(std::get<1>(order[k])) + ": frame " + std::to_string(std::get<0>(order[k])) +
+                  " is in two shards");
   }
   AnalysisFileHeader header = files.front()->header();
   header.shard.clear();

@@ -5,7 +5,8 @@
 namespace hv {
 namespace {
 [[noreturn]] void unavailable(const std::string& path) {
-  throw Error(path + ": this build has no HDF5 (install libhdf5-dev and rebuild), so it cannot write or read .h5 results");
+  throw Error(path +
+              ": this build has no HDF5 (install libhdf5-dev and rebuild), so it cannot write or read .h5 results");
 }
 }  // namespace
 

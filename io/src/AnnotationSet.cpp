@@ -80,8 +80,7 @@ std::vector<int> AnnotationSet::correctedFrames() const {
 }
 
 std::string AnnotationSet::toJson() const {
-  Json root = {{"format", kFormat},          {"version", 1},
-               {"recording", recording},     {"frame_count", frameCount},
+  Json root = {{"format", kFormat},           {"version", 1},   {"recording", recording}, {"frame_count", frameCount},
                {"joint_layout", jointLayout}, {"tags", tagList}};
   Json& list = root["frames"] = Json::array();
   for (const auto& [index, a] : frames_) {
@@ -118,7 +117,8 @@ AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string
   AnnotationSet set;
   readJson(what, [&] {
     if (jsonField<std::string>(root, "format") != kFormat) throw Error(what + ": not a HandView annotation file");
-    if (jsonField<std::int64_t>(root, "version") != 1) throw Error(what + ": unsupported version (this HandView reads 1)");
+    if (jsonField<std::int64_t>(root, "version") != 1)
+      throw Error(what + ": unsupported version (this HandView reads 1)");
     set.recording = jsonField<std::string>(root, "recording");
     set.frameCount = static_cast<int>(jsonField<std::int64_t>(root, "frame_count"));
     if (set.frameCount < 0) throw Error(what + ": frame_count is negative");
@@ -143,8 +143,10 @@ AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string
         Eigen::MatrixX3d joints(static_cast<Eigen::Index>(rows.size()), 3);
         for (size_t j = 0; j < rows.size(); ++j) {
           const Json& xyz = rows[j];
-          if (!xyz.is_array() || xyz.size() != 3) throw Error(where + ": joint " + std::to_string(j) + " needs x, y, z");
-          for (int c = 0; c < 3; ++c) joints(static_cast<Eigen::Index>(j), c) = xyz[static_cast<size_t>(c)].get<double>();
+          if (!xyz.is_array() || xyz.size() != 3)
+            throw Error(where + ": joint " + std::to_string(j) + " needs x, y, z");
+          for (int c = 0; c < 3; ++c)
+            joints(static_cast<Eigen::Index>(j), c) = xyz[static_cast<size_t>(c)].get<double>();
         }
         a.jointsXyzMm = joints;
         a.visible = jsonField<std::vector<bool>>(f, "visible");

@@ -66,8 +66,8 @@ std::optional<Eigen::Vector3d> CentreFile::uvd(int index, const CameraIntrinsics
   const auto& c = worldMm(index);
   if (!c) return std::nullopt;
   // V2V-PoseNet's world2pixel: the image centre as principal point, y up.
-  return Eigen::Vector3d(c->x() * camera.fx / c->z() + camera.width / 2.0, camera.height / 2.0 - c->y() * camera.fy / c->z(),
-                         c->z());
+  return Eigen::Vector3d(c->x() * camera.fx / c->z() + camera.width / 2.0,
+                         camera.height / 2.0 - c->y() * camera.fy / c->z(), c->z());
 }
 
 }  // namespace hv

@@ -26,8 +26,8 @@ cv::Mat readUnchanged(const std::string& path) {
 
 void checkSize(const std::string& path, const cv::Mat& image, const CameraIntrinsics& intrinsics) {
   if (image.cols != intrinsics.width || image.rows != intrinsics.height) {
-    throw Error(path + ": is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + ", the camera expects " +
-                std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
+    throw Error(path + ": is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                ", the camera expects " + std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
   }
 }
 

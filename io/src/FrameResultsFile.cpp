@@ -88,7 +88,8 @@ void FrameResults::writeJson(const std::string& path, const FrameResults& r) {
     j["xyz_mm"] = joints(f.xyzMm);
     j["uvd"] = joints([&] {
       Eigen::MatrixX3d uvd(f.xyzMm.rows(), 3);
-      for (Eigen::Index i = 0; i < uvd.rows(); ++i) uvd.row(i) = r.camera.xyzToUvd(f.xyzMm.row(i).transpose()).transpose();
+      for (Eigen::Index i = 0; i < uvd.rows(); ++i)
+        uvd.row(i) = r.camera.xyzToUvd(f.xyzMm.row(i).transpose()).transpose();
       return uvd;
     }());
     if (f.errorMm) j["error_mm"] = *f.errorMm;
@@ -134,7 +135,9 @@ void FrameResults::writeCsv(const std::string& path, const FrameResults& r) {
 void FrameResults::writeUvd(const std::string& path, const FrameResults& r) {
   std::vector<Eigen::MatrixX3d> uvd;
   for (const FrameResult& f : r.frames) {
-    if (!f.ok()) throw Error(path + ": frame " + std::to_string(f.frame) + " has no estimate (" + f.error + "); UVD text needs one per frame");
+    if (!f.ok())
+      throw Error(path + ": frame " + std::to_string(f.frame) + " has no estimate (" + f.error +
+                  "); UVD text needs one per frame");
     Eigen::MatrixX3d m(f.xyzMm.rows(), 3);
     for (Eigen::Index i = 0; i < m.rows(); ++i) m.row(i) = r.camera.xyzToUvd(f.xyzMm.row(i).transpose()).transpose();
     uvd.push_back(m);
@@ -149,7 +152,8 @@ FrameResults FrameResults::readJson(const std::string& path) {
   text << in.rdbuf();
   const Json root = parseJson(text.str(), path);
   const std::string& who = path;
-  checkKeys(root, {"format", "version", "recording", "model", "joint_layout", "camera", "options", "shard", "frames"}, who);
+  checkKeys(root, {"format", "version", "recording", "model", "joint_layout", "camera", "options", "shard", "frames"},
+            who);
   FrameResults r;
   hv::readJson(who, [&] {
     if (jsonField<std::string>(root, "format") != kFormat) throw Error(who + ": not a HandView results file");
@@ -168,8 +172,9 @@ FrameResults FrameResults::readJson(const std::string& path) {
     for (const Json& j : frames) {
       FrameResult f;
       const std::string what = who + ": frame";
-      checkKeys(j, {"frame", "name", "error", "centre_uvd", "views", "weights", "xyz_mm", "uvd", "error_mm",
-                    "teacher_logits", "student_logits", "view_xyz_mm"},
+      checkKeys(j,
+                {"frame", "name", "error", "centre_uvd", "views", "weights", "xyz_mm", "uvd", "error_mm",
+                 "teacher_logits", "student_logits", "view_xyz_mm"},
                 what);
       f.frame = static_cast<int>(jsonField<std::int64_t>(j, "frame"));
       const std::string at = who + ": frame " + std::to_string(f.frame);
@@ -182,7 +187,8 @@ FrameResults FrameResults::readJson(const std::string& path) {
       const std::vector<double> c = jsonField<std::vector<double>>(j, "centre_uvd");
       if (c.size() != 3) throw Error(at + ": centre_uvd must hold 3 numbers");
       f.centreUvd = {c[0], c[1], c[2]};
-      for (const Json& v : jsonField<std::vector<Json>>(j, "views")) f.views.push_back(static_cast<int>(jsonInteger(v)));
+      for (const Json& v : jsonField<std::vector<Json>>(j, "views"))
+        f.views.push_back(static_cast<int>(jsonInteger(v)));
       f.weights = jsonField<std::vector<double>>(j, "weights");
       if (f.weights.size() != f.views.size()) throw Error(at + ": views and weights differ in length");
       f.xyzMm = readJoints(j.at("xyz_mm"), at + ": xyz_mm");
@@ -219,14 +225,17 @@ FrameResults FrameResults::merge(const std::vector<FrameResults>& shards, const 
     char slash = 0;
     std::istringstream in(r.shard);
     if (r.shard.empty() || !(in >> i >> slash >> n) || slash != '/' || n < 1 || i < 0 || i >= n) {
-      throw Error(who + ": not the output of analyze --shard i/n" + (r.shard.empty() ? "" : " (shard '" + r.shard + "')"));
+      throw Error(who + ": not the output of analyze --shard i/n" +
+                  (r.shard.empty() ? "" : " (shard '" + r.shard + "')"));
     }
-    if (count != 0 && n != count) throw Error(who + ": shard " + r.shard + " is of another split than " + names.front());
+    if (count != 0 && n != count)
+      throw Error(who + ": shard " + r.shard + " is of another split than " + names.front());
     count = n;
     if (!parts.emplace(i, who).second) throw Error(who + ": shard " + r.shard + " is also " + parts[i]);
   }
   for (int i = 0; i < count; ++i) {
-    if (!parts.count(i)) throw Error("shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing from the merge");
+    if (!parts.count(i))
+      throw Error("shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing from the merge");
   }
   std::map<int, FrameResult> byFrame;
   for (size_t s = 0; s < shards.size(); ++s) {

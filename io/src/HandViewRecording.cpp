@@ -38,7 +38,8 @@ HandViewRecording::HandViewRecording(const std::string& directory) : directory_(
   const Json json = parseJson(text.str(), manifest);
   checkKeys(json, {"format", "version", "name", "camera", "depth_unit_mm", "joint_layout", "frames"}, manifest);
   readJson(manifest, [&] {
-    if (jsonField<std::string>(json, "format") != "handview-recording") throw Error(manifest + ": not a HandView recording");
+    if (jsonField<std::string>(json, "format") != "handview-recording")
+      throw Error(manifest + ": not a HandView recording");
     if (jsonField<std::int64_t>(json, "version") != 1) throw Error(manifest + ": unsupported version");
     name_ = jsonField(json, "name", FileSystem::fileName(directory_));
     const Json& camera = json.at("camera");
@@ -87,7 +88,8 @@ HandViewRecording::HandViewRecording(const std::string& directory) : directory_(
         if (!joints) throw Error(who + ": has joints but the recording names no joint_layout");
         const Json& rows = frames[i].at("joints_xyz_mm");
         if (!rows.is_array() || static_cast<int>(rows.size()) != joints) {
-          throw Error(who + ": " + std::to_string(rows.size()) + " joints, " + layout_ + " has " + std::to_string(joints));
+          throw Error(who + ": " + std::to_string(rows.size()) + " joints, " + layout_ + " has " +
+                      std::to_string(joints));
         }
         Eigen::MatrixX3d m(joints, 3);
         for (int j = 0; j < joints; ++j) {
@@ -126,7 +128,8 @@ DepthFrame HandViewRecording::frame(int index) const {
   return f;
 }
 
-void HandViewRecording::write(const std::string& directory, const std::string& name, const std::vector<DepthFrame>& frames) {
+void HandViewRecording::write(const std::string& directory, const std::string& name,
+                              const std::vector<DepthFrame>& frames) {
   write(directory, name, static_cast<int>(frames.size()), [&](int i) { return frames[i]; });
 }
 
@@ -140,17 +143,20 @@ void HandViewRecording::write(const std::string& directory, const std::string& n
   const DepthFrame first = frameAt(0);
   const CameraIntrinsics K = first.intrinsics;
   const bool withJoints = first.groundTruthXyzMm.has_value();
-  Json json = {{"format", "handview-recording"},
-               {"version", 1},
-               {"name", name},
-               {"camera", {{"fx", K.fx}, {"fy", K.fy}, {"u0", K.u0}, {"v0", K.v0}, {"width", K.width}, {"height", K.height}}},
-               {"depth_unit_mm", 1}};
+  Json json = {
+      {"format", "handview-recording"},
+      {"version", 1},
+      {"name", name},
+      {"camera", {{"fx", K.fx}, {"fy", K.fy}, {"u0", K.u0}, {"v0", K.v0}, {"width", K.width}, {"height", K.height}}},
+      {"depth_unit_mm", 1}};
   if (withJoints) json["joint_layout"] = first.layoutName;
   Json& list = json["frames"] = Json::array();
   for (int i = 0; i < count; ++i) {
     const DepthFrame f = i == 0 ? first : frameAt(i);
-    if (f.width() != K.width || f.height() != K.height) throw Error(directory + ": frame " + std::to_string(i) + " has another image size");
-    if (f.groundTruthXyzMm.has_value() != withJoints) throw Error(directory + ": ground truth must be given for all frames or none");
+    if (f.width() != K.width || f.height() != K.height)
+      throw Error(directory + ": frame " + std::to_string(i) + " has another image size");
+    if (f.groundTruthXyzMm.has_value() != withJoints)
+      throw Error(directory + ": ground truth must be given for all frames or none");
     char file[32];
     std::snprintf(file, sizeof file, "depth/%06d.png", i);
     DepthImageFile::write(FileSystem::join(directory, file), f);

@@ -22,9 +22,11 @@ Hands2019Recording::Hands2019Recording(const std::string& path)
   for (const char* sub : {"training_images", "images"}) {
     if (FileSystem::isDirectory(FileSystem::join(base, sub))) images = FileSystem::join(base, sub);
   }
-  readLabels(file, 63, "Hands2019 has 21 joints x (x y z)", [&](const std::string& image, const std::vector<double>& v) {
-    frames_.push_back({FileSystem::join(images, image), Eigen::Map<const Eigen::Matrix<double, 21, 3, Eigen::RowMajor>>(v.data())});
-  });
+  readLabels(file, 63, "Hands2019 has 21 joints x (x y z)",
+             [&](const std::string& image, const std::vector<double>& v) {
+               frames_.push_back({FileSystem::join(images, image),
+                                  Eigen::Map<const Eigen::Matrix<double, 21, 3, Eigen::RowMajor>>(v.data())});
+             });
   if (frames_.empty()) throw Error(file + ": lists no frames");
 }
 

@@ -10,7 +10,8 @@ std::vector<std::string> labelFilesIn(const std::string& folder) {
   for (const std::string& sub : {std::string("Testing"), std::string(".")}) {
     const std::string a = FileSystem::join(FileSystem::join(folder, sub), "test_seq_1.txt");
     const std::string b = FileSystem::join(FileSystem::join(folder, sub), "test_seq_2.txt");
-    if (FileSystem::isFile(a)) return FileSystem::isFile(b) ? std::vector<std::string>{a, b} : std::vector<std::string>{a};
+    if (FileSystem::isFile(a))
+      return FileSystem::isFile(b) ? std::vector<std::string>{a, b} : std::vector<std::string>{a};
   }
   for (const std::string& sub : {std::string("Training"), std::string(".")}) {
     const std::string l = FileSystem::join(FileSystem::join(folder, sub), "labels.txt");
@@ -28,7 +29,8 @@ bool IcvlRecording::looksLikeIcvl(const std::string& path) {
 }
 
 IcvlRecording::IcvlRecording(const std::string& path) : LabelledImageRecording("ICVL " + FileSystem::fileName(path)) {
-  const std::vector<std::string> labels = FileSystem::isDirectory(path) ? labelFilesIn(path) : std::vector<std::string>{path};
+  const std::vector<std::string> labels =
+      FileSystem::isDirectory(path) ? labelFilesIn(path) : std::vector<std::string>{path};
   if (labels.empty()) throw Error(path + ": no ICVL label file (Testing/test_seq_1.txt or labels.txt)");
   const CameraIntrinsics K = intrinsics();
   for (const std::string& l : labels) {

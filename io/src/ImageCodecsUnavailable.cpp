@@ -18,7 +18,9 @@ DepthFrame DepthImageFile::readPackedRgb(const std::string& path, const CameraIn
 void DepthImageFile::write(const std::string& path, const DepthFrame&) { unavailable(path); }
 void SuccessCurvePlot::write(const std::string& path, const std::vector<MethodEvaluation>&) { unavailable(path); }
 void ViewImageWriter::writeDepth16(const std::string& path, const std::int32_t*, int, int) { unavailable(path); }
-void ViewImageWriter::writeColour(const std::string& path, const std::int32_t*, int, int, float, float) { unavailable(path); }
+void ViewImageWriter::writeColour(const std::string& path, const std::int32_t*, int, int, float, float) {
+  unavailable(path);
+}
 void ViewImageWriter::writeContactSheet(const std::string& path, const std::vector<std::int32_t>&, int, int, int, float,
                                         float) {
   unavailable(path);

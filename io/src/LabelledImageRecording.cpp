@@ -9,8 +9,9 @@
 
 namespace hv {
 
-void LabelledImageRecording::readLabels(const std::string& labelFile, size_t count, const std::string& what,
-                                        const std::function<void(const std::string&, const std::vector<double>&)>& add) {
+void LabelledImageRecording::readLabels(
+    const std::string& labelFile, size_t count, const std::string& what,
+    const std::function<void(const std::string&, const std::vector<double>&)>& add) {
   std::ifstream in(labelFile);
   if (!in) throw Error(labelFile + ": missing or unreadable");
   std::string line;

@@ -12,7 +12,8 @@ namespace hv {
 namespace {
 std::vector<std::string> binFiles(const std::string& folder) {
   std::vector<std::string> files;
-  for (const std::string& name : FileSystem::listFiles(folder, "_depth.bin")) files.push_back(FileSystem::join(folder, name));
+  for (const std::string& name : FileSystem::listFiles(folder, "_depth.bin"))
+    files.push_back(FileSystem::join(folder, name));
   return files;
 }
 }  // namespace
@@ -26,15 +27,16 @@ bool MsraRecording::looksLikeMsra(const std::string& folder) {
   return FileSystem::isFile(FileSystem::join(folder, "joint.txt")) && !binFiles(folder).empty();
 }
 
-MsraRecording::MsraRecording(const std::string& folder) : name_("MSRA " + FileSystem::fileName(folder)), files_(binFiles(folder)) {
+MsraRecording::MsraRecording(const std::string& folder)
+    : name_("MSRA " + FileSystem::fileName(folder)), files_(binFiles(folder)) {
   const std::string labels = FileSystem::join(folder, "joint.txt");
   std::ifstream in(labels);
   if (!in) throw Error(labels + ": missing or unreadable");
   long count = 0;
   if (!(in >> count) || count < 0) throw Error(labels + ": the first value must be the frame count");
   if (count != static_cast<long>(files_.size())) {
-    throw Error(labels + ": lists " + std::to_string(count) + " frames, the folder holds " + std::to_string(files_.size()) +
-                " depth files");
+    throw Error(labels + ": lists " + std::to_string(count) + " frames, the folder holds " +
+                std::to_string(files_.size()) + " depth files");
   }
   for (long n = 0; n < count; ++n) {
     Eigen::MatrixX3d raw(21, 3);
@@ -67,7 +69,8 @@ DepthFrame MsraRecording::frame(int index) const {
   std::int32_t header[6];
   if (!in.read(reinterpret_cast<char*>(header), sizeof header)) throw Error(path + ": shorter than its 24-byte header");
   const CameraIntrinsics K = intrinsics();
-  const int width = header[0], height = header[1], left = header[2], top = header[3], right = header[4], bottom = header[5];
+  const int width = header[0], height = header[1], left = header[2], top = header[3], right = header[4],
+            bottom = header[5];
   if (width != K.width || height != K.height) {
     throw Error(path + ": says " + std::to_string(width) + "x" + std::to_string(height) + ", MSRA frames are 320x240");
   }
@@ -86,7 +89,8 @@ DepthFrame MsraRecording::frame(int index) const {
   for (size_t v = 0; v < boxHeight; ++v) {
     for (size_t u = 0; u < boxWidth; ++u) {
       const float d = box[v * boxWidth + u];
-      if (!std::isfinite(d) || d < 0) throw Error(path + ": depth at box pixel (" + std::to_string(u) + ", " + std::to_string(v) + ") is invalid");
+      if (!std::isfinite(d) || d < 0)
+        throw Error(path + ": depth at box pixel (" + std::to_string(u) + ", " + std::to_string(v) + ") is invalid");
       f.depthMm[(v + static_cast<size_t>(top)) * static_cast<size_t>(width) + u + static_cast<size_t>(left)] = d;
     }
   }

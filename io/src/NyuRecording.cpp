@@ -5,8 +5,8 @@
 #include "hv/core/JointLayout.h"
 #include "hv/io/DepthImageFile.h"
 
-#include <cmath>
 #include <matio.h>
+#include <cmath>
 #include <memory>
 
 namespace hv {
@@ -29,10 +29,12 @@ std::vector<Eigen::MatrixX3d> readJoints(const std::string& path, size_t frames)
   if (var->rank != 4 || var->dims[2] != 36 || var->dims[3] != 3 || var->dims[0] < 1) {
     throw Error(path + ": joint_xyz must be kinects x frames x 36 x 3");
   }
-  if (var->class_type != MAT_C_DOUBLE && var->class_type != MAT_C_SINGLE) throw Error(path + ": joint_xyz is not numeric");
+  if (var->class_type != MAT_C_DOUBLE && var->class_type != MAT_C_SINGLE)
+    throw Error(path + ": joint_xyz is not numeric");
   const size_t kinects = var->dims[0], count = var->dims[1];
   if (count < frames) {
-    throw Error(path + ": joint_xyz holds " + std::to_string(count) + " frames, the folder " + std::to_string(frames) + " depth images");
+    throw Error(path + ": joint_xyz holds " + std::to_string(count) + " frames, the folder " + std::to_string(frames) +
+                " depth images");
   }
   auto value = [&](size_t n, size_t j, size_t c) {
     const size_t i = 0 + kinects * (n + count * (j + 36 * c));
@@ -61,7 +63,8 @@ bool NyuRecording::looksLikeNyu(const std::string& folder) {
   return FileSystem::isFile(FileSystem::join(folder, "joint_data.mat")) && !depthFiles(folder).empty();
 }
 
-NyuRecording::NyuRecording(const std::string& folder) : name_("NYU " + FileSystem::fileName(folder)), files_(depthFiles(folder)) {
+NyuRecording::NyuRecording(const std::string& folder)
+    : name_("NYU " + FileSystem::fileName(folder)), files_(depthFiles(folder)) {
   if (files_.empty()) throw Error(folder + ": holds no NYU depth images (depth_1_*.png)");
   joints_ = readJoints(FileSystem::join(folder, "joint_data.mat"), files_.size());
 }

@@ -63,7 +63,8 @@ void PointCloudFile::write(const std::string& path, const std::vector<Eigen::Vec
   if (points.empty()) throw Error(path + ": the point cloud is empty (no hand in the crop?)");
   const pcl::PointCloud<pcl::PointXYZ> cloud = toPcl(points);
   const std::string temporary = AtomicFile::temporaryPath(path, ".part" + ext);
-  const int status = ext == ".pcd" ? pcl::io::savePCDFileBinary(temporary, cloud) : pcl::io::savePLYFileBinary(temporary, cloud);
+  const int status =
+      ext == ".pcd" ? pcl::io::savePCDFileBinary(temporary, cloud) : pcl::io::savePLYFileBinary(temporary, cloud);
   if (status != 0) AtomicFile::abandon(temporary, path, "PCL could not write the point cloud");
   AtomicFile::commit(temporary, path);
 }
@@ -72,7 +73,9 @@ std::vector<Eigen::Vector3f> PointCloudFile::read(const std::string& path) {
   if (!FileSystem::isFile(path)) throw Error(path + ": no such file");
   pcl::PointCloud<pcl::PointXYZ> cloud;
   const std::string ext = FileSystem::extension(path);
-  const int status = ext == ".pcd" ? pcl::io::loadPCDFile(path, cloud) : ext == ".ply" ? pcl::io::loadPLYFile(path, cloud) : -2;
+  const int status = ext == ".pcd"   ? pcl::io::loadPCDFile(path, cloud)
+                     : ext == ".ply" ? pcl::io::loadPLYFile(path, cloud)
+                                     : -2;
   if (status == -2) throw Error(path + ": not a .pcd or .ply file");
   if (status < 0) throw Error(path + ": PCL could not read it (truncated or corrupt?)");
   std::vector<Eigen::Vector3f> out;

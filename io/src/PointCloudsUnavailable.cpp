@@ -19,8 +19,12 @@ int CropOutlierFilter::apply(HandCrop&, const CameraIntrinsics&, const CropOutli
   return 0;
 }
 std::vector<Eigen::Vector3f> PointCloudFile::fromFrame(const DepthFrame&) { unavailable("point clouds"); }
-std::vector<Eigen::Vector3f> PointCloudFile::fromCrop(const HandCrop&, const CameraIntrinsics&) { unavailable("point clouds"); }
-std::vector<Eigen::Vector3f> PointCloudFile::downsampled(const std::vector<Eigen::Vector3f>&, float) { unavailable("point clouds"); }
+std::vector<Eigen::Vector3f> PointCloudFile::fromCrop(const HandCrop&, const CameraIntrinsics&) {
+  unavailable("point clouds");
+}
+std::vector<Eigen::Vector3f> PointCloudFile::downsampled(const std::vector<Eigen::Vector3f>&, float) {
+  unavailable("point clouds");
+}
 void PointCloudFile::write(const std::string& path, const std::vector<Eigen::Vector3f>&) { unavailable(path); }
 std::vector<Eigen::Vector3f> PointCloudFile::read(const std::string& path) { unavailable(path); }
 

@@ -31,10 +31,14 @@ void RecordingAnalyzerOptions::setLocator(const std::string& name) {
 
 std::string locatorModeName(LocatorMode mode) {
   switch (mode) {
-    case LocatorMode::GroundTruth: return "gt";
-    case LocatorMode::Automatic: return "auto";
-    case LocatorMode::File: return "file";
-    case LocatorMode::Default: break;
+    case LocatorMode::GroundTruth:
+      return "gt";
+    case LocatorMode::Automatic:
+      return "auto";
+    case LocatorMode::File:
+      return "file";
+    case LocatorMode::Default:
+      break;
   }
   return "default";
 }
@@ -75,7 +79,8 @@ FrameResults RecordingAnalyzer::header() const {
   r.options["locator"] =
       options_.locator == LocatorMode::File ? "file:" + options_.centreFile : locatorModeName(options_.locator);
   if (options_.prefilter.method != CropOutlierFilterOptions::Method::None) {
-    r.options["prefilter"] = options_.prefilter.method == CropOutlierFilterOptions::Method::Statistical ? "statistical" : "radius";
+    r.options["prefilter"] =
+        options_.prefilter.method == CropOutlierFilterOptions::Method::Statistical ? "statistical" : "radius";
   }
   if (options_.selection.selector == Selector::Random) {
     r.options["random_seed"] = static_cast<std::int64_t>(options_.selection.randomSeed);
@@ -131,7 +136,8 @@ HandCrop RecordingAnalyzer::centreAndCrop(FrameResult& result, const DepthFrame&
     throw Error(frame.name + ": has no ground truth to centre on");
   } else if (options_.locator == LocatorMode::File) {
     const auto c = centres_->uvd(index, frame.intrinsics);
-    if (!c) throw Error(frame.name + ": " + centres_->path() + ":" + std::to_string(index + 1) + " says invalid (no centre)");
+    if (!c)
+      throw Error(frame.name + ": " + centres_->path() + ":" + std::to_string(index + 1) + " says invalid (no centre)");
     centre = *c;
     result.centreBy = "file";
   } else {
@@ -168,7 +174,8 @@ void RecordingAnalyzer::finish(FrameResult& result, const DepthFrame& frame, con
   ++analyzed_;
 }
 
-FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut, std::optional<Eigen::MatrixX3d>* truthOut) {
+FrameResult RecordingAnalyzer::analyze(int index, FrameAnalysis* analysisOut,
+                                       std::optional<Eigen::MatrixX3d>* truthOut) {
   FrameResult result;
   DepthFrame frame;
   try {
@@ -220,7 +227,8 @@ RecordingAnalyzer::~RecordingAnalyzer() {
   if (prefetch_.valid()) prefetch_.wait();  // it reads the recording, which may go when this does
 }
 
-std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>& indices, const std::vector<int>& next) {
+std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>& indices,
+                                                         const std::vector<int>& next) {
   // Reading (decoding images, generating synthetic frames) is most of the host's work: on every core, and
   // for the next batch while this one is estimated. Everything after it goes in frame order, so that the
   // automatic locator can follow the hand.
@@ -231,8 +239,8 @@ std::vector<FrameResult> RecordingAnalyzer::analyzeBatch(const std::vector<int>&
   std::vector<FrameResult>& results = input.results;
   const std::vector<DepthFrame>& frames = input.frames;
   const std::vector<std::exception_ptr>& failures = input.failures;
-  const bool batched = !options_.fullAnalysis && pipeline_.device() == Device::Cuda &&
-                       options_.selection.selector != Selector::Random;
+  const bool batched =
+      !options_.fullAnalysis && pipeline_.device() == Device::Cuda && options_.selection.selector != Selector::Random;
   std::vector<HandCrop> crops;
   std::vector<CameraIntrinsics> cameras;
   std::vector<size_t> slots;  // results[slots[j]] is crops[j]'s frame

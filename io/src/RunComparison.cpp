@@ -90,8 +90,9 @@ std::vector<size_t> RunComparison::largest(size_t count) const {
 std::vector<int> RunComparison::jointsByDifference() const {
   std::vector<int> order(jointDifferenceMm.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int x, int y) { return jointDifferenceMm[static_cast<size_t>(x)] > jointDifferenceMm[static_cast<size_t>(y)]; });
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    return jointDifferenceMm[static_cast<size_t>(x)] > jointDifferenceMm[static_cast<size_t>(y)];
+  });
   return order;
 }
 

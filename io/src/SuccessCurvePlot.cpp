@@ -17,8 +17,8 @@ void SuccessCurvePlot::write(const std::string& path, const std::vector<MethodEv
   };
   for (int t = 0; t <= 80; t += 10) {
     cv::line(image, toPixel(t, 0), toPixel(t, 1), cv::Scalar(225, 225, 225), 1);
-    cv::putText(image, std::to_string(t), toPixel(t, 0) + cv::Point(-8, 22), cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1,
-                cv::LINE_AA);
+    cv::putText(image, std::to_string(t), toPixel(t, 0) + cv::Point(-8, 22), cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0},
+                1, cv::LINE_AA);
   }
   for (int s = 0; s <= 100; s += 20) {
     cv::line(image, toPixel(0, s / 100.0), toPixel(80, s / 100.0), cv::Scalar(225, 225, 225), 1);
@@ -29,8 +29,8 @@ void SuccessCurvePlot::write(const std::string& path, const std::vector<MethodEv
   cv::putText(image, "maximum allowed distance to GT (mm)", {left + plotW / 2 - 150, height - 15},
               cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
   cv::putText(image, "% frames", {8, top - 16}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
-  static const cv::Scalar colours[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214},
-                                       {189, 103, 148}, {75, 86, 140}, {194, 119, 227}, {127, 127, 127}};
+  static const cv::Scalar colours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                                       {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127}};
   for (size_t m = 0; m < methods.size(); ++m) {
     const cv::Scalar colour = colours[m % 8];
     const auto& curve = methods[m].successCurve;

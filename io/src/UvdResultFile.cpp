@@ -39,7 +39,8 @@ std::vector<Eigen::MatrixX3d> UvdResultFile::read(const std::string& path, int j
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(token.c_str(), &end);
-      if (end != token.c_str() + token.size() || errno == ERANGE) throw Error(where + ": '" + token + "' is not a number");
+      if (end != token.c_str() + token.size() || errno == ERANGE)
+        throw Error(where + ": '" + token + "' is not a number");
       if (!std::isfinite(v)) throw Error(where + ": holds " + token + " (NaN or infinite)");
       values.push_back(v);
     }
@@ -48,7 +49,8 @@ std::vector<Eigen::MatrixX3d> UvdResultFile::read(const std::string& path, int j
       throw Error(where + ": empty line");
     }
     if (joints <= 0) {
-      if (values.size() % 3 != 0) throw Error(where + ": " + std::to_string(values.size()) + " values, not a multiple of 3");
+      if (values.size() % 3 != 0)
+        throw Error(where + ": " + std::to_string(values.size()) + " values, not a multiple of 3");
       joints = static_cast<int>(values.size() / 3);
     }
     if (values.size() != static_cast<size_t>(3 * joints)) {

@@ -19,9 +19,12 @@ VideoFile::VideoFile(const std::string& path, int width, int height, double fram
     : impl_(std::make_unique<Impl>()), path_(path), width_(width), height_(height) {
   const std::string ext = FileSystem::extension(path);
   int codec = 0;
-  if (ext == ".avi") codec = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-  else if (ext == ".mp4") codec = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-  else throw Error(path + ": unknown video format '" + ext + "' (use .avi or .mp4)");
+  if (ext == ".avi")
+    codec = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  else if (ext == ".mp4")
+    codec = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+  else
+    throw Error(path + ": unknown video format '" + ext + "' (use .avi or .mp4)");
   if (width <= 0 || height <= 0 || framesPerSecond <= 0) throw Error(path + ": a video needs a size and a frame rate");
   temporary_ = AtomicFile::temporaryPath(path, ".part" + ext);  // the encoder picks its container from the name
   impl_->writer.open(temporary_, cv::CAP_FFMPEG, codec, framesPerSecond, cv::Size(width, height));

@@ -11,9 +11,9 @@ namespace hv {
 namespace {
 
 cv::Vec3b colourOf(std::int32_t d, float nearMm, float farMm) {
-  if (d <= 0) return {40, 36, 34};  // BGR dark grey: nothing was drawn here
+  if (d <= 0) return {40, 36, 34};                                              // BGR dark grey: nothing was drawn here
   const auto rgb = depthColour((d - nearMm) / std::max(1.0f, farMm - nearMm));  // the studio's ramp
-  return {rgb[2], rgb[1], rgb[0]};                                                 // OpenCV stores BGR
+  return {rgb[2], rgb[1], rgb[0]};                                              // OpenCV stores BGR
 }
 
 cv::Mat colourMap(const std::int32_t* depthMm, int width, int height, float nearMm, float farMm) {

@@ -8,13 +8,13 @@
 #include "hv/io/HandViewRecording.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 struct Result {
@@ -115,13 +115,16 @@ TEST(Cli, RenderWritesTheTwentyFiveViews) {
   hv::CameraIntrinsics crop{1, 1, 0, 0, 176, 176};
   const hv::DepthFrame original = hv::DepthImageFile::read(dir + "/view12_depth.png", crop);
   const hv::DepthFrame tilted = hv::DepthImageFile::read(dir + "/view02_depth.png", crop);
-  const auto measured = [](const hv::DepthFrame& f) { return std::count_if(f.depthMm.begin(), f.depthMm.end(), [](float d) { return d > 0; }); };
+  const auto measured = [](const hv::DepthFrame& f) {
+    return std::count_if(f.depthMm.begin(), f.depthMm.end(), [](float d) { return d > 0; });
+  };
   EXPECT_GT(measured(original), 2000);
   EXPECT_GT(measured(tilted), 500);
   EXPECT_NE(original.depthMm, tilted.depthMm);
   // A recording folder works the same, by frame index; `info` reads it strictly.
   const std::string recording = tmp.file("recording");
-  hv::HandViewRecording::write(recording, "cli", {hv::test::renderBlobScene(scene, K), hv::test::renderBlobScene(scene, K)});
+  hv::HandViewRecording::write(recording, "cli",
+                               {hv::test::renderBlobScene(scene, K), hv::test::renderBlobScene(scene, K)});
   EXPECT_EQ(run("render " + recording + " --frame 1 --out " + dir + "2").code, 0);
   EXPECT_EQ(run("render " + recording + " --frame 2 --out " + dir + "2").code, 1);
   const Result info = run("info " + recording + " --json");
@@ -137,8 +140,8 @@ TEST(Cli, NewSubcommandsHaveExamplesAndRejectBadUsage) {
     EXPECT_EQ(help.code, 0) << sub;
     EXPECT_NE(help.output.find("Example"), std::string::npos) << sub << ": " << help.output;
   }
-  EXPECT_EQ(run("analyze").code, 2);                                       // RECORDING missing
-  EXPECT_EQ(run("analyze synth:1:2 --views 40").code, 2);                   // out of range
+  EXPECT_EQ(run("analyze").code, 2);                                         // RECORDING missing
+  EXPECT_EQ(run("analyze synth:1:2 --views 40").code, 2);                    // out of range
   EXPECT_EQ(run("analyze synth:1:2 --selector uniform --views 4").code, 2);  // no uniform subset of 4
   EXPECT_EQ(run("analyze synth:1:2 --shard 3/2").code, 2);
   EXPECT_EQ(run("analyze synth:1:2 --frames 5:1").code, 2);
@@ -152,7 +155,7 @@ TEST(Cli, NewSubcommandsHaveExamplesAndRejectBadUsage) {
   const Result column = run("bench --columns UNIFORM-25,LIGHT-4");
   EXPECT_EQ(column.code, 2);
   EXPECT_NE(column.output.find("LIGHT-4"), std::string::npos) << column.output;
-  EXPECT_EQ(run("train --stage student --out /tmp/x").code, 2);            // needs --model
+  EXPECT_EQ(run("train --stage student --out /tmp/x").code, 2);               // needs --model
   EXPECT_EQ(run("train --keep-best --data synth:1:2 --out /tmp/x").code, 2);  // nothing held out to judge by
   EXPECT_EQ(run("merge --out x.json").code, 2);
   const Result missing = run("analyze synth:1:2 --model /no/such/model");
@@ -219,7 +222,8 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
   EXPECT_EQ(lost.code, 1);
   EXPECT_NE(lost.output.find("shard 0/2 is missing"), std::string::npos) << lost.output;
   EXPECT_FALSE(hv::FileSystem::exists(dir.file("lost.json")));
-  EXPECT_EQ(run("merge " + dir.file("p0.json") + " " + dir.file("p0.json") + " --out " + dir.file("lost.json")).code, 1);
+  EXPECT_EQ(run("merge " + dir.file("p0.json") + " " + dir.file("p0.json") + " --out " + dir.file("lost.json")).code,
+            1);
   // Batches of 3 (3 + 1 frames: the last one short) give the same frames in the same order, and so do
   // batches of 1 with 3 in flight (chunks of 3 frames).
   ASSERT_EQ(run("analyze " + recording + opts + " --batch 3 --out " + dir.file("b.json")).code, 0);
@@ -231,9 +235,11 @@ TEST(Cli, TrainThenAnalyzeShardedAndMerged) {
   ASSERT_EQ(run("analyze " + tracked + " --batch 5 --out " + dir.file("t5.json")).code, 0);
   ASSERT_EQ(run("analyze " + tracked + " --batch 1 --out " + dir.file("t1.json")).code, 0);
   EXPECT_EQ(framesOf(dir.file("t5.json")), framesOf(dir.file("t1.json")));
-  const Result unsharded = run("merge " + dir.file("p0.json") + " " + dir.file("all.json") + " --out " + dir.file("lost.json"));
+  const Result unsharded =
+      run("merge " + dir.file("p0.json") + " " + dir.file("all.json") + " --out " + dir.file("lost.json"));
   EXPECT_EQ(unsharded.code, 1);
-  EXPECT_NE(unsharded.output.find("all.json: not the output of analyze --shard"), std::string::npos) << unsharded.output;
+  EXPECT_NE(unsharded.output.find("all.json: not the output of analyze --shard"), std::string::npos)
+      << unsharded.output;
   const hv::Json summary = hv::Json::parse(whole.output.substr(whole.output.find('{')));
   EXPECT_EQ(summary.at("frames").get<std::int64_t>(), 4);
   EXPECT_GT(summary.at("mean_error_mm").get<double>(), 0);
@@ -289,7 +295,8 @@ TEST(Cli, CorrectedJointsExportedAsGroundTruthEvaluateToZero) {
   EXPECT_EQ(json.at("frames_with_tag")[1].get<std::int64_t>(), 3);
 
   // Re-imported as ground truth (the exported recording), the corrections are 0 mm from themselves...
-  const Result self = run("eval --dataset generic --gt " + dir.file("fixed") + " --pred " + dir.file("fixed.txt") + " --json");
+  const Result self =
+      run("eval --dataset generic --gt " + dir.file("fixed") + " --pred " + dir.file("fixed.txt") + " --json");
   ASSERT_EQ(self.code, 0) << self.output;
   const hv::Json m = hv::Json::parse(self.output).at("methods")[0];
   EXPECT_EQ(m.at("frames").get<std::int64_t>(), 2);
@@ -302,11 +309,11 @@ TEST(Cli, CorrectedJointsExportedAsGroundTruthEvaluateToZero) {
     uncorrected.setFrame(i, a);
   }
   uncorrected.writeUvd(dir.file("original.txt"), source.intrinsics());
-  const Result against = run("eval --dataset generic --gt " + dir.file("fixed") + " --pred " + dir.file("original.txt") + " --json");
+  const Result against =
+      run("eval --dataset generic --gt " + dir.file("fixed") + " --pred " + dir.file("original.txt") + " --json");
   ASSERT_EQ(against.code, 0) << against.output;
   const double expected = Eigen::Vector3d(6, -4, 9).norm() / 21;
-  EXPECT_NEAR(hv::Json::parse(against.output).at("methods")[0].at("mean_error_mm").get<double>(),
-              expected, 0.01);
+  EXPECT_NEAR(hv::Json::parse(against.output).at("methods")[0].at("mean_error_mm").get<double>(), expected, 0.01);
   // A recording with other frames than the predictions is refused, naming the problem.
   const Result mismatch = run("eval --dataset generic --gt " + recording + " --pred " + dir.file("fixed.txt"));
   EXPECT_EQ(mismatch.code, 1) << mismatch.output;
@@ -371,69 +378,71 @@ TEST(Cli, AnalyzeWritesAndMergesTheLargeRunFormat) {
   EXPECT_EQ(broken.code, 1);
   EXPECT_NE(broken.output.find("broken.h5"), std::string::npos) << broken.output;
 
-// Issue 29: finding the hand without labels, measured where a user sees it.
-TEST(Cli, AnalyzeReportsTheCentreErrorAndTakesCentreFiles) {
-  hv::test::TempDir dir("hv_cli_centre");
-  hv::ModelBundleInfo info;
-  info.backbone = "resnet18-tiny";
-  info.jointLayout = "handview21";
-  const std::string bundle = dir.file("bundle");
-  hv::ModelBundle::createRandom(info, 4)->save(bundle);
-  const std::string opts = " --model " + bundle + " --device cpu --selector uniform --views 1";
+  // Issue 29: finding the hand without labels, measured where a user sees it.
+  TEST(Cli, AnalyzeReportsTheCentreErrorAndTakesCentreFiles) {
+    hv::test::TempDir dir("hv_cli_centre");
+    hv::ModelBundleInfo info;
+    info.backbone = "resnet18-tiny";
+    info.jointLayout = "handview21";
+    const std::string bundle = dir.file("bundle");
+    hv::ModelBundle::createRandom(info, 4)->save(bundle);
+    const std::string opts = " --model " + bundle + " --device cpu --selector uniform --views 1";
 
-  const Result automatic = run("analyze synth:1000003:3 --locator auto --json" + opts);
-  ASSERT_EQ(automatic.code, 0) << automatic.output;
-  EXPECT_NE(automatic.output.find("has no learned centre refinement"), std::string::npos) << automatic.output;
-  const hv::Json a = hv::parseJson(automatic.output.substr(automatic.output.find('{')), "analyze --json");
-  EXPECT_EQ(a.at("centre_error").at("frames").get<int>(), 3);
-  EXPECT_GT(a.at("centre_error").at("median_mm").get<double>(), 0);
-  EXPECT_GT(a.at("centre_error").at("median_px").get<double>(), 0);
-  EXPECT_GT(a.at("median_error_mm").get<double>(), 0);
-  // With the ground truth's centre there is no centre error to report.
-  const Result truth = run("analyze synth:1000003:3 --locator gt --json" + opts);
-  ASSERT_EQ(truth.code, 0) << truth.output;
-  EXPECT_FALSE(hv::parseJson(truth.output.substr(truth.output.find('{')), "analyze --json").contains("centre_error"));
-  const Result text = run("analyze synth:1000003:3 --locator auto --quiet" + opts);
-  EXPECT_NE(text.output.find("from the ground truth's"), std::string::npos) << text.output;
+    const Result automatic = run("analyze synth:1000003:3 --locator auto --json" + opts);
+    ASSERT_EQ(automatic.code, 0) << automatic.output;
+    EXPECT_NE(automatic.output.find("has no learned centre refinement"), std::string::npos) << automatic.output;
+    const hv::Json a = hv::parseJson(automatic.output.substr(automatic.output.find('{')), "analyze --json");
+    EXPECT_EQ(a.at("centre_error").at("frames").get<int>(), 3);
+    EXPECT_GT(a.at("centre_error").at("median_mm").get<double>(), 0);
+    EXPECT_GT(a.at("centre_error").at("median_px").get<double>(), 0);
+    EXPECT_GT(a.at("median_error_mm").get<double>(), 0);
+    // With the ground truth's centre there is no centre error to report.
+    const Result truth = run("analyze synth:1000003:3 --locator gt --json" + opts);
+    ASSERT_EQ(truth.code, 0) << truth.output;
+    EXPECT_FALSE(hv::parseJson(truth.output.substr(truth.output.find('{')), "analyze --json").contains("centre_error"));
+    const Result text = run("analyze synth:1000003:3 --locator auto --quiet" + opts);
+    EXPECT_NE(text.output.find("from the ground truth's"), std::string::npos) << text.output;
 
-  // --table with either locator, and it says which one centred the crops.
-  for (const char* locator : {"gt", "auto"}) {
-    const Result table = run(std::string("analyze synth:1000003:2 --table --quiet --locator ") + locator + opts);
-    ASSERT_EQ(table.code, 0) << table.output;
-    EXPECT_NE(table.output.find(std::string("crops centred by ") + locator), std::string::npos) << table.output;
+    // --table with either locator, and it says which one centred the crops.
+    for (const char* locator : {"gt", "auto"}) {
+      const Result table = run(std::string("analyze synth:1000003:2 --table --quiet --locator ") + locator + opts);
+      ASSERT_EQ(table.code, 0) << table.output;
+      EXPECT_NE(table.output.find(std::string("crops centred by ") + locator), std::string::npos) << table.output;
+    }
+
+    // A centre file: one line per frame; a bad line is refused naming the file and the line.
+    {
+      std::ofstream good(dir.file("centres.txt"));
+      good << "10 -20 450\ninvalid\n-30 5 520\n";
+      std::ofstream bad(dir.file("bad.txt"));
+      bad << "10 -20 450\n10 -20\n-30 5 520\n";
+    }
+    const Result file = run("analyze synth:1000003:3 --json --locator file:" + dir.file("centres.txt") + opts);
+    ASSERT_EQ(file.code, 0) << file.output;
+    EXPECT_NE(file.output.find("centres.txt:2 says invalid"), std::string::npos) << file.output;
+    EXPECT_EQ(hv::parseJson(file.output.substr(file.output.find('{')), "analyze --json").at("failed_frames").get<int>(),
+              1);
+    const Result refused = run("analyze synth:1000003:3 --locator file:" + dir.file("bad.txt") + opts);
+    EXPECT_EQ(refused.code, 1);
+    EXPECT_NE(refused.output.find("bad.txt:2:"), std::string::npos) << refused.output;
+    EXPECT_EQ(run("analyze synth:1000003:3 --locator nearest" + opts).code, 2);
+
+    // Synthetic clutter from the command line and in synth: URIs.
+    EXPECT_EQ(run("synth --quiet --frames 2 --clutter torso,holes --out " + dir.file("hard")).code, 0);
+    EXPECT_EQ(run("synth --quiet --frames 2 --clutter ghosts --out " + dir.file("ghosts")).code, 2);
+    EXPECT_EQ(run("analyze synth:7:2:sequence:clutter=all --quiet --locator auto" + opts).code, 0);
+    const Result badUri = run("analyze synth:7:2:clutter=ghosts --quiet" + opts);
+    EXPECT_EQ(badUri.code, 1);
+    EXPECT_NE(badUri.output.find("ghosts"), std::string::npos) << badUri.output;
+
+    // The centre stage adds the refinement to a copy of the bundle; analyze then uses it.
+    const std::string refined = dir.file("refined");
+    const Result trained = run("train --stage centre --model " + bundle +
+                               " --frames 8 --steps 3 --batch 4 --eval-frames 2 --quiet --json --out " + refined);
+    ASSERT_EQ(trained.code, 0) << trained.output;
+    EXPECT_TRUE(hv::FileSystem::exists(hv::FileSystem::join(refined, "centre.safetensors")));
+    const Result withRefiner = run("analyze synth:1000003:2 --locator auto --out " + dir.file("r.json") + " --model " +
+                                   refined + " --device cpu --selector uniform --views 1");
+    ASSERT_EQ(withRefiner.code, 0) << withRefiner.output;
+    EXPECT_EQ(withRefiner.output.find("has no learned centre refinement"), std::string::npos) << withRefiner.output;
   }
-
-  // A centre file: one line per frame; a bad line is refused naming the file and the line.
-  {
-    std::ofstream good(dir.file("centres.txt"));
-    good << "10 -20 450\ninvalid\n-30 5 520\n";
-    std::ofstream bad(dir.file("bad.txt"));
-    bad << "10 -20 450\n10 -20\n-30 5 520\n";
-  }
-  const Result file = run("analyze synth:1000003:3 --json --locator file:" + dir.file("centres.txt") + opts);
-  ASSERT_EQ(file.code, 0) << file.output;
-  EXPECT_NE(file.output.find("centres.txt:2 says invalid"), std::string::npos) << file.output;
-  EXPECT_EQ(hv::parseJson(file.output.substr(file.output.find('{')), "analyze --json").at("failed_frames").get<int>(), 1);
-  const Result refused = run("analyze synth:1000003:3 --locator file:" + dir.file("bad.txt") + opts);
-  EXPECT_EQ(refused.code, 1);
-  EXPECT_NE(refused.output.find("bad.txt:2:"), std::string::npos) << refused.output;
-  EXPECT_EQ(run("analyze synth:1000003:3 --locator nearest" + opts).code, 2);
-
-  // Synthetic clutter from the command line and in synth: URIs.
-  EXPECT_EQ(run("synth --quiet --frames 2 --clutter torso,holes --out " + dir.file("hard")).code, 0);
-  EXPECT_EQ(run("synth --quiet --frames 2 --clutter ghosts --out " + dir.file("ghosts")).code, 2);
-  EXPECT_EQ(run("analyze synth:7:2:sequence:clutter=all --quiet --locator auto" + opts).code, 0);
-  const Result badUri = run("analyze synth:7:2:clutter=ghosts --quiet" + opts);
-  EXPECT_EQ(badUri.code, 1);
-  EXPECT_NE(badUri.output.find("ghosts"), std::string::npos) << badUri.output;
-
-  // The centre stage adds the refinement to a copy of the bundle; analyze then uses it.
-  const std::string refined = dir.file("refined");
-  const Result trained = run("train --stage centre --model " + bundle + " --frames 8 --steps 3 --batch 4 --eval-frames 2 --quiet --json --out " + refined);
-  ASSERT_EQ(trained.code, 0) << trained.output;
-  EXPECT_TRUE(hv::FileSystem::exists(hv::FileSystem::join(refined, "centre.safetensors")));
-  const Result withRefiner = run("analyze synth:1000003:2 --locator auto --out " + dir.file("r.json") + " --model " + refined +
-                                 " --device cpu --selector uniform --views 1");
-  ASSERT_EQ(withRefiner.code, 0) << withRefiner.output;
-  EXPECT_EQ(withRefiner.output.find("has no learned centre refinement"), std::string::npos) << withRefiner.output;
-}

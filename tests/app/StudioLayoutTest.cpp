@@ -9,9 +9,8 @@
 #include "hv/widgets/VtkViewWidget.h"
 
 #include <QAbstractButton>
-#include <QAction>
-#include <QRegularExpression>
 #include <QAbstractScrollArea>
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -20,6 +19,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSpinBox>
@@ -49,7 +49,8 @@ QString plainText(QString text) {
 
 // The widget's name for failure messages: its class, object name and text.
 QString describe(const QWidget* w, const QString& text) {
-  return QString("%1 '%2' \"%3\"").arg(w->metaObject()->className(), w->objectName(), text.left(60).replace('\n', " / "));
+  return QString("%1 '%2' \"%3\"")
+      .arg(w->metaObject()->className(), w->objectName(), text.left(60).replace('\n', " / "));
 }
 
 // Whether `w` and all its ancestors are shown.
@@ -82,12 +83,9 @@ class StudioLayoutTest : public QObject {
     const QRect inWindow(w->mapTo(w->window(), QPoint(0, 0)), w->size());
     auto fits = [&](const QString& text, int needW, int needH, int haveW, int haveH) {
       if (needW > haveW + 1 || needH > haveH + 1) {
-        problem(where, QString("%1 needs %2×%3 px, has %4×%5")
-                           .arg(describe(w, text))
-                           .arg(needW)
-                           .arg(needH)
-                           .arg(haveW)
-                           .arg(haveH));
+        problem(
+            where,
+            QString("%1 needs %2×%3 px, has %4×%5").arg(describe(w, text)).arg(needW).arg(needH).arg(haveW).arg(haveH));
       }
     };
     const int lineH = w->fontMetrics().height();
@@ -95,16 +93,20 @@ class StudioLayoutTest : public QObject {
       if (!label->pixmap().isNull() || label->text().isEmpty()) return std::nullopt;
       const QString text = plainText(label->text());
       if (text.trimmed().isEmpty()) return std::nullopt;
-      const QRect c = label->contentsRect().adjusted(label->margin(), label->margin(), -label->margin(), -label->margin());
+      const QRect c =
+          label->contentsRect().adjusted(label->margin(), label->margin(), -label->margin(), -label->margin());
       if (label->wordWrap()) {
         // A wrapped label needs the height its text takes at its width, and no word wider than it.
-        fits(text, 0, label->heightForWidth(label->width()) - 2 * label->margin() - (label->height() - label->contentsRect().height()),
+        fits(text, 0,
+             label->heightForWidth(label->width()) - 2 * label->margin() -
+                 (label->height() - label->contentsRect().height()),
              c.width(), c.height());
         int widestWord = 0;
         for (const QString& word : text.split(QRegularExpression("\\s+"), Qt::SkipEmptyParts))
           widestWord = std::max(widestWord, w->fontMetrics().horizontalAdvance(word));
         // CJK text breaks between characters; a long Latin word cannot.
-        if (!text.contains(QRegularExpression("[\\x{3000}-\\x{9fff}]"))) fits(text, widestWord, 0, c.width(), c.height());
+        if (!text.contains(QRegularExpression("[\\x{3000}-\\x{9fff}]")))
+          fits(text, widestWord, 0, c.width(), c.height());
       } else {
         const QSize need = label->minimumSizeHint() - QSize(label->width() - c.width(), label->height() - c.height());
         fits(text, std::max(need.width(), textWidth(w, text)), std::min(need.height(), lineH), c.width(), c.height());
@@ -116,7 +118,8 @@ class StudioLayoutTest : public QObject {
       QStyleOptionComboBox option;
       option.initFrom(combo);
       option.editable = combo->isEditable();
-      const QRect field = combo->style()->subControlRect(QStyle::CC_ComboBox, &option, QStyle::SC_ComboBoxEditField, combo);
+      const QRect field =
+          combo->style()->subControlRect(QStyle::CC_ComboBox, &option, QStyle::SC_ComboBoxEditField, combo);
       // The current entry fits; a height below the combo's minimum squashes its text.
       fits(combo->currentText(), textWidth(w, combo->currentText()), lineH, field.width(), field.height());
       return TextBox{inWindow, combo->currentText()};
@@ -126,9 +129,11 @@ class StudioLayoutTest : public QObject {
       QStyleOptionGroupBox option;
       option.initFrom(group);
       option.text = group->title();
-      option.subControls = QStyle::SC_GroupBoxLabel | (group->isCheckable() ? QStyle::SC_GroupBoxCheckBox : QStyle::SC_None);
+      option.subControls =
+          QStyle::SC_GroupBoxLabel | (group->isCheckable() ? QStyle::SC_GroupBoxCheckBox : QStyle::SC_None);
       const QRect title = group->style()->subControlRect(QStyle::CC_GroupBox, &option, QStyle::SC_GroupBoxLabel, group);
-      fits(group->title(), textWidth(w, plainText(group->title())), lineH, std::min(title.width(), group->width()), title.height());
+      fits(group->title(), textWidth(w, plainText(group->title())), lineH, std::min(title.width(), group->width()),
+           title.height());
       return std::nullopt;  // its children sit inside it
     }
     if (auto* button = qobject_cast<QAbstractButton*>(w)) {
@@ -168,12 +173,13 @@ class StudioLayoutTest : public QObject {
   // `w` inside every ancestor up to the window, except along a scroll area's scrolling direction.
   void checkInsideParents(QWidget* w, const QString& text, const QString& where) {
     QRect r(QPoint(0, 0), w->size());
-    for (QWidget* child = w, *parent = w->parentWidget(); parent && child != w->window();
+    for (QWidget *child = w, *parent = w->parentWidget(); parent && child != w->window();
          child = parent, parent = parent->parentWidget()) {
       r.translate(child->pos());
       QRect area = parent->rect();
       bool scrolls = false;
-      if (auto* scroll = qobject_cast<QAbstractScrollArea*>(parent->parentWidget()); scroll && parent == scroll->viewport()) {
+      if (auto* scroll = qobject_cast<QAbstractScrollArea*>(parent->parentWidget());
+          scroll && parent == scroll->viewport()) {
         // What is scrolled out of view is reachable; what a hidden scroll bar cannot reach is cut off.
         scrolls = true;
         if (scroll->verticalScrollBarPolicy() != Qt::ScrollBarAlwaysOff) {
@@ -218,8 +224,9 @@ class StudioLayoutTest : public QObject {
         for (size_t j = i + 1; j < boxes.size(); ++j) {
           const QRect overlap = boxes[i].second.rect.intersected(boxes[j].second.rect);
           if (overlap.width() > 1 && overlap.height() > 1) {
-            problem(where, QString("%1 overlaps %2").arg(describe(boxes[i].first, boxes[i].second.text),
-                                                          describe(boxes[j].first, boxes[j].second.text)));
+            problem(where, QString("%1 overlaps %2")
+                               .arg(describe(boxes[i].first, boxes[i].second.text),
+                                    describe(boxes[j].first, boxes[j].second.text)));
           }
         }
       }
@@ -316,13 +323,15 @@ class StudioLayoutTest : public QObject {
   void englishTextFitsAtEverySize() {
     walkLayouts({});
     for (const QString& p : problems_) std::printf("%s\n", qPrintable(p));
-    QVERIFY2(problems_.isEmpty(), qPrintable(QString("%1 layout problems, the first: %2").arg(problems_.size()).arg(problems_.value(0))));
+    QVERIFY2(problems_.isEmpty(),
+             qPrintable(QString("%1 layout problems, the first: %2").arg(problems_.size()).arg(problems_.value(0))));
   }
 
   void chineseTextFitsAtEverySize() {
     walkLayouts("zh_CN");
     for (const QString& p : problems_) std::printf("%s\n", qPrintable(p));
-    QVERIFY2(problems_.isEmpty(), qPrintable(QString("%1 layout problems, the first: %2").arg(problems_.size()).arg(problems_.value(0))));
+    QVERIFY2(problems_.isEmpty(),
+             qPrintable(QString("%1 layout problems, the first: %2").arg(problems_.size()).arg(problems_.value(0))));
   }
 };
 

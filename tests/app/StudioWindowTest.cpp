@@ -138,8 +138,7 @@ class StudioWindowTest : public QObject {
     QVERIFY(window.isFullScreen() || (window.windowState() & Qt::WindowFullScreen));
     QVERIFY2(QApplication::font().pointSizeF() > 1.5 * font.pointSizeF(),
              qPrintable(QString::number(QApplication::font().pointSizeF())));
-    QVERIFY(window.findChild<QLabel*>("selectionResult")->fontMetrics().height() >
-            QFontMetrics(font).height() * 1.4);
+    QVERIFY(window.findChild<QLabel*>("selectionResult")->fontMetrics().height() > QFontMetrics(font).height() * 1.4);
     QVERIFY(!window.findChild<QDockWidget*>("frameDock")->isVisible());
     QVERIFY(window.findChild<QDockWidget*>("galleryDock")->isVisible());
     action(window, "teachingMode")->setChecked(true);  // a lecture: the strip in presenter mode
@@ -150,12 +149,11 @@ class StudioWindowTest : public QObject {
     QCOMPARE(QApplication::font(), font);
     QVERIFY(!(window.windowState() & Qt::WindowFullScreen));
     QVERIFY(window.findChild<QDockWidget*>("frameDock")->isVisible());
-    QTRY_VERIFY2(window.size() == QSize(1200, 800),
-                 qPrintable(QString("%1x%2, at least %3x%4")
-                                .arg(window.width())
-                                .arg(window.height())
-                                .arg(window.minimumSizeHint().width())
-                                .arg(window.minimumSizeHint().height())));
+    QTRY_VERIFY2(window.size() == QSize(1200, 800), qPrintable(QString("%1x%2, at least %3x%4")
+                                                                   .arg(window.width())
+                                                                   .arg(window.height())
+                                                                   .arg(window.minimumSizeHint().width())
+                                                                   .arg(window.minimumSizeHint().height())));
     // Teaching mode, still on, stays; ending it too gives the first layout back.
     QVERIFY(window.findChild<QDockWidget*>("pipelineDock")->isVisible());
     action(window, "teachingMode")->setChecked(false);
@@ -374,8 +372,7 @@ class StudioWindowTest : public QObject {
     auto* browser = window.findChild<QTextBrowser*>("userGuideText");
     QVERIFY(browser);
     QVERIFY2(browser->toPlainText().contains("HandView Studio"), qPrintable(browser->toPlainText().left(200)));
-    const QVariant picture =
-        browser->loadResource(QTextDocument::ImageResource, QUrl("qrc:/guide/images/studio.png"));
+    const QVariant picture = browser->loadResource(QTextDocument::ImageResource, QUrl("qrc:/guide/images/studio.png"));
     QVERIFY(!picture.isNull());
   }
 
@@ -388,13 +385,15 @@ class StudioWindowTest : public QObject {
       QFile::remove(out);
       QProcess studio;
       studio.setProcessEnvironment(env);
-      studio.start(HV_STUDIO_BINARY, QStringList{"--screenshot", out, "--size", "1024x640"} + extra +
-                                         QStringList{recording("sized", 2)});
+      studio.start(HV_STUDIO_BINARY,
+                   QStringList{"--screenshot", out, "--size", "1024x640"} + extra + QStringList{recording("sized", 2)});
       QVERIFY(studio.waitForFinished(180000));
       const QString errors = QString::fromLocal8Bit(studio.readAllStandardError());
       QVERIFY2(studio.exitCode() == 0, qPrintable(errors));
-      QVERIFY2(QImage(out).size() == QSize(1024, 640),
-               qPrintable(QString("%1x%2 %3: %4").arg(QImage(out).width()).arg(QImage(out).height()).arg(extra.join(' '), errors)));
+      QVERIFY2(
+          QImage(out).size() == QSize(1024, 640),
+          qPrintable(
+              QString("%1x%2 %3: %4").arg(QImage(out).width()).arg(QImage(out).height()).arg(extra.join(' '), errors)));
     }
   }
 };

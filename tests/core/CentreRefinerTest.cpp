@@ -95,6 +95,7 @@ TEST(CentreRefiner, TrainingBringsHeldOutCentresCloser) {
   EXPECT_GT(r.trainingCrops, 600);
   ASSERT_GT(r.heldOutFrames - r.heldOutFailures, 12);
   // From random offsets of up to 100 mm the refinement must get nearer than where it starts.
-  EXPECT_LT(r.refinedMedianMm, r.coarseMedianMm) << "depth " << r.coarseMedianMm << " mm, refined " << r.refinedMedianMm;
+  EXPECT_LT(r.refinedMedianMm, r.coarseMedianMm)
+      << "depth " << r.coarseMedianMm << " mm, refined " << r.refinedMedianMm;
   EXPECT_TRUE(FileSystem::exists(o.logPath));
 }

@@ -86,7 +86,7 @@ TEST(VirtualCameraRig, GridOrderSubsetsAndInverse) {
   const VirtualCameraRig rig = VirtualCameraRig::grid25();
   ASSERT_EQ(rig.size(), 25);
   EXPECT_NEAR(rig.elevationRad(0), -M_PI / 3, 1e-12);
-  EXPECT_NEAR(rig.azimuthRad(4), M_PI / 3, 1e-12);   // n = 5i + j: azimuth varies fastest
+  EXPECT_NEAR(rig.azimuthRad(4), M_PI / 3, 1e-12);  // n = 5i + j: azimuth varies fastest
   EXPECT_NEAR(rig.elevationRad(20), M_PI / 3, 1e-12);
   for (int n : {1, 3, 9, 15, 25}) {
     const auto subset = VirtualCameraRig::uniformSubset(n);
@@ -144,8 +144,8 @@ TEST(ViewGeometry, JointRoundTripThroughEveryView) {
   const ViewGeometry geometry(crop, K, VirtualCameraRig::grid25());
   double worst = 0;
   for (int n = 0; n < 25; ++n) {
-    for (const Eigen::Vector3d& p : {Eigen::Vector3d(30, -15, 520), Eigen::Vector3d(-60, 40, 580),
-                                    Eigen::Vector3d(95, 70, 455)}) {
+    for (const Eigen::Vector3d& p :
+         {Eigen::Vector3d(30, -15, 520), Eigen::Vector3d(-60, 40, 580), Eigen::Vector3d(95, 70, 455)}) {
       const Eigen::Vector3d uvd = geometry.originalXyzToCrop(n, p);
       worst = std::max(worst, (geometry.cropToOriginalXyz(n, uvd) - p).norm());
     }

@@ -24,8 +24,8 @@ TEST(HandCrop, CropTransMatchesTheOfficialFixture) {
 }
 
 TEST(HandCrop, CentreMapsToTheCropCentre) {
-  for (const Eigen::Vector3d& c : {Eigen::Vector3d(0, 0, 500), Eigen::Vector3d(40, -30, 350),
-                                  Eigen::Vector3d(-80, 60, 800)}) {
+  for (const Eigen::Vector3d& c :
+       {Eigen::Vector3d(0, 0, 500), Eigen::Vector3d(40, -30, 350), Eigen::Vector3d(-80, 60, 800)}) {
     test::BlobScene scene;
     scene.centreMm = c;
     const DepthFrame frame = test::renderBlobScene(scene, kNyu);

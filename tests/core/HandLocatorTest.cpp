@@ -17,7 +17,7 @@ test::BlobScene clutteredScene(const Eigen::Vector3d& centre) {
   test::BlobScene scene;
   scene.centreMm = centre;
   scene.table = true;
-  scene.tableYMm = centre.y() + 110;  // the table top 110 mm below the blob's centre,
+  scene.tableYMm = centre.y() + 110;    // the table top 110 mm below the blob's centre,
   scene.tableNearMm = centre.z() - 60;  // its front edge nearer to the camera than the blob
   scene.wall = true;
   scene.wallZMm = 950;
@@ -42,8 +42,8 @@ TEST(HandLocator, FindsABlobInFrontOfATableAndAWall) {
   HandLocator::Options options;
   options.cubeMm = 280;
   const HandLocator locator(options);
-  for (const Eigen::Vector3d& c : {Eigen::Vector3d(0, 0, 500), Eigen::Vector3d(-90, 30, 420),
-                                  Eigen::Vector3d(120, -60, 650)}) {
+  for (const Eigen::Vector3d& c :
+       {Eigen::Vector3d(0, 0, 500), Eigen::Vector3d(-90, 30, 420), Eigen::Vector3d(120, -60, 650)}) {
     const DepthFrame frame = test::renderBlobScene(clutteredScene(c), kNyu);
     const Eigen::Vector3d found = locator.locate(frame);
     EXPECT_LT(errorMm(found, c), 10.0) << "blob at " << c.transpose();
@@ -99,7 +99,8 @@ DepthFrame withNearerBlob(const Eigen::Vector3d& hand, const Eigen::Vector3d& ot
   DepthFrame frame = test::renderBlobScene(a, kNyu);
   const DepthFrame nearer = test::renderBlobScene(b, kNyu);
   for (size_t i = 0; i < frame.depthMm.size(); ++i) {
-    if (nearer.depthMm[i] > 0 && (frame.depthMm[i] <= 0 || nearer.depthMm[i] < frame.depthMm[i])) frame.depthMm[i] = nearer.depthMm[i];
+    if (nearer.depthMm[i] > 0 && (frame.depthMm[i] <= 0 || nearer.depthMm[i] < frame.depthMm[i]))
+      frame.depthMm[i] = nearer.depthMm[i];
   }
   return frame;
 }

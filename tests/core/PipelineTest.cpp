@@ -12,12 +12,12 @@
 #include "nn/ModelNetworks.h"
 #include "nn/ModuleWeights.h"
 
-#include <fstream>
 #include <gtest/gtest.h>
+#include <torch/torch.h>
+#include <fstream>
 #include <map>
 #include <numeric>
 #include <sstream>
-#include <torch/torch.h>
 
 using namespace hv;
 
@@ -335,9 +335,9 @@ TEST(Pipeline, BatchedCudaPathAgreesWithPerFrameEstimates) {
   ASSERT_GE(crops.size(), 4u);
   const Pipeline fp32(bundle, onCuda());
   const Pipeline bf16(bundle, onCuda(Precision::BFloat16));
-  for (auto [selector, views] : {std::pair{Selector::Uniform, 3}, std::pair{Selector::Uniform, 25},
-                                 std::pair{Selector::Teacher, 3}, std::pair{Selector::Student, 3},
-                                 std::pair{Selector::Student, 15}}) {
+  for (auto [selector, views] :
+       {std::pair{Selector::Uniform, 3}, std::pair{Selector::Uniform, 25}, std::pair{Selector::Teacher, 3},
+        std::pair{Selector::Student, 3}, std::pair{Selector::Student, 15}}) {
     SelectionOptions options;
     options.selector = selector;
     options.views = views;
@@ -367,12 +367,13 @@ TEST(Pipeline, CudaGraphReplaysAgreeWithEagerKernels) {
   const std::vector<HandCrop> crops = syntheticCrops(6, cameras);
   ASSERT_GE(crops.size(), 6u);
   const std::vector<HandCrop> a(crops.begin(), crops.begin() + 3), b(crops.begin() + 3, crops.begin() + 6);
-  const std::vector<CameraIntrinsics> ka(cameras.begin(), cameras.begin() + 3), kb(cameras.begin() + 3, cameras.begin() + 6);
+  const std::vector<CameraIntrinsics> ka(cameras.begin(), cameras.begin() + 3),
+      kb(cameras.begin() + 3, cameras.begin() + 6);
   const Pipeline graphs(bundle, onCuda(Precision::BFloat16, true, true));
   ASSERT_TRUE(graphs.cudaGraphs());
   const Pipeline eager(bundle, onCuda(Precision::BFloat16, true));  // graphs off: the default
-  for (auto [selector, views] : {std::pair{Selector::Uniform, 25}, std::pair{Selector::Teacher, 3},
-                                 std::pair{Selector::Student, 3}}) {
+  for (auto [selector, views] :
+       {std::pair{Selector::Uniform, 25}, std::pair{Selector::Teacher, 3}, std::pair{Selector::Student, 3}}) {
     SelectionOptions options;
     options.selector = selector;
     options.views = views;
@@ -426,8 +427,8 @@ TEST(Pipeline, CudaFusedConvolutionsAgreeWithTheModules) {
     torch::NoGradGuard noGrad;
     torch::manual_seed(9);
     nn::ModelNetworks& nets = bundle->networks();
-    for (torch::nn::Module* net : {static_cast<torch::nn::Module*>(nets.a2j.get()),
-                                   static_cast<torch::nn::Module*>(nets.student.get())}) {
+    for (torch::nn::Module* net :
+         {static_cast<torch::nn::Module*>(nets.a2j.get()), static_cast<torch::nn::Module*>(nets.student.get())}) {
       for (const auto& m : net->modules()) {
         auto* bn = dynamic_cast<torch::nn::BatchNorm2dImpl*>(m.get());
         if (!bn) continue;
@@ -447,8 +448,8 @@ TEST(Pipeline, CudaFusedConvolutionsAgreeWithTheModules) {
     for (bool graphs : {false, true}) {
       const Pipeline fused(bundle, onCuda(precision, true, graphs, true));
       ASSERT_TRUE(fused.fusedConvolutions());
-      for (auto [selector, views] : {std::pair{Selector::Uniform, 25}, std::pair{Selector::Teacher, 3},
-                                     std::pair{Selector::Student, 3}}) {
+      for (auto [selector, views] :
+           {std::pair{Selector::Uniform, 25}, std::pair{Selector::Teacher, 3}, std::pair{Selector::Student, 3}}) {
         SelectionOptions options;
         options.selector = selector;
         options.views = views;

@@ -8,9 +8,9 @@
 #include "nn/ModuleWeights.h"
 #include "nn/TeacherConfidenceNet.h"
 
-#include <fstream>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+#include <fstream>
 
 using namespace hv;
 
@@ -119,10 +119,12 @@ TEST_F(SafetensorsTest, CorruptFilesAreRejected) {
   std::ofstream(file("short.safetensors"), std::ios::binary) << "abc";
   expectRejected(file("short.safetensors"), "too short");
   expectRejected(craft("past.safetensors", "{}", 0, 1 << 20), "runs past the end");
-  expectRejected(craft("overlap.safetensors",
-                       R"({"a":{"dtype":"F32","shape":[4],"data_offsets":[0,16]},"b":{"dtype":"F32","shape":[4],"data_offsets":[8,24]}})",
-                       24),
-                 "overlap");
+  expectRejected(
+      craft(
+          "overlap.safetensors",
+          R"({"a":{"dtype":"F32","shape":[4],"data_offsets":[0,16]},"b":{"dtype":"F32","shape":[4],"data_offsets":[8,24]}})",
+          24),
+      "overlap");
   expectRejected(craft("dtype.safetensors", R"({"a":{"dtype":"F64","shape":[2],"data_offsets":[0,16]}})", 16),
                  "unsupported dtype F64");
   expectRejected(craft("shape.safetensors", R"({"a":{"dtype":"F32","shape":[5],"data_offsets":[0,16]}})", 16),
@@ -146,7 +148,8 @@ TEST_F(SafetensorsTest, LoadingIntoAModuleIsStrict) {
   auto missing = state;
   missing.pop_back();
   SafetensorsFile::write(file("missing.safetensors"), missing);
-  EXPECT_THROW(nn::loadModuleState(*other, SafetensorsFile::read(file("missing.safetensors")), "conf_fuse_net."), Error);
+  EXPECT_THROW(nn::loadModuleState(*other, SafetensorsFile::read(file("missing.safetensors")), "conf_fuse_net."),
+               Error);
   auto extra = state;
   extra.emplace_back("conf_fuse_net.extra.weight", torch::ones({2}));
   SafetensorsFile::write(file("extra.safetensors"), extra);
@@ -169,5 +172,6 @@ TEST_F(SafetensorsTest, LoadingIntoAModuleIsStrict) {
   auto wrongType = state;
   wrongType[0].second = torch::ones(state[0].second.sizes(), torch::kLong);
   SafetensorsFile::write(file("wrongtype.safetensors"), wrongType);
-  EXPECT_THROW(nn::loadModuleState(*other, SafetensorsFile::read(file("wrongtype.safetensors")), "conf_fuse_net."), Error);
+  EXPECT_THROW(nn::loadModuleState(*other, SafetensorsFile::read(file("wrongtype.safetensors")), "conf_fuse_net."),
+               Error);
 }

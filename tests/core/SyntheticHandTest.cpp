@@ -127,8 +127,10 @@ TEST(SceneClutter, EveryOptionIsDeterministicAndChangesTheImage) {
     for (int index : {0, 7}) {
       const DepthFrame a = clutteredFrame(option, index), b = clutteredFrame(option, index);
       EXPECT_EQ(differingPixels(a, b), 0) << option << " frame " << index << " is not a function of the seed";
-      EXPECT_GT(differingPixels(a, clutteredFrame("none", index)), 40) << option << " frame " << index << " changed nothing";
-      EXPECT_GT(differingPixels(a, clutteredFrame(option, index, 12)), 40) << option << ": another seed, the same frame";
+      EXPECT_GT(differingPixels(a, clutteredFrame("none", index)), 40)
+          << option << " frame " << index << " changed nothing";
+      EXPECT_GT(differingPixels(a, clutteredFrame(option, index, 12)), 40)
+          << option << ": another seed, the same frame";
     }
   }
 }
@@ -150,7 +152,8 @@ TEST(SceneClutter, EachOptionShowsWhatItSays) {
     const Eigen::MatrixX3d& bj = *border.groundTruthXyzMm;
     const Eigen::Vector3d palm = (bj.row(0) + bj.row(5) + bj.row(9) + bj.row(13) + bj.row(17)).transpose() / 5.0;
     const Eigen::Vector3d c = kNyu.xyzToUvd(palm);
-    const double fromBorder = std::min({std::abs(c.x()), std::abs(c.x() - kNyu.width), std::abs(c.y()), std::abs(c.y() - kNyu.height)});
+    const double fromBorder =
+        std::min({std::abs(c.x()), std::abs(c.x() - kNyu.width), std::abs(c.y()), std::abs(c.y() - kNyu.height)});
     EXPECT_LE(fromBorder, 25.5) << "frame " << index;
     // Forearm: reaches the image border (it leaves the image) at least as often as the plain one.
     const auto reachesBorder = [](const DepthFrame& f) {

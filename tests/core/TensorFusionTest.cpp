@@ -4,8 +4,8 @@
 #include "hv/core/ViewSelection.h"
 
 #include <gtest/gtest.h>
-#include <random>
 #include <torch/torch.h>
+#include <random>
 
 using namespace hv;
 
@@ -20,7 +20,8 @@ std::vector<double> row(const torch::Tensor& t, std::int64_t f) {
 
 Eigen::MatrixX3d joints(const torch::Tensor& xyz) {  // (J, 3)
   const torch::Tensor c = xyz.to(torch::kDouble).contiguous();
-  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(c.data_ptr<double>(), c.size(0), 3);
+  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(c.data_ptr<double>(), c.size(0),
+                                                                                     3);
 }
 
 // The host fusion of frame f: weights and fused joints.
@@ -52,8 +53,8 @@ TEST(TensorFusion, EqualsTheHostFusionOnRandomData) {
         EXPECT_LT((joints(fused[f]) - host).cwiseAbs().maxCoeff(), 1e-10) << fusionName(fusion) << " N " << n;
       }
       // In fp32, as the GPU path runs it: the same up to float rounding.
-      const torch::Tensor fused32 =
-          batch::fuseJoints(xyz.to(torch::kFloat), batch::fusionWeights(fusion, logits.to(torch::kFloat), xyz.to(torch::kFloat)));
+      const torch::Tensor fused32 = batch::fuseJoints(
+          xyz.to(torch::kFloat), batch::fusionWeights(fusion, logits.to(torch::kFloat), xyz.to(torch::kFloat)));
       for (std::int64_t f = 0; f < kFrames; ++f) {
         EXPECT_LT((joints(fused32[f]) - hostFusion(fusion, logits, xyz, f).second).cwiseAbs().maxCoeff(), 1e-3);
       }

@@ -5,6 +5,7 @@
 #include "hv/core/DepthFrame.h"
 #include "hv/core/FileSystem.h"
 
+#include <unistd.h>
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdlib>
@@ -14,7 +15,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace hv::test {
@@ -28,9 +28,7 @@ class TempDir {
                              tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     FileSystem::makeDirectories(path_);
   }
-  ~TempDir() {
-    FileSystem::removeAll(path_);
-  }
+  ~TempDir() { FileSystem::removeAll(path_); }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
   const std::string& path() const { return path_; }
@@ -89,10 +87,10 @@ inline void writeTruncatedCopy(const std::string& from, const std::string& to, s
 struct BlobScene {
   Eigen::Vector3d centreMm{0, 0, 500};
   Eigen::Vector3d radiiMm{45, 50, 15};
-  bool table = false;      // a horizontal plane y = tableY below the blob, from tableNear to 1200 mm deep
+  bool table = false;  // a horizontal plane y = tableY below the blob, from tableNear to 1200 mm deep
   double tableYMm = 120;
   double tableNearMm = 300;
-  bool wall = false;       // a plane z = wallZ behind everything
+  bool wall = false;  // a plane z = wallZ behind everything
   double wallZMm = 900;
 };
 

@@ -10,11 +10,11 @@
 #include "nn/ModelNetworks.h"
 #include "nn/ModuleWeights.h"
 
+#include <gtest/gtest.h>
+#include <torch/torch.h>
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <gtest/gtest.h>
-#include <torch/torch.h>
 
 namespace hv {
 namespace {
@@ -187,7 +187,8 @@ TEST(Trainer, KeepBestShipsTheBestHeldOutEvaluation) {
   bool sameAsBest = true, sameAsLast = true;
   const SafetensorsFile last = SafetensorsFile::read(dir.file("checkpoint.safetensors"));
   auto trained = nn::moduleState(*trainer.bundle().networks().a2j, nn::ModelNetworks::kA2JPrefix);
-  for (auto& t : nn::moduleState(*trainer.bundle().networks().teacher, nn::ModelNetworks::kTeacherPrefix)) trained.push_back(t);
+  for (auto& t : nn::moduleState(*trainer.bundle().networks().teacher, nn::ModelNetworks::kTeacherPrefix))
+    trained.push_back(t);
   ASSERT_EQ(trained.size(), best.tensors().size());
   for (const auto& [name, t] : trained) {
     sameAsBest = sameAsBest && torch::equal(t, best.tensors().at(name));

@@ -91,8 +91,8 @@ TEST(ViewRenderer, ReproducesTheOfficialViews) {
       const Eigen::Vector3d xyz = g.intrinsics.uvdToXyz({uv.x(), uv.y(), d});
       const Eigen::Vector3d target = geometry.originalXyzToCrop(n, xyz);
       const double zv = g.crop.depthFromNormalized(0) + target.z() * g.crop.cubeMm.z() / 2;
-      const bool boundary = fractionalDistanceToHalf(target.x()) < 2e-3 || fractionalDistanceToHalf(target.y()) < 2e-3 ||
-                            fractionalDistanceToHalf(zv) < 2e-3;
+      const bool boundary = fractionalDistanceToHalf(target.x()) < 2e-3 ||
+                            fractionalDistanceToHalf(target.y()) < 2e-3 || fractionalDistanceToHalf(zv) < 2e-3;
       if (!boundary) continue;
       for (int dv = -1; dv <= 1; ++dv) {
         for (int du = -1; du <= 1; ++du) {
@@ -186,9 +186,14 @@ TEST(ViewRenderer, CudaGivesTheSameIntegersAsTheCpu) {
   const at::Tensor cpu = ViewBatchRenderer::render(batch, params);
   const at::Tensor gpu = ViewBatchRenderer::render(batch.cuda(), params.cuda()).cpu();
   const long long differing = cpu.ne(gpu).sum().item<int64_t>();
-  std::cout << "CUDA vs CPU renderer: " << differing << " differing pixels of " << cpu.numel() << " (64 frames x 25 views)\n";
+  std::cout << "CUDA vs CPU renderer: " << differing << " differing pixels of " << cpu.numel()
+            << " (64 frames x 25 views)\n";
   EXPECT_EQ(differing, 0);
   const long long goldenDiff =
-      gpu[63].flatten().ne(at::from_blob(const_cast<std::int32_t*>(g.views.data()), {25 * kPixels}, at::kInt)).sum().item<int64_t>();
+      gpu[63]
+          .flatten()
+          .ne(at::from_blob(const_cast<std::int32_t*>(g.views.data()), {25 * kPixels}, at::kInt))
+          .sum()
+          .item<int64_t>();
   std::cout << "CUDA vs official views: " << goldenDiff << " differing pixels\n";
 }

@@ -3,10 +3,10 @@
 
 #include "hv/core/FileSystem.h"
 
+#include <unistd.h>
 #include <cstdint>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace hv::fuzz {
 
@@ -21,7 +21,8 @@ inline std::string folder() {
 
 inline std::string writeInput(const std::string& name, const std::uint8_t* data, size_t size) {
   const std::string path = FileSystem::join(folder(), name);
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 

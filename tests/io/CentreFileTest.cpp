@@ -92,9 +92,12 @@ TEST(CentreFile, AnalyzerCentresOnTheFileAndReportsTheTruth) {
     for (int i = 0; i < 4; ++i) {
       const DepthFrame f = recording->frame(i);
       truth.push_back(HandLocator::fromGroundTruth(f, JointLayout::handView21()));
-      const Eigen::Vector3d shifted = f.intrinsics.xyzToUvd(f.intrinsics.uvdToXyz(truth.back()) + Eigen::Vector3d(20, 0, 0));
-      if (i == 2) out << "invalid\n";
-      else out << v2vWorld(shifted, f.intrinsics).transpose() << "\n";
+      const Eigen::Vector3d shifted =
+          f.intrinsics.xyzToUvd(f.intrinsics.uvdToXyz(truth.back()) + Eigen::Vector3d(20, 0, 0));
+      if (i == 2)
+        out << "invalid\n";
+      else
+        out << v2vWorld(shifted, f.intrinsics).transpose() << "\n";
     }
   }
   RecordingAnalyzerOptions options;

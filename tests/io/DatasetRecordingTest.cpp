@@ -10,9 +10,9 @@
 #include "hv/io/NyuRecording.h"
 #include "hv/io/RecordingSource.h"
 
-#include <fstream>
 #include <gtest/gtest.h>
 #include <matio.h>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 namespace hv {
@@ -33,7 +33,8 @@ void writeJointData(const std::string& path, size_t kinects, size_t frames) {
   for (size_t k = 0; k < kinects; ++k)
     for (size_t n = 0; n < frames; ++n)
       for (size_t j = 0; j < 36; ++j)
-        for (size_t c = 0; c < 3; ++c) data[k + kinects * (n + frames * (j + 36 * c))] = 1000.0 * k + 100.0 * c + j + n / 10.0;
+        for (size_t c = 0; c < 3; ++c)
+          data[k + kinects * (n + frames * (j + 36 * c))] = 1000.0 * k + 100.0 * c + j + n / 10.0;
   mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
   ASSERT_NE(mat, nullptr);
   size_t dims[4] = {kinects, frames, 36, 3};
@@ -176,7 +177,8 @@ void writeMsraBin(const std::string& path, float depth, bool truncate = false) {
   const std::int32_t header[6] = {320, 240, 100, 80, 140, 120};
   out.write(reinterpret_cast<const char*>(header), sizeof header);
   std::vector<float> box(40 * 40, depth);
-  out.write(reinterpret_cast<const char*>(box.data()), static_cast<std::streamsize>((truncate ? 100 : box.size()) * sizeof(float)));
+  out.write(reinterpret_cast<const char*>(box.data()),
+            static_cast<std::streamsize>((truncate ? 100 : box.size()) * sizeof(float)));
 }
 
 TEST(MsraRecording, ReadsTheBoxAndTurnsTheJointsIntoOurFrame) {

@@ -5,8 +5,8 @@
 #include "hv/core/HandCrop.h"
 #include "hv/io/DepthImageFile.h"
 
-#include <fstream>
 #include <gtest/gtest.h>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 

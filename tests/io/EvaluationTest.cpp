@@ -18,8 +18,8 @@ namespace {
 
 struct Reference {
   std::string method;
-  std::string file;  // in tests/data/eval
-  double mean;       // mm
+  std::string file;   // in tests/data/eval
+  double mean;        // mm
   double success[4];  // % of frames whose worst joint is within 10, 20, 30, 40 mm
 };
 
@@ -33,8 +33,7 @@ const std::vector<Reference> kIcvlReference = {
     {"Point-to-Point", "ECCV18_ICVL_Point-to-Point.txt", 6.328, {48.31, 84.52, 93.05, 97.49}},
 };
 
-void checkDataset(const std::vector<Reference>& table, Dataset id, const std::string& gtFile, int joints,
-                  int frames) {
+void checkDataset(const std::vector<Reference>& table, Dataset id, const std::string& gtFile, int joints, int frames) {
   const CameraIntrinsics K = Evaluation::toolkitIntrinsics(id);
   const auto gt = Evaluation::toXyz(UvdResultFile::read(test::dataPath("eval/" + gtFile)), K);
   ASSERT_EQ(static_cast<int>(gt.size()), frames);

@@ -8,8 +8,8 @@
 #include "hv/io/CropOutlierFilter.h"
 #include "hv/io/PointCloudFile.h"
 
-#include <fstream>
 #include <gtest/gtest.h>
+#include <fstream>
 #include <random>
 #include <set>
 

@@ -16,7 +16,8 @@ namespace {
 // The procedural hand, with one frame that cannot be read (as a corrupt file would be).
 class RecordingWithABadFrame : public RecordingSource {
  public:
-  RecordingWithABadFrame(int frames, int bad) : synthetic_(openRecording("synth:1000003:" + std::to_string(frames))), bad_(bad) {}
+  RecordingWithABadFrame(int frames, int bad)
+      : synthetic_(openRecording("synth:1000003:" + std::to_string(frames))), bad_(bad) {}
   std::string name() const override { return synthetic_->name(); }
   int frameCount() const override { return synthetic_->frameCount(); }
   DepthFrame frame(int index) const override {

@@ -6,8 +6,8 @@
 #include "hv/io/HandViewRecording.h"
 #include "hv/io/RecordingSource.h"
 
-#include <fstream>
 #include <gtest/gtest.h>
+#include <fstream>
 
 using namespace hv;
 

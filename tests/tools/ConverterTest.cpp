@@ -6,11 +6,11 @@
 #include "nn/ModelNetworks.h"
 #include "nn/ModuleWeights.h"
 
+#include <gtest/gtest.h>
+#include <torch/torch.h>
 #include <cstdlib>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <sstream>
-#include <torch/torch.h>
 
 using namespace hv;
 
@@ -22,7 +22,8 @@ class ConverterTest : public ::testing::Test {
   const std::string& dir = temp.path();
 
   int python(const std::string& args) const {
-    const std::string command = std::string(HV_TORCH_PYTHON) + " " + args + " > " + FileSystem::join(dir, "log.txt") + " 2>&1";
+    const std::string command =
+        std::string(HV_TORCH_PYTHON) + " " + args + " > " + FileSystem::join(dir, "log.txt") + " 2>&1";
     return WEXITSTATUS(std::system(command.c_str()));
   }
   std::string log() const {
@@ -81,12 +82,13 @@ TEST_F(ConverterTest, OfficialCheckpointsBecomeALoadableBundle) {
 TEST_F(ConverterTest, CodeInAPickleNeverRuns) {
   const std::string marker = FileSystem::join(dir, "pwned");
   std::ofstream(FileSystem::join(dir, "evil.py")) << "import os, torch\n"
-                                    "class Evil:\n"
-                                    "    def __reduce__(self):\n"
-                                    "        return (os.system, ('touch "
-                                 << marker << "',))\n"
-                                    "torch.save({'model_state_dict': {'a2j.x': Evil()}}, '"
-                                 << FileSystem::join(dir, "evil.pth") << "')\n";
+                                                     "class Evil:\n"
+                                                     "    def __reduce__(self):\n"
+                                                     "        return (os.system, ('touch "
+                                                  << marker
+                                                  << "',))\n"
+                                                     "torch.save({'model_state_dict': {'a2j.x': Evil()}}, '"
+                                                  << FileSystem::join(dir, "evil.pth") << "')\n";
   ASSERT_EQ(python(FileSystem::join(dir, "evil.py")), 0) << log();
   ASSERT_FALSE(FileSystem::exists(marker));
   EXPECT_EQ(python(converter() + " --teacher " + FileSystem::join(dir, "evil.pth") + " --dataset nyu --out " +
@@ -108,13 +110,15 @@ TEST_F(ConverterTest, HandviewConvertKeepsWhatIsAlreadySaved) {
       << log();
   // The CLI must find a python with torch by itself when $HANDVIEW_PYTHON names the one the tests use.
   const auto handview = [&](const std::string& args) {
-    return WEXITSTATUS(std::system((std::string("HANDVIEW_PYTHON=") + HV_TORCH_PYTHON + " " + HV_CLI_BINARY + " convert " +
-                                    args + " > " + FileSystem::join(dir, "log.txt") + " 2>&1")
+    return WEXITSTATUS(std::system((std::string("HANDVIEW_PYTHON=") + HV_TORCH_PYTHON + " " + HV_CLI_BINARY +
+                                    " convert " + args + " > " + FileSystem::join(dir, "log.txt") + " 2>&1")
                                        .c_str()));
   };
   const std::string teacher = FileSystem::join(dir, "teacher.pth"), student = FileSystem::join(dir, "student.pth");
   const std::string out = FileSystem::join(dir, "bundle dir");  // a space: no shell between the CLI and python
-  ASSERT_EQ(handview("--teacher " + teacher + " --student " + student + " --dataset nyu --half --json --out '" + out + "'"), 0)
+  ASSERT_EQ(
+      handview("--teacher " + teacher + " --student " + student + " --dataset nyu --half --json --out '" + out + "'"),
+      0)
       << log();
   EXPECT_NE(log().find("\"joints\": 14"), std::string::npos) << log();
   ASSERT_NO_THROW(ModelBundle::load(out));
@@ -123,7 +127,8 @@ TEST_F(ConverterTest, HandviewConvertKeepsWhatIsAlreadySaved) {
   EXPECT_EQ(handview("--teacher " + teacher + " --dataset nyu --out '" + out + "'"), 1);
   EXPECT_NE(log().find("--force"), std::string::npos) << log();
   std::ofstream(FileSystem::join(dir, "broken.pth")) << "not a zip";
-  EXPECT_EQ(handview("--teacher " + FileSystem::join(dir, "broken.pth") + " --dataset nyu --force --out '" + out + "'"), 1);
+  EXPECT_EQ(handview("--teacher " + FileSystem::join(dir, "broken.pth") + " --dataset nyu --force --out '" + out + "'"),
+            1);
   EXPECT_NE(log().find("broken.pth"), std::string::npos) << log();
   EXPECT_NO_THROW(ModelBundle::load(out)) << "a failed conversion must leave the old bundle";
   EXPECT_EQ(FileSystem::fileSize(FileSystem::join(out, "teacher.safetensors")), size);
@@ -131,9 +136,13 @@ TEST_F(ConverterTest, HandviewConvertKeepsWhatIsAlreadySaved) {
   EXPECT_FALSE(ModelBundle::load(out)->info().hasStudent);
   EXPECT_GT(FileSystem::fileSize(FileSystem::join(out, "teacher.safetensors")), size);  // F32 now
 
-  EXPECT_EQ(handview("--teacher " + FileSystem::join(dir, "missing.pth") + " --dataset nyu --out " + FileSystem::join(dir, "x")), 1);
+  EXPECT_EQ(handview("--teacher " + FileSystem::join(dir, "missing.pth") + " --dataset nyu --out " +
+                     FileSystem::join(dir, "x")),
+            1);
   EXPECT_NE(log().find("missing.pth: no such checkpoint file"), std::string::npos) << log();
-  EXPECT_EQ(handview("--teacher " + teacher + " --dataset nyu --python /no/such/python --out " + FileSystem::join(dir, "x")), 1);
+  EXPECT_EQ(
+      handview("--teacher " + teacher + " --dataset nyu --python /no/such/python --out " + FileSystem::join(dir, "x")),
+      1);
   EXPECT_NE(log().find("/no/such/python"), std::string::npos) << log();
   EXPECT_EQ(handview("--teacher " + teacher + " --dataset nyu --out " + dir), 1);  // a folder of other files
   EXPECT_NE(log().find("not empty and not a model bundle"), std::string::npos) << log();

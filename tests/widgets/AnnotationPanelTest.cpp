@@ -1,12 +1,12 @@
 // AnnotationPanel on a real document: tags, flag and note as undoable edits of the current frame's
 // annotation, new tags, following the document's frame, the joint table and the bone-length warnings.
 #include "WidgetTestData.h"
-#include "hv/io/AnnotationSet.h"
 #include "hv/core/JointLayout.h"
-#include "hv/widgets/VtkViewWidget.h"
+#include "hv/io/AnnotationSet.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QCheckBox>

@@ -2,10 +2,10 @@
 // list following its edits), the choice kept across them, and each item's filter picking the right frames.
 #include "WidgetTestData.h"
 #include "hv/io/AnnotationSet.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/FrameFilterBox.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QSignalSpy>

@@ -1,10 +1,10 @@
 // FrameInfoPanel on a real document and scene: the frame's name, size and camera, the scene's point
 // count, and where the analysis found the hand.
 #include "WidgetTestData.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/FrameInfoPanel.h"
 #include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QTest>

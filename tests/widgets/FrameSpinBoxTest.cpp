@@ -1,8 +1,8 @@
 // FrameSpinBox on a real document: counts frames from 1, follows the document's frame and moves it.
 #include "WidgetTestData.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/FrameSpinBox.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QSignalSpy>

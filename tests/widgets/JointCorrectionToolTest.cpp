@@ -1,13 +1,13 @@
 // JointCorrectionTool with a real gallery and annotation panel: starting a correction from the fused
 // estimate, the truth or the previous frame, dragging a joint in a view, and placing one from two clicks.
 #include "WidgetTestData.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
 #include "hv/widgets/JointCorrectionTool.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewGallery.h"
 #include "hv/widgets/ViewInspector.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QPushButton>

@@ -9,12 +9,6 @@
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/VtkViewWidget.h"
 
-#include <QApplication>
-#include <QLabel>
-#include <QSignalSpy>
-#include <QStackedWidget>
-#include <QTabWidget>
-#include <QTest>
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
@@ -23,6 +17,12 @@
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
+#include <QApplication>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QTest>
 
 using hv::widgets::MetricsWidget;
 using hv::widgets::StudioDocument;
@@ -176,7 +176,8 @@ class MetricsWidgetTest : public QObject {
     QCOMPARE(int(f.metrics.series().size()), 3);
     QVERIFY(f.metrics.successChart()->GetShowLegend());
     const QString title = f.metrics.findChild<QLabel*>("metricsTitle")->text();  // the bars' legend
-    QVERIFY2(title.contains("perfect") && title.contains("20 mm off") && title.contains("TEACHER-3"), qPrintable(title));
+    QVERIFY2(title.contains("perfect") && title.contains("20 mm off") && title.contains("TEACHER-3"),
+             qPrintable(title));
     for (vtkChartXY* chart : {f.metrics.jointChart(), f.metrics.successChart()}) {
       QCOMPARE(chart->GetNumberOfPlots(), 3);
       QCOMPARE(QString::fromStdString(chart->GetPlot(1)->GetLabel()), QString("perfect"));
@@ -251,7 +252,8 @@ class MetricsWidgetTest : public QObject {
       double previous = 0;
       for (vtkIdType i = 0; i < y->GetNumberOfTuples(); ++i) {
         const double v = y->GetTuple1(i);
-        QVERIFY2(v >= 0 && v <= 100 && v >= previous - 1e-9, qPrintable(QString("plot %1 at %2 mm: %3").arg(p).arg(i).arg(v)));
+        QVERIFY2(v >= 0 && v <= 100 && v >= previous - 1e-9,
+                 qPrintable(QString("plot %1 at %2 mm: %3").arg(p).arg(i).arg(v)));
         previous = v;
       }
     }
@@ -285,10 +287,10 @@ class MetricsWidgetTest : public QObject {
       const double labelGap = row * (21.0 - 1) / std::max(1, int(names.size()) - 1);
       QVERIFY2(labelGap >= 12, qPrintable(QString("%1 names %2 pixels apart").arg(names.size()).arg(labelGap)));
       QVERIFY2(row >= 4 && width > 100, qPrintable(QString("%1x%2: rows of %3 pixels, bars up to %4 pixels")
-                                                        .arg(size.width())
-                                                        .arg(size.height())
-                                                        .arg(row)
-                                                        .arg(width)));
+                                                       .arg(size.width())
+                                                       .arg(size.height())
+                                                       .arg(row)
+                                                       .arg(width)));
     }
   }
 };

@@ -2,9 +2,9 @@
 // (the depth image, the crop, the confidence bars with the kept views in gold, the kept views' list).
 #include "WidgetTestData.h"
 #include "hv/core/HandCrop.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/PipelineStrip.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QLabel>

@@ -4,16 +4,16 @@
 // camera with a click, looking through a virtual camera, the skeletons in their styles, the legend in the
 // exported image and the teaching stages, all checked on the rendered pixels.
 #include "WidgetTestData.h"
-#include "hv/widgets/CameraRigLayer.h"
 #include "hv/core/TeacherStudentComparison.h"
 #include "hv/core/VirtualCameraRig.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/CameraRigLayer.h"
 #include "hv/widgets/ConfidenceColorMap.h"
 #include "hv/widgets/PipelineStrip.h"
 #include "hv/widgets/SceneView.h"
 #include "hv/widgets/SkeletonStyle.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -116,7 +116,8 @@ class SceneViewTest : public QObject {
         if (image.rect().contains(q)) ++counts[image.pixel(q)];
       }
     }
-    return QColor(std::max_element(counts.begin(), counts.end(), [](auto& x, auto& y) { return x.second < y.second; })->first);
+    return QColor(
+        std::max_element(counts.begin(), counts.end(), [](auto& x, auto& y) { return x.second < y.second; })->first);
   }
 
  private slots:
@@ -354,7 +355,9 @@ class SceneViewTest : public QObject {
       QVERIFY2(!legend.isEmpty(), "no legend");
       for (int v = 0; v < 25; ++v) {
         const std::optional<QPoint> at = project(f.scene, hv::CameraRigLayer::cameraCentre(rig, v, c), image);
-        QVERIFY2(at, qPrintable(QString("camera %1 is outside the %2x%3 picture").arg(v).arg(size.width()).arg(size.height())));
+        QVERIFY2(
+            at,
+            qPrintable(QString("camera %1 is outside the %2x%3 picture").arg(v).arg(size.width()).arg(size.height())));
         QVERIFY2(!legend.contains(*at), qPrintable(QString("camera %1 is under the legend").arg(v)));
       }
       QVERIFY(project(f.scene, c, image));
@@ -486,7 +489,8 @@ class SceneViewTest : public QObject {
   void lowestConfidenceStaysVisible() {
     const QColor background = kBackground;
     for (double v : {0.0, 0.1, 0.5, 1.0})
-      QVERIFY2(luma(hv::widgets::ConfidenceColorMap::colour(v)) > luma(background) + 40, qPrintable(QString::number(v)));
+      QVERIFY2(luma(hv::widgets::ConfidenceColorMap::colour(v)) > luma(background) + 40,
+               qPrintable(QString::number(v)));
     Fixture f;
     QVERIFY(setUp(f));
     hideSkeletons(f.scene);
@@ -514,12 +518,14 @@ class SceneViewTest : public QObject {
       for (int u = 0; u < frame.width(); ++u) {
         const float d = frame.at(u, v);
         if (d < 1 || d > 10000) continue;
-        const Eigen::Vector3d p = frame.intrinsics.uvdToXyz({double(u), double(v), double(d)}).cast<float>().cast<double>();
+        const Eigen::Vector3d p =
+            frame.intrinsics.uvdToXyz({double(u), double(v), double(d)}).cast<float>().cast<double>();
         const bool in = (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
         inside += in;
         // The outside point farthest from the hand: its neighbours in the picture are outside too.
         const bool central = u > 60 && u < frame.width() - 60 && v > 60 && v < frame.height() - 60;
-        if (!in && central && (!outsidePoint || (p - a.crop.centreXyzMm).norm() > (*outsidePoint - a.crop.centreXyzMm).norm()))
+        if (!in && central &&
+            (!outsidePoint || (p - a.crop.centreXyzMm).norm() > (*outsidePoint - a.crop.centreXyzMm).norm()))
           outsidePoint = p;
       }
     }
@@ -577,18 +583,22 @@ class SceneViewTest : public QObject {
         if (!at) continue;
         ++inView;
         const auto rgb = style.perFinger ? hv::fingerColour(layout.jointFingers[size_t(j)]) : style.rgb;
-        matching += t::countColour(image, QColor(rgb[0], rgb[1], rgb[2]), QRect(*at - QPoint(2, 2), QSize(5, 5)), 10) > 0;
+        matching +=
+            t::countColour(image, QColor(rgb[0], rgb[1], rgb[2]), QRect(*at - QPoint(2, 2), QSize(5, 5)), 10) > 0;
       }
       qInfo() << style.name() << matching << "of" << inView << "joints in its colour";
       QVERIFY(inView >= 15);
       if (style.perFinger) {
         // Random weights may put the fused joints on top of one another: each finger's colour still shows.
-        for (hv::Finger finger : {hv::Finger::Thumb, hv::Finger::Index, hv::Finger::Middle, hv::Finger::Ring, hv::Finger::Little}) {
+        for (hv::Finger finger :
+             {hv::Finger::Thumb, hv::Finger::Index, hv::Finger::Middle, hv::Finger::Ring, hv::Finger::Little}) {
           const auto rgb = hv::fingerColour(finger);
-          QVERIFY2(t::countColour(image, QColor(rgb[0], rgb[1], rgb[2]), {}, 10) > 3, qPrintable(QString("finger %1").arg(int(finger))));
+          QVERIFY2(t::countColour(image, QColor(rgb[0], rgb[1], rgb[2]), {}, 10) > 3,
+                   qPrintable(QString("finger %1").arg(int(finger))));
         }
       } else {
-        QVERIFY2(matching >= inView - 1, qPrintable(QString("%1: %2 of %3").arg(style.name()).arg(matching).arg(inView)));
+        QVERIFY2(matching >= inView - 1,
+                 qPrintable(QString("%1: %2 of %3").arg(style.name()).arg(matching).arg(inView)));
       }
       f.scene.setSkeletonVisible(k.skeleton, false);
     }
@@ -604,7 +614,8 @@ class SceneViewTest : public QObject {
     QVERIFY(!legend.isEmpty() && image.rect().contains(legend));
     for (double v : {0.0, 0.5, 1.0}) {
       const QColor c = hv::widgets::ConfidenceColorMap::colour(v);
-      QVERIFY2(t::countColour(image, c, legend, 4) >= 10, qPrintable(QString("the ramp's %1 is not in the image").arg(v)));
+      QVERIFY2(t::countColour(image, c, legend, 4) >= 10,
+               qPrintable(QString("the ramp's %1 is not in the image").arg(v)));
     }
     QCOMPARE(t::countColour(image, QColor(60, 220, 255), legend, 4), 0);
     f.document.setCompareMode(true);
@@ -657,12 +668,16 @@ class SceneViewTest : public QObject {
     QTest::keyClick(&f.scene, Qt::Key_R);
     // The overview's direction (its distance leaves room for whichever legend the stage shows).
     const Pose overview = pose(f.scene);
-    QVERIFY2(((cameras.position - cameras.focal).normalized() - (overview.position - overview.focal).normalized()).norm() < 1e-6,
-             "the cameras stage is not the rig overview");
+    QVERIFY2(
+        ((cameras.position - cameras.focal).normalized() - (overview.position - overview.focal).normalized()).norm() <
+            1e-6,
+        "the cameras stage is not the rig overview");
     f.scene.showTeachingStage(Stage::Views);
     const int shown = f.document.currentEstimate()->views.front();
     const Eigen::Vector3d c = f.document.currentAnalysis()->crop.centreXyzMm;
-    QVERIFY((pose(f.scene).position - hv::CameraRigLayer::cameraCentre(hv::VirtualCameraRig::grid25(), shown, c)).norm() < 1e-6);
+    QVERIFY(
+        (pose(f.scene).position - hv::CameraRigLayer::cameraCentre(hv::VirtualCameraRig::grid25(), shown, c)).norm() <
+        1e-6);
     f.scene.showTeachingStage(Stage::TopN);
     QVERIFY(!f.scene.labelledViews().empty());
     f.scene.showTeachingStage(Stage::Confidences);
@@ -689,8 +704,10 @@ class SceneViewTest : public QObject {
     QCoreApplication::processEvents();
     const int shown = f.document.currentEstimate()->views.front();
     const Eigen::Vector3d c = f.document.currentAnalysis()->crop.centreXyzMm;
-    QVERIFY2((pose(f.scene).position - hv::CameraRigLayer::cameraCentre(hv::VirtualCameraRig::grid25(), shown, c)).norm() < 1e-6,
-             "the early stage's camera was not applied when the analysis came");
+    QVERIFY2(
+        (pose(f.scene).position - hv::CameraRigLayer::cameraCentre(hv::VirtualCameraRig::grid25(), shown, c)).norm() <
+            1e-6,
+        "the early stage's camera was not applied when the analysis came");
     QVERIFY(!f.scene.isSkeletonShown(Skeleton::Fused));
   }
 };

@@ -1,9 +1,9 @@
 // SelectionPanel on a real document: the saved options it starts from, its controls editing the document's
 // selection options (and the settings), UNIFORM's snapping of N, and the result text of the current frame.
 #include "WidgetTestData.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/SelectionPanel.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QCheckBox>

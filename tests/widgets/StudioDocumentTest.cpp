@@ -2,18 +2,18 @@
 // a kept frame is ready at once with views re-rendered exactly as the pipeline rendered them, and Analyse
 // All keeps frames as they finish, cancels without losing them and resumes with the rest.
 #include "WidgetTestData.h"
+#include "hv/core/Error.h"
 #include "hv/io/AnalysisFile.h"
 #include "hv/io/HandViewRecording.h"
 #include "hv/io/RecordingAnalyzer.h"
-#include "hv/core/Error.h"
-#include "hv/widgets/AnnotationDocument.h"
+#include "hv/io/RunComparison.h"
 #include "hv/widgets/AnalysisStore.h"
+#include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/FrameAnalysisQueue.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/TimelineWidget.h"
 #include "hv/widgets/VtkViewWidget.h"
-#include "hv/io/RunComparison.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -37,9 +37,9 @@ class StudioDocumentTest : public QObject {
     return finished.wait(120000);
   }
 
-
   // One run of `model` over `recording` written as analyze --out x.h5 writes it (teacher, N = 3).
-  static void writeRun(const std::shared_ptr<hv::ModelBundle>& model, const hv::RecordingSource& recording, const QString& path) {
+  static void writeRun(const std::shared_ptr<hv::ModelBundle>& model, const hv::RecordingSource& recording,
+                       const QString& path) {
     const hv::Pipeline pipeline(model);
     hv::RecordingAnalyzerOptions options;
     options.fullAnalysis = true;
@@ -143,7 +143,8 @@ class StudioDocumentTest : public QObject {
     QVERIFY(sweepFinishes(document));
     QCOMPARE(document.store().keptCount(), 10);
     for (int i = 0; i < 10; ++i) {
-      if (before[static_cast<size_t>(i)]) QCOMPARE(document.store().get(i), before[static_cast<size_t>(i)]);  // not redone
+      if (before[static_cast<size_t>(i)])
+        QCOMPARE(document.store().get(i), before[static_cast<size_t>(i)]);  // not redone
     }
     // A new model's numbers are another model's: nothing is kept across it.
     hv::ModelBundleInfo info;
@@ -204,20 +205,23 @@ class StudioDocumentTest : public QObject {
       QVERIFY(t::openOnTinyModel(document, dir_, recording));
       QVERIFY(document.store().keptCount() <= 1);
       QVERIFY(!problems.isEmpty());
-      QVERIFY2(problems.first().first().toString().contains("could not be read"), qPrintable(problems.first().first().toString()));
+      QVERIFY2(problems.first().first().toString().contains("could not be read"),
+               qPrintable(problems.first().first().toString()));
       QCOMPARE(document.annotations()->frame(1).note, std::string("kept across the cache's troubles"));
       QVERIFY(sweepFinishes(document));  // written anew
     }
     // The recording rewritten under the same name: its old cache is not mixed in.
     const auto other = hv::openRecording("synth:99:4");
-    hv::HandViewRecording::write(recording.toStdString(), "cached", 4, [&](int i) { return other->frame(i); }, true);
+    hv::HandViewRecording::write(
+        recording.toStdString(), "cached", 4, [&](int i) { return other->frame(i); }, true);
     {
       StudioDocument document;
       QSignalSpy problems(&document, &StudioDocument::problem);
       QVERIFY(t::openOnTinyModel(document, dir_, recording));
       QVERIFY(document.store().keptCount() <= 1);
       QVERIFY(!problems.isEmpty());
-      QVERIFY2(problems.first().first().toString().contains("another version"), qPrintable(problems.first().first().toString()));
+      QVERIFY2(problems.first().first().toString().contains("another version"),
+               qPrintable(problems.first().first().toString()));
     }
   }
 
@@ -276,7 +280,8 @@ class StudioDocumentTest : public QObject {
       StudioDocument next;
       QVERIFY(t::openOnTinyModel(next, dir_, document.path()));
       QCOMPARE(next.store().keptCount(), 5);
-      QVERIFY(next.store().get(4)->result(options.selection, true).xyzMm == document.store().get(4)->result(options.selection, true).xyzMm);
+      QVERIFY(next.store().get(4)->result(options.selection, true).xyzMm ==
+              document.store().get(4)->result(options.selection, true).xyzMm);
       document.goToFrame(0);
     }
     hv::SelectionOptions uniform;
@@ -332,9 +337,11 @@ class StudioDocumentTest : public QObject {
     teacher.selector = hv::Selector::Teacher;
     document.setSelectionOptions(teacher);
     const std::vector<double> d = document.runDifferences(teacher);
-    const hv::RunComparison c = hv::RunComparison::of(hv::readResultsFile(a.toStdString()), hv::readResultsFile(b.toStdString()), "a", "b");
+    const hv::RunComparison c =
+        hv::RunComparison::of(hv::readResultsFile(a.toStdString()), hv::readResultsFile(b.toStdString()), "a", "b");
     QCOMPARE(c.frames.size(), size_t(5));
-    for (const hv::RunComparison::Frame& f : c.frames) QVERIFY(std::abs(d[static_cast<size_t>(f.frame)] - f.differenceMm) < 1e-9);
+    for (const hv::RunComparison::Frame& f : c.frames)
+      QVERIFY(std::abs(d[static_cast<size_t>(f.frame)] - f.differenceMm) < 1e-9);
     const int biggest = c.frames[c.largest(1).front()].frame;
     QCOMPARE(timeline.nextBiggestDisagreement(document.frameIndex()), biggest);
     const int second = c.frames[c.largest(2).back()].frame;

@@ -1,9 +1,9 @@
 // SweepStatusLabel on a real document: empty without a sweep, progress while it runs, the count when done.
 #include "WidgetTestData.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/SweepStatusLabel.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QRegularExpression>

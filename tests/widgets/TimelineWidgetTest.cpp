@@ -1,11 +1,11 @@
 // TimelineWidget on a real document: the error strip from Analyse All, a click or a drag going to the
 // frame drawn under the mouse, Next Worst's walk down the errors, and the magenta marks of the annotations.
 #include "WidgetTestData.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/TimelineWidget.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QDir>
@@ -37,7 +37,8 @@ class TimelineWidgetTest : public QObject {
     f.timeline.show();
     if (!QTest::qWaitForWindowExposed(&f.timeline)) return false;
     // Each test starts with nothing analysed: no analysis cache left beside the recording by an earlier one.
-    for (const QString& cache : QDir(dir_.path()).entryList({name + ".analysis-*.h5"})) QFile::remove(dir_.filePath(cache));
+    for (const QString& cache : QDir(dir_.path()).entryList({name + ".analysis-*.h5"}))
+      QFile::remove(dir_.filePath(cache));
     if (!t::openOnTinyModel(f.document, dir_, t::synthRecording(dir_, name, kFrames))) return false;
     hv::SelectionOptions options;
     options.selector = hv::Selector::Teacher;

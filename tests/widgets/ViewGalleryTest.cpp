@@ -3,17 +3,17 @@
 // click, picking points, corrected joints drawn magenta and dragged, and the large view of a double-click.
 #include "WidgetTestData.h"
 #include "hv/core/HandCrop.h"
-#include "hv/widgets/VtkViewWidget.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewGallery.h"
 #include "hv/widgets/ViewInspector.h"
+#include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
 #include <QHelpEvent>
-#include <QToolTip>
 #include <QSignalSpy>
 #include <QTest>
+#include <QToolTip>
 
 using hv::widgets::StudioDocument;
 using hv::widgets::ViewGallery;
@@ -264,7 +264,7 @@ class ViewGalleryTest : public QObject {
       QVERIFY2(last.bottom() >= size.height() - rows - 1, qPrintable(where));
       // The image takes most of what the cell's labels leave.
       const int spare = std::min(first.width(), first.height() - (f.gallery.cellLayout(0).header.height() +
-                                                                   f.gallery.cellLayout(0).footer.height()));
+                                                                  f.gallery.cellLayout(0).footer.height()));
       QVERIFY2(image.width() >= spare - 24, qPrintable(where));
       if (size == QSize(640, 800)) QVERIFY2(image.width() > previous * 1.4, qPrintable(where));
       previous = image.width();
@@ -308,7 +308,8 @@ class ViewGalleryTest : public QObject {
         QVERIFY2(bm.height() <= c.indexLabel.height(), qPrintable(where));
         if (view.errorMm >= 0) {
           zones.emplace_back("error", c.errorLabel);
-          QVERIFY2(pm.horizontalAdvance(QString::number(view.errorMm, 'f', view.errorMm < 100 ? 1 : 0) + " mm") <= c.errorLabel.width(),
+          QVERIFY2(pm.horizontalAdvance(QString::number(view.errorMm, 'f', view.errorMm < 100 ? 1 : 0) + " mm") <=
+                       c.errorLabel.width(),
                    qPrintable(where + ": the error does not fit"));
         } else {
           QVERIFY(c.errorLabel.isEmpty());
@@ -404,7 +405,8 @@ class ViewGalleryTest : public QObject {
       for (size_t k = 0; k < shown.truth.size(); ++k) {
         if (k != j) nearest = std::min(nearest, QLineF(widget(shown.truth[j]), widget(shown.truth[k])).length());
       }
-      for (const QPointF& e : shown.joints) nearest = std::min(nearest, QLineF(widget(shown.truth[j]), widget(e)).length());
+      for (const QPointF& e : shown.joints)
+        nearest = std::min(nearest, QLineF(widget(shown.truth[j]), widget(e)).length());
       if (nearest > clearance) clearance = nearest, clearest = int(j);
     }
     QVERIFY2(clearance > 20, qPrintable(QString("joint %1 is %2 pixels clear").arg(clearest).arg(clearance)));

@@ -3,11 +3,11 @@
 #include "hv/widgets/PointCloudLayer.h"
 #include "hv/widgets/VtkViewWidget.h"
 
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 #include <QApplication>
 #include <QMouseEvent>
 #include <QTest>
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 
 using hv::VtkViewWidget;
 
@@ -43,7 +43,8 @@ class VtkViewWidgetTest : public QObject {
   };
 
   static bool near(QColor c, int r, int g, int b, int tolerance = 12) {
-    return std::abs(c.red() - r) <= tolerance && std::abs(c.green() - g) <= tolerance && std::abs(c.blue() - b) <= tolerance;
+    return std::abs(c.red() - r) <= tolerance && std::abs(c.green() - g) <= tolerance &&
+           std::abs(c.blue() - b) <= tolerance;
   }
 
  private slots:

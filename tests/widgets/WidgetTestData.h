@@ -2,8 +2,8 @@
 // temporary folder, a document that has one open, and the pixel helpers the tests look at the widgets with.
 #pragma once
 
-#include "hv/io/HandViewRecording.h"
 #include "hv/core/ModelBundle.h"
+#include "hv/io/HandViewRecording.h"
 #include "hv/io/RecordingSource.h"
 #include "hv/widgets/StudioDocument.h"
 

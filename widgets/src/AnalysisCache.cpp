@@ -17,10 +17,10 @@ namespace hv::widgets {
 QString AnalysisCache::recordingKey(const RecordingSource& recording) {
   QCryptographicHash hash(QCryptographicHash::Sha1);
   const CameraIntrinsics c = recording.intrinsics();
-  hash.addData(QByteArray::fromStdString(recording.name() + "|" + std::to_string(recording.frameCount()) + "|" +
-                                         std::to_string(c.fx) + "," + std::to_string(c.fy) + "," + std::to_string(c.u0) +
-                                         "," + std::to_string(c.v0) + "," + std::to_string(c.width) + "x" +
-                                         std::to_string(c.height) + "|" + recording.jointLayout()));
+  hash.addData(QByteArray::fromStdString(
+      recording.name() + "|" + std::to_string(recording.frameCount()) + "|" + std::to_string(c.fx) + "," +
+      std::to_string(c.fy) + "," + std::to_string(c.u0) + "," + std::to_string(c.v0) + "," + std::to_string(c.width) +
+      "x" + std::to_string(c.height) + "|" + recording.jointLayout()));
   // The first, middle and last frames' depth and ground truth: a recording rewritten under the same name
   // changes them.
   const int n = recording.frameCount();
@@ -89,8 +89,10 @@ AnalysisCache::Loaded AnalysisCache::load(const QString& path, const QString& re
   try {
     const AnalysisFileReader file(path.toStdString());
     const AnalysisFileHeader& h = file.header();
-    const QString fileOptions =
-        h.options.contains("studio") ? QString::fromStdString(hv::readJson("options", [&] { return hv::jsonField<std::string>(h.options, "studio"); })) : QString();
+    const QString fileOptions = h.options.contains("studio")
+                                    ? QString::fromStdString(hv::readJson(
+                                          "options", [&] { return hv::jsonField<std::string>(h.options, "studio"); }))
+                                    : QString();
     if (QString::fromStdString(h.recordingKey) != recordingKey || h.recordingFrames != recordingFrames) {
       out.problem = QCoreApplication::translate("hv::widgets::AnalysisCache",
                                                 "The analysis cache %1 is of another version of this recording: it is "

@@ -1,9 +1,6 @@
 // Frustum glyphs for the virtual cameras, the sphere cap through their centres and their rays to the hand.
 #include "hv/widgets/CameraRigLayer.h"
 
-#include <Eigen/Geometry>
-#include <algorithm>
-#include <cmath>
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -13,6 +10,9 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 
 namespace hv {
 

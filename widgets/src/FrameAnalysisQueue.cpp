@@ -29,8 +29,7 @@ void FrameAnalysisQueue::reset(std::shared_ptr<const Pipeline> pipeline,
   // The analyzer's options are the command line's defaults: the ground-truth centre where the frame has
   // one, else the automatic locator with the model's cube, so that the studio shows what `analyze` writes.
   options_ = RecordingAnalyzerOptions();
-  if (pipeline_ && recording_)
-    analyzer_ = std::make_shared<RecordingAnalyzer>(*pipeline_, *recording_, options_);
+  if (pipeline_ && recording_) analyzer_ = std::make_shared<RecordingAnalyzer>(*pipeline_, *recording_, options_);
 }
 
 const FrameAnalysis* FrameAnalysisQueue::analysis(int index) const {

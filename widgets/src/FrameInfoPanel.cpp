@@ -40,8 +40,9 @@ void FrameInfoPanel::refresh() {
   if (frameName.contains(QRegularExpression("\\bframe \\d+")) || frameName == recordingName) frameName.clear();
   setText(tr("<b>%1</b><br>frame %8 of %9 (PgUp/PgDn)<br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>"
              "%6 points<br>%7")
-              .arg(frameName.isEmpty() ? recordingName.toHtmlEscaped()
-                                       : tr("%1 \u00b7 %2").arg(recordingName.toHtmlEscaped(), frameName.toHtmlEscaped()))
+              .arg(frameName.isEmpty()
+                       ? recordingName.toHtmlEscaped()
+                       : tr("%1 \u00b7 %2").arg(recordingName.toHtmlEscaped(), frameName.toHtmlEscaped()))
               .arg(frame.width())
               .arg(frame.height())
               .arg(frame.intrinsics.fx)

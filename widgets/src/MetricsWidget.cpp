@@ -6,13 +6,6 @@
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/VtkViewWidget.h"
 
-#include <QLabel>
-#include <QStackedWidget>
-#include <QTabWidget>
-#include <QVBoxLayout>
-#include <QEvent>
-#include <algorithm>
-#include <cmath>
 #include <vtkAxis.h>
 #include <vtkBrush.h>
 #include <vtkChartLegend.h>
@@ -32,6 +25,13 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 #include <vtkTooltipItem.h>
+#include <QEvent>
+#include <QLabel>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 namespace hv::widgets {
 namespace {
@@ -84,8 +84,7 @@ vtkSmartPointer<vtkFloatArray> column(const char* name, vtkIdType rows) {
 }
 }  // namespace
 
-MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent)
-    : QWidget(parent), document_(document) {
+MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
   setObjectName("metrics");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -173,15 +172,15 @@ void MetricsWidget::refresh() {
   series_.clear();
   jointNames_.clear();
   if (document_->pipeline()) jointNames_ = JointLayout::byName(document_->bundle().info().jointLayout).jointNames;
-  const QString ours = QString::fromStdString(selectorName(options.selector)).toUpper() + "-" +
-                       QString::number(options.views);
+  const QString ours =
+      QString::fromStdString(selectorName(options.selector)).toUpper() + "-" + QString::number(options.views);
   const std::optional<MethodEvaluation> evaluation =
       document_->pipeline() ? document_->sweep()->evaluation(options) : std::nullopt;
   if (evaluation) series_.push_back({tr("HandView %1").arg(ours), oursColour(), *evaluation});
   const std::vector<MethodEvaluation>& comparisons = document_->comparisons();
   for (size_t m = 0; m < comparisons.size(); ++m)
-    series_.push_back({QString::fromStdString(comparisons[m].name), comparisonColour(static_cast<int>(m)),
-                       comparisons[m]});
+    series_.push_back(
+        {QString::fromStdString(comparisons[m].name), comparisonColour(static_cast<int>(m)), comparisons[m]});
   QStringList title;
   auto swatch = [](const QColor& c) { return QString("<span style=\"color:%1\">\u25a0</span> ").arg(c.name()); };
   if (evaluation)
@@ -217,7 +216,8 @@ void MetricsWidget::jointTicks() {
   vtkNew<vtkDoubleArray> at;
   vtkNew<vtkStringArray> labels;
   for (int j = 0; j < count; j += step)
-    at->InsertNextValue(static_cast<double>(count - 1 - j)), labels->InsertNextValue(jointNames_[static_cast<size_t>(j)]);
+    at->InsertNextValue(static_cast<double>(count - 1 - j)),
+        labels->InsertNextValue(jointNames_[static_cast<size_t>(j)]);
   joints_->GetAxis(vtkAxis::LEFT)->SetCustomTickPositions(at, labels);
   jointView_->update();
 }

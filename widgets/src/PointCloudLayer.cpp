@@ -4,8 +4,6 @@
 #include "hv/core/DepthColourMap.h"
 #include "hv/core/DepthFrame.h"
 
-#include <algorithm>
-#include <cmath>
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkPointData.h>
@@ -15,6 +13,8 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
+#include <algorithm>
+#include <cmath>
 
 namespace hv {
 
@@ -39,7 +39,8 @@ void PointCloudLayer::setPoints(const std::vector<Eigen::Vector3f>& xyz,
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
   points->SetNumberOfPoints(static_cast<vtkIdType>(xyz_.size()));
-  for (size_t i = 0; i < xyz_.size(); ++i) points->SetPoint(static_cast<vtkIdType>(i), xyz_[i].x(), xyz_[i].y(), xyz_[i].z());
+  for (size_t i = 0; i < xyz_.size(); ++i)
+    points->SetPoint(static_cast<vtkIdType>(i), xyz_[i].x(), xyz_[i].y(), xyz_[i].z());
   cloud_->SetPoints(points);
   applyEmphasis();
 }

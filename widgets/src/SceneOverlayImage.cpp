@@ -57,7 +57,8 @@ void SceneOverlayImage::setImage(const QImage& image) {
   auto* out = static_cast<unsigned char*>(pixels_->GetScalarPointer());
   // VTK's rows run bottom-up.
   for (int y = 0; y < rgba.height(); ++y)
-    std::memcpy(out + size_t(y) * rgba.width() * 4, rgba.constScanLine(rgba.height() - 1 - y), size_t(rgba.width()) * 4);
+    std::memcpy(out + size_t(y) * rgba.width() * 4, rgba.constScanLine(rgba.height() - 1 - y),
+                size_t(rgba.width()) * 4);
   pixels_->Modified();
   setQuad(0, 0);
 }

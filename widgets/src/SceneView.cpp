@@ -14,6 +14,13 @@
 #include "hv/widgets/SkeletonStyle.h"
 #include "hv/widgets/StudioDocument.h"
 
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkOutlineSource.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
 #include <Eigen/Geometry>
 #include <QEasingCurve>
 #include <QFontMetrics>
@@ -27,13 +34,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <vtkActor.h>
-#include <vtkCamera.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkOutlineSource.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
-#include <vtkRenderer.h>
 
 namespace hv::widgets {
 
@@ -48,7 +48,8 @@ constexpr Rgb kBothPicked{255, 255, 255}, kTeacherPicked{60, 220, 255}, kStudent
 // `rgb` moved `keep` of the way from the background: how the views that are not selected recede.
 Rgb faded(const Rgb& rgb, double keep) {
   Rgb out{};
-  for (int k = 0; k < 3; ++k) out[k] = static_cast<unsigned char>(std::lround(kBackground[k] + keep * (rgb[k] - kBackground[k])));
+  for (int k = 0; k < 3; ++k)
+    out[k] = static_cast<unsigned char>(std::lround(kBackground[k] + keep * (rgb[k] - kBackground[k])));
   return out;
 }
 
@@ -77,8 +78,8 @@ QImage paintLegend(const QString& ramp, const std::vector<LegendRow>& rows, QFon
   int textW = rampW;
   for (const LegendRow& row : rows) textW = std::max(textW, sampleW + gap + metrics.horizontalAdvance(row.text));
   if (!ramp.isEmpty()) textW = std::max(textW, metrics.horizontalAdvance(ramp));
-  const int height =
-      2 * pad + (ramp.isEmpty() ? 0 : lineH + rampH + lineH + gap) + int(rows.size()) * (lineH + gap) - (rows.empty() ? 0 : gap);
+  const int height = 2 * pad + (ramp.isEmpty() ? 0 : lineH + rampH + lineH + gap) + int(rows.size()) * (lineH + gap) -
+                     (rows.empty() ? 0 : gap);
   QImage image(textW + 2 * pad, std::max(height, 2 * pad), QImage::Format_ARGB32_Premultiplied);
   image.fill(Qt::transparent);
   QPainter p(&image);
@@ -273,9 +274,9 @@ void SceneView::updateCloudEmphasis() {
   }
   const Eigen::Vector3d& c = a->crop.centreXyzMm;
   const Eigen::Vector3d h = a->crop.cubeMm / 2;
-  cloud_->setEmphasisBox(std::array<double, 6>{c.x() - h.x(), c.x() + h.x(), c.y() - h.y(), c.y() + h.y(),
-                                               c.z() - h.z(), c.z() + h.z()},
-                         hideOutside_ ? PointCloudLayer::Outside::Hide : PointCloudLayer::Outside::Dim, kBackground);
+  cloud_->setEmphasisBox(
+      std::array<double, 6>{c.x() - h.x(), c.x() + h.x(), c.y() - h.y(), c.y() + h.y(), c.z() - h.z(), c.z() + h.z()},
+      hideOutside_ ? PointCloudLayer::Outside::Hide : PointCloudLayer::Outside::Dim, kBackground);
 }
 
 void SceneView::showFrame() {
@@ -338,9 +339,7 @@ void SceneView::showAnalysis() {
   const std::vector<double> confidence = StudioDocument::confidences(*a, options);
   const auto [lo, hi] = std::minmax_element(confidence.begin(), confidence.end());
   const double range = *hi - *lo;
-  auto mapped = [&](int v) {
-    return ConfidenceColorMap::rgb(range > 0 ? (confidence[size_t(v)] - *lo) / range : 1.0);
-  };
+  auto mapped = [&](int v) { return ConfidenceColorMap::rgb(range > 0 ? (confidence[size_t(v)] - *lo) / range : 1.0); };
   const int views = static_cast<int>(confidence.size());
   std::vector<Rgb> colours(size_t(views), kUncoloured);
   std::vector<bool> emphasised(size_t(views), false);
@@ -363,7 +362,8 @@ void SceneView::showAnalysis() {
     if (!coloured) continue;
     const bool selected = selection && contains(estimate->views, v);
     // The selected views in full colour; the others recede (further in the teaching stage that is about it).
-    colours[size_t(v)] = !selection || selected ? mapped(v) : faded(mapped(v), stage_ >= PipelineStrip::TopN ? 0.45 : 0.6);
+    colours[size_t(v)] =
+        !selection || selected ? mapped(v) : faded(mapped(v), stage_ >= PipelineStrip::TopN ? 0.45 : 0.6);
     emphasised[size_t(v)] = selected;
     if (selected) labelled.push_back(v);
   }
@@ -389,7 +389,8 @@ void SceneView::showAnalysis() {
   const JointLayout& layout = JointLayout::byName(document_->bundle().info().jointLayout);
   fused_->setJoints(layout, estimate->xyzMm);
   int picked = document_->pickedView();
-  if (teaching && stage_ == PipelineStrip::Poses && picked < 0 && !estimate->views.empty()) picked = estimate->views.front();
+  if (teaching && stage_ == PipelineStrip::Poses && picked < 0 && !estimate->views.empty())
+    picked = estimate->views.front();
   picked_->setJoints(layout, picked >= 0 ? a->views[static_cast<size_t>(picked)].xyzMm : Eigen::MatrixX3d());
   showLegend();
   if (stagePending_ && !applyingStage_) {
@@ -399,7 +400,7 @@ void SceneView::showAnalysis() {
     applyingStage_ = false;
     return;
   }
-  placeInitialCamera();  // after the legend: the overview leaves room for it
+  placeInitialCamera();                    // after the legend: the overview leaves room for it
   renderer()->ResetCameraClippingRange();  // the rig's glyphs change: none may fall before the near plane
   update();
 }
@@ -419,7 +420,8 @@ void SceneView::showCorrection() {
 
 void SceneView::showLegend() {
   const double scale = pixelScale();
-  for (SkeletonLayer* layer : {truth_.get(), fused_.get(), picked_.get(), corrected_.get()}) layer->setPixelScale(scale);
+  for (SkeletonLayer* layer : {truth_.get(), fused_.get(), picked_.get(), corrected_.get()})
+    layer->setPixelScale(scale);
   const bool analysed = document_->isOpen() && document_->currentAnalysis() != nullptr;
   const bool teaching = stage_ >= 0;
   std::vector<LegendRow> rows;
@@ -536,7 +538,8 @@ SceneView::Pose SceneView::framing(const Eigen::Vector3d& towardsEye, const Eige
   }
   const Eigen::Vector3d focal = middle + (minX + maxX) / 2 * right + (minY + maxY) / 2 * up;
   // The legend covers the top of the picture: the points go in the part below it.
-  const double legendShare = std::clamp(legendReserve() / std::max(1.0, double(renderWindow()->GetSize()[1])), 0.0, 0.4);
+  const double legendShare =
+      std::clamp(legendReserve() / std::max(1.0, double(renderWindow()->GetSize()[1])), 0.0, 0.4);
   const double aspect = std::max(0.2, double(std::max(1, width())) / std::max(1, height()));
   const double margin = 0.92;  // of the half-height: the labels need room at the edges
   const double tanFull = std::tan(viewAngleDeg * kPi / 360);
@@ -563,7 +566,8 @@ std::vector<Eigen::Vector3d> SceneView::cubeCorners() const {
   if (!a) return corners;
   const Eigen::Vector3d h = a->crop.cubeMm / 2;
   for (int k = 0; k < 8; ++k)
-    corners.push_back(a->crop.centreXyzMm + Eigen::Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
+    corners.push_back(a->crop.centreXyzMm +
+                      Eigen::Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
   return corners;
 }
 
@@ -600,12 +604,16 @@ std::optional<SceneView::Pose> SceneView::viewpointPose(Viewpoint viewpoint) con
   const FrameAnalysis* a = document_->currentAnalysis();
   if (!a) return std::nullopt;
   switch (viewpoint) {
-    case Viewpoint::OriginalCamera: return virtualCameraPose(VirtualCameraRig::kOriginalView);
-    case Viewpoint::Overview: return framing(kOverviewDirection, kUp, rigAndHandPoints());
+    case Viewpoint::OriginalCamera:
+      return virtualCameraPose(VirtualCameraRig::kOriginalView);
+    case Viewpoint::Overview:
+      return framing(kOverviewDirection, kUp, rigAndHandPoints());
     // From the right, level with the hand: the cap's profile is an arc, the rays a fan.
-    case Viewpoint::Side: return framing(Eigen::Vector3d(1, 0, 0), kUp, rigAndHandPoints());
+    case Viewpoint::Side:
+      return framing(Eigen::Vector3d(1, 0, 0), kUp, rigAndHandPoints());
     // From above, the cameras' side at the bottom of the picture.
-    case Viewpoint::Top: return framing(kUp, Eigen::Vector3d(0, 0, 1), rigAndHandPoints());
+    case Viewpoint::Top:
+      return framing(kUp, Eigen::Vector3d(0, 0, 1), rigAndHandPoints());
   }
   return std::nullopt;
 }
@@ -660,7 +668,8 @@ void SceneView::showTeachingStage(int stage) {
   // Each stage shows only what it explains: the skeletons of the later stages wait for them.
   if (stage_ >= 0) {
     const bool poses = stage_ == PipelineStrip::Poses, fused = stage_ == PipelineStrip::Fused;
-    for (auto [layer, on] : {std::pair{picked_.get(), poses}, {fused_.get(), fused}, {truth_.get(), fused}, {corrected_.get(), false}})
+    for (auto [layer, on] :
+         {std::pair{picked_.get(), poses}, {fused_.get(), fused}, {truth_.get(), fused}, {corrected_.get(), false}})
       layer->setVisible(on);
   }
   const bool analysed = document_->currentAnalysis() != nullptr;
@@ -674,15 +683,20 @@ void SceneView::showTeachingStage(int stage) {
   cameraPlaced_ = true;  // the stage's camera, not the overview, when the analysis comes
   const FrameAnalysis* a = document_->currentAnalysis();
   const Eigen::Vector3d& c = a->crop.centreXyzMm;
-  const Eigen::Vector3d closeUp = Eigen::Vector3d(0.8, -0.5, -1.0).normalized();  // three-quarter, near the original camera
+  const Eigen::Vector3d closeUp =
+      Eigen::Vector3d(0.8, -0.5, -1.0).normalized();  // three-quarter, near the original camera
   const std::optional<Estimate> estimate = document_->currentEstimate();
-  const int shown = document_->pickedView() >= 0                ? document_->pickedView()
+  const int shown = document_->pickedView() >= 0           ? document_->pickedView()
                     : estimate && !estimate->views.empty() ? estimate->views.front()
-                                                              : VirtualCameraRig::kOriginalView;
+                                                           : VirtualCameraRig::kOriginalView;
   const int slow = std::max(animationMs_, 3 * animationMs_);
   switch (stage_) {
-    case PipelineStrip::Depth: lookThroughOriginalCamera(); break;
-    case PipelineStrip::Crop: moveTo(framing(-c, kUp, cubeCorners()), animationMs_); break;
+    case PipelineStrip::Depth:
+      lookThroughOriginalCamera();
+      break;
+    case PipelineStrip::Crop:
+      moveTo(framing(-c, kUp, cubeCorners()), animationMs_);
+      break;
     case PipelineStrip::PointCloud:
       // The cloud turning: the eye circles the hand until the next stage or the user's hand takes over.
       moveTo(framing(closeUp, kUp, cubeCorners()), animationMs_);
@@ -691,7 +705,9 @@ void SceneView::showTeachingStage(int stage) {
       break;
     case PipelineStrip::Cameras:
     case PipelineStrip::Confidences:
-    case PipelineStrip::TopN: showViewpoint(Viewpoint::Overview); break;
+    case PipelineStrip::TopN:
+      showViewpoint(Viewpoint::Overview);
+      break;
     case PipelineStrip::Views:
       // From the original camera to the virtual one whose rendering the gallery shows.
       if (const std::optional<Pose> original = virtualCameraPose(VirtualCameraRig::kOriginalView)) applyPose(*original);
@@ -699,8 +715,11 @@ void SceneView::showTeachingStage(int stage) {
       emit message(tr("Flying to virtual camera %1").arg(shown));
       break;
     case PipelineStrip::Poses:
-    case PipelineStrip::Fused: moveTo(framing(closeUp, kUp, cubeCorners()), animationMs_); break;
-    default: break;
+    case PipelineStrip::Fused:
+      moveTo(framing(closeUp, kUp, cubeCorners()), animationMs_);
+      break;
+    default:
+      break;
   }
   showLegend();
   update();

@@ -167,7 +167,8 @@ void SelectionPanel::refreshResult() {
     chosen << tr("%1 (%2%)").arg(estimate.views[k]).arg(100 * estimate.weights[k], 0, 'f', 0);
   }
   // The numbers a reader looks for first come first: at N = 25 the list of views runs over several lines.
-  QString text = tr("<b>%1-%2</b>").arg(QString::fromStdString(selectorName(options.selector)).toUpper()).arg(options.views);
+  QString text =
+      tr("<b>%1-%2</b>").arg(QString::fromStdString(selectorName(options.selector)).toUpper()).arg(options.views);
   if (truth) text += tr("<br>Fused error: <b>%1 mm</b>").arg(errorMm(estimate), 0, 'f', 1);
   text += tr("<br>Views %1").arg(chosen.join(", "));
   if (comparison) {

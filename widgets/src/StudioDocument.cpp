@@ -190,16 +190,22 @@ std::vector<AnalysedFrame> StudioDocument::readRun(const QString& path, QString*
     const AnalysisFileReader reader(file);
     const AnalysisFileHeader& h = reader.header();
     check(h.recording, h.jointLayout, h.camera);
-    if (h.joints != bundle_->jointCount()) refuse("holds " + std::to_string(h.joints) + " joints a frame; the model has " + std::to_string(bundle_->jointCount()));
-    if (h.recordingFrames != frameCount()) refuse("is of a recording of " + std::to_string(h.recordingFrames) + " frames; the open one has " + std::to_string(frameCount()));
+    if (h.joints != bundle_->jointCount())
+      refuse("holds " + std::to_string(h.joints) + " joints a frame; the model has " +
+             std::to_string(bundle_->jointCount()));
+    if (h.recordingFrames != frameCount())
+      refuse("is of a recording of " + std::to_string(h.recordingFrames) + " frames; the open one has " +
+             std::to_string(frameCount()));
     frames = reader.readAll();
     source = tr("%1: model %2, options %3, written %4")
-                 .arg(path, QString::fromStdString(h.model), QString::fromStdString(h.options.dump()), QString::fromStdString(h.created));
+                 .arg(path, QString::fromStdString(h.model), QString::fromStdString(h.options.dump()),
+                      QString::fromStdString(h.created));
   } else {
     const FrameResults r = FrameResults::readJson(file);
     check(r.recording, r.jointLayout, r.camera);
     for (const FrameResult& f : r.frames) {
-      if (f.frame < 0 || f.frame >= frameCount()) refuse("holds frame " + std::to_string(f.frame) + ", beyond the recording's " + std::to_string(frameCount()));
+      if (f.frame < 0 || f.frame >= frameCount())
+        refuse("holds frame " + std::to_string(f.frame) + ", beyond the recording's " + std::to_string(frameCount()));
       std::optional<Eigen::MatrixX3d> truth;
       if (f.ok()) {
         const DepthFrame d = recording_->frame(f.frame);
@@ -207,10 +213,12 @@ std::vector<AnalysedFrame> StudioDocument::readRun(const QString& path, QString*
       }
       frames.push_back(AnalysedFrame::fromResult(f, camera, model.cubeMm, std::move(truth)));
     }
-    source = tr("%1: model %2, options %3").arg(path, QString::fromStdString(r.model), QString::fromStdString(r.options.dump()));
+    source = tr("%1: model %2, options %3")
+                 .arg(path, QString::fromStdString(r.model), QString::fromStdString(r.options.dump()));
   }
   for (const AnalysedFrame& f : frames) {
-    if (f.frame < 0 || f.frame >= frameCount()) refuse("holds frame " + std::to_string(f.frame) + ", beyond the recording's " + std::to_string(frameCount()));
+    if (f.frame < 0 || f.frame >= frameCount())
+      refuse("holds frame " + std::to_string(f.frame) + ", beyond the recording's " + std::to_string(frameCount()));
   }
   *sourceOut = source;
   return frames;

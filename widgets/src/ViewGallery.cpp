@@ -149,8 +149,8 @@ void ViewGallery::layoutCells() {
 ViewGallery::Cell ViewGallery::cellLayout(int view) const {
   Cell c;
   c.fontPx = fontPx_;
-  c.cell = QRect(left_ + (view % columns_) * cellWidth_, top_ + (view / columns_) * cellHeight_, cellWidth_,
-                 cellHeight_);
+  c.cell =
+      QRect(left_ + (view % columns_) * cellWidth_, top_ + (view / columns_) * cellHeight_, cellWidth_, cellHeight_);
   const QRect content = c.cell.adjusted(kEdge, kEdge, -kEdge, -kEdge);
   const QFontMetrics bold(labelFont(font(), fontPx_, true)), plain(labelFont(font(), fontPx_));
   const int line = bold.height();
@@ -159,8 +159,8 @@ ViewGallery::Cell ViewGallery::cellLayout(int view) const {
   const int top = content.top() + std::max(0, (content.height() - block) / 2);
   const int x = content.left() + (content.width() - labels) / 2;
   c.header = QRect(x, top, labels, line + 1);
-  c.image = QRect(content.left() + (content.width() - imageSide_) / 2, c.header.bottom() + 2 + kGold, imageSide_,
-                  imageSide_);
+  c.image =
+      QRect(content.left() + (content.width() - imageSide_) / 2, c.header.bottom() + 2 + kGold, imageSide_, imageSide_);
   c.selectionFrame = c.image.adjusted(-kGold, -kGold, kGold, kGold);
   c.footer = QRect(x, c.selectionFrame.bottom() + 2, labels, line + 1 + kBar + 1);
   c.indexLabel = QRect(c.header.left(), c.header.top(), c.header.width(), line);
@@ -281,8 +281,8 @@ void ViewGallery::paintView(QPainter& p, int view, const QRectF& r, double lineS
   auto skeleton = [&](const std::vector<QPointF>& joints, const QColor& colour, double width, double dot) {
     if (joints.empty()) return;
     for (int pass = 0; pass < 2; ++pass) {
-      p.setPen(QPen(pass == 0 ? QColor(0, 0, 0, 170) : colour, pass == 0 ? width + 2 : width, Qt::SolidLine,
-                    Qt::RoundCap));
+      p.setPen(
+          QPen(pass == 0 ? QColor(0, 0, 0, 170) : colour, pass == 0 ? width + 2 : width, Qt::SolidLine, Qt::RoundCap));
       for (const auto& [a, b] : bones_) {
         if (a < static_cast<int>(joints.size()) && b < static_cast<int>(joints.size()))
           p.drawLine(at(joints[static_cast<size_t>(a)]), at(joints[static_cast<size_t>(b)]));
@@ -366,10 +366,10 @@ void ViewGallery::paintEvent(QPaintEvent*) {
     }
     // Confidence: a bar as long as the view's share of the most confident view's.
     p.fillRect(c.confidenceBar, QColor(50, 52, 58));
-    p.fillRect(QRect(c.confidenceBar.left(), c.confidenceBar.top(),
-                     static_cast<int>(std::lround(c.confidenceBar.width() * v.confidence / best)),
-                     c.confidenceBar.height()),
-               QColor(90, 200, 255));
+    p.fillRect(
+        QRect(c.confidenceBar.left(), c.confidenceBar.top(),
+              static_cast<int>(std::lround(c.confidenceBar.width() * v.confidence / best)), c.confidenceBar.height()),
+        QColor(90, 200, 255));
     if (i == document_->pickedView()) {  // on the cell's edge, clear of every label
       p.setPen(QPen(Qt::white, 2, Qt::DashLine));
       p.setBrush(Qt::NoBrush);

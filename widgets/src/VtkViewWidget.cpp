@@ -2,12 +2,6 @@
 // into the widget's framebuffer. See docs/platform.md for why each step is needed.
 #include "hv/widgets/VtkViewWidget.h"
 
-#include <QKeyEvent>
-#include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QOpenGLFunctions>  // the GL enums (GLEW would clash with Qt's GL headers)
-#include <QSurfaceFormat>
-#include <QWheelEvent>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
@@ -16,6 +10,12 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>  // the GL enums (GLEW would clash with Qt's GL headers)
+#include <QSurfaceFormat>
+#include <QWheelEvent>
 
 namespace hv {
 
@@ -82,8 +82,7 @@ void VtkViewWidget::onWindowEvent(vtkObject*, unsigned long eventId, void* clien
       if (QOpenGLContext* context = self->context()) context->makeCurrent(context->surface());
       break;
     case vtkCommand::WindowIsCurrentEvent:
-      *static_cast<bool*>(callData) =
-          self->context() != nullptr && QOpenGLContext::currentContext() == self->context();
+      *static_cast<bool*>(callData) = self->context() != nullptr && QOpenGLContext::currentContext() == self->context();
       break;
     case vtkCommand::WindowFrameEvent:
       // A frame VTK rendered on its own (outside paintGL) still has to reach the screen. The frames paintGL
@@ -95,7 +94,8 @@ void VtkViewWidget::onWindowEvent(vtkObject*, unsigned long eventId, void* clien
       self->update();
       emit self->cameraChanged();
       break;
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -147,10 +147,14 @@ namespace {
 // The interactor event for a Qt button going down or up; 0 for buttons VTK does not handle.
 unsigned long buttonEvent(Qt::MouseButton button, bool press) {
   switch (button) {
-    case Qt::LeftButton: return press ? vtkCommand::LeftButtonPressEvent : vtkCommand::LeftButtonReleaseEvent;
-    case Qt::MiddleButton: return press ? vtkCommand::MiddleButtonPressEvent : vtkCommand::MiddleButtonReleaseEvent;
-    case Qt::RightButton: return press ? vtkCommand::RightButtonPressEvent : vtkCommand::RightButtonReleaseEvent;
-    default: return 0;
+    case Qt::LeftButton:
+      return press ? vtkCommand::LeftButtonPressEvent : vtkCommand::LeftButtonReleaseEvent;
+    case Qt::MiddleButton:
+      return press ? vtkCommand::MiddleButtonPressEvent : vtkCommand::MiddleButtonReleaseEvent;
+    case Qt::RightButton:
+      return press ? vtkCommand::RightButtonPressEvent : vtkCommand::RightButtonReleaseEvent;
+    default:
+      return 0;
   }
 }
 }  // namespace

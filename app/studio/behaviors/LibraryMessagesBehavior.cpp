@@ -20,7 +20,8 @@ LibraryMessagesBehavior::LibraryMessagesBehavior(StatusReporter* reporter) : QOb
         [target, level, message] {
           if (!target) return;
           if (target->batchMode()) {
-            std::fprintf(stderr, "handview-studio: %s: %s\n", logLevelName(level).c_str(), message.toLocal8Bit().constData());
+            std::fprintf(stderr, "handview-studio: %s: %s\n", logLevelName(level).c_str(),
+                         message.toLocal8Bit().constData());
           }
           target->status(message);
         },

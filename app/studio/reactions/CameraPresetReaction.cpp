@@ -15,10 +15,18 @@ CameraPresetReaction::CameraPresetReaction(QAction* action, widgets::SceneView* 
   using Viewpoint = widgets::SceneView::Viewpoint;
   connect(action, &QAction::triggered, this, [=] {
     switch (preset) {
-      case Preset::Reset: scene->resetCamera(); break;
-      case Preset::OriginalCamera: scene->lookThroughOriginalCamera(); break;
-      case Preset::Side: scene->showViewpoint(Viewpoint::Side); break;
-      case Preset::Top: scene->showViewpoint(Viewpoint::Top); break;
+      case Preset::Reset:
+        scene->resetCamera();
+        break;
+      case Preset::OriginalCamera:
+        scene->lookThroughOriginalCamera();
+        break;
+      case Preset::Side:
+        scene->showViewpoint(Viewpoint::Side);
+        break;
+      case Preset::Top:
+        scene->showViewpoint(Viewpoint::Top);
+        break;
       case Preset::PickedView:
         if (document->pickedView() >= 0)
           scene->lookThroughVirtualCamera(document->pickedView());

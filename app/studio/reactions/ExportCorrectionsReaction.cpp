@@ -2,11 +2,11 @@
 #include "reactions/ExportCorrectionsReaction.h"
 
 #include "StatusReporter.h"
-#include "reactions/DialogFolder.h"
-#include "reactions/RecordingRequired.h"
 #include "hv/core/Error.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
+#include "reactions/DialogFolder.h"
+#include "reactions/RecordingRequired.h"
 
 #include <QAction>
 #include <QFileDialog>
@@ -18,10 +18,9 @@ ExportCorrectionsReaction::ExportCorrectionsReaction(QAction* action, widgets::S
     : QObject(action), document_(document), reporter_(reporter) {
   enableOnceARecordingIsOpen(action, document_);
   connect(action, &QAction::triggered, this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(reporter_->window(), tr("Export Corrected Joints"),
-                                     DialogFolder::start("corrections", document_, "corrected.txt"),
-                                     tr("UVD text (*.txt);;HandView recording (folder)"));
+    const QString path = QFileDialog::getSaveFileName(reporter_->window(), tr("Export Corrected Joints"),
+                                                      DialogFolder::start("corrections", document_, "corrected.txt"),
+                                                      tr("UVD text (*.txt);;HandView recording (folder)"));
     DialogFolder::remember("corrections", path);
     if (!path.isEmpty()) exportTo(path);
   });

@@ -2,11 +2,11 @@
 #include "reactions/ExportResultsReaction.h"
 
 #include "StatusReporter.h"
-#include "reactions/RecordingRequired.h"
 #include "hv/io/RecordingAnalyzer.h"
 #include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/BackgroundTask.h"
 #include "hv/widgets/StudioDocument.h"
+#include "reactions/RecordingRequired.h"
 
 #include <QAction>
 #include <QFileDialog>

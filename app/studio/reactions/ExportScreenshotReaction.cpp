@@ -2,8 +2,8 @@
 #include "reactions/ExportScreenshotReaction.h"
 
 #include "StatusReporter.h"
-#include "reactions/DialogFolder.h"
 #include "hv/widgets/SceneView.h"
+#include "reactions/DialogFolder.h"
 
 #include <QAction>
 #include <QFileDialog>
@@ -21,9 +21,9 @@ ExportScreenshotReaction::ExportScreenshotReaction(QAction* action, widgets::Sce
     const QString choice =
         QInputDialog::getItem(reporter_->window(), tr("Export Screenshot"), tr("Capture:"), what, 0, false, &ok);
     if (!ok) return;
-    const QString path =
-        QFileDialog::getSaveFileName(reporter_->window(), tr("Export Screenshot"),
-                                     DialogFolder::start("screenshot", document_, "handview.png"), tr("PNG images (*.png)"));
+    const QString path = QFileDialog::getSaveFileName(reporter_->window(), tr("Export Screenshot"),
+                                                      DialogFolder::start("screenshot", document_, "handview.png"),
+                                                      tr("PNG images (*.png)"));
     DialogFolder::remember("screenshot", path);
     if (!path.isEmpty()) save(path, choice == what[0] ? Capture::Window : Capture::Scene);
   });
@@ -40,7 +40,8 @@ bool ExportScreenshotReaction::save(QString path, Capture capture) {
     reporter_->error(tr("%1: cannot write the screenshot").arg(path));
     return false;
   }
-  reporter_->status(tr("Saved the screenshot (%1 \u00d7 %2 pixels) to %3").arg(shot.width()).arg(shot.height()).arg(path));
+  reporter_->status(
+      tr("Saved the screenshot (%1 \u00d7 %2 pixels) to %3").arg(shot.width()).arg(shot.height()).arg(path));
   return true;
 }
 

@@ -2,10 +2,10 @@
 #include "reactions/ExportVideoReaction.h"
 
 #include "StatusReporter.h"
-#include "reactions/RecordingRequired.h"
 #include "hv/core/Error.h"
 #include "hv/io/VideoFile.h"
 #include "hv/widgets/StudioDocument.h"
+#include "reactions/RecordingRequired.h"
 
 #include <QAction>
 #include <QFileDialog>

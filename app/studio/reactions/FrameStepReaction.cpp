@@ -1,8 +1,8 @@
 // Stepping through frames.
 #include "reactions/FrameStepReaction.h"
 
-#include "reactions/RecordingRequired.h"
 #include "hv/widgets/StudioDocument.h"
+#include "reactions/RecordingRequired.h"
 
 #include <QAction>
 

@@ -2,11 +2,11 @@
 #include "reactions/ImportComparisonReaction.h"
 
 #include "StatusReporter.h"
-#include "reactions/DialogFolder.h"
-#include "reactions/RecordingRequired.h"
 #include "hv/io/UvdResultScoring.h"
 #include "hv/widgets/BackgroundTask.h"
 #include "hv/widgets/StudioDocument.h"
+#include "reactions/DialogFolder.h"
+#include "reactions/RecordingRequired.h"
 
 #include <QAction>
 #include <QFileDialog>
@@ -19,9 +19,9 @@ ImportComparisonReaction::ImportComparisonReaction(QAction* action, widgets::Stu
     : QObject(action), document_(document), reporter_(reporter) {
   enableOnceARecordingIsOpen(action, document_);
   connect(action, &QAction::triggered, this, [this] {
-    const QStringList paths =
-        QFileDialog::getOpenFileNames(reporter_->window(), tr("Import Results for Comparison"),
-                                      DialogFolder::start("comparison", document_), tr("UVD text (*.txt);;All files (*)"));
+    const QStringList paths = QFileDialog::getOpenFileNames(reporter_->window(), tr("Import Results for Comparison"),
+                                                            DialogFolder::start("comparison", document_),
+                                                            tr("UVD text (*.txt);;All files (*)"));
     if (!paths.isEmpty()) DialogFolder::remember("comparison", paths.first());
     import(paths);
   });

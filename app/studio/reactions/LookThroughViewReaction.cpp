@@ -22,8 +22,8 @@ LookThroughViewReaction::LookThroughViewReaction(QAction* action, widgets::Scene
     bool ok = false;
     // The picked view first: the one the user is most likely looking at in the gallery.
     const int start = document->pickedView() >= 0 ? document->pickedView() : VirtualCameraRig::kOriginalView;
-    const int view = QInputDialog::getInt(scene->window(), tr("Look Through View"), tr("Virtual camera (0–24):"),
-                                          start, 0, VirtualCameraRig::kGridViews - 1, 1, &ok);
+    const int view = QInputDialog::getInt(scene->window(), tr("Look Through View"), tr("Virtual camera (0–24):"), start,
+                                          0, VirtualCameraRig::kGridViews - 1, 1, &ok);
     if (ok) scene->lookThroughVirtualCamera(view);
   });
 }

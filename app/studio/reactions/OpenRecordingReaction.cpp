@@ -2,9 +2,9 @@
 #include "reactions/OpenRecordingReaction.h"
 
 #include "StatusReporter.h"
-#include "reactions/DialogFolder.h"
 #include "hv/core/Error.h"
 #include "hv/widgets/StudioDocument.h"
+#include "reactions/DialogFolder.h"
 #include "reactions/RecentFilesReaction.h"
 
 #include <QAction>

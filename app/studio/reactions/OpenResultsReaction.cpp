@@ -2,10 +2,10 @@
 #include "reactions/OpenResultsReaction.h"
 
 #include "StatusReporter.h"
-#include "reactions/RecordingRequired.h"
 #include "hv/core/Error.h"
 #include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/StudioDocument.h"
+#include "reactions/RecordingRequired.h"
 
 #include <QAction>
 #include <QFileDialog>
@@ -29,13 +29,12 @@ bool OpenResultsReaction::open(const QString& path) {
   try {
     if (kind_ == Kind::Results) {
       document_->openResults(path);
-      reporter_->status(tr("%1 frames known; numbers from %2")
-                            .arg(document_->store().keptCount())
-                            .arg(document_->analysisSource()));
+      reporter_->status(
+          tr("%1 frames known; numbers from %2").arg(document_->store().keptCount()).arg(document_->analysisSource()));
     } else {
       document_->openSecondRun(path);
-      reporter_->status(tr("Comparing with %1: the timeline shows how far the runs are apart")
-                            .arg(document_->secondRunSource()));
+      reporter_->status(
+          tr("Comparing with %1: the timeline shows how far the runs are apart").arg(document_->secondRunSource()));
     }
     return true;
   } catch (const Error& e) {

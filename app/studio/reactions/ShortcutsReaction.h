@@ -18,9 +18,9 @@ class ShortcutsReaction : public QObject {
 
  public:
   struct Entry {
-    QString where;     // the menu or dock it is in
-    QString what;      // the action's text, without its mnemonic
-    QString keys;      // every shortcut, in the platform's notation
+    QString where;  // the menu or dock it is in
+    QString what;   // the action's text, without its mnemonic
+    QString keys;   // every shortcut, in the platform's notation
   };
   ShortcutsReaction(QAction* action, QWidget* window);
   // Every action and button of `window` that has a shortcut, in menu order.

@@ -12,8 +12,8 @@
 #include "nn/ModelNetworks.h"
 
 #include <c10/util/Exception.h>
-#include <cstring>
 #include <torch/torch.h>
+#include <cstring>
 #include <tuple>
 
 namespace hv {
@@ -116,11 +116,11 @@ CudaGraphCache::Pending BatchPath::queue(const std::vector<at::Tensor>& inputs, 
     const CudaGraphCache::Computation computation = [this, &options, dtype, folded](const std::vector<at::Tensor>& in) {
       return compute(in, options, dtype, folded);
     };
-    const std::string key = graphs_.enabled() ? selectorName(options.selector) + "/" + std::to_string(options.views) +
-                                                    "/" + fusionName(options.fusion) + "/" + address + "/" +
-                                                    c10::toString(dtype) +
-                                                    (folded ? "/folded " + std::to_string(folded->generation) : "")
-                                              : std::string();
+    const std::string key = graphs_.enabled()
+                                ? selectorName(options.selector) + "/" + std::to_string(options.views) + "/" +
+                                      fusionName(options.fusion) + "/" + address + "/" + c10::toString(dtype) +
+                                      (folded ? "/folded " + std::to_string(folded->generation) : "")
+                                : std::string();
     return graphs_.start(key, inputs, device_, computation, lane);
   } catch (const c10::OutOfMemoryError& e) {
     // A batch too large for the card: the graphs' memory pools and LibTorch's cached blocks, most of what was

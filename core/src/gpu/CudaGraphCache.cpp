@@ -87,8 +87,8 @@ CudaGraphCache::Pending CudaGraphCache::startEagerly(const std::vector<at::Tenso
   return queueDownload(compute(upload(hostInputs, device)), -1, device);
 }
 
-CudaGraphCache::Pending CudaGraphCache::queueDownload(const std::vector<at::Tensor>& deviceOutputs,
-                                                      std::int64_t rows, const c10::Device& device) {
+CudaGraphCache::Pending CudaGraphCache::queueDownload(const std::vector<at::Tensor>& deviceOutputs, std::int64_t rows,
+                                                      const c10::Device& device) {
   Pending pending;
   pending.outputs_ = download(deviceOutputs, rows);
 #ifdef HV_TORCH_CUDA
@@ -193,7 +193,8 @@ CudaGraphCache::Pending CudaGraphCache::start(const std::string& key, const std:
   const std::int64_t batch = hostInputs[0].size(0);
   std::string family = std::to_string(lane) + "|" + key;
   for (const at::Tensor& t : hostInputs) {
-    if (t.dim() == 0 || t.size(0) != batch) throw std::invalid_argument("CudaGraphCache: inputs of different batch sizes");
+    if (t.dim() == 0 || t.size(0) != batch)
+      throw std::invalid_argument("CudaGraphCache: inputs of different batch sizes");
     family += "|" + std::string(c10::toString(t.scalar_type()));
     for (std::int64_t d = 1; d < t.dim(); ++d) family += "," + std::to_string(t.size(d));
   }

@@ -93,10 +93,10 @@ A2JOutput A2JImpl::decode(torch::Tensor classification, torch::Tensor regression
   }
   A2JOutput out;
   const torch::Tensor anchors = anchors_.to(classification.device(), classification.scalar_type()).view({1, -1, 1, 2});
-  const torch::Tensor p = torch::softmax(classification, 1);                 // over the 1936 anchors
-  out.anchorJoints = (p.unsqueeze(-1) * anchors).sum(1);                     // (B, J, 2)
+  const torch::Tensor p = torch::softmax(classification, 1);  // over the 1936 anchors
+  out.anchorJoints = (p.unsqueeze(-1) * anchors).sum(1);      // (B, J, 2)
   const torch::Tensor joint2d = (p.unsqueeze(-1) * (anchors + regression)).sum(1);
-  const torch::Tensor d = (p * depth).sum(1);                                // (B, J)
+  const torch::Tensor d = (p * depth).sum(1);  // (B, J)
   out.joints = torch::cat({joint2d, d.unsqueeze(-1)}, -1);
   out.classification = std::move(classification);
   out.regression = std::move(regression);

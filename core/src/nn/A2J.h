@@ -7,7 +7,7 @@
 
 namespace hv::nn {
 
-constexpr int kFeatureSize = 11;    // 176 / 16
+constexpr int kFeatureSize = 11;  // 176 / 16
 constexpr int kAnchorsPerCell = 16;
 constexpr int kAnchorCount = kFeatureSize * kFeatureSize * kAnchorsPerCell;  // 1936
 

@@ -2,9 +2,9 @@
 
 #include "hv/core/Error.h"
 
+#include <torch/torch.h>
 #include <map>
 #include <sstream>
-#include <torch/torch.h>
 #include <type_traits>
 
 namespace hv::nn {

@@ -3,19 +3,20 @@
 
 #include "hv/core/Error.h"
 
+#include <torch/torch.h>
 #include <set>
 #include <sstream>
-#include <torch/torch.h>
 
 namespace hv::nn {
 
 std::vector<std::pair<std::string, torch::Tensor>> moduleState(const torch::nn::Module& module,
-                                                              const std::string& prefix) {
+                                                               const std::string& prefix) {
   std::vector<std::pair<std::string, torch::Tensor>> state;
   // PyTorch's order: each module's own parameters, then its own buffers, depth first.
   for (const auto& item : module.named_modules("", /*include_self=*/true)) {
     const std::string base = item.key().empty() ? prefix : prefix + item.key() + ".";
-    for (const auto& p : item.value()->named_parameters(/*recurse=*/false)) state.emplace_back(base + p.key(), p.value());
+    for (const auto& p : item.value()->named_parameters(/*recurse=*/false))
+      state.emplace_back(base + p.key(), p.value());
     for (const auto& b : item.value()->named_buffers(/*recurse=*/false)) state.emplace_back(base + b.key(), b.value());
   }
   return state;
@@ -38,8 +39,8 @@ int loadModuleState(torch::nn::Module& module, const SafetensorsFile& file, cons
     if (it == file.tensors().end()) throw Error(file.path() + ": missing tensor '" + name + "'");
     const at::Tensor& source = it->second;
     if (source.sizes() != target.sizes()) {
-      throw Error(file.path() + ": tensor '" + name + "' has shape " + shapeText(source.sizes()) + ", the model needs " +
-                  shapeText(target.sizes()));
+      throw Error(file.path() + ": tensor '" + name + "' has shape " + shapeText(source.sizes()) +
+                  ", the model needs " + shapeText(target.sizes()));
     }
     if (at::isFloatingType(source.scalar_type()) != at::isFloatingType(target.scalar_type())) {
       throw Error(file.path() + ": tensor '" + name + "' has the wrong kind of dtype for the model");

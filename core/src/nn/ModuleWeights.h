@@ -3,15 +3,16 @@
 
 #include "SafetensorsFile.h"
 
-#include <string>
 #include <torch/nn/module.h>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace hv::nn {
 
 // The module's parameters and buffers in PyTorch's state_dict order, each name prefixed with `prefix`.
-std::vector<std::pair<std::string, torch::Tensor>> moduleState(const torch::nn::Module& module, const std::string& prefix);
+std::vector<std::pair<std::string, torch::Tensor>> moduleState(const torch::nn::Module& module,
+                                                               const std::string& prefix);
 
 // Copies prefix + name of every module tensor from `file` (F16/BF16 converted to the module's F32).
 // Strict: a missing tensor, a shape mismatch, or a file tensor under `prefix` the module does not have

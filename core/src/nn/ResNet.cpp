@@ -20,10 +20,14 @@ BackboneKind backboneFromName(const std::string& name) {
 
 std::string backboneName(BackboneKind kind) {
   switch (kind) {
-    case BackboneKind::ResNet18: return "resnet18";
-    case BackboneKind::ResNet34: return "resnet34";
-    case BackboneKind::ResNet50: return "resnet50";
-    case BackboneKind::ResNet18Tiny: return "resnet18-tiny";
+    case BackboneKind::ResNet18:
+      return "resnet18";
+    case BackboneKind::ResNet34:
+      return "resnet34";
+    case BackboneKind::ResNet50:
+      return "resnet50";
+    case BackboneKind::ResNet18Tiny:
+      return "resnet18-tiny";
   }
   return "resnet50";
 }
@@ -74,7 +78,7 @@ torch::Tensor ResNetBlockImpl::forward(torch::Tensor x) {
 ResNetImpl::ResNetImpl(BackboneKind kind) {
   const bool bottleneck = kind == BackboneKind::ResNet50;
   const bool tiny = kind == BackboneKind::ResNet18Tiny;
-  const std::array<int, 4> blocks = tiny                           ? std::array<int, 4>{1, 1, 1, 1}
+  const std::array<int, 4> blocks = tiny                             ? std::array<int, 4>{1, 1, 1, 1}
                                     : kind == BackboneKind::ResNet18 ? std::array<int, 4>{2, 2, 2, 2}
                                                                      : std::array<int, 4>{3, 4, 6, 3};
   const std::int64_t w = tiny ? 8 : 64;
@@ -95,7 +99,8 @@ torch::nn::Sequential ResNetImpl::makeLayer(bool bottleneck, std::int64_t& inPla
                                             std::int64_t stride, bool dilateLaterBlocks) {
   torch::nn::Sequential layer;
   for (int b = 0; b < blocks; ++b) {
-    layer->push_back(ResNetBlock(bottleneck, inPlanes, planes, b == 0 ? stride : 1, dilateLaterBlocks && b > 0 ? 2 : 1));
+    layer->push_back(
+        ResNetBlock(bottleneck, inPlanes, planes, b == 0 ? stride : 1, dilateLaterBlocks && b > 0 ? 2 : 1));
     inPlanes = bottleneck ? planes * 4 : planes;
   }
   return layer;

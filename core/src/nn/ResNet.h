@@ -1,12 +1,12 @@
 // The modified ResNets of the method: layer4 with stride 1 and dilation 2, torchvision parameter names.
 #pragma once
 
-#include <string>
 #include <torch/nn/module.h>
 #include <torch/nn/modules/batchnorm.h>
 #include <torch/nn/modules/container/sequential.h>
 #include <torch/nn/modules/conv.h>
 #include <torch/nn/modules/linear.h>
+#include <string>
 
 namespace hv::nn {
 

@@ -15,9 +15,7 @@ namespace hv::nn {
 namespace F = torch::nn::functional;
 
 namespace {
-torch::nn::LayerNorm layerNorm() {
-  return torch::nn::LayerNorm(torch::nn::LayerNormOptions({256}).eps(1e-6));
-}
+torch::nn::LayerNorm layerNorm() { return torch::nn::LayerNorm(torch::nn::LayerNormOptions({256}).eps(1e-6)); }
 torch::Tensor drop(const torch::Tensor& x, double p, bool training) {
   return F::dropout(x, F::DropoutFuncOptions().p(p).training(training));
 }
@@ -68,8 +66,9 @@ torch::Tensor TeacherConfidenceNetImpl::encoderInput(const torch::Tensor& classi
                                                      const torch::Tensor& regression, const torch::Tensor& depth) {
   const std::int64_t b = classification.size(0), n = classification.size(1), j = classification.size(3);
   // (B, N, 1936, J, 4) with t = cls, offset 0, offset 1, depth; the 1936 anchors split as (w, h, a).
-  const torch::Tensor stacked = torch::stack({classification, regression.select(-1, 0), regression.select(-1, 1), depth}, -1)
-                                    .view({b, n, kFeatureSize, kFeatureSize, kAnchorsPerCell, j, 4});
+  const torch::Tensor stacked =
+      torch::stack({classification, regression.select(-1, 0), regression.select(-1, 1), depth}, -1)
+          .view({b, n, kFeatureSize, kFeatureSize, kAnchorsPerCell, j, 4});
   // -> (B, N, J, a, t, w, h): channel 4a+t, map[p = w][q = h].
   return stacked.permute({0, 1, 5, 4, 6, 2, 3}).reshape({b * n * j, 4 * kAnchorsPerCell, kFeatureSize, kFeatureSize});
 }

@@ -49,7 +49,8 @@ class TeacherConfidenceNetImpl : public torch::nn::Module {
  public:
   explicit TeacherConfidenceNetImpl(double dropout = 0.0);
   // Head outputs of N views: classification (B, N, 1936, J), regression (B, N, 1936, J, 2), depth (B, N, 1936, J).
-  TeacherOutput forward(const torch::Tensor& classification, const torch::Tensor& regression, const torch::Tensor& depth);
+  TeacherOutput forward(const torch::Tensor& classification, const torch::Tensor& regression,
+                        const torch::Tensor& depth);
   // The same from encoderInput's maps of B*N views (in any memory format).
   TeacherOutput forwardMaps(const torch::Tensor& maps, std::int64_t b, std::int64_t n);
   // Every dropout inside the attention and the feed-forward block (0.5 while training, method.md §5.2).

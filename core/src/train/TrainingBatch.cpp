@@ -6,13 +6,13 @@
 #include "hv/core/Error.h"
 #include "hv/core/ViewGeometry.h"
 
+#include <torch/torch.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numeric>
 #include <random>
-#include <torch/torch.h>
 
 namespace hv {
 

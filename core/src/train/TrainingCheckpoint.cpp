@@ -7,9 +7,9 @@
 #include "nn/ModuleWeights.h"
 #include "train/TrainingLog.h"
 
+#include <torch/torch.h>
 #include <map>
 #include <sstream>
-#include <torch/torch.h>
 
 namespace hv {
 
@@ -18,7 +18,8 @@ namespace {
 constexpr const char* kCheckpointFile = "checkpoint.safetensors";
 constexpr const char* kBestFile = "best.safetensors";
 
-std::vector<std::pair<std::string, torch::Tensor>> parametersOf(const torch::nn::Module& module, const std::string& prefix) {
+std::vector<std::pair<std::string, torch::Tensor>> parametersOf(const torch::nn::Module& module,
+                                                                const std::string& prefix) {
   std::vector<std::pair<std::string, torch::Tensor>> out;
   for (const auto& item : module.named_parameters(true)) out.emplace_back(prefix + item.key(), item.value());
   return out;
@@ -91,8 +92,7 @@ std::optional<std::pair<int, double>> TrainingCheckpoint::resume(nn::Adam& adam,
   auto meta = [&](const std::string& key) { return metadataValue(file, key, path, "a HandView training checkpoint"); };
   if (meta("format") != "handview-training-checkpoint") throw Error(path + ": not a HandView training checkpoint");
   if (meta("stage") != trainingStageName(stage_)) {
-    throw Error(path + ": holds the " + meta("stage") + " stage, but this run trains the " +
-                trainingStageName(stage_));
+    throw Error(path + ": holds the " + meta("stage") + " stage, but this run trains the " + trainingStageName(stage_));
   }
   if (meta("backbone") != backbone) {
     throw Error(path + ": was trained with a " + meta("backbone") + " backbone, this model has " + backbone);

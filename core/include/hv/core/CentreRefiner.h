@@ -55,16 +55,16 @@ class CentreRefiner {
 
 // The centre stage of `handview train`: the refiner trained on synthetic frames with clutter.
 struct CentreTrainingOptions {
-  int frames = 3000;            // synthetic training frames (each gives several crops)
-  int cropsPerFrame = 6;        // one at the depth locator's centre, the others around the true centre
+  int frames = 3000;      // synthetic training frames (each gives several crops)
+  int cropsPerFrame = 6;  // one at the depth locator's centre, the others around the true centre
   std::uint64_t seed = 0;
   int steps = 3000;
   int batch = 64;
   double learningRate = 1e-3;
-  double cubeMm = 300;          // the refiner's crop
-  double locatorCubeMm = 280;   // the depth locator's cube: the model's crop cube
+  double cubeMm = 300;         // the refiner's crop
+  double locatorCubeMm = 280;  // the depth locator's cube: the model's crop cube
   int iterations = 3;
-  int heldOutFrames = 300;      // synthetic frames of a validation seed, with the same clutter
+  int heldOutFrames = 300;  // synthetic frames of a validation seed, with the same clutter
   std::uint64_t heldOutSeed = 1000004;
   double maxTimeS = 0;          // 0: no limit
   std::string clutter = "all";  // SceneClutter::fromNames

@@ -11,11 +11,11 @@
 namespace hv {
 
 struct DepthFrame {
-  std::string name;                 // shown in messages: file name or "frame 12 of X"
+  std::string name;  // shown in messages: file name or "frame 12 of X"
   CameraIntrinsics intrinsics;
-  std::vector<float> depthMm;       // row-major width*height, 0 = no measurement
+  std::vector<float> depthMm;                        // row-major width*height, 0 = no measurement
   std::optional<Eigen::MatrixX3d> groundTruthXyzMm;  // joints x 3, camera frame (y down)
-  std::string layoutName;           // JointLayout of groundTruthXyzMm, empty when there is none
+  std::string layoutName;                            // JointLayout of groundTruthXyzMm, empty when there is none
 
   int width() const { return intrinsics.width; }
   int height() const { return intrinsics.height; }

@@ -13,10 +13,10 @@ namespace hv {
 struct MethodEvaluation {
   std::string name;
   int frames = 0;
-  double meanErrorMm = 0;                  // mean over frames and joints
-  std::vector<double> perJointErrorMm;     // mean over frames, per joint
-  std::vector<double> frameMaxErrorMm;     // max over joints, per frame
-  std::vector<double> frameMeanErrorMm;    // mean over joints, per frame
+  double meanErrorMm = 0;                // mean over frames and joints
+  std::vector<double> perJointErrorMm;   // mean over frames, per joint
+  std::vector<double> frameMaxErrorMm;   // max over joints, per frame
+  std::vector<double> frameMeanErrorMm;  // mean over joints, per frame
   // Fraction of frames whose max joint error is <= t mm, for t = 0, 1, ..., maxThresholdMm.
   std::vector<double> successCurve;
   double successRate(double thresholdMm) const;  // the same fraction for any threshold

@@ -16,7 +16,7 @@ struct HandCrop {
   Eigen::Vector3d cubeMm;       // cube edge along x, y, z
   // crop_trans, float32 as in the official code: original pixel (u, v, 1) -> crop pixel, corner aligned.
   Eigen::Matrix3f cropTrans;
-  std::vector<float> depthMm;   // kSize*kSize raw depth in mm, 0 = background
+  std::vector<float> depthMm;  // kSize*kSize raw depth in mm, 0 = background
   int validPixels = 0;
 
   // Crops `frame` around `centreUvd`. Throws hv::Error ("no valid hand ...") when fewer than 40 pixels,

@@ -12,13 +12,13 @@ namespace hv {
 class HandLocator {
  public:
   struct Options {
-    double cubeMm = 250;           // the crop cube: bounds the depth band and the largest hand-sized surface
-    double nearMm = 150;           // depth range searched for the hand
+    double cubeMm = 250;  // the crop cube: bounds the depth band and the largest hand-sized surface
+    double nearMm = 150;  // depth range searched for the hand
     double farMm = 1500;
-    double continuityMm = 20;      // neighbour pixels closer than this in depth belong to one surface
-    double minHandAreaMm2 = 2500;  // a surface smaller than this (50 x 50 mm) is noise, not a hand
-    double surfaceToCentreMm = 10; // the visible surface lies about this far in front of the joints' mean
-    double palmRadiusMm = 60;      // the mean-shift kernel: about the palm's half width plus the knuckles
+    double continuityMm = 20;       // neighbour pixels closer than this in depth belong to one surface
+    double minHandAreaMm2 = 2500;   // a surface smaller than this (50 x 50 mm) is noise, not a hand
+    double surfaceToCentreMm = 10;  // the visible surface lies about this far in front of the joints' mean
+    double palmRadiusMm = 60;       // the mean-shift kernel: about the palm's half width plus the knuckles
     int maxIterations = 30;
   };
 
@@ -39,7 +39,8 @@ class HandLocator {
   // it first follows the hand from the previous frame: the hand-sized surface nearest to last frame's
   // centre, climbed from there (so it does not jump to a nearer forearm or body), and only when there is
   // none inside last frame's cube the full search. Throws hv::Error when no hand is found.
-  Eigen::Vector3d locate(const DepthFrame& frame, const std::optional<Eigen::Vector3d>& previousUvd = std::nullopt) const;
+  Eigen::Vector3d locate(const DepthFrame& frame,
+                         const std::optional<Eigen::Vector3d>& previousUvd = std::nullopt) const;
 
   const Options& options() const { return options_; }
 

@@ -12,11 +12,11 @@ namespace hv {
 enum class Finger { Thumb, Index, Middle, Ring, Little, Palm };
 
 struct JointLayout {
-  std::string name;                          // "nyu14", "icvl16", "hands2019", "handview21"
+  std::string name;  // "nyu14", "icvl16", "hands2019", "handview21"
   std::vector<std::string> jointNames;
-  std::vector<Finger> jointFingers;          // which finger (or the palm) each joint belongs to
-  std::vector<std::pair<int, int>> bones;    // parent -> child joint indices
-  std::vector<int> centreJoints;             // joints averaged for the hand centre (method.md §1.1)
+  std::vector<Finger> jointFingers;        // which finger (or the palm) each joint belongs to
+  std::vector<std::pair<int, int>> bones;  // parent -> child joint indices
+  std::vector<int> centreJoints;           // joints averaged for the hand centre (method.md §1.1)
 
   int jointCount() const { return static_cast<int>(jointNames.size()); }
   // Mean of the centre joints (rows of joints, mm): the official hand-centre rule of the dataset.

@@ -19,15 +19,15 @@ class CentreRefiner;  // hv/core/CentreRefiner.h
 struct ModelBundleInfo {
   std::string name = "untitled";
   std::string description;
-  std::string jointLayout = "nyu14";          // a JointLayout name
-  Dataset camera = Dataset::Nyu;              // the camera preset it was trained for
+  std::string jointLayout = "nyu14";  // a JointLayout name
+  Dataset camera = Dataset::Nyu;      // the camera preset it was trained for
   Eigen::Vector3d cubeMm{280, 280, 280};
-  std::string backbone = "resnet50";          // A2J backbone: resnet18, resnet34 or resnet50
-  int views = 25;                             // the candidate views (the 25-grid)
+  std::string backbone = "resnet50";  // A2J backbone: resnet18, resnet34 or resnet50
+  int views = 25;                     // the candidate views (the 25-grid)
   bool hasStudent = true;
-  bool randomWeights = false;                 // untrained weights: the studio says so plainly
-  Json source;                                // where the weights came from (converter, trainer, ...)
-  Json metrics;                               // measured test metrics
+  bool randomWeights = false;  // untrained weights: the studio says so plainly
+  Json source;                 // where the weights came from (converter, trainer, ...)
+  Json metrics;                // measured test metrics
 };
 
 class ModelBundle {

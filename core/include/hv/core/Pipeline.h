@@ -49,7 +49,8 @@ class Pipeline {
   // With options.cudaGraphs, each batch shape (frames, selector, N, fusion) is captured once as a CUDA graph
   // and replayed after that; a smaller batch (down to a quarter) replays a larger one's graph, padded.
   // Throws GpuMemoryError when the batch does not fit in the GPU's memory (smaller ones may).
-  std::vector<Estimate> estimateBatch(const std::vector<HandCrop>& crops, const std::vector<CameraIntrinsics>& intrinsics,
+  std::vector<Estimate> estimateBatch(const std::vector<HandCrop>& crops,
+                                      const std::vector<CameraIntrinsics>& intrinsics,
                                       const SelectionOptions& options) const;
   // estimateBatch in two halves, so that the GPU need not wait for the host between batches: startBatch
   // does the host's share, queues the rest (upload, graph, download into pinned memory) and returns;

@@ -18,7 +18,7 @@ struct HandPose {
   std::array<double, 4> mcpFlex{}, mcpAbduct{}, pipFlex{}, dipFlex{};
   // Thumb: CMC flexion and abduction, MCP and IP flexion (degrees).
   double thumbCmcFlex = 0, thumbCmcAbduct = 30, thumbMcpFlex = 0, thumbIpFlex = 0;
-  double wristFlex = 0, wristDeviation = 0;  // degrees
+  double wristFlex = 0, wristDeviation = 0;                      // degrees
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  // hand frame -> camera frame
   Eigen::Vector3d centreMm{0, 0, 450};                           // where the palm's centre goes (camera frame)
   // The forearm, from the wrist (camera frame, unit length); zero: straight on from the unbent hand.
@@ -27,13 +27,13 @@ struct HandPose {
 };
 
 struct HandShape {
-  double handLengthMm = 190;                 // wrist crease to middle fingertip
+  double handLengthMm = 190;                         // wrist crease to middle fingertip
   std::array<double, 5> fingerScale{1, 1, 1, 1, 1};  // thumb..little, a few per cent around 1
 };
 
 struct SensorModel {
-  double noiseAt500Mm = 1.5;     // depth noise sigma (mm) at 0.5 m, growing with the square of depth
-  double grazingLimitDeg = 72;   // surfaces seen at a steeper angle return no depth
+  double noiseAt500Mm = 1.5;    // depth noise sigma (mm) at 0.5 m, growing with the square of depth
+  double grazingLimitDeg = 72;  // surfaces seen at a steeper angle return no depth
   bool enabled = true;
 };
 

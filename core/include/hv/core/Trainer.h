@@ -33,31 +33,31 @@ struct TrainingOptions {
   int steps = 1000;
   int batchFrames = 0;  // 0: the official 10 frames (x 25 views) for the teacher, 32 for the student
   double learningRate = 5e-4, weightDecay = 1e-6;
-  double gamma = 0.95;       // ExponentialLR factor, applied every decayEverySteps (an official "epoch")
+  double gamma = 0.95;  // ExponentialLR factor, applied every decayEverySteps (an official "epoch")
   int decayEverySteps = 500;
-  int selectViews = 3;       // stage 1: L_J fuses the teacher's top-N views (the official default N)
-  double dropout = 0.5;      // in the networks being trained (A2J x3/x4 and the teacher, or the student)
+  int selectViews = 3;   // stage 1: L_J fuses the teacher's top-N views (the official default N)
+  double dropout = 0.5;  // in the networks being trained (A2J x3/x4 and the teacher, or the student)
   Device device = Device::Cpu;
   bool mixedPrecision = true;  // bf16 autocast on CUDA; the CPU always runs fp32
   TrainingAugmentation augmentation;
-  int evalEvery = 100;         // held-out errors every N steps (and at the end)
-  int evalFrames = 256;        // held-out frames per evaluation
-  int checkpointEvery = 200;   // and at the end
+  int evalEvery = 100;        // held-out errors every N steps (and at the end)
+  int evalFrames = 256;       // held-out frames per evaluation
+  int checkpointEvery = 200;  // and at the end
   // Keep the weights of the best held-out evaluation (SELECT-N for the teacher stage, LIGHT-N for the
   // student) in outDir/best.safetensors and ship those rather than the last step's. The held-out frames
   // then choose the model: they must not be the test frames.
   bool keepBest = false;
-  double maxSeconds = 0;       // > 0: stop (checkpoint, evaluate, save) once this run has trained so long
+  double maxSeconds = 0;  // > 0: stop (checkpoint, evaluate, save) once this run has trained so long
   std::uint64_t seed = 0;
-  void validate() const;       // hv::Error with the reason
+  void validate() const;  // hv::Error with the reason
 };
 
 struct HeldOutErrors {
   int frames = 0;
-  double selectMm = 0;    // teacher top-N confidence fusion (SELECT-N, error_3d_conf)
-  double lightMm = 0;     // student top-N (LIGHT-N); NaN without a student
-  double centreMm = 0;    // the original view alone (center_error_3d)
-  double uniformMm = 0;   // plain mean of all 25 views (error_3d_fused)
+  double selectMm = 0;   // teacher top-N confidence fusion (SELECT-N, error_3d_conf)
+  double lightMm = 0;    // student top-N (LIGHT-N); NaN without a student
+  double centreMm = 0;   // the original view alone (center_error_3d)
+  double uniformMm = 0;  // plain mean of all 25 views (error_3d_fused)
 };
 
 struct TrainingProgress {

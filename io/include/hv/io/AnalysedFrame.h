@@ -18,8 +18,8 @@ namespace hv {
 struct AnalysedFrame {
   int frame = 0;
   std::string name;
-  std::string error;  // why the frame has no analysis; empty when it has one
-  FrameAnalysis analysis;  // renderedViewsMm and crop.depthMm empty
+  std::string error;                           // why the frame has no analysis; empty when it has one
+  FrameAnalysis analysis;                      // renderedViewsMm and crop.depthMm empty
   std::optional<Eigen::MatrixX3d> truthXyzMm;  // ground truth in the model's joint layout
   bool ok() const { return error.empty(); }
 
@@ -30,8 +30,8 @@ struct AnalysedFrame {
   // A frame of `handview analyze --full` JSON output (its logits and per-view joints; the crop around its
   // centre with `cubeMm`). Without the teacher's subset logits, uniform selection is not offered for it.
   // hv::Error when the result holds no full analysis.
-  static AnalysedFrame fromResult(const FrameResult& result, const CameraIntrinsics& camera, const Eigen::Vector3d& cubeMm,
-                                  std::optional<Eigen::MatrixX3d> truthXyzMm);
+  static AnalysedFrame fromResult(const FrameResult& result, const CameraIntrinsics& camera,
+                                  const Eigen::Vector3d& cubeMm, std::optional<Eigen::MatrixX3d> truthXyzMm);
 
   // The result `RecordingAnalyzer::analyze` gives for this frame under `selection` (with `full`: the
   // logits and per-view joints too). Throws hv::Error when the selection cannot follow the analysis.

@@ -18,8 +18,8 @@ namespace hv {
 struct AnalysisFileHeader {
   std::string recording, model, jointLayout;
   CameraIntrinsics camera;
-  Json options;  // as FrameResults::options: selector, views, fusion, locator (, prefilter, random_seed)
-  std::string shard;  // "i/n" for analyze --shard
+  Json options;             // as FrameResults::options: selector, views, fusion, locator (, prefilter, random_seed)
+  std::string shard;        // "i/n" for analyze --shard
   int recordingFrames = 0;  // the recording's length (a shard holds fewer frames)
   int joints = 0;
   // What the studio's cache is valid for (AnalysisCache); empty in analyze's output.
@@ -57,8 +57,8 @@ class AnalysisFileReader {
   AnalysisFileReader& operator=(const AnalysisFileReader&) = delete;
   const AnalysisFileHeader& header() const;
   const std::string& path() const;
-  int size() const;                  // frames stored
-  int frameAt(int slot) const;       // the recording's frame index of stored frame `slot`
+  int size() const;             // frames stored
+  int frameAt(int slot) const;  // the recording's frame index of stored frame `slot`
   // Stored frames [slot, slot + count), read in one go. Thread-safe (HDF5 serialises its calls).
   std::vector<AnalysedFrame> read(int slot, int count) const;
   AnalysedFrame read(int slot) const { return std::move(read(slot, 1).front()); }

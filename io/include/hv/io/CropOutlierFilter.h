@@ -13,9 +13,9 @@ namespace hv {
 struct CropOutlierFilterOptions {
   enum class Method { None, Statistical, Radius };
   Method method = Method::None;
-  int meanNeighbours = 16;      // statistical: k nearest neighbours ...
-  double stddevFactor = 2.0;    // ... points farther than mean + factor * stddev of the mean distances go
-  double radiusMm = 6;          // radius: fewer than minNeighbours within radiusMm go
+  int meanNeighbours = 16;    // statistical: k nearest neighbours ...
+  double stddevFactor = 2.0;  // ... points farther than mean + factor * stddev of the mean distances go
+  double radiusMm = 6;        // radius: fewer than minNeighbours within radiusMm go
   int minNeighbours = 5;
   static Method methodFromName(const std::string& name);  // "none", "statistical", "radius"
 };

@@ -13,16 +13,16 @@
 namespace hv {
 
 struct FrameResult {
-  int frame = 0;                 // index in the recording
+  int frame = 0;  // index in the recording
   std::string name;
-  std::string error;             // why the frame has no estimate (no hand found, ...); empty when it has one
+  std::string error;  // why the frame has no estimate (no hand found, ...); empty when it has one
   Eigen::Vector3d centreUvd = Eigen::Vector3d::Zero();
-  std::string centreBy;          // what placed the crop: gt, file, depth (HandLocator) or refined (+ tracked)
+  std::string centreBy;  // what placed the crop: gt, file, depth (HandLocator) or refined (+ tracked)
   std::optional<Eigen::Vector3d> truthCentreUvd;  // the ground-truth rule's centre, when the frame has ground truth
-  std::vector<int> views;        // selected views, rig order indices
-  std::vector<double> weights;   // their fusion weights
-  Eigen::MatrixX3d xyzMm;        // fused joints, original camera (mm)
-  std::optional<double> errorMm; // mean joint error against ground truth
+  std::vector<int> views;                         // selected views, rig order indices
+  std::vector<double> weights;                    // their fusion weights
+  Eigen::MatrixX3d xyzMm;                         // fused joints, original camera (mm)
+  std::optional<double> errorMm;                  // mean joint error against ground truth
   // Filled when the full analysis ran (all 25 views): both nets' logits and each view's joints.
   std::vector<double> teacherLogits, studentLogits;
   std::vector<Eigen::MatrixX3d> viewXyzMm;
@@ -32,8 +32,8 @@ struct FrameResult {
 struct FrameResults {
   std::string recording, model, jointLayout;
   CameraIntrinsics camera;
-  Json options;                  // selector, views, fusion, locator, device
-  std::string shard;             // "i/n" when this holds every n-th frame only
+  Json options;       // selector, views, fusion, locator, device
+  std::string shard;  // "i/n" when this holds every n-th frame only
   std::vector<FrameResult> frames;
 
   // Format from the extension: .json, .csv or .txt (UVD). Written atomically; hv::Error naming the file.

@@ -16,14 +16,14 @@
 #include <exception>
 #include <future>
 #include <optional>
-#include <vector>
 #include <string>
+#include <vector>
 
 namespace hv {
 
 // Default: ground truth when the frame has it. File: a per-frame centre file (CentreFile).
 enum class LocatorMode { Default, GroundTruth, Automatic, File };
-LocatorMode locatorModeFromName(const std::string& name);   // "default", "gt", "auto", "file:PATH"
+LocatorMode locatorModeFromName(const std::string& name);  // "default", "gt", "auto", "file:PATH"
 std::string locatorModeName(LocatorMode mode);
 
 struct RecordingAnalyzerOptions {
@@ -32,7 +32,7 @@ struct RecordingAnalyzerOptions {
   std::string centreFile;  // LocatorMode::File: its path
   // "default", "gt", "auto" or "file:PATH": sets locator and centreFile; hv::Error for anything else.
   void setLocator(const std::string& name);
-  bool fullAnalysis = false;  // all 25 views, both nets' logits and per-view joints in every result
+  bool fullAnalysis = false;           // all 25 views, both nets' logits and per-view joints in every result
   CropOutlierFilterOptions prefilter;  // flying-pixel removal on the crop before its views are rendered
 };
 
@@ -46,7 +46,8 @@ class RecordingAnalyzer {
   // Frame `index`; a frame that cannot be read or has no hand in view gets a result with `error` set
   // (the message names the frame). `analysis` receives the full analysis when it ran, `truthXyzMm` the
   // frame's ground truth when it has one in the model's joint layout (what errorMm was measured against).
-  FrameResult analyze(int index, FrameAnalysis* analysis = nullptr, std::optional<Eigen::MatrixX3d>* truthXyzMm = nullptr);
+  FrameResult analyze(int index, FrameAnalysis* analysis = nullptr,
+                      std::optional<Eigen::MatrixX3d>* truthXyzMm = nullptr);
   // analyze() kept as numbers (AnalysedFrame::keep), a failure with its reason.
   AnalysedFrame analyzeAndKeep(int index);
   const RecordingAnalyzerOptions& options() const { return options_; }
@@ -89,7 +90,7 @@ class RecordingAnalyzer {
   const RecordingSource& recording_;
   RecordingAnalyzerOptions options_;
   HandLocator locator_;
-  std::optional<CentreFile> centres_;  // LocatorMode::File
+  std::optional<CentreFile> centres_;              // LocatorMode::File
   std::optional<Eigen::Vector3d> previousCentre_;  // automatic locator: follow the hand
   int previousIndex_ = -2;
   StageTimings timings_;

@@ -23,10 +23,10 @@ struct RunComparison {
     double worstJointMm = 0;
     std::optional<double> errorAMm, errorBMm;
   };
-  std::vector<Frame> frames;             // frames both runs estimated, in frame order
-  std::vector<double> jointDifferenceMm;  // per joint, mean over those frames
-  double meanDifferenceMm = 0;           // NaN without common frames
-  int onlyA = 0, onlyB = 0;              // frames only one run estimated
+  std::vector<Frame> frames;                         // frames both runs estimated, in frame order
+  std::vector<double> jointDifferenceMm;             // per joint, mean over those frames
+  double meanDifferenceMm = 0;                       // NaN without common frames
+  int onlyA = 0, onlyB = 0;                          // frames only one run estimated
   std::optional<double> meanErrorAMm, meanErrorBMm;  // over the common frames with ground truth
 
   // Throws hv::Error naming the file when the runs are of different recordings, joint layouts or cameras.

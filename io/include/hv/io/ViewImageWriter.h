@@ -15,8 +15,8 @@ class ViewImageWriter {
   static void writeColour(const std::string& path, const std::int32_t* depthMm, int width, int height, float nearMm,
                           float farMm);
   // Views laid out in a grid of `columns` (the rig's 5x5 order), each colour-mapped, with its index.
-  static void writeContactSheet(const std::string& path, const std::vector<std::int32_t>& viewsMm, int views,
-                                int size, int columns, float nearMm, float farMm);
+  static void writeContactSheet(const std::string& path, const std::vector<std::int32_t>& viewsMm, int views, int size,
+                                int columns, float nearMm, float farMm);
 };
 
 }  // namespace hv

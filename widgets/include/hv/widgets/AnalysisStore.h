@@ -24,7 +24,7 @@ class AnalysisStore {
   const AnalysedFrame* get(int index) const;
   const FrameAnalysis* analysis(int index) const;  // null unless the frame was analysed
   bool has(int index) const { return get(index) != nullptr; }
-  int keptCount() const;  // frames with an analysis or a failure
+  int keptCount() const;             // frames with an analysis or a failure
   std::vector<int> missing() const;  // frames neither analysed nor failed, in order
   // Every kept frame, in frame order.
   std::vector<std::shared_ptr<const AnalysedFrame>> frames() const;

@@ -5,10 +5,10 @@
 
 #include "hv/core/VirtualCameraRig.h"
 
+#include <vtkNew.h>
 #include <Eigen/Core>
 #include <array>
 #include <vector>
-#include <vtkNew.h>
 
 class vtkActor;
 class vtkPolyData;

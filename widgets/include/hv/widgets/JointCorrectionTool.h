@@ -4,8 +4,8 @@
 // Every edit is one undoable change of the document's annotations.
 #pragma once
 
-#include "hv/io/AnnotationSet.h"
 #include "hv/core/RayTriangulation.h"
+#include "hv/io/AnnotationSet.h"
 
 #include <Eigen/Core>
 #include <QObject>

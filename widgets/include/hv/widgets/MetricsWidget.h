@@ -6,11 +6,11 @@
 
 #include "hv/core/Evaluation.h"
 
+#include <vtkNew.h>
 #include <QColor>
 #include <QString>
 #include <QWidget>
 #include <vector>
-#include <vtkNew.h>
 
 class QLabel;
 class QStackedWidget;

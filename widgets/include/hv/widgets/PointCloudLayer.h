@@ -2,11 +2,11 @@
 // points inside a box (the hand's crop cube) standing out and the rest dimmed or hidden.
 #pragma once
 
+#include <vtkNew.h>
 #include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <vector>
-#include <vtkNew.h>
 
 class vtkActor;
 class vtkPolyData;

@@ -3,10 +3,10 @@
 // carries it; painted by Qt so that any language's text renders in the studio's font.
 #pragma once
 
+#include <vtkNew.h>
 #include <Eigen/Core>
 #include <QImage>
 #include <QSize>
-#include <vtkNew.h>
 
 class vtkImageData;
 class vtkPolyData;

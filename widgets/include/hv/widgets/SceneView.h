@@ -109,8 +109,8 @@ class SceneView : public VtkViewWidget {
   void moveTo(const Pose& pose, int ms, int throughView = -1);
   void stopCameraMotion();
   // The camera looking along -`towardsEye` with `up`, far enough that every point is in the picture.
-  Pose framing(const Eigen::Vector3d& towardsEye, const Eigen::Vector3d& up,
-               const std::vector<Eigen::Vector3d>& points, double viewAngleDeg = 30) const;
+  Pose framing(const Eigen::Vector3d& towardsEye, const Eigen::Vector3d& up, const std::vector<Eigen::Vector3d>& points,
+               double viewAngleDeg = 30) const;
   std::vector<Eigen::Vector3d> rigAndHandPoints() const;
   std::vector<Eigen::Vector3d> cubeCorners() const;
   std::optional<Pose> viewpointPose(Viewpoint viewpoint) const;

@@ -5,8 +5,8 @@
 #include "hv/core/JointLayout.h"
 #include "hv/widgets/SkeletonStyle.h"
 
-#include <Eigen/Core>
 #include <vtkNew.h>
+#include <Eigen/Core>
 
 class vtkActor;
 class vtkPolyData;

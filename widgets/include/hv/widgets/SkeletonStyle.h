@@ -28,10 +28,30 @@ struct SkeletonStyle {
 // Ground truth: near-white, thin, small joints; fused: the finger palette, thick and solid; the picked
 // view's: amber, medium; corrected: magenta with large joints.
 inline constexpr std::array<SkeletonStyle, 4> kSkeletonStyles{{
-    {SkeletonRole::Truth, false, {0xf0, 0xf0, 0xf0}, 1.5f, 5.0f, QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "ground truth")},
-    {SkeletonRole::Fused, true, {0x3c, 0xdc, 0x78}, 4.0f, 8.0f, QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "fused estimate")},
-    {SkeletonRole::Picked, false, {0xff, 0xb0, 0x00}, 2.5f, 6.0f, QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "picked view")},
-    {SkeletonRole::Corrected, false, {0xff, 0x3c, 0xc8}, 3.0f, 12.0f, QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "corrected")},
+    {SkeletonRole::Truth,
+     false,
+     {0xf0, 0xf0, 0xf0},
+     1.5f,
+     5.0f,
+     QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "ground truth")},
+    {SkeletonRole::Fused,
+     true,
+     {0x3c, 0xdc, 0x78},
+     4.0f,
+     8.0f,
+     QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "fused estimate")},
+    {SkeletonRole::Picked,
+     false,
+     {0xff, 0xb0, 0x00},
+     2.5f,
+     6.0f,
+     QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "picked view")},
+    {SkeletonRole::Corrected,
+     false,
+     {0xff, 0x3c, 0xc8},
+     3.0f,
+     12.0f,
+     QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "corrected")},
 }};
 
 inline constexpr const SkeletonStyle& skeletonStyle(SkeletonRole role) {

@@ -8,14 +8,14 @@
 #include "hv/core/FrameAnalysis.h"
 #include "hv/core/ModelBundle.h"
 #include "hv/core/Pipeline.h"
+#include "hv/core/ViewSelection.h"
 #include "hv/io/RecordingAnalyzer.h"
 #include "hv/io/RecordingSource.h"
-#include "hv/core/ViewSelection.h"
 
 #include <Eigen/Core>
 #include <QObject>
-#include <QTimer>
 #include <QString>
+#include <QTimer>
 #include <memory>
 #include <optional>
 #include <vector>

@@ -1,10 +1,10 @@
 // A Qt 6 QOpenGLWidget that hosts a VTK render window (Debian's VTK Qt module is built for Qt 5).
 #pragma once
 
-#include <QImage>
-#include <QOpenGLWidget>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
+#include <QImage>
+#include <QOpenGLWidget>
 
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
