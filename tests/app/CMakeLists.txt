@@ -4,7 +4,7 @@ set_target_properties(hv_app_studio_test PROPERTIES AUTOMOC ON)
 target_link_libraries(hv_app_studio_test PRIVATE hv_studio_lib Qt6::Test)
 target_include_directories(hv_app_studio_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_compile_definitions(hv_app_studio_test PRIVATE HV_STUDIO_BINARY="$<TARGET_FILE:handview-studio>"
-                           HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HV_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                            HV_CLI_BINARY="$<TARGET_FILE:handview>" HV_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
                            HV_STUDIO_TS="${PROJECT_SOURCE_DIR}/translations/handview_zh_CN.ts")
 hv_program_defaults(hv_app_studio_test)

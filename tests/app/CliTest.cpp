@@ -377,72 +377,73 @@ TEST(Cli, AnalyzeWritesAndMergesTheLargeRunFormat) {
   const Result broken = run("compare " + dir.file("broken.h5") + " " + dir.file("all.h5"));
   EXPECT_EQ(broken.code, 1);
   EXPECT_NE(broken.output.find("broken.h5"), std::string::npos) << broken.output;
+}
 
-  // Issue 29: finding the hand without labels, measured where a user sees it.
-  TEST(Cli, AnalyzeReportsTheCentreErrorAndTakesCentreFiles) {
-    hv::test::TempDir dir("hv_cli_centre");
-    hv::ModelBundleInfo info;
-    info.backbone = "resnet18-tiny";
-    info.jointLayout = "handview21";
-    const std::string bundle = dir.file("bundle");
-    hv::ModelBundle::createRandom(info, 4)->save(bundle);
-    const std::string opts = " --model " + bundle + " --device cpu --selector uniform --views 1";
+// Issue 29: finding the hand without labels, measured where a user sees it.
+TEST(Cli, AnalyzeReportsTheCentreErrorAndTakesCentreFiles) {
+  hv::test::TempDir dir("hv_cli_centre");
+  hv::ModelBundleInfo info;
+  info.backbone = "resnet18-tiny";
+  info.jointLayout = "handview21";
+  const std::string bundle = dir.file("bundle");
+  hv::ModelBundle::createRandom(info, 4)->save(bundle);
+  const std::string opts = " --model " + bundle + " --device cpu --selector uniform --views 1";
 
-    const Result automatic = run("analyze synth:1000003:3 --locator auto --json" + opts);
-    ASSERT_EQ(automatic.code, 0) << automatic.output;
-    EXPECT_NE(automatic.output.find("has no learned centre refinement"), std::string::npos) << automatic.output;
-    const hv::Json a = hv::parseJson(automatic.output.substr(automatic.output.find('{')), "analyze --json");
-    EXPECT_EQ(a.at("centre_error").at("frames").get<int>(), 3);
-    EXPECT_GT(a.at("centre_error").at("median_mm").get<double>(), 0);
-    EXPECT_GT(a.at("centre_error").at("median_px").get<double>(), 0);
-    EXPECT_GT(a.at("median_error_mm").get<double>(), 0);
-    // With the ground truth's centre there is no centre error to report.
-    const Result truth = run("analyze synth:1000003:3 --locator gt --json" + opts);
-    ASSERT_EQ(truth.code, 0) << truth.output;
-    EXPECT_FALSE(hv::parseJson(truth.output.substr(truth.output.find('{')), "analyze --json").contains("centre_error"));
-    const Result text = run("analyze synth:1000003:3 --locator auto --quiet" + opts);
-    EXPECT_NE(text.output.find("from the ground truth's"), std::string::npos) << text.output;
+  const Result automatic = run("analyze synth:1000003:3 --locator auto --json" + opts);
+  ASSERT_EQ(automatic.code, 0) << automatic.output;
+  EXPECT_NE(automatic.output.find("has no learned centre refinement"), std::string::npos) << automatic.output;
+  const hv::Json a = hv::parseJson(automatic.output.substr(automatic.output.find('{')), "analyze --json");
+  EXPECT_EQ(a.at("centre_error").at("frames").get<int>(), 3);
+  EXPECT_GT(a.at("centre_error").at("median_mm").get<double>(), 0);
+  EXPECT_GT(a.at("centre_error").at("median_px").get<double>(), 0);
+  EXPECT_GT(a.at("median_error_mm").get<double>(), 0);
+  // With the ground truth's centre there is no centre error to report.
+  const Result truth = run("analyze synth:1000003:3 --locator gt --json" + opts);
+  ASSERT_EQ(truth.code, 0) << truth.output;
+  EXPECT_FALSE(hv::parseJson(truth.output.substr(truth.output.find('{')), "analyze --json").contains("centre_error"));
+  const Result text = run("analyze synth:1000003:3 --locator auto --quiet" + opts);
+  EXPECT_NE(text.output.find("from the ground truth's"), std::string::npos) << text.output;
 
-    // --table with either locator, and it says which one centred the crops.
-    for (const char* locator : {"gt", "auto"}) {
-      const Result table = run(std::string("analyze synth:1000003:2 --table --quiet --locator ") + locator + opts);
-      ASSERT_EQ(table.code, 0) << table.output;
-      EXPECT_NE(table.output.find(std::string("crops centred by ") + locator), std::string::npos) << table.output;
-    }
-
-    // A centre file: one line per frame; a bad line is refused naming the file and the line.
-    {
-      std::ofstream good(dir.file("centres.txt"));
-      good << "10 -20 450\ninvalid\n-30 5 520\n";
-      std::ofstream bad(dir.file("bad.txt"));
-      bad << "10 -20 450\n10 -20\n-30 5 520\n";
-    }
-    const Result file = run("analyze synth:1000003:3 --json --locator file:" + dir.file("centres.txt") + opts);
-    ASSERT_EQ(file.code, 0) << file.output;
-    EXPECT_NE(file.output.find("centres.txt:2 says invalid"), std::string::npos) << file.output;
-    EXPECT_EQ(hv::parseJson(file.output.substr(file.output.find('{')), "analyze --json").at("failed_frames").get<int>(),
-              1);
-    const Result refused = run("analyze synth:1000003:3 --locator file:" + dir.file("bad.txt") + opts);
-    EXPECT_EQ(refused.code, 1);
-    EXPECT_NE(refused.output.find("bad.txt:2:"), std::string::npos) << refused.output;
-    EXPECT_EQ(run("analyze synth:1000003:3 --locator nearest" + opts).code, 2);
-
-    // Synthetic clutter from the command line and in synth: URIs.
-    EXPECT_EQ(run("synth --quiet --frames 2 --clutter torso,holes --out " + dir.file("hard")).code, 0);
-    EXPECT_EQ(run("synth --quiet --frames 2 --clutter ghosts --out " + dir.file("ghosts")).code, 2);
-    EXPECT_EQ(run("analyze synth:7:2:sequence:clutter=all --quiet --locator auto" + opts).code, 0);
-    const Result badUri = run("analyze synth:7:2:clutter=ghosts --quiet" + opts);
-    EXPECT_EQ(badUri.code, 1);
-    EXPECT_NE(badUri.output.find("ghosts"), std::string::npos) << badUri.output;
-
-    // The centre stage adds the refinement to a copy of the bundle; analyze then uses it.
-    const std::string refined = dir.file("refined");
-    const Result trained = run("train --stage centre --model " + bundle +
-                               " --frames 8 --steps 3 --batch 4 --eval-frames 2 --quiet --json --out " + refined);
-    ASSERT_EQ(trained.code, 0) << trained.output;
-    EXPECT_TRUE(hv::FileSystem::exists(hv::FileSystem::join(refined, "centre.safetensors")));
-    const Result withRefiner = run("analyze synth:1000003:2 --locator auto --out " + dir.file("r.json") + " --model " +
-                                   refined + " --device cpu --selector uniform --views 1");
-    ASSERT_EQ(withRefiner.code, 0) << withRefiner.output;
-    EXPECT_EQ(withRefiner.output.find("has no learned centre refinement"), std::string::npos) << withRefiner.output;
+  // --table with either locator, and it says which one centred the crops.
+  for (const char* locator : {"gt", "auto"}) {
+    const Result table = run(std::string("analyze synth:1000003:2 --table --quiet --locator ") + locator + opts);
+    ASSERT_EQ(table.code, 0) << table.output;
+    EXPECT_NE(table.output.find(std::string("crops centred by ") + locator), std::string::npos) << table.output;
   }
+
+  // A centre file: one line per frame; a bad line is refused naming the file and the line.
+  {
+    std::ofstream good(dir.file("centres.txt"));
+    good << "10 -20 450\ninvalid\n-30 5 520\n";
+    std::ofstream bad(dir.file("bad.txt"));
+    bad << "10 -20 450\n10 -20\n-30 5 520\n";
+  }
+  const Result file = run("analyze synth:1000003:3 --json --locator file:" + dir.file("centres.txt") + opts);
+  ASSERT_EQ(file.code, 0) << file.output;
+  EXPECT_NE(file.output.find("centres.txt:2 says invalid"), std::string::npos) << file.output;
+  EXPECT_EQ(hv::parseJson(file.output.substr(file.output.find('{')), "analyze --json").at("failed_frames").get<int>(),
+            1);
+  const Result refused = run("analyze synth:1000003:3 --locator file:" + dir.file("bad.txt") + opts);
+  EXPECT_EQ(refused.code, 1);
+  EXPECT_NE(refused.output.find("bad.txt:2:"), std::string::npos) << refused.output;
+  EXPECT_EQ(run("analyze synth:1000003:3 --locator nearest" + opts).code, 2);
+
+  // Synthetic clutter from the command line and in synth: URIs.
+  EXPECT_EQ(run("synth --quiet --frames 2 --clutter torso,holes --out " + dir.file("hard")).code, 0);
+  EXPECT_EQ(run("synth --quiet --frames 2 --clutter ghosts --out " + dir.file("ghosts")).code, 2);
+  EXPECT_EQ(run("analyze synth:7:2:sequence:clutter=all --quiet --locator auto" + opts).code, 0);
+  const Result badUri = run("analyze synth:7:2:clutter=ghosts --quiet" + opts);
+  EXPECT_EQ(badUri.code, 1);
+  EXPECT_NE(badUri.output.find("ghosts"), std::string::npos) << badUri.output;
+
+  // The centre stage adds the refinement to a copy of the bundle; analyze then uses it.
+  const std::string refined = dir.file("refined");
+  const Result trained = run("train --stage centre --model " + bundle +
+                             " --frames 8 --steps 3 --batch 4 --eval-frames 2 --quiet --json --out " + refined);
+  ASSERT_EQ(trained.code, 0) << trained.output;
+  EXPECT_TRUE(hv::FileSystem::exists(hv::FileSystem::join(refined, "centre.safetensors")));
+  const Result withRefiner = run("analyze synth:1000003:2 --locator auto --out " + dir.file("r.json") + " --model " +
+                                 refined + " --device cpu --selector uniform --views 1");
+  ASSERT_EQ(withRefiner.code, 0) << withRefiner.output;
+  EXPECT_EQ(withRefiner.output.find("has no learned centre refinement"), std::string::npos) << withRefiner.output;
+}
