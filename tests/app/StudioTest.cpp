@@ -18,6 +18,7 @@
 #include "hv/widgets/PipelineStrip.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/SceneView.h"
+#include "hv/widgets/SkeletonStyle.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/TimelineWidget.h"
 #include "hv/widgets/ViewGallery.h"
@@ -410,9 +411,10 @@ class StudioTest : public QObject {
       {
         const QImage shown = gallery(window)->grab().toImage();
         const QPoint at = gallery(window)->widgetPosition(12, *gallery(window)->annotationJointInView(12, 8)).toPoint();
+        const QColor corrected = hv::widgets::skeletonStyle(hv::widgets::SkeletonRole::Corrected).colour();
         int magenta = 0;
         for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) magenta += shown.pixelColor(at + QPoint(dx, dy)) == QColor(255, 80, 220);
+          for (int dx = -1; dx <= 1; ++dx) magenta += shown.pixelColor(at + QPoint(dx, dy)) == corrected;
         }
         QVERIFY2(magenta > 0, "the corrected joint is not drawn where it is");
       }
@@ -720,7 +722,12 @@ class StudioTest : public QObject {
       worst = std::max(worst, now - last);
       last = now;
     });
-    QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
+    // A copy of a demo frame: the demo itself may have an analysis cache beside it, and a cached frame is
+    // not analysed at all.
+    const QString path = dir_.filePath("responsive");
+    const auto demo = hv::openRecording(QString(HV_SOURCE_DIR).toStdString() + "/resources/demo");
+    hv::HandViewRecording::write(path.toStdString(), "responsiveness", 1, [&](int) { return demo->frame(0); });
+    QVERIFY(window.openRecording(path));
     QVERIFY(window.document()->analysing());  // the analysis runs on a worker thread
     clock.start();
     tick.start(10);
