@@ -1,5 +1,6 @@
 #include "TrainCommand.h"
 
+#include "ClutterOption.h"
 #include "ProgressLine.h"
 #include "hv/core/CentreRefiner.h"
 #include "hv/core/Error.h"
@@ -63,18 +64,7 @@ TrainCommand::TrainCommand(CLI::App& app) {
                    "teacher (A2J + teacher, L_A2J + 0.1 L_J), student (L_light) or centre (the hand-centre "
                    "refinement, added to the --model bundle)")
       ->check(CLI::IsMember({"teacher", "student", "centre"}));
-  command_
-      ->add_option("--clutter", clutter_,
-                   "Synthetic data: none, all, or a comma list of forearm, torso, table, second-hand, border, holes "
-                   "(default: none; all for the centre stage)")
-      ->check([](const std::string& names) {
-        try {
-          hv::SceneClutter::fromNames(names);
-          return std::string();
-        } catch (const hv::Error& e) {
-          return std::string(e.what());
-        }
-      });
+  hv::cli::addClutterOption(command_, clutter_, "none; all for the centre stage");
   command_->add_option("--data", data_,
                        "synth (the procedural hand, generated up front) or a recording with ground truth");
   command_->add_option("--out", out_, "Output folder")->required();

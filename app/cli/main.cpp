@@ -25,6 +25,7 @@
 #include "AnalyzeCommand.h"
 #include "AnnotationsCommand.h"
 #include "BenchCommand.h"
+#include "ClutterOption.h"
 #include "CompareCommand.h"
 #include "ConvertCommand.h"
 #include "TrainCommand.h"
@@ -339,18 +340,7 @@ int main(int argc, char** argv) {
   synthCommand->add_option("--seed", synthSeed, "Random seed: the same seed gives the same recording");
   synthCommand->add_flag("--sequence", synthSequence, "Smooth motion (for demos) instead of independent poses");
   synthCommand->add_option("--camera", synthCamera, "Camera preset")->check(CLI::IsMember(hv::datasetNames()));
-  synthCommand
-      ->add_option("--clutter", synthClutter,
-                   "What makes the hand hard to find: none, all, or a comma list of forearm, torso, table, "
-                   "second-hand, border, holes")
-      ->check([](const std::string& names) {
-        try {
-          hv::SceneClutter::fromNames(names);
-          return std::string();
-        } catch (const hv::Error& e) {
-          return std::string(e.what());
-        }
-      });
+  hv::cli::addClutterOption(synthCommand, synthClutter, "none");
   synthCommand->add_flag("--force", synthForce, "Write over a recording already in --out");
   synthCommand->add_flag("--quiet", synthQuiet, "No progress on stderr");
 
