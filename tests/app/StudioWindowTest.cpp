@@ -2,6 +2,7 @@
 // playback that plays every frame, the status line, the help, and the small things a user trips over
 // (recent files, dialog folders, frame numbers, tag names, the two-view placement message, the size of
 // a --screenshot).
+#include "../widgets/WidgetTestData.h"
 #include "MainWindow.h"
 #include "StatusReporter.h"
 #include "StudioTranslator.h"
@@ -60,17 +61,7 @@ class StudioWindowTest : public QObject {
     }
     return path;
   }
-  QString tinyModel() {
-    const QString model = dir_.filePath("tiny-model");
-    if (!QFile::exists(model + "/model.json")) {
-      hv::ModelBundleInfo info;
-      info.name = "tiny";
-      info.jointLayout = "handview21";
-      info.backbone = "resnet18-tiny";
-      hv::ModelBundle::createRandom(info, 4)->save(model.toStdString());
-    }
-    return model;
-  }
+  QString tinyModel() { return hv::widgets::test::tinyModel(dir_); }
   bool open(hv::studio::MainWindow& window, const QString& path, QSize size = {1280, 800}) {
     window.setBatchMode(true);
     window.resize(size);
