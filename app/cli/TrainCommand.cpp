@@ -137,6 +137,7 @@ int TrainCommand::runCentre() const {
   o.heldOutFrames = evalFrames_;
   o.maxTimeS = maxTime_;
   o.clutter = clutter_.empty() ? "all" : clutter_;
+  o.device = device_.empty() ? hv::fastestDevice() : hv::deviceFromName(device_);
   hv::FileSystem::makeDirectories(out_);
   o.logPath = hv::FileSystem::join(out_, "training_log_centre.csv");
   ProgressLine progress("train", steps_, quiet_);
@@ -156,7 +157,7 @@ int TrainCommand::runCentre() const {
   source["training_crops"] = r.trainingCrops;
   source["clutter"] = o.clutter;
   source["seed"] = static_cast<std::int64_t>(seed_);
-  source["device"] = "cpu";
+  source["device"] = hv::deviceName(o.device);
   source["wall_time_s"] = r.wallTimeS;
   source["parameters"] = static_cast<std::int64_t>(r.refiner->parameterCount());
   info.source["centre"] = source;

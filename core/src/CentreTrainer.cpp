@@ -8,6 +8,7 @@
 #include "hv/core/HandLocator.h"
 #include "hv/core/JointLayout.h"
 #include "hv/core/SyntheticRecording.h"
+#include "hv/core/Version.h"
 #include "nn/CentreRefinerNetwork.h"
 
 #include <torch/torch.h>
@@ -53,6 +54,9 @@ CentreTrainingResult trainCentreRefiner(const CentreTrainingOptions& o,
                                         const std::function<void(const CentreTrainingProgress&)>& progress) {
   if (o.frames < 1 || o.cropsPerFrame < 1 || o.steps < 1 || o.batch < 1) {
     throw Error("centre training needs at least one frame, crop, step and a batch of one");
+  }
+  if (o.device == Device::Cuda && !cudaUsable()) {
+    throw Error("CUDA was asked for, but this build or machine has no usable GPU (use --device cpu)");
   }
   const auto start = Clock::now();
   const SceneClutter clutter = SceneClutter::fromNames(o.clutter);
@@ -119,6 +123,8 @@ CentreTrainingResult trainCentreRefiner(const CentreTrainingOptions& o,
 
   auto refiner = CentreRefiner::createRandom(o.cubeMm, o.iterations, o.seed);
   CentreNetImpl& net = *refiner->network().net;
+  const torch::Device device = o.device == Device::Cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
+  net.to(device);
   net.train();
   torch::optim::Adam adam(net.parameters(), torch::optim::AdamOptions(o.learningRate));
   const torch::Tensor allInputs =
@@ -139,7 +145,8 @@ CentreTrainingResult trainCentreRefiner(const CentreTrainingOptions& o,
     std::uniform_int_distribution<size_t> any(0, samples.size() - 1);
     for (long& p : pick) p = samples[any(order)];
     const torch::Tensor index = torch::tensor(pick, torch::kLong);
-    const torch::Tensor x = allInputs.index_select(0, index), y = allTargets.index_select(0, index);
+    const torch::Tensor x = allInputs.index_select(0, index).to(device),
+                        y = allTargets.index_select(0, index).to(device);
     adam.zero_grad();
     const torch::Tensor loss = torch::smooth_l1_loss(net.forward(x), y, at::Reduction::Mean, 0.05);
     loss.backward();
@@ -149,6 +156,7 @@ CentreTrainingResult trainCentreRefiner(const CentreTrainingOptions& o,
     log << step + 1 << "," << l << "," << lr << "," << since(start) << "\n";
     if (progress && (step + 1) % 50 == 0) progress({step + 1, o.steps, smoothed, since(start), "train"});
   }
+  net.to(torch::kCPU);  // the refiner runs on the CPU, frame by frame
   net.eval();
   result.steps = step;
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hv/core/DepthFrame.h"
+#include "hv/core/Device.h"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -70,6 +71,7 @@ struct CentreTrainingOptions {
   std::string clutter = "all";  // SceneClutter::fromNames
   int plainEvery = 4;           // every n-th training frame without clutter (0: none), as most recordings are
   std::string logPath;          // CSV: step, loss, learning rate, elapsed seconds (and held-out errors)
+  Device device = Device::Cpu;  // where the network trains; the crops are made on the CPU either way
 };
 
 struct CentreTrainingProgress {
