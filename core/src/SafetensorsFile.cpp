@@ -70,8 +70,9 @@ SafetensorsFile SafetensorsFile::read(const std::string& path) {
   std::vector<std::pair<std::string, const Json*>> entries;
   for (const auto& [name, entry] : json.items()) {
     if (name == "__metadata__") {
+      const Json& metadata = entry;  // C++17 lambdas cannot capture structured bindings (clang refuses)
       file.metadata_ =
-          readJson(path + ": __metadata__", [&] { return entry.get<std::map<std::string, std::string>>(); });
+          readJson(path + ": __metadata__", [&] { return metadata.get<std::map<std::string, std::string>>(); });
       continue;
     }
     entries.emplace_back(name, &entry);
@@ -80,7 +81,8 @@ SafetensorsFile SafetensorsFile::read(const std::string& path) {
   in.read(data.data(), static_cast<std::streamsize>(dataBytes));
   if (!in) throw Error(path + ": cannot read the tensor data");
 
-  for (const auto& [name, entry] : entries) {
+  for (const auto& [name, item] : entries) {
+    const Json* const entry = item;  // the lambda below captures it: C++17 cannot capture a structured binding
     const std::string who = path + ": tensor '" + name + "'";
     if (!entry->is_object()) throw Error(who + " must be an object");
     for (const auto& [key, value] : entry->items()) {
