@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 #include <matio.h>
+#include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
@@ -28,20 +29,31 @@ std::string errorOf(const std::function<void()>& f) {
 }
 
 // joint_xyz(kinect, frame, joint, c) = 1000 k + 100 c + joint + frame / 10, in MATLAB's column-major layout.
-void writeJointData(const std::string& path, size_t kinects, size_t frames) {
+std::vector<double> jointValues(size_t kinects, size_t frames) {
   std::vector<double> data(kinects * frames * 36 * 3);
   for (size_t k = 0; k < kinects; ++k)
     for (size_t n = 0; n < frames; ++n)
       for (size_t j = 0; j < 36; ++j)
         for (size_t c = 0; c < 3; ++c)
           data[k + kinects * (n + frames * (j + 36 * c))] = 1000.0 * k + 100.0 * c + j + n / 10.0;
+  return data;
+}
+
+void writeMat(const std::string& path, std::vector<size_t> dims, const std::vector<double>& data,
+              matio_compression compression = MAT_COMPRESSION_NONE) {
   mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
   ASSERT_NE(mat, nullptr);
-  size_t dims[4] = {kinects, frames, 36, 3};
-  matvar_t* var = Mat_VarCreate("joint_xyz", MAT_C_DOUBLE, MAT_T_DOUBLE, 4, dims, data.data(), 0);
-  Mat_VarWrite(mat, var, MAT_COMPRESSION_NONE);
+  matvar_t* var = Mat_VarCreate("joint_xyz", MAT_C_DOUBLE, MAT_T_DOUBLE, static_cast<int>(dims.size()), dims.data(),
+                                const_cast<double*>(data.data()), 0);
+  ASSERT_NE(var, nullptr);
+  Mat_VarWrite(mat, var, compression);
   Mat_VarFree(var);
   Mat_Close(mat);
+}
+
+void writeJointData(const std::string& path, size_t kinects, size_t frames,
+                    matio_compression compression = MAT_COMPRESSION_NONE) {
+  writeMat(path, {kinects, frames, 36, 3}, jointValues(kinects, frames), compression);
 }
 
 void writeNyuDepth(const std::string& path, int depthMm) {
@@ -89,6 +101,119 @@ TEST(NyuRecording, NamesTheFileWhenLabelsOrImagesAreWrong) {
   std::ofstream(dir.file("joint_data.mat"), std::ios::trunc) << "not a mat file";
   e = errorOf([&] { openRecording(dir.path()); });
   EXPECT_NE(e.find("joint_data.mat"), std::string::npos) << e;
+}
+
+// What `handview info` and the studio open: damage to joint_data.mat is an error naming it at open, not a bad
+// crop of a depth image later.
+class DamagedNyu : public ::testing::Test {
+ protected:
+  DamagedNyu() {
+    for (int i = 0; i < 3; ++i) writeNyuDepth(dir.file("depth_1_000000" + std::to_string(i + 1) + ".png"), 700);
+  }
+  std::string mat() const { return dir.file("joint_data.mat"); }
+  std::string openError() const {
+    return errorOf([&] { openRecording(dir.path()); });
+  }
+  void truncateBy(std::uint64_t bytes) const {
+    std::ifstream in(mat(), std::ios::binary);
+    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(mat(), std::ios::binary | std::ios::trunc)
+        .write(all.data(), static_cast<std::streamsize>(all.size() - bytes));
+  }
+  void patch(std::streamoff offset, const void* bytes, size_t size) const {
+    std::fstream f(mat(), std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(offset);
+    f.write(static_cast<const char*>(bytes), static_cast<std::streamsize>(size));
+  }
+  test::TempDir dir{"hv_nyu_damaged"};
+};
+
+TEST_F(DamagedNyu, ATruncatedFileIsRefusedAtOpen) {
+  writeJointData(mat(), 2, 3);
+  ASSERT_NO_THROW(openRecording(dir.path()));
+  for (std::uint64_t cut : {8, 800, 3000}) {
+    writeJointData(mat(), 2, 3);
+    truncateBy(cut);
+    const std::string e = openError();
+    EXPECT_NE(e.find("joint_data.mat: truncated"), std::string::npos) << cut << ": " << e;
+  }
+}
+
+TEST_F(DamagedNyu, ATruncatedOrCorruptCompressedFileIsRefusedAtOpen) {
+  writeJointData(mat(), 2, 3, MAT_COMPRESSION_ZLIB);
+  const auto good = openRecording(dir.path());
+  EXPECT_DOUBLE_EQ((*good->frame(2).groundTruthXyzMm)(13, 2), 200 + 32 + 0.2);
+  truncateBy(8);
+  std::string e = openError();
+  EXPECT_NE(e.find("joint_data.mat: truncated"), std::string::npos) << e;
+
+  writeJointData(mat(), 2, 3, MAT_COMPRESSION_ZLIB);
+  const std::uint64_t size = FileSystem::fileSize(mat());
+  const char garbage[] = "\x13\x57\x9b\xdf\x02\x46\x8a\xce";
+  patch(static_cast<std::streamoff>(size - 24), garbage, 8);  // the compressed data, past matio's header
+  e = openError();
+  EXPECT_NE(e.find("joint_data.mat: the variable at byte 128"), std::string::npos) << e;
+  EXPECT_TRUE(e.find("corrupt") != std::string::npos || e.find("truncated") != std::string::npos) << e;
+}
+
+TEST_F(DamagedNyu, WrongDimensionsOrTypeAreRefused) {
+  writeMat(mat(), {1, 3, 35, 3}, std::vector<double>(3 * 35 * 3, 500.0));
+  std::string e = openError();
+  EXPECT_NE(e.find("joint_data.mat: joint_xyz is 1 x 3 x 35 x 3"), std::string::npos) << e;
+  writeMat(mat(), {3, 36, 3}, std::vector<double>(3 * 36 * 3, 500.0));  // one Kinect's, MATLAB's squeeze
+  e = openError();
+  EXPECT_NE(e.find("joint_data.mat: joint_xyz is 3 x 36 x 3"), std::string::npos) << e;
+
+  mat_t* m = Mat_CreateVer(mat().c_str(), nullptr, MAT_FT_MAT5);
+  size_t dims[4] = {1, 3, 36, 3};
+  std::vector<std::int32_t> ints(3 * 36 * 3, 500);
+  matvar_t* var = Mat_VarCreate("joint_xyz", MAT_C_INT32, MAT_T_INT32, 4, dims, ints.data(), 0);
+  Mat_VarWrite(m, var, MAT_COMPRESSION_NONE);
+  Mat_VarFree(var);
+  Mat_Close(m);
+  e = openError();
+  EXPECT_NE(e.find("joint_data.mat: joint_xyz is not numeric"), std::string::npos) << e;
+}
+
+TEST_F(DamagedNyu, ANonFiniteOrImpossibleJointNamesTheFrame) {
+  std::vector<double> data = jointValues(1, 3);
+  data[0 + 1 * (1 + 3 * (32 + 36 * 0))] = std::nan("");  // frame 1, NYU joint 32 (our 13), x
+  writeMat(mat(), {1, 3, 36, 3}, data);
+  std::string e = openError();
+  EXPECT_NE(e.find("joint_data.mat: joint_xyz of frame 1 (depth_1_0000002.png): joint 13 is not finite"),
+            std::string::npos)
+      << e;
+
+  data = jointValues(1, 3);
+  data[0 + 1 * (2 + 3 * (0 + 36 * 2))] = 0;  // frame 2, joint 0, z: behind or at the camera, what zeros give
+  writeMat(mat(), {1, 3, 36, 3}, data);
+  e = openError();
+  EXPECT_NE(e.find("joint_data.mat: joint_xyz of frame 2 (depth_1_0000003.png): joint 0 has depth 0"),
+            std::string::npos)
+      << e;
+
+  data = jointValues(1, 3);
+  data[0 + 1 * (0 + 3 * (0 + 36 * 0))] = 1e200;
+  writeMat(mat(), {1, 3, 36, 3}, data);
+  e = openError();
+  EXPECT_NE(e.find("frame 0 (depth_1_0000001.png): joint 0 lies"), std::string::npos) << e;
+}
+
+TEST_F(DamagedNyu, DimensionsClaimingMoreThanTheFileHoldsAreRefusedBeforeReading) {
+  // Uncompressed MAT 5: header (128), matrix tag (8), array flags (16), dimensions tag (8), then the int32
+  // dimensions: the frame count is at 128 + 8 + 16 + 8 + 4.
+  writeJointData(mat(), 1, 3);
+  const std::int32_t huge = 0x7fffffff, large = 400000;
+  patch(164, &huge, 4);
+  std::string e = openError();
+  EXPECT_NE(e.find("joint_data.mat: joint_xyz claims 1 x 2147483647 x 36 x 3 values, more than HandView reads"),
+            std::string::npos)
+      << e;
+  patch(164, &large, 4);
+  e = openError();
+  EXPECT_NE(e.find("joint_data.mat: joint_xyz claims 1 x 400000 x 36 x 3 values, more than the file holds"),
+            std::string::npos)
+      << e;
 }
 
 void writeIcvlFixture(const test::TempDir& dir, const std::string& badLine = "") {

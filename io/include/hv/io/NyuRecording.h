@@ -12,8 +12,10 @@ namespace hv {
 
 class NyuRecording : public RecordingSource {
  public:
-  // Throws hv::Error naming the folder or file: no depth_1_*.png, an unreadable joint_data.mat, or one
-  // whose joint_xyz does not hold 36 joints for every frame.
+  // Reads and checks all the ground truth at once. Throws hv::Error naming the folder or file: no
+  // depth_1_*.png, an unreadable, truncated or corrupt joint_data.mat, one whose joint_xyz does not hold
+  // 36 joints for every frame or claims more than the file holds, or a joint of a frame that is not
+  // finite or not in front of the camera (naming the frame and its depth image).
   explicit NyuRecording(const std::string& folder);
   static bool looksLikeNyu(const std::string& folder);  // joint_data.mat beside depth_1_*.png
 
