@@ -79,3 +79,18 @@ if(HV_WITH_OPENCV)
 else()
   target_sources(hv_io PRIVATE src/ImageCodecsUnavailable.cpp)
 endif()
+
+# Sensor recordings. Azure Kinect .mkv: FFmpeg's libavformat for the container, OpenCV's calib3d for the
+# lens; without them the reader says this build reads no .mkv files.
+if(PkgConfig_FOUND)
+  pkg_check_modules(LIBAV IMPORTED_TARGET libavformat libavcodec libavutil)
+endif()
+if(HV_WITH_OPENCV)
+  find_package(OpenCV 4 QUIET COMPONENTS calib3d)
+endif()
+if(LIBAV_FOUND AND TARGET opencv_calib3d)
+  target_sources(hv_io PRIVATE src/AzureKinectRecording.cpp)
+  target_link_libraries(hv_io PRIVATE PkgConfig::LIBAV opencv_calib3d)
+else()
+  target_sources(hv_io PRIVATE src/AzureKinectRecordingUnavailable.cpp)
+endif()

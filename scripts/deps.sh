@@ -4,6 +4,7 @@ set -euo pipefail
 
 # fonts-wqy-microhei: the glyphs of the studio's zh_CN translation (DejaVu has no Chinese).
 # desktop-file-utils, appstream: the install test validates the desktop entry and the metainfo with them.
+# libavformat-dev & co.: Azure Kinect recordings (.mkv) are Matroska files.
 packages=(
   build-essential cmake git pkg-config ninja-build
   qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
@@ -13,6 +14,7 @@ packages=(
   xvfb xauth mesa-utils libgl1-mesa-dri libgl-dev fonts-dejavu-core fonts-wqy-microhei
   patchelf python3 python3-torch clang-format-14
   desktop-file-utils appstream
+  libavformat-dev libavcodec-dev libavutil-dev
 )
 
 missing=()

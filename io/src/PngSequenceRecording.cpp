@@ -3,6 +3,7 @@
 
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
+#include "hv/io/AzureKinectRecording.h"
 #include "hv/io/DepthImageFile.h"
 #include "hv/io/HandViewRecording.h"
 #include "hv/io/Hands2019Recording.h"
@@ -31,6 +32,7 @@ std::unique_ptr<RecordingSource> openRecording(const std::string& path, const st
   if (SyntheticRecordingSource::isUri(path)) return SyntheticRecordingSource::fromUri(path);
   if (IcvlRecording::looksLikeIcvl(path)) return std::make_unique<IcvlRecording>(path);
   if (Hands2019Recording::looksLikeHands2019(path)) return std::make_unique<Hands2019Recording>(path);
+  if (AzureKinectRecording::looksLikeAzureKinect(path)) return std::make_unique<AzureKinectRecording>(path);
   if (FileSystem::isDirectory(path)) {
     if (FileSystem::isFile(FileSystem::join(path, HandViewRecording::kManifest))) {
       return std::make_unique<HandViewRecording>(path);
@@ -46,7 +48,9 @@ std::unique_ptr<RecordingSource> openRecording(const std::string& path, const st
     return std::make_unique<PngSequenceRecording>(FileSystem::fileName(path), std::vector<std::string>{path}, camera);
   }
   if (!FileSystem::exists(path)) throw Error(path + ": no such file or folder");
-  throw Error(path + ": not a recording this version reads (a HandView recording folder, PNG folder or PNG image)");
+  throw Error(path +
+              ": not a recording this version reads (a HandView recording folder, PNG folder, PNG image or Azure "
+              "Kinect .mkv)");
 }
 
 }  // namespace hv
