@@ -94,3 +94,44 @@ if(LIBAV_FOUND AND TARGET opencv_calib3d)
 else()
   target_sources(hv_io PRIVATE src/AzureKinectRecordingUnavailable.cpp)
 endif()
+
+# RealSense .bag: ROS's librosbag_storage. Debian puts the headers it reaches (pluginlib, class_loader,
+# rcpputils, rcutils, ament_index_cpp) in folders of their own and its rosbag_storage.pc requires a
+# pluginlib.pc it does not ship, so the parts are found one by one; only RealSenseBagRecording.cpp sees
+# them. Without them the reader says this build reads no .bag files.
+set(_hv_rosbag_found TRUE)
+set(_hv_ros_includes)
+foreach(_hv_header rosbag/bag.h sensor_msgs/Image.h std_msgs/Float32.h console_bridge/console.h
+                   pluginlib/class_loader.hpp class_loader/class_loader.hpp rcpputils/shared_library.hpp
+                   rcutils/types.h ament_index_cpp/get_package_prefix.hpp)
+  string(MAKE_C_IDENTIFIER ${_hv_header} _hv_var)
+  get_filename_component(_hv_folder ${_hv_header} DIRECTORY)
+  find_path(HV_ROS_${_hv_var} ${_hv_header} PATH_SUFFIXES ${_hv_folder})
+  if(HV_ROS_${_hv_var} STREQUAL "/usr/include")
+    # already searched: -isystem /usr/include would break libstdc++'s #include_next
+  elseif(HV_ROS_${_hv_var})
+    list(APPEND _hv_ros_includes -isystem ${HV_ROS_${_hv_var}})
+  else()
+    set(_hv_rosbag_found FALSE)
+  endif()
+endforeach()
+set(_hv_ros_libraries)
+foreach(_hv_lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+  find_library(HV_ROS_LIB_${_hv_lib} ${_hv_lib})
+  if(HV_ROS_LIB_${_hv_lib})
+    list(APPEND _hv_ros_libraries ${HV_ROS_LIB_${_hv_lib}})
+  else()
+    set(_hv_rosbag_found FALSE)
+  endif()
+endforeach()
+if(_hv_rosbag_found)
+  target_sources(hv_io PRIVATE src/RealSenseBagRecording.cpp)
+  set_source_files_properties(src/RealSenseBagRecording.cpp PROPERTIES COMPILE_OPTIONS "${_hv_ros_includes}")
+  target_link_libraries(hv_io PRIVATE ${_hv_ros_libraries})
+  # The tests write bags with the same headers.
+  set(HV_ROSBAG_COMPILE_OPTIONS "${_hv_ros_includes}" CACHE INTERNAL "")
+  set(HV_ROSBAG_LIBRARIES "${_hv_ros_libraries}" CACHE INTERNAL "")
+else()
+  target_sources(hv_io PRIVATE src/RealSenseBagRecordingUnavailable.cpp)
+  set(HV_ROSBAG_LIBRARIES "" CACHE INTERNAL "")
+endif()

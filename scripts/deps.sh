@@ -5,6 +5,8 @@ set -euo pipefail
 # fonts-wqy-microhei: the glyphs of the studio's zh_CN translation (DejaVu has no Chinese).
 # desktop-file-utils, appstream: the install test validates the desktop entry and the metainfo with them.
 # libavformat-dev & co.: Azure Kinect recordings (.mkv) are Matroska files.
+# librosbag-storage-dev, libsensor-msgs-dev, libstd-msgs-dev: RealSense recordings (.bag) are ROS bags;
+# librcpputils-dev and libament-index-cpp-dev hold headers rosbag/bag.h reaches that its package omits.
 packages=(
   build-essential cmake git pkg-config ninja-build
   qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
@@ -15,6 +17,7 @@ packages=(
   patchelf python3 python3-torch clang-format-14
   desktop-file-utils appstream
   libavformat-dev libavcodec-dev libavutil-dev
+  librosbag-storage-dev libsensor-msgs-dev libstd-msgs-dev librcpputils-dev libament-index-cpp-dev
 )
 
 missing=()

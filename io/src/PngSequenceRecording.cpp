@@ -10,6 +10,7 @@
 #include "hv/io/IcvlRecording.h"
 #include "hv/io/MsraRecording.h"
 #include "hv/io/NyuRecording.h"
+#include "hv/io/RealSenseBagRecording.h"
 #include "hv/io/SyntheticRecordingSource.h"
 
 namespace hv {
@@ -33,6 +34,7 @@ std::unique_ptr<RecordingSource> openRecording(const std::string& path, const st
   if (IcvlRecording::looksLikeIcvl(path)) return std::make_unique<IcvlRecording>(path);
   if (Hands2019Recording::looksLikeHands2019(path)) return std::make_unique<Hands2019Recording>(path);
   if (AzureKinectRecording::looksLikeAzureKinect(path)) return std::make_unique<AzureKinectRecording>(path);
+  if (RealSenseBagRecording::looksLikeRealSenseBag(path)) return std::make_unique<RealSenseBagRecording>(path);
   if (FileSystem::isDirectory(path)) {
     if (FileSystem::isFile(FileSystem::join(path, HandViewRecording::kManifest))) {
       return std::make_unique<HandViewRecording>(path);
@@ -49,8 +51,8 @@ std::unique_ptr<RecordingSource> openRecording(const std::string& path, const st
   }
   if (!FileSystem::exists(path)) throw Error(path + ": no such file or folder");
   throw Error(path +
-              ": not a recording this version reads (a HandView recording folder, PNG folder, PNG image or Azure "
-              "Kinect .mkv)");
+              ": not a recording this version reads (a HandView recording folder, PNG folder, PNG image, RealSense "
+              ".bag or Azure Kinect .mkv)");
 }
 
 }  // namespace hv
