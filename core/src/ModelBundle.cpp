@@ -25,6 +25,7 @@ constexpr const char* kFormat = "handview-model-bundle";
 constexpr const char* kTeacherFile = "teacher.safetensors";
 constexpr const char* kStudentFile = "student.safetensors";
 constexpr const char* kCentreFile = "centre.safetensors";
+constexpr double kMaxCubeMm = 2000.0;
 
 std::unique_ptr<nn::ModelNetworks> makeNetworks(const ModelBundleInfo& info, int joints) {
   auto networks = std::make_unique<nn::ModelNetworks>();
@@ -141,6 +142,10 @@ std::shared_ptr<ModelBundle> ModelBundle::load(const std::string& directory) {
   }
   for (int i = 0; i < 3; ++i) {
     if (!(info.cubeMm[i] > 0)) throw Error(who + ": cube_mm must be positive");
+    if (info.cubeMm[i] > kMaxCubeMm) {
+      throw Error(who + ": cube_mm " + std::to_string(info.cubeMm[i]) + " is no hand's (at most " +
+                  std::to_string(static_cast<int>(kMaxCubeMm)) + " mm)");
+    }
   }
   if (info.views != 25)
     throw Error(who + ": views must be 25 (the official 5x5 grid), not " + std::to_string(info.views));

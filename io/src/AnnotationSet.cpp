@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace hv {
@@ -120,8 +121,11 @@ AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string
     if (jsonField<std::int64_t>(root, "version") != 1)
       throw Error(what + ": unsupported version (this HandView reads 1)");
     set.recording = jsonField<std::string>(root, "recording");
-    set.frameCount = static_cast<int>(jsonField<std::int64_t>(root, "frame_count"));
-    if (set.frameCount < 0) throw Error(what + ": frame_count is negative");
+    const std::int64_t frameCount = jsonField<std::int64_t>(root, "frame_count");
+    if (frameCount < 0) throw Error(what + ": frame_count is negative");
+    if (frameCount > std::numeric_limits<int>::max())
+      throw Error(what + ": frame_count " + std::to_string(frameCount) + " is out of range");
+    set.frameCount = static_cast<int>(frameCount);
     set.jointLayout = jsonField<std::string>(root, "joint_layout");
     if (!set.jointLayout.empty()) JointLayout::byName(set.jointLayout);  // throws for an unknown layout
     set.tagList = jsonField<std::vector<std::string>>(root, "tags");
@@ -130,7 +134,12 @@ AnnotationSet AnnotationSet::fromJson(const std::string& text, const std::string
     for (const Json& f : frames) {
       const std::string fw = what + ": frames[]";
       onlyKeys(f, {"frame", "tags", "note", "flagged", "joints_xyz_mm", "visible", "joints_from"}, fw);
-      const int index = static_cast<int>(jsonField<std::int64_t>(f, "frame"));
+      // Taken as an int unchecked, frame 4294967297 would land on frame 1.
+      const std::int64_t frame = jsonField<std::int64_t>(f, "frame");
+      if (frame < 0 || frame > std::numeric_limits<int>::max()) {
+        throw Error(what + ": frame " + std::to_string(frame) + " is outside the recording");
+      }
+      const int index = static_cast<int>(frame);
       const std::string where = what + ": frame " + std::to_string(index);
       if (set.frames_.count(index)) throw Error(where + " is annotated twice");
       FrameAnnotation a;

@@ -1,6 +1,7 @@
 // HandView recordings: a strict manifest and lazily read depth frames.
 #include "hv/io/HandViewRecording.h"
 
+#include "GroundTruthCheck.h"
 #include "hv/core/AtomicFile.h"
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
@@ -56,11 +57,21 @@ HandViewRecording::HandViewRecording(const std::string& directory) : directory_(
     intrinsics_.fy = jsonField(camera, "fy", intrinsics_.fy);
     intrinsics_.u0 = jsonField(camera, "u0", intrinsics_.u0);
     intrinsics_.v0 = jsonField(camera, "v0", intrinsics_.v0);
-    if (camera.contains("width")) intrinsics_.width = static_cast<int>(jsonField<std::int64_t>(camera, "width"));
-    if (camera.contains("height")) intrinsics_.height = static_cast<int>(jsonField<std::int64_t>(camera, "height"));
+    auto side = [&](const char* key, int current) {
+      if (!camera.contains(key)) return current;
+      const std::int64_t n = jsonField<std::int64_t>(camera, key);
+      if (n < 1 || n > static_cast<std::int64_t>(DepthImageFile::kMaxSide)) {
+        throw Error(cameraWho + ": " + key + " " + std::to_string(n) + " lies outside 1.." +
+                    std::to_string(DepthImageFile::kMaxSide));
+      }
+      return static_cast<int>(n);
+    };
+    intrinsics_.width = side("width", intrinsics_.width);
+    intrinsics_.height = side("height", intrinsics_.height);
     if (!(intrinsics_.fx != 0 && intrinsics_.fy != 0 && intrinsics_.width > 0 && intrinsics_.height > 0)) {
       throw Error(cameraWho + ": needs a preset or fx, fy, u0, v0, width and height");
     }
+    if (!(intrinsics_.fx > 0 && intrinsics_.fy > 0)) throw Error(cameraWho + ": fx and fy must be positive");
     if (jsonField(json, "depth_unit_mm", 1.0) != 1.0) {
       throw Error(manifest + ": only depth in whole millimetres (depth_unit_mm 1) is supported");
     }
@@ -97,6 +108,7 @@ HandViewRecording::HandViewRecording(const std::string& directory) : directory_(
           if (!xyz.is_array() || xyz.size() != 3) throw Error(who + ": joint " + std::to_string(j) + " needs x, y, z");
           for (int c = 0; c < 3; ++c) m(j, c) = xyz[c].get<double>();
         }
+        io::checkGroundTruth(m, who);
         f.joints = m;
       }
       frames_.push_back(std::move(f));

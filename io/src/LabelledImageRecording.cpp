@@ -1,5 +1,6 @@
 #include "hv/io/LabelledImageRecording.h"
 
+#include "GroundTruthCheck.h"
 #include "hv/core/Error.h"
 #include "hv/io/DepthImageFile.h"
 
@@ -34,6 +35,7 @@ void LabelledImageRecording::readLabels(
                   " values after the image name, " + what + " = " + std::to_string(count));
     }
     add(image, values);
+    io::checkGroundTruth(frames_.back().xyzMm, labelFile + ": line " + std::to_string(number) + " (" + image + ")");
   }
 }
 

@@ -1,12 +1,16 @@
 #include "hv/io/MsraRecording.h"
 
+#include "GroundTruthCheck.h"
 #include "hv/core/Error.h"
 #include "hv/core/FileSystem.h"
 #include "hv/core/JointLayout.h"
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 namespace hv {
 namespace {
@@ -32,27 +36,53 @@ MsraRecording::MsraRecording(const std::string& folder)
   const std::string labels = FileSystem::join(folder, "joint.txt");
   std::ifstream in(labels);
   if (!in) throw Error(labels + ": missing or unreadable");
-  long count = 0;
-  if (!(in >> count) || count < 0) throw Error(labels + ": the first value must be the frame count");
+  std::string line;
+  int number = 0;
+  auto nextLine = [&] {
+    while (std::getline(in, line)) {
+      ++number;
+      if (line.find_first_not_of(" \t\r") != std::string::npos) return true;
+    }
+    return false;
+  };
+  long count = -1;
+  if (nextLine()) {
+    std::istringstream first(line);
+    std::string extra;
+    if (!(first >> count) || (first >> extra)) count = -1;
+  }
+  if (count < 0) throw Error(labels + ": line " + std::to_string(number) + ": the first line must be the frame count");
   if (count != static_cast<long>(files_.size())) {
     throw Error(labels + ": lists " + std::to_string(count) + " frames, the folder holds " +
                 std::to_string(files_.size()) + " depth files");
   }
   for (long n = 0; n < count; ++n) {
-    Eigen::MatrixX3d raw(21, 3);
-    for (int j = 0; j < 21; ++j) {
-      for (int c = 0; c < 3; ++c) {
-        if (!(in >> raw(j, c)) || !std::isfinite(raw(j, c))) {
-          throw Error(labels + ": frame " + std::to_string(n) + " needs 63 finite numbers");
-        }
-      }
+    if (!nextLine()) {
+      throw Error(labels + ": truncated: frame " + std::to_string(n) + " of " + std::to_string(count) + " is missing");
+    }
+    const std::string where = labels + ": line " + std::to_string(number) + " (frame " + std::to_string(n) + ")";
+    std::istringstream fields(line);
+    std::vector<double> values;
+    for (std::string token; fields >> token;) {
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(v)) throw Error(where + ": '" + token + "' is not a finite number");
+      values.push_back(v);
+    }
+    if (values.size() != 63) {
+      throw Error(where + ": " + std::to_string(values.size()) + " values, MSRA has 21 joints x (x y z) = 63");
     }
     Eigen::MatrixX3d xyz(21, 3);
     for (int i = 0; i < 21; ++i) {
-      const int j = msraToHandView21()[static_cast<size_t>(i)];
-      xyz.row(i) << raw(j, 0), -raw(j, 1), -raw(j, 2);  // y up, z negative -> y down, z forward
+      const size_t j = static_cast<size_t>(msraToHandView21()[static_cast<size_t>(i)]);
+      xyz.row(i) << values[3 * j], -values[3 * j + 1], -values[3 * j + 2];  // y up, z negative -> y down, z forward
     }
+    io::checkGroundTruth(xyz, where);
     joints_.push_back(xyz);
+  }
+  if (nextLine()) {
+    throw Error(labels + ": line " + std::to_string(number) + ": more frames than the " + std::to_string(count) +
+                " the first line says");
   }
 }
 
@@ -78,6 +108,12 @@ DepthFrame MsraRecording::frame(int index) const {
     throw Error(path + ": its hand box lies outside the image");
   }
   const size_t boxWidth = static_cast<size_t>(right - left), boxHeight = static_cast<size_t>(bottom - top);
+  const std::uint64_t expected = sizeof header + boxWidth * boxHeight * sizeof(float),
+                      size = FileSystem::fileSize(path);
+  if (size > expected) {
+    throw Error(path + ": holds " + std::to_string(size) + " bytes, its header's " + std::to_string(boxWidth) + "x" +
+                std::to_string(boxHeight) + " hand box " + std::to_string(expected));
+  }
   std::vector<float> box(boxWidth * boxHeight);
   if (!in.read(reinterpret_cast<char*>(box.data()), static_cast<std::streamsize>(box.size() * sizeof(float)))) {
     throw Error(path + ": truncated (the hand box needs " + std::to_string(box.size() * 4) + " bytes of depth)");

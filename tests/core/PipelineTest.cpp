@@ -5,6 +5,7 @@
 #include "hv/core/FileSystem.h"
 #include "hv/core/HandLocator.h"
 #include "hv/core/JointLayout.h"
+#include "hv/core/Json.h"
 #include "hv/core/ModelBundle.h"
 #include "hv/core/Pipeline.h"
 #include "hv/core/SyntheticRecording.h"
@@ -265,6 +266,15 @@ TEST(ModelBundle, SaveLoadAndValidation) {
   expectError("unknown field 'colour'");
   rewrite("\"nyu14\"", "\"mano\"");
   expectError("unknown joint layout");
+  {
+    Json json = parseJson(manifest, "model.json");
+    json["cube_mm"] = {1e9, 250, 250};  // out of range: no hand's crop
+    std::ofstream(FileSystem::join(dir, "model.json")) << json.dump(2);
+    expectError("model.json: cube_mm 1000000000.000000 is no hand's (at most 2000 mm)");
+    json["cube_mm"] = {250, "250", 250};  // wrong type
+    std::ofstream(FileSystem::join(dir, "model.json")) << json.dump(2);
+    expectError("model.json: cube_mm");
+  }
   std::ofstream(FileSystem::join(dir, "model.json")) << manifest;
   FileSystem::remove(FileSystem::join(dir, "student.safetensors"));
   expectError("student.safetensors");

@@ -121,6 +121,24 @@ TEST(AnnotationSet, ReadingIsStrict) {
   expectError(replaced("\"flagged\": true", "\"flagged\": \"yes\""), "flagged");
   expectError(good.substr(0, good.size() / 2), "bad.json");
   expectError(replaced("handview-annotations", "handview-recording"), "not a HandView annotation file");
+  // Out of range: taken as an int, frame 2^32 + 1 would become frame 1 and frame_count 2^32 + 40 be 40.
+  expectError(replaced("\"frame\": 0", "\"frame\": 4294967297"), "frame 4294967297 is outside the recording");
+  expectError(replaced("\"frame\": 0", "\"frame\": -1"), "frame -1 is outside the recording");
+  expectError(replaced("\"frame_count\": 40", "\"frame_count\": 4294967336"), "frame_count 4294967336 is out of range");
+  // Not finite (JSON has no NaN; a number beyond a double is refused naming the file), a joint with two
+  // values, a visibility list one too long, a coordinate of the wrong type.
+  auto firstJoint = [&](const std::string& insert) {
+    std::string s = good;
+    const size_t at = s.find('[', s.find("\"joints_xyz_mm\": [") + 18);
+    return s.insert(at + 1, insert);
+  };
+  expectError(firstJoint("1e999, "), "bad.json");
+  std::string two = good;
+  const size_t joint = two.find('[', two.find("\"joints_xyz_mm\": [") + 18);
+  two.erase(joint + 1, two.find(',', joint) - joint);  // drops x
+  expectError(two, "joint 0 needs x, y, z");
+  expectError(replaced("\"visible\": [", "\"visible\": [true, "), "one entry per joint");
+  expectError(firstJoint("\"1\", "), "bad.json");
 }
 
 TEST(AnnotationSet, InterruptedSaveLeavesThePreviousFileWhole) {

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 #include <matio.h>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -268,6 +269,51 @@ TEST(IcvlRecording, NamesTheFileAndLineOfABadLabel) {
   EXPECT_NE(e.find("image_0001.png"), std::string::npos) << e;
 }
 
+// Each class of damage to an ICVL label file is refused at open, naming the file and the line.
+TEST(IcvlRecording, DamagedLabelsNameTheFileAndLine) {
+  auto errorWith = [](const std::string& badLine) {
+    test::TempDir dir("hv_icvl_damaged");
+    writeIcvlFixture(dir, badLine);
+    return errorOf([&] { openRecording(dir.path()); });
+  };
+  auto line = [](const std::function<std::string(int)>& value) {
+    std::string text = "seq/x.png";
+    for (int i = 0; i < 48; ++i) text += " " + value(i);
+    return text;
+  };
+  std::string e = errorWith(line([](int i) { return i == 47 ? std::string("inf") : std::string("100"); }));
+  EXPECT_NE(e.find("test_seq_1.txt: line 3: 'inf' is not a finite number"), std::string::npos) << e;
+  e = errorWith(line([](int i) { return i == 5 ? std::string("1e999") : std::string("100"); }));
+  EXPECT_NE(e.find("test_seq_1.txt: line 3: '1e999'"), std::string::npos) << e;
+  e = errorWith(line([](int i) { return i == 3 ? std::string("abc") : std::string("100"); }));  // wrong type
+  EXPECT_NE(e.find("test_seq_1.txt: line 3: 'abc' is not a finite number"), std::string::npos) << e;
+  e = errorWith(line([](int) { return std::string("100"); }) + " 7");  // one value too many
+  EXPECT_NE(e.find("test_seq_1.txt: line 3: 49 values"), std::string::npos) << e;
+  // A depth of zero or less puts the joint at or behind the camera: out of range.
+  e = errorWith(line([](int i) { return i == 8 ? std::string("-5") : std::string("100"); }));
+  EXPECT_NE(e.find("test_seq_1.txt: line 3 (seq/x.png): joint 2 has depth -5"), std::string::npos) << e;
+  // A truncated file ends mid-line: the last line is short.
+  e = errorWith(line([](int) { return std::string("100"); }).substr(0, 60));
+  EXPECT_NE(e.find("test_seq_1.txt: line 3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("values after the image name"), std::string::npos) << e;
+}
+
+// A damaged depth image is blamed when its frame is read, on the image, not the labels.
+TEST(IcvlRecording, ADamagedDepthImageIsNamedWhenItsFrameIsRead) {
+  test::TempDir dir("hv_icvl_png");
+  writeIcvlFixture(dir);
+  const std::string png = dir.file("Testing/Depth/seq/image_0001.png");
+  test::writeTruncatedCopy(png, png + ".cut", FileSystem::fileSize(png) / 2);
+  FileSystem::rename(png + ".cut", png);
+  const auto recording = openRecording(dir.path());
+  EXPECT_NO_THROW(recording->frame(0));
+  std::string e = errorOf([&] { recording->frame(1); });
+  EXPECT_EQ(e.find(png + ":"), 0u) << e;
+  cv::imwrite(png, cv::Mat(480, 640, CV_16UC1, cv::Scalar(500)));  // NYU's size in an ICVL folder
+  e = errorOf([&] { recording->frame(1); });
+  EXPECT_NE(e.find(png + ": is 640x480, the camera expects 320x240"), std::string::npos) << e;
+}
+
 TEST(Hands2019Recording, ReadsTheAnnotationInFileOrder) {
   test::TempDir dir("hv_h2019");
   FileSystem::makeDirectories(dir.file("training_images"));
@@ -295,6 +341,33 @@ TEST(Hands2019Recording, ReadsTheAnnotationInFileOrder) {
   std::ofstream(dir.file("training_joint_annotation.txt"), std::ios::app) << "image_x.png 1 2 3\n";
   const std::string e = errorOf([&] { openRecording(dir.path()); });
   EXPECT_NE(e.find("training_joint_annotation.txt: line 3"), std::string::npos) << e;
+}
+
+TEST(Hands2019Recording, DamagedLabelsNameTheFileAndLine) {
+  auto errorWith = [](const std::string& text) {
+    test::TempDir dir("hv_h2019_damaged");
+    std::ofstream(dir.file("training_joint_annotation.txt")) << text;
+    return errorOf([&] { openRecording(dir.path()); });
+  };
+  auto line = [](int bad, const std::string& value) {
+    std::string text = "image_D00000001.png";
+    for (int i = 0; i < 63; ++i) text += " " + (i == bad ? value : std::string(i % 3 == 2 ? "400" : "10"));
+    return text + "\n";
+  };
+  std::string e = errorWith(line(-1, "") + line(4, "nan"));
+  EXPECT_NE(e.find("training_joint_annotation.txt: line 2: 'nan' is not a finite number"), std::string::npos) << e;
+  e = errorWith(line(-1, "") + line(62, "0"));
+  EXPECT_NE(e.find("training_joint_annotation.txt: line 2 (image_D00000001.png): joint 20 has depth 0"),
+            std::string::npos)
+      << e;
+  e = errorWith(line(-1, "") + line(0, "1e120"));
+  EXPECT_NE(e.find("line 2 (image_D00000001.png): joint 0 lies"), std::string::npos) << e;
+  e = errorWith(line(-1, "").substr(0, 50));
+  EXPECT_NE(e.find("training_joint_annotation.txt: line 1:"), std::string::npos) << e;
+  e = errorWith(line(7, "x12"));
+  EXPECT_NE(e.find("line 1: 'x12' is not a finite number"), std::string::npos) << e;
+  e = errorWith("\n\n");
+  EXPECT_NE(e.find("training_joint_annotation.txt: lists no frames"), std::string::npos) << e;
 }
 
 void writeMsraBin(const std::string& path, float depth, bool truncate = false) {
@@ -337,6 +410,75 @@ TEST(MsraRecording, ReadsTheBoxAndTurnsTheJointsIntoOurFrame) {
   writeMsraBin(dir.file("000002_depth.bin"), 360);
   e = errorOf([&] { openRecording(dir.path()); });
   EXPECT_NE(e.find("joint.txt: lists 2 frames"), std::string::npos) << e;
+}
+
+void writeMsraFixture(const test::TempDir& dir, const std::function<std::string(int, int)>& value,
+                      const std::string& extra = "") {
+  writeMsraBin(dir.file("000000_depth.bin"), 350);
+  writeMsraBin(dir.file("000001_depth.bin"), 360);
+  std::ofstream labels(dir.file("joint.txt"));
+  labels << 2 << "\n";
+  for (int n = 0; n < 2; ++n) {
+    for (int i = 0; i < 63; ++i) labels << value(n, i) << " ";
+    labels << "\n";
+  }
+  labels << extra;
+}
+
+std::string msraValue(int n, int i) { return std::to_string(i % 3 == 2 ? -(300 + n) : i); }
+
+TEST(MsraRecording, DamagedLabelsNameTheFileLineAndFrame) {
+  auto errorWith = [](const std::function<std::string(int, int)>& value, const std::string& extra = "") {
+    test::TempDir dir("hv_msra_damaged");
+    writeMsraFixture(dir, value, extra);
+    return errorOf([&] { openRecording(dir.path()); });
+  };
+  std::string e = errorWith([](int n, int i) { return n == 1 && i == 10 ? "nan" : msraValue(n, i); });
+  EXPECT_NE(e.find("joint.txt: line 3 (frame 1): 'nan' is not a finite number"), std::string::npos) << e;
+  e = errorWith([](int n, int i) { return n == 0 && i == 2 ? "300" : msraValue(n, i); });  // z up: behind us
+  EXPECT_NE(e.find("joint.txt: line 2 (frame 0): joint 0 has depth -300"), std::string::npos) << e;
+  e = errorWith([](int n, int i) { return n == 1 && i == 62 ? "" : msraValue(n, i); });  // a value short
+  EXPECT_NE(e.find("joint.txt: line 3 (frame 1): 62 values"), std::string::npos) << e;
+  e = errorWith(msraValue, "1 2 3\n");
+  EXPECT_NE(e.find("joint.txt: line 4: more frames than the 2"), std::string::npos) << e;
+  e = errorWith([](int n, int i) { return n == 0 && i == 0 ? "one" : msraValue(n, i); });
+  EXPECT_NE(e.find("line 2 (frame 0): 'one' is not a finite number"), std::string::npos) << e;
+  test::TempDir cut("hv_msra_cut");
+  writeMsraFixture(cut, msraValue);
+  test::writeTruncatedCopy(cut.file("joint.txt"), cut.file("cut.txt"), 40);
+  FileSystem::rename(cut.file("cut.txt"), cut.file("joint.txt"));
+  e = errorOf([&] { openRecording(cut.path()); });
+  EXPECT_NE(e.find("joint.txt: line 2 (frame 0):"), std::string::npos) << e;
+}
+
+// A .bin is read when its frame is: a header that claims another size or a box past the image, or bytes
+// beyond the box, are refused before the depth is read, naming that file.
+TEST(MsraRecording, DamagedDepthFilesAreNamedWhenTheirFrameIsRead) {
+  test::TempDir dir("hv_msra_bin");
+  writeMsraFixture(dir, msraValue);
+  const auto recording = openRecording(dir.path());
+  auto writeHeader = [&](std::array<std::int32_t, 6> header, size_t floats) {
+    std::ofstream out(dir.file("000001_depth.bin"), std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(header.data()), sizeof header);
+    const std::vector<float> box(floats, 400.0f);
+    out.write(reinterpret_cast<const char*>(box.data()), static_cast<std::streamsize>(box.size() * sizeof(float)));
+  };
+  const std::string bin = dir.file("000001_depth.bin");
+  writeHeader({65536, 32768, 0, 0, 65536, 32768}, 16);  // 2^31 pixels
+  std::string e = errorOf([&] { recording->frame(1); });
+  EXPECT_NE(e.find(bin + ": says 65536x32768, MSRA frames are 320x240"), std::string::npos) << e;
+  writeHeader({320, 240, 0, 0, 321, 240}, 16);
+  e = errorOf([&] { recording->frame(1); });
+  EXPECT_NE(e.find(bin + ": its hand box lies outside the image"), std::string::npos) << e;
+  writeHeader({320, 240, 100, 80, 140, 120}, 40 * 40 + 3);
+  e = errorOf([&] { recording->frame(1); });
+  EXPECT_NE(e.find(bin + ": holds 6436 bytes, its header's 40x40 hand box 6424"), std::string::npos) << e;
+  writeHeader({320, 240, 100, 80, 140, 120}, 40 * 40);
+  EXPECT_FLOAT_EQ(recording->frame(1).at(100, 80), 400.0f);
+  std::ofstream(bin, std::ios::binary | std::ios::trunc) << "abc";
+  e = errorOf([&] { recording->frame(1); });
+  EXPECT_NE(e.find(bin + ": shorter than its 24-byte header"), std::string::npos) << e;
+  EXPECT_NO_THROW(recording->frame(0));
 }
 
 }  // namespace

@@ -60,7 +60,58 @@ TEST_F(DepthImageFileTest, BadFilesNameTheFileAndTheProblem) {
   test::writeTruncatedCopy(file("whole.png"), file("cut.png"), FileSystem::fileSize(file("whole.png")) / 3);
   expectErrorNaming([&] { DepthImageFile::read(file("cut.png"), kNyu); }, "cut.png", "");
   std::ofstream(file("text.png")) << "not an image";
-  expectErrorNaming([&] { DepthImageFile::read(file("text.png"), kNyu); }, "text.png", "not a readable image");
+  expectErrorNaming([&] { DepthImageFile::read(file("text.png"), kNyu); }, "text.png", "not a PNG image");
+}
+
+// A copy of `from` whose PNG header claims width x height (the CRC no longer matches: nothing may read
+// further than the header).
+void writeWithClaimedSize(const std::string& from, const std::string& to, std::uint32_t width, std::uint32_t height) {
+  std::string bytes = test::readText(from);
+  for (int i = 0; i < 4; ++i) {
+    bytes[16 + i] = static_cast<char>(width >> (24 - 8 * i));
+    bytes[20 + i] = static_cast<char>(height >> (24 - 8 * i));
+  }
+  std::ofstream(to, std::ios::binary) << bytes;
+}
+
+// OpenCV would allocate what the header claims before decoding; the header is judged first.
+TEST_F(DepthImageFileTest, HeadersClaimingHugeImagesAreRefusedBeforeDecoding) {
+  cv::imwrite(file("whole.png"), cv::Mat(480, 640, CV_16UC1, cv::Scalar(500)));
+  writeWithClaimedSize(file("whole.png"), file("wide.png"), 1u << 16, 1u << 15);  // 2^31 pixels
+  expectErrorNaming([&] { DepthImageFile::read(file("wide.png")); }, "wide.png",
+                    "claims 65536x32768 pixels; depth images may be at most 16384x16384");
+  expectErrorNaming([&] { DepthImageFile::read(file("wide.png"), kNyu); }, "wide.png", "at most 16384x16384");
+  writeWithClaimedSize(file("whole.png"), file("big.png"), 16384, 16384);  // within the limit, not the file
+  expectErrorNaming([&] { DepthImageFile::read(file("big.png")); }, "big.png",
+                    "claims 16384x16384 pixels, more than its");
+  writeWithClaimedSize(file("whole.png"), file("other.png"), 700, 500);
+  expectErrorNaming([&] { DepthImageFile::read(file("other.png"), kNyu); }, "other.png",
+                    "is 700x500, the camera expects 640x480");
+  writeWithClaimedSize(file("whole.png"), file("zero.png"), 0, 480);
+  expectErrorNaming([&] { DepthImageFile::read(file("zero.png")); }, "zero.png", "claims 0x480 pixels");
+  // A plausible size with a damaged header: the decoder's own checks refuse it.
+  writeWithClaimedSize(file("whole.png"), file("crc.png"), 641, 480);
+  expectErrorNaming([&] { DepthImageFile::read(file("crc.png")); }, "crc.png", "not a readable image");
+  // An all-zero image is as compressible as PNGs get: the bound must let it through.
+  cv::imwrite(file("zeros.png"), cv::Mat(2048, 2048, CV_16UC1, cv::Scalar(0)));
+  EXPECT_EQ(DepthImageFile::read(file("zeros.png")).width(), 2048);
+  std::ofstream(file("short.png"), std::ios::binary) << std::string("\x89PNG\r\n\x1a\n\0\0\0\x0dIH", 14);
+  expectErrorNaming([&] { DepthImageFile::read(file("short.png")); }, "short.png", "truncated");
+}
+
+TEST_F(DepthImageFileTest, NyuPackedImagesAreCheckedBeforeDecoding) {
+  cv::imwrite(file("rgb.png"), cv::Mat(480, 640, CV_8UC3, cv::Scalar(1, 2, 3)));
+  EXPECT_FLOAT_EQ(DepthImageFile::readPackedRgb(file("rgb.png"), kNyu).at(0, 0), (2 << 8) | 1);
+  writeWithClaimedSize(file("rgb.png"), file("wide.png"), 1u << 16, 1u << 15);
+  expectErrorNaming([&] { DepthImageFile::readPackedRgb(file("wide.png"), kNyu); }, "wide.png", "at most 16384");
+  writeWithClaimedSize(file("rgb.png"), file("other.png"), 320, 240);
+  expectErrorNaming([&] { DepthImageFile::readPackedRgb(file("other.png"), kNyu); }, "other.png",
+                    "is 320x240, the camera expects 640x480");
+  cv::imwrite(file("grey.png"), cv::Mat(480, 640, CV_16UC1, cv::Scalar(1)));
+  expectErrorNaming([&] { DepthImageFile::readPackedRgb(file("grey.png"), kNyu); }, "grey.png", "8-bit RGB");
+  cv::imwrite(file("rgba.png"), cv::Mat(480, 640, CV_8UC4, cv::Scalar(1, 2, 3, 4)));
+  expectErrorNaming([&] { DepthImageFile::readPackedRgb(file("rgba.png"), kNyu); }, "rgba.png", "8-bit RGB");
+  expectErrorNaming([&] { DepthImageFile::read(file("rgba.png"), kNyu); }, "rgba.png", "4 channels");
 }
 
 // HandCrop reimplements cv::resize(INTER_NEAREST); for any window size the pixels must be OpenCV's.

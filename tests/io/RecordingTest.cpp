@@ -127,3 +127,64 @@ TEST(PngSequenceRecording, FoldersAndImages) {
   CameraIntrinsics icvl = CameraIntrinsics::preset(Dataset::Icvl);
   expectError([&] { openRecording(dir.file("seq"), icvl)->frame(0); }, "320x240");
 }
+
+// Each class of damage to recording.json is refused at open naming it (and the frame); a damaged depth PNG
+// is refused when its frame is first read, naming the PNG.
+TEST(HandViewRecording, DamageIsBlamedOnTheFileThatHasIt) {
+  const test::TempDir dir("hv_recording_damaged");
+  HandViewRecording::write(dir.file("rec"), "r", threeFrames());
+  const std::string manifest = dir.file("rec/recording.json");
+  const std::string good = test::readText(manifest);
+  auto rewrite = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(manifest) << text;
+  };
+  // The first joint of frame 1 is (0, 10, 480): its depth moved behind the camera, or far out of range.
+  rewrite("480.0", "-480.0");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "recording.json: frame 1: joint 0 has depth -480");
+  rewrite("480.0", "4.8e9");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "recording.json: frame 1: joint 0 lies");
+  rewrite("480.0", "\"480\"");  // wrong type
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "recording.json");
+  rewrite("480.0", "1e999");  // not finite: JSON has no NaN, and a number beyond a double is refused
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "recording.json");
+  rewrite("\"width\": 640", "\"width\": 2147483648");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "camera: width 2147483648 lies outside 1..16384");
+  rewrite("\"height\": 480", "\"height\": 0");
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, "camera: height 0 lies outside");
+  std::ofstream(manifest) << good.substr(0, good.size() / 2);  // truncated
+  expectError([&] { HandViewRecording r(dir.file("rec")); }, manifest + ":");
+
+  std::ofstream(manifest) << good;
+  const std::string png = dir.file("rec/depth/000001.png");
+  test::writeTruncatedCopy(png, png + ".cut", FileSystem::fileSize(png) / 2);
+  FileSystem::rename(png + ".cut", png);
+  const HandViewRecording recording(dir.file("rec"));
+  EXPECT_NO_THROW(recording.frame(0));
+  expectError([&] { recording.frame(1); }, png + ":");
+  std::ofstream(png, std::ios::binary | std::ios::trunc) << "\x89PNG\r\n\x1a\n";
+  expectError([&] { recording.frame(1); }, png + ": truncated");
+}
+
+TEST(PngSequenceRecording, AFrameUnlikeTheFirstIsNamedWhenRead) {
+  const test::TempDir dir("hv_pngs_damaged");
+  const auto frames = threeFrames();
+  FileSystem::makeDirectories(dir.file("seq"));
+  DepthImageFile::write(dir.file("seq/a.png"), frames[0]);
+  DepthFrame small;
+  small.intrinsics = CameraIntrinsics::preset(Dataset::Icvl);
+  small.depthMm.assign(320 * 240, 400.0f);
+  DepthImageFile::write(dir.file("seq/b.png"), small);
+  std::ofstream(dir.file("seq/c.png")) << "not a png";
+  const auto sequence = openRecording(dir.file("seq"));
+  ASSERT_EQ(sequence->frameCount(), 3);
+  EXPECT_NO_THROW(sequence->frame(0));
+  expectError([&] { sequence->frame(1); }, dir.file("seq/b.png") + ": is 320x240, the camera expects 640x480");
+  expectError([&] { sequence->frame(2); }, dir.file("seq/c.png") + ": not a PNG image");
+  // The first image sets the camera: when it is damaged, opening names it.
+  FileSystem::rename(dir.file("seq/c.png"), dir.file("seq/0.png"));
+  expectError([&] { openRecording(dir.file("seq")); }, dir.file("seq/0.png") + ": not a PNG image");
+}

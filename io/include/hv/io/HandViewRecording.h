@@ -16,8 +16,10 @@ class HandViewRecording : public RecordingSource {
  public:
   static constexpr const char* kManifest = "recording.json";
 
-  // Reads and validates DIR/recording.json (unknown fields, wrong types, missing frame files, ground
-  // truth of the wrong size or with NaN are errors naming the file and the frame).
+  // Reads and validates DIR/recording.json (unknown fields, wrong types, a camera beyond
+  // DepthImageFile::kMaxSide, missing frame files, ground truth of the wrong size or not in front of the
+  // camera are errors naming the file and the frame). A depth PNG is checked when its frame is first read,
+  // and an error then names that PNG.
   explicit HandViewRecording(const std::string& directory);
 
   std::string name() const override { return name_; }

@@ -20,7 +20,8 @@ class LabelledImageRecording : public RecordingSource {
  protected:
   explicit LabelledImageRecording(std::string name) : name_(std::move(name)) {}
   // Reads `labelFile` line by line: each non-empty line must be an image name and `values` finite
-  // numbers (errors name the file and the line); `add(image, numbers)` turns them into a frame.
+  // numbers (errors name the file and the line); `add(image, numbers)` turns them into a frame, whose
+  // joints must then lie in front of the camera (io::checkGroundTruth).
   void readLabels(const std::string& labelFile, size_t values, const std::string& what,
                   const std::function<void(const std::string&, const std::vector<double>&)>& add);
   struct Frame {

@@ -14,6 +14,8 @@ namespace hv {
 
 class MsraRecording : public RecordingSource {
  public:
+  // Reads and checks joint.txt at once (one frame per line, each joint finite and in front of the camera);
+  // a .bin is checked when its frame is read: errors name the file and the line or frame.
   explicit MsraRecording(const std::string& folder);
   static bool looksLikeMsra(const std::string& folder);  // joint.txt beside *_depth.bin
 
