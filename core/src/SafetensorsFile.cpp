@@ -16,6 +16,7 @@ namespace hv {
 namespace {
 
 constexpr std::uint64_t kMaxHeaderBytes = 100u << 20;
+constexpr size_t kMaxRank = 8;
 
 struct Dtype {
   const char* name;
@@ -104,9 +105,19 @@ SafetensorsFile SafetensorsFile::read(const std::string& path) {
     });
     const Dtype* dtype = dtypeByName(dtypeName);
     if (!dtype) throw Error(who + " has unsupported dtype " + dtypeName + " (supported: F32, F16, BF16, I64)");
-    std::uint64_t count = 1;
+    if (shape.size() > kMaxRank) throw Error(who + " has " + std::to_string(shape.size()) + " dimensions, more than 8");
+    // The product is bounded by the data before it is formed: [2^32, 2^32, 2] would wrap to 0 values and
+    // pass the size check below, then allocate 2^65 elements.
     for (const std::int64_t n : shape) {
       if (n < 0) throw Error(who + " has a negative dimension");
+    }
+    std::uint64_t count = std::find(shape.begin(), shape.end(), 0) == shape.end() ? 1 : 0;
+    for (const std::int64_t n : shape) {
+      if (count == 0) break;
+      if (static_cast<std::uint64_t>(n) > dataBytes / count) {
+        throw Error(who + ": its shape claims more values than the file's " + std::to_string(dataBytes) +
+                    " data bytes hold");
+      }
       count *= static_cast<std::uint64_t>(n);
     }
     if (begin < 0 || end < begin || static_cast<std::uint64_t>(end) > dataBytes) {

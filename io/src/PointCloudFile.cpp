@@ -10,6 +10,10 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
 namespace hv {
 namespace {
 pcl::PointCloud<pcl::PointXYZ> toPcl(const std::vector<Eigen::Vector3f>& points) {
@@ -18,6 +22,33 @@ pcl::PointCloud<pcl::PointXYZ> toPcl(const std::vector<Eigen::Vector3f>& points)
   for (const Eigen::Vector3f& p : points) cloud.emplace_back(p.x(), p.y(), p.z());
   return cloud;
 }
+
+// PCL sizes its buffer from the header's point count before it reads a point: a count the file cannot hold
+// (every point takes at least a byte, in any encoding) is refused here first.
+void checkClaimedPoints(const std::string& path, bool pcd) {
+  std::ifstream in(path, std::ios::binary);
+  const std::uint64_t size = FileSystem::fileSize(path);
+  std::string line;
+  for (int lines = 0; lines < 64 && std::getline(in, line); ++lines) {
+    std::istringstream fields(line);
+    std::string key;
+    fields >> key;
+    if (key == (pcd ? "DATA" : "end_header")) return;
+    std::vector<std::string> values;
+    for (std::string v; fields >> v;) values.push_back(v);
+    const bool count = pcd ? key == "POINTS" || key == "WIDTH" || key == "HEIGHT"
+                           : key == "element" && values.size() == 2 && values[0] == "vertex";
+    if (!count || values.empty()) continue;
+    const std::string& text = values.back();
+    char* end = nullptr;
+    const double claimed = std::strtod(text.c_str(), &end);
+    if (*end != '\0' || !(claimed >= 0) || claimed > static_cast<double>(size)) {
+      throw Error(path + ": its header claims " + text + " points, more than its " + std::to_string(size) +
+                  " bytes can hold");
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3f> PointCloudFile::fromFrame(const DepthFrame& frame) {
@@ -73,6 +104,7 @@ std::vector<Eigen::Vector3f> PointCloudFile::read(const std::string& path) {
   if (!FileSystem::isFile(path)) throw Error(path + ": no such file");
   pcl::PointCloud<pcl::PointXYZ> cloud;
   const std::string ext = FileSystem::extension(path);
+  if (ext == ".pcd" || ext == ".ply") checkClaimedPoints(path, ext == ".pcd");
   const int status = ext == ".pcd"   ? pcl::io::loadPCDFile(path, cloud)
                      : ext == ".ply" ? pcl::io::loadPLYFile(path, cloud)
                                      : -2;

@@ -135,6 +135,32 @@ TEST_F(SafetensorsTest, CorruptFilesAreRejected) {
   EXPECT_THROW(SafetensorsFile::read(file("missing.safetensors")), Error);
 }
 
+// Shapes and header lengths that claim more than the file holds are refused before anything is allocated.
+TEST_F(SafetensorsTest, HugeClaimsAreRefusedBeforeAllocating) {
+  // 2^32 x 2^32 x 2 wraps to 0 values in 64 bits, which the empty span [0, 0] would hold.
+  expectRejected(
+      craft("wrap.safetensors", R"({"a":{"dtype":"F32","shape":[4294967296,4294967296,2],"data_offsets":[0,0]}})", 0),
+      "claims more values than the file's 0 data bytes hold");
+  // 2^31 pixels of an image-like tensor in a file of 16 data bytes.
+  expectRejected(
+      craft("pixels.safetensors", R"({"a":{"dtype":"F32","shape":[1,1,32768,65536],"data_offsets":[0,16]}})", 16),
+      "claims more values");
+  // A zero dimension holds no values whatever the others say, and allocates nothing.
+  const std::string empty =
+      craft("empty.safetensors", R"({"a":{"dtype":"F32","shape":[4294967296,0],"data_offsets":[0,0]}})", 0);
+  EXPECT_EQ(SafetensorsFile::read(empty).tensor("a").numel(), 0);
+  expectRejected(
+      craft("rank.safetensors", R"({"a":{"dtype":"F32","shape":[1,1,1,1,1,1,1,1,1],"data_offsets":[0,4]}})", 4),
+      "9 dimensions");
+  // A header length of 2^62: refused from the 8 bytes, before the header is read.
+  expectRejected(craft("header.safetensors", "{}", 0, std::uint64_t(1) << 62), "runs past the end");
+  // Offsets beyond the data, and a tensor whose span runs off the end.
+  expectRejected(craft("offset.safetensors", R"({"a":{"dtype":"F32","shape":[4],"data_offsets":[16,32]}})", 16),
+                 "lie outside");
+  expectRejected(craft("negative.safetensors", R"({"a":{"dtype":"F32","shape":[-4],"data_offsets":[0,16]}})", 16),
+                 "negative dimension");
+}
+
 TEST_F(SafetensorsTest, LoadingIntoAModuleIsStrict) {
   nn::TeacherConfidenceNet teacher;
   auto state = nn::moduleState(*teacher, "conf_fuse_net.");

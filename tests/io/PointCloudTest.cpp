@@ -62,6 +62,26 @@ TEST(PointCloudFile, BadInputNamesTheFile) {
   }
 }
 
+// PCL would size its buffer from these counts before reading a point: refused from the header.
+TEST(PointCloudFile, HeadersClaimingMorePointsThanTheFileHoldsAreRefused) {
+  test::TempDir dir("hv_clouds_huge");
+  std::ofstream(dir.file("huge.pcd")) << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                                         "WIDTH 2147483648\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2147483648\n"
+                                         "DATA binary\n";
+  std::ofstream(dir.file("huge.ply")) << "ply\nformat binary_little_endian 1.0\nelement vertex 2147483648\n"
+                                         "property float x\nproperty float y\nproperty float z\nend_header\n";
+  for (const char* name : {"huge.pcd", "huge.ply"}) {
+    try {
+      PointCloudFile::read(dir.file(name));
+      FAIL() << name;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(dir.file(name) + ": its header claims 2147483648 points, more than its"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 // Flying pixels: isolated depths between the hand and the background, as a sensor mixes them at edges.
 TEST(CropOutlierFilter, RemovesFlyingPixelsAndKeepsTheHand) {
   for (auto method : {CropOutlierFilterOptions::Method::Statistical, CropOutlierFilterOptions::Method::Radius}) {
