@@ -12,10 +12,12 @@
 #include "hv/core/Version.h"
 #include "hv/core/ViewGeometry.h"
 #include "hv/core/ViewRenderer.h"
+#include "hv/io/AzureKinectRecording.h"
 #include "hv/io/CropOutlierFilter.h"
 #include "hv/io/DepthImageFile.h"
 #include "hv/io/HandViewRecording.h"
 #include "hv/io/PointCloudFile.h"
+#include "hv/io/RealSenseBagRecording.h"
 #include "hv/io/RecordingSource.h"
 #include "hv/io/SuccessCurvePlot.h"
 #include "hv/io/SyntheticRecordingSource.h"
@@ -72,9 +74,26 @@ int info(const std::string& path, bool json) {
       if (!i.metrics.is_null()) std::cout << "  metrics     " << i.metrics.dump() << "\n";
       return 0;
     }
-  } else if (hv::FileSystem::isDirectory(path) || hv::SyntheticRecordingSource::isUri(path)) {
+  } else if (hv::FileSystem::isDirectory(path) || hv::SyntheticRecordingSource::isUri(path) ||
+             hv::RealSenseBagRecording::looksLikeRealSenseBag(path) ||
+             hv::AzureKinectRecording::looksLikeAzureKinect(path)) {
     const auto recording = hv::openRecording(path);
     const hv::CameraIntrinsics K = recording->intrinsics();
+    // A sensor's recording: which of its streams is read, and the span of its frames' own timestamps.
+    std::string stream;
+    std::int64_t firstUs = 0, lastUs = 0;
+    const int last = recording->frameCount() - 1;
+    if (const auto* bag = dynamic_cast<const hv::RealSenseBagRecording*>(recording.get())) {
+      stream = bag->streamDescription();
+      firstUs = bag->timestampUs(0), lastUs = bag->timestampUs(last);
+    } else if (const auto* kinect = dynamic_cast<const hv::AzureKinectRecording*>(recording.get())) {
+      stream = kinect->streamDescription();
+      firstUs = kinect->timestampUs(0), lastUs = kinect->timestampUs(last);
+    }
+    if (!stream.empty()) {
+      out["stream"] = stream;
+      out["timestamps_us"] = hv::Json::array({firstUs, lastUs});
+    }
     out["kind"] = "recording";
     out["name"] = recording->name();
     out["frames"] = recording->frameCount();
@@ -87,6 +106,11 @@ int info(const std::string& path, bool json) {
       std::cout << "recording " << recording->name() << ": " << recording->frameCount() << " frames, " << K.width << "x"
                 << K.height << ", fx " << K.fx << ", ground truth "
                 << (recording->jointLayout().empty() ? std::string("none") : recording->jointLayout()) << "\n";
+      if (!stream.empty()) {
+        std::cout << "  stream      " << stream << "\n"
+                  << "  camera      fx " << K.fx << ", fy " << K.fy << ", centre " << K.u0 << ", " << K.v0 << "\n"
+                  << "  timestamps  " << firstUs << " to " << lastUs << " us (" << (lastUs - firstUs) / 1e6 << " s)\n";
+      }
       return 0;
     }
   } else if (hv::FileSystem::isFile(path) && hv::FileSystem::extension(path) == ".png") {
@@ -281,7 +305,7 @@ int main(int argc, char** argv) {
   infoCommand->footer("Example:\n  handview info models/official-nyu --json");
   std::string infoPath;
   bool infoJson = false;
-  infoCommand->add_option("PATH", infoPath, "A model bundle folder or a depth image")->required();
+  infoCommand->add_option("PATH", infoPath, "A model bundle folder, a recording or a depth image")->required();
   infoCommand->add_flag("--json", infoJson, "Print one JSON document");
 
   CLI::App* evalCommand = app.add_subcommand("eval", "Evaluate result files against ground truth (community protocol)");

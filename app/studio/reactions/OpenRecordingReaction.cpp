@@ -19,8 +19,10 @@ OpenRecordingReaction::OpenRecordingReaction(QAction* action, widgets::StudioDoc
     const QString start = DialogFolder::start("recording", document);
     const QString path = kind == Kind::Folder
                              ? QFileDialog::getExistingDirectory(reporter->window(), tr("Open Recording Folder"), start)
-                             : QFileDialog::getOpenFileName(reporter->window(), tr("Open Depth Image"), start,
-                                                            tr("Depth images (*.png);;All files (*)"));
+                             : QFileDialog::getOpenFileName(
+                                   reporter->window(), tr("Open Recording File"), start,
+                                   tr("Recordings and depth images (*.bag *.mkv *.png);;RealSense recordings (*.bag);;"
+                                      "Azure Kinect recordings (*.mkv);;Depth images (*.png);;All files (*)"));
     DialogFolder::remember("recording", path);
     if (!path.isEmpty()) open(document, reporter, path);
   });
