@@ -3,9 +3,12 @@ function(hv_target_defaults target)
   target_compile_options(${target} PRIVATE
     $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Werror -Wno-unused-parameter>)
   if(HV_FUZZ)
-    # libFuzzer's coverage and ASan in our libraries; the fuzz targets add the fuzzer's main.
-    target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer>)
-    target_link_options(${target} PRIVATE -fsanitize=address)
+    # libFuzzer's coverage, ASan and UBSan in every library, not only in the targets: the parsers live in
+    # hv_core and hv_io. UBSan must not recover, or the fuzzer would not see its reports as findings. The
+    # fuzz targets add the fuzzer's main (tests/fuzz).
+    target_compile_options(${target} PRIVATE
+      $<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer>)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
   if(HV_SANITIZE)
     target_compile_options(${target} PRIVATE

@@ -1,14 +1,29 @@
-# libFuzzer targets for everything that parses untrusted text: configure a separate build with clang,
-#   CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DHV_FUZZ=ON -DHV_BUILD_APPS=OFF -DHV_BUILD_TESTS=OFF \
-#     -DHV_BUILD_BENCH=OFF -DHV_WITH_CUDA=OFF && ninja -C build/fuzz hv_fuzz_json hv_fuzz_manifest hv_fuzz_labels hv_fuzz_uvd hv_fuzz_annotations
-# and run e.g. build/fuzz/tests/fuzz/hv_fuzz_manifest -max_total_time=300 (docs/testing.md).
+# libFuzzer targets for every parser of untrusted bytes. scripts/fuzz.sh configures build/fuzz with clang,
+# builds them and runs each on its seed corpus (tests/fuzz/corpus/<target>); docs/testing.md has the rest.
+# With HV_FUZZ every library is compiled for coverage with ASan and UBSan (cmake/HandViewTargets.cmake); the
+# targets only add libFuzzer's main.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HV_FUZZ needs clang (libFuzzer)")
 endif()
-foreach(target json manifest labels uvd annotations)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HV_FUZZ_MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(HV_FUZZ_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
+
+set(HV_FUZZ_TARGETS json manifest labels uvd annotations safetensors modeljson results analysis nyu msra hands2019
+                    depthpng)
+foreach(target IN LISTS HV_FUZZ_TARGETS)
   add_executable(hv_fuzz_${target} Fuzz${target}.cpp)
   target_link_libraries(hv_fuzz_${target} PRIVATE hv_io)
-  target_compile_options(hv_fuzz_${target} PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(hv_fuzz_${target} PRIVATE -fsanitize=fuzzer,address)
   hv_program_defaults(hv_fuzz_${target})
+  target_link_options(hv_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  list(APPEND _hv_fuzz_programs hv_fuzz_${target})
 endforeach()
+target_link_libraries(hv_fuzz_safetensors PRIVATE hv_core_internal)
+
+# Not a fuzz target: writes the seed corpora with our own writers (tests/fuzz/corpus/README.md).
+add_executable(hv_fuzz_make_seeds MakeSeeds.cpp)
+target_link_libraries(hv_fuzz_make_seeds PRIVATE hv_io hv_core_internal hv_opencv PkgConfig::HV_FUZZ_MATIO
+                                                 PkgConfig::HV_FUZZ_HDF5)
+hv_program_defaults(hv_fuzz_make_seeds)
+
+add_custom_target(hv_fuzz DEPENDS ${_hv_fuzz_programs})

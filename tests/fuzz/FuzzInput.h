@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace hv::fuzz {
@@ -19,11 +20,20 @@ inline std::string folder() {
   return dir;
 }
 
-inline std::string writeInput(const std::string& name, const std::uint8_t* data, size_t size) {
+inline std::string writeFile(const std::string& name, const void* data, size_t size) {
   const std::string path = FileSystem::join(folder(), name);
   std::ofstream(path, std::ios::binary | std::ios::trunc)
-      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+      .write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
+}
+
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+inline std::string writeInput(const std::string& name, const std::uint8_t* data, size_t size) {
+  return writeFile(name, data, size);
 }
 
 }  // namespace hv::fuzz
