@@ -50,8 +50,10 @@ CameraRigLayer::CameraRigLayer() {
   gridMapper->ScalarVisibilityOff();
   gridActor_->SetMapper(gridMapper);
   gridActor_->GetProperty()->LightingOff();
-  gridActor_->GetProperty()->SetColor(0.42, 0.47, 0.55);
-  gridActor_->GetProperty()->SetOpacity(0.7);
+  // Faint, but opaque: the colour of a 70 % grey-blue over the studio's background. Any translucent actor
+  // sends every frame through VTK's order-independent translucency passes, a few more full-window
+  // passes that software OpenGL pays for in every frame.
+  gridActor_->GetProperty()->SetColor(0.33, 0.37, 0.43);
   setPixelScale(1);
 }
 

@@ -188,6 +188,7 @@ SceneView::SceneView(StudioDocument* document, QWidget* parent)
     labels_.push_back(std::make_unique<SceneOverlayImage>());
     labels_.back()->addTo(overlay);
   }
+  labelKeys_.resize(labels_.size());
   legend_->addTo(overlay);
   vtkNew<vtkOutlineSource> outline;
   vtkNew<vtkPolyDataMapper> outlineMapper;
@@ -379,8 +380,19 @@ void SceneView::showAnalysis() {
     const int v = labelled[i];
     const size_t rank = size_t(std::find(estimate->views.begin(), estimate->views.end(), v) - estimate->views.begin());
     SceneOverlayImage& label = *labels_[size_t(v)];
-    label.setImage(paintLabel(tr("%1 \u00b7 %2%").arg(v).arg(100 * estimate->weights[rank], 0, 'f', 0), mapped(v),
-                              font(), pixelScale()));
+    const QString text = tr("%1 \u00b7 %2%").arg(v).arg(100 * estimate->weights[rank], 0, 'f', 0);
+    const Rgb accent = mapped(v);
+    const QString key = QString("%1|%2,%3,%4|%5|%6")
+                            .arg(text)
+                            .arg(accent[0])
+                            .arg(accent[1])
+                            .arg(accent[2])
+                            .arg(pixelScale())
+                            .arg(font().key());
+    if (key != labelKeys_[size_t(v)]) {
+      label.setImage(paintLabel(text, accent, font(), pixelScale()));
+      labelKeys_[size_t(v)] = key;
+    }
     label.setAnchor(CameraRigLayer::cameraCentre(rig, v, c), 6 * pixelScale());
     label.setVisible(true);
     labelled_.push_back(v);
@@ -446,7 +458,21 @@ void SceneView::showLegend() {
     legend_->setVisible(false);
     return;
   }
-  legend_->setImage(paintLegend(ramp, rows, font(), scale));
+  // A frame step asks for the legend several times and mostly gets the one it shows: painted again (and
+  // its texture sent again) only when what it says changes.
+  QString key = QString("%1|%2|%3|").arg(ramp).arg(scale).arg(font().key());
+  for (const LegendRow& row : rows)
+    key += QString("%1,%2,%3,%4,%5,%6;")
+               .arg(row.kind)
+               .arg(row.rgb[0])
+               .arg(row.rgb[1])
+               .arg(row.rgb[2])
+               .arg(row.widthPx)
+               .arg(row.text);
+  if (key != legendKey_) {
+    legend_->setImage(paintLegend(ramp, rows, font(), scale));
+    legendKey_ = key;
+  }
   const int margin = int(std::lround(8 * scale));
   legend_->setTopLeft(margin, margin, renderWindow()->GetSize()[1]);
   legend_->setVisible(true);

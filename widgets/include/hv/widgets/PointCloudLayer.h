@@ -1,16 +1,23 @@
 // A coloured point cloud in a VTK scene (the hand's depth points, or any test cloud), optionally with the
-// points inside a box (the hand's crop cube) standing out and the rest dimmed or hidden.
+// points inside a box (the hand's crop cube) standing out and the rest dimmed or hidden. Changes take
+// effect when the renderers it was added to next draw (or compute their bounds): a frame step that sets
+// the points and then the box rebuilds the cloud once.
 #pragma once
 
 #include <vtkNew.h>
+#include <vtkWeakPointer.h>
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <utility>
 #include <vector>
 
 class vtkActor;
+class vtkCallbackCommand;
+class vtkCellArray;
 class vtkPolyData;
 class vtkRenderer;
+class vtkUnsignedCharArray;
 
 namespace hv {
 
@@ -38,14 +45,21 @@ class PointCloudLayer {
   vtkActor* actor() const;
 
  private:
-  void applyEmphasis();
-  std::vector<Eigen::Vector3f> xyz_;
-  std::vector<std::array<unsigned char, 3>> rgb_;
+  // The drawn colours and vertices from the points, their own colours and the box, when any changed.
+  void refresh() const;
+  std::vector<std::array<unsigned char, 3>> rgb_;  // each point's own colour
   std::optional<std::array<double, 6>> box_;
   Outside outside_ = Outside::Dim;
   std::array<unsigned char, 3> background_{0, 0, 0};
   vtkNew<vtkPolyData> cloud_;
+  vtkNew<vtkUnsignedCharArray> colours_;
+  vtkNew<vtkCellArray> vertices_;
   vtkNew<vtkActor> actor_;
+  vtkNew<vtkCallbackCommand> beforeRender_;
+  std::vector<std::pair<vtkWeakPointer<vtkRenderer>, unsigned long>> observed_;
+  mutable bool stale_ = false;
+  mutable long long vertexCount_ = -1;  // the vertex list: every point (vertexAll_) or those kept
+  mutable bool vertexAll_ = false;
 };
 
 }  // namespace hv

@@ -124,6 +124,9 @@ class SceneView : public VtkViewWidget {
   std::unique_ptr<SkeletonLayer> truth_, fused_, picked_, corrected_;
   std::unique_ptr<SceneOverlayImage> legend_;
   std::vector<std::unique_ptr<SceneOverlayImage>> labels_;
+  // What the legend and each label image show: painted again only when it changes.
+  QString legendKey_;
+  std::vector<QString> labelKeys_;
   std::vector<int> labelled_;
   vtkRenderer* overlay_ = nullptr;
   vtkActor* cubeActor_ = nullptr;
