@@ -369,6 +369,59 @@ class SceneViewTest : public QObject {
     }
   }
 
+  // A recording whose frame is in the analysis cache has its analysis the moment it opens, before the
+  // scene is shown at its size: the first picture is still the rig overview framed for the shown shape
+  // (every camera in it, none under the legend, the view `r` gives), a resize frames it again, and once
+  // the user moves the camera a resize leaves it where it is.
+  void overviewFromTheCacheIsFramedForTheShownSize() {
+    const QString recording = t::synthRecording(dir_, "scene-cached", 2);
+    {
+      StudioDocument document;
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      QVERIFY(t::waitForAnalysis(document, 0));
+      document.writeCacheNow();
+    }
+    Fixture f;
+    f.scene.setCameraAnimationMs(0);
+    f.scene.resize(900, 240);  // not the shape it is shown in
+    QVERIFY(t::openOnTinyModel(f.document, dir_, recording));
+    QVERIFY2(f.document.currentAnalysis(), "the frame's analysis did not come from the cache");
+    const hv::FrameAnalysis& a = *f.document.currentAnalysis();
+    const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
+    auto framesTheRig = [&](const QString& when) {
+      const QImage image = f.scene.grabImage();
+      const QRect legend = f.scene.legendRect();
+      for (int v = 0; v < 25; ++v) {
+        const std::optional<QPoint> at =
+            project(f.scene, hv::CameraRigLayer::cameraCentre(rig, v, a.crop.centreXyzMm), image);
+        if (!at || legend.contains(*at))
+          return QString("%1: camera %2 is %3").arg(when).arg(v).arg(at ? "under the legend" : "outside the picture");
+      }
+      const Pose shown = pose(f.scene);
+      QTest::keyClick(&f.scene, Qt::Key_R);
+      return same(pose(f.scene), shown, 1e-6) ? QString() : when + ": not the view `r` gives";
+    };
+    f.scene.resize(480, 640);
+    f.scene.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&f.scene));
+    QString problem = framesTheRig("first shown");
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    f.scene.resize(820, 360);
+    QTRY_COMPARE(f.scene.grabImage().size(), QSize(820, 360) * f.scene.devicePixelRatioF());
+    problem = framesTheRig("resized");
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    // The user's camera (a drag) is theirs through a resize.
+    const Pose automatic = pose(f.scene);
+    QTest::mousePress(&f.scene, Qt::LeftButton, {}, QPoint(300, 180));
+    QTest::mouseMove(&f.scene, QPoint(360, 200));
+    QTest::mouseRelease(&f.scene, Qt::LeftButton, {}, QPoint(360, 200));
+    const Pose mine = pose(f.scene);
+    QVERIFY2(!same(mine, automatic, 1), "the drag did not turn the camera");
+    f.scene.resize(640, 480);
+    QTRY_COMPARE(f.scene.grabImage().size(), QSize(640, 480) * f.scene.devicePixelRatioF());
+    QVERIFY2(same(pose(f.scene), mine), "a resize moved the user's camera");
+  }
+
   // `r` (and View > Rig Overview) gives the same view wherever the camera was.
   void resetGivesTheSameViewFromAnywhere() {
     Fixture f;

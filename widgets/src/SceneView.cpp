@@ -307,6 +307,7 @@ void SceneView::placeInitialCamera() {
     if (const std::optional<Pose> pose = viewpointPose(Viewpoint::Overview)) {
       stopCameraMotion();
       applyPose(*pose);
+      autoPose_ = currentPose();
       cameraPlaced_ = true;
     }
     return;
@@ -318,6 +319,16 @@ void SceneView::placeInitialCamera() {
   camera->SetViewAngle(30);
   renderer()->ResetCamera();
   renderer()->ResetCameraClippingRange();
+  autoPose_ = currentPose();
+}
+
+bool SceneView::cameraIsAutomatic() const {
+  if (!autoPose_ || isCameraMoving()) return false;
+  const Pose now = currentPose();
+  const double tolerance = 1e-6 * (1 + (autoPose_->position - autoPose_->focal).norm());
+  return (now.position - autoPose_->position).norm() < tolerance && (now.focal - autoPose_->focal).norm() < tolerance &&
+         (now.up.normalized() - autoPose_->up.normalized()).norm() < 1e-6 &&
+         std::abs(now.viewAngleDeg - autoPose_->viewAngleDeg) < 1e-9;
 }
 
 void SceneView::showAnalysis() {
@@ -479,8 +490,20 @@ void SceneView::showLegend() {
 }
 
 void SceneView::resizeGL(int width, int height) {
+  // The framing the scene chose depends on the picture's shape: the first show after a recording opened
+  // (its analysis from the cache, before the widget had its size) and every resize frame it again, until
+  // the user moves the camera.
+  const bool automatic = cameraIsAutomatic();
   VtkViewWidget::resizeGL(width, height);
   showLegend();
+  if (!automatic) return;
+  if (const std::optional<Pose> pose =
+          document_->currentAnalysis() ? viewpointPose(Viewpoint::Overview) : std::nullopt) {
+    applyPose(*pose);
+    autoPose_ = currentPose();
+  } else if (!cameraPlaced_) {
+    placeInitialCamera();
+  }
 }
 
 // --- the camera ---------------------------------------------------------------------------------------
@@ -515,6 +538,7 @@ void SceneView::stopCameraMotion() {
 
 void SceneView::moveTo(const Pose& target, int ms, int throughView) {
   stopCameraMotion();
+  autoPose_.reset();
   // From inside its own frustum glyph the eye would see nothing but its faces.
   if (throughView != throughView_) {
     throughView_ = throughView;
@@ -652,6 +676,7 @@ void SceneView::showViewpoint(Viewpoint viewpoint) {
     return;
   }
   moveTo(*pose, animationMs_, viewpoint == Viewpoint::OriginalCamera ? VirtualCameraRig::kOriginalView : -1);
+  if (viewpoint == Viewpoint::Overview) autoPose_ = *pose;  // `r`: the scene frames itself again on resizes
   const QString names[] = {tr("Rig overview"), tr("Looking through the original camera"), tr("Side view"),
                            tr("Top view")};
   emit message(names[static_cast<int>(viewpoint)]);

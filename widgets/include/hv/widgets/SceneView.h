@@ -102,6 +102,9 @@ class SceneView : public VtkViewWidget {
   void showCorrection();
   void showLegend();
   void placeInitialCamera();
+  // The camera is still where the scene put it by itself (the first overview, `r`): neither the user nor
+  // a viewpoint moved it since.
+  bool cameraIsAutomatic() const;
   void updateCloudEmphasis();
   Pose currentPose() const;
   void applyPose(const Pose& pose);
@@ -141,8 +144,9 @@ class SceneView : public VtkViewWidget {
   bool stagePending_ = false;
   bool applyingStage_ = false;  // a teaching stage chosen before the frame's analysis came
   std::array<bool, 4> userSkeletons_{true, true, true, true};  // outside teaching mode
-  QPoint press_;               // where a click began (a drag rotates instead of picking)
-  bool cameraPlaced_ = false;  // the recording's first overview has been set up; after it, the user's
+  QPoint press_;                  // where a click began (a drag rotates instead of picking)
+  std::optional<Pose> autoPose_;  // where the scene last put the camera by itself
+  bool cameraPlaced_ = false;     // the recording's first overview has been set up; after it, the user's
 };
 
 }  // namespace hv::widgets
