@@ -4,8 +4,11 @@
 // camera with a click, looking through a virtual camera, the skeletons in their styles, the legend in the
 // exported image and the teaching stages, all checked on the rendered pixels.
 #include "WidgetTestData.h"
+#include "hv/core/Pipeline.h"
 #include "hv/core/TeacherStudentComparison.h"
 #include "hv/core/VirtualCameraRig.h"
+#include "hv/io/FrameResultsFile.h"
+#include "hv/io/RecordingAnalyzer.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/CameraRigLayer.h"
 #include "hv/widgets/ConfidenceColorMap.h"
@@ -73,8 +76,23 @@ class SceneViewTest : public QObject {
            (a.up - b.up).norm() < tolerance;
   }
   static void hideSkeletons(SceneView& scene) {
-    for (Skeleton s : {Skeleton::Truth, Skeleton::Fused, Skeleton::Picked, Skeleton::Corrected})
+    for (Skeleton s : {Skeleton::Truth, Skeleton::Fused, Skeleton::Picked, Skeleton::Corrected, Skeleton::SecondRun})
       scene.setSkeletonVisible(s, false);
+  }
+  // A second run of the open recording, as `handview analyze --full` writes it, by other weights.
+  static QString writeSecondRun(const StudioDocument& document, const QString& path) {
+    hv::ModelBundleInfo info;
+    info.name = "widget-test-second";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18-tiny";
+    const hv::Pipeline pipeline(hv::ModelBundle::createRandom(info, 11));
+    hv::RecordingAnalyzerOptions options;
+    options.fullAnalysis = true;
+    hv::RecordingAnalyzer analyzer(pipeline, *document.recording(), options);
+    hv::FrameResults results = analyzer.header();
+    for (int i = 0; i < document.frameCount(); ++i) results.frames.push_back(analyzer.analyze(i));
+    hv::FrameResults::writeJson(path.toStdString(), results);
+    return path;
   }
   // From behind the original camera, on the line through the hand centre: every rig camera lies between
   // the eye and the hand, none hiding another.
@@ -655,6 +673,70 @@ class SceneViewTest : public QObject {
       }
       f.scene.setSkeletonVisible(k.skeleton, false);
     }
+  }
+
+  // A second run (another model's results) puts its fused estimate in the scene in a fifth style: its own
+  // hue, far from the other four and the finger palette, at its joints, with its row in the legend; it
+  // goes with the run, and hides like the others.
+  void secondRunsSkeletonIsDrawn() {
+    using hv::widgets::SkeletonRole;
+    const hv::widgets::SkeletonStyle& style = hv::widgets::skeletonStyle(SkeletonRole::SecondRun);
+    const QColor second = style.colour();
+    auto distance = [](const QColor& a, const QColor& b) {
+      return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue());
+    };
+    for (SkeletonRole other :
+         {SkeletonRole::Truth, SkeletonRole::Fused, SkeletonRole::Picked, SkeletonRole::Corrected}) {
+      QVERIFY(distance(hv::widgets::skeletonStyle(other).colour(), second) > 120);
+      QVERIFY(!hv::widgets::skeletonStyle(other).squareJoints);
+    }
+    for (hv::Finger finger :
+         {hv::Finger::Thumb, hv::Finger::Index, hv::Finger::Middle, hv::Finger::Ring, hv::Finger::Little}) {
+      const auto rgb = hv::fingerColour(finger);
+      QVERIFY(distance(QColor(rgb[0], rgb[1], rgb[2]), second) > 120);
+    }
+    QVERIFY(style.squareJoints);
+
+    Fixture f;
+    QVERIFY(setUp(f));
+    hideSkeletons(f.scene);
+    f.scene.setSkeletonVisible(Skeleton::SecondRun, true);
+    f.scene.lookThroughOriginalCamera();
+    QVERIFY(!f.scene.isSkeletonShown(Skeleton::SecondRun));  // no second run yet
+    QCOMPARE(t::countColour(f.scene.grabImage(), second, {}, 10), 0);
+    f.document.openSecondRun(writeSecondRun(f.document, dir_.filePath("scene-second-run.json")));
+    const std::optional<hv::Estimate> estimate = f.document.secondRunEstimate();
+    QVERIFY(estimate);
+    QVERIFY(f.scene.isSkeletonShown(Skeleton::SecondRun));
+    const QImage image = f.scene.grabImage();
+    int inView = 0, matching = 0;
+    for (int j = 0; j < 21; ++j) {
+      const std::optional<QPoint> at = project(f.scene, estimate->xyzMm.row(j).transpose(), image);
+      if (!at) continue;
+      ++inView;
+      matching += t::countColour(image, second, QRect(*at - QPoint(2, 2), QSize(5, 5)), 10) > 0;
+    }
+    qInfo() << "second run:" << matching << "of" << inView << "joints in its colour";
+    QVERIFY(inView >= 15 && matching >= inView - 1);
+    const QRect legend = f.scene.legendRect();
+    QVERIFY2(t::countColour(image, second, legend, 10) > 10, "the legend has no row for the second run");
+    QVERIFY2(t::countColour(image, second, {}, 10) > t::countColour(image, second, legend, 10) + 20,
+             "the second run's skeleton is not drawn");
+    // Another frame: its own estimate of that frame.
+    f.document.showFrame(1);
+    QVERIFY(t::waitForAnalysis(f.document, 1));
+    const std::optional<hv::Estimate> next = f.document.secondRunEstimate();
+    QVERIFY(next);
+    const QImage stepped = f.scene.grabImage();
+    const std::optional<QPoint> tip = project(f.scene, next->xyzMm.row(0).transpose(), stepped);
+    QVERIFY(tip && t::countColour(stepped, second, QRect(*tip - QPoint(2, 2), QSize(5, 5)), 10) > 0);
+    f.scene.setSkeletonVisible(Skeleton::SecondRun, false);
+    QCOMPARE(t::countColour(f.scene.grabImage(), second, {}, 10), 0);
+    f.scene.setSkeletonVisible(Skeleton::SecondRun, true);
+    QVERIFY(t::countColour(f.scene.grabImage(), second, {}, 10) > 20);
+    f.document.closeSecondRun();
+    QVERIFY(!f.scene.isSkeletonShown(Skeleton::SecondRun));
+    QCOMPARE(t::countColour(f.scene.grabImage(), second, {}, 10), 0);
   }
 
   // The legend is drawn by VTK: the image the screenshot export takes (grabImage) carries the colour

@@ -23,6 +23,7 @@
 #include <vtkRenderer.h>
 #include <Eigen/Geometry>
 #include <QEasingCurve>
+#include <QFileInfo>
 #include <QFontMetrics>
 #include <QMouseEvent>
 #include <QPainter>
@@ -62,7 +63,7 @@ const Eigen::Vector3d kOverviewDirection = Eigen::Vector3d(1.0, -0.65, -0.55).no
 const Eigen::Vector3d kUp(0, -1, 0);
 
 struct LegendRow {
-  enum Kind { Swatch, Line, FingerLine } kind;
+  enum Kind { Swatch, Line, FingerLine, SquareJointLine } kind;
   Rgb rgb;
   double widthPx;
   QString text;
@@ -108,9 +109,17 @@ QImage paintLegend(const QString& ramp, const std::vector<LegendRow>& rows, QFon
       p.setBrush(colour);
       const int s = int(lineH * 0.7);
       p.drawRect(QRect(sample.center() - QPoint(s / 2, s / 2), QSize(s, s)));
-    } else if (row.kind == LegendRow::Line) {
+    } else if (row.kind == LegendRow::Line || row.kind == LegendRow::SquareJointLine) {
       p.setPen(QPen(colour, std::max(1.0, row.widthPx * scale), Qt::SolidLine, Qt::RoundCap));
       p.drawLine(sample.left() + 2, sample.center().y(), sample.right() - 2, sample.center().y());
+      if (row.kind == LegendRow::SquareJointLine) {
+        // The joints' squares at both ends, as the scene draws them.
+        const int s = std::max(4, int(std::lround(lineH * 0.45)));
+        p.setPen(Qt::NoPen);
+        p.setBrush(colour);
+        for (const int x : {sample.left() + 2, sample.right() - 2 - s})
+          p.drawRect(QRect(x, sample.center().y() - s / 2, s, s));
+      }
     } else {  // the fused skeleton's finger palette, one stretch per finger
       const Finger fingers[] = {Finger::Thumb, Finger::Index, Finger::Middle, Finger::Ring, Finger::Little};
       const double w = (sample.width() - 4) / 5.0;
@@ -159,6 +168,7 @@ SceneView::SceneView(StudioDocument* document, QWidget* parent)
       fused_(std::make_unique<SkeletonLayer>(skeletonStyle(SkeletonRole::Fused))),
       picked_(std::make_unique<SkeletonLayer>(skeletonStyle(SkeletonRole::Picked))),
       corrected_(std::make_unique<SkeletonLayer>(skeletonStyle(SkeletonRole::Corrected))),
+      secondRun_(std::make_unique<SkeletonLayer>(skeletonStyle(SkeletonRole::SecondRun))),
       legend_(std::make_unique<SceneOverlayImage>()),
       animation_(new QVariantAnimation(this)),
       orbit_(new QTimer(this)) {
@@ -179,8 +189,10 @@ SceneView::SceneView(StudioDocument* document, QWidget* parent)
   renderWindow()->SetNumberOfLayers(2);
   renderWindow()->AddRenderer(overlay);
   overlay_ = overlay;
-  // Drawn in this order: the picked view's and the ground truth over the fused estimate, the corrections on top.
+  // Drawn in this order: the picked view's and the ground truth over the two fused estimates, the
+  // corrections on top.
   fused_->addTo(overlay);
+  secondRun_->addTo(overlay);
   truth_->addTo(overlay);
   picked_->addTo(overlay);
   corrected_->addTo(overlay);
@@ -219,6 +231,7 @@ SceneView::SceneView(StudioDocument* document, QWidget* parent)
     if (index == document_->frameIndex()) showAnalysis();
   });
   connect(document_, &StudioDocument::selectionChanged, this, &SceneView::showAnalysis);
+  connect(document_, &StudioDocument::secondRunChanged, this, &SceneView::showAnalysis);
   connect(document_->annotations(), &AnnotationDocument::frameChanged, this, [this](int frame) {
     if (frame < 0 || frame == document_->frameIndex()) showCorrection();
   });
@@ -238,16 +251,18 @@ QRect SceneView::legendRect() const {
   return QRect(QPoint(margin, margin), legend_->size());
 }
 
+std::array<SkeletonLayer*, 5> SceneView::skeletonLayers() const {
+  return {truth_.get(), fused_.get(), picked_.get(), corrected_.get(), secondRun_.get()};
+}
+
 void SceneView::setSkeletonVisible(Skeleton skeleton, bool visible) {
-  SkeletonLayer* layers[] = {truth_.get(), fused_.get(), picked_.get(), corrected_.get()};
-  layers[static_cast<int>(skeleton)]->setVisible(visible);
+  skeletonLayers()[static_cast<size_t>(skeleton)]->setVisible(visible);
   showLegend();
   update();
 }
 
 bool SceneView::isSkeletonShown(Skeleton skeleton) const {
-  const SkeletonLayer* layers[] = {truth_.get(), fused_.get(), picked_.get(), corrected_.get()};
-  return layers[static_cast<int>(skeleton)]->isVisible();
+  return skeletonLayers()[static_cast<size_t>(skeleton)]->isVisible();
 }
 
 void SceneView::setCameraAnimationMs(int ms) { animationMs_ = std::max(0, ms); }
@@ -331,8 +346,16 @@ bool SceneView::cameraIsAutomatic() const {
          std::abs(now.viewAngleDeg - autoPose_->viewAngleDeg) < 1e-9;
 }
 
+void SceneView::showSecondRun() {
+  // The second run's answer needs only its own analysis of the frame, not ours.
+  const std::optional<Estimate> second = document_->isOpen() ? document_->secondRunEstimate() : std::nullopt;
+  secondRun_->setJoints(JointLayout::byName(document_->bundle().info().jointLayout),
+                        second ? second->xyzMm : Eigen::MatrixX3d());
+}
+
 void SceneView::showAnalysis() {
   if (!document_->isOpen()) return;
+  showSecondRun();
   const FrameAnalysis* a = document_->currentAnalysis();
   const std::optional<Estimate> estimate = document_->currentEstimate();
   if (!a || !estimate) {
@@ -443,8 +466,7 @@ void SceneView::showCorrection() {
 
 void SceneView::showLegend() {
   const double scale = pixelScale();
-  for (SkeletonLayer* layer : {truth_.get(), fused_.get(), picked_.get(), corrected_.get()})
-    layer->setPixelScale(scale);
+  for (SkeletonLayer* layer : skeletonLayers()) layer->setPixelScale(scale);
   const bool analysed = document_->isOpen() && document_->currentAnalysis() != nullptr;
   const bool teaching = stage_ >= 0;
   std::vector<LegendRow> rows;
@@ -459,11 +481,21 @@ void SceneView::showLegend() {
       rows.push_back({LegendRow::Swatch, {255, 255, 255}, 0, tr("selected view (index \u00b7 weight)")});
     }
   }
-  for (const SkeletonLayer* layer : {truth_.get(), fused_.get(), picked_.get(), corrected_.get()}) {
+  for (const SkeletonLayer* layer : skeletonLayers()) {
     if (!layer->isVisible()) continue;
     const SkeletonStyle& style = layer->style();
-    rows.push_back({style.perFinger ? LegendRow::FingerLine : LegendRow::Line, style.rgb,
-                    std::max<double>(style.lineWidthPx, 2.0), style.name()});
+    QString name = style.name();
+    if (style.role == SkeletonRole::SecondRun) {
+      // Which run it is: the results file's name, shortened to keep the legend narrow.
+      QFont small = font();
+      small.setPixelSize(std::max(9, int(std::lround(12 * scale))));
+      name = tr("%1 (%2)").arg(name, QFontMetrics(small).elidedText(QFileInfo(document_->secondRunSource()).fileName(),
+                                                                    Qt::ElideMiddle, int(160 * scale)));
+    }
+    rows.push_back({style.perFinger      ? LegendRow::FingerLine
+                    : style.squareJoints ? LegendRow::SquareJointLine
+                                         : LegendRow::Line,
+                    style.rgb, std::max<double>(style.lineWidthPx, 2.0), name});
   }
   if (ramp.isEmpty() && rows.empty()) {
     legend_->setVisible(false);
@@ -705,22 +737,25 @@ void SceneView::lookThroughVirtualCamera(int view) {
 void SceneView::showTeachingStage(int stage) {
   stopCameraMotion();
   stagePending_ = false;
-  SkeletonLayer* layers[] = {truth_.get(), fused_.get(), picked_.get(), corrected_.get()};
+  const std::array<SkeletonLayer*, 5> layers = skeletonLayers();
   const int previous = stage_;
   stage_ = stage < 0 ? -1 : std::min(stage, int(PipelineStrip::StageCount) - 1);
   // The stages show and hide skeletons; the user's own choice comes back with the end of teaching mode.
   if (previous < 0 && stage_ >= 0) {
-    for (int k = 0; k < 4; ++k) userSkeletons_[size_t(k)] = layers[k]->isWanted();
+    for (size_t k = 0; k < layers.size(); ++k) userSkeletons_[k] = layers[k]->isWanted();
   } else if (previous >= 0 && stage_ < 0) {
-    for (int k = 0; k < 4; ++k) layers[k]->setVisible(userSkeletons_[size_t(k)]);
+    for (size_t k = 0; k < layers.size(); ++k) layers[k]->setVisible(userSkeletons_[k]);
   }
   showAnalysis();
   updateCloudEmphasis();
   // Each stage shows only what it explains: the skeletons of the later stages wait for them.
   if (stage_ >= 0) {
     const bool poses = stage_ == PipelineStrip::Poses, fused = stage_ == PipelineStrip::Fused;
-    for (auto [layer, on] :
-         {std::pair{picked_.get(), poses}, {fused_.get(), fused}, {truth_.get(), fused}, {corrected_.get(), false}})
+    for (auto [layer, on] : {std::pair{picked_.get(), poses},
+                             {fused_.get(), fused},
+                             {truth_.get(), fused},
+                             {corrected_.get(), false},
+                             {secondRun_.get(), false}})
       layer->setVisible(on);
   }
   const bool analysed = document_->currentAnalysis() != nullptr;

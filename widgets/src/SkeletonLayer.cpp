@@ -22,7 +22,7 @@ SkeletonLayer::SkeletonLayer(const widgets::SkeletonStyle& style) : style_(style
   actor_->SetMapper(mapper);
   actor_->GetProperty()->LightingOff();
   actor_->GetProperty()->SetRenderLinesAsTubes(true);
-  actor_->GetProperty()->SetRenderPointsAsSpheres(true);
+  actor_->GetProperty()->SetRenderPointsAsSpheres(!style_.squareJoints);
   setPixelScale(1);
   actor_->VisibilityOff();
 }

@@ -1,10 +1,10 @@
 // The studio's 3D scene of the document's current frame: its point cloud (the crop cube's points standing
 // out), the crop cube, the 25 virtual cameras on their sphere cap coloured by the active network's
-// confidence (or, in compare mode, by who picks them) with the selected ones labelled, four skeletons
-// (ground truth, fused, the picked view's, the corrected joints) and a legend, all drawn by VTK so that
-// exports keep them. The camera stays where the user put it across frames; named viewpoints and the
-// teaching mode's stages move it with a short animation. Hovering a camera describes it; a click on one
-// picks that view in the document.
+// confidence (or, in compare mode, by who picks them) with the selected ones labelled, five skeletons
+// (ground truth, fused, the picked view's, the corrected joints, a second run's fused estimate) and a
+// legend, all drawn by VTK so that exports keep them. The camera stays where the user put it across
+// frames; named viewpoints and the teaching mode's stages move it with a short animation. Hovering a
+// camera describes it; a click on one picks that view in the document.
 #pragma once
 
 #include "hv/widgets/VtkViewWidget.h"
@@ -39,7 +39,7 @@ class SceneView : public VtkViewWidget {
   Q_OBJECT
 
  public:
-  enum class Skeleton { Truth, Fused, Picked, Corrected };
+  enum class Skeleton { Truth, Fused, Picked, Corrected, SecondRun };
   // Where the named viewpoints look from. Overview is the default view and `r`: the hand and all 25
   // cameras from one oblique direction, the same from wherever the camera was.
   enum class Viewpoint { Overview, OriginalCamera, Side, Top };
@@ -100,6 +100,9 @@ class SceneView : public VtkViewWidget {
   void showFrame();
   void showAnalysis();
   void showCorrection();
+  void showSecondRun();
+  // The skeleton layers in the order of Skeleton.
+  std::array<SkeletonLayer*, 5> skeletonLayers() const;
   void showLegend();
   void placeInitialCamera();
   // The camera is still where the scene put it by itself (the first overview, `r`): neither the user nor
@@ -124,7 +127,7 @@ class SceneView : public VtkViewWidget {
   StudioDocument* document_;
   std::unique_ptr<PointCloudLayer> cloud_;
   std::unique_ptr<CameraRigLayer> rig_;
-  std::unique_ptr<SkeletonLayer> truth_, fused_, picked_, corrected_;
+  std::unique_ptr<SkeletonLayer> truth_, fused_, picked_, corrected_, secondRun_;
   std::unique_ptr<SceneOverlayImage> legend_;
   std::vector<std::unique_ptr<SceneOverlayImage>> labels_;
   // What the legend and each label image show: painted again only when it changes.
@@ -143,7 +146,7 @@ class SceneView : public VtkViewWidget {
   int throughView_ = -1;
   bool stagePending_ = false;
   bool applyingStage_ = false;  // a teaching stage chosen before the frame's analysis came
-  std::array<bool, 4> userSkeletons_{true, true, true, true};  // outside teaching mode
+  std::array<bool, 5> userSkeletons_{true, true, true, true, true};  // outside teaching mode
   QPoint press_;                  // where a click began (a drag rotates instead of picking)
   std::optional<Pose> autoPose_;  // where the scene last put the camera by itself
   bool cameraPlaced_ = false;     // the recording's first overview has been set up; after it, the user's

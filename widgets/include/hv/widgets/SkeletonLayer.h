@@ -1,5 +1,5 @@
-// A hand skeleton in the 3D scene: one line per bone and a ball per joint, drawn in one of the four
-// skeleton styles (hv/widgets/SkeletonStyle.h).
+// A hand skeleton in the 3D scene: one line per bone and a ball (or, for the second run, a square) per
+// joint, drawn in one of the five skeleton styles (hv/widgets/SkeletonStyle.h).
 #pragma once
 
 #include "hv/core/JointLayout.h"

@@ -1,5 +1,6 @@
-// The four skeletons the studio draws (ground truth, fused, a picked view's, corrected): one look for
-// each, shared by the 3D scene and the gallery so that a skeleton reads the same wherever it appears.
+// The five skeletons the studio draws (ground truth, fused, a picked view's, corrected, and a second
+// run's fused estimate to compare with): one look for each, shared by the 3D scene and the gallery so that
+// a skeleton reads the same wherever it appears.
 #pragma once
 
 #include <QColor>
@@ -9,7 +10,7 @@
 
 namespace hv::widgets {
 
-enum class SkeletonRole { Truth = 0, Fused = 1, Picked = 2, Corrected = 3 };
+enum class SkeletonRole { Truth = 0, Fused = 1, Picked = 2, Corrected = 3, SecondRun = 4 };
 
 struct SkeletonStyle {
   SkeletonRole role;
@@ -20,14 +21,18 @@ struct SkeletonStyle {
   float lineWidthPx;                 // bones, at a device pixel ratio of 1
   float jointSizePx;                 // joint diameter, at a device pixel ratio of 1
   const char* nameSource;            // untranslated; name() translates it
+  // Joints as squares instead of balls: the second run's shape, so that it stays apart from the fused
+  // estimate where colours are hard to tell (small joints, colour-blind eyes, a projector).
+  bool squareJoints = false;
 
   QColor colour() const { return QColor(rgb[0], rgb[1], rgb[2]); }
   QString name() const { return QCoreApplication::translate("hv::widgets::SkeletonStyle", nameSource); }
 };
 
 // Ground truth: near-white, thin, small joints; fused: the finger palette, thick and solid; the picked
-// view's: amber, medium; corrected: magenta with large joints.
-inline constexpr std::array<SkeletonStyle, 4> kSkeletonStyles{{
+// view's: amber, medium; corrected: magenta with large joints; the second run: cyan, medium, with square
+// joints (a hue none of the others or the finger palette uses).
+inline constexpr std::array<SkeletonStyle, 5> kSkeletonStyles{{
     {SkeletonRole::Truth,
      false,
      {0xf0, 0xf0, 0xf0},
@@ -52,6 +57,13 @@ inline constexpr std::array<SkeletonStyle, 4> kSkeletonStyles{{
      3.0f,
      12.0f,
      QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "corrected")},
+    {SkeletonRole::SecondRun,
+     false,
+     {0x50, 0xdc, 0xff},
+     2.5f,
+     8.0f,
+     QT_TRANSLATE_NOOP("hv::widgets::SkeletonStyle", "second run"),
+     true},
 }};
 
 inline constexpr const SkeletonStyle& skeletonStyle(SkeletonRole role) {
