@@ -45,3 +45,13 @@ add_executable(hv_bench_centre CentreRefinerBench.cpp)
 target_link_libraries(hv_bench_centre PRIVATE hv_core_internal benchmark::benchmark)
 hv_program_defaults(hv_bench_centre)
 target_compile_definitions(hv_bench_centre PRIVATE HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A jump to a frame of a ten-minute sensor recording (issue 30's target): hv_bench_sensor_seek
+if(HV_ROSBAG_LIBRARIES)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBAV_BENCH REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+  add_executable(hv_bench_sensor_seek SensorRecordingSeekBench.cpp)
+  set_source_files_properties(SensorRecordingSeekBench.cpp PROPERTIES COMPILE_OPTIONS "${HV_ROSBAG_COMPILE_OPTIONS}")
+  target_link_libraries(hv_bench_sensor_seek PRIVATE hv_io benchmark::benchmark PkgConfig::LIBAV_BENCH ${HV_ROSBAG_LIBRARIES})
+  hv_program_defaults(hv_bench_sensor_seek)
+endif()

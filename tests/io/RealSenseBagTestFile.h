@@ -30,6 +30,7 @@ struct RealSenseBagTestFile {
   std::vector<double> distortion = {0, 0, 0, 0, 0};  // librealsense records the rectified depth's as zero
   std::int64_t firstStampUs = 1700000000123456;      // the frames' own timestamps, 33.333 ms apart
   std::int64_t frameIntervalUs = 33333;
+  bool lz4 = false;  // RealSense Viewer compresses its recordings' chunks
 
   static ros::Time time(std::int64_t us) {
     return ros::Time(static_cast<std::uint32_t>(us / 1000000), (us % 1000000) * 1000);
@@ -40,6 +41,7 @@ struct RealSenseBagTestFile {
              const std::function<std::vector<std::uint16_t>(int)>& rawOfFrame) const {
     rosbag::Bag bag;
     bag.open(path, rosbag::bagmode::Write);
+    if (lz4) bag.setCompression(rosbag::compression::LZ4);
     const ros::Time start(0, 1);  // librealsense writes the static description at the file's first instant
     std_msgs::UInt32 version;
     version.data = 4;
