@@ -73,6 +73,9 @@ constexpr std::array<DepthMode, 4> kDepthModes = {{
     {"WFOV_UNBINNED", 1024, 1024, 1024, 0, 0},
 }};
 
+// Times past this (some 31 years) are damage, and keep every sum of two times within 64 bits.
+constexpr std::int64_t kLatestNs = 1000000000000000000;
+
 struct DepthBlock {
   std::uint64_t offset = 0;  // of the image in the file
   std::uint64_t bytes = 0;
@@ -224,7 +227,10 @@ TrackBlocks findBlocks(const MatroskaWalk& walk, const std::string& trackName) {
     DepthBlock d;
     d.offset = block.dataStart + n + 3;
     d.bytes = block.end - d.offset;
-    d.timestampNs = (clusterTimecode + relative) * static_cast<std::int64_t>(timecodeScaleNs);
+    const std::int64_t ticks = clusterTimecode + relative;
+    if (ticks < 0 || __builtin_mul_overflow(ticks, static_cast<std::int64_t>(timecodeScaleNs), &d.timestampNs) ||
+        d.timestampNs > kLatestNs)
+      throw Error(path + ": damaged (a block's time is out of range)");
     result.blocks.push_back(d);
   };
 
@@ -269,7 +275,9 @@ TrackBlocks findBlocks(const MatroskaWalk& walk, const std::string& trackName) {
         if (e.unknownSize && isTopLevel(child.id)) break;  // an unknown-size cluster ends where the next begins
         if (child.unknownSize) throw Error(path + ": damaged (a block of unknown size)");
         if (child.id == kClusterTimecode) {
-          clusterTimecode = static_cast<std::int64_t>(walk.unsignedValue(child));
+          const std::uint64_t timecode = walk.unsignedValue(child);
+          if (timecode > static_cast<std::uint64_t>(kLatestNs)) throw Error(path + ": damaged (a cluster's time)");
+          clusterTimecode = static_cast<std::int64_t>(timecode);
         } else if (child.id == kSimpleBlock) {
           addBlock(child, clusterTimecode);
         } else if (child.id == kBlockGroup) {
@@ -414,7 +422,8 @@ AzureKinectRecording::AzureKinectRecording(const std::string& path) : impl_(std:
     try {
       size_t used = 0;
       d.startOffsetNs = std::stoll(offset, &used);
-      if (used != offset.size() || d.startOffsetNs < 0) throw std::invalid_argument(offset);
+      if (used != offset.size() || d.startOffsetNs < 0 || d.startOffsetNs > kLatestNs)
+        throw std::invalid_argument(offset);
     } catch (const std::exception&) {
       throw Error(path + ": K4A_START_OFFSET_NS is not a number of nanoseconds: " + offset);
     }

@@ -11,6 +11,7 @@ pkg_check_modules(HV_FUZZ_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 
 set(HV_FUZZ_TARGETS json manifest labels uvd annotations safetensors modeljson results analysis nyu msra hands2019
                     depthpng)
+list(APPEND HV_FUZZ_TARGETS realsensebag azurekinect)  # the sensor recordings (issue 30)
 foreach(target IN LISTS HV_FUZZ_TARGETS)
   add_executable(hv_fuzz_${target} Fuzz${target}.cpp)
   target_link_libraries(hv_fuzz_${target} PRIVATE hv_io)

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <thread>
 
 using namespace hv;
@@ -242,6 +243,11 @@ TEST(AzureKinectRecording, RecordingsWithoutUsableDepthAreRefusedWithTheReason) 
   passive.width = passive.height = 1024;
   passive.write(dir.file("passive.mkv"), 1, [](int) { return std::vector<std::uint16_t>(1024 * 1024, 0); });
   expectError([&] { openRecording(dir.file("passive.mkv")); }, "PASSIVE_IR");
+
+  test::AzureKinectTestFile farFuture;  // its timestamps would overflow 64 bits
+  farFuture.startOffsetNs = std::numeric_limits<std::int64_t>::max();
+  farFuture.write(dir.file("offset.mkv"), 1, flat);
+  expectError([&] { openRecording(dir.file("offset.mkv")); }, "K4A_START_OFFSET_NS is not a number of nanoseconds");
 
   std::ofstream(dir.file("text.mkv")) << "not a recording at all";
   expectError([&] { openRecording(dir.file("text.mkv")); }, dir.file("text.mkv") + ": not a Matroska file");
