@@ -27,3 +27,5 @@ hv_widget_test(hv_widgets_frame_filter_box_test FrameFilterBoxTest.cpp 60)
 hv_widget_test(hv_widgets_sweep_status_test SweepStatusLabelTest.cpp 60)
 hv_widget_test(hv_widgets_frame_info_test FrameInfoPanelTest.cpp 60)
 hv_widget_test(hv_widgets_studio_document_test StudioDocumentTest.cpp 300)
+# Issue 28: damaged results, caches and sidecars leave the user's annotations and autosave as they were.
+hv_widget_test(hv_widgets_damaged_input_test DamagedInputTest.cpp 300)

@@ -44,8 +44,10 @@ AnnotationSet AnnotationDocument::fresh() const {
 }
 
 void AnnotationDocument::open(const QString& recordingPath, int frameCount, const std::string& jointLayout) {
-  autosaveTimer_->stop();
+  // Clearing a history that had steps restarts the autosave timer (indexChanged): stopped after it, or a
+  // moment later the new recording's autosave, the crashed session's work it offers back, is deleted.
   undo_->clear();
+  autosaveTimer_->stop();
   recordingPath_ = recordingPath;
   frameCount_ = frameCount;
   layout_ = jointLayout;
@@ -59,14 +61,19 @@ void AnnotationDocument::open(const QString& recordingPath, int frameCount, cons
   }
   set_ = fresh();
   fingerprint_ = QString::fromStdString(AnnotationSet::fingerprint(path_.toStdString()));
+  unreadable_ = false;
   emit frameChanged(-1);
   emit tagListChanged();
   if (!fingerprint_.isEmpty()) {
+    // A sidecar that cannot be read is still the annotator's work: save() will not write over it unasked,
+    // and it does not hide the autosave, which may be the only good copy now.
+    unreadable_ = true;
     AnnotationSet read = AnnotationSet::read(path_.toStdString());  // throws naming the file; set_ stays fresh
     if (read.frameCount != frameCount) {
       throw Error(path_.toStdString() + ": annotates " + std::to_string(read.frameCount) +
                   " frames, the recording has " + std::to_string(frameCount));
     }
+    unreadable_ = false;
     if (read.jointLayout.empty()) read.jointLayout = jointLayout;
     set_ = std::move(read);
     emit frameChanged(-1);
@@ -119,7 +126,7 @@ void AnnotationDocument::autosave() {
 bool AnnotationDocument::recoveryAvailable() const {
   if (!isOpen() || !QFile::exists(autosavePath())) return false;
   const QFileInfo autosaved(autosavePath()), saved(path_);
-  if (saved.exists() && saved.lastModified() > autosaved.lastModified()) return false;
+  if (!unreadable_ && saved.exists() && saved.lastModified() > autosaved.lastModified()) return false;
   try {
     return AnnotationSet::read(autosavePath().toStdString()).toJson() != set_.toJson();
   } catch (const Error&) {
@@ -140,8 +147,9 @@ void AnnotationDocument::discardRecovery() { QFile::remove(autosavePath()); }
 AnnotationDocument::SaveResult AnnotationDocument::save(bool overwrite) {
   if (!isOpen()) throw Error("no recording is open");
   const QString onDisk = QString::fromStdString(AnnotationSet::fingerprint(path_.toStdString()));
-  if (!overwrite && onDisk != fingerprint_) return SaveResult::ChangedOnDisk;
+  if (!overwrite && (unreadable_ || onDisk != fingerprint_)) return SaveResult::ChangedOnDisk;
   set_.write(path_.toStdString());
+  unreadable_ = false;
   fingerprint_ = QString::fromStdString(AnnotationSet::fingerprint(path_.toStdString()));
   undo_->setClean();
   autosaveTimer_->stop();

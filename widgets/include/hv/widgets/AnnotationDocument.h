@@ -37,7 +37,8 @@ class AnnotationDocument : public QObject {
   void change(int frame, const FrameAnnotation& after, const QString& text, const QString& mergeKey = {});
   void setTagList(const std::vector<std::string>& tags);
 
-  // An autosave newer than the saved sidecar, left by a session that did not end cleanly.
+  // An autosave newer than the saved sidecar (or any, when the sidecar could not be read), left by a
+  // session that did not end cleanly.
   bool recoveryAvailable() const;
   // Takes the autosave's state as one undoable step (unsaved until saved).
   void recover();
@@ -45,7 +46,8 @@ class AnnotationDocument : public QObject {
 
   enum class SaveResult { Saved, ChangedOnDisk };
   // Writes the sidecar; ChangedOnDisk (nothing written) when someone else changed it since it was read,
-  // unless `overwrite`. hv::Error naming the file when writing fails (the previous file stays whole).
+  // or it could not be read, unless `overwrite`. hv::Error naming the file when writing fails (the
+  // previous file stays whole).
   SaveResult save(bool overwrite = false);
   // Drops unsaved edits and reads the sidecar as it is on disk now.
   void reload();
@@ -65,6 +67,7 @@ class AnnotationDocument : public QObject {
 
   AnnotationSet set_;
   QString path_, recordingPath_, relocation_, fingerprint_;
+  bool unreadable_ = false;  // the sidecar on disk could not be read when opened
   int frameCount_ = 0;
   std::string layout_;
   QUndoStack* undo_;
