@@ -31,7 +31,8 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Library code never prints: HDF5's own error stack printing is switched off once.
 void quietHdf5() {
-  static const bool once = [] {
+  // The thread-safe library keeps an error stack per thread: each thread that uses it is quietened.
+  thread_local const bool once = [] {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();
@@ -54,6 +55,12 @@ class Handle {
   }
   hid_t get() const { return id_; }
   bool ok() const { return id_ >= 0; }
+  // Gives the id up without closing it (for a caller that closes it itself and checks how that went).
+  hid_t release() {
+    const hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
 
  private:
   hid_t id_ = -1;
@@ -325,6 +332,7 @@ void AnalysisFileWriter::append(const AnalysedFrame& f) {
 }
 
 void AnalysisFileWriter::State::flush() {
+  quietHdf5();
   if (buffered == 0) return;
   for (const Column& c : cols) {
     const hid_t ds = datasets.at(c.name).get();
@@ -354,14 +362,11 @@ void AnalysisFileWriter::State::flush() {
 }
 
 void AnalysisFileWriter::commit() {
+  quietHdf5();
   State& s = *state_;
   s.flush();
   s.datasets.clear();
-  if (H5Fclose(s.file.get()) < 0) {
-    s.file = Handle();
-    AtomicFile::abandon(s.temporary, s.path, "HDF5 could not finish the file");
-  }
-  s.file = Handle(-1, nullptr);
+  if (H5Fclose(s.file.release()) < 0) AtomicFile::abandon(s.temporary, s.path, "HDF5 could not finish the file");
   AtomicFile::commit(s.temporary, s.path);
   s.committed = true;
 }
@@ -378,6 +383,7 @@ struct AnalysisFileReader::State {
 
   template <typename T>
   std::vector<T> column(const Column& c, hsize_t at, hsize_t n) const {
+    quietHdf5();
     std::vector<T> out(static_cast<size_t>(n * c.perFrame()));
     Handle ds(H5Dopen2(file.get(), c.name, H5P_DEFAULT), H5Dclose);
     if (!ds.ok()) throw Error(path + ": damaged analysis file (no dataset " + c.name + ")");
@@ -396,6 +402,7 @@ struct AnalysisFileReader::State {
     return out;
   }
   std::vector<std::string> strings(const Column& c, hsize_t at, hsize_t n) const {
+    quietHdf5();
     Handle ds(H5Dopen2(file.get(), c.name, H5P_DEFAULT), H5Dclose);
     if (!ds.ok()) throw Error(path + ": damaged analysis file (no dataset " + c.name + ")");
     std::vector<std::string> out;
@@ -541,6 +548,26 @@ std::vector<AnalysedFrame> AnalysisFileReader::read(int slot, int count) const {
     }
     out.push_back(std::move(f));
   }
+  return out;
+}
+
+std::vector<double> AnalysisFileReader::readNumbers(const std::string& dataset, int slot, int count) const {
+  const State& s = *state_;
+  if (slot < 0 || count < 0 || slot + count > size()) throw Error(s.path + ": frames outside the file asked for");
+  const Column* column = nullptr;
+  for (const Column& c : s.cols)
+    if (c.fileType >= 0 && dataset == c.name) column = &c;
+  if (!column) throw Error(s.path + ": an analysis file has no numeric dataset " + dataset);
+  Column asDouble = *column;
+  asDouble.memType = H5T_NATIVE_DOUBLE;
+  return s.column<double>(asDouble, static_cast<hsize_t>(slot), static_cast<hsize_t>(count));
+}
+
+std::vector<std::string> AnalysisFileReader::readErrors(int slot, int count) const {
+  const State& s = *state_;
+  if (slot < 0 || count < 0 || slot + count > size()) throw Error(s.path + ": frames outside the file asked for");
+  std::vector<std::string> out = s.strings(s.col("error"), static_cast<hsize_t>(slot), static_cast<hsize_t>(count));
+  if (out.size() != static_cast<size_t>(count)) throw Error(s.path + ": damaged analysis file (dataset error)");
   return out;
 }
 

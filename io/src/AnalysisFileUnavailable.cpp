@@ -25,6 +25,8 @@ const std::string& AnalysisFileReader::path() const { unavailable("analysis file
 int AnalysisFileReader::size() const { return 0; }
 int AnalysisFileReader::frameAt(int) const { return 0; }
 std::vector<AnalysedFrame> AnalysisFileReader::read(int, int) const { return {}; }
+std::vector<double> AnalysisFileReader::readNumbers(const std::string&, int, int) const { return {}; }
+std::vector<std::string> AnalysisFileReader::readErrors(int, int) const { return {}; }
 bool AnalysisFileReader::isHdf5(const std::string&) { return false; }
 FrameResults resultsOf(const AnalysisFileReader& file, bool) { unavailable(file.path()); }
 void mergeAnalysisFiles(const std::vector<std::string>&, const std::string& out) { unavailable(out); }

@@ -16,12 +16,16 @@
 #include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTest>
 #include <cmath>
+#include <random>
+#include <thread>
 
 using hv::widgets::StudioDocument;
 namespace t = hv::widgets::test;
@@ -57,6 +61,30 @@ class StudioDocumentTest : public QObject {
     hv::AnalysisFileWriter writer(path.toStdString(), header);
     for (int i = 0; i < recording.frameCount(); ++i) writer.append(analyzer.analyzeAndKeep(i));
     writer.commit();
+  }
+
+  // A plausible full analysis without a network (25 views scattered around a pose with ground truth), so
+  // that a file of thousands of frames is written in seconds.
+  static hv::AnalysedFrame syntheticFrame(int index, int joints, std::mt19937& rng) {
+    std::normal_distribution<double> noise(0, 6);
+    hv::FrameAnalysis a;
+    a.crop.centreUvd = {320, 240, 500};
+    a.crop.centreXyzMm = {0, 0, 500};
+    a.crop.cubeMm = {250, 250, 250};
+    a.crop.cropTrans.setIdentity();
+    Eigen::MatrixX3d truth(joints, 3);
+    for (int j = 0; j < joints; ++j) truth.row(j) << 5.0 * j + noise(rng), 3.0 * j + noise(rng), 500 + noise(rng);
+    for (int v = 0; v < 25; ++v) {
+      hv::ViewJoints vj;
+      vj.xyzMm = truth;
+      for (int j = 0; j < joints; ++j)
+        for (int k = 0; k < 3; ++k) vj.xyzMm(j, k) += noise(rng) * (1 + v % 5);
+      a.views.push_back(vj);
+      a.teacherLogits.push_back(noise(rng) / 3);
+      a.studentLogits.push_back(noise(rng) / 3);
+    }
+    a.uniformTeacherLogits[25] = a.teacherLogits;
+    return hv::AnalysedFrame::keep(index, "frame " + std::to_string(index), a, truth);
   }
 
  private slots:
@@ -138,13 +166,13 @@ class StudioDocumentTest : public QObject {
     QVERIFY(finished.wait(60000));
     const int kept = document.store().keptCount();
     QVERIFY2(kept < 10, "the sweep ended before it was cancelled");
-    std::vector<const hv::AnalysedFrame*> before;
+    std::vector<std::shared_ptr<const hv::AnalysedFrame>> before;
     for (int i = 0; i < 10; ++i) before.push_back(document.store().get(i));
     QVERIFY(sweepFinishes(document));
     QCOMPARE(document.store().keptCount(), 10);
     for (int i = 0; i < 10; ++i) {
       if (before[static_cast<size_t>(i)])
-        QCOMPARE(document.store().get(i), before[static_cast<size_t>(i)]);  // not redone
+        QVERIFY(document.store().get(i) == before[static_cast<size_t>(i)]);  // not redone
     }
     // A new model's numbers are another model's: nothing is kept across it.
     hv::ModelBundleInfo info;
@@ -310,6 +338,89 @@ class StudioDocumentTest : public QObject {
     other = json;
     for (hv::FrameResult& f : other.frames) f.viewXyzMm.clear();
     QVERIFY(refusedWith(other, "no full analysis"));
+  }
+
+  // Results of more frames than the store summarises at once: opened, they stay in the file (frames read
+  // when asked for, a few hundred kept), their errors under the file's selection are known at once from
+  // it, another selector selects every frame anew in the background, and the numbers are the file's.
+  void largeResultsStayInTheirFileAndAreSelectedAnewInTheBackground() {
+    qputenv("XDG_DATA_HOME", dir_.filePath("data").toUtf8());  // the synthetic recording's cache
+    const int frames = hv::widgets::AnalysisStore::kSlowSummary + 500;
+    const QString recording = QString("synth:5:%1").arg(frames);
+    StudioDocument document;
+    QVERIFY(t::openOnTinyModel(document, dir_, recording));
+    QVERIFY(t::waitForAnalysis(document, 0));  // the network's analysis of the first frame, before the file's
+    hv::AnalysisFileHeader header;
+    header.recording = document.recording()->name();
+    header.model = "synthetic numbers";
+    header.jointLayout = "handview21";
+    header.camera = document.recording()->intrinsics();
+    header.options["selector"] = "student";
+    header.options["views"] = 3;
+    header.options["fusion"] = "confidence";
+    header.recordingFrames = frames;
+    header.joints = document.bundle().jointCount();
+    const QString path = dir_.filePath("large.h5");
+    std::mt19937 rng(3);
+    std::vector<hv::AnalysedFrame> sample;  // a few frames to check the store's numbers against
+    {
+      hv::AnalysisFileWriter writer(path.toStdString(), header);
+      for (int i = 0; i < frames; ++i) {
+        hv::AnalysedFrame f = i == 17 ? hv::AnalysedFrame::failed(i, "frame 17", "no hand in view")
+                                      : syntheticFrame(i, header.joints, rng);
+        if (i % 997 == 0 || i == 17 || i == frames - 1) sample.push_back(f);
+        writer.append(f);
+      }
+      writer.commit();
+    }
+    hv::widgets::TimelineWidget timeline(&document);
+    const hv::SelectionOptions student;  // the file's selection, the studio's default
+    document.openResults(path);
+    QCOMPARE(document.store().keptCount(), frames);
+    QCOMPARE(document.store().fileFrameCount(), frames);
+    QVERIFY(document.store().summarised(student));
+    QVERIFY(!document.reselection());
+    const std::vector<double> errors = document.sweep()->frameErrors(student);
+    for (const hv::AnalysedFrame& f : sample) {
+      const std::shared_ptr<const hv::AnalysedFrame> kept = document.store().get(f.frame);
+      QVERIFY(kept);
+      QCOMPARE(kept->ok(), f.ok());
+      QCOMPARE(QString::fromStdString(kept->error), QString::fromStdString(f.error));
+      if (!f.ok()) {
+        QVERIFY(std::isnan(errors[static_cast<size_t>(f.frame)]));
+        continue;
+      }
+      QCOMPARE(errors[static_cast<size_t>(f.frame)], *f.errorMm(student));  // bit for bit
+      QVERIFY(kept->result(student, true).xyzMm == f.result(student, true).xyzMm);
+    }
+    const int worst = timeline.nextWorst(0);
+    QCOMPARE(worst,
+             int(std::max_element(errors.begin(), errors.end(),
+                                  [](double a, double b) { return std::isnan(a) || (!std::isnan(b) && a < b); }) -
+                 errors.begin()));
+    QVERIFY(document.sweep()->evaluation(student).has_value());
+    QCOMPARE(document.sweep()->evaluation(student)->frames, frames - 1);
+    // Another selector: not known at once; selected anew from the file on a worker, the timeline saying so.
+    hv::SelectionOptions teacher;
+    teacher.selector = hv::Selector::Teacher;
+    teacher.views = 9;
+    document.setSelectionOptions(teacher);
+    QVERIFY(document.reselection().has_value());
+    QVERIFY(std::isnan(document.sweep()->frameErrors(teacher)[0]));
+    QVERIFY(QTest::qWaitFor([&] { return !document.reselection(); }, 120000));
+    QVERIFY(document.store().summarised(teacher));
+    const std::vector<double> reselected = document.sweep()->frameErrors(teacher);
+    for (const hv::AnalysedFrame& f : sample) {
+      if (f.ok()) QCOMPARE(reselected[static_cast<size_t>(f.frame)], *f.errorMm(teacher));
+    }
+    QVERIFY(timeline.nextWorst(0) >= 0);
+    // Frames far apart are read again from the file; the frame shown gets its views.
+    for (int i : {frames - 1, 0, frames / 2}) {
+      document.goToFrame(i);
+      QVERIFY(!document.analysing());
+      QVERIFY(document.currentAnalysis() && !document.currentAnalysis()->renderedViewsMm.empty());
+    }
+    qunsetenv("XDG_DATA_HOME");
   }
 
   // A second run: the timeline shows the per-frame difference, Next Biggest Disagreement walks it from

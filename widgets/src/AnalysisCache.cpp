@@ -4,6 +4,7 @@
 #include "hv/core/Error.h"
 #include "hv/io/AnalysisFile.h"
 #include "hv/io/AnnotationSet.h"
+#include "hv/widgets/BackgroundTask.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -87,8 +88,8 @@ AnalysisCache::Loaded AnalysisCache::load(const QString& path, const QString& re
   Loaded out;
   if (path.isEmpty() || !QFileInfo::exists(path)) return out;
   try {
-    const AnalysisFileReader file(path.toStdString());
-    const AnalysisFileHeader& h = file.header();
+    auto file = std::make_shared<const AnalysisFileReader>(path.toStdString());
+    const AnalysisFileHeader& h = file->header();
     const QString fileOptions = h.options.contains("studio")
                                     ? QString::fromStdString(hv::readJson(
                                           "options", [&] { return hv::jsonField<std::string>(h.options, "studio"); }))
@@ -101,9 +102,9 @@ AnalysisCache::Loaded AnalysisCache::load(const QString& path, const QString& re
       return out;
     }
     if (QString::fromStdString(h.modelKey) != modelKey || fileOptions != optionsKey) return out;  // another model's
-    out.frames = file.readAll();
+    out.file = std::move(file);
   } catch (const Error& e) {
-    out.frames.clear();
+    out.file.reset();
     out.problem = QCoreApplication::translate("hv::widgets::AnalysisCache",
                                               "The analysis cache could not be read (%1): it is not used, and is "
                                               "written anew as frames are analysed. The annotations are not affected.")
@@ -112,9 +113,9 @@ AnalysisCache::Loaded AnalysisCache::load(const QString& path, const QString& re
   return out;
 }
 
-void AnalysisCache::write(const QString& path, const std::vector<std::shared_ptr<const AnalysedFrame>>& frames,
-                          const FrameResults& results, int recordingFrames, int joints, const QString& recordingKey,
-                          const QString& modelKey) {
+void AnalysisCache::write(const QString& path, const AnalysisStore::Snapshot& frames, const FrameResults& results,
+                          int recordingFrames, int joints, const QString& recordingKey, const QString& modelKey,
+                          TaskProgress* progress) {
   AnalysisFileHeader h;
   h.recording = results.recording;
   h.model = results.model;
@@ -126,7 +127,12 @@ void AnalysisCache::write(const QString& path, const std::vector<std::shared_ptr
   h.recordingKey = recordingKey.toStdString();
   h.modelKey = modelKey.toStdString();
   AnalysisFileWriter writer(path.toStdString(), h);
-  for (const auto& f : frames) writer.append(*f);
+  if (progress) progress->setTotal(frames.frameCount());
+  for (int i = 0; i < frames.frameCount(); ++i) {
+    if (progress && progress->cancelled()) return;  // the writer removes what it began
+    if (const auto f = frames.get(i)) writer.append(*f);
+    if (progress) progress->advance();
+  }
   writer.commit();
 }
 

@@ -38,7 +38,7 @@ const FrameAnalysis* FrameAnalysisQueue::analysis(int index) const {
 }
 
 QString FrameAnalysisQueue::failure(int index) const {
-  const AnalysedFrame* kept = store_->get(index);
+  const std::shared_ptr<const AnalysedFrame> kept = store_->get(index);
   return kept && !kept->ok() ? QString::fromStdString(kept->error) : QString();
 }
 
@@ -59,7 +59,7 @@ void FrameAnalysisQueue::request(int index, const DepthFrame* frame) {
     emit analysisReady(index);
     return;
   }
-  if (const AnalysedFrame* kept = store_->get(index)) {
+  if (const std::shared_ptr<const AnalysedFrame> kept = store_->get(index)) {
     if (!kept->ok()) {
       emit analysisFailed(index, QString::fromStdString(kept->error));
       return;

@@ -10,9 +10,11 @@
 #include "hv/widgets/AnalysisCache.h"
 #include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/BackgroundTask.h"
 #include "hv/widgets/FrameAnalysisQueue.h"
 #include "hv/widgets/RecordingSweep.h"
 
+#include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -32,7 +34,7 @@ StudioDocument::StudioDocument(QObject* parent)
   // Frames are written to the cache a moment after they are kept, at most that often while a sweep runs.
   cacheTimer_->setSingleShot(true);
   cacheTimer_->setInterval(1500);
-  connect(cacheTimer_, &QTimer::timeout, this, &StudioDocument::writeCacheNow);
+  connect(cacheTimer_, &QTimer::timeout, this, &StudioDocument::writeCacheInBackground);
   // A frame newly kept changes the errors the timeline and the metrics show, as the sweep's do.
   auto kept = [this] {
     if (store_->revision() == storeRevisionSeen_) return;
@@ -48,12 +50,19 @@ StudioDocument::StudioDocument(QObject* parent)
   connect(sweep_, &RecordingSweep::progress, this, &StudioDocument::sweepChanged);
   connect(sweep_, &RecordingSweep::finished, this, &StudioDocument::sweepChanged);
   connect(sweep_, &RecordingSweep::progress, this, &StudioDocument::scheduleCacheWrite);
-  connect(sweep_, &RecordingSweep::finished, this, &StudioDocument::writeCacheNow);
+  connect(sweep_, &RecordingSweep::finished, this, &StudioDocument::writeCacheInBackground);
 }
 
 StudioDocument::~StudioDocument() {
-  sweep_->clear();  // its workers write into the store, which goes before the QObject children do
-  if (cacheTimer_->isActive()) writeCacheNow();
+  // Their workers use the stores, which go before the QObject children do.
+  sweep_->clear();
+  delete reselectTask_;
+  reselectTask_ = nullptr;
+  delete cacheTask_;
+  cacheTask_ = nullptr;
+  // A store mostly read from a large results file is not copied into the cache at the last moment.
+  if (store_->revision() != cacheRevisionWritten_ && store_->fileFrameCount() <= AnalysisStore::kSlowSummary)
+    writeCacheNow();
 }
 
 int StudioDocument::frameCount() const { return recording_ ? recording_->frameCount() : 0; }
@@ -64,6 +73,8 @@ void StudioDocument::open(const QString& path) {
   DepthFrame first = recording->frame(0);
   if (cacheTimer_->isActive()) writeCacheNow();  // the previous recording's last frames
   sweep_->clear();
+  delete reselectTask_;
+  reselectTask_ = nullptr;
   recordingKey_ = AnalysisCache::recordingKey(*recording);
   recording_ = std::move(recording);
   frame_ = std::move(first);
@@ -151,6 +162,10 @@ void StudioDocument::setBundle(std::shared_ptr<ModelBundle> bundle) {
 
 void StudioDocument::restartAnalyses() {
   sweep_->clear();
+  delete reselectTask_;
+  reselectTask_ = nullptr;
+  delete cacheTask_;  // the previous recording's or model's: its file is complete or not written at all
+  cacheTask_ = nullptr;
   cacheTimer_->stop();
   store_->reset(frameCount());
   queue_->reset(pipeline_, recording_);
@@ -158,6 +173,7 @@ void StudioDocument::restartAnalyses() {
   loadCache();
   storeRevisionSeen_ = store_->revision();
   cacheRevisionWritten_ = store_->revision();
+  reselectIfSlow();
 }
 
 void StudioDocument::loadCache() {
@@ -165,12 +181,23 @@ void StudioDocument::loadCache() {
   if (cachePath_.isEmpty()) return;
   AnalysisCache::Loaded loaded = AnalysisCache::load(cachePath_, recordingKey_, modelKey_,
                                                      AnalysisCache::optionsKey(queue_->options()), frameCount());
+  if (loaded.file) {
+    try {
+      store_->attach(loaded.file);
+    } catch (const Error& e) {
+      store_->reset(frameCount());
+      loaded.problem = QCoreApplication::translate("hv::widgets::AnalysisCache",
+                                                   "The analysis cache could not be read (%1): it is not used, and is "
+                                                   "written anew as frames are analysed. The annotations are not "
+                                                   "affected.")
+                           .arg(QString::fromStdString(e.what()));
+    }
+  }
   if (!loaded.problem.isEmpty()) emit problem(loaded.problem);
-  for (AnalysedFrame& f : loaded.frames) store_->put(std::move(f));
-  if (!loaded.frames.empty()) analysisSource_ = tr("analysed in the studio (cache: %1)").arg(cachePath_);
+  if (store_->keptCount() > 0) analysisSource_ = tr("analysed in the studio (cache: %1)").arg(cachePath_);
 }
 
-std::vector<AnalysedFrame> StudioDocument::readRun(const QString& path, QString* sourceOut) const {
+StudioDocument::Run StudioDocument::readRun(const QString& path) const {
   if (!isOpen()) throw Error(path.toStdString() + ": open the recording these results are of first");
   const std::string file = path.toStdString();
   const ModelBundleInfo& model = bundle().info();
@@ -184,10 +211,10 @@ std::vector<AnalysedFrame> StudioDocument::readRun(const QString& path, QString*
         std::abs(c.v0 - camera.v0) > 1e-6 || c.width != camera.width || c.height != camera.height)
       refuse("was made with another camera than the open recording's");
   };
-  std::vector<AnalysedFrame> frames;
-  QString source;
+  Run run;
   if (AnalysisFileReader::isHdf5(file)) {
-    const AnalysisFileReader reader(file);
+    run.file = std::make_shared<const AnalysisFileReader>(file);
+    const AnalysisFileReader& reader = *run.file;
     const AnalysisFileHeader& h = reader.header();
     check(h.recording, h.jointLayout, h.camera);
     if (h.joints != bundle_->jointCount())
@@ -196,10 +223,14 @@ std::vector<AnalysedFrame> StudioDocument::readRun(const QString& path, QString*
     if (h.recordingFrames != frameCount())
       refuse("is of a recording of " + std::to_string(h.recordingFrames) + " frames; the open one has " +
              std::to_string(frameCount()));
-    frames = reader.readAll();
-    source = tr("%1: model %2, options %3, written %4")
-                 .arg(path, QString::fromStdString(h.model), QString::fromStdString(h.options.dump()),
-                      QString::fromStdString(h.created));
+    for (int slot = 0; slot < reader.size(); ++slot) {
+      const int frame = reader.frameAt(slot);
+      if (frame < 0 || frame >= frameCount())
+        refuse("holds frame " + std::to_string(frame) + ", beyond the recording's " + std::to_string(frameCount()));
+    }
+    run.source = tr("%1: model %2, options %3, written %4")
+                     .arg(path, QString::fromStdString(h.model), QString::fromStdString(h.options.dump()),
+                          QString::fromStdString(h.created));
   } else {
     const FrameResults r = FrameResults::readJson(file);
     check(r.recording, r.jointLayout, r.camera);
@@ -211,46 +242,50 @@ std::vector<AnalysedFrame> StudioDocument::readRun(const QString& path, QString*
         const DepthFrame d = recording_->frame(f.frame);
         if (d.groundTruthXyzMm && d.layoutName == model.jointLayout) truth = *d.groundTruthXyzMm;
       }
-      frames.push_back(AnalysedFrame::fromResult(f, camera, model.cubeMm, std::move(truth)));
+      run.frames.push_back(AnalysedFrame::fromResult(f, camera, model.cubeMm, std::move(truth)));
     }
-    source = tr("%1: model %2, options %3")
-                 .arg(path, QString::fromStdString(r.model), QString::fromStdString(r.options.dump()));
+    run.source = tr("%1: model %2, options %3")
+                     .arg(path, QString::fromStdString(r.model), QString::fromStdString(r.options.dump()));
   }
-  for (const AnalysedFrame& f : frames) {
-    if (f.frame < 0 || f.frame >= frameCount())
-      refuse("holds frame " + std::to_string(f.frame) + ", beyond the recording's " + std::to_string(frameCount()));
-  }
-  *sourceOut = source;
-  return frames;
+  return run;
 }
 
 void StudioDocument::openResults(const QString& path) {
-  QString source;
-  std::vector<AnalysedFrame> frames = readRun(path, &source);
-  for (AnalysedFrame& f : frames) store_->put(std::move(f));
-  analysisSource_ = source;
+  Run run = readRun(path);
+  if (run.file) store_->attach(run.file);
+  for (AnalysedFrame& f : run.frames) store_->put(std::move(f));
+  analysisSource_ = run.source;
   queue_->reset(pipeline_, recording_);  // the current frame's views follow the opened numbers
   storeRevisionSeen_ = store_->revision();
   scheduleCacheWrite();
+  reselectIfSlow();
   emit sweepChanged();
   emit frameChanged(frameIndex_);
   queue_->request(frameIndex_, &*frame_);
 }
 
 void StudioDocument::openSecondRun(const QString& path) {
-  QString source;
-  std::vector<AnalysedFrame> frames = readRun(path, &source);
-  secondRun_->reset(frameCount());
-  for (AnalysedFrame& f : frames) secondRun_->put(std::move(f));
-  secondRunSource_ = source;
+  Run run = readRun(path);
+  auto next = std::make_unique<AnalysisStore>();
+  next->reset(frameCount());
+  if (run.file) next->attach(run.file);  // may throw: the run open stays
+  for (AnalysedFrame& f : run.frames) next->put(std::move(f));
+  delete reselectTask_;  // it may be selecting the previous second run's frames
+  reselectTask_ = nullptr;
+  secondRun_ = std::move(next);
+  secondRunSource_ = run.source;
+  reselectIfSlow();
   refreshSecondRunComparison();
   emit secondRunChanged();
 }
 
 void StudioDocument::closeSecondRun() {
   if (!hasSecondRun()) return;
+  delete reselectTask_;
+  reselectTask_ = nullptr;
   secondRun_->reset(0);
   secondRunSource_.clear();
+  reselectIfSlow();
   refreshSecondRunComparison();
   emit secondRunChanged();
 }
@@ -271,28 +306,18 @@ void StudioDocument::refreshSecondRunComparison() {
 
 std::optional<Estimate> StudioDocument::secondRunEstimate() const {
   if (!isOpen() || !hasSecondRun()) return std::nullopt;
-  const FrameAnalysis* a = secondRun_->analysis(frameIndex_);
-  if (!a) return std::nullopt;
+  const std::shared_ptr<const AnalysedFrame> a = secondRun_->get(frameIndex_);
+  if (!a || !a->ok()) return std::nullopt;
   try {
-    return select(*a, options_);
+    return select(a->analysis, options_);
   } catch (const Error&) {
     return std::nullopt;
   }
 }
 
 std::vector<double> StudioDocument::runDifferences(const SelectionOptions& options) const {
-  std::vector<double> out(static_cast<size_t>(frameCount()), std::nan(""));
-  if (!hasSecondRun()) return out;
-  for (const auto& b : secondRun_->frames()) {
-    const FrameAnalysis* a = store_->analysis(b->frame);
-    if (!a || !b->ok() || b->frame >= frameCount()) continue;
-    try {
-      out[static_cast<size_t>(b->frame)] =
-          (select(*a, options).xyzMm - select(b->analysis, options).xyzMm).rowwise().norm().mean();
-    } catch (const Error&) {
-    }
-  }
-  return out;
+  if (!hasSecondRun()) return std::vector<double>(static_cast<size_t>(frameCount()), std::nan(""));
+  return store_->differences(*secondRun_, options);
 }
 
 void StudioDocument::scheduleCacheWrite() {
@@ -301,10 +326,12 @@ void StudioDocument::scheduleCacheWrite() {
 
 void StudioDocument::writeCacheNow() {
   cacheTimer_->stop();
+  delete cacheTask_;  // cancelled: what it wrote is not in place, and the frames now are written below
+  cacheTask_ = nullptr;
   if (cachePath_.isEmpty() || !isOpen() || store_->revision() == cacheRevisionWritten_) return;
   const long revision = store_->revision();
-  const auto frames = store_->frames();
-  if (frames.empty()) return;
+  const AnalysisStore::Snapshot frames = store_->snapshot();
+  if (frames.keptCount() == 0) return;
   try {
     FrameResults header = RecordingAnalyzer(*pipeline_, *recording_, queue_->options()).header();
     header.options["studio"] = AnalysisCache::optionsKey(queue_->options()).toStdString();
@@ -315,6 +342,72 @@ void StudioDocument::writeCacheNow() {
                      .arg(QString::fromStdString(e.what())));
     cachePath_.clear();  // said once, not after every frame
   }
+}
+
+// The same write on a worker, so that a large store (an opened results file of many frames) does not stop
+// the window; one at a time, the frames kept meanwhile written by the next.
+void StudioDocument::writeCacheInBackground() {
+  cacheTimer_->stop();
+  if (cachePath_.isEmpty() || !isOpen() || store_->revision() == cacheRevisionWritten_) return;
+  if (cacheTask_) {
+    cacheTimer_->start();  // after the running one
+    return;
+  }
+  const long revision = store_->revision();
+  auto frames = std::make_shared<const AnalysisStore::Snapshot>(store_->snapshot());
+  if (frames->keptCount() == 0) return;
+  FrameResults header = RecordingAnalyzer(*pipeline_, *recording_, queue_->options()).header();
+  header.options["studio"] = AnalysisCache::optionsKey(queue_->options()).toStdString();
+  auto work = [frames, header, path = cachePath_, recordingFrames = frameCount(), joints = bundle_->jointCount(),
+               recordingKey = recordingKey_, modelKey = modelKey_](TaskProgress& progress) {
+    AnalysisCache::write(path, *frames, header, recordingFrames, joints, recordingKey, modelKey, &progress);
+  };
+  cacheTask_ = BackgroundTask::start(QString(), work, nullptr, this);
+  connect(cacheTask_, &BackgroundTask::finished, this,
+          [this, revision, task = cacheTask_](const QString& error, bool cancelled) {
+            if (task != cacheTask_) return;
+            cacheTask_->deleteLater();
+            cacheTask_ = nullptr;
+            if (!error.isEmpty()) {
+              emit problem(tr("The analysis cache could not be written (the analyses stay in memory): %1").arg(error));
+              cachePath_.clear();
+            } else if (!cancelled) {
+              cacheRevisionWritten_ = revision;
+              if (store_->revision() != revision) scheduleCacheWrite();
+            }
+          });
+}
+
+std::optional<std::pair<int, int>> StudioDocument::reselection() const {
+  if (!reselectTask_ || !reselectTask_->running()) return std::nullopt;
+  return std::make_pair(reselectTask_->progress().done(), reselectTask_->progress().total());
+}
+
+void StudioDocument::reselectIfSlow() {
+  const bool ours = !store_->summarised(options_) && store_->summaryIsSlow();
+  const bool theirs = hasSecondRun() && !secondRun_->summarised(options_) && secondRun_->summaryIsSlow();
+  delete reselectTask_;  // for options no longer asked for
+  reselectTask_ = nullptr;
+  if (!ours && !theirs) return;
+  AnalysisStore* store = store_.get();
+  AnalysisStore* second = secondRun_.get();
+  auto work = [store, second, ours, theirs, options = options_](TaskProgress& progress) {
+    if (ours) store->summarise(options, &progress);
+    if (theirs && !progress.cancelled()) second->summarise(options, &progress);
+  };
+  reselectTask_ = BackgroundTask::start(QString(), work, nullptr, this);
+  connect(reselectTask_, &BackgroundTask::progressed, this, &StudioDocument::sweepChanged);
+  connect(reselectTask_, &BackgroundTask::finished, this, [this, task = reselectTask_](const QString&, bool cancelled) {
+    if (task != reselectTask_) return;
+    reselectTask_->deleteLater();
+    reselectTask_ = nullptr;
+    if (cancelled) return;
+    if (hasSecondRun()) {
+      refreshSecondRunComparison();
+      emit secondRunChanged();
+    }
+    emit sweepChanged();
+  });
 }
 
 const RecordingAnalyzerOptions& StudioDocument::analyzerOptions() const { return queue_->options(); }
@@ -343,6 +436,7 @@ void StudioDocument::cancelAnalyseAll() { sweep_->cancel(); }
 
 void StudioDocument::setSelectionOptions(const SelectionOptions& options) {
   options_ = options;
+  reselectIfSlow();
   if (hasSecondRun()) refreshSecondRunComparison();
   emit selectionChanged();
 }

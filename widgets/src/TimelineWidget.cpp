@@ -49,7 +49,7 @@ void TimelineWidget::refreshMarks() {
   for (const auto& [index, a] : document_->annotations()->set().frames()) {
     if (index < count_) marks_[static_cast<size_t>(index)] = a.matches(filter_.toStdString());
   }
-  update();
+  stripChanged();
 }
 
 void TimelineWidget::refreshErrors() {
@@ -58,8 +58,11 @@ void TimelineWidget::refreshErrors() {
   // Other errors start Next Worst's walk afresh; the same ones (a picked view, compare mode) keep it.
   const bool same = std::equal(errors.begin(), errors.end(), errors_.begin(), errors_.end(),
                                [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); });
-  if (!same) lastWorst_ = -1;
-  errors_ = std::move(errors);
+  if (!same) {
+    lastWorst_ = -1;
+    errors_ = std::move(errors);
+    errorOrder_.clear();
+  }
   refreshDifferences();
 }
 
@@ -71,34 +74,48 @@ void TimelineWidget::refreshDifferences() {
     differences_.resize(static_cast<size_t>(count_), std::nan(""));
   }
   lastDisagreement_ = -1;
+  differenceOrder_.clear();
+  stripChanged();
   setToolTip(differences_.empty()
                  ? tr("Fused error per frame (green: small, red: large, grey: unknown). Click to jump.")
                  : tr("How far the two runs' fused poses are apart per frame (light: close, deep violet: far, grey: "
                       "unknown). Click to jump."));
-  update();
 }
 
 void TimelineWidget::setFrameCount(int count) {
   count_ = count;
   errors_.assign(static_cast<size_t>(count), std::nan(""));
+  errorOrder_.clear();
   marks_.assign(static_cast<size_t>(count), false);
-  update();
+  stripChanged();
 }
 
-int TimelineWidget::nextWorst(int from) { return nextLargest(errors_, from, lastWorst_); }
+int TimelineWidget::nextWorst(int from) { return nextLargest(errors_, errorOrder_, from, lastWorst_); }
 
-int TimelineWidget::nextBiggestDisagreement(int from) { return nextLargest(differences_, from, lastDisagreement_); }
+int TimelineWidget::nextBiggestDisagreement(int from) {
+  return nextLargest(differences_, differenceOrder_, from, lastDisagreement_);
+}
 
-int TimelineWidget::nextLargest(const std::vector<double>& values, int from, int& last) {
-  std::vector<int> order;
-  for (int i = 0; i < static_cast<int>(values.size()); ++i) {
-    if (std::isfinite(values[static_cast<size_t>(i)])) order.push_back(i);
+int TimelineWidget::nextLargest(const std::vector<double>& values, std::vector<int>& order, int from, int& last) {
+  if (order.empty()) {
+    for (int i = 0; i < static_cast<int>(values.size()); ++i) {
+      if (std::isfinite(values[static_cast<size_t>(i)])) order.push_back(i);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return values[static_cast<size_t>(a)] > values[static_cast<size_t>(b)]; });
   }
   if (order.empty()) return -1;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return values[static_cast<size_t>(a)] > values[static_cast<size_t>(b)]; });
-  const auto it = std::find(order.begin(), order.end(), from);
-  last = from == last && it != order.end() && it + 1 != order.end() ? *(it + 1) : order.front();
+  // Where `from` stands in the walk: its value's place, then the frame itself among equal values.
+  auto it = order.end();
+  if (from == last && from >= 0 && from < static_cast<int>(values.size()) &&
+      std::isfinite(values[static_cast<size_t>(from)])) {
+    const double v = values[static_cast<size_t>(from)];
+    it = std::lower_bound(order.begin(), order.end(), v,
+                          [&](int a, double value) { return values[static_cast<size_t>(a)] > value; });
+    while (it != order.end() && *it != from && values[static_cast<size_t>(*it)] == v) ++it;
+    if (it != order.end() && *it != from) it = order.end();
+  }
+  last = it != order.end() && it + 1 != order.end() ? *(it + 1) : order.front();
   return last;
 }
 
@@ -117,29 +134,69 @@ int TimelineWidget::frameAt(int x) const {
   return std::clamp(static_cast<int>(x * static_cast<double>(count_) / std::max(1, width())), 0, count_ - 1);
 }
 
+void TimelineWidget::stripChanged() {
+  strip_ = QImage();
+  update();
+}
+
+void TimelineWidget::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  strip_ = QImage();
+}
+
 void TimelineWidget::paintEvent(QPaintEvent*) {
   QPainter p(this);
-  p.fillRect(rect(), QColor(30, 31, 34));
-  if (count_ <= 0) return;
-  const bool differences = !differences_.empty();
-  const std::vector<double>& values = differences ? differences_ : errors_;
-  double worst = 0;
-  for (double e : values) {
-    if (std::isfinite(e)) worst = std::max(worst, e);
-  }
-  const double w = width() / static_cast<double>(count_);
-  for (int i = 0; i < count_; ++i) {
-    const double e = values[static_cast<size_t>(i)];
-    QColor c(70, 70, 74);
-    if (std::isfinite(e) && worst > 0) {
-      const double t = std::clamp(e / worst, 0.0, 1.0);
-      c = differences ? QColor::fromHsvF(0.78f, static_cast<float>(0.15 + 0.85 * t), static_cast<float>(1.0 - 0.35 * t))
-                      : QColor::fromHsvF(static_cast<float>((1 - t) * 0.33), 0.85f, 0.9f);  // green -> red
+  if (strip_.size() != size() * devicePixelRatioF()) {
+    strip_ = QImage(size() * devicePixelRatioF(), QImage::Format_RGB32);
+    strip_.setDevicePixelRatio(devicePixelRatioF());
+    strip_.fill(QColor(30, 31, 34));
+    QPainter s(&strip_);
+    const bool differences = !differences_.empty();
+    const std::vector<double>& values = differences ? differences_ : errors_;
+    double worst = 0;
+    for (double e : values) {
+      if (std::isfinite(e)) worst = std::max(worst, e);
     }
-    p.fillRect(QRectF(i * w, 4, std::max(1.0, w), height() - 8), c);
+    auto colour = [&](double e) {
+      if (!std::isfinite(e) || worst <= 0) return QColor(70, 70, 74);
+      const double t = std::clamp(e / worst, 0.0, 1.0);
+      return differences
+                 ? QColor::fromHsvF(0.78f, static_cast<float>(0.15 + 0.85 * t), static_cast<float>(1.0 - 0.35 * t))
+                 : QColor::fromHsvF(static_cast<float>((1 - t) * 0.33), 0.85f, 0.9f);  // green -> red
+    };
+    const double w = width() / static_cast<double>(std::max(1, count_));
+    if (w >= 1) {
+      for (int i = 0; i < count_ && i < static_cast<int>(values.size()); ++i)
+        s.fillRect(QRectF(i * w, 4, w, height() - 8), colour(values[static_cast<size_t>(i)]));
+      for (int i = 0; i < static_cast<int>(marks_.size()); ++i) {
+        if (marks_[static_cast<size_t>(i)]) s.fillRect(QRectF(i * w, 0, std::max(2.0, w), 5), QColor(255, 80, 220));
+      }
+    } else {
+      // More frames than pixels: each column shows the largest value among its frames, so that no bad
+      // frame disappears between pixels, and a mark where any of them is marked.
+      for (int x = 0; x < width(); ++x) {
+        const int first = std::min(count_, static_cast<int>(std::floor(x / w))),
+                  last = std::min(count_, std::max(first + 1, static_cast<int>(std::floor((x + 1) / w))));
+        double largest = std::nan("");
+        bool marked = false;
+        for (int i = first; i < last && i < static_cast<int>(values.size()); ++i) {
+          const double e = values[static_cast<size_t>(i)];
+          if (std::isfinite(e) && !(largest >= e)) largest = e;
+          marked = marked || (i < static_cast<int>(marks_.size()) && marks_[static_cast<size_t>(i)]);
+        }
+        s.fillRect(QRectF(x, 4, 1, height() - 8), colour(largest));
+        if (marked) s.fillRect(QRectF(x, 0, 2, 5), QColor(255, 80, 220));
+      }
+    }
   }
-  for (int i = 0; i < static_cast<int>(marks_.size()); ++i) {
-    if (marks_[static_cast<size_t>(i)]) p.fillRect(QRectF(i * w, 0, std::max(2.0, w), 5), QColor(255, 80, 220));
+  p.drawImage(QPointF(0, 0), strip_);
+  if (count_ <= 0) return;
+  const double w = width() / static_cast<double>(count_);
+  if (const std::optional<std::pair<int, int>> r = document_->reselection()) {
+    const QString text =
+        tr("Selecting the views of every frame\u2026 %1%").arg(r->second > 0 ? 100 * r->first / r->second : 0);
+    p.setPen(Qt::white);
+    p.drawText(rect().adjusted(6, 0, -6, 0), Qt::AlignCenter, text);
   }
   p.setPen(QPen(Qt::white, 2));
   const double x = (current_ + 0.5) * w;

@@ -10,7 +10,6 @@
 
 #include <QAction>
 #include <QFileDialog>
-#include <map>
 
 namespace hv::studio {
 
@@ -45,19 +44,16 @@ void ExportResultsReaction::exportTo(const QString& path) {
   // The task keeps the recording alive: opening another one meanwhile does not pull it away. The frames
   // already analysed are written from what the studio keeps; only the others are analysed.
   std::shared_ptr<const RecordingSource> recording = document_->sharedRecording();
-  std::map<int, std::shared_ptr<const AnalysedFrame>> kept;
-  for (auto& f : document_->store().frames()) {
-    if (f->frame >= first && f->frame < last) kept.emplace(f->frame, std::move(f));
-  }
-  auto work = [pipeline, recording, options, first, last, kept = std::move(kept),
+  // What the store holds now (frames in its files are read by the worker, a chunk at a time).
+  auto kept = std::make_shared<const widgets::AnalysisStore::Snapshot>(document_->store().snapshot());
+  auto work = [pipeline, recording, options, first, last, kept,
                file = path.toStdString()](widgets::TaskProgress& progress) {
     progress.setTotal(last - first);
     RecordingAnalyzer analyzer(*pipeline, *recording, options);
     FrameResults results = analyzer.header();
     for (int i = first; i < last && !progress.cancelled(); ++i, progress.advance()) {
-      const auto it = kept.find(i);
-      results.frames.push_back(it != kept.end() ? it->second->result(options.selection, options.fullAnalysis)
-                                                : analyzer.analyze(i));
+      const std::shared_ptr<const AnalysedFrame> f = kept->get(i);
+      results.frames.push_back(f ? f->result(options.selection, options.fullAnalysis) : analyzer.analyze(i));
     }
     if (!progress.cancelled()) results.write(file);
   };

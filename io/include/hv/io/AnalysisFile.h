@@ -63,6 +63,12 @@ class AnalysisFileReader {
   std::vector<AnalysedFrame> read(int slot, int count) const;
   AnalysedFrame read(int slot) const { return std::move(read(slot, 1).front()); }
   std::vector<AnalysedFrame> readAll() const { return read(0, size()); }
+  // One numeric dataset of stored frames [slot, slot + count) as doubles, frame after frame ("error_mm",
+  // "xyz_mm", "truth_xyz_mm", ...): what a summary of every frame needs without reading whole frames.
+  // hv::Error naming the file for a dataset it lacks or a damaged one.
+  std::vector<double> readNumbers(const std::string& dataset, int slot, int count) const;
+  // Why each stored frame of [slot, slot + count) has no analysis; empty where it has one.
+  std::vector<std::string> readErrors(int slot, int count) const;
   // Whether `path` starts with HDF5's signature (so that callers choose the reader by content).
   static bool isHdf5(const std::string& path);
 

@@ -8,6 +8,7 @@
 #include "hv/io/AnalysedFrame.h"
 #include "hv/io/RecordingAnalyzer.h"
 #include "hv/io/RecordingSource.h"
+#include "hv/widgets/AnalysisStore.h"
 
 #include <QString>
 #include <memory>
@@ -26,16 +27,17 @@ class AnalysisCache {
   static QString pathFor(const QString& recordingPath, const QString& modelKey);
 
   struct Loaded {
-    std::vector<AnalysedFrame> frames;
+    std::shared_ptr<const AnalysisFileReader> file;  // its frames are read when asked for (AnalysisStore::attach)
     QString problem;  // why an existing cache was not used (damaged, another recording), for the user
   };
-  // The frames of the cache at `path` when its keys match; none (and no problem) when there is no file.
+  // The cache at `path` when its keys match; none (and no problem) when there is no file.
   static Loaded load(const QString& path, const QString& recordingKey, const QString& modelKey,
                      const QString& optionsKey, int recordingFrames);
-  // Writes `frames` atomically to `path`; hv::Error naming it on failure.
-  static void write(const QString& path, const std::vector<std::shared_ptr<const AnalysedFrame>>& frames,
-                    const FrameResults& header, int recordingFrames, int joints, const QString& recordingKey,
-                    const QString& modelKey);
+  // Writes the kept frames of `frames` atomically to `path`; hv::Error naming it on failure. Stops
+  // without writing anything when `progress` is cancelled.
+  static void write(const QString& path, const AnalysisStore::Snapshot& frames, const FrameResults& header,
+                    int recordingFrames, int joints, const QString& recordingKey, const QString& modelKey,
+                    TaskProgress* progress = nullptr);
 };
 
 }  // namespace hv::widgets

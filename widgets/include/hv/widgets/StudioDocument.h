@@ -18,12 +18,18 @@
 #include <QTimer>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
+
+namespace hv {
+class AnalysisFileReader;
+}
 
 namespace hv::widgets {
 
 class AnalysisStore;
 class AnnotationDocument;
+class BackgroundTask;
 class FrameAnalysisQueue;
 class RecordingSweep;
 
@@ -79,9 +85,14 @@ class StudioDocument : public QObject {
   void analyseAllFrames();
   void cancelAnalyseAll();
   // The analysis cache of this recording and model (empty for random weights, which are not cached);
-  // written a moment after frames are kept, and when the document closes.
+  // written in the background a moment after frames are kept, and when the document closes (unless most
+  // of its frames came from a large results file: that file stays their source then).
   QString cachePath() const { return cachePath_; }
+  // Writes the cache now, on this thread.
   void writeCacheNow();
+  // While the frames of a large store are selected anew for other selection options (in the background,
+  // from their files): how far that is, done of total; nothing when not.
+  std::optional<std::pair<int, int>> reselection() const;
   // Fills the store from `handview analyze --full` output (.json, merged shards included, or .h5), so
   // that every frame in it is known without running a network. Throws hv::Error with the reason when the
   // file is of another recording, joint layout or camera, or holds no full analysis; nothing changes then.
@@ -139,9 +150,18 @@ class StudioDocument : public QObject {
   void setBundle(std::shared_ptr<ModelBundle> bundle);
   void restartAnalyses();
   void loadCache();
-  std::vector<AnalysedFrame> readRun(const QString& path, QString* source) const;
+  struct Run {
+    std::shared_ptr<const AnalysisFileReader> file;  // an .h5, read when frames are asked for
+    std::vector<AnalysedFrame> frames;               // JSON, read whole
+    QString source;
+  };
+  Run readRun(const QString& path) const;
   void refreshSecondRunComparison();
   void scheduleCacheWrite();
+  void writeCacheInBackground();
+  // Starts selecting every frame anew in the background where the selection options changed and the
+  // store is too large to do it at once.
+  void reselectIfSlow();
 
   std::shared_ptr<const RecordingSource> recording_;
   std::optional<DepthFrame> frame_;
@@ -159,6 +179,8 @@ class StudioDocument : public QObject {
   RecordingSweep* sweep_;
   AnnotationDocument* annotations_;
   QTimer* cacheTimer_;
+  BackgroundTask* cacheTask_ = nullptr;
+  BackgroundTask* reselectTask_ = nullptr;
   SelectionOptions options_;
   bool compare_ = false;
   int pickedView_ = -1;

@@ -3,6 +3,7 @@
 // run loaded it shows, per frame, how far the two runs' fused poses are apart (light to deep violet).
 #pragma once
 
+#include <QImage>
 #include <QWidget>
 #include <vector>
 
@@ -32,6 +33,7 @@ class TimelineWidget : public QWidget {
 
  protected:
   void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
 
@@ -39,15 +41,21 @@ class TimelineWidget : public QWidget {
   void setFrameCount(int count);
   void refreshErrors();
   void refreshDifferences();
-  static int nextLargest(const std::vector<double>& values, int from, int& last);
+  // `order`: the frames with a value, largest first, made on the first call after the values changed.
+  static int nextLargest(const std::vector<double>& values, std::vector<int>& order, int from, int& last);
+  void stripChanged();  // the values or marks: the strip is drawn anew
   void refreshMarks();
   int frameAt(int x) const;
   StudioDocument* document_;
   QString filter_ = "all";
   int count_ = 0, current_ = 0, lastWorst_ = -1;
   std::vector<double> errors_, differences_;  // differences_: empty without a second run
+  std::vector<int> errorOrder_, differenceOrder_;
   int lastDisagreement_ = -1;
   std::vector<bool> marks_;
+  // The strip of every frame's colour, one pixel column at a time (a column of many frames shows their
+  // largest value); the current frame's line is drawn over it, so that a frame step draws only that.
+  QImage strip_;
 };
 
 }  // namespace hv::widgets
