@@ -423,6 +423,45 @@ class StudioDocumentTest : public QObject {
     qunsetenv("XDG_DATA_HOME");
   }
 
+  // A recording that is no file (synth:...) caches its analyses in the studio's data folder, never in the
+  // working folder; a read-only recording's cache goes there too.
+  void recordingsNotInAWritableFolderCacheInTheDataFolder() {
+    qputenv("XDG_DATA_HOME", dir_.filePath("data").toUtf8());
+    const QString dataFolder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    QVERIFY(dataFolder.startsWith(dir_.filePath("data")));
+    const QString working = QDir::currentPath();
+    QVERIFY(QDir().mkpath(dir_.filePath("working")));
+    QDir::setCurrent(dir_.filePath("working"));
+    {
+      StudioDocument document;
+      QVERIFY(t::openOnTinyModel(document, dir_, "synth:1000003:3"));
+      QVERIFY2(document.cachePath().startsWith(dataFolder + "/"), qPrintable(document.cachePath()));
+      QVERIFY(t::waitForAnalysis(document, 0));
+    }
+    const QStringList left = QDir(dir_.filePath("working")).entryList(QDir::Files);
+    QDir::setCurrent(working);
+    QVERIFY2(left.isEmpty(), qPrintable(left.join(", ")));
+    {
+      StudioDocument document;  // the cache written when the first closed
+      QVERIFY(t::openOnTinyModel(document, dir_, "synth:1000003:3"));
+      QVERIFY(document.store().has(0));
+    }
+    // A recording in a folder the user may not write to.
+    const QString folder = dir_.filePath("read-only");
+    QVERIFY(QDir().mkpath(folder));
+    const QString recording = t::synthRecording(dir_, "read-only/recording", 2);
+    QFile::setPermissions(folder, QFile::ReadOwner | QFile::ExeOwner | QFile::ReadGroup | QFile::ExeGroup);
+    const bool writable = QFileInfo(folder).isWritable();
+    if (!writable) {
+      StudioDocument document;
+      QVERIFY(t::openOnTinyModel(document, dir_, recording));
+      QVERIFY2(document.cachePath().startsWith(dataFolder + "/"), qPrintable(document.cachePath()));
+    }
+    QFile::setPermissions(folder, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    qunsetenv("XDG_DATA_HOME");
+    if (writable) QSKIP("every folder is writable to this user (root): the read-only case cannot be made here");
+  }
+
   // A second run: the timeline shows the per-frame difference, Next Biggest Disagreement walks it from
   // the largest down, the charts get its metrics, and the numbers are handview compare's.
   void secondRunIsComparedFrameByFrame() {

@@ -73,13 +73,14 @@ QString AnalysisCache::pathFor(const QString& recordingPath, const QString& mode
   QString base = QString::fromStdString(AnnotationSet::sidecarPath(recordingPath.toStdString()));
   base.chop(QString(".annotations.json").size());
   const QString name = QFileInfo(base).fileName() + ".analysis-" + modelKey.left(10) + ".h5";
+  // A recording made on demand (synth:...) is no file: "beside it" would be the working folder.
+  const bool onDisk = QFileInfo::exists(recordingPath);
   const QFileInfo folder(QFileInfo(base).absolutePath());
-  if (folder.isDir() && folder.isWritable()) return QFileInfo(base).absolutePath() + "/" + name;
-  // A read-only dataset: the studio's data folder, apart by the recording's full path.
+  if (onDisk && folder.isDir() && folder.isWritable()) return QFileInfo(base).absolutePath() + "/" + name;
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/analysis";
   QDir().mkpath(dir);
-  const QByteArray hash =
-      QCryptographicHash::hash(QFileInfo(base).absoluteFilePath().toUtf8(), QCryptographicHash::Sha1).toHex().left(10);
+  const QString identity = onDisk ? QFileInfo(base).absoluteFilePath() : recordingPath;
+  const QByteArray hash = QCryptographicHash::hash(identity.toUtf8(), QCryptographicHash::Sha1).toHex().left(10);
   return dir + "/" + QString::fromLatin1(hash) + "-" + name;
 }
 

@@ -23,7 +23,9 @@ class AnalysisCache {
   static QString recordingKey(const RecordingSource& recording);
   static QString modelKey(const ModelBundle& bundle);
   static QString optionsKey(const RecordingAnalyzerOptions& options);
-  // The cache file for this recording path and model key (empty model key: none).
+  // The cache file for this recording path and model key (empty model key: none): beside a recording
+  // on disk in a folder it may write to, else in the studio's data folder (a read-only dataset, or a
+  // recording made on demand such as synth:SEED:FRAMES), apart by the recording's full path.
   static QString pathFor(const QString& recordingPath, const QString& modelKey);
 
   struct Loaded {
