@@ -25,6 +25,7 @@
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <QApplication>
+#include <QFontInfo>
 #include <QSignalSpy>
 #include <QTest>
 #include <map>
@@ -540,7 +541,10 @@ class SceneViewTest : public QObject {
       for (int v : expected) {
         const std::optional<QPoint> at = project(f.scene, hv::CameraRigLayer::cameraCentre(rig, v, c), image);
         QVERIFY(at);
-        const QRect above(at->x() - int(25 * ratio), at->y() - int(30 * ratio), int(50 * ratio), int(24 * ratio));
+        const QRect above = f.scene.labelRect(v);
+        QVERIFY2(!above.isEmpty() && above.bottom() < at->y() && std::abs(above.center().x() - at->x()) <= 2,
+                 qPrintable(QString("camera %1's label is not over it").arg(v)));
+        QVERIFY(above.height() < int(30 * ratio));
         int text = 0;
         for (int y = std::max(0, above.top()); y <= std::min(image.height() - 1, above.bottom()); ++y) {
           for (int x = std::max(0, above.left()); x <= std::min(image.width() - 1, above.right()); ++x) {
@@ -553,6 +557,63 @@ class SceneViewTest : public QObject {
     }
     f.document.setCompareMode(true);  // both selections are marked by colour, and the labels give way
     QVERIFY(f.scene.labelledViews().empty());
+  }
+
+  // The legend and the labels grow with the widget's type (presenter mode's larger font), not only with
+  // the device pixel ratio.
+  void legendAndLabelsFollowTheFont() {
+    Fixture f;
+    QVERIFY(setUp(f, true, {900, 700}));
+    f.scene.grabImage();
+    const QRect legend = f.scene.legendRect();
+    QVERIFY(!f.scene.labelledViews().empty());
+    const int v = f.scene.labelledViews().front();
+    const QRect label = f.scene.labelRect(v);
+    QVERIFY(!legend.isEmpty() && !label.isEmpty());
+    QFont larger = f.scene.font();
+    larger.setPixelSize(2 * QFontInfo(f.scene.font()).pixelSize());
+    f.scene.setFont(larger);
+    f.scene.grabImage();
+    QVERIFY2(f.scene.legendRect().height() > 1.6 * legend.height(),
+             qPrintable(QString("legend %1 px tall, was %2").arg(f.scene.legendRect().height()).arg(legend.height())));
+    QVERIFY2(f.scene.labelRect(v).height() > 1.6 * label.height(),
+             qPrintable(QString("label %1 px tall, was %2").arg(f.scene.labelRect(v).height()).arg(label.height())));
+  }
+
+  // Neighbouring cameras' labels never cover one another, from any direction: a label that would rises
+  // over the one below it, still over its own camera.
+  void labelsNeverCoverOneAnother() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    hideSkeletons(f.scene);
+    hv::SelectionOptions options = f.document.selectionOptions();
+    options.views = 10;
+    f.document.setSelectionOptions(options);
+    const std::vector<int> views = f.scene.labelledViews();
+    QCOMPARE(int(views.size()), 10);
+    const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
+    const Eigen::Vector3d c = f.document.currentAnalysis()->crop.centreXyzMm;
+    int lifted = 0;
+    for (int step = 0; step < 12; ++step) {
+      f.scene.renderer()->GetActiveCamera()->Azimuth(30);
+      f.scene.renderer()->ResetCameraClippingRange();
+      const QImage image = f.scene.grabImage();
+      std::vector<QRect> rects;
+      for (int v : views) {
+        const std::optional<QPoint> at = project(f.scene, hv::CameraRigLayer::cameraCentre(rig, v, c), image);
+        const QRect r = f.scene.labelRect(v);
+        if (!at || r.isEmpty()) continue;
+        QVERIFY(r.bottom() < at->y() && std::abs(r.center().x() - at->x()) <= 2);
+        lifted += at->y() - r.bottom() > int(12 * f.scene.devicePixelRatioF());
+        for (const QRect& other : rects)
+          QVERIFY2(!other.intersects(r),
+                   qPrintable(QString("at %1 degrees view %2's label covers another").arg(30 * (step + 1)).arg(v)));
+        rects.push_back(r);
+      }
+      QVERIFY(rects.size() >= 5);
+    }
+    qInfo() << "labels lifted over a neighbour's:" << lifted;
+    QVERIFY2(lifted > 0, "no two labels ever met: the test shows nothing");
   }
 
   // The least confident camera, not selected, still stands out from the background; the map's low end

@@ -24,6 +24,7 @@
 #include <Eigen/Geometry>
 #include <QEasingCurve>
 #include <QFileInfo>
+#include <QFontInfo>
 #include <QFontMetrics>
 #include <QMouseEvent>
 #include <QPainter>
@@ -201,6 +202,7 @@ SceneView::SceneView(StudioDocument* document, QWidget* parent)
     labels_.back()->addTo(overlay);
   }
   labelKeys_.resize(labels_.size());
+  labelLift_.assign(labels_.size(), 0.0);
   legend_->addTo(overlay);
   vtkNew<vtkOutlineSource> outline;
   vtkNew<vtkPolyDataMapper> outlineMapper;
@@ -241,9 +243,83 @@ SceneView::SceneView(StudioDocument* document, QWidget* parent)
 SceneView::~SceneView() = default;
 
 int SceneView::pointCount() const { return cloud_->pointCount(); }
+
+double SceneView::labelLift() const { return 6 * pixelScale(); }
+
+std::optional<Eigen::Vector2d> SceneView::displayPoint(const Eigen::Vector3d& xyz) const {
+  renderer()->SetWorldPoint(xyz.x(), xyz.y(), xyz.z(), 1.0);
+  renderer()->WorldToDisplay();
+  double display[3];
+  renderer()->GetDisplayPoint(display);
+  if (display[2] < 0 || display[2] > 1) return std::nullopt;  // behind the eye or clipped
+  return Eigen::Vector2d(display[0], display[1]);
+}
+
+void SceneView::arrangeLabels() {
+  const FrameAnalysis* a = document_->currentAnalysis();
+  if (!a || labelled_.empty()) return;
+  // Neighbouring cameras' labels land on one another from many directions: each label keeps its camera's
+  // column and rises just above any label lower on the screen that it would cover.
+  const VirtualCameraRig rig = VirtualCameraRig::grid25();
+  struct Item {
+    int view;
+    Eigen::Vector3d anchor;
+    Eigen::Vector2d at;  // display pixels, y up
+  };
+  std::vector<Item> items;
+  for (int v : labelled_) {
+    const Eigen::Vector3d anchor = CameraRigLayer::cameraCentre(rig, v, a->crop.centreXyzMm);
+    if (const std::optional<Eigen::Vector2d> at = displayPoint(anchor)) items.push_back({v, anchor, *at});
+  }
+  std::sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.at.y() < y.at.y(); });
+  const double gap = 2 * pixelScale();
+  std::vector<QRectF> placed;  // x right, y up: top() is the lower edge
+  for (const Item& item : items) {
+    const QSizeF size = labels_[size_t(item.view)]->size();
+    double lift = labelLift();
+    for (size_t guard = 0; guard <= placed.size(); ++guard) {
+      const QRectF rect(item.at.x() - size.width() / 2, item.at.y() + lift, size.width(), size.height());
+      const auto hit = std::find_if(placed.begin(), placed.end(), [&](const QRectF& r) { return r.intersects(rect); });
+      if (hit == placed.end()) break;
+      lift = hit->bottom() + gap - item.at.y();
+    }
+    placed.emplace_back(item.at.x() - size.width() / 2, item.at.y() + lift, size.width(), size.height());
+    if (lift != labelLift_[size_t(item.view)]) {
+      labels_[size_t(item.view)]->setAnchor(item.anchor, lift);
+      labelLift_[size_t(item.view)] = lift;
+    }
+  }
+}
+
+QRect SceneView::labelRect(int view) const {
+  const FrameAnalysis* a = document_->currentAnalysis();
+  if (!a || !contains(labelled_, view)) return {};
+  const std::optional<Eigen::Vector2d> at =
+      displayPoint(CameraRigLayer::cameraCentre(VirtualCameraRig::grid25(), view, a->crop.centreXyzMm));
+  if (!at) return {};
+  const QSize size = labels_[size_t(view)]->size();
+  const double top = renderWindow()->GetSize()[1] - (at->y() + labelLift_[size_t(view)] + size.height());
+  return QRect(int(std::lround(at->x() - size.width() / 2.0)), int(std::lround(top)), size.width(), size.height());
+}
+
+void SceneView::paintGL() {
+  arrangeLabels();
+  VtkViewWidget::paintGL();
+}
 int SceneView::drawnPointCount() const { return cloud_->drawnPointCount(); }
 std::vector<int> SceneView::labelledViews() const { return labelled_; }
 double SceneView::pixelScale() const { return devicePixelRatioF(); }
+// The legend and the labels are drawn for 12 px type: they grow with the widget's font (presenter mode's
+// larger type) as well as with the device pixel ratio.
+double SceneView::textScale() const { return pixelScale() * std::max(9, QFontInfo(font()).pixelSize()) / 12.0; }
+
+void SceneView::changeEvent(QEvent* event) {
+  VtkViewWidget::changeEvent(event);
+  if (event->type() != QEvent::FontChange) return;
+  showAnalysis();
+  showLegend();
+  update();
+}
 
 QRect SceneView::legendRect() const {
   if (!legend_->isVisible()) return {};
@@ -421,13 +497,14 @@ void SceneView::showAnalysis() {
                             .arg(accent[0])
                             .arg(accent[1])
                             .arg(accent[2])
-                            .arg(pixelScale())
+                            .arg(textScale())
                             .arg(font().key());
     if (key != labelKeys_[size_t(v)]) {
-      label.setImage(paintLabel(text, accent, font(), pixelScale()));
+      label.setImage(paintLabel(text, accent, font(), textScale()));
       labelKeys_[size_t(v)] = key;
     }
-    label.setAnchor(CameraRigLayer::cameraCentre(rig, v, c), 6 * pixelScale());
+    label.setAnchor(CameraRigLayer::cameraCentre(rig, v, c), labelLift());
+    labelLift_[size_t(v)] = labelLift();
     label.setVisible(true);
     labelled_.push_back(v);
   }
@@ -488,9 +565,9 @@ void SceneView::showLegend() {
     if (style.role == SkeletonRole::SecondRun) {
       // Which run it is: the results file's name, shortened to keep the legend narrow.
       QFont small = font();
-      small.setPixelSize(std::max(9, int(std::lround(12 * scale))));
+      small.setPixelSize(std::max(9, int(std::lround(12 * textScale()))));
       name = tr("%1 (%2)").arg(name, QFontMetrics(small).elidedText(QFileInfo(document_->secondRunSource()).fileName(),
-                                                                    Qt::ElideMiddle, int(160 * scale)));
+                                                                    Qt::ElideMiddle, int(160 * textScale())));
     }
     rows.push_back({style.perFinger      ? LegendRow::FingerLine
                     : style.squareJoints ? LegendRow::SquareJointLine
@@ -503,7 +580,7 @@ void SceneView::showLegend() {
   }
   // A frame step asks for the legend several times and mostly gets the one it shows: painted again (and
   // its texture sent again) only when what it says changes.
-  QString key = QString("%1|%2|%3|").arg(ramp).arg(scale).arg(font().key());
+  QString key = QString("%1|%2|%3|").arg(ramp).arg(textScale()).arg(font().key());
   for (const LegendRow& row : rows)
     key += QString("%1,%2,%3,%4,%5,%6;")
                .arg(row.kind)
@@ -513,7 +590,7 @@ void SceneView::showLegend() {
                .arg(row.widthPx)
                .arg(row.text);
   if (key != legendKey_) {
-    legend_->setImage(paintLegend(ramp, rows, font(), scale));
+    legend_->setImage(paintLegend(ramp, rows, font(), textScale()));
     legendKey_ = key;
   }
   const int margin = int(std::lround(8 * scale));

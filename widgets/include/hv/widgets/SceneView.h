@@ -80,12 +80,16 @@ class SceneView : public VtkViewWidget {
   // y down) and the rig layer.
   std::vector<int> labelledViews() const;
   QRect legendRect() const;
+  // Where view `view`'s label is drawn (device pixels, y down), as of the last frame; empty when it has none.
+  QRect labelRect(int view) const;
   const CameraRigLayer* rigLayer() const { return rig_.get(); }
 
  signals:
   void message(const QString& text);  // for the status bar
 
  protected:
+  void paintGL() override;
+  void changeEvent(QEvent* event) override;
   void resizeGL(int width, int height) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -104,6 +108,11 @@ class SceneView : public VtkViewWidget {
   // The skeleton layers in the order of Skeleton.
   std::array<SkeletonLayer*, 5> skeletonLayers() const;
   void showLegend();
+  // Lifts the labels that would cover one another, for the camera about to be drawn.
+  void arrangeLabels();
+  double labelLift() const;  // a label's bottom edge over its camera, device pixels
+  // Display pixels (x right, y up) where `xyz` lands, or nothing behind the eye.
+  std::optional<Eigen::Vector2d> displayPoint(const Eigen::Vector3d& xyz) const;
   void placeInitialCamera();
   // The camera is still where the scene put it by itself (the first overview, `r`): neither the user nor
   // a viewpoint moved it since.
@@ -122,6 +131,7 @@ class SceneView : public VtkViewWidget {
   std::optional<Pose> viewpointPose(Viewpoint viewpoint) const;
   std::optional<Pose> virtualCameraPose(int view) const;
   double pixelScale() const;
+  double textScale() const;
   double legendReserve() const;
 
   StudioDocument* document_;
@@ -133,6 +143,7 @@ class SceneView : public VtkViewWidget {
   // What the legend and each label image show: painted again only when it changes.
   QString legendKey_;
   std::vector<QString> labelKeys_;
+  std::vector<double> labelLift_;  // each label's current lift (device pixels)
   std::vector<int> labelled_;
   vtkRenderer* overlay_ = nullptr;
   vtkActor* cubeActor_ = nullptr;
