@@ -46,3 +46,15 @@ if(LIBAV_APP_TEST_FOUND AND HV_ROSBAG_LIBRARIES)
   target_link_libraries(hv_app_sensor_cli_test PRIVATE hv_io PkgConfig::LIBAV_APP_TEST ${HV_ROSBAG_LIBRARIES})
   add_dependencies(hv_app_sensor_cli_test handview)
 endif()
+
+# The studio on sensor recordings dropped on its window, written with the formats' own libraries.
+if(LIBAV_APP_TEST_FOUND AND HV_ROSBAG_LIBRARIES)
+  add_executable(hv_app_sensor_studio_test SensorRecordingStudioTest.cpp)
+  set_target_properties(hv_app_sensor_studio_test PROPERTIES AUTOMOC ON)
+  set_source_files_properties(SensorRecordingStudioTest.cpp PROPERTIES COMPILE_OPTIONS "${HV_ROSBAG_COMPILE_OPTIONS}")
+  target_link_libraries(hv_app_sensor_studio_test PRIVATE hv_studio_lib Qt6::Test PkgConfig::LIBAV_APP_TEST
+                                                          ${HV_ROSBAG_LIBRARIES})
+  hv_program_defaults(hv_app_sensor_studio_test)
+  add_test(NAME hv_app_sensor_studio_test COMMAND hv_app_sensor_studio_test)
+  set_tests_properties(hv_app_sensor_studio_test PROPERTIES LABELS "app;gui" TIMEOUT 400)
+endif()
