@@ -11,6 +11,7 @@
 #include "hv/io/HandViewRecording.h"
 #include "hv/io/UvdResultFile.h"
 #include "hv/io/VideoFile.h"
+#include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
 #include "hv/widgets/CameraRigLayer.h"
@@ -61,6 +62,7 @@
 #include <QUrl>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 class StudioTest : public QObject {
@@ -233,6 +235,9 @@ class StudioTest : public QObject {
   }
 
   // The studio's export and `handview analyze` run the same loop: the same fused joints for the same options.
+  // One definition (issue 26): a frame exported from the studio's own analysis, from its cache after a
+  // restart, and from handview analyze's results opened in it (--results FILE, JSON and .h5) has
+  // handview analyze's numbers: the opened ones exactly, the studio's own to a micrometre (below).
   void exportMatchesTheCommandLine() {
     const QString model = dir_.filePath("model");
     hv::ModelBundleInfo info;
@@ -240,32 +245,71 @@ class StudioTest : public QObject {
     info.jointLayout = "handview21";
     info.backbone = "resnet18";
     hv::ModelBundle::createRandom(info, 3)->save(model.toStdString());
-    hv::studio::MainWindow window;
-    window.setBatchMode(true);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.openModel(model));
-    QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
-    auto* selector = window.findChild<QComboBox*>("selector");
-    selector->setCurrentIndex(selector->findData("teacher"));
-    window.findChild<QSpinBox*>("views")->setValue(3);
-    const QString studioOut = dir_.filePath("studio.json"), cliOut = dir_.filePath("cli.json");
-    QVERIFY(exportResults(window, studioOut));
-    QProcess cli;
-    cli.start(HV_CLI_BINARY,
-              {"analyze", QString(HV_SOURCE_DIR) + "/resources/demo", "--frames", "0:1", "--model", model, "--device",
-               "cpu", "--selector", "teacher", "--views", "3", "--full", "--quiet", "--out", cliOut});
-    QVERIFY(cli.waitForFinished(120000));
-    QCOMPARE(cli.exitCode(), 0);
-    const hv::FrameResults a = hv::FrameResults::readJson(studioOut.toStdString());
-    const hv::FrameResults b = hv::FrameResults::readJson(cliOut.toStdString());
-    QCOMPARE(a.frames.size(), size_t(1));
-    QCOMPARE(b.frames.size(), size_t(1));
-    QCOMPARE(a.frames[0].views, b.frames[0].views);
-    // The studio leaves a core to its GUI, so LibTorch sums in another order than the CLI: equal to a micrometre.
-    const double difference = (a.frames[0].xyzMm - b.frames[0].xyzMm).cwiseAbs().maxCoeff();
-    std::printf("studio export vs handview analyze: largest joint difference %.2g mm\n", difference);
-    QVERIFY2(difference < 1e-3, qPrintable(QString("joints differ by %1 mm").arg(difference)));
+    // A copy of the demo's first frames, so that the cache this test writes and reads is its own.
+    const QString recording = dir_.filePath("export-demo");
+    const auto demo = hv::openRecording(QString(HV_SOURCE_DIR).toStdString() + "/resources/demo");
+    hv::HandViewRecording::write(recording.toStdString(), "export demo", 2, [&](int i) { return demo->frame(i); });
+    const QString cliJson = dir_.filePath("cli.json"), cliH5 = dir_.filePath("cli.h5");
+    for (const QString& out : {cliJson, cliH5}) {
+      QProcess cli;
+      cli.start(HV_CLI_BINARY, {"analyze", recording, "--frames", "0:1", "--model", model, "--device", "cpu",
+                                "--selector", "teacher", "--views", "3", "--full", "--quiet", "--out", out});
+      QVERIFY(cli.waitForFinished(120000));
+      QCOMPARE(cli.exitCode(), 0);
+    }
+    const hv::FrameResults cli = hv::FrameResults::readJson(cliJson.toStdString());
+    QCOMPARE(cli.frames.size(), size_t(1));
+    const hv::FrameResult& expected = cli.frames[0];
+    // Frame 0 exported from a studio on `recording` (after `prepare`) under teacher, N = 3.
+    auto exported = [&](const QString& name, auto prepare) -> std::optional<hv::FrameResult> {
+      hv::studio::MainWindow window;
+      window.setBatchMode(true);
+      window.show();
+      if (!QTest::qWaitForWindowExposed(&window) || !window.openModel(model) || !window.openRecording(recording))
+        return std::nullopt;
+      prepare(window);
+      auto* selector = window.findChild<QComboBox*>("selector");
+      selector->setCurrentIndex(selector->findData("teacher"));
+      window.findChild<QSpinBox*>("views")->setValue(3);
+      const QString out = dir_.filePath(name);
+      if (!exportResults(window, out)) return std::nullopt;
+      const hv::FrameResults r = hv::FrameResults::readJson(out.toStdString());
+      if (r.frames.size() != 1) return std::nullopt;
+      return r.frames[0];
+    };
+    auto exactly = [](const hv::FrameResult& a, const hv::FrameResult& b) {
+      return a.views == b.views && a.weights == b.weights && a.xyzMm == b.xyzMm && a.errorMm == b.errorMm &&
+             a.teacherLogits == b.teacherLogits && a.studentLogits == b.studentLogits && a.viewXyzMm == b.viewXyzMm;
+    };
+    auto largestDifference = [](const hv::FrameResult& a, const hv::FrameResult& b) {
+      return (a.xyzMm - b.xyzMm).cwiseAbs().maxCoeff();
+    };
+    // The studio's own analysis; the studio leaves a core to its GUI, so LibTorch sums in another order
+    // than the CLI: equal to a micrometre.
+    const std::optional<hv::FrameResult> studio = exported("studio.json", [](hv::studio::MainWindow&) {});
+    QVERIFY(studio);
+    QCOMPARE(studio->views, expected.views);
+    std::printf("studio export vs handview analyze: largest joint difference %.2g mm\n",
+                largestDifference(*studio, expected));
+    QVERIFY2(largestDifference(*studio, expected) < 1e-3,
+             qPrintable(QString("joints differ by %1 mm").arg(largestDifference(*studio, expected))));
+    // After a restart the frame comes from the cache, not from a network: the same numbers bit for bit.
+    bool fromCache = false;
+    const std::optional<hv::FrameResult> cached = exported("cached.json", [&](hv::studio::MainWindow& window) {
+      fromCache = window.document()->store().has(0) && window.document()->analysisSource().contains("cache");
+    });
+    QVERIFY(cached);
+    QVERIFY2(fromCache, "the restarted studio did not find the frame in its cache");
+    QVERIFY(exactly(*cached, *studio));
+    // handview analyze's own results opened in the studio: exactly its numbers.
+    for (const QString& results : {cliJson, cliH5}) {
+      const std::optional<hv::FrameResult> opened =
+          exported("opened.json", [&](hv::studio::MainWindow& window) { window.document()->openResults(results); });
+      QVERIFY(opened);
+      QVERIFY2(
+          exactly(*opened, expected),
+          qPrintable(QString("%1: joints differ by %2 mm").arg(results).arg(largestDifference(*opened, expected))));
+    }
   }
 
   // Analyse All fills the timeline's error strip and the metrics; Next Worst goes to the largest error;
