@@ -36,8 +36,12 @@ std::uint32_t fromFile(const unsigned char* bytes, bool bigEndian) {
   return v;
 }
 
-// Inflates `bytes` of a compressed variable to its end, keeping nothing, and returns the inflated size.
-std::uint64_t inflatedSize(std::ifstream& in, std::uint64_t bytes, const std::string& who) {
+// Inflates `bytes` of a compressed variable to its end, keeping only its first `head.size()` bytes (fewer
+// when it is shorter), and returns the inflated size.
+std::uint64_t inflatedSize(std::ifstream& in, std::uint64_t bytes, const std::string& who,
+                           std::vector<unsigned char>& head) {
+  const size_t wanted = head.size();
+  head.clear();
   z_stream z{};
   if (inflateInit(&z) != Z_OK) throw Error(who + ": zlib could not start");
   std::vector<unsigned char> input(1 << 16), output(1 << 16);
@@ -52,21 +56,58 @@ std::uint64_t inflatedSize(std::ifstream& in, std::uint64_t bytes, const std::st
     bytes -= chunk;
     z.next_in = input.data();
     z.avail_in = static_cast<uInt>(chunk);
-    while (z.avail_in > 0 && status != Z_STREAM_END) {
+    // Until the input is used up and the last call left room in the output: inflate may hold back
+    // output (a long match) after it has read the last input byte.
+    do {
       z.next_out = output.data();
       z.avail_out = static_cast<uInt>(output.size());
       status = inflate(&z, Z_NO_FLUSH);
+      if (status == Z_BUF_ERROR) break;  // no progress without more input
       if (status != Z_OK && status != Z_STREAM_END) {
         const std::string message = z.msg ? z.msg : "zlib error " + std::to_string(status);
         inflateEnd(&z);
         throw Error(who + " is corrupt (" + message + ")");
       }
-      total += output.size() - z.avail_out;
-    }
+      const size_t produced = output.size() - z.avail_out;
+      if (head.size() < wanted)
+        head.insert(head.end(), output.begin(), output.begin() + std::min(produced, wanted - head.size()));
+      total += produced;
+    } while (status != Z_STREAM_END && (z.avail_in > 0 || z.avail_out == 0));
   }
   inflateEnd(&z);
   if (status != Z_STREAM_END) throw Error(who + " is truncated (its compressed data ends early)");
   return total;
+}
+
+// A matrix variable opens with its array flags, dimensions and name, each a sub-element (an 8-byte tag and its
+// bytes padded to 8, or a small element of 8 bytes in all). libmatio allocates what the dimensions' and the
+// name's byte counts say before it reads them: each must lie inside the variable's `bytes`. `head` holds the
+// variable's first bytes after its tag.
+void checkMatrixHeader(const std::vector<unsigned char>& head, std::uint64_t bytes, bool bigEndian,
+                       const std::string& who) {
+  std::uint64_t offset = 0;
+  for (const char* part : {"array flags", "dimensions", "name"}) {
+    if (offset + 8 > bytes) throw Error(who + " ends inside its " + part);
+    if (offset + 8 > head.size()) return;  // beyond what was kept: libmatio reads no sizes past the name
+    const std::uint32_t first = fromFile(head.data() + offset, bigEndian);
+    const std::uint64_t size = (first >> 16) != 0 ? 8 : 8 + (fromFile(head.data() + offset + 4, bigEndian) + 7) / 8 * 8;
+    if (size > bytes - offset) {
+      throw Error(who + ": its " + part + " claim " + std::to_string(size - 8) + " bytes, the variable holds " +
+                  std::to_string(bytes - offset - 8) + " more");
+    }
+    offset += size;
+  }
+}
+
+// MATLAB 5 and 7.3 files open with a 128-byte text header ending in the endian indicator IM (or MI). Anything
+// else, a MATLAB 4 file included (it cannot hold joint_xyz's four dimensions), is refused before libmatio
+// allocates from sizes it would read in it.
+void checkMatHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[128];
+  if (!in.read(reinterpret_cast<char*>(header), sizeof header)) throw Error(path + ": truncated (no MAT-file header)");
+  if (!(header[126] == 'I' && header[127] == 'M') && !(header[126] == 'M' && header[127] == 'I'))
+    throw Error(path + ": not a MATLAB 5 or 7.3 MAT-file");
 }
 
 // A MAT 5 file (MATLAB 5 to 7.2) is a 128-byte header and top-level variables, each an 8-byte tag (type, byte
@@ -94,10 +135,26 @@ std::uint64_t checkMat5Variables(const std::string& path) {
       throw Error(path + ": truncated (" + who.substr(path.size() + 2) + " needs " + std::to_string(bytes) +
                   " bytes, the file ends " + std::to_string(size - position - sizeof tag) + " bytes later)");
     }
+    constexpr std::uint32_t kMiMatrix = 14;
+    std::vector<unsigned char> head(64);
     if (type == kMiCompressed) {
-      largest = std::max(largest, inflatedSize(in, bytes, who));
+      const std::uint64_t inflated = inflatedSize(in, bytes, who, head);
+      largest = std::max(largest, inflated);
+      // Inflated: the matrix's own tag, then its sub-elements.
+      if (head.size() >= 8 && fromFile(head.data(), bigEndian) == kMiMatrix) {
+        const std::uint64_t inner = fromFile(head.data() + 4, bigEndian);
+        if (inner > inflated - 8)
+          throw Error(who + " claims " + std::to_string(inner) + " bytes, " + std::to_string(inflated - 8) +
+                      " inflate from it");
+        checkMatrixHeader(std::vector<unsigned char>(head.begin() + 8, head.end()), inner, bigEndian, who);
+      }
     } else {
       largest = std::max(largest, bytes);
+      if (type == kMiMatrix) {
+        head.resize(static_cast<size_t>(std::min<std::uint64_t>(bytes, head.size())));
+        in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+        checkMatrixHeader(head, bytes, bigEndian, who);
+      }
     }
     position += sizeof tag + bytes;
     in.seekg(static_cast<std::streamoff>(position));
@@ -112,6 +169,7 @@ std::string frameName(const std::vector<std::string>& files, size_t n) {
 // joint_xyz as MATLAB stores it: (kinects, frames, 36, 3), column-major; Kinect 1 only.
 std::vector<Eigen::MatrixX3d> readJoints(const std::string& path, const std::vector<std::string>& files) {
   const size_t frames = files.size();
+  checkMatHeader(path);
   std::unique_ptr<mat_t, decltype(&Mat_Close)> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY), &Mat_Close);
   if (!mat) throw Error(path + ": not a readable MATLAB file");
   const std::uint64_t storedBytes = Mat_GetVersion(mat.get()) == MAT_FT_MAT5 ? checkMat5Variables(path) : 0;

@@ -27,3 +27,6 @@ if(HV_ROSBAG_LIBRARIES)
   set_source_files_properties(RealSenseBagRecordingTest.cpp PROPERTIES COMPILE_OPTIONS "${HV_ROSBAG_COMPILE_OPTIONS}")
   target_link_libraries(hv_io_realsense_bag_test PRIVATE hv_io ${HV_ROSBAG_LIBRARIES})
 endif()
+# The fuzz campaign's findings (tests/fuzz/corpus/*/finding-*) as regression tests.
+hv_gtest(hv_io_fuzz_finding_test io FuzzFindingTest.cpp)
+target_link_libraries(hv_io_fuzz_finding_test PRIVATE hv_io)
