@@ -36,6 +36,15 @@ add_dependencies(hv_app_window_test handview-studio)
 add_test(NAME hv_app_window_test COMMAND hv_app_window_test)
 set_tests_properties(hv_app_window_test PROPERTIES LABELS "app;gui" TIMEOUT 400)
 
+# Key presses during Analyse All (issue 26): their latency, measured with a network of the real size.
+add_executable(hv_app_responsiveness_test StudioResponsivenessTest.cpp)
+set_target_properties(hv_app_responsiveness_test PROPERTIES AUTOMOC ON)
+target_link_libraries(hv_app_responsiveness_test PRIVATE hv_studio_lib Qt6::Test)
+target_compile_definitions(hv_app_responsiveness_test PRIVATE HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hv_program_defaults(hv_app_responsiveness_test)
+add_test(NAME hv_app_responsiveness_test COMMAND hv_app_responsiveness_test)
+set_tests_properties(hv_app_responsiveness_test PROPERTIES LABELS "app;gui" TIMEOUT 300)
+
 # The command line on sensor recordings, which the test writes with the formats' own libraries.
 find_package(PkgConfig QUIET)
 pkg_check_modules(LIBAV_APP_TEST QUIET IMPORTED_TARGET libavformat libavcodec libavutil)

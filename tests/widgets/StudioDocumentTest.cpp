@@ -155,6 +155,26 @@ class StudioDocumentTest : public QObject {
     }
   }
 
+  // Analyse All uses the machine without oversubscribing it: workers x LibTorch threads each fill the
+  // cores but the GUI thread's, never more; on this machine the sweep runs as planned.
+  void analyseAllUsesEveryCoreButTheWindowsWithoutOversubscription() {
+    for (int cores = 1; cores <= 128; ++cores) {
+      const hv::widgets::RecordingSweep::Plan p = hv::widgets::RecordingSweep::plan(cores);
+      const int usable = std::max(1, cores - 1);
+      QVERIFY2(p.workers >= 1 && p.threads >= 1, qPrintable(QString::number(cores)));
+      QVERIFY2(p.workers * p.threads <= usable,
+               qPrintable(QString("%1 cores: %2 x %3").arg(cores).arg(p.workers).arg(p.threads)));
+      QVERIFY2(p.workers * p.threads >= usable - 1,
+               qPrintable(QString("%1 cores: %2 x %3 leave cores idle").arg(cores).arg(p.workers).arg(p.threads)));
+    }
+    StudioDocument document;
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "plan", 2)));
+    QVERIFY(sweepFinishes(document));
+    const auto p = hv::widgets::RecordingSweep::plan(static_cast<int>(std::thread::hardware_concurrency()));
+    QCOMPARE(document.sweep()->workers(), p.workers);
+    QCOMPARE(document.sweep()->threadsPerWorker(), p.threads);
+  }
+
   // Cancel keeps what finished; Analyse All again analyses only the rest.
   void cancelKeepsFinishedFramesAndResumeDoesTheRest() {
     StudioDocument document;

@@ -86,23 +86,25 @@ void FrameAnalysisQueue::start(int index) {
   running_ = index;
   runningGeneration_ = generation_;
   // The worker holds the analyzer and what it reads (the pipeline, the recording) for as long as it runs.
-  watcher_.setFuture(QtConcurrent::run([analyzer = analyzer_, pipeline = pipeline_, recording = recording_, index] {
-    Outcome out;
-    try {
-      auto analysis = std::make_shared<FrameAnalysis>();
-      std::optional<Eigen::MatrixX3d> truth;
-      const FrameResult result = analyzer->analyze(index, analysis.get(), &truth);
-      if (result.ok()) {
-        out.kept = AnalysedFrame::keep(index, result.name, *analysis, std::move(truth));
-        out.analysis = std::move(analysis);
-      } else {
-        out.kept = AnalysedFrame::failed(index, result.name, result.error);
-      }
-    } catch (const std::exception& e) {
-      out.kept = AnalysedFrame::failed(index, "frame " + std::to_string(index), e.what());
-    }
-    return out;
-  }));
+  watcher_.setFuture(QtConcurrent::run(
+      [analyzer = analyzer_, pipeline = pipeline_, recording = recording_, index, threads = threads_] {
+        Outcome out;
+        try {
+          Pipeline::setCpuThreads(threads);
+          auto analysis = std::make_shared<FrameAnalysis>();
+          std::optional<Eigen::MatrixX3d> truth;
+          const FrameResult result = analyzer->analyze(index, analysis.get(), &truth);
+          if (result.ok()) {
+            out.kept = AnalysedFrame::keep(index, result.name, *analysis, std::move(truth));
+            out.analysis = std::move(analysis);
+          } else {
+            out.kept = AnalysedFrame::failed(index, result.name, result.error);
+          }
+        } catch (const std::exception& e) {
+          out.kept = AnalysedFrame::failed(index, "frame " + std::to_string(index), e.what());
+        }
+        return out;
+      }));
   emit busyChanged(true);
 }
 

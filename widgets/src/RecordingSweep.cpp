@@ -32,14 +32,26 @@ void RecordingSweep::clear() {
   started_ = false;
 }
 
+RecordingSweep::Plan RecordingSweep::plan(int cores) {
+  const int usable = std::max(1, cores - 1);
+  Plan p;
+  // Past a few threads one frame's convolutions gain little from more: many cores run more frames at once,
+  // two threads each, which also halves the workers' memory against one thread each.
+  p.threads = usable >= 8 ? 2 : 1;
+  p.workers = std::max(1, usable / p.threads);
+  return p;
+}
+
 void RecordingSweep::start(std::shared_ptr<const Pipeline> pipeline, std::shared_ptr<const RecordingSource> recording,
                            const RecordingAnalyzerOptions& options, int workers) {
   clear();
   started_ = true;
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  workers_ = workers > 0 ? workers : std::max(1, cores / 2);
+  const Plan machine = plan(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  workers_ = workers > 0 ? workers : machine.workers;
+  threads_ = workers > 0 ? std::max(1, machine.workers * machine.threads / workers) : machine.threads;
   const std::vector<int> todo = store_->missing();
-  auto work = [store = store_, pipeline, recording, options, todo, workers = workers_](TaskProgress& progress) {
+  auto work = [store = store_, pipeline, recording, options, todo, workers = workers_,
+               threads = threads_](TaskProgress& progress) {
     const int total = store->frameCount();
     progress.setTotal(total);
     for (int i = total - static_cast<int>(todo.size()); i > 0; --i) progress.advance();
@@ -49,6 +61,7 @@ void RecordingSweep::start(std::shared_ptr<const Pipeline> pipeline, std::shared
     std::mutex failureMutex;
     auto run = [&] {
       try {
+        Pipeline::setCpuThreads(threads);  // this thread's OpenMP team
         RecordingAnalyzer analyzer(*pipeline, *recording, options);
         for (size_t k = next++; k < todo.size() && !progress.cancelled(); k = next++) {
           store->put(analyzer.analyzeAndKeep(todo[k]));

@@ -51,6 +51,8 @@ StudioDocument::StudioDocument(QObject* parent)
   connect(sweep_, &RecordingSweep::finished, this, &StudioDocument::sweepChanged);
   connect(sweep_, &RecordingSweep::progress, this, &StudioDocument::scheduleCacheWrite);
   connect(sweep_, &RecordingSweep::finished, this, &StudioDocument::writeCacheInBackground);
+  connect(sweep_, &RecordingSweep::finished, this,
+          [this] { queue_->setCpuThreads(static_cast<int>(std::thread::hardware_concurrency()) - 1); });
 }
 
 StudioDocument::~StudioDocument() {
@@ -151,6 +153,7 @@ void StudioDocument::setBundle(std::shared_ptr<ModelBundle> bundle) {
   pipeline_ = std::make_shared<Pipeline>(bundle_, PipelineOptions::fastest(fastestDevice()));
   // The networks take all cores but one: the GUI thread keeps one, so the window stays responsive.
   Pipeline::setCpuThreads(static_cast<int>(std::thread::hardware_concurrency()) - 1);
+  queue_->setCpuThreads(static_cast<int>(std::thread::hardware_concurrency()) - 1);
   restartAnalyses();
   emit modelChanged();
   emit sweepChanged();
@@ -429,6 +432,9 @@ bool StudioDocument::analysing() const { return queue_->busy(); }
 void StudioDocument::analyseAllFrames() {
   if (!isOpen()) return;
   sweep_->start(pipeline_, recording_, queue_->options());
+  // The frame shown meanwhile gets what the sweep leaves (a thread at least).
+  const int usable = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+  queue_->setCpuThreads(usable - sweep_->workers() * sweep_->threadsPerWorker());
   emit sweepChanged();
 }
 

@@ -13,6 +13,7 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+#include <algorithm>
 #include <list>
 #include <map>
 #include <memory>
@@ -41,6 +42,9 @@ class FrameAnalysisQueue : public QObject {
   QString failure(int index) const;  // why frame `index` has no analysis, or empty
   bool busy() const { return watcher_.isRunning(); }
   const RecordingAnalyzerOptions& options() const { return options_; }
+  // LibTorch's threads for the next analyses (the worker sets its own: OpenMP's are per thread); fewer
+  // while Analyse All has the other cores.
+  void setCpuThreads(int threads) { threads_ = std::max(1, threads); }
 
   static constexpr int kRenderedFrames = 4;  // ~3.4 MB each (the 25 rendered views)
 
@@ -69,6 +73,7 @@ class FrameAnalysisQueue : public QObject {
   std::map<int, std::shared_ptr<FrameAnalysis>> rendered_;
   std::list<int> recent_;  // most recent first
   int generation_ = 0, runningGeneration_ = 0;
+  int threads_ = 1;
 };
 
 }  // namespace hv::widgets

@@ -27,8 +27,15 @@ class RecordingSweep : public QObject {
   explicit RecordingSweep(AnalysisStore* store, QObject* parent = nullptr);
   ~RecordingSweep() override;
 
+  // How Analyse All uses `cores` cores: workers side by side, each running LibTorch on `threads` threads,
+  // workers x threads at most the cores but one (the GUI thread's), so that nothing is oversubscribed.
+  // LibTorch's OpenMP threads are per calling thread: each worker sets its own (Pipeline::setCpuThreads).
+  struct Plan {
+    int workers = 1, threads = 1;
+  };
+  static Plan plan(int cores);
   // Analyses the frames the store lacks with `options` (the frame queue's, so that both give the same
-  // numbers) on `workers` analyzers side by side (0: one per two cores, at least one).
+  // numbers) on `workers` analyzers side by side (0: plan()'s for this machine).
   void start(std::shared_ptr<const Pipeline> pipeline, std::shared_ptr<const RecordingSource> recording,
              const RecordingAnalyzerOptions& options = {}, int workers = 0);
   void cancel();
@@ -38,6 +45,7 @@ class RecordingSweep : public QObject {
   int done() const;   // frames kept (analysed or failed), this run's and earlier ones
   int total() const;  // the recording's frames once any is kept or a run started, else 0
   int workers() const { return workers_; }
+  int threadsPerWorker() const { return threads_; }
 
   // Per frame: the fused error (mm) under `options`, NaN where there is no analysis or no ground truth.
   std::vector<double> frameErrors(const SelectionOptions& options) const;
@@ -53,7 +61,7 @@ class RecordingSweep : public QObject {
   AnalysisStore* store_;
   BackgroundTask* task_ = nullptr;
   bool started_ = false;
-  int workers_ = 0;
+  int workers_ = 0, threads_ = 1;
 };
 
 }  // namespace hv::widgets
