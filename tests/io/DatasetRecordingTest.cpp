@@ -157,6 +157,16 @@ TEST_F(DamagedNyu, ATruncatedOrCorruptCompressedFileIsRefusedAtOpen) {
   EXPECT_TRUE(e.find("corrupt") != std::string::npos || e.find("truncated") != std::string::npos) << e;
 }
 
+// The check of compressed variables must pass every whole one, however well it compresses: a constant
+// array inflates by hundreds to one, with output still pending after the last input byte.
+TEST_F(DamagedNyu, WholeCompressedFilesOfAnySizeAreRead) {
+  writeMat(mat(), {3, 4000, 36, 3}, std::vector<double>(3 * 4000 * 36 * 3, 500.0), MAT_COMPRESSION_ZLIB);
+  EXPECT_LT(FileSystem::fileSize(mat()), 3 * 4000 * 36 * 3 * 8 / 100);
+  EXPECT_DOUBLE_EQ((*openRecording(dir.path())->frame(2).groundTruthXyzMm)(5, 2), 500.0);
+  writeJointData(mat(), 3, 4000, MAT_COMPRESSION_ZLIB);
+  EXPECT_DOUBLE_EQ((*openRecording(dir.path())->frame(2).groundTruthXyzMm)(13, 2), 200 + 32 + 0.2);
+}
+
 TEST_F(DamagedNyu, WrongDimensionsOrTypeAreRefused) {
   writeMat(mat(), {1, 3, 35, 3}, std::vector<double>(3 * 35 * 3, 500.0));
   std::string e = openError();
