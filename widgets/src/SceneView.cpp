@@ -23,7 +23,6 @@
 #include <vtkRenderer.h>
 #include <Eigen/Geometry>
 #include <QEasingCurve>
-#include <QFileInfo>
 #include <QFontInfo>
 #include <QFontMetrics>
 #include <QMouseEvent>
@@ -561,18 +560,10 @@ void SceneView::showLegend() {
   for (const SkeletonLayer* layer : skeletonLayers()) {
     if (!layer->isVisible()) continue;
     const SkeletonStyle& style = layer->style();
-    QString name = style.name();
-    if (style.role == SkeletonRole::SecondRun) {
-      // Which run it is: the results file's name, shortened to keep the legend narrow.
-      QFont small = font();
-      small.setPixelSize(std::max(9, int(std::lround(12 * textScale()))));
-      name = tr("%1 (%2)").arg(name, QFontMetrics(small).elidedText(QFileInfo(document_->secondRunSource()).fileName(),
-                                                                    Qt::ElideMiddle, int(160 * textScale())));
-    }
     rows.push_back({style.perFinger      ? LegendRow::FingerLine
                     : style.squareJoints ? LegendRow::SquareJointLine
                                          : LegendRow::Line,
-                    style.rgb, std::max<double>(style.lineWidthPx, 2.0), name});
+                    style.rgb, std::max<double>(style.lineWidthPx, 2.0), style.name()});
   }
   if (ramp.isEmpty() && rows.empty()) {
     legend_->setVisible(false);
