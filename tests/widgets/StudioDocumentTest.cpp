@@ -394,6 +394,9 @@ class StudioDocumentTest : public QObject {
       writer.commit();
     }
     hv::widgets::TimelineWidget timeline(&document);
+    timeline.resize(700, 36);
+    timeline.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&timeline));
     const hv::SelectionOptions student;  // the file's selection, the studio's default
     document.openResults(path);
     QCOMPARE(document.store().keptCount(), frames);
@@ -424,10 +427,19 @@ class StudioDocumentTest : public QObject {
     hv::SelectionOptions teacher;
     teacher.selector = hv::Selector::Teacher;
     teacher.views = 9;
+    // White text on the strip says so (the current frame's line is white too: counted apart, far left).
+    auto whiteText = [&] {
+      const QImage strip = timeline.grab().toImage();
+      return t::countColour(strip, Qt::white, QRect(40, 0, strip.width() - 80, strip.height()), 40);
+    };
+    const int before = whiteText();
     document.setSelectionOptions(teacher);
     QVERIFY(document.reselection().has_value());
     QVERIFY(std::isnan(document.sweep()->frameErrors(teacher)[0]));
+    const int during = whiteText();
+    QVERIFY2(during > before + 30, qPrintable(QString("%1 white pixels, %2 before").arg(during).arg(before)));
     QVERIFY(QTest::qWaitFor([&] { return !document.reselection(); }, 120000));
+    QTRY_VERIFY(whiteText() <= before + 5);
     QVERIFY(document.store().summarised(teacher));
     const std::vector<double> reselected = document.sweep()->frameErrors(teacher);
     for (const hv::AnalysedFrame& f : sample) {
