@@ -6,6 +6,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms FiltersSources
   RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType
   ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D)
+find_package(Fontconfig REQUIRED)  # a font with Chinese glyphs for the charts' text (VTK's own have none)
 
 add_library(hv_widgets STATIC
   include/hv/widgets/VtkViewWidget.h
@@ -41,5 +42,6 @@ add_library(hv_widgets STATIC
 set_target_properties(hv_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(hv_widgets PUBLIC include)
 target_link_libraries(hv_widgets PUBLIC hv_core hv_io Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent ${VTK_LIBRARIES})
+target_link_libraries(hv_widgets PRIVATE Fontconfig::Fontconfig)
 vtk_module_autoinit(TARGETS hv_widgets MODULES ${VTK_LIBRARIES})
 hv_target_defaults(hv_widgets)

@@ -10,6 +10,7 @@ add_library(hv_studio_lib STATIC
   behaviors/PlaybackBehavior.cpp behaviors/PlaybackBehavior.h
   behaviors/TeachingSceneBehavior.cpp behaviors/TeachingSceneBehavior.h
   behaviors/UnsavedChangesBehavior.cpp behaviors/UnsavedChangesBehavior.h
+  behaviors/WholePanelBehavior.cpp behaviors/WholePanelBehavior.h
   behaviors/WindowStateBehavior.cpp behaviors/WindowStateBehavior.h
   reactions/AboutReaction.cpp reactions/AboutReaction.h
   reactions/AnalyseAllReaction.cpp reactions/AnalyseAllReaction.h

@@ -8,6 +8,7 @@
 #include "behaviors/PlaybackBehavior.h"
 #include "behaviors/TeachingSceneBehavior.h"
 #include "behaviors/UnsavedChangesBehavior.h"
+#include "behaviors/WholePanelBehavior.h"
 #include "behaviors/WindowStateBehavior.h"
 #include "hv/core/Version.h"
 #include "hv/widgets/AnnotationDocument.h"
@@ -288,8 +289,9 @@ void MainWindow::createDocks() {
   };
   dock(tr("Frame"), "frameDock", scrolled(new widgets::FrameInfoPanel(document_, scene_), this),
        Qt::RightDockWidgetArea);
-  dock(tr("Selection"), "selectionDock", scrolled(new widgets::SelectionPanel(document_), this),
-       Qt::RightDockWidgetArea);
+  QScrollArea* selection = scrolled(new widgets::SelectionPanel(document_), this);
+  new WholePanelBehavior(selection);
+  dock(tr("Selection"), "selectionDock", selection, Qt::RightDockWidgetArea);
   dock(tr("Virtual Views"), "galleryDock", new widgets::ViewGallery(document_), Qt::LeftDockWidgetArea);
 }
 

@@ -1,8 +1,9 @@
 // The studio's layout read as a user reads it: at 1024×640, 1280×800 and 2560×1440, in English and
 // Chinese, with N = 1 and N = 25, with and without teaching mode, every visible piece of text in the
 // window (labels, buttons, check boxes, combo boxes, group box titles, tabs, dock titles) must fit its
-// widget, lie inside the part of its parents that is shown, and not overlap a sibling's text; and the
-// window must be the size asked for (its minimum never larger).
+// widget, lie inside the part of its parents that is shown, and not overlap a sibling's text; the docks
+// whose every line matters (the selection: its fused error, teacher against student) show all of it
+// without scrolling; and the window must be the size asked for (its minimum never larger).
 #include "MainWindow.h"
 #include "StudioTranslator.h"
 #include "hv/widgets/StudioDocument.h"
@@ -15,6 +16,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QEvent>
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
@@ -51,6 +53,17 @@ QString plainText(QString text) {
 QString describe(const QWidget* w, const QString& text) {
   return QString("%1 '%2' \"%3\"")
       .arg(w->metaObject()->className(), w->objectName(), text.left(60).replace('\n', " / "));
+}
+
+// Docks read whole: what they say must not need scrolling to be seen.
+const QStringList kWholeDocks{"selectionDock"};
+
+// Whether `w` lies in one of kWholeDocks.
+bool inWholeDock(const QWidget* w) {
+  for (const QWidget* p = w; p; p = p->parentWidget()) {
+    if (qobject_cast<const QDockWidget*>(p) && kWholeDocks.contains(p->objectName())) return true;
+  }
+  return false;
 }
 
 // Whether `w` and all its ancestors are shown.
@@ -172,6 +185,7 @@ class StudioLayoutTest : public QObject {
 
   // `w` inside every ancestor up to the window, except along a scroll area's scrolling direction.
   void checkInsideParents(QWidget* w, const QString& text, const QString& where) {
+    const bool whole = inWholeDock(w);
     QRect r(QPoint(0, 0), w->size());
     for (QWidget *child = w, *parent = w->parentWidget(); parent && child != w->window();
          child = parent, parent = parent->parentWidget()) {
@@ -179,7 +193,7 @@ class StudioLayoutTest : public QObject {
       QRect area = parent->rect();
       bool scrolls = false;
       if (auto* scroll = qobject_cast<QAbstractScrollArea*>(parent->parentWidget());
-          scroll && parent == scroll->viewport()) {
+          scroll && parent == scroll->viewport() && !whole) {
         // What is scrolled out of view is reachable; what a hidden scroll bar cannot reach is cut off.
         scrolls = true;
         if (scroll->verticalScrollBarPolicy() != Qt::ScrollBarAlwaysOff) {
@@ -254,7 +268,11 @@ class StudioLayoutTest : public QObject {
           window.findChild<QAction*>("teachingMode")->setChecked(teaching);
           views->setValue(n);
           window.resize(size);
-          QApplication::processEvents();
+          // Settled as a user sees it: every layout that the change asked for done, not half done.
+          for (int pass = 0; pass < 3; ++pass) {
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+            QApplication::processEvents();
+          }
           QTest::qWait(50);
           QApplication::processEvents();
           const QString where = QString("%1 %2×%3 N=%4%5")

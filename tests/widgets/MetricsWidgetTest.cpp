@@ -4,6 +4,10 @@
 #include "WidgetTestData.h"
 #include "hv/core/Evaluation.h"
 #include "hv/core/JointLayout.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "hv/io/FrameResultsFile.h"
+#include "hv/io/RecordingAnalyzer.h"
 #include "hv/widgets/MetricsWidget.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
@@ -23,10 +27,27 @@
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QTest>
+#include <QTranslator>
 
 using hv::widgets::MetricsWidget;
 using hv::widgets::StudioDocument;
 namespace t = hv::widgets::test;
+
+namespace {
+// The studio in Chinese, as far as the joint chart's axis title goes: it reads `title`.
+class AxisTitleTranslator : public QTranslator {
+ public:
+  explicit AxisTitleTranslator(QString title) : title_(std::move(title)) {}
+  bool isEmpty() const override { return false; }
+  QString translate(const char* context, const char* source, const char*, int) const override {
+    return QByteArray(context) == "hv::widgets::MetricsWidget" && QByteArray(source) == "mean error (mm)" ? title_
+                                                                                                          : QString();
+  }
+
+ private:
+  QString title_;
+};
+}  // namespace
 
 class MetricsWidgetTest : public QObject {
   Q_OBJECT
@@ -190,6 +211,47 @@ class MetricsWidgetTest : public QObject {
     QCOMPARE(f.metrics.successChart()->GetNumberOfPlots(), 0);
   }
 
+  // A second run (another model's `handview analyze --full` output) is drawn beside ours in both charts:
+  // per-joint bars side by side, one success curve each, its name in the legend; closed, it goes.
+  void secondRunIsDrawnBesideOurs() {
+    Fixture f;
+    QVERIFY(setUp(f, true));
+    hv::ModelBundleInfo info;
+    info.name = "metrics-second";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18-tiny";
+    const hv::Pipeline pipeline(hv::ModelBundle::createRandom(info, 11));
+    hv::RecordingAnalyzerOptions options;
+    options.fullAnalysis = true;
+    hv::RecordingAnalyzer analyzer(pipeline, *f.document.recording(), options);
+    hv::FrameResults results = analyzer.header();
+    for (int i = 0; i < kFrames; ++i) results.frames.push_back(analyzer.analyze(i));
+    const QString path = dir_.filePath("metrics-second-run.json");
+    hv::FrameResults::writeJson(path.toStdString(), results);
+    f.document.openSecondRun(path);
+    QCOMPARE(int(f.metrics.series().size()), 2);
+    const MetricsWidget::Series& second = f.metrics.series()[1];
+    QCOMPARE(second.evaluation.frames, kFrames);
+    QVERIFY(second.evaluation.meanErrorMm != f.metrics.series()[0].evaluation.meanErrorMm);
+    for (vtkChartXY* chart : {f.metrics.jointChart(), f.metrics.successChart()}) {
+      QCOMPARE(chart->GetNumberOfPlots(), 2);
+      QCOMPARE(QString::fromStdString(chart->GetPlot(1)->GetLabel()), second.name);
+    }
+    const QString title = f.metrics.findChild<QLabel*>("metricsTitle")->text();
+    QVERIFY2(title.contains(second.name), qPrintable(title));
+    const QImage bars = f.metrics.jointView()->grabImage();
+    QVERIFY(t::countColour(bars, MetricsWidget::oursColour(), {}, 8) > 50);
+    QVERIFY(t::countColour(bars, second.colour, {}, 8) > 50);
+    f.metrics.tabs()->setCurrentIndex(1);
+    QVERIFY(QTest::qWaitForWindowExposed(f.metrics.successView()));
+    const QImage curves = f.metrics.successView()->grabImage();
+    QVERIFY(t::countColour(curves, MetricsWidget::oursColour(), {}, 20) > 50);
+    QVERIFY(t::countColour(curves, second.colour, {}, 20) > 50);
+    f.document.closeSecondRun();
+    QCOMPARE(int(f.metrics.series().size()), 1);
+    QCOMPARE(f.metrics.successChart()->GetNumberOfPlots(), 1);
+  }
+
   // Hovering a bar shows its joint and value; hovering the success curve its share of frames and threshold.
   void hoverShowsTheValues() {
     Fixture f;
@@ -266,6 +328,42 @@ class MetricsWidgetTest : public QObject {
     const QImage image = f.metrics.successView()->grabImage();
     QVERIFY(t::countColour(image, MetricsWidget::oursColour(), {}, 20) > 50);
     QVERIFY(t::countColour(image, MetricsWidget::comparisonColour(0), {}, 20) > 50);
+  }
+
+  // A Chinese axis title is drawn with its glyphs: a title of strokes full of ink ("量") leaves far more
+  // light pixels below the axis than one of single strokes ("一"); a font without the glyphs draws both
+  // alike (nothing, or the same empty boxes).
+  void chineseAxisTitlesAreDrawn() {
+    auto inkBelowAxis = [this](const QString& title) -> int {
+      AxisTitleTranslator translator(title);
+      QCoreApplication::installTranslator(&translator);
+      struct Uninstall {
+        QTranslator* t;
+        ~Uninstall() { QCoreApplication::removeTranslator(t); }
+      } uninstall{&translator};
+      Fixture f;
+      if (!setUp(f, true)) return -1;
+      if (QString::fromStdString(f.metrics.jointChart()->GetAxis(vtkAxis::BOTTOM)->GetTitle()) != title) return -2;
+      hv::VtkViewWidget* view = f.metrics.jointView();
+      const QImage image = view->grabImage();
+      vtkAxis* axis = f.metrics.jointChart()->GetAxis(vtkAxis::BOTTOM);
+      // Below the tick labels (a line under the axis), across the axis's length.
+      const double ratio = view->devicePixelRatioF();
+      const int top = image.height() - int(axis->GetPoint1()[1]) + int(18 * ratio);
+      const QRect below(int(axis->GetPoint1()[0]), top, int(axis->GetPoint2()[0] - axis->GetPoint1()[0]),
+                        image.height() - top);
+      int ink = 0;
+      for (int y = below.top(); y <= below.bottom(); ++y)
+        for (int x = below.left(); x <= below.right(); ++x) ink += qGray(image.pixel(x, y)) > 110;
+      return ink;
+    };
+    const int full = inkBelowAxis(QString::fromUtf8("\u91cf\u91cf\u91cf\u91cf (mm)"));
+    const int thin = inkBelowAxis(QString::fromUtf8("\u4e00\u4e00\u4e00\u4e00 (mm)"));
+    QVERIFY2(full > 0 && thin > 0, qPrintable(QString("%1, %2").arg(full).arg(thin)));
+    QVERIFY2(full > 2 * thin, qPrintable(QString("light pixels under the axis: %1 for the full strokes, %2 for the "
+                                                 "single ones")
+                                             .arg(full)
+                                             .arg(thin)));
   }
 
   // In the dock's sizes at 1024x640 and 1280x800 the bars keep a row each, wide enough to read, and the

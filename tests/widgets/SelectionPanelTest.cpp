@@ -141,13 +141,26 @@ class SelectionPanelTest : public QObject {
       chosen << QString("%1 (%2%)").arg(estimate.views[k]).arg(100 * estimate.weights[k], 0, 'f', 0);
     QVERIFY2(text.contains("Views " + chosen.join(", ")), qPrintable(text));
     const double errorMm = (estimate.xyzMm - *document.groundTruth()).rowwise().norm().mean();
-    QVERIFY2(text.contains(QString("Fused error: <b>%1 mm</b>").arg(errorMm, 0, 'f', 1)), qPrintable(text));
-    // The error comes before the list of views, which at N = 25 runs over several lines.
-    QVERIFY2(text.indexOf("Fused error") < text.indexOf("Views "), qPrintable(text));
+    QVERIFY2(text.contains(QString("fused error <b>%1 mm</b>").arg(errorMm, 0, 'f', 1)), qPrintable(text));
+    // The error and teacher against student come before the list of views.
+    QVERIFY2(text.indexOf("fused error") < text.indexOf("Teacher vs student"), qPrintable(text));
+    QVERIFY2(text.indexOf("Teacher vs student") < text.indexOf("Views "), qPrintable(text));
     QVERIFY(text.contains("rank correlation"));
     QVERIFY(!text.contains("Picked view"));
     document.setPickedView(17);
     QVERIFY2(c.result->text().contains("Picked view 17"), qPrintable(c.result->text()));
+    // At N = 25 the heaviest views are named and the others counted; the tooltip lists them all.
+    c.views->setValue(25);
+    const hv::Estimate all = *document.currentEstimate();
+    QStringList heaviest, every;
+    for (size_t k = 0; k < all.views.size(); ++k) {
+      const QString v = QString("%1 (%2%)").arg(all.views[k]).arg(100 * all.weights[k], 0, 'f', 0);
+      every << v;
+      if (k < 5) heaviest << v;
+    }
+    QVERIFY2(c.result->text().contains("Views " + heaviest.join(", ") + " and 20 more"), qPrintable(c.result->text()));
+    QCOMPARE(c.result->toolTip(), "Views " + every.join(", "));
+    c.views->setValue(4);
     document.goToFrame(1);  // not analysed yet
     QVERIFY2(c.result->text().contains("Analysing"), qPrintable(c.result->text()));
     QVERIFY(t::waitForAnalysis(document, 1));

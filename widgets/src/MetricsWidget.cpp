@@ -6,6 +6,7 @@
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/VtkViewWidget.h"
 
+#include <fontconfig/fontconfig.h>
 #include <vtkAxis.h>
 #include <vtkBrush.h>
 #include <vtkChartLegend.h>
@@ -37,30 +38,74 @@ namespace hv::widgets {
 namespace {
 constexpr int kFontPx = 12;
 
-void styleText(vtkTextProperty* text, bool bold = false) {
+// Whether `text` holds Chinese, Japanese or Korean characters (or their full-width punctuation).
+bool hasCjk(const QString& text) {
+  for (const QChar c : text) {
+    const char16_t u = c.unicode();
+    if ((u >= 0x2e80 && u <= 0x9fff) || (u >= 0xac00 && u <= 0xd7af) || (u >= 0xf900 && u <= 0xfaff) ||
+        (u >= 0xff00 && u <= 0xffef))
+      return true;
+  }
+  return false;
+}
+
+// A font file with Chinese glyphs, as fontconfig picks one for Chinese text (Noto Sans CJK, WenQuanYi,
+// Droid Sans Fallback, ...); empty when none is installed. VTK draws text with FreeType from its own
+// Latin fonts, which have none: without this the Chinese axis titles come out empty.
+const std::string& cjkFontFile() {
+  static const std::string file = [] {
+    std::string path;
+    if (!FcInit()) return path;
+    FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(":lang=zh-cn"));
+    FcConfigSubstitute(nullptr, pattern, FcMatchPattern);
+    FcDefaultSubstitute(pattern);
+    FcResult result;
+    if (FcPattern* match = FcFontMatch(nullptr, pattern, &result)) {
+      FcChar8* name = nullptr;
+      FcCharSet* glyphs = nullptr;
+      // fontconfig answers with its best font even when none has Chinese: the glyphs are checked.
+      if (FcPatternGetString(match, FC_FILE, 0, &name) == FcResultMatch &&
+          FcPatternGetCharSet(match, FC_CHARSET, 0, &glyphs) == FcResultMatch && FcCharSetHasChar(glyphs, 0x8bef) &&
+          FcCharSetHasChar(glyphs, 0x5747))
+        path = reinterpret_cast<const char*>(name);
+      FcPatternDestroy(match);
+    }
+    FcPatternDestroy(pattern);
+    return path;
+  }();
+  return file;
+}
+
+// `cjk`: the text drawn with it may hold Chinese (VTK's own font then has no glyphs for it).
+void styleText(vtkTextProperty* text, bool cjk, bool bold = false) {
   text->SetColor(0.86, 0.87, 0.9);
   text->SetFontSize(kFontPx);
   text->SetBold(bold);
+  if (cjk && !cjkFontFile().empty()) {
+    text->SetFontFamily(VTK_FONT_FILE);
+    text->SetFontFile(cjkFontFile().c_str());
+  } else {
+    text->SetFontFamilyToArial();
+  }
 }
 
-void styleAxis(vtkAxis* axis, const QString& title) {
+void styleAxis(vtkAxis* axis, const QString& title, bool cjk) {
   axis->SetTitle(title.toStdString());
-  styleText(axis->GetLabelProperties());
-  styleText(axis->GetTitleProperties());
+  styleText(axis->GetLabelProperties(), cjk);
+  styleText(axis->GetTitleProperties(), cjk);
   axis->GetPen()->SetColor(150, 152, 160);
   axis->GetGridPen()->SetColor(58, 60, 66);
   axis->SetBehavior(vtkAxis::FIXED);
 }
 
-void styleChart(vtkChartXY* chart) {
-  chart->SetShowLegend(true);
+void styleChart(vtkChartXY* chart, bool cjk) {
   vtkChartLegend* legend = chart->GetLegend();
   legend->SetLabelSize(kFontPx);
-  styleText(legend->GetLabelProperties());
+  styleText(legend->GetLabelProperties(), cjk);
   legend->GetBrush()->SetColor(36, 37, 42, 230);
   legend->GetPen()->SetColor(90, 92, 100);
   vtkTooltipItem* tip = chart->GetTooltip();
-  styleText(tip->GetTextProperties());
+  styleText(tip->GetTextProperties(), cjk);
   tip->GetTextProperties()->SetColor(1, 1, 1);
   tip->GetBrush()->SetColor(20, 20, 24, 235);
   tip->GetPen()->SetColor(200, 200, 200);
@@ -114,15 +159,11 @@ MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent) : QWidge
   host(jointView_, jointActor_, joints_, jointStyle_);
   jointView_->installEventFilter(this);
   host(successView_, successActor_, success_, successStyle_);
-  styleChart(joints_);
-  styleChart(success_);
   // Horizontal bars: the joints' names read on the vertical axis even in a narrow dock.
-  styleAxis(joints_->GetAxis(vtkAxis::LEFT), QString());
-  styleAxis(joints_->GetAxis(vtkAxis::BOTTOM), tr("mean error (mm)"));
   joints_->GetAxis(vtkAxis::LEFT)->SetGridVisible(false);
   joints_->SetBarWidthFraction(0.8f);
-  styleAxis(success_->GetAxis(vtkAxis::BOTTOM), tr("error threshold (mm)"));
-  styleAxis(success_->GetAxis(vtkAxis::LEFT), tr("frames with every joint within it (%)"));
+  styleTexts({});
+  success_->SetShowLegend(true);
   success_->GetAxis(vtkAxis::BOTTOM)->SetRange(0, kMaxThresholdMm);
   success_->GetAxis(vtkAxis::LEFT)->SetRange(0, 100);
   {
@@ -162,6 +203,22 @@ QColor MetricsWidget::comparisonColour(int index) {
   return colours[index % 5];
 }
 
+void MetricsWidget::styleTexts(const QStringList& seriesNames) {
+  const QString jointAxis = tr("mean error (mm)"), thresholdAxis = tr("error threshold (mm)"),
+                shareAxis = tr("frames with every joint within it (%)");
+  const bool cjk = hasCjk(jointAxis + thresholdAxis + shareAxis + tr("%l\n%y % of frames within %x mm") +
+                          tr("%i\n%l: %y mm") + seriesNames.join(QString()));
+  if (cjk == cjk_ && stylesSet_) return;
+  cjk_ = cjk;
+  stylesSet_ = true;
+  styleChart(joints_, cjk);
+  styleChart(success_, cjk);
+  styleAxis(joints_->GetAxis(vtkAxis::LEFT), QString(), cjk);
+  styleAxis(joints_->GetAxis(vtkAxis::BOTTOM), jointAxis, cjk);
+  styleAxis(success_->GetAxis(vtkAxis::BOTTOM), thresholdAxis, cjk);
+  styleAxis(success_->GetAxis(vtkAxis::LEFT), shareAxis, cjk);
+}
+
 QString MetricsWidget::toolTipText(vtkChartXY* chart) {
   vtkTooltipItem* tip = chart->GetTooltip();
   return tip && tip->GetVisible() ? QString::fromStdString(tip->GetText()) : QString();
@@ -196,6 +253,9 @@ void MetricsWidget::refresh() {
                                                                  .arg(QString::fromStdString(comparisons[m].name))
                                                                  .arg(comparisons[m].meanErrorMm, 0, 'f', 1)
                                                                  .toHtmlEscaped();
+  QStringList names;
+  for (const Series& series : series_) names << series.name;
+  styleTexts(names);
   title_->setText(title.join("<br>"));
   title_->setVisible(!title.isEmpty());
   stack_->setCurrentIndex(series_.empty() ? 0 : 1);

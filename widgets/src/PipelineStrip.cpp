@@ -124,6 +124,7 @@ void PipelineStrip::fitToFont() {
   image_->setFixedSize(width, width * 3 / 4);
   rowOf_.clear();
   layOutButtons();
+  keepPictureHeight();
   if (!picture_.isNull()) refresh();
 }
 
@@ -154,6 +155,18 @@ void PipelineStrip::layOutButtons() {
     line->addWidget(buttons_->button(s));
   }
   line->addStretch(1);
+  keepPictureHeight();
+}
+
+void PipelineStrip::keepPictureHeight() {
+  // A scroll area gives a strip whose text wraps the height that text needs at its width, which leaves
+  // out the picture's fixed height beside it: the stage's text was drawn past the strip's bottom.
+  if (rowOf_.empty()) return;
+  const int buttonRow = buttons_->button(0)->sizeHint().height();
+  const int rows = *std::max_element(rowOf_.begin(), rowOf_.end()) + 1;
+  const QMargins m = layout()->contentsMargins();
+  setMinimumHeight(m.top() + rows * buttonRow + (rows - 1) * rows_->spacing() + layout()->spacing() + image_->height() +
+                   m.bottom());
 }
 
 void PipelineStrip::showEvent(QShowEvent* event) {

@@ -140,6 +140,7 @@ void SelectionPanel::refreshModel() {
 }
 
 void SelectionPanel::refreshResult() {
+  result_->setToolTip(QString());
   if (!document_->isOpen()) {
     result_->clear();
     return;
@@ -162,17 +163,26 @@ void SelectionPanel::refreshResult() {
   }
   const std::optional<Eigen::MatrixX3d> truth = document_->groundTruth();
   auto errorMm = [&](const Estimate& e) { return (e.xyzMm - *truth).rowwise().norm().mean(); };
+  // At N = 25 the whole list runs over many lines and pushes what matters below the dock's edge: the
+  // heaviest views are named, the others counted (the gallery and the scene label every one; the tooltip
+  // lists them all).
+  constexpr size_t kNamedViews = 6;
   QStringList chosen;
   for (size_t k = 0; k < estimate.views.size(); ++k) {
     chosen << tr("%1 (%2%)").arg(estimate.views[k]).arg(100 * estimate.weights[k], 0, 'f', 0);
   }
-  // The numbers a reader looks for first come first: at N = 25 the list of views runs over several lines.
+  QString views = chosen.join(", ");
+  if (chosen.size() > static_cast<int>(kNamedViews)) {
+    views = tr("%1 and %n more", nullptr, chosen.size() - static_cast<int>(kNamedViews - 1))
+                .arg(QStringList(chosen.mid(0, kNamedViews - 1)).join(", "));
+  }
+  // The numbers a reader looks for first come first.
   QString text =
       tr("<b>%1-%2</b>").arg(QString::fromStdString(selectorName(options.selector)).toUpper()).arg(options.views);
-  if (truth) text += tr("<br>Fused error: <b>%1 mm</b>").arg(errorMm(estimate), 0, 'f', 1);
-  text += tr("<br>Views %1").arg(chosen.join(", "));
+  if (truth) text += tr(" \u00b7 fused error <b>%1 mm</b>").arg(errorMm(estimate), 0, 'f', 1);
   if (comparison) {
-    text += tr("<br>Teacher vs student: %1 of %2 views shared, rank correlation of the 25 confidences %3")
+    // (the rank correlation is of the two networks' confidences over all 25 views)
+    text += tr("<br>Teacher vs student: %1 of %2 views shared, rank correlation %3")
                 .arg(comparison->sharedViews)
                 .arg(options.views)
                 .arg(comparison->rankCorrelation, 0, 'f', 2);
@@ -182,7 +192,9 @@ void SelectionPanel::refreshResult() {
                   .arg(errorMm(comparison->student), 0, 'f', 1);
     }
   }
+  text += tr("<br>Views %1").arg(views);
   if (document_->pickedView() >= 0) text += tr("<br>Picked view %1 shown in 3D").arg(document_->pickedView());
+  result_->setToolTip(tr("Views %1").arg(chosen.join(", ")));
   result_->setText(text);
 }
 

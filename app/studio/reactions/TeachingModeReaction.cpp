@@ -56,6 +56,9 @@ void TeachingModeReaction::setOn(bool on) {
   on_ = on;
   if (on) {
     before_ = windowState_->beginTemporaryLayout();  // before the strip takes its height from the other docks
+    // The frame's details wait while the method is taught (as in presenter mode): on a 640-pixel screen
+    // the strip takes their room, not the selection's, which must be seen whole.
+    if (auto* frame = dock_->window()->findChild<QDockWidget*>("frameDock")) frame->hide();
     showKeepingWindowSize();
   } else {
     dock_->hide();

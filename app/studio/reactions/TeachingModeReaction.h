@@ -1,5 +1,5 @@
 // View › Teaching Mode (Ctrl+T): the pipeline strip under the scene, in a layout of its own that gives
-// the user's layout back, untouched, when teaching mode ends.
+// the user's layout back, untouched, when teaching mode ends. The frame dock waits meanwhile.
 #pragma once
 
 #include <QByteArray>

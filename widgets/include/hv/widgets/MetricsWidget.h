@@ -9,6 +9,7 @@
 #include <vtkNew.h>
 #include <QColor>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <vector>
 
@@ -54,7 +55,8 @@ class MetricsWidget : public QWidget {
   // The text the chart shows in its tooltip now (empty when it shows none).
   static QString toolTipText(vtkChartXY* chart);
   QSize sizeHint() const override { return {360, 380}; }
-  QSize minimumSizeHint() const override { return {240, 220}; }
+  // Short enough to share a 640-pixel screen's height with the selection dock, which must be seen whole.
+  QSize minimumSizeHint() const override { return {240, 180}; }
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -63,6 +65,8 @@ class MetricsWidget : public QWidget {
   void refresh();
   void rebuild();
   void jointTicks();
+  // The charts' fonts and axis titles; a font with Chinese glyphs where the titles or `seriesNames` need one.
+  void styleTexts(const QStringList& seriesNames);
 
   StudioDocument* document_;
   std::vector<Series> series_;
@@ -76,6 +80,7 @@ class MetricsWidget : public QWidget {
   vtkNew<vtkContextActor> jointActor_, successActor_;
   vtkNew<vtkChartXY> joints_, success_;
   vtkNew<vtkContextInteractorStyle> jointStyle_, successStyle_;
+  bool cjk_ = false, stylesSet_ = false;
 };
 
 }  // namespace hv::widgets

@@ -48,6 +48,7 @@ class PipelineStrip : public QWidget {
   void refresh();
   void fitToFont();
   void layOutButtons();
+  void keepPictureHeight();
   StudioDocument* document_;
   QButtonGroup* buttons_;
   QVBoxLayout* rows_;
