@@ -4,7 +4,8 @@
 // file (the cache, opened .h5 results) stay in the file and are read when asked for, a block around the
 // frame asked for at a time, the last few hundred kept. What the timeline, Next Worst and the metrics
 // need of every frame is a summary under one selection: each frame's fused joints and error, with the
-// ground truth, a few hundred bytes a frame. Workers add frames while the GUI thread reads them.
+// ground truth, about 1 KB a frame (doubles: the metrics are the exports' numbers). Workers add frames
+// while the GUI thread reads them.
 #pragma once
 
 #include "hv/core/Evaluation.h"
