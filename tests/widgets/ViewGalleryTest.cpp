@@ -3,6 +3,10 @@
 // click, picking points, corrected joints drawn magenta and dragged, and the large view of a double-click.
 #include "WidgetTestData.h"
 #include "hv/core/HandCrop.h"
+#include "hv/core/ModelBundle.h"
+#include "hv/core/Pipeline.h"
+#include "hv/io/FrameResultsFile.h"
+#include "hv/io/RecordingAnalyzer.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewGallery.h"
@@ -36,6 +40,29 @@ class ViewGalleryTest : public QObject {
     if (!QTest::qWaitForWindowExposed(&f.gallery)) return false;
     if (!t::openOnTinyModel(f.document, dir_, t::synthRecording(dir_, name, 3))) return false;
     return t::waitForAnalysis(f.document, 0) && QTest::qWaitFor([&] { return f.gallery.geometry().has_value(); });
+  }
+  // A second run of the open recording, as `handview analyze --full` writes it (JSON), by a model of
+  // other weights than the document's.
+  static QString writeSecondRun(const StudioDocument& document, const QString& path) {
+    hv::ModelBundleInfo info;
+    info.name = "widget-test-second";
+    info.jointLayout = "handview21";
+    info.backbone = "resnet18-tiny";
+    const hv::Pipeline pipeline(hv::ModelBundle::createRandom(info, 11));
+    hv::RecordingAnalyzerOptions options;
+    options.fullAnalysis = true;
+    hv::RecordingAnalyzer analyzer(pipeline, *document.recording(), options);
+    hv::FrameResults results = analyzer.header();
+    // It disagrees with ours by 40 mm sideways: its skeleton is drawn apart from the views' own.
+    const Eigen::RowVector3d offsetMm(40, 0, 0);
+    for (int i = 0; i < document.frameCount(); ++i) {
+      hv::FrameResult r = analyzer.analyze(i);
+      for (Eigen::MatrixX3d& view : r.viewXyzMm) view.rowwise() += offsetMm;
+      r.xyzMm.rowwise() += offsetMm;
+      results.frames.push_back(std::move(r));
+    }
+    hv::FrameResults::writeJson(path.toStdString(), results);
+    return path;
   }
   // The image of `view` in widget pixels, from the public mapping of crop pixels (corners of the crop).
   static QRect cellOf(const ViewGallery& g, int view) {
@@ -373,6 +400,44 @@ class ViewGalleryTest : public QObject {
 
   // A double-click opens the view large: its estimate (amber) and the ground truth (near-white) in its
   // pixels, the joints' names on hover; the picked view is the one shown.
+  // A second run loaded: its fused joints are drawn over every view, where the view's geometry puts them,
+  // in their own colour, and the large view's legend names them; closed, they are gone.
+  void secondRunIsDrawnInEveryView() {
+    Fixture f;
+    QVERIFY(setUp(f, "gallery-second"));
+    const QColor second = ViewGallery::secondRunColour();
+    auto cellsWithSecondRun = [&] {
+      const QImage image = f.gallery.grab().toImage();
+      const qreal ratio = image.devicePixelRatio();
+      int cells = 0;
+      for (int v = 0; v < 25; ++v) {
+        const QRect r = cellOf(f.gallery, v);
+        // (the tiny random model's joints huddle together: a few pixels of the colour in a cell)
+        cells +=
+            t::countColour(image, second, QRect((QPointF(r.topLeft()) * ratio).toPoint(), r.size() * ratio), 30) >= 1;
+      }
+      return cells;
+    };
+    QCOMPARE(cellsWithSecondRun(), 0);
+    f.document.openSecondRun(writeSecondRun(f.document, dir_.filePath("gallery-second-run.json")));
+    QVERIFY(f.document.secondRunEstimate().has_value());
+    QTRY_VERIFY(!f.gallery.views().empty() && !f.gallery.views()[12].secondRun.empty());
+    const hv::Estimate estimate = *f.document.secondRunEstimate();
+    for (int v : {0, 12, 24}) {
+      const Eigen::Vector3d p = f.gallery.geometry()->originalXyzToCrop(v, estimate.xyzMm.row(3).transpose());
+      QVERIFY(QLineF(f.gallery.views()[size_t(v)].secondRun[3], QPointF(p.x(), p.y())).length() < 1e-9);
+    }
+    const int cells = cellsWithSecondRun();
+    QVERIFY2(cells >= 15, qPrintable(QString("the second run is seen in %1 of 25 views").arg(cells)));
+    f.gallery.openInspector(12);
+    QVERIFY(QTest::qWaitForWindowExposed(f.gallery.inspector()));
+    const QImage large = f.gallery.inspector()->grab().toImage();
+    QVERIFY(t::countColour(large, second, {}, 30) > 20);
+    f.document.closeSecondRun();
+    QTRY_VERIFY(f.gallery.views()[12].secondRun.empty());
+    QCOMPARE(cellsWithSecondRun(), 0);
+  }
+
   void doubleClickOpensTheLargeView() {
     Fixture f;
     QVERIFY(setUp(f));

@@ -2,6 +2,7 @@
 #include "hv/widgets/ViewGallery.h"
 
 #include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/SkeletonStyle.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewInspector.h"
 
@@ -52,9 +53,11 @@ QRgb depthGrey(float t) {
 }
 }  // namespace
 
-QColor ViewGallery::truthColour() { return {240, 240, 240}; }
-QColor ViewGallery::estimateColour() { return {255, 176, 0}; }
-QColor ViewGallery::correctedColour() { return {255, 60, 200}; }
+// The scene's skeleton colours: a view's estimate is the picked view's skeleton there.
+QColor ViewGallery::truthColour() { return skeletonStyle(SkeletonRole::Truth).colour(); }
+QColor ViewGallery::estimateColour() { return skeletonStyle(SkeletonRole::Picked).colour(); }
+QColor ViewGallery::correctedColour() { return skeletonStyle(SkeletonRole::Corrected).colour(); }
+QColor ViewGallery::secondRunColour() { return skeletonStyle(SkeletonRole::SecondRun).colour(); }
 QColor ViewGallery::selectedColour() { return {255, 200, 40}; }
 
 ViewGallery::ViewGallery(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
@@ -66,6 +69,7 @@ ViewGallery::ViewGallery(StudioDocument* document, QWidget* parent) : QWidget(pa
   });
   connect(document_, &StudioDocument::selectionChanged, this, &ViewGallery::refresh);
   connect(document_, &StudioDocument::modelChanged, this, &ViewGallery::refresh);
+  connect(document_, &StudioDocument::secondRunChanged, this, &ViewGallery::refresh);
   connect(document_->annotations(), &AnnotationDocument::frameChanged, this, [this](int frame) {
     if (frame < 0 || frame == document_->frameIndex()) refreshAnnotation();
   });
@@ -85,6 +89,14 @@ void ViewGallery::refresh() {
   }
   setAnalysis(*a, JointLayout::byName(document_->bundle().info().jointLayout), *estimate,
               StudioDocument::confidences(*a, document_->selectionOptions()), document_->groundTruth());
+  // The second run's answer for this frame, seen from each view as ours is.
+  const std::optional<Estimate> second = document_->secondRunEstimate();
+  for (int v = 0; second && geometry_ && v < static_cast<int>(views_.size()); ++v) {
+    for (Eigen::Index j = 0; j < second->xyzMm.rows(); ++j) {
+      const Eigen::Vector3d p = geometry_->originalXyzToCrop(v, second->xyzMm.row(j).transpose());
+      views_[static_cast<size_t>(v)].secondRun.emplace_back(p.x(), p.y());
+    }
+  }
   refreshAnnotation();
 }
 
@@ -278,7 +290,8 @@ void ViewGallery::paintView(QPainter& p, int view, const QRectF& r, double lineS
   const double s = r.width() / static_cast<double>(HandCrop::kSize);
   auto at = [&](const QPointF& c) { return QPointF(r.left() + c.x() * s, r.top() + c.y() * s); };
   // Each skeleton over a dark halo, so that it reads on light and dark depth alike.
-  auto skeleton = [&](const std::vector<QPointF>& joints, const QColor& colour, double width, double dot) {
+  auto skeleton = [&](const std::vector<QPointF>& joints, const QColor& colour, double width, double dot,
+                      bool square = false) {
     if (joints.empty()) return;
     for (int pass = 0; pass < 2; ++pass) {
       p.setPen(
@@ -290,10 +303,18 @@ void ViewGallery::paintView(QPainter& p, int view, const QRectF& r, double lineS
     }
     p.setPen(QPen(QColor(0, 0, 0, 170), 1));
     p.setBrush(colour);
-    for (const QPointF& q : joints) p.drawEllipse(at(q), dot, dot);
+    for (const QPointF& q : joints) {
+      if (square)
+        p.drawRect(QRectF(at(q) - QPointF(dot, dot), QSizeF(2 * dot, 2 * dot)));
+      else
+        p.drawEllipse(at(q), dot, dot);
+    }
     p.setBrush(Qt::NoBrush);
   };
   skeleton(v.truth, truthColour(), 1.0 * lineScale, 1.2 * lineScale);
+  // The second run's joints are squares, as in the scene: apart from the estimate's balls by shape too.
+  skeleton(v.secondRun, secondRunColour(), 1.2 * lineScale, 1.8 * lineScale,
+           skeletonStyle(SkeletonRole::SecondRun).squareJoints);
   skeleton(v.joints, estimateColour(), 1.4 * lineScale, 1.4 * lineScale);
   if (annotation_ && geometry_) {  // corrected joints: white-rimmed magenta, drawn over the estimate
     std::vector<QPointF> points;

@@ -103,6 +103,8 @@ void ViewInspector::paintEvent(QPaintEvent*) {
   std::vector<Entry> entries{{ViewGallery::estimateColour(), tr("this view's estimate")}};
   if (!gallery_->views()[static_cast<size_t>(view_)].truth.empty())
     entries.push_back({ViewGallery::truthColour(), tr("ground truth")});
+  if (!gallery_->views()[static_cast<size_t>(view_)].secondRun.empty())
+    entries.push_back({ViewGallery::secondRunColour(), tr("second run (fused)")});
   if (gallery_->hasAnnotation()) entries.push_back({ViewGallery::correctedColour(), tr("corrected (drag to move)")});
   int x = kMargin;
   const int y = c.bottom() + kMargin / 2 + 1;

@@ -1,6 +1,7 @@
 // The gallery of the 25 rendered virtual views in rig order, filling its dock: each view's depth in grey
 // with that view's 2D joints (amber) and the ground truth's (near-white), the corrected joints (magenta)
-// when there are any; above each view its index and confidence and, when selected, its rank; below, its
+// when there are any and a second run's fused joints when one is loaded, in the scene's skeleton colours
+// (SkeletonStyle); above each view its index and confidence and, when selected, its rank; below, its
 // error and a confidence bar. Hover says the numbers, a double-click opens the view large (ViewInspector),
 // and with corrected joints the user drags them, or picks points for placing a joint from two views.
 #pragma once
@@ -32,6 +33,7 @@ class ViewGallery : public QWidget {
   struct View {
     QImage image;
     std::vector<QPointF> joints, truth;  // crop pixels
+    std::vector<QPointF> secondRun;      // the second run's fused joints (crop pixels), when one is loaded
     double confidence = 0;               // the active net's softmax over the 25 views
     double weight = -1;                  // fusion weight when selected, else -1
     double errorMm = -1;                 // mean joint error against the ground truth, -1 without one
@@ -82,6 +84,7 @@ class ViewGallery : public QWidget {
   static QColor truthColour();
   static QColor estimateColour();
   static QColor correctedColour();
+  static QColor secondRunColour();
   static QColor selectedColour();
 
  signals:
