@@ -66,7 +66,7 @@ found=0
 printf '%-12s %8s %5s %12s %8s %10s %9s\n' target seconds runs executions corpus "bytes" findings
 for t in "${targets[@]}"; do
   log=$build/logs/$t.log
-  execs=$(awk -F: '/stat::number_of_executed_units/ { n += $2 } END { print n + 0 }' "$log")
+  execs=$(awk '/stat::number_of_executed_units/ { n += $NF } END { print n + 0 }' "$log")
   read -r secs runs <"$build/logs/$t.time"
   files=$(find "$build/corpus/$t" -type f | wc -l)
   bytes=$(du -sb "$build/corpus/$t" | cut -f1)
