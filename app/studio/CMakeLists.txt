@@ -24,6 +24,7 @@ add_library(hv_studio_lib STATIC
   reactions/FrameStepReaction.cpp reactions/FrameStepReaction.h
   reactions/ImportComparisonReaction.cpp reactions/ImportComparisonReaction.h
   reactions/LanguageMenuReaction.cpp reactions/LanguageMenuReaction.h
+  reactions/LocatorReaction.cpp reactions/LocatorReaction.h
   reactions/LookThroughViewReaction.cpp reactions/LookThroughViewReaction.h
   reactions/NextMatchReaction.cpp reactions/NextMatchReaction.h
   reactions/NextDisagreementReaction.cpp reactions/NextDisagreementReaction.h
@@ -34,6 +35,7 @@ add_library(hv_studio_lib STATIC
   reactions/PresenterModeReaction.cpp reactions/PresenterModeReaction.h
   reactions/RecentFilesReaction.cpp reactions/RecentFilesReaction.h
   reactions/RecordingRequired.cpp reactions/RecordingRequired.h
+  reactions/ReseedHandReaction.cpp reactions/ReseedHandReaction.h
   reactions/SaveAnnotationsReaction.cpp reactions/SaveAnnotationsReaction.h
   reactions/ShortcutsReaction.cpp reactions/ShortcutsReaction.h
   reactions/SkeletonVisibilityReaction.cpp reactions/SkeletonVisibilityReaction.h

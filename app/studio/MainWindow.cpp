@@ -36,6 +36,7 @@
 #include "reactions/FrameStepReaction.h"
 #include "reactions/ImportComparisonReaction.h"
 #include "reactions/LanguageMenuReaction.h"
+#include "reactions/LocatorReaction.h"
 #include "reactions/LookThroughViewReaction.h"
 #include "reactions/NextDisagreementReaction.h"
 #include "reactions/NextMatchReaction.h"
@@ -45,6 +46,7 @@
 #include "reactions/OpenResultsReaction.h"
 #include "reactions/PresenterModeReaction.h"
 #include "reactions/RecentFilesReaction.h"
+#include "reactions/ReseedHandReaction.h"
 #include "reactions/SaveAnnotationsReaction.h"
 #include "reactions/ShortcutsReaction.h"
 #include "reactions/SkeletonVisibilityReaction.h"
@@ -95,6 +97,7 @@ MainWindow::MainWindow(QWidget* parent)
   createFileMenu();
   createEditMenu();
   createViewMenu();
+  createAnalysisMenu();
   createDocks();
   createTimelineDock();
   createAnnotationDock();
@@ -264,6 +267,18 @@ void MainWindow::createViewMenu() {
   new LanguageMenuReaction(viewMenu_->addMenu(tr("&Language")), reporter_);
   viewMenu_->addSeparator();
 }
+
+void MainWindow::createAnalysisMenu() {
+  QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
+  analysis->setObjectName("analysisMenu");
+  locator_ = new LocatorReaction(analysis->addMenu(tr("Hand &Locator")), document_, reporter_);
+  QAction* reseed = analysis->addAction(tr("&Click the Hand in the 3D View"));
+  reseed->setShortcut(QKeySequence(tr("Ctrl+K")));
+  reseed->setToolTip(tr("Centre this frame's crop on the hand where you click; the frames after follow it"));
+  new ReseedHandReaction(reseed, scene_, document_, reporter_);
+}
+
+bool MainWindow::setLocator(const QString& name) { return locator_->choose(name); }
 
 void MainWindow::createHelpMenu() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));

@@ -14,6 +14,7 @@ class StudioDocument;
 
 namespace hv::studio {
 
+class LocatorReaction;
 class StatusReporter;
 class WindowStateBehavior;
 
@@ -33,6 +34,8 @@ class MainWindow : public QMainWindow {
   // What the command line and tests open; on failure the reason is reported and false returned.
   bool openRecording(const QString& path);
   bool openModel(const QString& directory);
+  // What centres the crops (gt, auto, default, file:PATH, as --locator); false, said, when it cannot.
+  bool setLocator(const QString& name);
   // View › Teaching Mode at pipeline stage `stage`.
   void showTeachingMode(int stage);
 
@@ -41,6 +44,7 @@ class MainWindow : public QMainWindow {
   void createFileMenu();
   void createEditMenu();
   void createViewMenu();
+  void createAnalysisMenu();
   void createDocks();
   void createTimelineDock();
   void createAnnotationDock();
@@ -48,6 +52,7 @@ class MainWindow : public QMainWindow {
   void createHelpMenu();
   QMenu* viewMenu_ = nullptr;
   QAction* teachingAction_ = nullptr;
+  LocatorReaction* locator_ = nullptr;
   WindowStateBehavior* windowState_ = nullptr;
   widgets::StudioDocument* document_;
   StatusReporter* reporter_;

@@ -57,6 +57,12 @@ int main(int argc, char** argv) {
   QCommandLineOption results("results", "Open handview analyze --full output (<file>, .h5 or .json) for the recording.",
                              "file");
   parser.addOption(results);
+  QCommandLineOption locator("locator",
+                             "What centres the crops, as handview analyze --locator: gt (the ground truth), auto "
+                             "(depth, no labels), file:PATH (a centre per frame), or default (the ground truth "
+                             "where a frame has it).",
+                             "name");
+  parser.addOption(locator);
   parser.addPositionalArgument("recording", "A depth recording or image to open.", "[recording]");
   parser.process(app);
   hv::studio::StudioTranslator::install(app, hv::studio::StudioTranslator::chosenLocale(parser.value(language)));
@@ -71,6 +77,7 @@ int main(int argc, char** argv) {
     if (requested.isValid()) window.resize(requested);
   }
   window.show();
+  if (parser.isSet(locator) && !window.setLocator(parser.value(locator)) && batch) return 1;
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty() && !window.openRecording(files.first()) && batch) return 1;
   hv::widgets::StudioDocument* document = window.document();

@@ -67,6 +67,11 @@ RecordingAnalyzer::RecordingAnalyzer(const Pipeline& pipeline, const RecordingSo
 
 bool RecordingAnalyzer::refinesCentres() const { return pipeline_.bundle().centreRefiner() != nullptr; }
 
+void RecordingAnalyzer::seed(int index, int u, int v) {
+  const std::lock_guard<std::mutex> lock(seedsMutex_);
+  seeds_[index] = {u, v};
+}
+
 FrameResults RecordingAnalyzer::header() const {
   FrameResults r;
   r.recording = recording_.name();
@@ -129,7 +134,16 @@ HandCrop RecordingAnalyzer::centreAndCrop(FrameResult& result, const DepthFrame&
   }
   const bool useTruth = (options_.locator == LocatorMode::Default || options_.locator == LocatorMode::GroundTruth) &&
                         result.truthCentreUvd;
-  if (useTruth) {
+  std::optional<std::pair<int, int>> seed;
+  {
+    const std::lock_guard<std::mutex> lock(seedsMutex_);
+    if (const auto it = seeds_.find(index); it != seeds_.end()) seed = it->second;
+  }
+  if (seed) {
+    centre = locator_.fromSeedPixel(frame, seed->first, seed->second);
+    if (const auto& refiner = pipeline_.bundle().centreRefiner()) centre = refiner->refine(frame, centre);
+    result.centreBy = "seed";
+  } else if (useTruth) {
     centre = *result.truthCentreUvd;
     result.centreBy = "gt";
   } else if (options_.locator == LocatorMode::GroundTruth) {

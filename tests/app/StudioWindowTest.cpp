@@ -8,6 +8,8 @@
 #include "StudioTranslator.h"
 #include "behaviors/PlaybackBehavior.h"
 #include "behaviors/WindowStateBehavior.h"
+#include "hv/core/HandLocator.h"
+#include "hv/core/JointLayout.h"
 #include "hv/core/ModelBundle.h"
 #include "hv/core/ViewGeometry.h"
 #include "hv/core/VirtualCameraRig.h"
@@ -15,15 +17,20 @@
 #include "hv/io/RecordingSource.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
+#include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewGallery.h"
 #include "hv/widgets/VtkViewWidget.h"
 #include "reactions/DialogFolder.h"
 #include "reactions/ExportScreenshotReaction.h"
 #include "reactions/RecentFilesReaction.h"
+#include "reactions/ReseedHandReaction.h"
 #include "reactions/ShortcutsReaction.h"
 #include "reactions/UserGuideReaction.h"
 
+#include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
+#include <vtkRenderer.h>
 #include <QAction>
 #include <QApplication>
 #include <QDialog>
@@ -367,6 +374,140 @@ class StudioWindowTest : public QObject {
     QVERIFY2(browser->toPlainText().contains("HandView Studio"), qPrintable(browser->toPlainText().left(200)));
     const QVariant picture = browser->loadResource(QTextDocument::ImageResource, QUrl("qrc:/guide/images/studio.png"));
     QVERIFY(!picture.isNull());
+  }
+
+  // Analysis › Hand Locator: the ground truth where labelled (the frame dock says so), the automatic
+  // locator (the dock says so, and how far its centre is from the ground truth's), and a file of centres
+  // (each frame's crop where its line puts it); a file too short for the recording is refused and the
+  // locator stays.
+  void locatorIsChosenAndShown() {
+    QSettings().clear();
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("located", 3)));
+    hv::widgets::StudioDocument& document = *window.document();
+    auto* info = window.findChild<QLabel*>("frameInfo");
+    QVERIFY(info && hv::widgets::test::waitForAnalysis(document, 0));
+    QTRY_VERIFY2(info->text().contains("centred on the ground truth"), qPrintable(info->text()));
+    QVERIFY(action(window, "locatorTruth")->isChecked());
+    const hv::DepthFrame& frame = document.frame();
+    const Eigen::Vector3d truth = hv::HandLocator::fromGroundTruth(frame, hv::JointLayout::byName(frame.layoutName));
+    QVERIFY((document.currentAnalysis()->crop.centreUvd - truth).norm() < 1e-9);
+
+    action(window, "locatorAutomatic")->trigger();
+    QCOMPARE(document.analyzerOptions().locator, hv::LocatorMode::Automatic);
+    QVERIFY(action(window, "locatorAutomatic")->isChecked());
+    QVERIFY(hv::widgets::test::waitForAnalysis(document, 0));
+    QTRY_VERIFY2(info->text().contains("centred automatically") && info->text().contains("mm from the ground truth"),
+                 qPrintable(info->text()));
+    QVERIFY((document.currentAnalysis()->crop.centreUvd - truth).norm() > 1e-6);
+
+    // Every frame's crop 8 pixels right of its ground-truth centre, in V2V-PoseNet's world coordinates.
+    const QString centres = dir_.filePath("located-centres.txt");
+    {
+      QFile file(centres);
+      QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+      for (int i = 0; i < document.frameCount(); ++i) {
+        const hv::DepthFrame f = document.recording()->frame(i);
+        const Eigen::Vector3d c =
+            hv::HandLocator::fromGroundTruth(f, hv::JointLayout::byName(f.layoutName)) + Eigen::Vector3d(8, 0, 0);
+        const double x = (c.x() - f.intrinsics.width / 2.0) * c.z() / f.intrinsics.fx;
+        const double y = (f.intrinsics.height / 2.0 - c.y()) * c.z() / f.intrinsics.fy;
+        file.write(QString("%1 %2 %3\n").arg(x, 0, 'f', 6).arg(y, 0, 'f', 6).arg(c.z(), 0, 'f', 6).toUtf8());
+      }
+    }
+    QVERIFY(window.setLocator("file:" + centres));
+    QVERIFY(action(window, "locatorFile")->isChecked());
+    QVERIFY(hv::widgets::test::waitForAnalysis(document, 0));
+    QVERIFY((document.currentAnalysis()->crop.centreUvd - (truth + Eigen::Vector3d(8, 0, 0))).norm() < 1e-3);
+    QTRY_VERIFY2(info->text().contains("centre file located-centres.txt"), qPrintable(info->text()));
+
+    const QString shortFile = dir_.filePath("short-centres.txt");
+    {
+      QFile file(shortFile);
+      QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+      file.write("10 20 400\n");
+    }
+    QVERIFY(!window.setLocator("file:" + shortFile));
+    QCOMPARE(QString::fromStdString(document.analyzerOptions().centreFile), centres);
+    QVERIFY(action(window, "locatorFile")->isChecked());
+    QVERIFY(window.setLocator("default"));
+    QVERIFY(action(window, "locatorTruth")->isChecked());
+  }
+
+  // Analysis › Click the Hand: a click on the hand's points in the scene centres the frame's crop on the
+  // surface there (whatever the locator), the frame dock says so, and the automatic locator follows the
+  // hand from it into the next frame.
+  void clickOnTheHandReseedsTheCrop() {
+    QSettings().clear();
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("seeded", 3)));
+    hv::widgets::StudioDocument& document = *window.document();
+    QVERIFY(window.setLocator("auto"));
+    QVERIFY(hv::widgets::test::waitForAnalysis(document, 0));
+    hv::widgets::SceneView& scene = *window.sceneView();
+    QTRY_VERIFY(scene.isVisible() && scene.width() > 200);
+    scene.grabImage();
+    // Where the scene draws the ground truth's centre: a pixel on the palm.
+    const hv::DepthFrame frame = document.frame();
+    const Eigen::Vector3d truth = hv::HandLocator::fromGroundTruth(frame, hv::JointLayout::byName(frame.layoutName));
+    const Eigen::Vector3d palm = frame.intrinsics.uvdToXyz(truth);
+    vtkRenderer* renderer = scene.renderer();
+    double e[16];
+    vtkMatrix4x4::DeepCopy(
+        e, renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1));
+    const double w = e[12] * palm.x() + e[13] * palm.y() + e[14] * palm.z() + e[15];
+    const double nx = (e[0] * palm.x() + e[1] * palm.y() + e[2] * palm.z() + e[3]) / w;
+    const double ny = (e[4] * palm.x() + e[5] * palm.y() + e[6] * palm.z() + e[7]) / w;
+    const double ratio = scene.devicePixelRatioF();
+    const QPoint at(int(std::lround((nx + 1) / 2 * renderer->GetSize()[0] / ratio)),
+                    int(std::lround(scene.height() - (ny + 1) / 2 * renderer->GetSize()[1] / ratio)));
+    const std::optional<QPoint> pixel = hv::studio::ReseedHandReaction::framePixelAt(scene, frame, at);
+    QVERIFY(pixel);
+    const Eigen::Vector3d picked = frame.intrinsics.uvdToXyz(
+        Eigen::Vector3d(pixel->x(), pixel->y(), frame.depthMm[size_t(pixel->y()) * frame.width() + pixel->x()]));
+    // On the hand (the point nearest the eye under the pointer: the palm or a finger in front of it).
+    QVERIFY2((picked - palm).norm() < 60,
+             qPrintable(QString("the click at the palm picked a point %1 mm beside it").arg((picked - palm).norm())));
+
+    QAction* reseed = action(window, "reseedHand");
+    QVERIFY(reseed && reseed->isEnabled());
+    reseed->trigger();
+    QVERIFY(reseed->isChecked());
+    QTest::mouseClick(&scene, Qt::LeftButton, {}, at);
+    QVERIFY(!reseed->isChecked());
+    QVERIFY(document.handSeeded(0));
+    QTRY_VERIFY_WITH_TIMEOUT(document.currentAnalysis() != nullptr, 60000);
+    hv::HandLocator::Options options;
+    options.cubeMm = document.bundle().info().cubeMm.x();
+    const Eigen::Vector3d expected = hv::HandLocator(options).fromSeedPixel(frame, pixel->x(), pixel->y());
+    QTRY_VERIFY((document.currentAnalysis()->crop.centreUvd - expected).norm() < 1e-6);
+    auto* info = window.findChild<QLabel*>("frameInfo");
+    QTRY_VERIFY2(info->text().contains("where you clicked"), qPrintable(info->text()));
+    QVERIFY(!document.handSeeded(1));
+    document.goToFrame(1);
+    QVERIFY(hv::widgets::test::waitForAnalysis(document, 1));
+    QTRY_VERIFY2(info->text().contains("centred automatically"), qPrintable(info->text()));
+  }
+
+  // handview-studio --locator: a name it does not know stops it with the reason; a known one runs.
+  void locatorOnTheCommandLine() {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_CONFIG_HOME", dir_.filePath("config"));
+    env.insert("HANDVIEW_MODEL", tinyModel());
+    for (const QString& name : {QString("nearest"), QString("auto")}) {
+      const QString out = dir_.filePath("located.png");
+      QFile::remove(out);
+      QProcess studio;
+      studio.setProcessEnvironment(env);
+      studio.start(HV_STUDIO_BINARY, QStringList{"--screenshot", out, "--locator", name, recording("located-cli", 2)});
+      QVERIFY(studio.waitForFinished(180000));
+      const QString errors = QString::fromLocal8Bit(studio.readAllStandardError());
+      if (name == "auto") {
+        QVERIFY2(studio.exitCode() == 0 && QFile::exists(out), qPrintable(errors));
+      } else {
+        QVERIFY2(studio.exitCode() != 0 && errors.contains("unknown hand locator 'nearest'"), qPrintable(errors));
+      }
+    }
   }
 
   // --screenshot gives exactly the size asked for, in Chinese and with the teaching strip too.

@@ -1,6 +1,8 @@
 // FrameInfoPanel on a real document and scene: the frame's name, size and camera, the scene's point
 // count, and where the analysis found the hand.
 #include "WidgetTestData.h"
+#include "hv/core/HandLocator.h"
+#include "hv/core/JointLayout.h"
 #include "hv/widgets/FrameInfoPanel.h"
 #include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"
@@ -53,6 +55,32 @@ class FrameInfoPanelTest : public QObject {
     document.goToFrame(2);
     QVERIFY(info.text().contains("frame 3 of 3"));
     QVERIFY(info.text().contains(QString("%1 points").arg(scene.pointCount())));
+  }
+
+  // Which locator placed the crop: the ground truth where the frame has it; the automatic locator when
+  // chosen (from depth alone: the tiny model has no learned refinement), with its distance from the
+  // ground truth's centre.
+  void saysWhichLocatorPlacedTheCrop() {
+    StudioDocument document;
+    hv::widgets::SceneView scene(&document);
+    hv::widgets::FrameInfoPanel info(&document, &scene);
+    QVERIFY(info.centreBy().isEmpty());
+    QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "info-locator", 2)));
+    QVERIFY(t::waitForAnalysis(document, 0));
+    QCOMPARE(info.centreBy(), QString("gt"));
+    QTRY_VERIFY2(info.text().contains("crop centred on the ground truth"), qPrintable(info.text()));
+    QVERIFY(!info.text().contains("mm from the ground truth"));
+    document.setLocator("auto");
+    QCOMPARE(info.centreBy(), QString("depth"));
+    QVERIFY(t::waitForAnalysis(document, 0));
+    QTRY_VERIFY2(info.text().contains("crop centred automatically (from depth)"), qPrintable(info.text()));
+    const hv::DepthFrame& frame = document.frame();
+    const Eigen::Vector3d truth = hv::HandLocator::fromGroundTruth(frame, hv::JointLayout::byName(frame.layoutName));
+    const double offMm =
+        (frame.intrinsics.uvdToXyz(document.currentAnalysis()->crop.centreUvd) - frame.intrinsics.uvdToXyz(truth))
+            .norm();
+    QVERIFY2(info.text().contains(QString("%1 mm from the ground truth's centre").arg(offMm, 0, 'f', 1)),
+             qPrintable(info.text()));
   }
 };
 

@@ -22,13 +22,16 @@ void FrameAnalysisQueue::reset(std::shared_ptr<const Pipeline> pipeline,
   ++generation_;
   rendered_.clear();
   recent_.clear();
+  stale_.clear();
+  seeded_.clear();
   pending_.reset();
   analyzer_.reset();
   pipeline_ = std::move(pipeline);
   recording_ = std::move(recording);
-  // The analyzer's options are the command line's defaults: the ground-truth centre where the frame has
-  // one, else the automatic locator with the model's cube, so that the studio shows what `analyze` writes.
-  options_ = RecordingAnalyzerOptions();
+  // The analyzer's options are the command line's (unless setOptions chose others): the ground-truth
+  // centre where the frame has one, else the automatic locator with the model's cube, so that the studio
+  // shows what `analyze` writes.
+  options_ = chosen_;
   if (pipeline_ && recording_) analyzer_ = std::make_shared<RecordingAnalyzer>(*pipeline_, *recording_, options_);
 }
 
@@ -54,12 +57,13 @@ void FrameAnalysisQueue::remember(int index, std::shared_ptr<FrameAnalysis> anal
 
 void FrameAnalysisQueue::request(int index, const DepthFrame* frame) {
   if (!analyzer_) return;
-  if (rendered_.count(index)) {
+  if (stale_.count(index)) {
+    // analysed again below
+  } else if (rendered_.count(index)) {
     remember(index, rendered_[index]);
     emit analysisReady(index);
     return;
-  }
-  if (const std::shared_ptr<const AnalysedFrame> kept = store_->get(index)) {
+  } else if (const std::shared_ptr<const AnalysedFrame> kept = store_->get(index)) {
     if (!kept->ok()) {
       emit analysisFailed(index, QString::fromStdString(kept->error));
       return;
@@ -82,7 +86,23 @@ void FrameAnalysisQueue::request(int index, const DepthFrame* frame) {
   start(index);
 }
 
+void FrameAnalysisQueue::reseed(int index, int u, int v, const DepthFrame* frame) {
+  if (!analyzer_) return;
+  analyzer_->seed(index, u, v);
+  seeded_.insert(index);
+  stale_.insert(index);
+  // The automatic locator followed the hand into the frames after from the old centre: they are
+  // analysed again when shown, following it from the seed.
+  const bool tracked = options_.locator == LocatorMode::Automatic ||
+                       (options_.locator == LocatorMode::Default && recording_->jointLayout().empty());
+  for (int i = index + 1; tracked && i < store_->frameCount(); ++i) {
+    if (store_->has(i) && !seeded_.count(i)) stale_.insert(i);
+  }
+  request(index, frame);
+}
+
 void FrameAnalysisQueue::start(int index) {
+  stale_.erase(index);
   running_ = index;
   runningGeneration_ = generation_;
   // The worker holds the analyzer and what it reads (the pipeline, the recording) for as long as it runs.

@@ -1,9 +1,12 @@
 // The frame dock's text.
 #include "hv/widgets/FrameInfoPanel.h"
 
+#include "hv/core/HandLocator.h"
+#include "hv/core/JointLayout.h"
 #include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"
 
+#include <QFileInfo>
 #include <QRegularExpression>
 
 namespace hv::widgets {
@@ -20,6 +23,19 @@ FrameInfoPanel::FrameInfoPanel(StudioDocument* document, const SceneView* scene,
   connect(document_, &StudioDocument::analysisFailed, this, &FrameInfoPanel::refresh);
 }
 
+QString FrameInfoPanel::centreBy() const {
+  if (!document_->isOpen()) return {};
+  // As RecordingAnalyzer centres a frame: the ground-truth rule where the frame has ground truth and the
+  // locator allows it, the centre file's line, else the automatic locator (refined when the model can).
+  if (document_->handSeeded(document_->frameIndex())) return "seed";
+  const DepthFrame& frame = document_->frame();
+  const RecordingAnalyzerOptions& options = document_->analyzerOptions();
+  const bool truth = frame.groundTruthXyzMm && !frame.layoutName.empty();
+  if (truth && (options.locator == LocatorMode::Default || options.locator == LocatorMode::GroundTruth)) return "gt";
+  if (options.locator == LocatorMode::File) return "file";
+  return document_->bundle().centreRefiner() ? "refined" : "depth";
+}
+
 void FrameInfoPanel::refresh() {
   if (!document_->isOpen()) return;
   const DepthFrame& frame = document_->frame();
@@ -29,6 +45,26 @@ void FrameInfoPanel::refresh() {
                .arg(a->crop.centreUvd.x(), 0, 'f', 1)
                .arg(a->crop.centreUvd.y(), 0, 'f', 1)
                .arg(a->crop.centreUvd.z(), 0, 'f', 0);
+    const QString by = centreBy();
+    QString locator;
+    if (by == "gt")
+      locator = tr("crop centred on the ground truth");
+    else if (by == "seed")
+      locator = tr("crop centred on the hand where you clicked");
+    else if (by == "file")
+      locator = tr("crop centred by the centre file %1")
+                    .arg(QFileInfo(QString::fromStdString(document_->analyzerOptions().centreFile)).fileName());
+    else if (by == "refined")
+      locator = tr("crop centred automatically (from depth, refined by the model)");
+    else
+      locator = tr("crop centred automatically (from depth)");
+    // Where the ground truth is known but did not place the crop: how far the crop's centre is from it.
+    if (by != "gt" && frame.groundTruthXyzMm && !frame.layoutName.empty()) {
+      const Eigen::Vector3d truthUvd = HandLocator::fromGroundTruth(frame, JointLayout::byName(frame.layoutName));
+      const double offMm = (frame.intrinsics.uvdToXyz(a->crop.centreUvd) - frame.intrinsics.uvdToXyz(truthUvd)).norm();
+      locator += tr(", %1 mm from the ground truth's centre").arg(offMm, 0, 'f', 1);
+    }
+    hand += "<br>" + locator;
   } else {
     const QString failure = document_->analysisFailure(document_->frameIndex());
     hand = failure.isEmpty() ? tr("locating the hand\u2026") : failure;

@@ -171,7 +171,15 @@ void StudioDocument::restartAnalyses() {
   cacheTask_ = nullptr;
   cacheTimer_->stop();
   store_->reset(frameCount());
-  queue_->reset(pipeline_, recording_);
+  try {
+    queue_->reset(pipeline_, recording_);
+  } catch (const Error& e) {
+    // The locator chosen for the previous recording cannot centre this one (a centre file of another
+    // length, gt without labels): the command line's default instead, said.
+    queue_->setOptions(RecordingAnalyzerOptions());
+    queue_->reset(pipeline_, recording_);
+    emit problem(tr("The crops are centred on the ground truth where labelled again: %1").arg(e.what()));
+  }
   analysisSource_ = tr("analysed in the studio");
   loadCache();
   storeRevisionSeen_ = store_->revision();
@@ -414,6 +422,27 @@ void StudioDocument::reselectIfSlow() {
 }
 
 const RecordingAnalyzerOptions& StudioDocument::analyzerOptions() const { return queue_->options(); }
+
+void StudioDocument::reseedHand(int u, int v) {
+  if (isOpen()) queue_->reseed(frameIndex_, u, v, &*frame_);
+}
+
+bool StudioDocument::handSeeded(int index) const { return queue_->seeded(index); }
+
+void StudioDocument::setLocator(const std::string& name) {
+  RecordingAnalyzerOptions options = queue_->options();
+  options.setLocator(name);
+  // Checked before anything changes: the analyzer reads the centre file and refuses gt without labels.
+  if (isOpen() && pipeline_) RecordingAnalyzer(*pipeline_, *recording_, options);
+  if (cacheTimer_->isActive()) writeCacheNow();
+  queue_->setOptions(options);
+  restartAnalyses();
+  emit sweepChanged();
+  if (isOpen()) {
+    emit frameChanged(frameIndex_);
+    queue_->request(frameIndex_, &*frame_);
+  }
+}
 
 QString StudioDocument::modelDescription() const {
   if (!bundle_) return tr("no model");

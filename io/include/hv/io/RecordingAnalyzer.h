@@ -15,6 +15,8 @@
 
 #include <exception>
 #include <future>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,6 +65,11 @@ class RecordingAnalyzer {
   const StageTimings& totalTimings() const { return timings_; }
   // Whether the automatic locator refines its centres with the model's learned refinement (else depth alone).
   bool refinesCentres() const;
+  // A user's seed for frame `index`: pixel (u, v) on the hand. From now on that frame is centred on the
+  // surface there (HandLocator::fromSeedPixel, refined as the automatic locator's centres are; centreBy
+  // "seed"), whatever the locator, and the automatic locator follows the hand from it into the next
+  // frames. Any thread.
+  void seed(int index, int u, int v);
   int analyzedFrames() const { return analyzed_; }
   // 0, or the most frames analyzeBatch() sends to the GPU at once since a larger batch found too little
   // GPU memory (it was then retried in halves).
@@ -92,6 +99,8 @@ class RecordingAnalyzer {
   HandLocator locator_;
   std::optional<CentreFile> centres_;              // LocatorMode::File
   std::optional<Eigen::Vector3d> previousCentre_;  // automatic locator: follow the hand
+  std::map<int, std::pair<int, int>> seeds_;       // frame -> the pixel the user put on the hand
+  mutable std::mutex seedsMutex_;
   int previousIndex_ = -2;
   StageTimings timings_;
   int analyzed_ = 0;

@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 namespace hv::widgets {
 
@@ -40,8 +41,15 @@ class FrameAnalysisQueue : public QObject {
   // The analysis with its rendered views for the frames last shown, else the kept numbers, else null.
   const FrameAnalysis* analysis(int index) const;
   QString failure(int index) const;  // why frame `index` has no analysis, or empty
+  // The user put pixel (u, v) of frame `index` (`frame`, when given) on the hand: the frame is analysed
+  // again centred there (RecordingAnalyzer::seed), and the frames after it that the automatic locator
+  // had followed from the old centre again when next asked for.
+  void reseed(int index, int u, int v, const DepthFrame* frame = nullptr);
+  bool seeded(int index) const { return seeded_.count(index) > 0; }
   bool busy() const { return watcher_.isRunning(); }
   const RecordingAnalyzerOptions& options() const { return options_; }
+  // The options the next reset() analyses with (by default the command line's).
+  void setOptions(const RecordingAnalyzerOptions& options) { chosen_ = options; }
   // LibTorch's threads for the next analyses (the worker sets its own: OpenMP's are per thread); fewer
   // while Analyse All has the other cores.
   void setCpuThreads(int threads) { threads_ = std::max(1, threads); }
@@ -67,10 +75,13 @@ class FrameAnalysisQueue : public QObject {
   std::shared_ptr<const RecordingSource> recording_;
   std::shared_ptr<RecordingAnalyzer> analyzer_;  // used by one worker at a time
   RecordingAnalyzerOptions options_;
+  RecordingAnalyzerOptions chosen_;
   QFutureWatcher<Outcome> watcher_;
   int running_ = -1;
   std::optional<int> pending_;
   std::map<int, std::shared_ptr<FrameAnalysis>> rendered_;
+  std::set<int> stale_;    // kept frames to analyse again (re-seeded, or tracked from an old seed)
+  std::set<int> seeded_;   // frames the user re-seeded
   std::list<int> recent_;  // most recent first
   int generation_ = 0, runningGeneration_ = 0;
   int threads_ = 1;

@@ -1,5 +1,5 @@
 // The frame dock: which frame of which recording is shown, its size and camera, how many points the
-// scene draws and where the analysis found the hand.
+// scene draws, where the analysis found the hand and which locator placed the crop there.
 #pragma once
 
 #include <QLabel>
@@ -14,6 +14,9 @@ class FrameInfoPanel : public QLabel {
 
  public:
   FrameInfoPanel(StudioDocument* document, const SceneView* scene, QWidget* parent = nullptr);
+  // What placed the current frame's crop, in the words of FrameResult::centreBy: gt, file, depth,
+  // refined or seed (the user's click); empty with nothing open.
+  QString centreBy() const;
 
  private:
   void refresh();

@@ -80,6 +80,14 @@ class StudioDocument : public QObject {
   const AnalysisStore& store() const { return *store_; }
   // The options every analysis of the studio runs with (the command line's defaults).
   const RecordingAnalyzerOptions& analyzerOptions() const;
+  // What centres the crops, as `handview analyze --locator NAME` (default, gt, auto, file:PATH): every
+  // analysis starts again under it. hv::Error with the reason (an unknown name, a centre file that cannot
+  // be read or is too short, gt on a recording without labels); nothing changes then.
+  void setLocator(const std::string& name);
+  // The user's click on the hand at pixel (u, v) of the current frame: its crop is centred there from
+  // now on, and the automatic locator follows the hand from it into the frames after (analysed again).
+  void reseedHand(int u, int v);
+  bool handSeeded(int index) const;  // whether reseedHand() centred frame `index`
   RecordingSweep* sweep() const { return sweep_; }
   // Analyses the frames not yet kept (resuming a cancelled run); cancelAnalyseAll keeps what finished.
   void analyseAllFrames();
