@@ -168,7 +168,7 @@ class StudioWindowTest : public QObject {
   // timed test's.
   void playsEveryFrameAndSaysHowFast() {
     hv::studio::MainWindow window;
-    QVERIFY(open(window, recording("played", 12), {1000, 700}));
+    QVERIFY(open(window, recording("played", 12), {1280, 800}));
     hv::widgets::StudioDocument* document = window.document();
     QTRY_VERIFY_WITH_TIMEOUT(document->currentAnalysis() != nullptr, 120000);
     auto* play = window.findChild<QToolButton*>("play");
@@ -199,7 +199,7 @@ class StudioWindowTest : public QObject {
     QVERIFY(!play->isChecked());
     for (size_t k = 1; k < shown.size(); ++k) QCOMPARE(shown[k], (shown[k - 1] + 1) % 12);
     QVERIFY2(rates.last().startsWith("playing"), qPrintable(rates.join(" | ")));
-    std::printf("playback of kept frames at 1000x700: %s\n", qPrintable(rates.last()));
+    std::printf("playback of kept frames at 1280x800: %s\n", qPrintable(rates.last()));
     QElapsedTimer step;  // where a kept frame's time goes: the document and its widgets, then the paint
     step.start();
     document->goToFrame(3);
