@@ -31,7 +31,6 @@ constexpr std::array<std::array<unsigned char, 3>, 17> kViridis{{
     {0xfd, 0xe7, 0x25},
 }};
 
-const char* const kContext = "hv::widgets::ConfidenceColorMap";
 }  // namespace
 
 std::array<unsigned char, 3> ConfidenceColorMap::rgb(double value) {
@@ -59,8 +58,12 @@ QImage ConfidenceColorMap::legendImage(int width, int height) {
   return image;
 }
 
-QString ConfidenceColorMap::title() { return QCoreApplication::translate(kContext, "view confidence"); }
-QString ConfidenceColorMap::lowLabel() { return QCoreApplication::translate(kContext, "low"); }
-QString ConfidenceColorMap::highLabel() { return QCoreApplication::translate(kContext, "high"); }
+QString ConfidenceColorMap::title() {
+  return QCoreApplication::translate("hv::widgets::ConfidenceColorMap", "view confidence");
+}
+QString ConfidenceColorMap::lowLabel() { return QCoreApplication::translate("hv::widgets::ConfidenceColorMap", "low"); }
+QString ConfidenceColorMap::highLabel() {
+  return QCoreApplication::translate("hv::widgets::ConfidenceColorMap", "high");
+}
 
 }  // namespace hv::widgets
