@@ -32,6 +32,56 @@ const std::regex kImageTopic(R"(^/device_\d+/sensor_\d+/([A-Za-z]+)_\d+/image/da
 
 std::string inQuotes(const std::string& s) { return "'" + s + "'"; }
 
+std::uint32_t littleEndian32(const unsigned char* b) {
+  return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
+}
+
+// librosbag allocates whatever length a record claims before it reads it: the top-level records (the
+// file header, chunks, index data, connections, chunk infos) are walked first, and a length past the end of
+// the file, an outsized header or a chunk that claims to unpack to far more than it holds is refused here.
+void checkRecordLengths(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot be opened");
+  in.seekg(0, std::ios::end);
+  const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  char magic[13] = {};
+  if (!in.read(magic, sizeof magic) || std::string(magic, sizeof magic) != "#ROSBAG V2.0\n")
+    throw Error(path + ": not a readable ROS bag (no '#ROSBAG V2.0' line)");
+  const std::string cut = path + ": not a readable ROS bag, or one cut short (a record ends past the end of the file)";
+  for (std::uint64_t at = sizeof magic; at < size;) {
+    unsigned char length[4];
+    in.seekg(static_cast<std::streamoff>(at));
+    if (size - at < 8 || !in.read(reinterpret_cast<char*>(length), 4)) throw Error(cut);
+    const std::uint64_t headerBytes = littleEndian32(length);
+    if (headerBytes > (1u << 20))
+      throw Error(path + ": damaged (a record header of " + std::to_string(headerBytes) + " bytes)");
+    if (headerBytes + 8 > size - at) throw Error(cut);
+    std::string header(headerBytes, '\0');
+    if (!in.read(header.data(), static_cast<std::streamsize>(headerBytes)) ||
+        !in.read(reinterpret_cast<char*>(length), 4))
+      throw Error(cut);
+    const std::uint64_t dataBytes = littleEndian32(length);
+    if (dataBytes > size - at - 8 - headerBytes) throw Error(cut);
+    // The header's fields: a 4-byte length, then "name=value".
+    bool chunk = false;
+    std::uint64_t unpackedBytes = 0;
+    for (size_t f = 0; f + 4 <= header.size();) {
+      const std::uint64_t fieldBytes = littleEndian32(reinterpret_cast<const unsigned char*>(header.data() + f));
+      if (fieldBytes > header.size() - f - 4) throw Error(path + ": damaged (a record header field)");
+      const std::string field = header.substr(f + 4, fieldBytes);
+      if (field.size() == 4 && field.compare(0, 3, "op=") == 0 && field[3] == 0x05) chunk = true;
+      if (field.size() == 9 && field.compare(0, 5, "size=") == 0)
+        unpackedBytes = littleEndian32(reinterpret_cast<const unsigned char*>(field.data() + 5));
+      f += 4 + fieldBytes;
+    }
+    if (chunk && unpackedBytes > 256 * dataBytes + (1u << 20))
+      throw Error(path + ": damaged (a chunk of " + std::to_string(dataBytes) + " bytes claims to unpack to " +
+                  std::to_string(unpackedBytes) + ")");
+    at += 8 + headerBytes + dataBytes;
+  }
+}
+
 }  // namespace
 
 struct RealSenseBagRecording::Impl {
@@ -65,6 +115,7 @@ RealSenseBagRecording::RealSenseBagRecording(const std::string& path) : impl_(st
   Impl& d = *impl_;
   d.path = path;
   d.bag = std::make_unique<rosbag::Bag>();
+  checkRecordLengths(path);
   try {
     d.bag->open(path, rosbag::bagmode::Read);
   } catch (const std::exception& e) {

@@ -184,3 +184,24 @@ TEST(RealSenseBagRecording, ATruncatedBagIsRefusedAtOpen) {
     }
   }
 }
+
+// librosbag allocates the length a record claims before reading it (the fuzzer's first finding: a
+// connection record claiming 2.3 GB): such a length is refused before the bag is handed to it.
+TEST(RealSenseBagRecording, AnOutsizedRecordLengthIsRefusedBeforeLibrosbagAllocatesIt) {
+  const test::TempDir dir("hv_bag_lengths");
+  const test::RealSenseBagTestFile file = smallBag();
+  file.write(dir.file("whole.bag"), 2, flat);
+  std::string bytes = test::readText(dir.file("whole.bag"));
+  // The first record after the file header's: its header length is the first 4 bytes.
+  const auto u32 = [&](size_t at) {
+    return std::uint32_t(std::uint8_t(bytes[at])) | std::uint32_t(std::uint8_t(bytes[at + 1])) << 8 |
+           std::uint32_t(std::uint8_t(bytes[at + 2])) << 16 | std::uint32_t(std::uint8_t(bytes[at + 3])) << 24;
+  };
+  const size_t header = 13, second = header + 8 + u32(header) + u32(header + 4 + u32(header));
+  ASSERT_LT(second + 4, bytes.size());
+  const std::uint32_t claimed = 2315255808u;
+  for (int i = 0; i < 4; ++i) bytes[second + i] = static_cast<char>((claimed >> (8 * i)) & 0xFF);
+  std::ofstream(dir.file("outsized.bag"), std::ios::binary) << bytes;
+  expectError([&] { RealSenseBagRecording(dir.file("outsized.bag")); },
+              dir.file("outsized.bag") + ": damaged (a record header of 2315255808 bytes)");
+}
