@@ -74,8 +74,9 @@ void FrameInfoPanel::refresh() {
   const QString recordingName = QString::fromStdString(document_->recording()->name());
   QString frameName = QString::fromStdString(frame.name);
   if (frameName.contains(QRegularExpression("\\bframe \\d+")) || frameName == recordingName) frameName.clear();
-  setText(tr("<b>%1</b><br>frame %8 of %9 (PgUp/PgDn)<br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>"
-             "%6 points<br>%7")
+  // Where the hand is and what placed the crop there come before the recording's fixed facts.
+  setText(tr("<b>%1</b><br>frame %8 of %9 (PgUp/PgDn)<br>%7<br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>"
+             "%6 points")
               .arg(frameName.isEmpty()
                        ? recordingName.toHtmlEscaped()
                        : tr("%1 \u00b7 %2").arg(recordingName.toHtmlEscaped(), frameName.toHtmlEscaped()))
