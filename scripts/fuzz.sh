@@ -12,7 +12,8 @@ if [ $# -gt 0 ] && [[ "$1" =~ ^[0-9]+([.][0-9]+)?$ ]]; then
   minutes=$1
   shift
 fi
-all=(json manifest labels uvd annotations safetensors modeljson results analysis nyu msra hands2019 depthpng)
+all=(json manifest labels uvd annotations safetensors modeljson results analysis nyu msra hands2019 depthpng
+  realsensebag azurekinect)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 for t in "${targets[@]}"; do
