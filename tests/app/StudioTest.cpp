@@ -286,8 +286,12 @@ class StudioTest : public QObject {
     };
     // The studio's own analysis; the studio leaves a core to its GUI, so LibTorch sums in another order
     // than the CLI: equal to a micrometre.
-    const std::optional<hv::FrameResult> studio = exported("studio.json", [](hv::studio::MainWindow&) {});
-    QVERIFY(studio);
+    // The frame analysed by the studio itself (not only by the export), so that it goes into the cache.
+    bool analysed = false;
+    const std::optional<hv::FrameResult> studio = exported("studio.json", [&](hv::studio::MainWindow& window) {
+      analysed = QTest::qWaitFor([&] { return window.document()->store().has(0); }, 120000);
+    });
+    QVERIFY(analysed && studio);
     QCOMPARE(studio->views, expected.views);
     std::printf("studio export vs handview analyze: largest joint difference %.2g mm\n",
                 largestDifference(*studio, expected));

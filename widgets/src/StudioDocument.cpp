@@ -73,7 +73,7 @@ void StudioDocument::open(const QString& path) {
   if (!bundle_) loadDefaultModel();  // the annotations and the analyses need the model's joint layout
   std::shared_ptr<const RecordingSource> recording = openRecording(path.toStdString());
   DepthFrame first = recording->frame(0);
-  if (cacheTimer_->isActive()) writeCacheNow();  // the previous recording's last frames
+  if (cacheTimer_->isActive() || cacheTask_) writeCacheNow();  // the previous recording's last frames
   sweep_->clear();
   delete reselectTask_;
   reselectTask_ = nullptr;
@@ -145,7 +145,7 @@ void StudioDocument::loadDefaultModel() {
 void StudioDocument::loadModel(const QString& directory) { setBundle(ModelBundle::load(directory.toStdString())); }
 
 void StudioDocument::setBundle(std::shared_ptr<ModelBundle> bundle) {
-  if (cacheTimer_->isActive()) writeCacheNow();
+  if (cacheTimer_->isActive() || cacheTask_) writeCacheNow();  // a write under way is finished here
   sweep_->clear();
   bundle_ = std::move(bundle);
   modelKey_ = AnalysisCache::modelKey(*bundle_);
@@ -434,7 +434,7 @@ void StudioDocument::setLocator(const std::string& name) {
   options.setLocator(name);
   // Checked before anything changes: the analyzer reads the centre file and refuses gt without labels.
   if (isOpen() && pipeline_) RecordingAnalyzer(*pipeline_, *recording_, options);
-  if (cacheTimer_->isActive()) writeCacheNow();
+  if (cacheTimer_->isActive() || cacheTask_) writeCacheNow();
   queue_->setOptions(options);
   restartAnalyses();
   emit sweepChanged();
