@@ -211,6 +211,49 @@
     </message>
 </context>
 <context>
+    <name>hv::studio::LocatorReaction</name>
+    <message>
+        <source>&amp;Ground Truth Where Labelled</source>
+        <translation>有标注时用真值(&amp;G)</translation>
+    </message>
+    <message>
+        <source>The official rule: the crop centred on the labelled joints; frames without labels are found automatically</source>
+        <translation>官方规则:裁剪以标注关节为中心;无标注的帧自动寻找</translation>
+    </message>
+    <message>
+        <source>&amp;Automatic (No Labels)</source>
+        <translation>自动(无需标注)(&amp;A)</translation>
+    </message>
+    <message>
+        <source>The hand found from depth alone and followed from frame to frame, as on a recording of your own; click the hand in the scene to put it right</source>
+        <translation>仅凭深度找到手并逐帧跟踪,与您自己的录制相同;在场景中点击手可纠正</translation>
+    </message>
+    <message>
+        <source>Centres from a &amp;File…</source>
+        <translation>从文件读取中心(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>A centre per frame, one line each (x y z in mm, or invalid), as V2V-PoseNet published them</source>
+        <translation>每帧一个中心,每行一个(x y z,单位 mm,或 invalid),与 V2V-PoseNet 发布的格式相同</translation>
+    </message>
+    <message>
+        <source>Hand Centres</source>
+        <translation>手部中心</translation>
+    </message>
+    <message>
+        <source>Centre files (*.txt);;All files (*)</source>
+        <translation>中心文件 (*.txt);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Crops centred by: %1</source>
+        <translation>裁剪中心来源:%1</translation>
+    </message>
+    <message>
+        <source>Centres from a &amp;File (%1)…</source>
+        <translation>从文件读取中心(%1)(&amp;F)…</translation>
+    </message>
+</context>
+<context>
     <name>hv::studio::LookThroughViewReaction</name>
     <message>
         <source>The frame has no virtual cameras until it is analysed.</source>
@@ -232,8 +275,8 @@
         <translation>HandView Studio[*]</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;HandView Studio&lt;/h2&gt;&lt;p&gt;Open a recording or a depth image (File › Open…).&lt;/p&gt;&lt;p style=&apos;color:gray&apos;&gt;HandView recordings, folders of 16-bit depth PNGs (mm) or single PNGs.&lt;br&gt;The demo recording: resources/demo.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;HandView Studio&lt;/h2&gt;&lt;p&gt;打开一个录制或一幅深度图像（文件 › 打开…）。&lt;/p&gt;&lt;p style=&apos;color:gray&apos;&gt;HandView 录制、16 位深度 PNG（毫米）文件夹或单个 PNG。&lt;br&gt;演示录制：resources/demo。&lt;/p&gt;</translation>
+        <source>&lt;h2&gt;HandView Studio&lt;/h2&gt;&lt;p&gt;Open a recording or a depth image (File › Open…).&lt;/p&gt;&lt;p style='color:gray'&gt;HandView recordings, folders of 16-bit depth PNGs (mm) or single PNGs.&lt;br&gt;The demo recording: resources/demo.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;HandView Studio&lt;/h2&gt;&lt;p&gt;打开一个录制或一幅深度图像（文件 › 打开…）。&lt;/p&gt;&lt;p style='color:gray'&gt;HandView 录制、16 位深度 PNG（毫米）文件夹或单个 PNG。&lt;br&gt;演示录制：resources/demo。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Pipeline (Teaching Mode)</source>
@@ -424,7 +467,7 @@
         <translation>融合估计(&amp;F)</translation>
     </message>
     <message>
-        <source>&amp;Picked View&apos;s Estimate</source>
+        <source>&amp;Picked View's Estimate</source>
         <translation>所选视图的估计(&amp;P)</translation>
     </message>
     <message>
@@ -547,6 +590,26 @@
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
+    <message>
+        <source>&amp;Analysis</source>
+        <translation>分析(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Hand &amp;Locator</source>
+        <translation>手部定位(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Click the Hand in the 3D View</source>
+        <translation>在三维视图中点击手(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>Centre this frame's crop on the hand where you click; the frames after follow it</source>
+        <translation>将本帧的裁剪中心放在您点击的手上;之后的帧随之跟踪</translation>
+    </message>
 </context>
 <context>
     <name>hv::studio::NextDisagreementReaction</name>
@@ -565,7 +628,7 @@
 <context>
     <name>hv::studio::NextWorstReaction</name>
     <message>
-        <source>Analyse All first: the worst frames need every frame&apos;s error.</source>
+        <source>Analyse All first: the worst frames need every frame's error.</source>
         <translation>请先“全部分析”：找出最差的帧需要每一帧的误差。</translation>
     </message>
 </context>
@@ -583,16 +646,16 @@
         <translation>打开录制文件夹</translation>
     </message>
     <message>
-        <source>Open Depth Image</source>
-        <translation>打开深度图像</translation>
-    </message>
-    <message>
-        <source>Depth images (*.png);;All files (*)</source>
-        <translation>深度图像 (*.png);;所有文件 (*)</translation>
-    </message>
-    <message>
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
+    </message>
+    <message>
+        <source>Open Recording File</source>
+        <translation>打开录制文件</translation>
+    </message>
+    <message>
+        <source>Recordings and depth images (*.bag *.mkv *.png);;RealSense recordings (*.bag);;Azure Kinect recordings (*.mkv);;Depth images (*.png);;All files (*)</source>
+        <translation>录制与深度图像 (*.bag *.mkv *.png);;RealSense 录制 (*.bag);;Azure Kinect 录制 (*.mkv);;深度图像 (*.png);;所有文件 (*)</translation>
     </message>
 </context>
 <context>
@@ -654,6 +717,21 @@
     <message>
         <source>(none)</source>
         <translation>（无）</translation>
+    </message>
+</context>
+<context>
+    <name>hv::studio::ReseedHandReaction</name>
+    <message>
+        <source>Click the hand in the 3D view (Esc: cancel)</source>
+        <translation>在三维视图中点击手(Esc:取消)</translation>
+    </message>
+    <message>
+        <source>No point there: click on the hand's points</source>
+        <translation>那里没有点:请点击手上的点</translation>
+    </message>
+    <message>
+        <source>Frame %1 is centred on the hand where you clicked (pixel %2, %3); the frames after it follow from there</source>
+        <translation>第 %1 帧已以您点击的手为中心(像素 %2, %3);之后的帧从这里开始跟踪</translation>
     </message>
 </context>
 <context>
@@ -840,7 +918,7 @@
         <translation>%1–%2 %3 mm（%4）</translation>
     </message>
     <message>
-        <source>this frame&apos;s ground truth</source>
+        <source>this frame's ground truth</source>
         <translation>此帧的真值</translation>
     </message>
     <message>
@@ -888,6 +966,21 @@
     </message>
 </context>
 <context>
+    <name>hv::widgets::ConfidenceColorMap</name>
+    <message>
+        <source>view confidence</source>
+        <translation>视角置信度</translation>
+    </message>
+    <message>
+        <source>low</source>
+        <translation>低</translation>
+    </message>
+    <message>
+        <source>high</source>
+        <translation>高</translation>
+    </message>
+</context>
+<context>
     <name>hv::widgets::FrameFilterBox</name>
     <message>
         <source>Which frames the magenta ticks mark and Next Match visits</source>
@@ -929,12 +1022,36 @@
         <translation>正在定位手部…</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;frame %8 of %9 (PgUp/PgDn)&lt;br&gt;%2 × %3 pixels&lt;br&gt;camera fx %4, fy %5&lt;br&gt;%6 points&lt;br&gt;%7</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;第 %8 帧，共 %9 帧（PgUp/PgDn）&lt;br&gt;%2 × %3 像素&lt;br&gt;相机 fx %4，fy %5&lt;br&gt;%6 个点&lt;br&gt;%7</translation>
-    </message>
-    <message>
         <source>%1 · %2</source>
         <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>crop centred on the ground truth</source>
+        <translation>裁剪以真值为中心</translation>
+    </message>
+    <message>
+        <source>crop centred on the hand where you clicked</source>
+        <translation>裁剪以您点击的手为中心</translation>
+    </message>
+    <message>
+        <source>crop centred by the centre file %1</source>
+        <translation>裁剪中心来自中心文件 %1</translation>
+    </message>
+    <message>
+        <source>crop centred automatically (from depth, refined by the model)</source>
+        <translation>裁剪中心自动确定(由深度得出,经模型细化)</translation>
+    </message>
+    <message>
+        <source>crop centred automatically (from depth)</source>
+        <translation>裁剪中心自动确定(由深度得出)</translation>
+    </message>
+    <message>
+        <source>, %1 mm from the ground truth's centre</source>
+        <translation>,距真值中心 %1 mm</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;frame %8 of %9 (PgUp/PgDn)&lt;br&gt;%7&lt;br&gt;%2 × %3 pixels&lt;br&gt;camera fx %4, fy %5&lt;br&gt;%6 points</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;第 %8 帧,共 %9 帧(PgUp/PgDn)&lt;br&gt;%7&lt;br&gt;%2 × %3 像素&lt;br&gt;相机 fx %4, fy %5&lt;br&gt;%6 个点</translation>
     </message>
 </context>
 <context>
@@ -1081,7 +1198,7 @@
         <translation>融合姿态</translation>
     </message>
     <message>
-        <source>The sensor&apos;s depth image: every pixel is a distance in millimetres (dark: no measurement).</source>
+        <source>The sensor's depth image: every pixel is a distance in millimetres (dark: no measurement).</source>
         <translation>传感器的深度图像：每个像素是以毫米计的距离（暗色：无测量）。</translation>
     </message>
     <message>
@@ -1089,7 +1206,7 @@
         <translation>以手部中心为中心裁出一个立方体并缩放到 176 × 176 像素：这是后续各步唯一的输入。</translation>
     </message>
     <message>
-        <source>The crop&apos;s pixels become 3D points in the camera&apos;s space (shown in the scene).</source>
+        <source>The crop's pixels become 3D points in the camera's space (shown in the scene).</source>
         <translation>裁剪图的像素变为相机坐标系中的三维点（显示在场景中）。</translation>
     </message>
     <message>
@@ -1101,11 +1218,11 @@
         <translation>用 z 缓冲从每个虚拟相机重新渲染这些点：得到 25 幅新的深度图像（视图库）。</translation>
     </message>
     <message>
-        <source>The A2J network estimates the 3D joints in every view; each view&apos;s joints are rotated back to the camera.</source>
+        <source>The A2J network estimates the 3D joints in every view; each view's joints are rotated back to the camera.</source>
         <translation>A2J 网络在每个视图中估计三维关节；各视图的关节再旋转回原始相机。</translation>
     </message>
     <message>
-        <source>A confidence network scores the views: the teacher from all 25 views&apos; features, the light student from the crop alone.</source>
+        <source>A confidence network scores the views: the teacher from all 25 views' features, the light student from the crop alone.</source>
         <translation>置信度网络为各视图打分：教师网络依据全部 25 个视图的特征，轻量学生网络仅依据裁剪图。</translation>
     </message>
     <message>
@@ -1113,7 +1230,7 @@
         <translation>保留置信度最高的 N 个视图；它们的 softmax 权重决定各自所占比重。</translation>
     </message>
     <message>
-        <source>The kept views&apos; joints are averaged with those weights into one 3D pose.</source>
+        <source>The kept views' joints are averaged with those weights into one 3D pose.</source>
         <translation>保留视图的关节按这些权重平均为一个三维姿态。</translation>
     </message>
     <message>
@@ -1149,8 +1266,8 @@
         <translation>（该帧尚未分析）</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2&lt;br&gt;&lt;span style=&apos;color:gray&apos;&gt;%3&lt;/span&gt;</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2&lt;br&gt;&lt;span style=&apos;color:gray&apos;&gt;%3&lt;/span&gt;</translation>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2&lt;br&gt;&lt;span style='color:gray'&gt;%3&lt;/span&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2&lt;br&gt;&lt;span style='color:gray'&gt;%3&lt;/span&gt;</translation>
     </message>
 </context>
 <context>
@@ -1282,14 +1399,6 @@
         <translation>%1（%2%）</translation>
     </message>
     <message>
-        <source>&lt;br&gt;Fused error: &lt;b&gt;%1 mm&lt;/b&gt;</source>
-        <translation>&lt;br&gt;融合误差：&lt;b&gt;%1 mm&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;br&gt;Teacher vs student: %1 of %2 views shared, rank correlation of the 25 confidences %3</source>
-        <translation>&lt;br&gt;教师与学生：%2 个视图中有 %1 个相同，25 个置信度的秩相关 %3</translation>
-    </message>
-    <message>
         <source> (errors %1 / %2 mm)</source>
         <translation>（误差 %1 / %2 mm）</translation>
     </message>
@@ -1309,6 +1418,24 @@
         <source>&lt;br&gt;Views %1</source>
         <translation>&lt;br&gt;视图 %1</translation>
     </message>
+    <message numerus="yes">
+        <source>%1 and %n more</source>
+        <translation>
+            <numerusform>%1 及其他 %n 个</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> · fused error &lt;b&gt;%1 mm&lt;/b&gt;</source>
+        <translation> · 融合误差 &lt;b&gt;%1 mm&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;Teacher vs student: %1 of %2 views shared, rank correlation %3</source>
+        <translation>&lt;br&gt;教师与学生:%2 个视角中有 %1 个相同,排名相关 %3</translation>
+    </message>
+    <message>
+        <source>Views %1</source>
+        <translation>视角 %1</translation>
+    </message>
 </context>
 <context>
     <name>hv::widgets::SkeletonStyle</name>
@@ -1327,6 +1454,10 @@
     <message>
         <source>corrected</source>
         <translation>已校正</translation>
+    </message>
+    <message>
+        <source>second run</source>
+        <translation>第二次运行</translation>
     </message>
 </context>
 <context>
@@ -1367,6 +1498,10 @@
         <source>The analysis cache could not be written (the analyses stay in memory): %1</source>
         <translation>无法写入分析缓存（分析结果保留在内存中）：%1</translation>
     </message>
+    <message>
+        <source>The crops are centred on the ground truth where labelled again: %1</source>
+        <translation>有标注处裁剪重新以真值为中心:%1</translation>
+    </message>
 </context>
 <context>
     <name>hv::widgets::SweepStatusLabel</name>
@@ -1390,8 +1525,12 @@
         <translation>每帧的融合误差（绿：小，红：大，灰：未知）。点击跳转。</translation>
     </message>
     <message>
-        <source>How far the two runs&apos; fused poses are apart per frame (light: close, deep violet: far, grey: unknown). Click to jump.</source>
+        <source>How far the two runs' fused poses are apart per frame (light: close, deep violet: far, grey: unknown). Click to jump.</source>
         <translation>每帧两次运行的融合姿态相差多远（浅色：接近，深紫：相差远，灰色：未知）。点击跳转。</translation>
+    </message>
+    <message>
+        <source>Selecting the views of every frame… %1%</source>
+        <translation>正在为每一帧选择视角… %1%</translation>
     </message>
 </context>
 <context>
@@ -1440,7 +1579,7 @@
         <translation>本帧尚未分析。</translation>
     </message>
     <message>
-        <source>this view&apos;s estimate</source>
+        <source>this view's estimate</source>
         <translation>本视图的估计</translation>
     </message>
     <message>
@@ -1462,6 +1601,10 @@
     <message>
         <source>%1 (%2)</source>
         <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>second run (fused)</source>
+        <translation>第二次运行(融合)</translation>
     </message>
 </context>
 </TS>
