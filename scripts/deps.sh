@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages HandView needs; quiet, idempotent, does nothing when all are present.
 set -euo pipefail
 
-# fonts-wqy-microhei: the glyphs of the studio's zh_CN translation (DejaVu has no Chinese).
+# fonts-wqy-microhei: the glyphs of the studio's zh_CN translation (DejaVu has no Chinese); libfontconfig-dev:
+# the charts find that font through fontconfig, as VTK's own fonts have no Chinese either.
 # desktop-file-utils, appstream: the install test validates the desktop entry and the metainfo with them.
 # libavformat-dev & co.: Azure Kinect recordings (.mkv) are Matroska files.
 # librosbag-storage-dev, libsensor-msgs-dev, libstd-msgs-dev: RealSense recordings (.bag) are ROS bags;
@@ -13,7 +14,7 @@ packages=(
   libvtk9-dev libpcl-dev libopencv-dev
   libtorch-dev libopenblas0-pthread libeigen3-dev
   nlohmann-json3-dev libcli11-dev libmatio-dev libhdf5-dev libbenchmark-dev googletest libgtest-dev
-  xvfb xauth mesa-utils libgl1-mesa-dri libgl-dev fonts-dejavu-core fonts-wqy-microhei
+  xvfb xauth mesa-utils libgl1-mesa-dri libgl-dev fonts-dejavu-core fonts-wqy-microhei libfontconfig-dev
   patchelf python3 python3-torch clang-format-14
   desktop-file-utils appstream
   libavformat-dev libavcodec-dev libavutil-dev
