@@ -4,6 +4,7 @@
 #include "../core/TestData.h"
 #include "../io/AzureKinectTestFile.h"
 #include "../io/RealSenseBagTestFile.h"
+#include "CliRun.h"
 #include "hv/core/Json.h"
 #include "hv/core/ModelBundle.h"
 #include "hv/core/SyntheticRecording.h"
@@ -17,19 +18,8 @@
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;
-};
-Result run(const std::string& args) {
-  const std::string command = std::string(HV_CLI_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), output};
-}
+using Result = hv::test::CliResult;
+Result run(const std::string& args) { return hv::test::runCli(args); }
 
 // Two synthetic hand frames in each sensor's layout.
 struct SensorFiles {
