@@ -22,7 +22,14 @@ namespace hv {
 namespace {
 
 constexpr const char* kFormat = "handview-analysis";
-constexpr int kVersion = 1;
+// Version 2 stores every string fixed-length. Version 1's variable-length strings live in HDF5's global
+// heap, and every crash that fuzzing found in HDF5 1.10 went through reading that heap (H5HG_read); a
+// version-2 file is refused if any of its strings is variable-length, so its reads never go there.
+// Version 1 files, written before 2026-12-18, are still read.
+constexpr int kVersion = 2;
+constexpr int kLegacyVersion = 1;
+// Far above any name, message or options object we write; it bounds what a crafted type makes us allocate.
+constexpr size_t kMaxStringBytes = 1 << 20;
 constexpr hsize_t kChunkFrames = 256;
 constexpr int kViews = VirtualCameraRig::kGridViews;
 const int kUniformSizes[] = {1, 3, 9, 15, 25};
@@ -67,11 +74,30 @@ class Handle {
   herr_t (*close_)(hid_t) = nullptr;
 };
 
-Handle stringType() {
+// A UTF-8 string type: fixed-length of `bytes` (null-padded), or variable-length (version 1) for 0.
+Handle stringType(size_t bytes) {
   Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(t.get(), H5T_VARIABLE);
+  H5Tset_size(t.get(), bytes == 0 ? H5T_VARIABLE : bytes);
+  if (bytes != 0) H5Tset_strpad(t.get(), H5T_STR_NULLPAD);
   H5Tset_cset(t.get(), H5T_CSET_UTF8);
   return t;
+}
+
+// The width of a fixed-length string type in a file, or 0 for a variable-length one; a type that is no
+// string, or wider than we ever write, is damage.
+size_t storedStringBytes(hid_t type, const std::string& path, const std::string& what) {
+  if (type < 0 || H5Tget_class(type) != H5T_STRING)
+    throw Error(path + ": damaged analysis file (" + what + " is not a string)");
+  if (H5Tis_variable_str(type) > 0) return 0;
+  const size_t bytes = H5Tget_size(type);
+  if (bytes == 0 || bytes > kMaxStringBytes)
+    throw Error(path + ": damaged analysis file (" + what + " claims strings of " + std::to_string(bytes) + " bytes)");
+  return bytes;
+}
+
+// A null-padded fixed-length string as text: up to its first NUL.
+std::string fromFixed(const char* bytes, size_t width) {
+  return std::string(bytes, std::find(bytes, bytes + width, '\0'));
 }
 
 void check(herr_t status, const std::string& path, const std::string& what) {
@@ -79,12 +105,13 @@ void check(herr_t status, const std::string& path, const std::string& what) {
 }
 
 void writeStringAttribute(hid_t object, const std::string& name, const std::string& value, const std::string& path) {
-  Handle type = stringType();
+  Handle type = stringType(std::max<size_t>(value.size(), 1));
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle attr(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  const char* text = value.c_str();
   if (!attr.ok()) throw Error(path + ": HDF5 could not create attribute " + name);
-  check(H5Awrite(attr.get(), type.get(), &text), path, "write attribute " + name);
+  std::string padded = value;
+  padded.resize(std::max<size_t>(value.size(), 1), '\0');
+  check(H5Awrite(attr.get(), type.get(), padded.data()), path, "write attribute " + name);
 }
 
 void writeNumberAttribute(hid_t object, const std::string& name, const std::vector<double>& values,
@@ -96,18 +123,34 @@ void writeNumberAttribute(hid_t object, const std::string& name, const std::vect
   check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, values.data()), path, "write attribute " + name);
 }
 
-std::string readStringAttribute(hid_t object, const std::string& name, const std::string& path, bool required = true) {
+// `legacy`: the file is of version 1, whose strings are variable-length.
+std::string readStringAttribute(hid_t object, const std::string& name, const std::string& path, bool legacy,
+                                bool required = true) {
   if (H5Aexists(object, name.c_str()) <= 0) {
     if (required) throw Error(path + ": not a HandView analysis file (no '" + name + "' attribute)");
     return {};
   }
   Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
-  Handle type = stringType();
-  char* text = nullptr;
-  check(H5Aread(attr.get(), type.get(), &text), path, "read attribute " + name);
-  std::string out = text ? text : "";
-  H5free_memory(text);
-  return out;
+  Handle stored(H5Aget_type(attr.get()), H5Tclose);
+  Handle space(H5Aget_space(attr.get()), H5Sclose);
+  const std::string what = "attribute '" + name + "'";
+  const size_t bytes = storedStringBytes(stored.get(), path, what);
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) throw Error(path + ": damaged analysis file (" + what + ")");
+  if (bytes == 0 && !legacy)
+    throw Error(path + ": damaged analysis file (" + what + " is a variable-length string, which version " +
+                std::to_string(kVersion) + " never writes)");
+  if (bytes == 0) {
+    Handle type = stringType(0);
+    char* text = nullptr;
+    check(H5Aread(attr.get(), type.get(), &text), path, "read attribute " + name);
+    std::string out = text ? text : "";
+    H5free_memory(text);
+    return out;
+  }
+  std::vector<char> text(bytes);
+  Handle type = stringType(bytes);
+  check(H5Aread(attr.get(), type.get(), text.data()), path, "read attribute " + name);
+  return fromFixed(text.data(), bytes);
 }
 
 std::vector<double> readNumberAttribute(hid_t object, const std::string& name, const std::string& path) {
@@ -190,8 +233,9 @@ struct AnalysisFileWriter::State {
   std::vector<Column> cols;
   Handle file;
   std::map<std::string, Handle> datasets;
-  // The frames not yet written, one buffer per numeric column (strings apart).
+  // The frames not yet written, one buffer per numeric column.
   std::map<std::string, std::vector<char>> buffers;
+  // Every frame's name and error, written at commit.
   std::vector<std::string> names, errors;
   hsize_t buffered = 0, written = 0;
   bool committed = false;
@@ -203,6 +247,7 @@ struct AnalysisFileWriter::State {
     b.insert(b.end(), bytes, bytes + n * sizeof(T));
   }
   void flush();
+  void writeStrings(const char* column, const std::vector<std::string>& text);
 };
 
 AnalysisFileWriter::AnalysisFileWriter(const std::string& path, AnalysisFileHeader header)
@@ -237,13 +282,13 @@ AnalysisFileWriter::AnalysisFileWriter(const std::string& path, AnalysisFileHead
   writeStringAttribute(root, "model_key", h.modelKey, path);
   writeStringAttribute(root, "created", h.created, path);
   for (const Column& c : s.cols) {
+    if (c.fileType < 0) continue;  // the strings are written whole at commit, as wide as the longest
     std::vector<hsize_t> dims{0}, max{H5S_UNLIMITED}, chunk{kChunkFrames};
     for (hsize_t d : c.tail) dims.push_back(d), max.push_back(d), chunk.push_back(d);
     Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max.data()), H5Sclose);
     Handle properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
     H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data());
-    Handle type = c.fileType >= 0 ? Handle(H5Tcopy(c.fileType), H5Tclose) : stringType();
-    Handle ds(H5Dcreate2(root, c.name, type.get(), space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT), H5Dclose);
+    Handle ds(H5Dcreate2(root, c.name, c.fileType, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT), H5Dclose);
     if (!ds.ok()) throw Error(path + ": HDF5 could not create dataset " + c.name);
     s.datasets.emplace(c.name, std::move(ds));
   }
@@ -335,6 +380,7 @@ void AnalysisFileWriter::State::flush() {
   quietHdf5();
   if (buffered == 0) return;
   for (const Column& c : cols) {
+    if (c.fileType < 0) continue;
     const hid_t ds = datasets.at(c.name).get();
     std::vector<hsize_t> size{written + buffered}, start{written}, count{buffered};
     for (hsize_t d : c.tail) size.push_back(d), start.push_back(0), count.push_back(d);
@@ -342,29 +388,45 @@ void AnalysisFileWriter::State::flush() {
     Handle fileSpace(H5Dget_space(ds), H5Sclose);
     H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
     Handle memSpace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose);
-    if (c.fileType < 0) {
-      const std::vector<std::string>& text = std::string(c.name) == "name" ? names : errors;
-      std::vector<const char*> pointers;
-      for (const std::string& t : text) pointers.push_back(t.c_str());
-      Handle type = stringType();
-      check(H5Dwrite(ds, type.get(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, pointers.data()), path,
-            std::string("write ") + c.name);
-    } else {
-      check(H5Dwrite(ds, c.memType, memSpace.get(), fileSpace.get(), H5P_DEFAULT, buffers[c.name].data()), path,
-            std::string("write ") + c.name);
-    }
+    check(H5Dwrite(ds, c.memType, memSpace.get(), fileSpace.get(), H5P_DEFAULT, buffers[c.name].data()), path,
+          std::string("write ") + c.name);
   }
   written += buffered;
   buffered = 0;
   buffers.clear();
-  names.clear();
-  errors.clear();
+}
+
+void AnalysisFileWriter::State::writeStrings(const char* column, const std::vector<std::string>& text) {
+  size_t width = 1;
+  for (const std::string& t : text) width = std::max(width, t.size());
+  if (width > kMaxStringBytes)
+    throw Error(path + ": a frame's " + column + " is longer than " + std::to_string(kMaxStringBytes) + " bytes");
+  const hsize_t n = text.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  // Chunked and deflated: the column is as wide as its longest string, mostly padding.
+  if (n > 0) {
+    const hsize_t chunk = std::min<hsize_t>(n, 4096);
+    H5Pset_chunk(properties.get(), 1, &chunk);
+    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) H5Pset_deflate(properties.get(), 1);
+  }
+  Handle type = stringType(width);
+  Handle ds(H5Dcreate2(file.get(), column, type.get(), space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
+            H5Dclose);
+  if (!ds.ok()) throw Error(path + ": HDF5 could not create dataset " + column);
+  if (n == 0) return;
+  std::vector<char> bytes(static_cast<size_t>(n) * width, '\0');
+  for (size_t k = 0; k < text.size(); ++k) std::copy(text[k].begin(), text[k].end(), bytes.begin() + long(k * width));
+  check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), path,
+        std::string("write ") + column);
 }
 
 void AnalysisFileWriter::commit() {
   quietHdf5();
   State& s = *state_;
   s.flush();
+  s.writeStrings("name", s.names);
+  s.writeStrings("error", s.errors);
   s.datasets.clear();
   if (H5Fclose(s.file.release()) < 0) AtomicFile::abandon(s.temporary, s.path, "HDF5 could not finish the file");
   AtomicFile::commit(s.temporary, s.path);
@@ -380,6 +442,7 @@ struct AnalysisFileReader::State {
   std::vector<int> frames;
   std::vector<Column> cols;
   int selected = 0;
+  bool legacy = false;
 
   template <typename T>
   std::vector<T> column(const Column& c, hsize_t at, hsize_t n) const {
@@ -406,16 +469,32 @@ struct AnalysisFileReader::State {
     Handle ds(H5Dopen2(file.get(), c.name, H5P_DEFAULT), H5Dclose);
     if (!ds.ok()) throw Error(path + ": damaged analysis file (no dataset " + c.name + ")");
     std::vector<std::string> out;
-    if (n == 0) return out;
     Handle fileSpace(H5Dget_space(ds.get()), H5Sclose);
+    hsize_t stored = 0;
+    if (H5Sget_simple_extent_ndims(fileSpace.get()) != 1 ||
+        (H5Sget_simple_extent_dims(fileSpace.get(), &stored, nullptr), stored < at + n))
+      throw Error(path + ": damaged analysis file (dataset " + std::string(c.name) + " has the wrong shape)");
+    Handle storedType(H5Dget_type(ds.get()), H5Tclose);
+    const size_t width = storedStringBytes(storedType.get(), path, std::string("dataset ") + c.name);
+    if (width == 0 && !legacy)
+      throw Error(path + ": damaged analysis file (dataset " + std::string(c.name) +
+                  " holds variable-length strings, which version " + std::to_string(kVersion) + " never writes)");
+    if (n == 0) return out;
     H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, &at, nullptr, &n, nullptr);
     Handle memSpace(H5Screate_simple(1, &n, nullptr), H5Sclose);
-    Handle type = stringType();
-    std::vector<char*> text(static_cast<size_t>(n), nullptr);
-    check(H5Dread(ds.get(), type.get(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, text.data()), path,
+    Handle type = stringType(width);
+    if (width == 0) {
+      std::vector<char*> text(static_cast<size_t>(n), nullptr);
+      check(H5Dread(ds.get(), type.get(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, text.data()), path,
+            std::string("read ") + c.name + " (the file is damaged)");
+      for (char* t : text) out.emplace_back(t ? t : "");
+      H5Dvlen_reclaim(type.get(), memSpace.get(), H5P_DEFAULT, text.data());
+      return out;
+    }
+    std::vector<char> bytes(static_cast<size_t>(n) * width);
+    check(H5Dread(ds.get(), type.get(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, bytes.data()), path,
           std::string("read ") + c.name + " (the file is damaged)");
-    for (char* t : text) out.emplace_back(t ? t : "");
-    H5Dvlen_reclaim(type.get(), memSpace.get(), H5P_DEFAULT, text.data());
+    for (size_t k = 0; k < static_cast<size_t>(n); ++k) out.push_back(fromFixed(bytes.data() + k * width, width));
     return out;
   }
   const Column& col(const char* name) const {
@@ -441,23 +520,30 @@ AnalysisFileReader::AnalysisFileReader(const std::string& path) : state_(std::ma
   s.file = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!s.file.ok()) throw Error(path + ": damaged HDF5 file (HDF5 cannot open it)");
   const hid_t root = s.file.get();
-  if (readStringAttribute(root, "format", path) != kFormat) throw Error(path + ": not a HandView analysis file");
-  const int version = static_cast<int>(readNumberAttribute(root, "version", path).at(0));
-  if (version != kVersion) throw Error(path + ": unsupported analysis file version " + std::to_string(version));
+  if (H5Aexists(root, "format") <= 0) throw Error(path + ": not a HandView analysis file (no 'format' attribute)");
+  const double version = readNumberAttribute(root, "version", path).at(0);
+  if (version != kVersion && version != kLegacyVersion) {
+    std::ostringstream text;
+    text << version;
+    throw Error(path + ": unsupported analysis file version " + text.str());
+  }
+  const bool legacy = s.legacy = version == kLegacyVersion;
+  if (readStringAttribute(root, "format", path, legacy) != kFormat)
+    throw Error(path + ": not a HandView analysis file");
   AnalysisFileHeader& h = s.header;
-  h.recording = readStringAttribute(root, "recording", path);
-  h.model = readStringAttribute(root, "model", path);
-  h.jointLayout = readStringAttribute(root, "joint_layout", path);
+  h.recording = readStringAttribute(root, "recording", path, legacy);
+  h.model = readStringAttribute(root, "model", path, legacy);
+  h.jointLayout = readStringAttribute(root, "joint_layout", path, legacy);
   const std::vector<double> cam = readNumberAttribute(root, "camera", path);
   if (cam.size() != 6) throw Error(path + ": damaged analysis file (camera)");
   h.camera = {cam[0], cam[1], cam[2], cam[3], static_cast<int>(cam[4]), static_cast<int>(cam[5])};
-  h.options = parseJson(readStringAttribute(root, "options", path), path + ": options");
-  h.shard = readStringAttribute(root, "shard", path, false);
+  h.options = parseJson(readStringAttribute(root, "options", path, legacy), path + ": options");
+  h.shard = readStringAttribute(root, "shard", path, legacy, false);
   h.recordingFrames = static_cast<int>(readNumberAttribute(root, "recording_frames", path).at(0));
   h.joints = static_cast<int>(readNumberAttribute(root, "joints", path).at(0));
-  h.recordingKey = readStringAttribute(root, "recording_key", path, false);
-  h.modelKey = readStringAttribute(root, "model_key", path, false);
-  h.created = readStringAttribute(root, "created", path, false);
+  h.recordingKey = readStringAttribute(root, "recording_key", path, legacy, false);
+  h.modelKey = readStringAttribute(root, "model_key", path, legacy, false);
+  h.created = readStringAttribute(root, "created", path, legacy, false);
   if (h.joints <= 0 || h.joints > 1000) throw Error(path + ": damaged analysis file (joints)");
   try {
     s.selected = h.selection().views;
@@ -473,8 +559,9 @@ AnalysisFileReader::AnalysisFileReader(const std::string& path) : state_(std::ma
   if (H5Sget_simple_extent_ndims(space.get()) != 1) throw Error(path + ": damaged analysis file (frame index)");
   H5Sget_simple_extent_dims(space.get(), &n, nullptr);
   s.frames = s.column<int>(s.col("frame"), 0, n);
-  for (const Column& c : s.cols) {
-    if (c.fileType >= 0) s.column<char>(Column{c.name, c.fileType, c.memType, c.tail}, 0, 0);  // shape check only
+  for (const Column& c : s.cols) {  // shape and type checks only
+    if (c.fileType >= 0) s.column<char>(Column{c.name, c.fileType, c.memType, c.tail}, 0, 0);
+    else s.strings(c, n, 0);
   }
 }
 

@@ -30,3 +30,9 @@ endif()
 # The fuzz campaign's findings (tests/fuzz/corpus/*/finding-*) as regression tests.
 hv_gtest(hv_io_fuzz_finding_test io FuzzFindingTest.cpp)
 target_link_libraries(hv_io_fuzz_finding_test PRIVATE hv_io)
+# The analysis file's own checks need HDF5's API to write what HandView never writes.
+pkg_check_modules(HDF5_TEST QUIET IMPORTED_TARGET hdf5-serial)
+if(HDF5_TEST_FOUND)
+  hv_gtest(hv_io_analysis_file_test io AnalysisFileTest.cpp)
+  target_link_libraries(hv_io_analysis_file_test PRIVATE hv_io PkgConfig::HDF5_TEST)
+endif()
