@@ -41,6 +41,14 @@ if(TARGET hv_widgets)
   hv_program_defaults(hv_bench_scene)
 endif()
 
+# Playback of kept frames in the whole studio window (issue 25): xvfb-run -a build/release/bench/hv_bench_playback
+if(TARGET hv_studio_lib)
+  add_executable(hv_bench_playback PlaybackBench.cpp)
+  target_link_libraries(hv_bench_playback PRIVATE hv_studio_lib Qt6::Test benchmark::benchmark)
+  target_compile_definitions(hv_bench_playback PRIVATE HV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  hv_program_defaults(hv_bench_playback)
+endif()
+
 add_executable(hv_bench_centre CentreRefinerBench.cpp)
 target_link_libraries(hv_bench_centre PRIVATE hv_core_internal benchmark::benchmark)
 hv_program_defaults(hv_bench_centre)
