@@ -63,7 +63,21 @@ QColor ViewGallery::selectedColour() { return {255, 200, 40}; }
 ViewGallery::ViewGallery(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
   setObjectName("viewGallery");
   setMouseTracking(false);
-  connect(document_, &StudioDocument::frameChanged, this, &ViewGallery::refresh);
+  // A kept frame's analysisReady follows its frameChanged at once: the views are drawn once, for it. Should
+  // it not come (the frame is analysed again, or its views cannot be drawn), the kept numbers are shown.
+  connect(document_, &StudioDocument::frameChanged, this, [this](int index) {
+    if (!document_->analysis(index)) {
+      refresh();
+      return;
+    }
+    refreshPending_ = true;
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+          if (refreshPending_) refresh();
+        },
+        Qt::QueuedConnection);
+  });
   connect(document_, &StudioDocument::analysisReady, this, [this](int index) {
     if (index == document_->frameIndex()) refresh();
   });
@@ -81,6 +95,7 @@ ViewGallery::~ViewGallery() = default;
 ViewInspector* ViewGallery::inspector() const { return inspector_; }
 
 void ViewGallery::refresh() {
+  refreshPending_ = false;
   const FrameAnalysis* a = document_->currentAnalysis();
   const std::optional<Estimate> estimate = document_->currentEstimate();
   if (!a || !estimate) {
@@ -129,6 +144,10 @@ QString ViewGallery::jointName(int joint) const {
 void ViewGallery::layoutCells() {
   const int count = views_.empty() ? 25 : static_cast<int>(views_.size());
   const int w = std::max(1, width()), h = std::max(1, height());
+  // Fitting the labels measures text for every column count: done again only when what it depends on changed.
+  const QString key = QString("%1 %2 %3 %4").arg(count).arg(w).arg(h).arg(font().key());
+  if (key == layoutKey_) return;
+  layoutKey_ = key;
   struct Fit {
     int columns, cellWidth, cellHeight, side, px;
   };
@@ -228,16 +247,23 @@ void ViewGallery::setAnalysis(const FrameAnalysis& a, const JointLayout& layout,
   // A kept analysis may come without its rendered views (they follow with analysisReady): its views show
   // no depth until then, and their joints and numbers already.
   const bool rendered = a.renderedViewsMm.size() >= static_cast<size_t>(count) * size * size;
+  // Each whole millimetre of the cube's depth has its grey, the same as depthGrey gives it: a table of
+  // them colours the 25 views without a division per pixel.
+  const QRgb noDepth = kNoDepth.rgb(), nearest = depthGrey(0), farthest = depthGrey(1);
+  const int lowMm = static_cast<int>(std::floor(nearMm)), highMm = static_cast<int>(std::ceil(farMm));
+  std::vector<QRgb> greys(rendered && highMm >= lowMm ? static_cast<size_t>(highMm - lowMm + 1) : 0);
+  for (int d = lowMm; d <= highMm && !greys.empty(); ++d)
+    greys[static_cast<size_t>(d - lowMm)] = depthGrey((static_cast<float>(d) - nearMm) / (farMm - nearMm));
   for (int v = 0; v < count; ++v) {
     View& out = views_[static_cast<size_t>(v)];
     out.image = QImage(size, size, QImage::Format_RGB32);
-    out.image.fill(kNoDepth);
     const std::int32_t* depth = rendered ? a.renderedViewsMm.data() + static_cast<size_t>(v) * size * size : nullptr;
+    if (!depth) out.image.fill(kNoDepth);
     for (int y = 0; depth && y < size; ++y) {
       auto* row = reinterpret_cast<QRgb*>(out.image.scanLine(y));
       for (int x = 0; x < size; ++x) {
         const std::int32_t d = depth[y * size + x];
-        row[x] = d <= 0 ? kNoDepth.rgb() : depthGrey((static_cast<float>(d) - nearMm) / (farMm - nearMm));
+        row[x] = d <= 0 ? noDepth : d < lowMm ? nearest : d > highMm ? farthest : greys[static_cast<size_t>(d - lowMm)];
       }
     }
     const Eigen::MatrixX3d& uvd = a.views[static_cast<size_t>(v)].uvdCrop;

@@ -124,6 +124,8 @@ class ViewGallery : public QWidget {
   // The layout: cells of cellWidth_ x cellHeight_, images of imageSide_, in columns_ columns.
   int columns_ = 5, cellWidth_ = 1, cellHeight_ = 1, imageSide_ = 1, fontPx_ = 10, left_ = 0, top_ = 0;
   QPointer<ViewInspector> inspector_;
+  QString layoutKey_;            // what the layout was fitted for: the view count, the size, the font
+  bool refreshPending_ = false;  // a frame changed and its analysis is on its way
 };
 
 }  // namespace hv::widgets
