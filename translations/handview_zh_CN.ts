@@ -610,6 +610,10 @@
         <source>Centre this frame's crop on the hand where you click; the frames after follow it</source>
         <translation>将本帧的裁剪中心放在您点击的手上;之后的帧随之跟踪</translation>
     </message>
+    <message>
+        <source>&amp;Second Run's Estimate</source>
+        <translation>第二次运行的估计(&amp;S)</translation>
+    </message>
 </context>
 <context>
     <name>hv::studio::NextDisagreementReaction</name>
@@ -1050,8 +1054,16 @@
         <translation>,距真值中心 %1 mm</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;frame %8 of %9 (PgUp/PgDn)&lt;br&gt;%7&lt;br&gt;%2 × %3 pixels&lt;br&gt;camera fx %4, fy %5&lt;br&gt;%6 points</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;第 %8 帧,共 %9 帧(PgUp/PgDn)&lt;br&gt;%7&lt;br&gt;%2 × %3 像素&lt;br&gt;相机 fx %4, fy %5&lt;br&gt;%6 个点</translation>
+        <source>PgUp, PgDn: the previous, the next frame</source>
+        <translation>PgUp、PgDn：上一帧、下一帧</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;frame %2 of %3&lt;br&gt;%4</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;第 %2 帧 / 共 %3 帧&lt;br&gt;%4</translation>
+    </message>
+    <message>
+        <source>%1 × %2 pixels&lt;br&gt;camera fx %3, fy %4&lt;br&gt;%5 points</source>
+        <translation>%1 × %2 像素&lt;br&gt;相机 fx %3，fy %4&lt;br&gt;%5 个点</translation>
     </message>
 </context>
 <context>

@@ -256,6 +256,8 @@ void MainWindow::createViewMenu() {
                                  "picked");
   new SkeletonVisibilityReaction(skeletons->addAction(tr("&Corrected Joints")), scene_, Skeleton::Corrected,
                                  "corrected");
+  new SkeletonVisibilityReaction(skeletons->addAction(tr("&Second Run's Estimate")), scene_, Skeleton::SecondRun,
+                                 "second_run");
   viewMenu_->addSeparator();
   QAction* next = viewMenu_->addAction(tr("&Next Frame"));
   next->setShortcut(QKeySequence(Qt::Key_PageDown));
@@ -302,8 +304,11 @@ void MainWindow::createDocks() {
     viewMenu_->addAction(d->toggleViewAction());
     return d;
   };
-  dock(tr("Frame"), "frameDock", scrolled(new widgets::FrameInfoPanel(document_, scene_), this),
-       Qt::RightDockWidgetArea);
+  auto* frameInfo = new widgets::FrameInfoPanel(document_, scene_);
+  QScrollArea* frame = scrolled(frameInfo, this);
+  // Which frame, and what placed its crop, stay in view where the column has the room.
+  new WholePanelBehavior(frame, [frameInfo](int width) { return frameInfo->essentialHeightForWidth(width); });
+  dock(tr("Frame"), "frameDock", frame, Qt::RightDockWidgetArea);
   QScrollArea* selection = scrolled(new widgets::SelectionPanel(document_), this);
   new WholePanelBehavior(selection);
   dock(tr("Selection"), "selectionDock", selection, Qt::RightDockWidgetArea);

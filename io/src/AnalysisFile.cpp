@@ -560,8 +560,10 @@ AnalysisFileReader::AnalysisFileReader(const std::string& path) : state_(std::ma
   H5Sget_simple_extent_dims(space.get(), &n, nullptr);
   s.frames = s.column<int>(s.col("frame"), 0, n);
   for (const Column& c : s.cols) {  // shape and type checks only
-    if (c.fileType >= 0) s.column<char>(Column{c.name, c.fileType, c.memType, c.tail}, 0, 0);
-    else s.strings(c, n, 0);
+    if (c.fileType >= 0)
+      s.column<char>(Column{c.name, c.fileType, c.memType, c.tail}, 0, 0);
+    else
+      s.strings(c, n, 0);
   }
 }
 

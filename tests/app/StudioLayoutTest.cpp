@@ -3,9 +3,11 @@
 // window (labels, buttons, check boxes, combo boxes, group box titles, tabs, dock titles) must fit its
 // widget, lie inside the part of its parents that is shown, and not overlap a sibling's text; the docks
 // whose every line matters (the selection: its fused error, teacher against student) show all of it
-// without scrolling; and the window must be the size asked for (its minimum never larger).
+// without scrolling, the frame dock (from 700 pixels of height) at least which frame it is and what placed
+// the crop; and the window must be the size asked for (its minimum never larger).
 #include "MainWindow.h"
 #include "StudioTranslator.h"
+#include "hv/widgets/FrameInfoPanel.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/VtkViewWidget.h"
 
@@ -247,6 +249,20 @@ class StudioLayoutTest : public QObject {
     }
   }
 
+  // The frame dock's first lines (the frame, the hand, what placed the crop) are in view unscrolled.
+  void checkFrameDock(QWidget& window, const QString& where) {
+    auto* info = window.findChild<hv::widgets::FrameInfoPanel*>("frameInfo");
+    if (!info || !shown(info) || window.height() < 700) return;  // a small screen: the column has no room
+    auto* scroll = qobject_cast<QScrollArea*>(info->parentWidget()->parentWidget());
+    if (!scroll) return problem(where, "the frame panel is not in a scroll area");
+    const int need = info->essentialHeightForWidth(info->width());
+    const int have = scroll->viewport()->height();
+    if (have + 1 < need || scroll->verticalScrollBar()->value() != 0)
+      problem(where, QString("the frame dock shows %1 px of the first %2 px (the frame, the hand, the locator)")
+                         .arg(have)
+                         .arg(need));
+  }
+
   void walkLayouts(const QString& language) {
     if (!language.isEmpty()) hv::studio::StudioTranslator::install(*qApp, QLocale(language));
     struct BackToEnglish {
@@ -289,6 +305,7 @@ class StudioLayoutTest : public QObject {
                                .arg(window.minimumSizeHint().height()));
           }
           checkWindow(window, where);
+          checkFrameDock(window, where);
           if (qEnvironmentVariableIsSet("HV_LAYOUT_SHOTS")) {
             window.grab().save(QString("%1/layout-%2-%3x%4-n%5%6.png")
                                    .arg(qEnvironmentVariable("HV_LAYOUT_SHOTS"), name)

@@ -8,6 +8,9 @@
 
 #include <QFileInfo>
 #include <QRegularExpression>
+#include <QTextDocument>
+
+#include <cmath>
 
 namespace hv::widgets {
 
@@ -15,8 +18,10 @@ FrameInfoPanel::FrameInfoPanel(StudioDocument* document, const SceneView* scene,
     : QLabel(tr("No recording open."), parent), document_(document), scene_(scene) {
   setObjectName("frameInfo");
   setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  setMargin(8);
+  // Less above and below than beside: at 640 pixels of height every line of the right column counts.
+  setContentsMargins(8, 4, 8, 4);
   setWordWrap(true);
+  setToolTip(tr("PgUp, PgDn: the previous, the next frame"));
   // After the scene's own slot (connected first): the point count is the frame's.
   connect(document_, &StudioDocument::frameChanged, this, &FrameInfoPanel::refresh);
   connect(document_, &StudioDocument::analysisReady, this, &FrameInfoPanel::refresh);
@@ -36,17 +41,29 @@ QString FrameInfoPanel::centreBy() const {
   return document_->bundle().centreRefiner() ? "refined" : "depth";
 }
 
+int FrameInfoPanel::essentialHeightForWidth(int width) const {
+  const QString html = essential_.isEmpty() ? text() : essential_;
+  QTextDocument doc;
+  doc.setDefaultFont(font());
+  doc.setDocumentMargin(0);
+  doc.setHtml(html);
+  const QMargins m = contentsMargins();
+  const int frame = 2 * frameWidth();
+  doc.setTextWidth(std::max(1, width - frame - m.left() - m.right()));
+  return static_cast<int>(std::ceil(doc.size().height())) + frame + m.top() + m.bottom();
+}
+
 void FrameInfoPanel::refresh() {
   if (!document_->isOpen()) return;
   const DepthFrame& frame = document_->frame();
-  QString hand;
+  QString hand, locator;
   if (const FrameAnalysis* a = document_->currentAnalysis()) {
     hand = tr("hand at u %1, v %2, %3 mm")
                .arg(a->crop.centreUvd.x(), 0, 'f', 1)
                .arg(a->crop.centreUvd.y(), 0, 'f', 1)
-               .arg(a->crop.centreUvd.z(), 0, 'f', 0);
+               .arg(a->crop.centreUvd.z(), 0, 'f', 0) +
+           "<br>";
     const QString by = centreBy();
-    QString locator;
     if (by == "gt")
       locator = tr("crop centred on the ground truth");
     else if (by == "seed")
@@ -64,30 +81,32 @@ void FrameInfoPanel::refresh() {
       const double offMm = (frame.intrinsics.uvdToXyz(a->crop.centreUvd) - frame.intrinsics.uvdToXyz(truthUvd)).norm();
       locator += tr(", %1 mm from the ground truth's centre").arg(offMm, 0, 'f', 1);
     }
-    hand += "<br>" + locator;
   } else {
     const QString failure = document_->analysisFailure(document_->frameIndex());
-    hand = failure.isEmpty() ? tr("locating the hand\u2026") : failure;
+    locator = failure.isEmpty() ? tr("locating the hand\u2026") : failure;
   }
   // People count frames from 1, the recordings' own frame names from 0: the name is shown only where it
   // says something else (a file's name), so that one frame never carries two numbers.
   const QString recordingName = QString::fromStdString(document_->recording()->name());
   QString frameName = QString::fromStdString(frame.name);
   if (frameName.contains(QRegularExpression("\\bframe \\d+")) || frameName == recordingName) frameName.clear();
-  // Where the hand is and what placed the crop there come before the recording's fixed facts.
-  setText(tr("<b>%1</b><br>frame %8 of %9 (PgUp/PgDn)<br>%7<br>%2 \u00d7 %3 pixels<br>camera fx %4, fy %5<br>"
-             "%6 points")
-              .arg(frameName.isEmpty()
-                       ? recordingName.toHtmlEscaped()
-                       : tr("%1 \u00b7 %2").arg(recordingName.toHtmlEscaped(), frameName.toHtmlEscaped()))
+  // Which frame this is and what placed the crop come first and are always in view
+  // (essentialHeightForWidth); where exactly the hand is and the recording's fixed facts may scroll.
+  essential_ =
+      tr("<b>%1</b><br>frame %2 of %3<br>%4")
+          .arg(frameName.isEmpty() ? recordingName.toHtmlEscaped()
+                                   : tr("%1 \u00b7 %2").arg(recordingName.toHtmlEscaped(), frameName.toHtmlEscaped()))
+          .arg(document_->frameIndex() + 1)
+          .arg(document_->frameCount())
+          .arg(locator);
+  setText(essential_ + "<br>" + hand +
+          tr("%1 \u00d7 %2 pixels<br>camera fx %3, fy %4<br>%5 points")
               .arg(frame.width())
               .arg(frame.height())
               .arg(frame.intrinsics.fx)
               .arg(frame.intrinsics.fy)
-              .arg(scene_->pointCount())
-              .arg(hand)
-              .arg(document_->frameIndex() + 1)
-              .arg(document_->frameCount()));
+              .arg(scene_->pointCount()));
+  updateGeometry();
 }
 
 }  // namespace hv::widgets

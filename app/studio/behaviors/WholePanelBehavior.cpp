@@ -1,22 +1,30 @@
 // The scroll area of a panel that must be seen whole, asking for the panel's height.
 #include "behaviors/WholePanelBehavior.h"
 
+#include <QDockWidget>
 #include <QEvent>
+#include <QMainWindow>
 #include <QScrollArea>
-#include <QTimer>
 
 namespace hv::studio {
 
-WholePanelBehavior::WholePanelBehavior(QScrollArea* scroll) : QObject(scroll), scroll_(scroll) {
+WholePanelBehavior::WholePanelBehavior(QScrollArea* scroll, std::function<int(int)> height)
+    : QObject(scroll), scroll_(scroll), height_(std::move(height)) {
   scroll_->installEventFilter(this);
+  // A panel with a layout asks itself for a new layout; a plain widget (a label) asks its parent, the viewport.
+  scroll_->viewport()->installEventFilter(this);
   if (scroll_->widget()) scroll_->widget()->installEventFilter(this);
   fit();
 }
 
 bool WholePanelBehavior::eventFilter(QObject* watched, QEvent* event) {
-  // A new width rewraps the text; new text (a frame's result) may take more lines.
-  if ((watched == scroll_ && event->type() == QEvent::Resize) ||
-      (watched == scroll_->widget() && event->type() == QEvent::LayoutRequest)) {
+  // A new size rewraps the text, or leaves a part less room than it needs (the column's other docks
+  // changed); new text (a frame's result) may take more lines; so may a new font (presenter mode).
+  const QEvent::Type type = event->type();
+  const bool panel = watched == scroll_->widget();
+  if ((watched == scroll_ && (type == QEvent::Resize || type == QEvent::Show)) ||
+      (panel && type == QEvent::FontChange) ||
+      ((panel || watched == scroll_->viewport()) && type == QEvent::LayoutRequest)) {
     fit();
   }
   return QObject::eventFilter(watched, event);
@@ -27,10 +35,25 @@ void WholePanelBehavior::fit() {
   if (!panel) return;
   // The width without a vertical scroll bar: with the whole panel in view there is none.
   const int width = scroll_->contentsRect().width();
+  if (height_) return fitPart(width);
   int height = panel->hasHeightForWidth() ? panel->heightForWidth(width) : -1;
   if (height < 0) height = panel->sizeHint().height();
   height += scroll_->height() - scroll_->contentsRect().height();
   if (height != scroll_->minimumHeight()) scroll_->setMinimumHeight(height);
+}
+
+void WholePanelBehavior::fitPart(int width) {
+  // Asked of the dock layout rather than made its minimum: the window never grows for it (a hidden
+  // dock's stale width would), and where the other docks are at their own minimum the part scrolls.
+  // Like a minimum, it holds against dragging the dock's edge while the column has the room.
+  auto* dock = qobject_cast<QDockWidget*>(scroll_->parentWidget());
+  auto* window = dock ? qobject_cast<QMainWindow*>(dock->parentWidget()) : nullptr;
+  if (!window || !scroll_->isVisible() || dock->isFloating() || resizing_) return;
+  const int missing = height_(width) - scroll_->viewport()->height();
+  if (missing <= 0) return;
+  resizing_ = true;
+  window->resizeDocks({dock}, {dock->height() + missing}, Qt::Vertical);
+  resizing_ = false;
 }
 
 }  // namespace hv::studio

@@ -1,9 +1,13 @@
 // A dock's scrolled panel whose every line matters (the selection's fused error, teacher against
 // student): its scroll area asks the dock for the height the panel takes at the width it has, so the
-// other docks give up room instead and it never needs scrolling.
+// other docks give up room instead and it never needs scrolling. Given a height function, the dock is
+// asked for the height of the part of the panel that it measures (the rest may scroll), as far as the
+// other docks of its column can give it up.
 #pragma once
 
 #include <QObject>
+
+#include <functional>
 
 class QScrollArea;
 
@@ -13,14 +17,17 @@ class WholePanelBehavior : public QObject {
   Q_OBJECT
 
  public:
-  explicit WholePanelBehavior(QScrollArea* scroll);
+  explicit WholePanelBehavior(QScrollArea* scroll, std::function<int(int width)> height = {});
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void fit();
+  void fitPart(int width);
   QScrollArea* scroll_;
+  std::function<int(int)> height_;
+  bool resizing_ = false;
 };
 
 }  // namespace hv::studio

@@ -17,11 +17,15 @@ class FrameInfoPanel : public QLabel {
   // What placed the current frame's crop, in the words of FrameResult::centreBy: gt, file, depth,
   // refined or seed (the user's click); empty with nothing open.
   QString centreBy() const;
+  // The height, at `width`, of the lines that say which frame this is, where the hand is and what placed
+  // the crop: the part of the panel the dock always shows.
+  int essentialHeightForWidth(int width) const;
 
  private:
   void refresh();
   StudioDocument* document_;
   const SceneView* scene_;
+  QString essential_;
 };
 
 }  // namespace hv::widgets
