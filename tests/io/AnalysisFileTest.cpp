@@ -216,3 +216,11 @@ TEST(AnalysisFile, readsVersion1) {
   EXPECT_FALSE(frames.front().name.empty());
   EXPECT_EQ(frames.front().analysis.views.size(), 25u);
 }
+
+// Found by fuzzing (`hv_fuzz_analysis`, 2026-12-18): an object header whose claimed size makes HDF5's
+// metadata cache ask for about 17 EB while the file is opened. The allocation fails, HDF5 fails the open,
+// and the file is refused naming it.
+TEST(AnalysisFile, refusesAFileWhoseHeaderClaimsExabytes) {
+  const std::string path = test::dataPath("analysis/claims-exabytes.h5");
+  EXPECT_EQ(errorOf(path), path + ": damaged HDF5 file (HDF5 cannot open it)");
+}

@@ -35,4 +35,10 @@ pkg_check_modules(HDF5_TEST QUIET IMPORTED_TARGET hdf5-serial)
 if(HDF5_TEST_FOUND)
   hv_gtest(hv_io_analysis_file_test io AnalysisFileTest.cpp)
   target_link_libraries(hv_io_analysis_file_test PRIVATE hv_io PkgConfig::HDF5_TEST)
+  if(HV_SANITIZE)
+    # HDF5 asks for exabytes while opening a crafted file (AnalysisFileTest): as the system allocator
+    # does, ASan answers null, which HDF5 handles; everything else of the suite's ASan options stays.
+    set_tests_properties(hv_io_analysis_file_test PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:halt_on_error=1:allocator_may_return_null=1")
+  endif()
 endif()
