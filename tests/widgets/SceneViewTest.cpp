@@ -582,7 +582,7 @@ class SceneViewTest : public QObject {
 
   // Neighbouring cameras' labels never cover one another, from any direction: a label that would rises
   // over the one below it, still over its own camera.
-  void labelsNeverCoverOneAnother() {
+  void labelsNeverCoverOneAnotherNorTheLegend() {
     Fixture f;
     QVERIFY(setUp(f));
     hideSkeletons(f.scene);
@@ -603,7 +603,11 @@ class SceneViewTest : public QObject {
         const std::optional<QPoint> at = project(f.scene, hv::CameraRigLayer::cameraCentre(rig, v, c), image);
         const QRect r = f.scene.labelRect(v);
         if (!at || r.isEmpty()) continue;
-        QVERIFY(r.bottom() < at->y() && std::abs(r.center().x() - at->x()) <= 2);
+        // Above its camera, or pushed below the legend, which no label covers.
+        const QRect legend = f.scene.legendRect();
+        QVERIFY2(!r.intersects(legend), qPrintable(QString("view %1's label covers the legend").arg(v)));
+        QVERIFY(std::abs(r.center().x() - at->x()) <= 2);
+        QVERIFY(r.bottom() < at->y() || r.top() > legend.bottom());
         lifted += at->y() - r.bottom() > int(12 * f.scene.devicePixelRatioF());
         for (const QRect& other : rects)
           QVERIFY2(!other.intersects(r),

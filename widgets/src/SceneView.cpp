@@ -273,6 +273,9 @@ void SceneView::arrangeLabels() {
   std::sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.at.y() < y.at.y(); });
   const double gap = 2 * pixelScale();
   std::vector<QRectF> placed;  // x right, y up: top() is the lower edge
+  QRectF legend;
+  if (const QRect r = legendRect(); !r.isEmpty())
+    legend = QRectF(r.left(), renderWindow()->GetSize()[1] - r.bottom() - 1, r.width(), r.height());
   for (const Item& item : items) {
     const QSizeF size = labels_[size_t(item.view)]->size();
     double lift = labelLift();
@@ -282,6 +285,9 @@ void SceneView::arrangeLabels() {
       if (hit == placed.end()) break;
       lift = hit->bottom() + gap - item.at.y();
     }
+    // The legend in the top-left corner is not covered: a label that would lie on it goes below it.
+    if (legend.intersects(QRectF(item.at.x() - size.width() / 2, item.at.y() + lift, size.width(), size.height())))
+      lift = legend.top() - gap - size.height() - item.at.y();
     placed.emplace_back(item.at.x() - size.width() / 2, item.at.y() + lift, size.width(), size.height());
     if (lift != labelLift_[size_t(item.view)]) {
       labels_[size_t(item.view)]->setAnchor(item.anchor, lift);
