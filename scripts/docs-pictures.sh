@@ -28,3 +28,9 @@ shoot() {
 shoot docs/images/studio.png --frame 41
 shoot docs/images/studio-zh_CN.png --frame 41 --language zh_CN
 shoot docs/images/teaching.png --frame 41 --teaching 6
+# Annotating: a copy of the demo with the annotations of scripts/docs-pictures-annotations.json beside it.
+cp -r "$demo" "$work/demo"
+cp scripts/docs-pictures-annotations.json "$work/demo.annotations.json"
+xvfb-run -a -s '-screen 0 1920x1200x24' "$studio" --screenshot docs/images/annotation.png --size 1280x800 \
+  --results "$results" --frame 41 --raise annotation "$work/demo"
+echo "wrote docs/images/annotation.png"

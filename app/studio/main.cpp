@@ -8,6 +8,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QEvent>
 #include <QTimer>
 #include <chrono>
@@ -63,6 +64,11 @@ int main(int argc, char** argv) {
                              "where a frame has it).",
                              "name");
   parser.addOption(locator);
+  QCommandLineOption raise("raise",
+                           "Bring the dock <name> to the front of its tabs: annotation or metrics (the two share "
+                           "a place), or any other dock.",
+                           "name");
+  parser.addOption(raise);
   parser.addPositionalArgument("recording", "A depth recording or image to open.", "[recording]");
   parser.process(app);
   hv::studio::StudioTranslator::install(app, hv::studio::StudioTranslator::chosenLocale(parser.value(language)));
@@ -91,6 +97,17 @@ int main(int argc, char** argv) {
   }
   if (!files.isEmpty() && parser.value(frame).toInt() > 1) document->goToFrame(parser.value(frame).toInt() - 1);
   if (parser.isSet(teaching)) window.showTeachingMode(parser.value(teaching).toInt());
+  if (parser.isSet(raise)) {
+    auto* dock = window.findChild<QDockWidget*>(parser.value(raise) + "Dock");
+    if (!dock) {
+      std::fprintf(stderr, "handview-studio: --raise %s: no such dock\n",
+                   parser.value(raise).toLocal8Bit().constData());
+      if (batch) return 1;
+    } else {
+      dock->show();
+      dock->raise();
+    }
+  }
 
   if (batch) {
     // The picture shows the frame's analysis (on a CPU it takes a second or two): taken once it is there,
