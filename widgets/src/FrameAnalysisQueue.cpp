@@ -13,7 +13,10 @@ FrameAnalysisQueue::FrameAnalysisQueue(AnalysisStore* store, QObject* parent) : 
   connect(&watcher_, &QFutureWatcherBase::finished, this, &FrameAnalysisQueue::finished);
 }
 
-FrameAnalysisQueue::~FrameAnalysisQueue() { watcher_.waitForFinished(); }
+FrameAnalysisQueue::~FrameAnalysisQueue() {
+  watcher_.waitForFinished();
+  prepared_.waitForFinished();
+}
 
 void FrameAnalysisQueue::reset(std::shared_ptr<const Pipeline> pipeline,
                                std::shared_ptr<const RecordingSource> recording) {
@@ -53,6 +56,37 @@ void FrameAnalysisQueue::remember(int index, std::shared_ptr<FrameAnalysis> anal
     rendered_.erase(recent_.back());
     recent_.pop_back();
   }
+}
+
+void FrameAnalysisQueue::prepare(int index) {
+  if (!analyzer_ || index < 0 || index >= recording_->frameCount() || stale_.count(index)) return;
+  if (prepared_.isRunning() || (preparedIndex_ == index && preparedGeneration_ == generation_)) return;
+  const std::shared_ptr<const AnalysedFrame> kept = store_->get(index);
+  if (!kept || !kept->ok()) return;
+  preparedIndex_ = index;
+  preparedGeneration_ = generation_;
+  const bool drawn = rendered_.count(index) > 0;
+  prepared_ = QtConcurrent::run([recording = recording_, kept, index, drawn, prefilter = options_.prefilter] {
+    Prepared out;
+    out.kept = kept;
+    try {
+      out.frame = recording->frame(index);
+      if (!drawn) out.analysis = std::make_shared<FrameAnalysis>(kept->rerender(*out.frame, prefilter));
+    } catch (const std::exception&) {
+      out.analysis.reset();  // request() draws them again, and says why they cannot be
+    }
+    return out;
+  });
+}
+
+std::optional<DepthFrame> FrameAnalysisQueue::takePrepared(int index) {
+  if (preparedIndex_ != index || preparedGeneration_ != generation_ || !prepared_.isValid()) return std::nullopt;
+  preparedIndex_ = -1;
+  Prepared out = prepared_.result();
+  prepared_ = {};
+  // Drawn from what is still kept for the frame (not re-seeded or analysed again meanwhile): shown as is.
+  if (out.analysis && !stale_.count(index) && store_->get(index) == out.kept) remember(index, std::move(out.analysis));
+  return std::move(out.frame);
 }
 
 void FrameAnalysisQueue::request(int index, const DepthFrame* frame) {

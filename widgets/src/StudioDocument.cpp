@@ -105,10 +105,17 @@ void StudioDocument::open(const QString& path) {
 void StudioDocument::showFrame(int index) {
   if (!recording_) return;
   index = std::clamp(index, 0, recording_->frameCount() - 1);
-  frame_ = recording_->frame(index);
+  if (std::optional<DepthFrame> prepared = queue_->takePrepared(index))
+    frame_ = std::move(prepared);  // read, and its views drawn, while the previous frame was painted
+  else
+    frame_ = recording_->frame(index);
   frameIndex_ = index;
   emit frameChanged(index);
   queue_->request(index, &*frame_);
+}
+
+void StudioDocument::prepareFrame(int index) {
+  if (recording_) queue_->prepare(index);
 }
 
 void StudioDocument::goToFrame(int index) {

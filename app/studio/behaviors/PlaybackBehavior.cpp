@@ -56,15 +56,18 @@ void PlaybackBehavior::stop() {
   rate_->clear();
 }
 
+int PlaybackBehavior::nextFrame() const {
+  const int next = document_->frameIndex() + 1;
+  if (next < document_->frameCount()) return next;
+  return loop_->isChecked() ? 0 : -1;
+}
+
 void PlaybackBehavior::advance() {
   if (!playing() || !document_->isOpen()) return;
-  int next = document_->frameIndex() + 1;
-  if (next >= document_->frameCount()) {
-    if (!loop_->isChecked()) {
-      play_->setChecked(false);
-      return;
-    }
-    next = 0;
+  const int next = nextFrame();
+  if (next < 0) {
+    play_->setChecked(false);
+    return;
   }
   awaiting_ = next;
   // A kept frame's analysisReady comes during goToFrame; any later one means playback waited for it.
@@ -84,6 +87,8 @@ void PlaybackBehavior::arrived(int index) {
   emit frameShown(index);
   showRate();
   scheduleNext();
+  // The next frame is read and its views drawn on a worker while this one is painted.
+  if (const int next = nextFrame(); next >= 0) document_->prepareFrame(next);
 }
 
 void PlaybackBehavior::scheduleNext() {

@@ -34,6 +34,7 @@ class PlaybackBehavior : public QObject {
  private:
   void start();
   void stop();
+  int nextFrame() const;  // after the current one, -1 at the end without Loop
   void advance();
   void arrived(int index);
   void scheduleNext();

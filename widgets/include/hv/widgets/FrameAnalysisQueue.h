@@ -38,6 +38,13 @@ class FrameAnalysisQueue : public QObject {
   // Frame `index`: analysisReady(index) at once when it is kept (`frame`, when given, is that frame as
   // read, so that it is not read again), else once the worker has it.
   void request(int index, const DepthFrame* frame = nullptr);
+  // Frame `index` read and, as it is kept, its views drawn again on a worker: the frame playback shows
+  // next, ready when it is asked for. Nothing for a frame not kept (its analysis is request()'s to start)
+  // or while another is being prepared.
+  void prepare(int index);
+  // The frame prepare(index) read, its views then kept as if shown (request() finds them); waits for a
+  // prepare under way. Nothing when this frame was not prepared or could not be read.
+  std::optional<DepthFrame> takePrepared(int index);
   // The analysis with its rendered views for the frames last shown, else the kept numbers, else null.
   const FrameAnalysis* analysis(int index) const;
   QString failure(int index) const;  // why frame `index` has no analysis, or empty
@@ -66,6 +73,11 @@ class FrameAnalysisQueue : public QObject {
     std::shared_ptr<FrameAnalysis> analysis;
     AnalysedFrame kept;
   };
+  struct Prepared {
+    std::optional<DepthFrame> frame;
+    std::shared_ptr<FrameAnalysis> analysis;    // its views drawn; null when they could not be
+    std::shared_ptr<const AnalysedFrame> kept;  // what they were drawn from
+  };
   void start(int index);
   void finished();
   void remember(int index, std::shared_ptr<FrameAnalysis> analysis);
@@ -83,6 +95,8 @@ class FrameAnalysisQueue : public QObject {
   std::set<int> stale_;    // kept frames to analyse again (re-seeded, or tracked from an old seed)
   std::set<int> seeded_;   // frames the user re-seeded
   std::list<int> recent_;  // most recent first
+  QFuture<Prepared> prepared_;
+  int preparedIndex_ = -1, preparedGeneration_ = 0;
   int generation_ = 0, runningGeneration_ = 0;
   int threads_ = 1;
 };

@@ -48,6 +48,9 @@ class StudioDocument : public QObject {
   void showFrame(int index);
   // showFrame() for the GUI: a frame that cannot be read is reported as problem() instead of thrown.
   void goToFrame(int index);
+  // Frame `index` is likely next (playback's): when kept, it is read and its views drawn on a worker now,
+  // so that showing it costs the GUI thread little. What is shown is the same either way.
+  void prepareFrame(int index);
   bool isOpen() const { return frame_.has_value(); }
   QString path() const { return path_; }
   const RecordingSource* recording() const { return recording_.get(); }
