@@ -8,12 +8,14 @@
 #include "hv/io/HandViewRecording.h"
 #include "hv/io/RecordingSource.h"
 #include "hv/widgets/StudioDocument.h"
+#include "hv/widgets/ViewGallery.h"
 #include "hv/widgets/VtkViewWidget.h"
 
 #include <benchmark/benchmark.h>
 #include <QAbstractButton>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QImage>
 #include <QLabel>
 #include <QSettings>
 #include <QStandardPaths>
@@ -132,6 +134,19 @@ void BM_KeptFrameStep(benchmark::State& state) {
   state.SetLabel("1280x800");
 }
 BENCHMARK(BM_KeptFrameStep)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+
+// The gallery's paint alone (25 views, their skeletons and labels) at its size in the window.
+void BM_GalleryPaint(benchmark::State& state) {
+  Studio& s = studio();
+  auto* gallery = s.window.findChild<hv::widgets::ViewGallery*>();
+  QImage image(gallery->size(), QImage::Format_ARGB32_Premultiplied);
+  for (auto _ : state) {
+    gallery->render(&image);
+    benchmark::DoNotOptimize(image.bits());
+  }
+  state.SetLabel(QString("%1x%2").arg(gallery->width()).arg(gallery->height()).toStdString());
+}
+BENCHMARK(BM_GalleryPaint)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
 
 // With HV_BENCH_PAINTS set: the wall time of every widget's paint events and of the posted events by
 // receiver class, printed at the end, to say which widget a frame's paint goes to.

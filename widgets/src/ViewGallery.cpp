@@ -321,7 +321,7 @@ void ViewGallery::paintView(QPainter& p, int view, const QRectF& r, double lineS
     if (joints.empty()) return;
     for (int pass = 0; pass < 2; ++pass) {
       p.setPen(
-          QPen(pass == 0 ? QColor(0, 0, 0, 170) : colour, pass == 0 ? width + 2 : width, Qt::SolidLine, Qt::RoundCap));
+          QPen(pass == 0 ? QColor(0, 0, 0, 170) : colour, pass == 0 ? width + 2 : width, Qt::SolidLine, Qt::FlatCap));
       for (const auto& [a, b] : bones_) {
         if (a < static_cast<int>(joints.size()) && b < static_cast<int>(joints.size()))
           p.drawLine(at(joints[static_cast<size_t>(a)]), at(joints[static_cast<size_t>(b)]));
