@@ -558,6 +558,15 @@ AnalysisFileReader::AnalysisFileReader(const std::string& path) : state_(std::ma
   hsize_t n = 0;
   if (H5Sget_simple_extent_ndims(space.get()) != 1) throw Error(path + ": damaged analysis file (frame index)");
   H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+  // Every frame's numbers are stored uncompressed, so a file holds at least that many bytes a frame: a
+  // frame index that claims more frames than the file could hold is damage, refused before it is read.
+  hsize_t bytesPerFrame = 0;
+  for (const Column& c : s.cols)
+    if (c.fileType >= 0) bytesPerFrame += c.perFrame() * H5Tget_size(c.fileType);
+  const std::uint64_t fileBytes = FileSystem::fileSize(path);
+  if (n > hsize_t(std::numeric_limits<int>::max()) || n > fileBytes / bytesPerFrame)
+    throw Error(path + ": damaged analysis file (its frame index claims " + std::to_string(n) +
+                " frames, more than its " + std::to_string(fileBytes) + " bytes can hold)");
   s.frames = s.column<int>(s.col("frame"), 0, n);
   for (const Column& c : s.cols) {  // shape and type checks only
     if (c.fileType >= 0)

@@ -224,3 +224,13 @@ TEST(AnalysisFile, refusesAFileWhoseHeaderClaimsExabytes) {
   const std::string path = test::dataPath("analysis/claims-exabytes.h5");
   EXPECT_EQ(errorOf(path), path + ": damaged HDF5 file (HDF5 cannot open it)");
 }
+
+// Found by fuzzing (`hv_fuzz_analysis`, 2026-12-18): a frame index whose extent claims 2^46 + 2 frames made
+// the reader allocate a petabyte for it. A file holds every frame's numbers, so the claim is checked
+// against the file's size first.
+TEST(AnalysisFile, refusesAFrameIndexLongerThanTheFileCouldHold) {
+  const std::string path = test::dataPath("analysis/claims-2e46-frames.h5");
+  const std::string message = errorOf(path);
+  EXPECT_EQ(message.rfind(path + ": damaged analysis file (its frame index claims 70368744177666 frames", 0), 0u)
+      << message;
+}
