@@ -6,6 +6,7 @@
 #include "hv/io/AnalysisFile.h"
 #include "hv/io/HandViewRecording.h"
 #include "hv/io/RecordingAnalyzer.h"
+#include "hv/io/RecordingSource.h"
 #include "hv/io/RunComparison.h"
 #include "hv/widgets/AnalysisStore.h"
 #include "hv/widgets/AnnotationDocument.h"
@@ -123,6 +124,68 @@ class StudioDocumentTest : public QObject {
       QVERIFY(again.views[v].xyzMm == first.views[v].xyzMm);
       QVERIFY(again.views[v].uvdCrop == first.views[v].uvdCrop);
     }
+  }
+
+  // Playback prepares the next frame on a worker: shown, it is the frame and the views that reading and
+  // drawing it on the spot give, at once; a preparation is for the frame asked for only, a frame not kept
+  // is not prepared, and a frame re-seeded after it was prepared shows its new analysis.
+  void preparedFrameIsTheFrameReadOnTheSpot() {
+    StudioDocument document;
+    const QString path = t::synthRecording(dir_, "prepared", 8);
+    QVERIFY(t::openOnTinyModel(document, dir_, path));
+    const int kept = hv::widgets::FrameAnalysisQueue::kRenderedFrames + 2;
+    std::vector<hv::FrameAnalysis> first;
+    for (int i = 0; i < kept; ++i) {
+      document.goToFrame(i);
+      QVERIFY(t::waitForAnalysis(document, i));
+      first.push_back(*document.currentAnalysis());
+    }
+    const auto recording = hv::openRecording(path.toStdString());
+    for (int i : {0, 1, 0}) {  // 0 and 1 have no views drawn any more; then 0's are drawn again
+      document.prepareFrame(i);
+      QTest::qWait(20);  // the worker runs meanwhile, as while playback paints
+      QSignalSpy ready(&document, &StudioDocument::analysisReady);
+      document.goToFrame(i);
+      QCOMPARE(ready.count(), 1);  // at once: no worker ran for it
+      QCOMPARE(document.frameIndex(), i);
+      QVERIFY(document.frame().depthMm == recording->frame(i).depthMm);
+      QVERIFY(document.currentAnalysis()->renderedViewsMm == first[static_cast<size_t>(i)].renderedViewsMm);
+      QVERIFY(document.currentAnalysis()->crop.depthMm == first[static_cast<size_t>(i)].crop.depthMm);
+    }
+    // Prepared, then shown after another frame: the preparation is for the frame asked for only.
+    document.prepareFrame(2);
+    document.goToFrame(3);
+    QVERIFY(document.frame().depthMm == recording->frame(3).depthMm);
+    QVERIFY(document.currentAnalysis()->renderedViewsMm == first[3].renderedViewsMm);
+    document.goToFrame(2);
+    QVERIFY(document.frame().depthMm == recording->frame(2).depthMm);
+    QVERIFY(document.currentAnalysis()->renderedViewsMm == first[2].renderedViewsMm);
+    // Not kept: nothing prepared, the frame is analysed when shown.
+    document.prepareFrame(kept);
+    document.goToFrame(kept);
+    QVERIFY(document.analysing());
+    QVERIFY(t::waitForAnalysis(document, kept));
+    // Prepared, then re-seeded: the frame is analysed again from the new centre, and shown again it has
+    // the new analysis's views.
+    document.goToFrame(0);
+    document.prepareFrame(0);
+    QTest::qWait(20);
+    const hv::DepthFrame& frame = document.frame();
+    const Eigen::Vector3d centre = first[0].crop.centreUvd;
+    int seedU = -1, seedV = -1;
+    for (int d = 6; d < 40 && seedU < 0; ++d) {  // a pixel on the hand beside the old centre
+      const int u = int(std::lround(centre.x())) + d, v = int(std::lround(centre.y()));
+      if (u < frame.width() && frame.depthMm[size_t(v) * frame.width() + u] > 0) seedU = u, seedV = v;
+    }
+    QVERIFY(seedU >= 0);
+    QSignalSpy analysed(&document, &StudioDocument::analysisReady);
+    document.reseedHand(seedU, seedV);
+    QVERIFY(analysed.count() > 0 || analysed.wait(60000));
+    const hv::FrameAnalysis reseeded = *document.currentAnalysis();
+    QVERIFY(reseeded.crop.centreUvd != first[0].crop.centreUvd);
+    document.goToFrame(0);
+    QVERIFY(document.currentAnalysis()->crop.centreUvd == reseeded.crop.centreUvd);
+    QVERIFY(document.currentAnalysis()->renderedViewsMm == reseeded.renderedViewsMm);
   }
 
   // Analyse All keeps each frame as it finishes: the errors appear before it ends, every frame is
