@@ -132,6 +132,52 @@ class ViewGalleryTest : public QObject {
     QVERIFY2(samples > 25 * 10, qPrintable(QString("%1 samples on the hand in all views").arg(samples)));
   }
 
+  // A kept frame's step draws its views once, when its analysis arrives at once after the frame: each
+  // view's pixels are the grey of their depth across the crop's cube (near light, far dark), exactly.
+  void keptFrameIsDrawnOnceInTheGreysOfItsDepth() {
+    Fixture f;
+    QVERIFY(setUp(f, "gallery-kept"));
+    for (int i : {1, 2}) {
+      f.document.goToFrame(i);
+      QVERIFY(t::waitForAnalysis(f.document, i));
+    }
+    QSignalSpy shown(&f.gallery, &ViewGallery::shown);
+    f.document.goToFrame(0);
+    QCOMPARE(shown.count(), 1);
+    QCoreApplication::processEvents();
+    QCOMPARE(shown.count(), 1);
+    const hv::FrameAnalysis& a = *f.document.currentAnalysis();
+    const int size = hv::HandCrop::kSize;
+    QCOMPARE(int(a.renderedViewsMm.size()), 25 * size * size);
+    QCOMPARE(int(f.gallery.views().size()), 25);
+    const float nearMm = float(a.crop.centreUvd.z() - a.crop.cubeMm.z() / 2);
+    const float farMm = float(a.crop.centreUvd.z() + a.crop.cubeMm.z() / 2);
+    int hand = 0, wrong = 0;
+    for (int v = 0; v < 25; ++v) {
+      const QImage& image = f.gallery.views()[size_t(v)].image;
+      const std::int32_t* depth = a.renderedViewsMm.data() + size_t(v) * size * size;
+      for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+          const std::int32_t d = depth[y * size + x];
+          QRgb expected = kNoDepth.rgb();
+          if (d > 0) {
+            const float t = std::clamp((float(d) - nearMm) / (farMm - nearMm), 0.0f, 1.0f);
+            const int g = int(std::lround(185 - 105 * t));
+            expected = qRgb(g, g + 2, g + 6);
+            ++hand;
+          }
+          wrong += image.pixel(x, y) != expected;
+        }
+      }
+    }
+    QVERIFY(hand > 25 * 100);
+    QCOMPARE(wrong, 0);
+    // A frame not kept: the views go at once, until its analysis comes.
+    f.document.goToFrame(2);
+    QVERIFY(t::waitForAnalysis(f.document, 2));
+    QVERIFY(!f.gallery.views().empty());
+  }
+
   // The views the selection keeps wear a gold frame, the others none; a larger N frames more views.
   void selectedViewsWearGoldFrames() {
     Fixture f;

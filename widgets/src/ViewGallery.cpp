@@ -286,8 +286,7 @@ void ViewGallery::setAnalysis(const FrameAnalysis& a, const JointLayout& layout,
   }
   bones_ = layout.bones;
   jointNames_ = layout.jointNames;
-  layoutCells();
-  changed();
+  layoutCells();  // shown by refresh(), with the second run's joints and the corrected ones
 }
 
 QString ViewGallery::toolTipText(int view) const {
