@@ -28,11 +28,11 @@ class PipelineStripTest : public QObject {
     QLabel* text() { return strip.findChild<QLabel*>("stageText"); }
     QLabel* image() { return strip.findChild<QLabel*>("stagePicture"); }
   };
-  bool setUp(Fixture& f) {
+  bool setUp(Fixture& f, const QString& name = "pipeline") {
     f.strip.resize(900, 300);
     f.strip.show();
     if (!QTest::qWaitForWindowExposed(&f.strip)) return false;
-    if (!t::openOnTinyModel(f.document, dir_, t::synthRecording(dir_, "pipeline", 2))) return false;
+    if (!t::openOnTinyModel(f.document, dir_, t::synthRecording(dir_, name, 2))) return false;
     hv::SelectionOptions options;
     options.selector = hv::Selector::Teacher;
     f.document.setSelectionOptions(options);
@@ -93,6 +93,31 @@ class PipelineStripTest : public QObject {
     const QString text = f.text()->text();
     QVERIFY2(text.contains(QString("%1 \u00d7 %2 pixels").arg(frame.width()).arg(frame.height())), qPrintable(text));
     QVERIFY(text.contains(PipelineStrip::explanation(PipelineStrip::Depth)));
+  }
+
+  // Hidden (the teaching dock closed), the strip draws nothing while frames go by; shown, it has the
+  // frame now current and its analysis.
+  void hiddenStripCatchesUpWhenShown() {
+    Fixture f;
+    QVERIFY(setUp(f, "pipeline-hidden"));  // its analyses are cached: a recording of its own
+    QVERIFY(t::waitForAnalysis(f.document, 0));
+    f.strip.showStage(PipelineStrip::Crop);
+    const QImage first = f.strip.picture();
+    QVERIFY(!first.isNull());
+    f.strip.hide();
+    f.document.goToFrame(1);
+    QVERIFY(t::waitForAnalysis(f.document, 1));
+    QCOMPARE(f.strip.picture(), first);  // not drawn while hidden
+    f.strip.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&f.strip));
+    const hv::FrameAnalysis& a = *f.document.currentAnalysis();
+    const QImage now = f.strip.picture();
+    QCOMPARE(now.size(), QSize(hv::HandCrop::kSize, hv::HandCrop::kSize));
+    QVERIFY(now != first);
+    const QString text = f.text()->text();
+    const QString centre =
+        QString("centre at pixel (%1, %2)").arg(a.crop.centreUvd.x(), 0, 'f', 1).arg(a.crop.centreUvd.y(), 0, 'f', 1);
+    QVERIFY2(text.contains(centre), qPrintable(text + " | " + centre));
   }
 
   // Until the frame is analysed the stages after it say so and show no picture; the crop stage then shows

@@ -172,6 +172,7 @@ void PipelineStrip::keepPictureHeight() {
 void PipelineStrip::showEvent(QShowEvent* event) {
   QWidget::showEvent(event);
   layOutButtons();
+  if (stale_) refreshFrame();
 }
 
 void PipelineStrip::resizeEvent(QResizeEvent* event) {
@@ -185,6 +186,10 @@ void PipelineStrip::changeEvent(QEvent* event) {
 }
 
 void PipelineStrip::refreshFrame() {
+  // Hidden (the teaching dock is closed unless asked for): the frame is drawn when the strip is shown,
+  // not on every frame playback steps through.
+  stale_ = !isVisible();
+  if (stale_) return;
   depthPicture_ = QImage();
   if (document_->isOpen()) {
     const DepthFrame* frame = &document_->frame();
@@ -203,6 +208,10 @@ void PipelineStrip::refreshFrame() {
 }
 
 void PipelineStrip::refreshAnalysis() {
+  if (!isVisible()) {
+    stale_ = true;
+    return;
+  }
   const FrameAnalysis* analysis = document_->currentAnalysis();
   crop_.reset();
   estimate_.reset();

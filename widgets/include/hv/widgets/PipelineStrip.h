@@ -56,6 +56,7 @@ class PipelineStrip : public QWidget {
   QLabel* image_;
   QLabel* text_;
   int stage_ = Depth;
+  bool stale_ = true;  // the document may have changed while the strip was hidden
   QImage picture_;
   // Copies, not pointers: the analysis cache may drop the frame's analysis while the strip shows it.
   QImage depthPicture_;
