@@ -164,6 +164,13 @@ std::vector<double> readNumberAttribute(hid_t object, const std::string& name, c
   return out;
 }
 
+// An attribute's number that must be a whole number in [low, high]: checked before it becomes an int.
+int wholeNumber(double value, double low, double high, const std::string& path, const std::string& what) {
+  if (!std::isfinite(value) || value != std::floor(value) || value < low || value > high)
+    throw Error(path + ": damaged analysis file (" + what + ")");
+  return static_cast<int>(value);
+}
+
 // One quantity: frames along the first axis, `tail` the shape of one frame's value.
 struct Column {
   const char* name;
@@ -535,16 +542,24 @@ AnalysisFileReader::AnalysisFileReader(const std::string& path) : state_(std::ma
   h.model = readStringAttribute(root, "model", path, legacy);
   h.jointLayout = readStringAttribute(root, "joint_layout", path, legacy);
   const std::vector<double> cam = readNumberAttribute(root, "camera", path);
-  if (cam.size() != 6) throw Error(path + ": damaged analysis file (camera)");
-  h.camera = {cam[0], cam[1], cam[2], cam[3], static_cast<int>(cam[4]), static_cast<int>(cam[5])};
+  if (cam.size() != 6 || !std::all_of(cam.begin(), cam.end(), [](double v) { return std::isfinite(v); }) ||
+      cam[0] <= 0 || cam[1] <= 0)
+    throw Error(path + ": damaged analysis file (camera)");
+  // The image limits of recording.json's camera.
+  h.camera = {cam[0],
+              cam[1],
+              cam[2],
+              cam[3],
+              wholeNumber(cam[4], 1, 16384, path, "camera width"),
+              wholeNumber(cam[5], 1, 16384, path, "camera height")};
   h.options = parseJson(readStringAttribute(root, "options", path, legacy), path + ": options");
   h.shard = readStringAttribute(root, "shard", path, legacy, false);
-  h.recordingFrames = static_cast<int>(readNumberAttribute(root, "recording_frames", path).at(0));
-  h.joints = static_cast<int>(readNumberAttribute(root, "joints", path).at(0));
+  h.recordingFrames = wholeNumber(readNumberAttribute(root, "recording_frames", path).at(0), 0,
+                                  std::numeric_limits<int>::max(), path, "recording_frames");
+  h.joints = wholeNumber(readNumberAttribute(root, "joints", path).at(0), 1, 1000, path, "joints");
   h.recordingKey = readStringAttribute(root, "recording_key", path, legacy, false);
   h.modelKey = readStringAttribute(root, "model_key", path, legacy, false);
   h.created = readStringAttribute(root, "created", path, legacy, false);
-  if (h.joints <= 0 || h.joints > 1000) throw Error(path + ": damaged analysis file (joints)");
   try {
     s.selected = h.selection().views;
     h.selection().validate();

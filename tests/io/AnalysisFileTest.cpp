@@ -234,3 +234,11 @@ TEST(AnalysisFile, refusesAFrameIndexLongerThanTheFileCouldHold) {
   EXPECT_EQ(message.rfind(path + ": damaged analysis file (its frame index claims 70368744177666 frames", 0), 0u)
       << message;
 }
+
+// Found by fuzzing (`hv_fuzz_analysis`, UBSan, 2026-12-18): a camera height of -7e50, which the reader
+// turned into an int before checking it (undefined behaviour). Whole-number attributes are now checked as
+// numbers first.
+TEST(AnalysisFile, refusesAWholeNumberAttributeOutOfRange) {
+  const std::string path = test::dataPath("analysis/camera-height-out-of-range.h5");
+  EXPECT_EQ(errorOf(path), path + ": damaged analysis file (camera height)");
+}
