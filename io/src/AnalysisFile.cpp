@@ -30,6 +30,10 @@ constexpr int kVersion = 2;
 constexpr int kLegacyVersion = 1;
 // Far above any name, message or options object we write; it bounds what a crafted type makes us allocate.
 constexpr size_t kMaxStringBytes = 1 << 20;
+// HDF5 allocates a whole chunk, of the size the file claims, to read any part of it: larger chunks than
+// we ever write (256 frames of the largest layout; strings at most half this) are refused unread.
+constexpr hsize_t kMaxChunkBytes = hsize_t(256) << 20;
+
 constexpr hsize_t kChunkFrames = 256;
 constexpr int kViews = VirtualCameraRig::kGridViews;
 const int kUniformSizes[] = {1, 3, 9, 15, 25};
@@ -73,6 +77,20 @@ class Handle {
   hid_t id_ = -1;
   herr_t (*close_)(hid_t) = nullptr;
 };
+
+// A chunked dataset's claimed chunk must be one we could have written.
+void checkChunk(hid_t dataset, const std::string& path, const char* name) {
+  Handle plist(H5Dget_create_plist(dataset), H5Pclose);
+  if (!plist.ok() || H5Pget_layout(plist.get()) != H5D_CHUNKED) return;
+  hsize_t dims[H5S_MAX_RANK];
+  const int rank = H5Pget_chunk(plist.get(), H5S_MAX_RANK, dims);
+  Handle type(H5Dget_type(dataset), H5Tclose);
+  long double bytes = type.ok() ? H5Tget_size(type.get()) : 0;
+  for (int k = 0; k < rank; ++k) bytes *= dims[k];
+  if (rank <= 0 || bytes <= 0 || bytes > kMaxChunkBytes)
+    throw Error(path + ": damaged analysis file (dataset " + name + " claims chunks of " +
+                std::to_string(static_cast<double>(bytes)) + " bytes)");
+}
 
 // A UTF-8 string type: fixed-length of `bytes` (null-padded), or variable-length (version 1) for 0.
 Handle stringType(size_t bytes) {
@@ -413,7 +431,7 @@ void AnalysisFileWriter::State::writeStrings(const char* column, const std::vect
   Handle properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   // Chunked and deflated: the column is as wide as its longest string, mostly padding.
   if (n > 0) {
-    const hsize_t chunk = std::min<hsize_t>(n, 4096);
+    const hsize_t chunk = std::clamp<hsize_t>(kMaxChunkBytes / 2 / width, 1, std::min<hsize_t>(n, 4096));
     H5Pset_chunk(properties.get(), 1, &chunk);
     if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) H5Pset_deflate(properties.get(), 1);
   }
@@ -457,6 +475,13 @@ struct AnalysisFileReader::State {
     std::vector<T> out(static_cast<size_t>(n * c.perFrame()));
     Handle ds(H5Dopen2(file.get(), c.name, H5P_DEFAULT), H5Dclose);
     if (!ds.ok()) throw Error(path + ": damaged analysis file (no dataset " + c.name + ")");
+    checkChunk(ds.get(), path, c.name);
+    // Exactly the type the writer stores: HDF5 then converts nothing (its type conversion is where
+    // damaged files overflow its buffers), and a crafted type cannot size a conversion buffer.
+    Handle stored(H5Dget_type(ds.get()), H5Tclose);
+    if (!stored.ok() || H5Tequal(stored.get(), c.fileType) <= 0)
+      throw Error(path + ": damaged analysis file (dataset " + std::string(c.name) +
+                  " is not of the type HandView writes)");
     Handle fileSpace(H5Dget_space(ds.get()), H5Sclose);
     std::vector<hsize_t> dims(static_cast<size_t>(H5Sget_simple_extent_ndims(fileSpace.get())));
     H5Sget_simple_extent_dims(fileSpace.get(), dims.data(), nullptr);
@@ -475,6 +500,7 @@ struct AnalysisFileReader::State {
     quietHdf5();
     Handle ds(H5Dopen2(file.get(), c.name, H5P_DEFAULT), H5Dclose);
     if (!ds.ok()) throw Error(path + ": damaged analysis file (no dataset " + c.name + ")");
+    checkChunk(ds.get(), path, c.name);
     std::vector<std::string> out;
     Handle fileSpace(H5Dget_space(ds.get()), H5Sclose);
     hsize_t stored = 0;

@@ -242,3 +242,33 @@ TEST(AnalysisFile, refusesAWholeNumberAttributeOutOfRange) {
   const std::string path = test::dataPath("analysis/camera-height-out-of-range.h5");
   EXPECT_EQ(errorOf(path), path + ": damaged analysis file (camera height)");
 }
+
+// Found by fuzzing (`hv_fuzz_analysis`, a 20 s timeout, 2026-12-18): a dataset whose stored type was
+// changed, so that HDF5 converted it on reading and allocated and cleared gigabytes for that. A dataset
+// of another type than the writer's is refused unread.
+TEST(AnalysisFile, refusesADatasetOfAnotherType) {
+  const std::string path = test::dataPath("analysis/another-type.h5");
+  EXPECT_EQ(errorOf(path),
+            path + ": damaged analysis file (dataset uniform_teacher_logits is not of the type HandView writes)");
+}
+
+// A chunk larger than the writer ever makes, which HDF5 would allocate whole to read any frame of it.
+TEST(AnalysisFile, refusesChunksLargerThanEverWritten) {
+  const std::string path = scratch("huge-chunks.h5");
+  {
+    AnalysisFileWriter writer(path, header());
+    writer.append(frame(0, "a.png"));
+    writer.commit();
+  }
+  // error_mm again, chunked by 2^26 frames of 8 bytes: 512 MiB a chunk.
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(H5Ldelete(file, "error_mm", H5P_DEFAULT), 0);
+  const hsize_t one = 1, unlimited = H5S_UNLIMITED, chunk = hsize_t(1) << 26;
+  const hid_t space = H5Screate_simple(1, &one, &unlimited), plist = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist, 1, &chunk);
+  const hid_t ds = H5Dcreate2(file, "error_mm", H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+  ASSERT_GE(ds, 0);
+  H5Dclose(ds), H5Pclose(plist), H5Sclose(space), H5Fclose(file);
+  const std::string message = errorOf(path);
+  EXPECT_EQ(message.rfind(path + ": damaged analysis file (dataset error_mm claims chunks of ", 0), 0u) << message;
+}
