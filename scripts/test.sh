@@ -34,6 +34,10 @@ else
   scripts/build.sh
 fi
 export QT_QPA_PLATFORM=xcb XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
+# LibTorch's OpenMP threads spin while they wait for work, taking the cores from the test's other threads
+# (a GUI test draws while its analysis runs) and, under the sanitizers, slowing a test fiftyfold on a busy
+# machine; waiting threads sleep instead.
+export OMP_WAIT_POLICY=PASSIVE
 # GUI tests need a real X server (QOpenGLWidget cannot run on the offscreen platform) with Mesa's GL.
 xvfb-run -a -s '-screen 0 1280x800x24' \
   ctest --test-dir $build --output-on-failure "${filter[@]}"
