@@ -12,8 +12,10 @@ WholePanelBehavior::WholePanelBehavior(QScrollArea* scroll, std::function<int(in
     : QObject(scroll), scroll_(scroll), height_(std::move(height)) {
   scroll_->installEventFilter(this);
   // A panel with a layout asks itself for a new layout; a plain widget (a label) asks its parent, the viewport.
-  scroll_->viewport()->installEventFilter(this);
-  if (scroll_->widget()) scroll_->widget()->installEventFilter(this);
+  viewport_ = scroll_->viewport();
+  viewport_->installEventFilter(this);
+  panel_ = scroll_->widget();
+  if (panel_) panel_->installEventFilter(this);
   fit();
 }
 
@@ -21,10 +23,10 @@ bool WholePanelBehavior::eventFilter(QObject* watched, QEvent* event) {
   // A new size rewraps the text, or leaves a part less room than it needs (the column's other docks
   // changed); new text (a frame's result) may take more lines; so may a new font (presenter mode).
   const QEvent::Type type = event->type();
-  const bool panel = watched == scroll_->widget();
+  // Only pointers are compared: the children's events still come while the scroll area is destroyed.
+  const bool panel = panel_ && watched == panel_;
   if ((watched == scroll_ && (type == QEvent::Resize || type == QEvent::Show)) ||
-      (panel && type == QEvent::FontChange) ||
-      ((panel || watched == scroll_->viewport()) && type == QEvent::LayoutRequest)) {
+      (panel && type == QEvent::FontChange) || ((panel || watched == viewport_) && type == QEvent::LayoutRequest)) {
     fit();
   }
   return QObject::eventFilter(watched, event);

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <QObject>
+#include <QPointer>
+#include <QWidget>
 
 #include <functional>
 
@@ -26,6 +28,7 @@ class WholePanelBehavior : public QObject {
   void fit();
   void fitPart(int width);
   QScrollArea* scroll_;
+  QPointer<QWidget> viewport_, panel_;
   std::function<int(int)> height_;
   bool resizing_ = false;
 };
