@@ -44,6 +44,11 @@ target_compile_definitions(hv_app_responsiveness_test PRIVATE HV_SOURCE_DIR="${P
 hv_program_defaults(hv_app_responsiveness_test)
 add_test(NAME hv_app_responsiveness_test COMMAND hv_app_responsiveness_test)
 set_tests_properties(hv_app_responsiveness_test PROPERTIES LABELS "app;gui" TIMEOUT 300)
+if(HV_SANITIZE)
+  # Its pass mark compares key presses during Analyse All with key presses alone: the sanitizers slow the
+  # analysis threads several times more than the event loop, so it measures them, not the studio.
+  set_tests_properties(hv_app_responsiveness_test PROPERTIES DISABLED TRUE)
+endif()
 
 # The command line on sensor recordings, which the test writes with the formats' own libraries.
 find_package(PkgConfig QUIET)

@@ -47,6 +47,7 @@
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSet>
@@ -916,6 +917,11 @@ class StudioTest : public QObject {
               << "-locations"
               << "none";
     QProcess lupdate;
+    // Under the sanitizers this test runs with ASan's runtime preloaded (tests/CMakeLists.txt): lupdate,
+    // not ours, must not inherit it.
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    environment.remove("LD_PRELOAD");
+    lupdate.setProcessEnvironment(environment);
     lupdate.start(HV_LUPDATE, arguments);
     QVERIFY(lupdate.waitForFinished(120000));
     QCOMPARE(lupdate.exitCode(), 0);

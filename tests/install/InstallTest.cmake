@@ -1,7 +1,8 @@
 # Installs the build into STAGE (a fresh prefix) and checks what a user of the package gets: every file in
 # its place, the desktop entry and the metainfo valid, programs that run against the private LibTorch copy
 # and find the installed model and demo. Run by ctest (hv_install_test) with BUILD_DIR, STAGE, BINDIR,
-# DATADIR, PRIVATE_LIBDIR and APP_ID.
+# DATADIR, PRIVATE_LIBDIR and APP_ID; LAUNCHER (a list, may be empty) goes before the studio, as before every
+# test program (tests/CMakeLists.txt: the sanitizers' Mesa driver preload).
 cmake_minimum_required(VERSION 3.25)
 
 function(fail)
@@ -109,7 +110,7 @@ endif()
 if(DEFINED ENV{DISPLAY})
   set(shot ${STAGE}/studio.png)
   set(ENV{XDG_CONFIG_HOME} ${STAGE}/config)
-  run_ok(ignored ${bin}/handview-studio --screenshot ${shot} --size 1024x640 --language zh_CN ${data}/handview/demo)
+  run_ok(ignored ${LAUNCHER} ${bin}/handview-studio --screenshot ${shot} --size 1024x640 --language zh_CN ${data}/handview/demo)
   file(SIZE ${shot} shot_bytes)
   if(shot_bytes LESS 10000)
     fail("the installed studio's screenshot ${shot} is empty")

@@ -265,7 +265,7 @@ class MetricsWidgetTest : public QObject {
     const double y = along(chart->GetAxis(vtkAxis::LEFT), layout.jointCount() - 1 - joint, true);
     const double x = along(chart->GetAxis(vtkAxis::BOTTOM), errors[joint] / 2, false);
     QTest::mouseMove(view, widgetPoint(view, x, y));
-    QTRY_VERIFY(!MetricsWidget::toolTipText(chart).isEmpty());
+    QTRY_VERIFY_WITH_TIMEOUT(!MetricsWidget::toolTipText(chart).isEmpty(), 30000);  // a slow machine, the sanitizers
     const QString bar = MetricsWidget::toolTipText(chart);
     QVERIFY2(bar.contains(QString::fromStdString(layout.jointNames[joint])), qPrintable(bar));
     QVERIFY2(bar.contains(QString::number(errors[joint], 'f', 1) + " mm"), qPrintable(bar));
