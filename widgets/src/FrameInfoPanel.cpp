@@ -106,7 +106,6 @@ void FrameInfoPanel::refresh() {
               .arg(frame.intrinsics.fx)
               .arg(frame.intrinsics.fy)
               .arg(scene_->pointCount()));
-  updateGeometry();
 }
 
 }  // namespace hv::widgets

@@ -33,7 +33,7 @@ bool WholePanelBehavior::eventFilter(QObject* watched, QEvent* event) {
 }
 
 void WholePanelBehavior::fit() {
-  QWidget* panel = scroll_->widget();
+  QWidget* panel = panel_;
   if (!panel) return;
   // The width without a vertical scroll bar: with the whole panel in view there is none.
   const int width = scroll_->contentsRect().width();
@@ -51,7 +51,7 @@ void WholePanelBehavior::fitPart(int width) {
   auto* dock = qobject_cast<QDockWidget*>(scroll_->parentWidget());
   auto* window = dock ? qobject_cast<QMainWindow*>(dock->parentWidget()) : nullptr;
   if (!window || !scroll_->isVisible() || dock->isFloating() || resizing_) return;
-  const int missing = height_(width) - scroll_->viewport()->height();
+  const int missing = height_(width) - viewport_->height();
   if (missing <= 0) return;
   resizing_ = true;
   window->resizeDocks({dock}, {dock->height() + missing}, Qt::Vertical);
