@@ -2,6 +2,7 @@
 # reaction per action (reactions/), the studio's policies (behaviors/) and the translations.
 add_library(hv_studio_lib STATIC
   MainWindow.cpp MainWindow.h
+  PanelScrollArea.cpp PanelScrollArea.h
   StatusReporter.cpp StatusReporter.h
   StudioTranslator.cpp StudioTranslator.h
   behaviors/AnnotationRecoveryBehavior.cpp behaviors/AnnotationRecoveryBehavior.h

@@ -1,6 +1,7 @@
 // The main window's layout and wiring.
 #include "MainWindow.h"
 
+#include "PanelScrollArea.h"
 #include "StatusReporter.h"
 #include "behaviors/AnnotationRecoveryBehavior.h"
 #include "behaviors/DropToOpenBehavior.h"
@@ -60,7 +61,6 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QPushButton>
-#include <QScrollArea>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QToolButton>
@@ -73,18 +73,6 @@ using widgets::StudioDocument;
 namespace {
 // News fades: a message says what just happened, not what the window shows now.
 constexpr int kStatusMs = 8000;
-
-// A dock's panel that scrolls when the dock is shorter than the panel: its text is never squashed.
-QScrollArea* scrolled(QWidget* panel, QWidget* parent) {
-  auto* scroll = new QScrollArea(parent);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // text wraps to the dock's width instead
-  scroll->setWidget(panel);
-  // Two lines of text at least, not the scroll bar's own minimum: docks share small screens' height.
-  scroll->setMinimumHeight(2 * scroll->fontMetrics().height() + 4);
-  return scroll;
-}
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -305,11 +293,12 @@ void MainWindow::createDocks() {
     return d;
   };
   auto* frameInfo = new widgets::FrameInfoPanel(document_, scene_);
-  QScrollArea* frame = scrolled(frameInfo, this);
+  auto* frame = new PanelScrollArea(frameInfo, this);
+  frame->setWholeLines([frameInfo](int width, int atMost) { return frameInfo->wholeLinesHeight(width, atMost); });
   // Which frame, and what placed its crop, stay in view where the column has the room.
   new WholePanelBehavior(frame, [frameInfo](int width) { return frameInfo->essentialHeightForWidth(width); });
   dock(tr("Frame"), "frameDock", frame, Qt::RightDockWidgetArea);
-  QScrollArea* selection = scrolled(new widgets::SelectionPanel(document_), this);
+  auto* selection = new PanelScrollArea(new widgets::SelectionPanel(document_), this);
   new WholePanelBehavior(selection);
   dock(tr("Selection"), "selectionDock", selection, Qt::RightDockWidgetArea);
   dock(tr("Virtual Views"), "galleryDock", new widgets::ViewGallery(document_), Qt::LeftDockWidgetArea);
@@ -379,7 +368,7 @@ void MainWindow::createAnnotationDock() {
   auto* dock = new QDockWidget(tr("Annotation"), this);
   dock->setObjectName("annotationDock");
   auto* panel = new widgets::AnnotationPanel(document_);
-  dock->setWidget(scrolled(panel, dock));  // the panel is tall: scrolled rather than forcing a tall window
+  dock->setWidget(new PanelScrollArea(panel, dock));  // the panel is tall: scrolled rather than forcing a tall window
   addDockWidget(Qt::RightDockWidgetArea, dock);
   // A tab beside the metrics: the right column stays short enough for small screens.
   auto* metrics = findChild<QDockWidget*>("metricsDock");
@@ -397,7 +386,7 @@ void MainWindow::createTeachingDock() {
   auto* dock = new QDockWidget(tr("Pipeline (Teaching Mode)"), this);
   dock->setObjectName("pipelineDock");
   auto* strip = new widgets::PipelineStrip(document_);
-  dock->setWidget(scrolled(strip, dock));  // on a small screen the strip scrolls rather than growing the window
+  dock->setWidget(new PanelScrollArea(strip, dock));  // on a small screen the strip scrolls rather than growing the window
   new TeachingSceneBehavior(strip, scene_, dock);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   splitDockWidget(findChild<QDockWidget*>("timelineDock"), dock, Qt::Vertical);  // under the timeline, full width

@@ -20,6 +20,7 @@
 #include <QDockWidget>
 #include <QEvent>
 #include <QGroupBox>
+#include <QImage>
 #include <QLabel>
 #include <QPushButton>
 #include <QRadioButton>
@@ -35,6 +36,7 @@
 #include <QTextDocument>
 #include <QToolButton>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <vector>
@@ -249,15 +251,31 @@ class StudioLayoutTest : public QObject {
     }
   }
 
-  // The frame dock's first lines (the frame, the hand, what placed the crop) are in view unscrolled.
+  // The frame dock's first lines (the frame, the hand, what placed the crop) are in view unscrolled where
+  // the window has the room, and at every size the part in view ends between two lines of text: the
+  // bottom edge of what the dock shows never runs through letters (ink on both sides of it).
   void checkFrameDock(QWidget& window, const QString& where) {
     auto* info = window.findChild<hv::widgets::FrameInfoPanel*>("frameInfo");
-    if (!info || !shown(info) || window.height() < 700) return;  // a small screen: the column has no room
+    if (!info || !shown(info)) return;
     auto* scroll = qobject_cast<QScrollArea*>(info->parentWidget()->parentWidget());
     if (!scroll) return problem(where, "the frame panel is not in a scroll area");
-    const int need = info->essentialHeightForWidth(info->width());
     const int have = scroll->viewport()->height();
-    if (have + 1 < need || scroll->verticalScrollBar()->value() != 0)
+    if (scroll->verticalScrollBar()->value() != 0) problem(where, "the frame dock is scrolled");
+    const QImage panel = info->grab().toImage();
+    const QRgb paper = panel.pixel(panel.width() - 2, panel.height() - 1);
+    auto ink = [&](int y) {
+      if (y < 0 || y >= panel.height()) return false;
+      for (int x = 0; x < panel.width(); ++x) {
+        const QRgb p = panel.pixel(x, y);
+        if (std::abs(qGray(p) - qGray(paper)) > 60) return true;
+      }
+      return false;
+    };
+    if (have < panel.height() && ink(have - 1) && ink(have))
+      problem(where, QString("the frame dock's view ends %1 px down its panel, through a line of text").arg(have));
+    if (window.height() < 700) return;  // a small screen: the column has no room for more than two lines
+    const int need = info->essentialHeightForWidth(info->width());
+    if (have + 1 < need)
       problem(where, QString("the frame dock shows %1 px of the first %2 px (the frame, the hand, the locator)")
                          .arg(have)
                          .arg(need));

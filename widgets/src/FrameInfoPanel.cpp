@@ -6,9 +6,12 @@
 #include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"
 
+#include <QAbstractTextDocumentLayout>
 #include <QFileInfo>
 #include <QRegularExpression>
+#include <QTextBlock>
 #include <QTextDocument>
+#include <QTextLayout>
 
 #include <cmath>
 
@@ -41,16 +44,38 @@ QString FrameInfoPanel::centreBy() const {
   return document_->bundle().centreRefiner() ? "refined" : "depth";
 }
 
-int FrameInfoPanel::essentialHeightForWidth(int width) const {
-  const QString html = essential_.isEmpty() ? text() : essential_;
-  QTextDocument doc;
+int FrameInfoPanel::layOut(QTextDocument& doc, const QString& html, int width) const {
   doc.setDefaultFont(font());
   doc.setDocumentMargin(0);
   doc.setHtml(html);
   const QMargins m = contentsMargins();
   const int frame = 2 * frameWidth();
   doc.setTextWidth(std::max(1, width - frame - m.left() - m.right()));
-  return static_cast<int>(std::ceil(doc.size().height())) + frame + m.top() + m.bottom();
+  return frame + m.top() + m.bottom();
+}
+
+int FrameInfoPanel::essentialHeightForWidth(int width) const {
+  QTextDocument doc;
+  const int around = layOut(doc, essential_.isEmpty() ? text() : essential_, width);
+  return static_cast<int>(std::ceil(doc.size().height())) + around;
+}
+
+int FrameInfoPanel::wholeLinesHeight(int width, int atMost) const {
+  QTextDocument doc;
+  const int around = layOut(doc, text(), width);
+  // Text starts below the top margin; the bottom margin may be cut with the rest.
+  const int top = frameWidth() + contentsMargins().top();
+  int best = top;
+  for (QTextBlock block = doc.begin(); block.isValid(); block = block.next()) {
+    const QTextLayout* layout = block.layout();
+    const qreal y = doc.documentLayout()->blockBoundingRect(block).top();
+    for (int i = 0; i < layout->lineCount(); ++i) {
+      const int end = top + static_cast<int>(std::ceil(y + layout->lineAt(i).rect().bottom()));
+      if (end <= atMost) best = end;
+    }
+  }
+  const int whole = static_cast<int>(std::ceil(doc.size().height())) + around;
+  return whole <= atMost ? atMost : best;
 }
 
 void FrameInfoPanel::refresh() {

@@ -4,6 +4,8 @@
 
 #include <QLabel>
 
+class QTextDocument;
+
 namespace hv::widgets {
 
 class SceneView;
@@ -20,9 +22,14 @@ class FrameInfoPanel : public QLabel {
   // The height, at `width`, of the lines that say which frame this is, where the hand is and what placed
   // the crop: the part of the panel the dock always shows.
   int essentialHeightForWidth(int width) const;
+  // The tallest height, at `width`, of at most `atMost` pixels at which a line of the panel ends: where
+  // the dock must scroll it shows whole lines, never half of one.
+  int wholeLinesHeight(int width, int atMost) const;
 
  private:
   void refresh();
+  // Where the label's text lies at `width`, as the label draws it; returns the pixels around it.
+  int layOut(QTextDocument& doc, const QString& html, int width) const;
   StudioDocument* document_;
   const SceneView* scene_;
   QString essential_;
