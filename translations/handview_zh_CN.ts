@@ -614,6 +614,10 @@
         <source>&amp;Second Run's Estimate</source>
         <translation>第二次运行的估计(&amp;S)</translation>
     </message>
+    <message>
+        <source>Device: %1 · analysis read from file</source>
+        <translation>设备：%1 · 分析读自文件</translation>
+    </message>
 </context>
 <context>
     <name>hv::studio::NextDisagreementReaction</name>

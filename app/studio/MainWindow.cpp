@@ -99,12 +99,17 @@ MainWindow::MainWindow(QWidget* parent)
   createHelpMenu();
 
   auto* device = new QLabel(cudaUsable() ? tr("Device: CUDA") : tr("Device: CPU"), this);
+  device->setObjectName("deviceStatus");
   statusBar()->addPermanentWidget(device);
   statusBar()->showMessage(tr("Ready"), kStatusMs);
   connect(document_, &StudioDocument::analysisReady, device, [this, device](int index) {
     if (index != document_->frameIndex()) return;
+    const QString name = cudaUsable() ? "CUDA" : "CPU";
+    // Results files and the cache keep no timings: a frame read from them took no analysis time here.
     const double ms = document_->analysis(index)->timings.totalMs();
-    device->setText(tr("Device: %1 \u00b7 analysis %2 ms").arg(cudaUsable() ? "CUDA" : "CPU").arg(ms, 0, 'f', 0));
+    device->setText(ms > 0 ? tr("Device: %1 \u00b7 analysis %2 ms").arg(name).arg(ms, 0, 'f', 0)
+                           : tr("Device: %1 \u00b7 analysis read from file").arg(name));
+    device->setToolTip(document_->analysisSource());
   });
   connect(document_, &StudioDocument::analysingChanged, this, [this](bool busy) {
     if (busy)
