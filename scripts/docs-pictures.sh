@@ -9,9 +9,11 @@ cd "$(dirname "$0")/.."
 build=${HV_BUILD_DIR:-build/release}
 studio=$build/app/studio/handview-studio
 cli=$build/app/cli/handview
-demo=resources/demo
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# A copy of the demo: the studio keeps its analysis cache beside the recording, which must stay clean.
+cp -r resources/demo "$work/demo"
+demo=$work/demo
 # The user's settings, recent files and analysis caches stay out of the pictures.
 export XDG_CONFIG_HOME=$work/config XDG_DATA_HOME=$work/data XDG_CACHE_HOME=$work/cache
 results=${1:-}
@@ -28,9 +30,6 @@ shoot() {
 shoot docs/images/studio.png --frame 41
 shoot docs/images/studio-zh_CN.png --frame 41 --language zh_CN
 shoot docs/images/teaching.png --frame 41 --teaching 6
-# Annotating: a copy of the demo with the annotations of scripts/docs-pictures-annotations.json beside it.
-cp -r "$demo" "$work/demo"
+# Annotating: the demo with the annotations of scripts/docs-pictures-annotations.json beside it.
 cp scripts/docs-pictures-annotations.json "$work/demo.annotations.json"
-xvfb-run -a -s '-screen 0 1920x1200x24' "$studio" --screenshot docs/images/annotation.png --size 1280x800 \
-  --results "$results" --frame 41 --raise annotation "$work/demo"
-echo "wrote docs/images/annotation.png"
+shoot docs/images/annotation.png --frame 41 --raise annotation

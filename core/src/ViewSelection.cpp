@@ -101,7 +101,9 @@ Estimate select(const FrameAnalysis& analysis, const SelectionOptions& options) 
       estimate.views = VirtualCameraRig::uniformSubset(n);
       const auto it = analysis.uniformTeacherLogits.find(n);
       if (it == analysis.uniformTeacherLogits.end())
-        throw Error("the analysis has no teacher logits for uniform-" + std::to_string(n));
+        throw Error("the analysis has no teacher logits for uniform-" + std::to_string(n) +
+                    " (results written as JSON keep the teacher over all 25 views only): choose N = 25 or "
+                    "another selector, or analyse the frame again");
       subsetLogits = it->second;
       break;
     }
