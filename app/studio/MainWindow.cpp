@@ -391,7 +391,8 @@ void MainWindow::createTeachingDock() {
   auto* dock = new QDockWidget(tr("Pipeline (Teaching Mode)"), this);
   dock->setObjectName("pipelineDock");
   auto* strip = new widgets::PipelineStrip(document_);
-  dock->setWidget(new PanelScrollArea(strip, dock));  // on a small screen the strip scrolls rather than growing the window
+  // On a small screen the strip scrolls rather than growing the window.
+  dock->setWidget(new PanelScrollArea(strip, dock));
   new TeachingSceneBehavior(strip, scene_, dock);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   splitDockWidget(findChild<QDockWidget*>("timelineDock"), dock, Qt::Vertical);  // under the timeline, full width

@@ -308,13 +308,12 @@ class StudioTest : public QObject {
     QVERIFY(exactly(*cached, *studio));
     // handview analyze's own results opened in the studio: exactly its numbers.
     for (const QString& results : {cliJson, cliH5}) {
-      const std::optional<hv::FrameResult> opened =
-          exported("opened.json", [&](hv::studio::MainWindow& window) {
-            window.document()->openResults(results);
-            // Read, not run: the status bar says so rather than "analysis 0 ms".
-            auto* device = window.findChild<QLabel*>("deviceStatus");
-            QTRY_VERIFY(device->text().contains("read from file"));
-          });
+      const std::optional<hv::FrameResult> opened = exported("opened.json", [&](hv::studio::MainWindow& window) {
+        window.document()->openResults(results);
+        // Read, not run: the status bar says so rather than "analysis 0 ms".
+        auto* device = window.findChild<QLabel*>("deviceStatus");
+        QTRY_VERIFY(device->text().contains("read from file"));
+      });
       QVERIFY(opened);
       QVERIFY2(
           exactly(*opened, expected),
