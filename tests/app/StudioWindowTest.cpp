@@ -183,6 +183,19 @@ class StudioWindowTest : public QObject {
       analysed.push_back(document->analysis(index) != nullptr);
       rates << rate->text();
     });
+    // Space plays and pauses, as the button says.
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    // (A button's shortcut clicks it a moment later, as a click that it shows.)
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
+    QTRY_VERIFY(play->isChecked());
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
+    QTRY_VERIFY2(!play->isChecked(), "Space did not pause playback");
+    document->goToFrame(0);  // back to where the round below starts
+    QTRY_VERIFY(document->currentAnalysis() != nullptr);
+    shown.clear();
+    analysed.clear();
+    rates.clear();
     play->click();
     QVERIFY(play->isChecked());
     QTRY_VERIFY_WITH_TIMEOUT(shown.size() >= 11, 180000);  // frames 1 ... 11, each analysed as reached

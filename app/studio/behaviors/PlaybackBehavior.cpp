@@ -16,7 +16,13 @@ constexpr size_t kRateWindow = 12;  // frames the shown rate is taken over
 
 PlaybackBehavior::PlaybackBehavior(QAbstractButton* play, QAbstractButton* loop, QLabel* rate,
                                    widgets::StudioDocument* document)
-    : QObject(play), play_(play), loop_(loop), rate_(rate), document_(document), timer_(new QTimer(this)) {
+    : QObject(play),
+      play_(play),
+      loop_(loop),
+      rate_(rate),
+      document_(document),
+      timer_(new QTimer(this)),
+      key_(play->shortcut()) {
   timer_->setSingleShot(true);
   connect(play_, &QAbstractButton::toggled, this, [this](bool on) { on ? start() : stop(); });
   connect(timer_, &QTimer::timeout, this, &PlaybackBehavior::advance);
@@ -38,7 +44,9 @@ double PlaybackBehavior::framesPerSecond() const {
 }
 
 void PlaybackBehavior::start() {
+  // A button's new text makes its shortcut the text's mnemonic: Space would start playback but never pause it.
   play_->setText(tr("Pause"));
+  play_->setShortcut(key_);
   shownAtMs_.clear();
   clock_.start();
   if (!document_->isOpen()) {
@@ -51,6 +59,7 @@ void PlaybackBehavior::start() {
 
 void PlaybackBehavior::stop() {
   play_->setText(tr("Play"));
+  play_->setShortcut(key_);
   timer_->stop();
   awaiting_ = -1;
   rate_->clear();

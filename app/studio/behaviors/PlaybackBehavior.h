@@ -5,6 +5,7 @@
 #pragma once
 
 #include <QElapsedTimer>
+#include <QKeySequence>
 #include <QObject>
 #include <deque>
 
@@ -44,6 +45,7 @@ class PlaybackBehavior : public QObject {
   QLabel* rate_;
   widgets::StudioDocument* document_;
   QTimer* timer_;
+  QKeySequence key_;  // the button's shortcut, which a new text would drop
   QElapsedTimer clock_;
   std::deque<qint64> shownAtMs_;
   int awaiting_ = -1;  // the frame whose analysis playback waits for
