@@ -264,8 +264,14 @@ class MetricsWidgetTest : public QObject {
     const int joint = 5;
     const double y = along(chart->GetAxis(vtkAxis::LEFT), layout.jointCount() - 1 - joint, true);
     const double x = along(chart->GetAxis(vtkAxis::BOTTOM), errors[joint] / 2, false);
+    int frames = 0;
+    QObject::connect(view, &QOpenGLWidget::frameSwapped, [&frames] { ++frames; });
+    QTest::qWait(300);  // what was asked before
+    frames = 0;
     QTest::mouseMove(view, widgetPoint(view, x, y));
     QTRY_VERIFY_WITH_TIMEOUT(!MetricsWidget::toolTipText(chart).isEmpty(), 30000);  // a slow machine, the sanitizers
+    // ... and reaches the screen: the view repaints for it, unasked.
+    QTRY_VERIFY2_WITH_TIMEOUT(frames > 0, "the tooltip was never drawn", 30000);
     const QString bar = MetricsWidget::toolTipText(chart);
     QVERIFY2(bar.contains(QString::fromStdString(layout.jointNames[joint])), qPrintable(bar));
     QVERIFY2(bar.contains(QString::number(errors[joint], 'f', 1) + " mm"), qPrintable(bar));

@@ -9,6 +9,7 @@
 #include <fontconfig/fontconfig.h>
 #include <vtkAxis.h>
 #include <vtkBrush.h>
+#include <vtkCallbackCommand.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkContextActor.h>
@@ -17,6 +18,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotBar.h>
@@ -119,6 +121,12 @@ void host(VtkViewWidget* view, vtkContextActor* actor, vtkChartXY* chart, vtkCon
   view->renderer()->AddActor(actor);
   style->SetScene(actor->GetScene());
   view->renderWindow()->GetInteractor()->SetInteractorStyle(style);
+  // The style renders a scene that hovering changed (the tooltip) on a VTK timer, which our interactor
+  // never fires: the widget repaints for it instead.
+  vtkNew<vtkCallbackCommand> repaint;
+  repaint->SetClientData(view);
+  repaint->SetCallback([](vtkObject*, unsigned long, void* view, void*) { static_cast<VtkViewWidget*>(view)->update(); });
+  actor->GetScene()->AddObserver(vtkCommand::ModifiedEvent, repaint);
 }
 
 vtkSmartPointer<vtkFloatArray> column(const char* name, vtkIdType rows) {
