@@ -125,7 +125,8 @@ void host(VtkViewWidget* view, vtkContextActor* actor, vtkChartXY* chart, vtkCon
   // never fires: the widget repaints for it instead.
   vtkNew<vtkCallbackCommand> repaint;
   repaint->SetClientData(view);
-  repaint->SetCallback([](vtkObject*, unsigned long, void* view, void*) { static_cast<VtkViewWidget*>(view)->update(); });
+  repaint->SetCallback(
+      [](vtkObject*, unsigned long, void* view, void*) { static_cast<VtkViewWidget*>(view)->update(); });
   actor->GetScene()->AddObserver(vtkCommand::ModifiedEvent, repaint);
 }
 
