@@ -1174,6 +1174,10 @@
         <translation>%l
 %y % 的帧在 %x mm 以内</translation>
     </message>
+    <message>
+        <source>%1 over 1 frame: mean %2 mm</source>
+        <translation>%1，共 1 帧：平均 %2 mm</translation>
+    </message>
 </context>
 <context>
     <name>hv::widgets::PipelineStrip</name>
@@ -1350,6 +1354,10 @@
     <message>
         <source>Flying to virtual camera %1</source>
         <translation>正在飞往虚拟相机 %1</translation>
+    </message>
+    <message>
+        <source>%1 · &lt;1%</source>
+        <translation>%1 · &lt;1%</translation>
     </message>
 </context>
 <context>

@@ -212,6 +212,22 @@ class StudioTest : public QObject {
     QVERIFY(!window.document()->analysing());  // nothing recomputed
     QVERIFY2(result->text().contains("TEACHER-9"), qPrintable(result->text()));
     QVERIFY2(gold() > 2 * three, "nine selected views should carry three times the gold frames of three");
+    // At N = 25 most weights round to 0 %: their cameras' labels say "<1%", as no selected camera weighs nothing.
+    views->setValue(25);
+    auto* scene = window.findChild<hv::widgets::SceneView*>("sceneView");
+    const std::optional<hv::Estimate> all = window.document()->currentEstimate();
+    QVERIFY(scene && all && scene->labelledViews().size() == 25u);
+    int small = 0;
+    for (size_t k = 0; k < all->views.size(); ++k) {
+      const QString label = scene->labelText(all->views[k]);
+      QVERIFY2(label.startsWith(QString::number(all->views[k]) + " \u00b7 ") && !label.endsWith(" 0%"),
+               qPrintable(label));
+      if (all->weights[k] < 0.005) {
+        QVERIFY2(label.endsWith("<1%"), qPrintable(label));
+        ++small;
+      }
+    }
+    QVERIFY2(small > 0, "no weight under 0.5 % at N = 25: nothing was shown");
     selector->setCurrentIndex(selector->findData("uniform"));
     views->setValue(4);  // UNIFORM has no 4-view subset: the panel snaps to 3
     QCOMPARE(views->value(), 3);

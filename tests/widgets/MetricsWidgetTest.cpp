@@ -118,6 +118,15 @@ class MetricsWidgetTest : public QObject {
     QVERIFY(!f.metrics.tabs()->isVisible());
   }
 
+  // The current frame, analysed as it opens, is counted in good English: "over 1 frame", not "1 frames".
+  void oneFrameIsOneFrame() {
+    Fixture f;
+    QVERIFY(setUp(f, false));
+    auto* title = f.metrics.findChild<QLabel*>("metricsTitle");
+    QTRY_VERIFY_WITH_TIMEOUT(!f.metrics.series().empty(), 60000);
+    QVERIFY2(title->text().contains("over 1 frame:"), qPrintable(title->text()));
+  }
+
   // One bar per joint, the model's joint names on the axis beside them, each as long as the evaluation's
   // mean error of its joint (read in the pixels along its row); another N re-evaluates and the bars follow.
   void barsPerJointWithTheirNames() {

@@ -250,11 +250,14 @@ void MetricsWidget::refresh() {
   QStringList title;
   auto swatch = [](const QColor& c) { return QString("<span style=\"color:%1\">\u25a0</span> ").arg(c.name()); };
   if (evaluation)
-    title << swatch(oursColour()) + tr("%1 over %2 frames: mean %3 mm")
-                                        .arg(ours)
-                                        .arg(evaluation->frames)
-                                        .arg(evaluation->meanErrorMm, 0, 'f', 1)
-                                        .toHtmlEscaped();
+    title << swatch(oursColour()) +
+                 (evaluation->frames == 1
+                      ? tr("%1 over 1 frame: mean %2 mm").arg(ours).arg(evaluation->meanErrorMm, 0, 'f', 1)
+                      : tr("%1 over %2 frames: mean %3 mm")
+                            .arg(ours)
+                            .arg(evaluation->frames)
+                            .arg(evaluation->meanErrorMm, 0, 'f', 1))
+                     .toHtmlEscaped();
   else if (!comparisons.empty())
     title << tr("Not analysed yet (Analyse All)").toHtmlEscaped();
   for (size_t m = 0; m < comparisons.size(); ++m)

@@ -296,6 +296,10 @@ void SceneView::arrangeLabels() {
   }
 }
 
+QString SceneView::labelText(int view) const {
+  return contains(labelled_, view) ? labelKeys_[size_t(view)].section('|', 0, 0) : QString();
+}
+
 QRect SceneView::labelRect(int view) const {
   const FrameAnalysis* a = document_->currentAnalysis();
   if (!a || !contains(labelled_, view)) return {};
@@ -495,7 +499,10 @@ void SceneView::showAnalysis() {
     const int v = labelled[i];
     const size_t rank = size_t(std::find(estimate->views.begin(), estimate->views.end(), v) - estimate->views.begin());
     SceneOverlayImage& label = *labels_[size_t(v)];
-    const QString text = tr("%1 \u00b7 %2%").arg(v).arg(100 * estimate->weights[rank], 0, 'f', 0);
+    // A weight that rounds to 0 % still counts in the fusion (at N = 25 most do): "<1%", not "0%".
+    const double percent = 100 * estimate->weights[rank];
+    const QString text =
+        percent < 0.5 ? tr("%1 \u00b7 <1%").arg(v) : tr("%1 \u00b7 %2%").arg(v).arg(percent, 0, 'f', 0);
     const Rgb accent = mapped(v);
     const QString key = QString("%1|%2,%3,%4|%5|%6")
                             .arg(text)

@@ -82,6 +82,8 @@ class SceneView : public VtkViewWidget {
   QRect legendRect() const;
   // Where view `view`'s label is drawn (device pixels, y down), as of the last frame; empty when it has none.
   QRect labelRect(int view) const;
+  // The text of view `view`'s label ("17 · 40%"), as of the last frame; empty when it has none.
+  QString labelText(int view) const;
   const CameraRigLayer* rigLayer() const { return rig_.get(); }
 
  signals:
