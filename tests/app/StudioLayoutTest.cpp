@@ -7,10 +7,15 @@
 // the crop; and the window must be the size asked for (its minimum never larger).
 #include "MainWindow.h"
 #include "StudioTranslator.h"
+#include "hv/core/VirtualCameraRig.h"
+#include "hv/widgets/CameraRigLayer.h"
 #include "hv/widgets/FrameInfoPanel.h"
+#include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/VtkViewWidget.h"
 
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
 #include <QAbstractButton>
 #include <QAbstractScrollArea>
 #include <QAction>
@@ -281,6 +286,27 @@ class StudioLayoutTest : public QObject {
                          .arg(need));
   }
 
+  // The rig overview (the default camera, framed again for each size) shows every camera glyph whole.
+  void checkRigInView(QWidget& window, const QString& where) {
+    auto* scene = window.findChild<hv::widgets::SceneView*>("sceneView");
+    auto* main = qobject_cast<hv::studio::MainWindow*>(&window);
+    if (!scene || !main || !main->document()->currentAnalysis()) return problem(where, "no analysed scene");
+    scene->grabImage();  // the camera as drawn at this size
+    const Eigen::Vector3d c = main->document()->currentAnalysis()->crop.centreXyzMm;
+    const hv::VirtualCameraRig rig = hv::VirtualCameraRig::grid25();
+    const int* size = scene->renderWindow()->GetSize();
+    for (int v = 0; v < rig.size(); ++v) {
+      for (const Eigen::Vector3d& p :
+           hv::CameraRigLayer::frustumCorners(rig, v, c, hv::CameraRigLayer::glyphSizeMm(c))) {
+        scene->renderer()->SetWorldPoint(p.x(), p.y(), p.z(), 1);
+        scene->renderer()->WorldToDisplay();
+        const double* d = scene->renderer()->GetDisplayPoint();
+        if (d[0] < 0 || d[1] < 0 || d[0] >= size[0] || d[1] >= size[1])
+          return problem(where, QString("camera %1's frustum leaves the 3D view").arg(v));
+      }
+    }
+  }
+
   void walkLayouts(const QString& language) {
     if (!language.isEmpty()) hv::studio::StudioTranslator::install(*qApp, QLocale(language));
     struct BackToEnglish {
@@ -292,6 +318,8 @@ class StudioLayoutTest : public QObject {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.openRecording(QString(HV_SOURCE_DIR) + "/resources/demo"));
+    // Frame 41, whose lowest camera the overview once cut.
+    window.document()->goToFrame(40);
     QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 180000);
     auto* views = window.findChild<QSpinBox*>("views");
     QVERIFY(views);
@@ -324,6 +352,7 @@ class StudioLayoutTest : public QObject {
           }
           checkWindow(window, where);
           checkFrameDock(window, where);
+          if (!teaching) checkRigInView(window, where);
           if (qEnvironmentVariableIsSet("HV_LAYOUT_SHOTS")) {
             window.grab().save(QString("%1/layout-%2-%3x%4-n%5%6.png")
                                    .arg(qEnvironmentVariable("HV_LAYOUT_SHOTS"), name)

@@ -363,7 +363,7 @@ class SceneViewTest : public QObject {
   // The default view: all 25 cameras and the hand's cube in the picture, none under the legend, from an
   // oblique direction (neither the original camera's axis nor any rig camera's).
   void defaultViewFramesTheRigAndTheHand() {
-    for (QSize size : {QSize(640, 480), QSize(480, 640)}) {
+    for (QSize size : {QSize(640, 480), QSize(480, 640), QSize(490, 690)}) {  // the last: the studio's
       Fixture f;
       QVERIFY(setUp(f, true, size));
       const QImage image = f.scene.grabImage();
@@ -378,6 +378,14 @@ class SceneViewTest : public QObject {
             at,
             qPrintable(QString("camera %1 is outside the %2x%3 picture").arg(v).arg(size.width()).arg(size.height())));
         QVERIFY2(!legend.contains(*at), qPrintable(QString("camera %1 is under the legend").arg(v)));
+        // The whole glyph, its rim too (the 1280x800 studio cut the lowest camera's).
+        for (const Eigen::Vector3d& corner :
+             hv::CameraRigLayer::frustumCorners(rig, v, c, hv::CameraRigLayer::glyphSizeMm(c))) {
+          QVERIFY2(
+              project(f.scene, corner, image),
+              qPrintable(
+                  QString("camera %1's rim is outside the %2x%3 picture").arg(v).arg(size.width()).arg(size.height())));
+        }
       }
       QVERIFY(project(f.scene, c, image));
       // Oblique: off the original camera's axis, neither from the side nor from above.
@@ -848,6 +856,28 @@ class SceneViewTest : public QObject {
 
   // Teaching mode moves the scene from stage to stage: the depth image from the original camera, the
   // cloud turning, the rig overview, the flight to a virtual camera, and back to the user's view settings
+  // Teaching mode ends where it began: a camera the user had placed comes back, and one the scene had
+  // placed (the overview) is the overview again, framed for the picture as it is then.
+  void endingTeachingModeGivesTheCameraBack() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    f.scene.showViewpoint(SceneView::Viewpoint::Side);
+    const Pose side = pose(f.scene);
+    f.scene.showTeachingStage(hv::widgets::PipelineStrip::Depth);
+    QVERIFY(!same(pose(f.scene), side));
+    f.scene.showTeachingStage(hv::widgets::PipelineStrip::Cameras);
+    f.scene.showTeachingStage(-1);
+    QVERIFY2(same(pose(f.scene), side), "not the side view the user had chosen");
+    f.scene.resetCamera();  // the overview, the scene's own
+    f.scene.showTeachingStage(hv::widgets::PipelineStrip::Depth);
+    f.scene.resize(480, 640);
+    QApplication::processEvents();
+    f.scene.showTeachingStage(-1);
+    const Pose back = pose(f.scene);
+    f.scene.resetCamera();
+    QVERIFY2(same(back, pose(f.scene)), "not the overview for the new shape");
+  }
+
   // at the end.
   void teachingStagesMoveTheCamera() {
     Fixture f;

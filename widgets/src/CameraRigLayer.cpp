@@ -94,6 +94,17 @@ Eigen::Vector3d CameraRigLayer::cameraCentre(const VirtualCameraRig& rig, int vi
 
 double CameraRigLayer::glyphSizeMm(const Eigen::Vector3d& centreXyzMm) { return 0.09 * centreXyzMm.norm(); }
 
+std::array<Eigen::Vector3d, 4> CameraRigLayer::frustumCorners(const VirtualCameraRig& rig, int view,
+                                                              const Eigen::Vector3d& centreXyzMm, double sizeMm) {
+  const Eigen::Matrix3d toOriginal = rig.rotation(view).transpose();  // virtual camera axes in the original frame
+  const Eigen::Vector3d apex = cameraCentre(rig, view, centreXyzMm);
+  std::array<Eigen::Vector3d, 4> corners;
+  int k = 0;
+  for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
+    corners[k++] = apex + sizeMm * (toOriginal.col(2) + 0.6 * sx * toOriginal.col(0) + 0.45 * sy * toOriginal.col(1));
+  return corners;
+}
+
 void CameraRigLayer::setRig(const VirtualCameraRig& rig, const Eigen::Vector3d& c,
                             const std::vector<std::array<unsigned char, 3>>& rgb, double sizeMm,
                             const std::vector<bool>& emphasised, int omitted) {
@@ -103,15 +114,10 @@ void CameraRigLayer::setRig(const VirtualCameraRig& rig, const Eigen::Vector3d& 
   faceColours->SetNumberOfComponents(3);
   edgeColours->SetNumberOfComponents(3);
   for (int v = 0; v < rig.size(); ++v) {
-    const Eigen::Matrix3d toOriginal = rig.rotation(v).transpose();  // virtual camera axes in the original frame
     const Eigen::Vector3d apex = cameraCentre(rig, v, c);
-    const Eigen::Vector3d forward = toOriginal.col(2), right = toOriginal.col(0), down = toOriginal.col(1);
     const vtkIdType base = points->GetNumberOfPoints();
     points->InsertNextPoint(apex.data());
-    for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-      const Eigen::Vector3d corner = apex + sizeMm * (forward + 0.6 * sx * right + 0.45 * sy * down);
-      points->InsertNextPoint(corner.data());
-    }
+    for (const Eigen::Vector3d& corner : frustumCorners(rig, v, c, sizeMm)) points->InsertNextPoint(corner.data());
     const std::array<unsigned char, 3> colour =
         v < static_cast<int>(rgb.size()) ? rgb[v] : std::array<unsigned char, 3>{150, 150, 150};
     // The outline a step lighter than the faces: the pyramid's shape reads even where its colour is dark.

@@ -423,7 +423,8 @@ void SceneView::placeInitialCamera() {
 }
 
 bool SceneView::cameraIsAutomatic() const {
-  if (!autoPose_ || isCameraMoving()) return false;
+  if (!autoPose_) return false;
+  if (isCameraMoving()) return true;  // on its way to the pose the scene chose (moveTo forgets it otherwise)
   const Pose now = currentPose();
   const double tolerance = 1e-6 * (1 + (autoPose_->position - autoPose_->focal).norm());
   return (now.position - autoPose_->position).norm() < tolerance && (now.focal - autoPose_->focal).norm() < tolerance &&
@@ -612,6 +613,7 @@ void SceneView::resizeGL(int width, int height) {
   if (!automatic) return;
   if (const std::optional<Pose> pose =
           document_->currentAnalysis() ? viewpointPose(Viewpoint::Overview) : std::nullopt) {
+    stopCameraMotion();  // a flight to the overview framed for the old shape
     applyPose(*pose);
     autoPose_ = currentPose();
   } else if (!cameraPlaced_) {
@@ -744,8 +746,9 @@ std::vector<Eigen::Vector3d> SceneView::rigAndHandPoints() const {
   for (int v = 0; v < rig.size(); ++v) {
     const Eigen::Vector3d apex = CameraRigLayer::cameraCentre(rig, v, c);
     points.push_back(apex);
-    // The frustum's far end, and a label's height above the apex.
-    points.push_back(apex + size * rig.rotation(v).transpose().col(2));
+    // The frustum's far corners (its axis alone let the rim of a camera at the edge leave the picture), and
+    // a label's height above the apex.
+    for (const Eigen::Vector3d& corner : CameraRigLayer::frustumCorners(rig, v, c, size)) points.push_back(corner);
     points.push_back(apex + 0.4 * size * kUp);
   }
   return points;
@@ -822,8 +825,11 @@ void SceneView::showTeachingStage(int stage) {
   const int previous = stage_;
   stage_ = stage < 0 ? -1 : std::min(stage, int(PipelineStrip::StageCount) - 1);
   // The stages show and hide skeletons; the user's own choice comes back with the end of teaching mode.
+  // So does the camera: where the user had it, or the overview framed afresh if the scene had placed it.
   if (previous < 0 && stage_ >= 0) {
     for (size_t k = 0; k < layers.size(); ++k) userSkeletons_[k] = layers[k]->isWanted();
+    userPose_ = cameraIsAutomatic() ? std::nullopt : std::optional<Pose>(currentPose());
+    userThroughView_ = throughView_;
   } else if (previous >= 0 && stage_ < 0) {
     for (size_t k = 0; k < layers.size(); ++k) layers[k]->setVisible(userSkeletons_[k]);
   }
@@ -844,6 +850,15 @@ void SceneView::showTeachingStage(int stage) {
   stagePending_ = stage_ >= 0 && !analysed;
   if (stage_ < 0 || !analysed) {
     showLegend();
+    // After the legend, which the overview's framing leaves room for.
+    if (previous >= 0 && stage_ < 0 && userPose_) {
+      moveTo(*userPose_, animationMs_, userThroughView_);
+    } else if (previous >= 0 && stage_ < 0) {
+      if (const std::optional<Pose> overview = viewpointPose(Viewpoint::Overview)) {
+        moveTo(*overview, animationMs_, -1);
+        autoPose_ = *overview;
+      }
+    }
     update();
     return;
   }

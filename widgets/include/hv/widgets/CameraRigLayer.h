@@ -38,6 +38,9 @@ class CameraRigLayer {
   static Eigen::Vector3d cameraCentre(const VirtualCameraRig& rig, int view, const Eigen::Vector3d& centreXyzMm);
   // The frustum depth that reads at the studio's default size: a fraction of the sphere's radius.
   static double glyphSizeMm(const Eigen::Vector3d& centreXyzMm);
+  // The four far corners of view `view`'s frustum glyph of `sizeMm`, as drawn (what a framing must contain).
+  static std::array<Eigen::Vector3d, 4> frustumCorners(const VirtualCameraRig& rig, int view,
+                                                       const Eigen::Vector3d& centreXyzMm, double sizeMm);
   vtkActor* actor() const;
   // The grid's lines, one polyline per rig row and column (for tests: what the guides consist of).
   const vtkPolyData* capGrid() const { return grid_; }

@@ -160,6 +160,8 @@ class SceneView : public VtkViewWidget {
   bool stagePending_ = false;
   bool applyingStage_ = false;  // a teaching stage chosen before the frame's analysis came
   std::array<bool, 5> userSkeletons_{true, true, true, true, true};  // outside teaching mode
+  std::optional<Pose> userPose_;  // the camera before teaching mode; none where the scene had placed it
+  int userThroughView_ = -1;
   QPoint press_;                  // where a click began (a drag rotates instead of picking)
   std::optional<Pose> autoPose_;  // where the scene last put the camera by itself
   bool cameraPlaced_ = false;     // the recording's first overview has been set up; after it, the user's
