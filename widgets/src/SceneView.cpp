@@ -851,14 +851,10 @@ void SceneView::showTeachingStage(int stage) {
   if (stage_ < 0 || !analysed) {
     showLegend();
     // After the legend, which the overview's framing leaves room for.
-    if (previous >= 0 && stage_ < 0 && userPose_) {
+    if (previous >= 0 && stage_ < 0 && userPose_)
       moveTo(*userPose_, animationMs_, userThroughView_);
-    } else if (previous >= 0 && stage_ < 0) {
-      if (const std::optional<Pose> overview = viewpointPose(Viewpoint::Overview)) {
-        moveTo(*overview, animationMs_, -1);
-        autoPose_ = *overview;
-      }
-    }
+    else if (previous >= 0 && stage_ < 0 && analysed)
+      showViewpoint(Viewpoint::Overview);
     update();
     return;
   }
