@@ -1,6 +1,7 @@
 # handview-studio: a thin application over hv_core, hv_io and hv_widgets: the main window's layout, one
 # reaction per action (reactions/), the studio's policies (behaviors/) and the translations.
 add_library(hv_studio_lib STATIC
+  GuideBrowser.cpp GuideBrowser.h
   MainWindow.cpp MainWindow.h
   PanelScrollArea.cpp PanelScrollArea.h
   StatusReporter.cpp StatusReporter.h

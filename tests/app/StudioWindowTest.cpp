@@ -42,6 +42,7 @@
 #include <QListWidget>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStatusBar>
@@ -387,6 +388,18 @@ class StudioWindowTest : public QObject {
     QVERIFY2(browser->toPlainText().contains("HandView Studio"), qPrintable(browser->toPlainText().left(200)));
     const QVariant picture = browser->loadResource(QTextDocument::ImageResource, QUrl("qrc:/guide/images/studio.png"));
     QVERIFY(!picture.isNull());
+    // Its pictures (1280 pixels wide) fit the viewer: nothing to scroll sideways, at its size or narrower.
+    QWidget* dialog = browser->window();
+    QVERIFY(QTest::qWaitForWindowExposed(dialog));
+    for (const int width : {dialog->width(), 600}) {
+      dialog->resize(width, dialog->height());
+      QTRY_COMPARE(dialog->width(), width);
+      QApplication::processEvents();
+      QVERIFY2(browser->horizontalScrollBar()->maximum() == 0,
+               qPrintable(QString("%1 pixels to scroll sideways at %2 wide")
+                              .arg(browser->horizontalScrollBar()->maximum())
+                              .arg(width)));
+    }
   }
 
   // Analysis › Hand Locator: the ground truth where labelled (the frame dock says so), the automatic

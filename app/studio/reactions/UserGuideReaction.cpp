@@ -1,6 +1,8 @@
 // The user guide window.
 #include "reactions/UserGuideReaction.h"
 
+#include "GuideBrowser.h"
+
 #include <QAction>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -21,7 +23,7 @@ void UserGuideReaction::show() {
     dialog_->setObjectName("userGuide");
     dialog_->setWindowTitle(tr("HandView Studio User Guide"));
     auto* layout = new QVBoxLayout(dialog_);
-    browser_ = new QTextBrowser(dialog_);
+    browser_ = new GuideBrowser(dialog_);
     browser_->setObjectName("userGuideText");
     // Links between the guide's pages stay in it; the web opens in the browser.
     browser_->setOpenExternalLinks(true);
