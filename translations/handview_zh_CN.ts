@@ -1121,6 +1121,58 @@
     </message>
 </context>
 <context>
+    <name>hv::widgets::JointNames</name>
+    <message>
+        <source>wrist</source>
+        <translation>手腕</translation>
+    </message>
+    <message>
+        <source>palm</source>
+        <translation>手掌</translation>
+    </message>
+    <message>
+        <source>back</source>
+        <translation>背侧</translation>
+    </message>
+    <message>
+        <source>thumb</source>
+        <translation>拇指</translation>
+    </message>
+    <message>
+        <source>index</source>
+        <translation>食指</translation>
+    </message>
+    <message>
+        <source>middle</source>
+        <translation>中指</translation>
+    </message>
+    <message>
+        <source>ring</source>
+        <translation>无名指</translation>
+    </message>
+    <message>
+        <source>little</source>
+        <translation>小指</translation>
+    </message>
+    <message>
+        <source>tip</source>
+        <translation>指尖</translation>
+    </message>
+    <message>
+        <source>mid</source>
+        <translation>中节</translation>
+    </message>
+    <message>
+        <source>root</source>
+        <translation>根部</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <extracomment>Two words of a joint's name, e.g. "thumb" and "tip"; Chinese joins them without a space.</extracomment>
+        <translation>%1%2</translation>
+    </message>
+</context>
+<context>
     <name>hv::widgets::MetricsWidget</name>
     <message>
         <source>Not analysed yet (Analyse All)</source>

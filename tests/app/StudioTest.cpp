@@ -29,8 +29,11 @@
 #include "reactions/ImportComparisonReaction.h"
 #include "reactions/SaveAnnotationsReaction.h"
 
+#include <vtkAxis.h>
 #include <vtkCamera.h>
+#include <vtkChartXY.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
@@ -893,6 +896,18 @@ class StudioTest : public QObject {
         ++buttons;
       }
       QVERIFY(buttons > 15);
+      // Joints by their Chinese names: in the gallery's hover, the per-joint chart and the correction table.
+      QVERIFY(window.openRecording("synth:1000003:1"));
+      QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);
+      auto* gallery = window.findChild<hv::widgets::ViewGallery*>();
+      QVERIFY(gallery && gallery->jointCount() == 21);
+      QCOMPARE(gallery->jointName(0), QString("手腕"));
+      QCOMPARE(gallery->jointName(4), QString("拇指指尖"));
+      auto* metrics = window.findChild<hv::widgets::MetricsWidget*>();
+      QTRY_VERIFY(metrics && !metrics->series().empty());
+      vtkStringArray* ticks = metrics->jointChart()->GetAxis(vtkAxis::LEFT)->GetTickLabels();
+      QVERIFY(ticks && ticks->GetNumberOfValues() > 0);
+      QVERIFY2(QString::fromStdString(ticks->GetValue(0)).contains(han), ticks->GetValue(0).c_str());
     }
     // A language we do not ship and English itself leave the source strings.
     QCOMPARE(hv::studio::StudioTranslator::install(app, QLocale("de_DE")), QString());

@@ -4,6 +4,7 @@
 #include "hv/core/BoneLengthCheck.h"
 #include "hv/core/Error.h"
 #include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/JointNames.h"
 #include "hv/widgets/StudioDocument.h"
 
 #include <QCheckBox>
@@ -193,8 +194,8 @@ QString AnnotationPanel::boneWarnings() const {
   for (const BoneLengthDeviation& d : check.deviations(*document_->frame(frame_).jointsXyzMm)) {
     const auto [i, j] = layout_.bones[static_cast<size_t>(d.bone)];
     odd << tr("%1\u2013%2 %3 mm (%4)")
-               .arg(QString::fromStdString(layout_.jointNames[static_cast<size_t>(i)]),
-                    QString::fromStdString(layout_.jointNames[static_cast<size_t>(j)]))
+               .arg(JointNames::display(layout_.jointNames[static_cast<size_t>(i)]),
+                    JointNames::display(layout_.jointNames[static_cast<size_t>(j)]))
                .arg(d.lengthMm, 0, 'f', 0)
                .arg(d.referenceMm, 0, 'f', 0);
   }
@@ -254,7 +255,7 @@ void AnnotationPanel::refresh() {
   const int selected = joints_->currentRow();
   joints_->setRowCount(layout_.jointCount());
   for (int j = 0; j < layout_.jointCount(); ++j) {
-    auto* name = new QTableWidgetItem(QString::fromStdString(layout_.jointNames[static_cast<size_t>(j)]));
+    auto* name = new QTableWidgetItem(JointNames::display(layout_.jointNames[static_cast<size_t>(j)]));
     joints_->setItem(j, 0, name);
     auto* visible = new QTableWidgetItem;
     visible->setFlags(a.jointsXyzMm ? Qt::ItemIsEnabled | Qt::ItemIsUserCheckable | Qt::ItemIsSelectable

@@ -6,6 +6,7 @@
 #include "hv/core/SurfaceSnap.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
+#include "hv/widgets/JointNames.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewGallery.h"
 
@@ -81,8 +82,7 @@ void JointCorrectionTool::drag(int view, int joint, const Eigen::Vector2d& uvCro
   }
   a.jointsXyzMm->row(joint) = geometry.cropToOriginalXyz(view, uvd).transpose();
   const JointLayout& layout = JointLayout::byName(annotations->set().jointLayout);
-  annotations->change(index, a,
-                      tr("Move %1").arg(QString::fromStdString(layout.jointNames[static_cast<size_t>(joint)])),
+  annotations->change(index, a, tr("Move %1").arg(JointNames::display(layout.jointNames[static_cast<size_t>(joint)])),
                       QString("drag:%1").arg(dragSerial_));
   panel_->selectJoint(joint);
   if (finished) ++dragSerial_;  // the next drag is its own undo step
@@ -119,7 +119,7 @@ void JointCorrectionTool::pick(int view, const Eigen::Vector2d& uvCrop) {
     if (!fused) return;
     a = *fused;
   }
-  const QString name = QString::fromStdString(layout.jointNames[static_cast<size_t>(joint)]);
+  const QString name = JointNames::display(layout.jointNames[static_cast<size_t>(joint)]);
   a.jointsXyzMm->row(joint) = point.transpose();
   const int firstView = firstPickView_;  // ending the placement below forgets it
   annotations->change(index, a, tr("Place %1 from Views %2 and %3").arg(name).arg(firstView).arg(view));

@@ -2,6 +2,7 @@
 #include "hv/widgets/MetricsWidget.h"
 
 #include "hv/core/JointLayout.h"
+#include "hv/widgets/JointNames.h"
 #include "hv/widgets/RecordingSweep.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/VtkViewWidget.h"
@@ -237,7 +238,8 @@ void MetricsWidget::refresh() {
   const SelectionOptions options = document_->selectionOptions();
   series_.clear();
   jointNames_.clear();
-  if (document_->pipeline()) jointNames_ = JointLayout::byName(document_->bundle().info().jointLayout).jointNames;
+  if (document_->pipeline())
+    jointNames_ = JointNames::display(JointLayout::byName(document_->bundle().info().jointLayout).jointNames);
   const QString ours =
       QString::fromStdString(selectorName(options.selector)).toUpper() + "-" + QString::number(options.views);
   const std::optional<MethodEvaluation> evaluation =

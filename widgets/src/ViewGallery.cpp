@@ -2,6 +2,7 @@
 #include "hv/widgets/ViewGallery.h"
 
 #include "hv/widgets/AnnotationDocument.h"
+#include "hv/widgets/JointNames.h"
 #include "hv/widgets/SkeletonStyle.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewInspector.h"
@@ -285,7 +286,7 @@ void ViewGallery::setAnalysis(const FrameAnalysis& a, const JointLayout& layout,
     v.weight = k < estimate.weights.size() ? estimate.weights[k] : -1;
   }
   bones_ = layout.bones;
-  jointNames_ = layout.jointNames;
+  jointNames_ = JointNames::display(layout.jointNames);
   layoutCells();  // shown by refresh(), with the second run's joints and the corrected ones
 }
 
