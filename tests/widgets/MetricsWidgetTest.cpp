@@ -220,6 +220,32 @@ class MetricsWidgetTest : public QObject {
     QCOMPARE(f.metrics.successChart()->GetNumberOfPlots(), 0);
   }
 
+  // The success chart's legend sits where no curve runs: a curve rises from the bottom left to the top
+  // right, and a perfect one runs along the top from 0 mm, so the free corner is the bottom right.
+  void successLegendLeavesTheCurvesInView() {
+    Fixture f;
+    QVERIFY(setUp(f, true));
+    addBoundingComparisons(f.document);
+    f.metrics.tabs()->setCurrentIndex(1);
+    QVERIFY(QTest::qWaitForWindowExposed(f.metrics.successView()));
+    const QImage image = f.metrics.successView()->grabImage();
+    // The perfect curve along the 100 % line, from 0 mm to where the 20 mm-off curve joins it: every
+    // column of it in view, none covered.
+    vtkChartXY* chart = f.metrics.successChart();
+    const int top = image.height() - 1 - int(std::lround(along(chart->GetAxis(vtkAxis::LEFT), 100, true)));
+    const int from = int(along(chart->GetAxis(vtkAxis::BOTTOM), 1, false)),
+              to = int(along(chart->GetAxis(vtkAxis::BOTTOM), 32, false));
+    int hidden = 0;
+    for (int x = from; x <= to; ++x) {
+      bool seen = false;
+      for (int y = top - 2; y <= top + 2 && !seen; ++y)
+        seen = t::near(image.pixelColor(x, y), MetricsWidget::comparisonColour(0), 60);
+      hidden += !seen;
+    }
+    QVERIFY2(hidden <= 2,
+             qPrintable(QString("%1 of %2 columns of the perfect curve hidden").arg(hidden).arg(to - from + 1)));
+  }
+
   // A second run (another model's `handview analyze --full` output) is drawn beside ours in both charts:
   // per-joint bars side by side, one success curve each, its name in the legend; closed, it goes.
   void secondRunIsDrawnBesideOurs() {

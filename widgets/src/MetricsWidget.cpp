@@ -187,9 +187,10 @@ MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent) : QWidge
       percent->InsertNextValue(p), percentLabels->InsertNextValue(std::to_string(p) + " %");
     success_->GetAxis(vtkAxis::LEFT)->SetCustomTickPositions(percent, percentLabels);
   }
-  // A success curve rises from the bottom left to the top right: the legend takes the empty top-left corner.
-  success_->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
-  success_->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  // A success curve rises from the bottom left to the top right, and a good one reaches the top early:
+  // the bottom right is the corner no curve runs through.
+  success_->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  success_->GetLegend()->SetVerticalAlignment(vtkChartLegend::BOTTOM);
   // Bars leave no corner free: their legend is the title's, above the chart, in the series' colours.
   joints_->SetShowLegend(false);
 
