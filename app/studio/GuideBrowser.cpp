@@ -11,6 +11,8 @@
 #include <QTextImageFormat>
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 namespace hv::studio {
 
@@ -33,6 +35,8 @@ void GuideBrowser::fitPictures() {
   // As if the vertical scroll bar were shown: the long guide shows it once its pictures are laid out.
   const int bar = verticalScrollBar()->isVisible() ? 0 : style()->pixelMetric(QStyle::PM_ScrollBarExtent);
   const int room = std::max(80, viewport()->width() - bar - 2 * static_cast<int>(doc->documentMargin()) - 8);
+  // Collected first, changed after: a new format may merge or split the fragments being walked.
+  std::vector<std::pair<QTextFragment, QTextImageFormat>> changes;
   for (QTextBlock block = doc->begin(); block.isValid(); block = block.next()) {
     for (auto it = block.begin(); !it.atEnd(); ++it) {
       const QTextFragment fragment = it.fragment();
@@ -49,11 +53,14 @@ void GuideBrowser::fitPictures() {
       if (static_cast<int>(image.width()) == width) continue;
       image.setWidth(width);
       image.setHeight(double(natural.height()) * width / natural.width());
-      QTextCursor cursor(doc);
-      cursor.setPosition(fragment.position());
-      cursor.setPosition(fragment.position() + fragment.length(), QTextCursor::KeepAnchor);
-      cursor.setCharFormat(image);
+      changes.emplace_back(fragment, image);
     }
+  }
+  for (const auto& [fragment, image] : changes) {
+    QTextCursor cursor(doc);
+    cursor.setPosition(fragment.position());
+    cursor.setPosition(fragment.position() + fragment.length(), QTextCursor::KeepAnchor);
+    cursor.setCharFormat(image);
   }
 }
 
