@@ -41,4 +41,3 @@ if(HV_BUILD_APPS)
   add_subdirectory(look)
   add_subdirectory(install)
 endif()
-

@@ -63,6 +63,7 @@ int FrameInfoPanel::essentialHeightForWidth(int width) const {
 int FrameInfoPanel::wholeLinesHeight(int width, int atMost) const {
   QTextDocument doc;
   const int around = layOut(doc, text(), width);
+  if (static_cast<int>(std::ceil(doc.size().height())) + around <= atMost) return atMost;  // all of it fits
   // Text starts below the top margin; the bottom margin may be cut with the rest.
   const int top = frameWidth() + contentsMargins().top();
   int best = top;
@@ -74,8 +75,7 @@ int FrameInfoPanel::wholeLinesHeight(int width, int atMost) const {
       if (end <= atMost) best = end;
     }
   }
-  const int whole = static_cast<int>(std::ceil(doc.size().height())) + around;
-  return whole <= atMost ? atMost : best;
+  return best;
 }
 
 void FrameInfoPanel::refresh() {

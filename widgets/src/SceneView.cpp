@@ -851,10 +851,12 @@ void SceneView::showTeachingStage(int stage) {
   if (stage_ < 0 || !analysed) {
     showLegend();
     // After the legend, which the overview's framing leaves room for.
-    if (previous >= 0 && stage_ < 0 && userPose_)
-      moveTo(*userPose_, animationMs_, userThroughView_);
-    else if (previous >= 0 && stage_ < 0 && analysed)
-      showViewpoint(Viewpoint::Overview);
+    if (previous >= 0 && stage_ < 0) {
+      if (userPose_)
+        moveTo(*userPose_, animationMs_, userThroughView_);
+      else if (analysed)
+        showViewpoint(Viewpoint::Overview);
+    }
     update();
     return;
   }
