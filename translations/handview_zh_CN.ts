@@ -704,6 +704,10 @@
         <translation>正在开始…</translation>
     </message>
     <message>
+        <source>analysing frame %1…</source>
+        <translation>正在分析第 %1 帧…</translation>
+    </message>
+    <message>
         <source>analysing as it plays, %1 fps</source>
         <translation>边播放边分析，%1 帧/秒</translation>
     </message>

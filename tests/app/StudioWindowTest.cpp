@@ -163,8 +163,9 @@ class StudioWindowTest : public QObject {
     QTRY_COMPARE(window.size(), QSize(1200, 800));
   }
 
-  // Play on frames not analysed yet: every frame in order, each waiting for its analysis, and the rate
-  // shown says so; the second time round they are kept and the rate says "playing". How fast they play
+  // Play on frames not analysed yet: every frame in order, each analysed before it is shown (the frame
+  // before stays on screen whole meanwhile), and the rate shown says so; the second time round they are
+  // kept and the rate says "playing". How fast they play
   // (the issue asks 20 frames/s) is the scene benchmark's to measure (bench/SceneViewBench.cpp), not a
   // timed test's.
   void playsEveryFrameAndSaysHowFast() {
@@ -197,13 +198,29 @@ class StudioWindowTest : public QObject {
     shown.clear();
     analysed.clear();
     rates.clear();
+    // What the window shows at every frame change: the new frame with its views, or the frame before.
+    std::vector<int> blank;
+    QStringList waitingRates;
+    const QMetaObject::Connection watch =
+        connect(document, &hv::widgets::StudioDocument::frameChanged, this, [&](int index) {
+          if (!document->analysed(index)) blank.push_back(index);
+        });
+    const QMetaObject::Connection waiting =
+        connect(document, &hv::widgets::StudioDocument::analysingChanged, this, [&](bool busy) {
+          if (busy && play->isChecked()) waitingRates << rate->text();
+        });
     play->click();
     QVERIFY(play->isChecked());
     QTRY_VERIFY_WITH_TIMEOUT(shown.size() >= 11, 180000);  // frames 1 ... 11, each analysed as reached
+    disconnect(watch);
+    disconnect(waiting);
     for (size_t k = 0; k < shown.size(); ++k) {
       QCOMPARE(shown[k], (static_cast<int>(k) + 1) % 12);
       QVERIFY(analysed[k]);  // shown with its analysis, never before it
     }
+    QVERIFY2(blank.empty(), qPrintable(QString("%1 frames shown before their analysis").arg(blank.size())));
+    // While the next frame is analysed, the rate label says which.
+    QVERIFY2(waitingRates.contains("analysing frame 3\u2026"), qPrintable(waitingRates.join(" | ")));
     QVERIFY2(rates.last().startsWith("analysing as it plays"), qPrintable(rates.join(" | ")));
     // Round again (Loop is on): now every frame is kept.
     shown.clear();

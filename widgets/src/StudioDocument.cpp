@@ -118,6 +118,10 @@ void StudioDocument::prepareFrame(int index) {
   if (recording_) queue_->prepare(index);
 }
 
+void StudioDocument::analyseFrame(int index) {
+  if (recording_ && index >= 0 && index < frameCount()) queue_->request(index);
+}
+
 void StudioDocument::goToFrame(int index) {
   try {
     showFrame(index);
@@ -462,6 +466,8 @@ QString StudioDocument::modelDescription() const {
 const FrameAnalysis* StudioDocument::analysis(int index) const { return queue_->analysis(index); }
 
 QString StudioDocument::analysisFailure(int index) const { return queue_->failure(index); }
+
+bool StudioDocument::analysed(int index) const { return store_->has(index); }
 
 bool StudioDocument::analysing() const { return queue_->busy(); }
 

@@ -31,7 +31,10 @@ PlaybackBehavior::PlaybackBehavior(QAbstractButton* play, QAbstractButton* loop,
   connect(document_, &widgets::StudioDocument::recordingOpened, this, [this] { play_->setChecked(false); });
   // A frame chosen elsewhere while playing (the timeline, a key) is where playback goes on from.
   connect(document_, &widgets::StudioDocument::frameChanged, this, [this](int index) {
-    if (playing() && !inStep_) awaiting_ = index;
+    if (playing() && !inStep_) {
+      awaiting_ = index;
+      ahead_ = -1;
+    }
   });
 }
 
@@ -62,6 +65,7 @@ void PlaybackBehavior::stop() {
   play_->setShortcut(key_);
   timer_->stop();
   awaiting_ = -1;
+  ahead_ = -1;
   rate_->clear();
 }
 
@@ -78,19 +82,35 @@ void PlaybackBehavior::advance() {
     play_->setChecked(false);
     return;
   }
-  awaiting_ = next;
-  // A kept frame's analysisReady comes during goToFrame; any later one means playback waited for it.
-  waited_ = true;
+  if (!document_->analysed(next)) {
+    // Shown once analysed: until then the last frame stays whole, not a new depth image with no views.
+    ahead_ = next;
+    rate_->setText(tr("analysing frame %1\u2026").arg(next + 1));
+    document_->analyseFrame(next);
+    return;
+  }
+  waited_ = false;
+  show(next);
+}
+
+void PlaybackBehavior::show(int index) {
+  awaiting_ = index;
   inStep_ = true;
-  document_->goToFrame(next);
+  document_->goToFrame(index);
   inStep_ = false;
-  if (document_->frameIndex() != next) play_->setChecked(false);  // unreadable: said so as a problem
+  if (document_->frameIndex() != index) play_->setChecked(false);  // unreadable: said so as a problem
 }
 
 void PlaybackBehavior::arrived(int index) {
-  if (!playing() || index != awaiting_ || index != document_->frameIndex()) return;
+  if (!playing()) return;
+  if (index == ahead_) {
+    ahead_ = -1;
+    waited_ = true;
+    show(index);
+    return;
+  }
+  if (index != awaiting_ || index != document_->frameIndex()) return;
   awaiting_ = -1;
-  if (inStep_) waited_ = false;
   shownAtMs_.push_back(clock_.elapsed());
   while (shownAtMs_.size() > kRateWindow) shownAtMs_.pop_front();
   emit frameShown(index);

@@ -1,7 +1,8 @@
 // Play (Space): steps through every frame in order at up to kFramesPerSecond. A frame whose analysis is
-// kept shows at once; one that is not is analysed first and playback waits for it, so no frame is ever
-// skipped. The rate label says which of the two is happening ("playing 24 fps" or "analysing as it
-// plays, 0.4 fps"). Loop starts again at the first frame, otherwise playback stops at the last.
+// kept shows at once; one that is not is analysed first, while the frame before stays on screen whole
+// (its views, its cameras), and shows once it is, so no frame is ever skipped nor shown half. The rate
+// label says which of the two is happening ("playing 24 fps" or "analysing as it plays, 0.4 fps").
+// Loop starts again at the first frame, otherwise playback stops at the last.
 #pragma once
 
 #include <QElapsedTimer>
@@ -37,6 +38,7 @@ class PlaybackBehavior : public QObject {
   void stop();
   int nextFrame() const;  // after the current one, -1 at the end without Loop
   void advance();
+  void show(int index);
   void arrived(int index);
   void scheduleNext();
   void showRate();
@@ -48,7 +50,8 @@ class PlaybackBehavior : public QObject {
   QKeySequence key_;  // the button's shortcut, which a new text would drop
   QElapsedTimer clock_;
   std::deque<qint64> shownAtMs_;
-  int awaiting_ = -1;  // the frame whose analysis playback waits for
+  int awaiting_ = -1;  // the frame whose analysis playback waits for, shown
+  int ahead_ = -1;     // the frame analysed before it is shown
   bool waited_ = false;
   bool inStep_ = false;
 };

@@ -51,6 +51,10 @@ class StudioDocument : public QObject {
   // Frame `index` is likely next (playback's): when kept, it is read and its views drawn on a worker now,
   // so that showing it costs the GUI thread little. What is shown is the same either way.
   void prepareFrame(int index);
+  // Frame `index`, not shown, analysed now on the worker (playback's next frame, shown once it is):
+  // analysisReady(index) or analysisFailed(index) then. The same analysis as showing it would start,
+  // in the same order, so the locator follows the hand from frame to frame as it would.
+  void analyseFrame(int index);
   bool isOpen() const { return frame_.has_value(); }
   QString path() const { return path_; }
   const RecordingSource* recording() const { return recording_.get(); }
@@ -79,6 +83,7 @@ class StudioDocument : public QObject {
   // The current frame's, with its rendered views.
   const FrameAnalysis* currentAnalysis() const { return isOpen() ? analysis(frameIndex_) : nullptr; }
   QString analysisFailure(int index) const;
+  bool analysed(int index) const;  // kept, as an analysis or a failure
   bool analysing() const;
   const AnalysisStore& store() const { return *store_; }
   // The options every analysis of the studio runs with (the command line's defaults).
