@@ -748,6 +748,73 @@ class SceneViewTest : public QObject {
     }
   }
 
+  // Every bone has a dark outline, so that it stands out from the cloud behind it whatever the depth
+  // colour there (the corrected skeleton's magenta vanished into the cloud's magenta): across each bone,
+  // the first pixel past its colour is the outline's near-black, neither the cloud nor the background.
+  void everyBoneHasADarkOutline() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    hideSkeletons(f.scene);
+    hv::FrameAnnotation corrected = f.document.annotations()->frame(0);
+    corrected.jointsXyzMm = *f.document.groundTruth() + Eigen::MatrixX3d::Constant(21, 3, 4.0);
+    corrected.visible.assign(21, true);
+    f.document.annotations()->change(0, corrected, "correct");
+    f.scene.lookThroughOriginalCamera();
+    using hv::widgets::SkeletonRole;
+    const hv::JointLayout& layout = hv::JointLayout::handView21();
+    const struct {
+      Skeleton skeleton;
+      SkeletonRole role;
+      Eigen::MatrixX3d joints;
+    } cases[] = {{Skeleton::Truth, SkeletonRole::Truth, *f.document.groundTruth()},
+                 {Skeleton::Corrected, SkeletonRole::Corrected, *corrected.jointsXyzMm}};
+    // (The random weights' estimates may put their joints on top of one another: no bone to look across.)
+    for (const auto& k : cases) {
+      f.scene.setSkeletonVisible(k.skeleton, true);
+      const QImage image = f.scene.grabImage();
+      const hv::widgets::SkeletonStyle& style = hv::widgets::skeletonStyle(k.role);
+      int sides = 0, outlined = 0;
+      QStringList seen;
+      for (const auto& [a, b] : layout.bones) {
+        const auto pa = project(f.scene, k.joints.row(a).transpose(), image);
+        const auto pb = project(f.scene, k.joints.row(b).transpose(), image);
+        if (!pa || !pb) continue;
+        const QPointF along = QPointF(*pb - *pa);
+        const double length = std::hypot(along.x(), along.y());
+        if (length < 12) continue;  // too short to leave the joints' balls
+        const QColor colour = style.colour();
+        auto isBone = [&](QPoint q) {
+          const QColor c = image.pixelColor(q);
+          return std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
+                     std::abs(c.blue() - colour.blue()) <=
+                 30;
+        };
+        const QPointF middle = QPointF(*pa + *pb) / 2, across(-along.y() / length, along.x() / length);
+        if (!isBone(middle.toPoint())) continue;  // another bone crosses there
+        for (int side : {-1, 1}) {
+          for (int step = 1; step <= 10; ++step) {
+            const QPoint q = (middle + side * step * across).toPoint();
+            if (!image.rect().contains(q)) break;
+            if (isBone(q)) continue;
+            ++sides;
+            const QColor c = image.pixelColor(q);
+            outlined += luma(c) < 24;
+            if (seen.size() < 6) seen << QString("(%1,%2,%3)").arg(c.red()).arg(c.green()).arg(c.blue());
+            break;
+          }
+        }
+      }
+      qInfo() << style.name() << outlined << "of" << sides << "bone sides outlined";
+      QVERIFY2(sides >= 12, qPrintable(QString("%1: %2 bone sides").arg(style.name()).arg(sides)));
+      QVERIFY2(outlined >= sides * 9 / 10, qPrintable(QString("%1: %2 of %3 sides outlined; beside the bones %4")
+                                                          .arg(style.name())
+                                                          .arg(outlined)
+                                                          .arg(sides)
+                                                          .arg(seen.join(" "))));
+      f.scene.setSkeletonVisible(k.skeleton, false);
+    }
+  }
+
   // A second run (another model's results) puts its fused estimate in the scene in a fifth style: its own
   // hue, far from the other four and the finger palette, at its joints, with its row in the legend; it
   // goes with the run, and hides like the others.

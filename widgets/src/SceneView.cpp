@@ -179,23 +179,24 @@ SceneView::SceneView(StudioDocument* document, QWidget* parent)
   cloud_->addTo(renderer());
   rig_->addTo(renderer());
   rig_->setVisible(false);
-  // Skeletons lie inside the hand, behind the surface points the sensor saw: they are drawn in an overlay
-  // layer with its own depth buffer, over the cloud, from the same camera. The labels and the legend go
-  // there too, over everything.
-  vtkNew<vtkRenderer> overlay;
-  overlay->SetLayer(1);
-  overlay->InteractiveOff();
-  overlay->SetActiveCamera(renderer()->GetActiveCamera());
-  renderWindow()->SetNumberOfLayers(2);
+  // Skeletons lie inside the hand, behind the surface points the sensor saw: they are drawn in overlay
+  // layers with their own depth buffers, over the cloud, from the same camera: the bones' dark outlines
+  // first, then the bones over every outline (an outline is a wider tube, nearer the eye than its bone).
+  // The labels and the legend go in the top layer too, over everything.
+  vtkNew<vtkRenderer> outlines, overlay;
+  for (vtkRenderer* layer : {outlines.Get(), overlay.Get()}) {
+    layer->SetLayer(layer == overlay ? 2 : 1);
+    layer->InteractiveOff();
+    layer->SetActiveCamera(renderer()->GetActiveCamera());
+  }
+  renderWindow()->SetNumberOfLayers(3);
+  renderWindow()->AddRenderer(outlines);
   renderWindow()->AddRenderer(overlay);
   overlay_ = overlay;
   // Drawn in this order: the picked view's and the ground truth over the two fused estimates, the
   // corrections on top.
-  fused_->addTo(overlay);
-  secondRun_->addTo(overlay);
-  truth_->addTo(overlay);
-  picked_->addTo(overlay);
-  corrected_->addTo(overlay);
+  for (SkeletonLayer* layer : {fused_.get(), secondRun_.get(), truth_.get(), picked_.get(), corrected_.get()})
+    layer->addTo(overlay, outlines);
   for (int v = 0; v < VirtualCameraRig::kGridViews; ++v) {
     labels_.push_back(std::make_unique<SceneOverlayImage>());
     labels_.back()->addTo(overlay);

@@ -23,22 +23,35 @@ SkeletonLayer::SkeletonLayer(const widgets::SkeletonStyle& style) : style_(style
   actor_->GetProperty()->LightingOff();
   actor_->GetProperty()->SetRenderLinesAsTubes(true);
   actor_->GetProperty()->SetRenderPointsAsSpheres(!style_.squareJoints);
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  outlineMapper->SetInputData(bones_);
+  outlineMapper->ScalarVisibilityOff();
+  outline_->SetMapper(outlineMapper);
+  outline_->GetProperty()->LightingOff();
+  outline_->GetProperty()->SetRenderLinesAsTubes(true);
+  outline_->GetProperty()->SetColor(0.06, 0.06, 0.08);
   setPixelScale(1);
   actor_->VisibilityOff();
+  outline_->VisibilityOff();
 }
 
 SkeletonLayer::~SkeletonLayer() = default;
 
-void SkeletonLayer::addTo(vtkRenderer* renderer) { renderer->AddActor(actor_); }
+void SkeletonLayer::addTo(vtkRenderer* renderer, vtkRenderer* outlines) {
+  renderer->AddActor(actor_);
+  outlines->AddActor(outline_);
+}
 
 void SkeletonLayer::setPixelScale(double scale) {
   actor_->GetProperty()->SetLineWidth(static_cast<float>(style_.lineWidthPx * scale));
   actor_->GetProperty()->SetPointSize(static_cast<float>(style_.jointSizePx * scale));
+  outline_->GetProperty()->SetLineWidth(static_cast<float>((style_.lineWidthPx + 2 * kOutlinePx) * scale));
 }
 
 void SkeletonLayer::setVisible(bool visible) {
   wanted_ = visible;
   actor_->SetVisibility(wanted_ && hasJoints_);
+  outline_->SetVisibility(wanted_ && hasJoints_);
 }
 
 bool SkeletonLayer::isVisible() const { return actor_->GetVisibility() != 0; }
@@ -46,6 +59,7 @@ bool SkeletonLayer::isVisible() const { return actor_->GetVisibility() != 0; }
 void SkeletonLayer::setJoints(const JointLayout& layout, const Eigen::MatrixX3d& joints) {
   hasJoints_ = joints.rows() == layout.jointCount() && joints.rows() > 0;
   actor_->SetVisibility(wanted_ && hasJoints_);
+  outline_->SetVisibility(wanted_ && hasJoints_);
   if (!hasJoints_) return;
   vtkNew<vtkPoints> points;
   for (Eigen::Index i = 0; i < joints.rows(); ++i) points->InsertNextPoint(joints(i, 0), joints(i, 1), joints(i, 2));
@@ -70,6 +84,9 @@ void SkeletonLayer::setJoints(const JointLayout& layout, const Eigen::MatrixX3d&
   lines_->SetLines(lines);
   lines_->GetCellData()->SetScalars(colours);
   lines_->Modified();
+  bones_->SetPoints(points);
+  bones_->SetLines(lines);
+  bones_->Modified();
 }
 
 }  // namespace hv
