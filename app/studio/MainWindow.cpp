@@ -157,6 +157,9 @@ void MainWindow::createScene() {
                     "The demo recording: resources/demo.</p>"),
                  centre_);
   empty->setAlignment(Qt::AlignCenter);
+  // Wrapped: a hidden page's minimum is still the stack's, and one line of this text in presenter mode's
+  // larger type would take the width of the docks beside the scene.
+  empty->setWordWrap(true);
   empty->setObjectName("emptyState");
   scene_ = new widgets::SceneView(document_, centre_);
   connect(scene_, &widgets::SceneView::message, reporter_, &StatusReporter::status);

@@ -365,6 +365,48 @@ class StudioLayoutTest : public QObject {
       }
     }
     window.findChild<QAction*>("teachingMode")->setChecked(false);
+
+    // Presenter mode on the screen it fills (1280×800 under CTest's Xvfb), its larger type in every dock,
+    // with and without the teaching strip of a lecture.
+    window.resize(1280, 800);
+    window.findChild<QAction*>("presenterMode")->setChecked(true);
+    for (const int n : {1, 25}) {
+      for (const bool teaching : {false, true}) {
+        window.findChild<QAction*>("teachingMode")->setChecked(teaching);
+        views->setValue(n);
+        for (int pass = 0; pass < 3; ++pass) {
+          QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+          QApplication::processEvents();
+        }
+        QTest::qWait(50);
+        QApplication::processEvents();
+        const QString where = QString("%1 presenter %2×%3 N=%4%5")
+                                  .arg(name)
+                                  .arg(window.width())
+                                  .arg(window.height())
+                                  .arg(n)
+                                  .arg(teaching ? " teaching" : "");
+        checkWindow(window, where);
+        if (qEnvironmentVariableIsSet("HV_LAYOUT_SHOTS")) {
+          window.grab().save(QString("%1/layout-%2-presenter-n%3%4.png")
+                                 .arg(qEnvironmentVariable("HV_LAYOUT_SHOTS"), name)
+                                 .arg(n)
+                                 .arg(teaching ? "-teaching" : ""));
+        }
+      }
+    }
+    // However narrow the user drags the selection's column. (In English: Qt's combo boxes measure the ink
+    // of their items, and the full-width brackets of Chinese ones take more room than that.)
+    if (language.isEmpty()) {
+      window.resizeDocks({window.findChild<QDockWidget*>("selectionDock")}, {1}, Qt::Horizontal);
+      for (int pass = 0; pass < 3; ++pass) {
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        QApplication::processEvents();
+      }
+      checkWindow(window, QString("%1 presenter, the selection's column dragged narrowest").arg(name));
+    }
+    window.findChild<QAction*>("teachingMode")->setChecked(false);
+    window.findChild<QAction*>("presenterMode")->setChecked(false);
   }
 
  private slots:

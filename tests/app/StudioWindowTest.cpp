@@ -163,6 +163,54 @@ class StudioWindowTest : public QObject {
     QTRY_COMPARE(window.size(), QSize(1200, 800));
   }
 
+  // Presenter and teaching mode in any order (F11 and Ctrl+T pressed as the row's keys say): once both
+  // have ended, the layout from before the first is back exactly, every dock at the size it had, not at
+  // the sizes that presenter mode's larger type asked for.
+  void temporaryLayoutsGiveTheLayoutBackInAnyOrder_data() {
+    QTest::addColumn<QSize>("size");
+    QTest::addColumn<QString>("keys");
+    for (const QSize size : {QSize(1280, 800), QSize(1200, 800)}) {
+      const QString at = QString(" at %1x%2").arg(size.width()).arg(size.height());
+      QTest::newRow(qPrintable("presenter" + at)) << size << "PP";
+      QTest::newRow(qPrintable("teaching inside presenter" + at)) << size << "PTTP";
+      QTest::newRow(qPrintable("presenter inside teaching" + at)) << size << "TPPT";
+      QTest::newRow(qPrintable("presenter first, ended first" + at)) << size << "PTPT";
+      QTest::newRow(qPrintable("teaching first, ended first" + at)) << size << "TPTP";
+    }
+  }
+  void temporaryLayoutsGiveTheLayoutBackInAnyOrder() {
+    QFETCH(QSize, size);
+    QFETCH(QString, keys);
+    QSettings().clear();
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("lectured", 3), size));
+    settle();
+    auto docks = [&] {
+      QStringList out;
+      for (const char* name : {"galleryDock", "frameDock", "selectionDock", "metricsDock", "timelineDock"}) {
+        auto* dock = window.findChild<QDockWidget*>(name);
+        out << QString("%1 %2x%3%4")
+                   .arg(name)
+                   .arg(dock->width())
+                   .arg(dock->height())
+                   .arg(dock->isVisible() ? "" : " hidden");
+      }
+      return out.join(", ");
+    };
+    const QString before = docks();
+    const QByteArray state = window.saveState();
+    for (const QChar key : keys) {
+      QAction* mode = action(window, key == 'P' ? "presenterMode" : "teachingMode");
+      mode->setChecked(!mode->isChecked());
+      settle();
+    }
+    QVERIFY(!window.windowStateBehavior()->inTemporaryLayout());
+    QTRY_COMPARE(window.size(), size);
+    settle();
+    QCOMPARE(docks(), before);
+    QCOMPARE(window.saveState(), state);
+  }
+
   // Play on frames not analysed yet: every frame in order, each analysed before it is shown (the frame
   // before stays on screen whole meanwhile), and the rate shown says so; the second time round they are
   // kept and the rate says "playing". How fast they play

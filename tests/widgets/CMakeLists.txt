@@ -18,6 +18,10 @@ set_tests_properties(hv_widgets_view_gallery_scale2_test PROPERTIES LABELS "widg
                      ENVIRONMENT QT_SCALE_FACTOR=2)
 hv_widget_test(hv_widgets_timeline_test TimelineWidgetTest.cpp 120)
 hv_widget_test(hv_widgets_metrics_test MetricsWidgetTest.cpp 120)
+# The charts' text in device pixels with the studio's --scale 2.
+add_test(NAME hv_widgets_metrics_scale2_test COMMAND hv_widgets_metrics_test textFollowsTheFont)
+set_tests_properties(hv_widgets_metrics_scale2_test PROPERTIES LABELS "widgets;gui" TIMEOUT 120
+                     ENVIRONMENT QT_SCALE_FACTOR=2)
 hv_widget_test(hv_widgets_selection_panel_test SelectionPanelTest.cpp 120)
 hv_widget_test(hv_widgets_pipeline_strip_test PipelineStripTest.cpp 120)
 hv_widget_test(hv_widgets_annotation_panel_test AnnotationPanelTest.cpp 120)

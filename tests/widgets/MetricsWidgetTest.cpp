@@ -21,7 +21,10 @@
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
+#include <vtkTextProperty.h>
+#include <vtkTooltipItem.h>
 #include <QApplication>
+#include <QFontInfo>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QStackedWidget>
@@ -218,6 +221,50 @@ class MetricsWidgetTest : public QObject {
     f.document.open(t::synthRecording(dir_, "metrics-other", 2, 9));
     QCOMPARE(int(f.metrics.series().size()), 0);
     QCOMPARE(f.metrics.successChart()->GetNumberOfPlots(), 0);
+  }
+
+  // The charts' text (tick labels, axis titles, the legend, the tooltip) is the widget's type in the
+  // charts' own pixels: presenter mode's larger font makes it larger and the plots give it room, and at
+  // QT_SCALE_FACTOR=2 (--scale 2; run so again by CTest) it has twice the pixels.
+  void textFollowsTheFont() {
+    Fixture f;
+    QVERIFY(setUp(f, true, {480, 560}));
+    vtkChartXY* joints = f.metrics.jointChart();
+    vtkChartXY* success = f.metrics.successChart();
+    const double ratio = f.metrics.jointView()->devicePixelRatioF();
+    auto expectSizes = [&](int px, const char* when) {
+      QStringList wrong;
+      auto check = [&](const char* what, int size) {
+        if (size != px) wrong << QString("%1 %2").arg(what).arg(size);
+      };
+      for (vtkChartXY* chart : {joints, success}) {
+        for (int a : {vtkAxis::LEFT, vtkAxis::BOTTOM}) {
+          check("tick labels", chart->GetAxis(a)->GetLabelProperties()->GetFontSize());
+          check("axis title", chart->GetAxis(a)->GetTitleProperties()->GetFontSize());
+        }
+        check("legend", chart->GetLegend()->GetLabelSize());
+        check("legend text", chart->GetLegend()->GetLabelProperties()->GetFontSize());
+        check("tooltip", chart->GetTooltip()->GetTextProperties()->GetFontSize());
+      }
+      return wrong.isEmpty() ? QString() : QString("%1, not %2 px: %3").arg(when).arg(px).arg(wrong.join(", "));
+    };
+    const int typePx = QFontInfo(f.metrics.font()).pixelSize();
+    f.metrics.jointView()->grabImage();
+    QString wrong = expectSizes(int(std::lround(typePx * ratio)), "the studio's type");
+    QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
+    // Where the bars begin (right of the joints' names) and their axis runs (above its labels and title).
+    const float left = joints->GetAxis(vtkAxis::BOTTOM)->GetPoint1()[0];
+    const float bottom = joints->GetAxis(vtkAxis::BOTTOM)->GetPoint1()[1];
+    QFont larger = f.metrics.font();
+    larger.setPixelSize(2 * typePx);
+    f.metrics.setFont(larger);
+    f.metrics.jointView()->grabImage();
+    wrong = expectSizes(int(std::lround(2 * typePx * ratio)), "twice the type");
+    QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
+    const float* now = joints->GetAxis(vtkAxis::BOTTOM)->GetPoint1();
+    QVERIFY2(
+        now[0] > left + 20 * ratio && now[1] > bottom + 10 * ratio,
+        qPrintable(QString("the bars' axis starts at %1,%2, was %3,%4").arg(now[0]).arg(now[1]).arg(left).arg(bottom)));
   }
 
   // The success chart's legend sits where no curve runs: a curve rises from the bottom left to the top

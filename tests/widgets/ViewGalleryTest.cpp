@@ -14,6 +14,8 @@
 #include "hv/widgets/VtkViewWidget.h"
 
 #include <QApplication>
+#include <QFontInfo>
+#include <QFontMetrics>
 #include <QHelpEvent>
 #include <QSignalSpy>
 #include <QTest>
@@ -347,6 +349,46 @@ class ViewGalleryTest : public QObject {
     QCOMPARE(f.gallery.columns(), 5);
     QVERIFY(f.gallery.cellLayout(0).image.width() >= 74);
     QVERIFY(f.gallery.cellLayout(24).cell.bottom() >= 680);
+  }
+
+  // The labels grow with the widget's type (presenter mode's larger font) where the cells have the room,
+  // on the font's change alone: in cells of 180 pixels, presenter mode's type gives labels half as large
+  // again, drawn so (the index's ink), and still in their zones.
+  void labelsFollowTheFont() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    f.gallery.resize(900, 1000);
+    QTRY_COMPARE(f.gallery.size(), QSize(900, 1000));
+    // The rows of the index label's zone with the white ink of the view's index, in device pixels.
+    auto inkRows = [&](int view) {
+      const QImage image = f.gallery.grab().toImage();
+      const qreal ratio = image.devicePixelRatio();
+      const QRect zone = f.gallery.cellLayout(view).indexLabel;
+      const QRect device((QPointF(zone.topLeft()) * ratio).toPoint(), zone.size() * ratio);
+      int rows = 0;
+      for (int y = device.top(); y <= device.bottom(); ++y) {
+        bool ink = false;
+        // The index is drawn at the zone's left, the confidence (greyer) at its right.
+        for (int x = device.left(); x < device.left() + device.width() / 3 && !ink; ++x)
+          ink = qGray(image.pixel(x, y)) > 200;
+        rows += ink;
+      }
+      return rows;
+    };
+    const int px = f.gallery.cellLayout(0).fontPx, ink = inkRows(0);
+    QVERIFY2(ink > 0, "no index drawn in view 0's header");
+    QFont larger = f.gallery.font();
+    larger.setPixelSize(QFontInfo(larger).pixelSize() * 8 / 5);  // presenter mode's kFontScale
+    f.gallery.setFont(larger);
+    const ViewGallery::Cell c = f.gallery.cellLayout(0);
+    QVERIFY2(c.fontPx >= px * 3 / 2, qPrintable(QString("labels of %1 px, were %2 px").arg(c.fontPx).arg(px)));
+    QVERIFY2(inkRows(0) >= ink * 4 / 3, qPrintable(QString("the index %1 px tall, was %2").arg(inkRows(0)).arg(ink)));
+    QFont bold = larger;
+    bold.setPixelSize(c.fontPx);
+    bold.setBold(true);
+    QVERIFY(QFontMetrics(bold).height() <= c.indexLabel.height());
+    QVERIFY(c.header.bottom() < c.selectionFrame.top() && c.footer.top() > c.selectionFrame.bottom());
+    QVERIFY(c.cell.contains(c.header) && c.cell.contains(c.footer));
   }
 
   // Every label has its own zone: index and confidence above the image, error and rank badge below it, none

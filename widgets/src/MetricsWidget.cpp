@@ -30,6 +30,7 @@
 #include <vtkTextProperty.h>
 #include <vtkTooltipItem.h>
 #include <QEvent>
+#include <QFontInfo>
 #include <QLabel>
 #include <QStackedWidget>
 #include <QTabWidget>
@@ -39,8 +40,6 @@
 
 namespace hv::widgets {
 namespace {
-constexpr int kFontPx = 12;
-
 // Whether `text` holds Chinese, Japanese or Korean characters (or their full-width punctuation).
 bool hasCjk(const QString& text) {
   for (const QChar c : text) {
@@ -79,10 +78,11 @@ const std::string& cjkFontFile() {
   return file;
 }
 
-// `cjk`: the text drawn with it may hold Chinese (VTK's own font then has no glyphs for it).
-void styleText(vtkTextProperty* text, bool cjk, bool bold = false) {
+// `cjk`: the text drawn with it may hold Chinese (VTK's own font then has no glyphs for it); `px`: its
+// size in the render window's pixels.
+void styleText(vtkTextProperty* text, bool cjk, int px, bool bold = false) {
   text->SetColor(0.86, 0.87, 0.9);
-  text->SetFontSize(kFontPx);
+  text->SetFontSize(px);
   text->SetBold(bold);
   if (cjk && !cjkFontFile().empty()) {
     text->SetFontFamily(VTK_FONT_FILE);
@@ -92,23 +92,23 @@ void styleText(vtkTextProperty* text, bool cjk, bool bold = false) {
   }
 }
 
-void styleAxis(vtkAxis* axis, const QString& title, bool cjk) {
+void styleAxis(vtkAxis* axis, const QString& title, bool cjk, int px) {
   axis->SetTitle(title.toStdString());
-  styleText(axis->GetLabelProperties(), cjk);
-  styleText(axis->GetTitleProperties(), cjk);
+  styleText(axis->GetLabelProperties(), cjk, px);
+  styleText(axis->GetTitleProperties(), cjk, px);
   axis->GetPen()->SetColor(150, 152, 160);
   axis->GetGridPen()->SetColor(58, 60, 66);
   axis->SetBehavior(vtkAxis::FIXED);
 }
 
-void styleChart(vtkChartXY* chart, bool cjk) {
+void styleChart(vtkChartXY* chart, bool cjk, int px) {
   vtkChartLegend* legend = chart->GetLegend();
-  legend->SetLabelSize(kFontPx);
-  styleText(legend->GetLabelProperties(), cjk);
+  legend->SetLabelSize(px);
+  styleText(legend->GetLabelProperties(), cjk, px);
   legend->GetBrush()->SetColor(36, 37, 42, 230);
   legend->GetPen()->SetColor(90, 92, 100);
   vtkTooltipItem* tip = chart->GetTooltip();
-  styleText(tip->GetTextProperties(), cjk);
+  styleText(tip->GetTextProperties(), cjk, px);
   tip->GetTextProperties()->SetColor(1, 1, 1);
   tip->GetBrush()->SetColor(20, 20, 24, 235);
   tip->GetPen()->SetColor(200, 200, 200);
@@ -172,7 +172,7 @@ MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent) : QWidge
   // Horizontal bars: the joints' names read on the vertical axis even in a narrow dock.
   joints_->GetAxis(vtkAxis::LEFT)->SetGridVisible(false);
   joints_->SetBarWidthFraction(0.8f);
-  styleTexts({});
+  styleTexts();
   success_->SetShowLegend(true);
   success_->GetAxis(vtkAxis::BOTTOM)->SetRange(0, kMaxThresholdMm);
   success_->GetAxis(vtkAxis::LEFT)->SetRange(0, 100);
@@ -214,20 +214,30 @@ QColor MetricsWidget::comparisonColour(int index) {
   return colours[index % 5];
 }
 
-void MetricsWidget::styleTexts(const QStringList& seriesNames) {
+// The charts' text is the size of the widget's type (presenter mode's larger one too), never under 9 pixels
+// (as the scene's labels); VTK draws it in the render window's pixels, which are device pixels (--scale).
+int MetricsWidget::typePx() const { return std::max(9, QFontInfo(font()).pixelSize()); }
+int MetricsWidget::chartTextPx() const {
+  return static_cast<int>(std::lround(typePx() * jointView_->devicePixelRatioF()));
+}
+
+void MetricsWidget::styleTexts() {
   const QString jointAxis = tr("mean error (mm)"), thresholdAxis = tr("error threshold (mm)"),
                 shareAxis = tr("frames with every joint within it (%)");
+  QString names;
+  for (const Series& series : series_) names += series.name;
   const bool cjk = hasCjk(jointAxis + thresholdAxis + shareAxis + tr("%l\n%y % of frames within %x mm") +
-                          tr("%i\n%l: %y mm") + seriesNames.join(QString()));
-  if (cjk == cjk_ && stylesSet_) return;
+                          tr("%i\n%l: %y mm") + names);
+  const int px = chartTextPx();
+  if (cjk == cjk_ && px == textPx_) return;
   cjk_ = cjk;
-  stylesSet_ = true;
-  styleChart(joints_, cjk);
-  styleChart(success_, cjk);
-  styleAxis(joints_->GetAxis(vtkAxis::LEFT), QString(), cjk);
-  styleAxis(joints_->GetAxis(vtkAxis::BOTTOM), jointAxis, cjk);
-  styleAxis(success_->GetAxis(vtkAxis::BOTTOM), thresholdAxis, cjk);
-  styleAxis(success_->GetAxis(vtkAxis::LEFT), shareAxis, cjk);
+  textPx_ = px;
+  styleChart(joints_, cjk, px);
+  styleChart(success_, cjk, px);
+  styleAxis(joints_->GetAxis(vtkAxis::LEFT), QString(), cjk, px);
+  styleAxis(joints_->GetAxis(vtkAxis::BOTTOM), jointAxis, cjk, px);
+  styleAxis(success_->GetAxis(vtkAxis::BOTTOM), thresholdAxis, cjk, px);
+  styleAxis(success_->GetAxis(vtkAxis::LEFT), shareAxis, cjk, px);
 }
 
 QString MetricsWidget::toolTipText(vtkChartXY* chart) {
@@ -268,9 +278,7 @@ void MetricsWidget::refresh() {
                                                                  .arg(QString::fromStdString(comparisons[m].name))
                                                                  .arg(comparisons[m].meanErrorMm, 0, 'f', 1)
                                                                  .toHtmlEscaped();
-  QStringList names;
-  for (const Series& series : series_) names << series.name;
-  styleTexts(names);
+  styleTexts();
   title_->setText(title.join("<br>"));
   title_->setVisible(!title.isEmpty());
   stack_->setCurrentIndex(series_.empty() ? 0 : 1);
@@ -278,16 +286,30 @@ void MetricsWidget::refresh() {
 }
 
 bool MetricsWidget::eventFilter(QObject* watched, QEvent* event) {
-  if (watched == jointView_ && event->type() == QEvent::Resize) jointTicks();
+  if (watched == jointView_ && event->type() == QEvent::Resize) {
+    styleTexts();  // a window moved to a screen of another pixel ratio is resized there
+    jointTicks();
+  }
   return QWidget::eventFilter(watched, event);
+}
+
+void MetricsWidget::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() != QEvent::FontChange) return;
+  styleTexts();
+  jointTicks();
+  joints_->Update();
+  success_->Update();
+  jointView_->update();
+  successView_->update();
 }
 
 void MetricsWidget::jointTicks() {
   // Every joint named where the rows are tall enough; else every k-th (the tooltip names them all).
   const int count = static_cast<int>(jointNames_.size());
   if (count == 0) return;
-  const double rowPx = std::max(1.0, (jointView_->height() - 3.5 * kFontPx) / count);
-  const int step = std::max(1, static_cast<int>(std::ceil((kFontPx + 1) / rowPx)));
+  const double rowPx = std::max(1.0, (jointView_->height() - 3.5 * typePx()) / count);
+  const int step = std::max(1, static_cast<int>(std::ceil((typePx() + 1) / rowPx)));
   vtkNew<vtkDoubleArray> at;
   vtkNew<vtkStringArray> labels;
   for (int j = 0; j < count; j += step)

@@ -11,6 +11,7 @@
 #include "hv/core/ViewGeometry.h"
 #include "hv/core/VirtualCameraRig.h"
 
+#include <QFontInfo>
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -152,12 +153,15 @@ void ViewGallery::layoutCells() {
   struct Fit {
     int columns, cellWidth, cellHeight, side, px;
   };
+  // The labels' sizes were drawn for 12-pixel type: they grow with the widget's (presenter mode's larger
+  // type), as the scene's do.
+  const double type = std::max(9, QFontInfo(font()).pixelSize()) / 12.0;
   auto fit = [&](int columns) {
     const int rows = (count + columns - 1) / columns;
     Fit f{columns, w / columns, h / rows, 0, 6};
     const int content = f.cellWidth - 2 * kEdge;
     // The largest label size whose header and footer fit across the cell.
-    f.px = std::clamp(f.cellWidth / 8, 6, 14);
+    f.px = std::clamp(static_cast<int>(f.cellWidth * type / 8), 6, static_cast<int>(std::lround(14 * type)));
     while (f.px > 6 && labelWidth(font(), f.px) > content) --f.px;
     if (labelWidth(font(), f.px) > content) return f;  // labels would collide: no layout
     const int line = QFontMetrics(labelFont(font(), f.px, true)).height();
@@ -364,6 +368,13 @@ void ViewGallery::paintView(QPainter& p, int view, const QRectF& r, double lineS
 void ViewGallery::resizeEvent(QResizeEvent* event) {
   layoutCells();
   QWidget::resizeEvent(event);
+}
+
+void ViewGallery::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() != QEvent::FontChange) return;
+  layoutCells();
+  update();
 }
 
 void ViewGallery::paintEvent(QPaintEvent*) {

@@ -42,6 +42,10 @@ void WholePanelBehavior::fit() {
   if (height < 0) height = panel->sizeHint().height();
   height += scroll_->height() - scroll_->contentsRect().height();
   if (height != scroll_->minimumHeight()) scroll_->setMinimumHeight(height);
+  // Nor is it cut at the side, where it never scrolls: its controls' width (presenter mode's larger type
+  // widens them) is the dock's least.
+  const int least = panel->minimumSizeHint().width() + scroll_->width() - scroll_->contentsRect().width();
+  if (least != scroll_->minimumWidth()) scroll_->setMinimumWidth(least);
 }
 
 void WholePanelBehavior::fitPart(int width) {

@@ -1,6 +1,7 @@
 // A dock's scrolled panel whose every line matters (the selection's fused error, teacher against
 // student): its scroll area asks the dock for the height the panel takes at the width it has, so the
-// other docks give up room instead and it never needs scrolling. Given a height function, the dock is
+// other docks give up room instead and it never needs scrolling, and for the width its controls take, so
+// that it is never cut at the side (presenter mode's larger type). Given a height function, the dock is
 // asked for the height of the part of the panel that it measures (the rest may scroll), as far as the
 // other docks of its column can give it up.
 #pragma once

@@ -25,9 +25,12 @@ QByteArray WindowStateBehavior::beginTemporaryLayout() {
 
 void WindowStateBehavior::endTemporaryLayout(const QByteArray& layout) {
   if (temporaries_ == 0) return;
-  --temporaries_;
-  if (!layout.isEmpty()) window_->restoreState(layout);
-  emit layoutRestored(layout);
+  // The last to end gives back the user's layout, whichever began first: a layout that one of them saved
+  // was laid out for the other (presenter mode's larger type, a dock it hid), and giving the docks back by
+  // hand leaves them at the sizes that the larger type asked for.
+  const QByteArray back = --temporaries_ == 0 ? savedState_ : layout;
+  if (!back.isEmpty()) window_->restoreState(back);
+  emit layoutRestored(back);
 }
 
 QByteArray WindowStateBehavior::userState() const { return inTemporaryLayout() ? savedState_ : window_->saveState(); }

@@ -20,7 +20,8 @@ class WindowStateBehavior : public QObject {
 
   // Before a temporary layout changes the docks: returns the layout as it is now, which the closing
   // endTemporaryLayout() puts back (an empty one: the temporary layout gives the docks back itself).
-  // The first of several nested ones keeps it as the user's.
+  // The first of several nested ones keeps it as the user's, and the last of them to end, whichever it
+  // is, puts the user's back instead of its own.
   QByteArray beginTemporaryLayout();
   void endTemporaryLayout(const QByteArray& layout);
   bool inTemporaryLayout() const { return temporaries_ > 0; }
@@ -29,7 +30,8 @@ class WindowStateBehavior : public QObject {
   QByteArray userGeometry() const;
 
  signals:
-  // After endTemporaryLayout() put `layout` back (empty: the temporary layout gave back the docks itself).
+  // After endTemporaryLayout() put `layout` back (empty: the temporary layout gave back the docks itself;
+  // the user's layout when the last one ended).
   void layoutRestored(const QByteArray& layout);
 
  protected:

@@ -33,8 +33,9 @@ void PresenterModeReaction::setOn(bool on) {
       larger.setPixelSize(qRound(larger.pixelSize() * kFontScale));
     QApplication::setFont(larger);
     // What a room reads: the scene, the views, what was chosen and how well it did; the frame's details
-    // and the annotation tools wait on the desk. They are hidden and shown again by hand: restoring a
-    // saved state here crashed Qt 6.4 inside QMainWindow::restoreState.
+    // and the annotation tools wait on the desk. They are hidden and shown again by hand, for teaching
+    // mode may outlast presenter mode: restoring a saved state with its strip shown crashed Qt 6.4 inside
+    // QMainWindow::restoreState. Ending last, presenter mode has the user's layout put back whole.
     hidden_.clear();
     for (const char* name : {"frameDock", "annotationDock"}) {
       auto* dock = window_->findChild<QDockWidget*>(name);
@@ -45,8 +46,10 @@ void PresenterModeReaction::setOn(bool on) {
     }
     window_->showFullScreen();
   } else {
-    // The type first: the docks shown again then ask for the room of normal type, not of large.
+    // The type first: the docks shown again then ask for the room of normal type, not of large. The
+    // widgets hear of the application's font in posted events: they take it now.
     QApplication::setFont(font_);
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::ApplicationFontChange);
     for (QDockWidget* dock : hidden_) {
       if (dock) dock->show();
     }

@@ -60,13 +60,16 @@ class MetricsWidget : public QWidget {
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
+  void changeEvent(QEvent* event) override;
 
  private:
   void refresh();
   void rebuild();
   void jointTicks();
-  // The charts' fonts and axis titles; a font with Chinese glyphs where the titles or `seriesNames` need one.
-  void styleTexts(const QStringList& seriesNames);
+  // The charts' fonts and axis titles; a font with Chinese glyphs where the titles or the series' names need one.
+  void styleTexts();
+  int typePx() const;       // the widget's type, in widget pixels
+  int chartTextPx() const;  // the charts' text, in their render windows' pixels
 
   StudioDocument* document_;
   std::vector<Series> series_;
@@ -80,7 +83,8 @@ class MetricsWidget : public QWidget {
   vtkNew<vtkContextActor> jointActor_, successActor_;
   vtkNew<vtkChartXY> joints_, success_;
   vtkNew<vtkContextInteractorStyle> jointStyle_, successStyle_;
-  bool cjk_ = false, stylesSet_ = false;
+  bool cjk_ = false;
+  int textPx_ = 0;  // the size the charts' text was last given (0: not yet)
 };
 
 }  // namespace hv::widgets
