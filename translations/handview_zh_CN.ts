@@ -1177,6 +1177,19 @@
     </message>
 </context>
 <context>
+    <name>hv::widgets::KeptViews</name>
+    <message>
+        <source>%1 (%2%)</source>
+        <translation>%1（%2%）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 and %n more</source>
+        <translation>
+            <numerusform>%1 及其他 %n 个</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>hv::widgets::MetricsWidget</name>
     <message>
         <source>Not analysed yet (Analyse All)</source>
@@ -1326,10 +1339,6 @@
         <translation>最高：视图 %1，%2%</translation>
     </message>
     <message>
-        <source>%1 (%2%)</source>
-        <translation>%1（%2%）</translation>
-    </message>
-    <message>
         <source>kept: %1</source>
         <translation>保留：%1</translation>
     </message>
@@ -1342,8 +1351,8 @@
         <translation>（该帧尚未分析）</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2&lt;br&gt;&lt;span style='color:gray'&gt;%3&lt;/span&gt;</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2&lt;br&gt;&lt;span style='color:gray'&gt;%3&lt;/span&gt;</translation>
+        <source>&lt;b&gt;%1&lt;/b&gt; · %2&lt;br&gt;&lt;span style='color:gray'&gt;%3&lt;/span&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; · %2&lt;br&gt;&lt;span style='color:gray'&gt;%3&lt;/span&gt;</translation>
     </message>
 </context>
 <context>
@@ -1475,10 +1484,6 @@
         <translation>&lt;b&gt;%1&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>%1 (%2%)</source>
-        <translation>%1（%2%）</translation>
-    </message>
-    <message>
         <source> (errors %1 / %2 mm)</source>
         <translation>（误差 %1 / %2 mm）</translation>
     </message>
@@ -1497,12 +1502,6 @@
     <message>
         <source>&lt;br&gt;Views %1</source>
         <translation>&lt;br&gt;视图 %1</translation>
-    </message>
-    <message numerus="yes">
-        <source>%1 and %n more</source>
-        <translation>
-            <numerusform>%1 及其他 %n 个</numerusform>
-        </translation>
     </message>
     <message>
         <source> · fused error &lt;b&gt;%1 mm&lt;/b&gt;</source>

@@ -29,6 +29,7 @@ add_library(hv_widgets STATIC
   include/hv/widgets/FrameSpinBox.h src/FrameSpinBox.cpp
   include/hv/widgets/JointCorrectionTool.h src/JointCorrectionTool.cpp
   include/hv/widgets/JointNames.h src/JointNames.cpp
+  include/hv/widgets/KeptViews.h src/KeptViews.cpp
   include/hv/widgets/MetricsWidget.h src/MetricsWidget.cpp
   include/hv/widgets/PipelineStrip.h src/PipelineStrip.cpp
   include/hv/widgets/RecordingSweep.h src/RecordingSweep.cpp

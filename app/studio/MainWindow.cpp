@@ -394,8 +394,12 @@ void MainWindow::createTeachingDock() {
   auto* dock = new QDockWidget(tr("Pipeline (Teaching Mode)"), this);
   dock->setObjectName("pipelineDock");
   auto* strip = new widgets::PipelineStrip(document_);
-  // On a small screen the strip scrolls rather than growing the window.
-  dock->setWidget(new PanelScrollArea(strip, dock));
+  // The stage's text is read aloud to a room: the dock asks the others for the height the buttons and
+  // the text take (the picture fills what is left); only on a screen too small for it does it scroll,
+  // rather than growing the window.
+  auto* scroll = new PanelScrollArea(strip, dock);
+  dock->setWidget(scroll);
+  new WholePanelBehavior(scroll, [strip](int width) { return strip->heightForWidth(width); });
   new TeachingSceneBehavior(strip, scene_, dock);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   splitDockWidget(findChild<QDockWidget*>("timelineDock"), dock, Qt::Vertical);  // under the timeline, full width

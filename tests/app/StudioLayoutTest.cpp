@@ -10,6 +10,7 @@
 #include "hv/core/VirtualCameraRig.h"
 #include "hv/widgets/CameraRigLayer.h"
 #include "hv/widgets/FrameInfoPanel.h"
+#include "hv/widgets/PipelineStrip.h"
 #include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/VtkViewWidget.h"
@@ -286,6 +287,43 @@ class StudioLayoutTest : public QObject {
                          .arg(need));
   }
 
+  // Teaching mode's strip shows every stage's buttons, text and picture whole, unscrolled: a lecturer
+  // reads it to the room.
+  void checkTeachingStrip(QWidget& window, const QString& where) {
+    auto* strip = window.findChild<hv::widgets::PipelineStrip*>("pipelineStrip");
+    if (!strip || !shown(strip)) return problem(where, "no teaching strip");
+    auto* scroll = qobject_cast<QScrollArea*>(strip->parentWidget()->parentWidget());
+    if (!scroll) return problem(where, "the teaching strip is not in a scroll area");
+    const int stage = strip->stage();
+    for (int s = 0; s < hv::widgets::PipelineStrip::StageCount; ++s) {
+      strip->showStage(s);
+      for (int pass = 0; pass < 3; ++pass) {
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        QApplication::processEvents();
+      }
+      const QRect view = scroll->viewport()->rect();
+      for (const char* name : {"stage0", "stage8", "stageText", "stagePicture"}) {
+        auto* part = strip->findChild<QWidget*>(name);
+        if (!part || part->isHidden()) continue;
+        const QRect at(part->mapTo(scroll->viewport(), QPoint(0, 0)), part->size());
+        // The picture is drawn at its label's centre, as large as the label lets it.
+        QRect drawn = at;
+        if (auto* label = qobject_cast<QLabel*>(part); label && !label->pixmap().isNull()) {
+          const QSize size = label->pixmap().deviceIndependentSize().toSize();
+          drawn =
+              QRect(at.topLeft() + QPoint((at.width() - size.width()) / 2, (at.height() - size.height()) / 2), size);
+        }
+        if (!view.contains(drawn))
+          problem(where, QString("stage %1: the teaching strip's %2 (%3 px tall) is cut at the dock's %4 px")
+                             .arg(s)
+                             .arg(name)
+                             .arg(drawn.bottom() + 1)
+                             .arg(view.height()));
+      }
+    }
+    strip->showStage(stage);
+  }
+
   // The rig overview (the default camera, framed again for each size) shows every camera glyph whole.
   void checkRigInView(QWidget& window, const QString& where) {
     auto* scene = window.findChild<hv::widgets::SceneView*>("sceneView");
@@ -353,6 +391,7 @@ class StudioLayoutTest : public QObject {
           checkWindow(window, where);
           checkFrameDock(window, where);
           if (!teaching) checkRigInView(window, where);
+          if (teaching) checkTeachingStrip(window, where);
           if (qEnvironmentVariableIsSet("HV_LAYOUT_SHOTS")) {
             window.grab().save(QString("%1/layout-%2-%3x%4-n%5%6.png")
                                    .arg(qEnvironmentVariable("HV_LAYOUT_SHOTS"), name)

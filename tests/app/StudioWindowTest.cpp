@@ -106,6 +106,10 @@ class StudioWindowTest : public QObject {
     teaching->setChecked(true);
     settle();
     QVERIFY(window.findChild<QDockWidget*>("pipelineDock")->isVisible());
+    // The docks a lecture does not use give the strip their room.
+    for (const char* name : {"frameDock", "metricsDock", "annotationDock"})
+      QVERIFY2(!window.findChild<QDockWidget*>(name)->isVisible(), name);
+    QVERIFY(window.findChild<QDockWidget*>("selectionDock")->isVisible());
     QCOMPARE(window.size(), QSize(1280, 800));  // the strip does not grow the window
     QVERIFY(window.windowStateBehavior()->inTemporaryLayout());
     QCOMPARE(window.windowStateBehavior()->userState(), before);

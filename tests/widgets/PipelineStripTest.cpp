@@ -200,6 +200,48 @@ class PipelineStripTest : public QObject {
     f.strip.showStage(PipelineStrip::Fused);
     QVERIFY2(f.text()->text().contains(QString("21 joints from views %1").arg(views.join(", "))),
              qPrintable(f.text()->text()));
+    // At N = 25 the heaviest are named and the rest counted, as in the selection dock: the list of all 25
+    // ran over three lines of a strip read from the back of a room.
+    hv::SelectionOptions all = f.document.selectionOptions();
+    all.views = 25;
+    f.document.setSelectionOptions(all);
+    const hv::Estimate every = *f.document.currentEstimate();
+    QStringList heaviest;
+    for (size_t k = 0; k < 5; ++k)
+      heaviest << QString("%1 (%2%)").arg(every.views[k]).arg(100 * every.weights[k], 0, 'f', 0);
+    QVERIFY2(f.text()->text().contains(QString("from views %1 and 20 more").arg(heaviest.join(", "))),
+             qPrintable(f.text()->text()));
+  }
+
+  // The stage's picture takes the height the buttons and the text leave it, keeping its aspect, and asks
+  // for none: however short the dock makes the strip, the picture is never drawn past its bottom, and the
+  // strip needs only its buttons' and its text's height.
+  void pictureFitsTheStripsHeight() {
+    Fixture f;
+    QVERIFY(setUp(f));
+    QVERIFY(t::waitForAnalysis(f.document, 0));
+    const hv::DepthFrame& frame = f.document.frame();
+    QCOMPARE(f.strip.stage(), int(PipelineStrip::Depth));
+    QSize smallest, largest;
+    for (const int height : {90, 140, 300, 600}) {
+      f.strip.resize(900, height);
+      QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+      QApplication::processEvents();
+      const QSize drawn = f.image()->pixmap().deviceIndependentSize().toSize();
+      const QRect label(f.image()->mapTo(&f.strip, QPoint(0, 0)), f.image()->size());
+      qInfo() << "strip" << height << "px tall: picture" << drawn;
+      QVERIFY2(!drawn.isEmpty(), qPrintable(QString("no picture at %1 px").arg(height)));
+      QVERIFY2(label.bottom() < f.strip.height() && drawn.height() <= label.height(),
+               qPrintable(QString("the picture ends at %1 px of %2").arg(label.bottom() + 1).arg(f.strip.height())));
+      // The frame's aspect, to within a pixel of rounding.
+      QVERIFY(std::abs(drawn.width() * frame.height() - drawn.height() * frame.width()) <= frame.width());
+      QVERIFY(drawn.height() >= largest.height());
+      if (smallest.isEmpty()) smallest = drawn;
+      largest = drawn;
+    }
+    QVERIFY2(largest.height() > 2 * smallest.height(), "the picture does not grow with the room it has");
+    QVERIFY2(f.strip.heightForWidth(900) < 120,
+             qPrintable(QString("the strip asks for %1 px").arg(f.strip.heightForWidth(900))));
   }
 
   // A click on a stage's button shows that stage and asks for its product elsewhere (stageChosen).

@@ -3,6 +3,7 @@
 
 #include "hv/core/DepthColourMap.h"
 #include "hv/core/HandCrop.h"
+#include "hv/widgets/KeptViews.h"
 #include "hv/widgets/StudioDocument.h"
 
 #include <QButtonGroup>
@@ -100,6 +101,10 @@ PipelineStrip::PipelineStrip(StudioDocument* document, QWidget* parent) : QWidge
   image_ = new QLabel(this);
   image_->setObjectName("stagePicture");
   image_->setAlignment(Qt::AlignCenter);
+  // The picture takes the height the text leaves it (fitPicture) and asks for none: the strip's height is
+  // its buttons' and its text's, which the dock makes room for; the picture never pushes it past the dock.
+  image_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Ignored);
+  image_->installEventFilter(this);
   text_ = new QLabel(this);
   text_->setObjectName("stageText");
   text_->setWordWrap(true);
@@ -119,13 +124,38 @@ PipelineStrip::PipelineStrip(StudioDocument* document, QWidget* parent) : QWidge
 }
 
 void PipelineStrip::fitToFont() {
-  // The picture grows with the type (presenter mode) and keeps the confidence plot's 4:3.
-  const int width = std::clamp(14 * fontMetrics().height(), 176, 600);
-  image_->setFixedSize(width, width * 3 / 4);
   rowOf_.clear();
   layOutButtons();
-  keepPictureHeight();
+  fitPicture();
   if (!picture_.isNull()) refresh();
+}
+
+QSize PipelineStrip::largestPicture() const {
+  // It grows with the type (presenter mode) and keeps the confidence plot's 4:3.
+  const int width = std::clamp(14 * fontMetrics().height(), 176, 600);
+  return {width, width * 3 / 4};
+}
+
+void PipelineStrip::fitPicture() {
+  // As tall as the row under the buttons, up to the largest picture; as wide as its 4:3 at that height.
+  const QMargins m = layout()->contentsMargins();
+  const int rows = rowOf_.empty() ? 1 : *std::max_element(rowOf_.begin(), rowOf_.end()) + 1;
+  const int top =
+      m.top() + rows * buttons_->button(0)->sizeHint().height() + (rows - 1) * rows_->spacing() + layout()->spacing();
+  const int height = std::clamp(this->height() - top - m.bottom(), 0, largestPicture().height());
+  if (image_->width() != height * 4 / 3) image_->setFixedWidth(height * 4 / 3);
+}
+
+bool PipelineStrip::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == image_ && event->type() == QEvent::Resize) showPicture();
+  return QWidget::eventFilter(watched, event);
+}
+
+void PipelineStrip::showPicture() {
+  image_->setPixmap(
+      picture_.isNull() || image_->width() < 8 || image_->height() < 8
+          ? QPixmap()
+          : QPixmap::fromImage(picture_.scaled(image_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation)));
 }
 
 void PipelineStrip::layOutButtons() {
@@ -155,18 +185,6 @@ void PipelineStrip::layOutButtons() {
     line->addWidget(buttons_->button(s));
   }
   line->addStretch(1);
-  keepPictureHeight();
-}
-
-void PipelineStrip::keepPictureHeight() {
-  // A scroll area gives a strip whose text wraps the height that text needs at its width, which leaves
-  // out the picture's fixed height beside it: the stage's text was drawn past the strip's bottom.
-  if (rowOf_.empty()) return;
-  const int buttonRow = buttons_->button(0)->sizeHint().height();
-  const int rows = *std::max_element(rowOf_.begin(), rowOf_.end()) + 1;
-  const QMargins m = layout()->contentsMargins();
-  setMinimumHeight(m.top() + rows * buttonRow + (rows - 1) * rows_->spacing() + layout()->spacing() + image_->height() +
-                   m.bottom());
 }
 
 void PipelineStrip::showEvent(QShowEvent* event) {
@@ -178,6 +196,7 @@ void PipelineStrip::showEvent(QShowEvent* event) {
 void PipelineStrip::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   layOutButtons();
+  fitPicture();
 }
 
 void PipelineStrip::changeEvent(QEvent* event) {
@@ -265,21 +284,18 @@ void PipelineStrip::refresh() {
                  .arg(std::max_element(confidence_.begin(), confidence_.end()) - confidence_.begin())
                  .arg(100 * best, 0, 'f', 1);
   } else if ((stage_ == TopN || stage_ == Fused) && analysed) {
-    QStringList views;
-    for (size_t k = 0; k < estimate_->views.size(); ++k)
-      views << tr("%1 (%2%)").arg(estimate_->views[k]).arg(100 * estimate_->weights[k], 0, 'f', 0);
-    detail = stage_ == TopN ? tr("kept: %1").arg(views.join(", "))
-                            : tr("%1 joints from views %2 (the thick skeleton in the scene)")
-                                  .arg(estimate_->xyzMm.rows())
-                                  .arg(views.join(", "));
+    const QString views = KeptViews::brief(*estimate_);
+    detail =
+        stage_ == TopN
+            ? tr("kept: %1").arg(views)
+            : tr("%1 joints from views %2 (the thick skeleton in the scene)").arg(estimate_->xyzMm.rows()).arg(views);
   } else if (!analysed && stage_ >= Views) {
     detail = tr("(the frame is not analysed yet)");
   }
-  image_->setPixmap(picture_.isNull() ? QPixmap()
-                                      : QPixmap::fromImage(picture_.scaled(image_->size(), Qt::KeepAspectRatio)));
+  showPicture();
   image_->setVisible(!picture_.isNull());
-  text_->setText(
-      tr("<b>%1</b><br>%2<br><span style='color:gray'>%3</span>").arg(tr(kNames[stage_]), explanation(stage_), detail));
+  text_->setText(tr("<b>%1</b> \u00b7 %2<br><span style='color:gray'>%3</span>")
+                     .arg(tr(kNames[stage_]), explanation(stage_), detail));
 }
 
 }  // namespace hv::widgets

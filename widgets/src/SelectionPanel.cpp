@@ -3,6 +3,7 @@
 
 #include "hv/core/Error.h"
 #include "hv/core/TeacherStudentComparison.h"
+#include "hv/widgets/KeptViews.h"
 #include "hv/widgets/StudioDocument.h"
 
 #include "hv/core/VirtualCameraRig.h"
@@ -163,19 +164,6 @@ void SelectionPanel::refreshResult() {
   }
   const std::optional<Eigen::MatrixX3d> truth = document_->groundTruth();
   auto errorMm = [&](const Estimate& e) { return (e.xyzMm - *truth).rowwise().norm().mean(); };
-  // At N = 25 the whole list runs over many lines and pushes what matters below the dock's edge: the
-  // heaviest views are named, the others counted (the gallery and the scene label every one; the tooltip
-  // lists them all).
-  constexpr size_t kNamedViews = 6;
-  QStringList chosen;
-  for (size_t k = 0; k < estimate.views.size(); ++k) {
-    chosen << tr("%1 (%2%)").arg(estimate.views[k]).arg(100 * estimate.weights[k], 0, 'f', 0);
-  }
-  QString views = chosen.join(", ");
-  if (chosen.size() > static_cast<int>(kNamedViews)) {
-    views = tr("%1 and %n more", nullptr, chosen.size() - static_cast<int>(kNamedViews - 1))
-                .arg(QStringList(chosen.mid(0, kNamedViews - 1)).join(", "));
-  }
   // The numbers a reader looks for first come first.
   QString text =
       tr("<b>%1-%2</b>").arg(QString::fromStdString(selectorName(options.selector)).toUpper()).arg(options.views);
@@ -192,9 +180,9 @@ void SelectionPanel::refreshResult() {
                   .arg(errorMm(comparison->student), 0, 'f', 1);
     }
   }
-  text += tr("<br>Views %1").arg(views);
+  text += tr("<br>Views %1").arg(KeptViews::brief(estimate));
   if (document_->pickedView() >= 0) text += tr("<br>Picked view %1 shown in 3D").arg(document_->pickedView());
-  result_->setToolTip(tr("Views %1").arg(chosen.join(", ")));
+  result_->setToolTip(tr("Views %1").arg(KeptViews::each(estimate).join(", ")));
   result_->setText(text);
 }
 

@@ -56,9 +56,12 @@ void TeachingModeReaction::setOn(bool on) {
   on_ = on;
   if (on) {
     before_ = windowState_->beginTemporaryLayout();  // before the strip takes its height from the other docks
-    // The frame's details wait while the method is taught (as in presenter mode): on a 640-pixel screen
-    // the strip takes their room, not the selection's, which must be seen whole.
-    if (auto* frame = dock_->window()->findChild<QDockWidget*>("frameDock")) frame->hide();
+    // The method's stages are taught on the scene, the views and the selection; the frame's details, the
+    // metrics and the annotation tools wait (as in presenter mode). On a 640-pixel screen the strip, read
+    // to the room, takes their room, not the selection's, which must be seen whole.
+    for (const char* name : {"frameDock", "metricsDock", "annotationDock"}) {
+      if (auto* dock = dock_->window()->findChild<QDockWidget*>(name)) dock->hide();
+    }
     showKeepingWindowSize();
   } else {
     dock_->hide();

@@ -1,5 +1,6 @@
 // View › Teaching Mode (Ctrl+T): the pipeline strip under the scene, in a layout of its own that gives
-// the user's layout back, untouched, when teaching mode ends. The frame dock waits meanwhile.
+// the user's layout back, untouched, when teaching mode ends. The frame's details, the metrics and the
+// annotation tools wait meanwhile.
 #pragma once
 
 #include <QByteArray>

@@ -37,6 +37,7 @@ class PipelineStrip : public QWidget {
   void resizeEvent(QResizeEvent* event) override;
   void showEvent(QShowEvent* event) override;
   void changeEvent(QEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  signals:
   // Stages whose product lives elsewhere in the window (the scene, the gallery) ask for it to be shown.
@@ -48,7 +49,9 @@ class PipelineStrip : public QWidget {
   void refresh();
   void fitToFont();
   void layOutButtons();
-  void keepPictureHeight();
+  QSize largestPicture() const;
+  void fitPicture();
+  void showPicture();  // the stage's picture scaled into the room it has
   StudioDocument* document_;
   QButtonGroup* buttons_;
   QVBoxLayout* rows_;
