@@ -887,15 +887,18 @@ class StudioTest : public QObject {
       }
       QVERIFY(texts.size() > 30);
       // The panels' buttons too, the teaching strip's stages included (names kept in a table need
-      // marking for lupdate, which once missed them).
-      window.showTeachingMode(4);
-      int buttons = 0;
-      for (const QAbstractButton* b : window.findChildren<QAbstractButton*>()) {
-        if (b->text().isEmpty() || !b->isVisible()) continue;
-        QVERIFY2(b->text().contains(han), qPrintable("untranslated button: " + b->text()));
-        ++buttons;
+      // marking for lupdate, which once missed them), and the annotation tools that teaching mode sets
+      // aside.
+      QSet<const QAbstractButton*> buttons;
+      for (const bool teaching : {false, true}) {
+        if (teaching) window.showTeachingMode(4);
+        for (const QAbstractButton* b : window.findChildren<QAbstractButton*>()) {
+          if (b->text().isEmpty() || !b->isVisible()) continue;
+          QVERIFY2(b->text().contains(han), qPrintable("untranslated button: " + b->text()));
+          buttons.insert(b);
+        }
       }
-      QVERIFY(buttons > 15);
+      QVERIFY2(buttons.size() > 20, qPrintable(QString::number(buttons.size())));
       // Joints by their Chinese names: in the gallery's hover, the per-joint chart and the correction table.
       QVERIFY(window.openRecording("synth:1000003:1"));
       QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);

@@ -188,6 +188,11 @@ class StudioWindowTest : public QObject {
     QSettings().clear();
     hv::studio::MainWindow window;
     QVERIFY(open(window, recording("lectured", 3), size));
+    // The layout to come back to is the one with the frame's analysis in its docks (the selection's
+    // result takes more lines than "Analysing…").
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);
+    settle();
+    QTest::qWait(50);
     settle();
     auto docks = [&] {
       QStringList out;
