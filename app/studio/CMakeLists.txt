@@ -7,6 +7,7 @@ add_library(hv_studio_lib STATIC
   StatusReporter.cpp StatusReporter.h
   StudioTranslator.cpp StudioTranslator.h
   behaviors/AnnotationRecoveryBehavior.cpp behaviors/AnnotationRecoveryBehavior.h
+  behaviors/DockShareBehavior.cpp behaviors/DockShareBehavior.h
   behaviors/DropToOpenBehavior.cpp behaviors/DropToOpenBehavior.h
   behaviors/LibraryMessagesBehavior.cpp behaviors/LibraryMessagesBehavior.h
   behaviors/PlaybackBehavior.cpp behaviors/PlaybackBehavior.h

@@ -4,6 +4,7 @@
 #include "PanelScrollArea.h"
 #include "StatusReporter.h"
 #include "behaviors/AnnotationRecoveryBehavior.h"
+#include "behaviors/DockShareBehavior.h"
 #include "behaviors/DropToOpenBehavior.h"
 #include "behaviors/LibraryMessagesBehavior.h"
 #include "behaviors/PlaybackBehavior.h"
@@ -91,6 +92,7 @@ MainWindow::MainWindow(QWidget* parent)
   createAnnotationDock();
   createTeachingDock();
   windowState_ = new WindowStateBehavior(this, {1200, 800});
+  new DockShareBehavior(this, findChild<QDockWidget*>("galleryDock"));
   new TeachingModeReaction(teachingAction_, findChild<QDockWidget*>("pipelineDock"), windowState_);
   QAction* presenter = viewMenu_->addAction(tr("&Presenter Mode"));
   presenter->setObjectName("presenterMode");

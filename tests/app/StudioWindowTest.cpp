@@ -167,6 +167,42 @@ class StudioWindowTest : public QObject {
     QTRY_COMPARE(window.size(), QSize(1200, 800));
   }
 
+  // The virtual views keep their share of a window that grows (a 2560-pixel screen, a projector's full
+  // screen), in the rig's 5 x 5 grid with pictures that grow with it; the window made small again gives
+  // the gallery its width back. A width the user drags is the one that grows from then on.
+  void galleryKeepsItsShareOfAGrowingWindow() {
+    QSettings().clear();
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("wide", 3), {1280, 800}));
+    settle();
+    auto* gallery = window.findChild<hv::widgets::ViewGallery*>();
+    QVERIFY(gallery);
+    const int first = dockSize(window, "galleryDock").width();
+    const int firstSide = gallery->cellLayout(0).image.width();
+    auto resized = [&](QSize size) {
+      window.resize(size);
+      // (A size the window did not take shows as a gallery width that matches nothing.)
+      const bool taken = QTest::qWaitFor([&] { return window.size() == size; });
+      QTest::qWait(20);
+      settle();
+      return taken ? dockSize(window, "galleryDock").width() : -1;
+    };
+    int wide = resized({2560, 1440});
+    QVERIFY2(std::abs(wide - 2 * first) <= 4, qPrintable(QString("%1 px, at 1280: %2").arg(wide).arg(first)));
+    QCOMPARE(gallery->columns(), 5);
+    QVERIFY2(
+        gallery->cellLayout(0).image.width() > 2 * firstSide * 9 / 10,
+        qPrintable(QString("pictures of %1 px, at 1280: %2").arg(gallery->cellLayout(0).image.width()).arg(firstSide)));
+    QCOMPARE(resized({1280, 800}), first);
+    window.resizeDocks({window.findChild<QDockWidget*>("galleryDock")}, {first + 80}, Qt::Horizontal);
+    settle();
+    const int dragged = dockSize(window, "galleryDock").width();
+    QVERIFY(dragged > first);
+    wide = resized({1920, 800});
+    QVERIFY2(std::abs(wide - dragged * 1920 / 1280) <= 4, qPrintable(QString("%1 px from %2").arg(wide).arg(dragged)));
+    QCOMPARE(resized({1280, 800}), dragged);
+  }
+
   // Presenter and teaching mode in any order (F11 and Ctrl+T pressed as the row's keys say): once both
   // have ended, the layout from before the first is back exactly, every dock at the size it had, not at
   // the sizes that presenter mode's larger type asked for.

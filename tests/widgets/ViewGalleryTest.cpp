@@ -349,6 +349,16 @@ class ViewGalleryTest : public QObject {
     QCOMPARE(f.gallery.columns(), 5);
     QVERIFY(f.gallery.cellLayout(0).image.width() >= 74);
     QVERIFY(f.gallery.cellLayout(24).cell.bottom() >= 680);
+    // The rig's grid in the studio's other docks too: tall at 2560x1440, short under teaching mode's strip
+    // at 1024x640 (where 3 or 4 columns, or 7, once fitted a few pixels larger and lost the rig's order).
+    for (const QSize size : {QSize(840, 1330), QSize(420, 410), QSize(380, 900)}) {
+      f.gallery.resize(size);
+      QTRY_COMPARE(f.gallery.size(), size);
+      QVERIFY2(
+          f.gallery.columns() == 5,
+          qPrintable(QString("%1 columns at %2x%3").arg(f.gallery.columns()).arg(size.width()).arg(size.height())));
+    }
+    QVERIFY2(f.gallery.cellLayout(0).image.width() >= 60, "a narrow tall dock's pictures");
   }
 
   // The labels grow with the widget's type (presenter mode's larger font) where the cells have the room,

@@ -22,10 +22,14 @@
 
 namespace hv::widgets {
 namespace {
-constexpr int kRigColumns = 5;  // the rig's 5 x 5 grid: the gallery keeps it unless another fits far larger
-constexpr int kEdge = 3;        // cell edge to content: room for the picked view's frame
-constexpr int kGold = 2;        // the selection frame around a view's image
-constexpr int kBar = 3;         // the confidence bar's height
+// The rig's 5 x 5 grid: view k sits where its camera sits on the sphere (rows of elevation, columns of
+// azimuth), so the gallery reads as the rig. It gives the grid up only where its pictures would be too
+// small to read and another arrangement fits them far larger (a dock squeezed flat or narrow).
+constexpr int kRigColumns = 5;
+constexpr int kReadableSide = 48;
+constexpr int kEdge = 3;  // cell edge to content: room for the picked view's frame
+constexpr int kGold = 2;  // the selection frame around a view's image
+constexpr int kBar = 3;   // the confidence bar's height
 const QColor kBackground(24, 25, 28), kNoDepth(38, 40, 44);
 
 // The height a cell's labels and gaps take besides the image, for lines of `line` pixels.
@@ -169,9 +173,9 @@ void ViewGallery::layoutCells() {
     return f;
   };
   Fit best = fit(std::min(kRigColumns, count));
-  for (int c = 1; c <= count; ++c) {
+  for (int c = 1; c <= count && best.side < kReadableSide; ++c) {
     const Fit f = fit(c);
-    if (f.side > best.side * 6 / 5) best = f;
+    if (f.side > best.side * 3 / 2) best = f;
   }
   columns_ = best.columns;
   cellWidth_ = std::max(1, best.cellWidth);
