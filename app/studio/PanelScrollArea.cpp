@@ -26,8 +26,11 @@ void PanelScrollArea::resizeEvent(QResizeEvent* event) {
 
 bool PanelScrollArea::eventFilter(QObject* watched, QEvent* event) {
   const bool result = QScrollArea::eventFilter(watched, event);
-  // New text (a frame's result, another language) or a new width rewraps the panel's lines.
-  if (watched == widget() && event->type() == QEvent::Resize) endAtWholeLine();
+  // New text (a frame's result, another language), a new width or new type (presenter mode's, given to
+  // a hidden dock too, whose panel keeps its size) moves the panel's line ends.
+  const QEvent::Type type = event->type();
+  if (watched == widget() && (type == QEvent::Resize || type == QEvent::FontChange || type == QEvent::LayoutRequest))
+    endAtWholeLine();
   return result;
 }
 

@@ -25,8 +25,10 @@ bool WholePanelBehavior::eventFilter(QObject* watched, QEvent* event) {
   const QEvent::Type type = event->type();
   // Only pointers are compared: the children's events still come while the scroll area is destroyed.
   const bool panel = panel_ && watched == panel_;
+  // The viewport alone changes size where the scroll area ends it at a whole line (PanelScrollArea).
   if ((watched == scroll_ && (type == QEvent::Resize || type == QEvent::Show)) ||
-      (panel && type == QEvent::FontChange) || ((panel || watched == viewport_) && type == QEvent::LayoutRequest)) {
+      (watched == viewport_ && type == QEvent::Resize) || (panel && type == QEvent::FontChange) ||
+      ((panel || watched == viewport_) && type == QEvent::LayoutRequest)) {
     fit();
   }
   return QObject::eventFilter(watched, event);
