@@ -17,6 +17,7 @@
 #include "hv/io/RecordingSource.h"
 #include "hv/widgets/AnnotationDocument.h"
 #include "hv/widgets/AnnotationPanel.h"
+#include "hv/widgets/FrameInfoPanel.h"
 #include "hv/widgets/SceneView.h"
 #include "hv/widgets/StudioDocument.h"
 #include "hv/widgets/ViewGallery.h"
@@ -40,6 +41,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
 #include <QScrollBar>
@@ -50,9 +52,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QToolButton>
 #include <QTranslator>
 #include <cstdio>
+#include <functional>
 #include <set>
 
 class StudioWindowTest : public QObject {
@@ -201,6 +205,40 @@ class StudioWindowTest : public QObject {
     wide = resized({1920, 800});
     QVERIFY2(std::abs(wide - dragged * 1920 / 1280) <= 4, qPrintable(QString("%1 px from %2").arg(wide).arg(dragged)));
     QCOMPARE(resized({1280, 800}), dragged);
+  }
+
+  // The autosaved annotations are offered back over the window with the recording in it: the question
+  // once came over a Frame dock still saying that no recording was open.
+  void recoveryIsOfferedOverTheOpenedRecording() {
+    const QString path = recording("recovered", 3);
+    {
+      hv::studio::MainWindow window;
+      QVERIFY(open(window, path));
+      hv::FrameAnnotation note = window.document()->annotations()->frame(0);
+      note.note = "not saved";
+      window.document()->annotations()->change(0, note, "note");
+      QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(window.document()->annotations()->autosavePath()), 10000);
+      window.hide();  // gone without closing, as in a crash: the autosave stays
+    }
+    hv::studio::MainWindow window;
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window) && window.openModel(tinyModel()));
+    QString behind;
+    bool asked = false;
+    std::function<void()> answer = [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        asked = true;
+        behind = window.findChild<hv::widgets::FrameInfoPanel*>("frameInfo")->text();
+        box->button(QMessageBox::No)->click();
+        return;
+      }
+      QTimer::singleShot(20, &window, answer);
+    };
+    QTimer::singleShot(20, &window, answer);
+    QVERIFY(window.openRecording(path));
+    QVERIFY(asked);
+    QVERIFY2(!behind.contains("No recording open") && behind.contains("frame 1 of 3"), qPrintable(behind));
   }
 
   // Presenter and teaching mode in any order (F11 and Ctrl+T pressed as the row's keys say): once both

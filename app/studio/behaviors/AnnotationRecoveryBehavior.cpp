@@ -11,7 +11,14 @@ namespace hv::studio {
 AnnotationRecoveryBehavior::AnnotationRecoveryBehavior(widgets::StudioDocument* document, StatusReporter* reporter,
                                                        QObject* parent)
     : QObject(parent), document_(document), reporter_(reporter) {
-  connect(document_, &widgets::StudioDocument::recordingOpened, this, &AnnotationRecoveryBehavior::offerRecovery);
+  // Asked once the first frame is out (the docks, connected before, have taken it), so that the question
+  // comes over the recording it is about.
+  connect(document_, &widgets::StudioDocument::recordingOpened, this, [this] { opened_ = true; });
+  connect(document_, &widgets::StudioDocument::frameChanged, this, [this] {
+    if (!opened_) return;
+    opened_ = false;
+    offerRecovery();
+  });
 }
 
 void AnnotationRecoveryBehavior::offerRecovery() {

@@ -1,5 +1,6 @@
 // When a recording opens: where its annotation sidecar lives (said when it had to move) and, when the
-// studio last closed without saving them, the autosaved annotations offered back.
+// studio last closed without saving them, the autosaved annotations offered back, over the window with
+// the recording's first frame in it (not the one that still says no recording is open).
 #pragma once
 
 #include <QObject>
@@ -22,6 +23,7 @@ class AnnotationRecoveryBehavior : public QObject {
   void offerRecovery();
   widgets::StudioDocument* document_;
   StatusReporter* reporter_;
+  bool opened_ = false;  // a recording opened whose first frame is still to come
 };
 
 }  // namespace hv::studio
