@@ -568,7 +568,10 @@ class StudioTest : public QObject {
     std::printf("joint placed from two clicks: %.2f mm from the target (screen pixel = %.2f mm)\n",
                 (placed - target).norm(), pixelMm);
     QVERIFY((placed - target).norm() < 2 * pixelMm);
-    QVERIFY(window.findChild<QLabel*>("annotationStatus")->text().contains("Placed"));
+    // The two views clicked, by their numbers (once "views -1 and 18": the first was forgotten first).
+    const QString status = window.findChild<QLabel*>("annotationStatus")->text();
+    QVERIFY2(status.contains("Placed") && status.contains("views 6 and 18"), qPrintable(status));
+    QVERIFY(window.document()->annotations()->undoStack()->undoText().contains("Views 6 and 18"));
     QVERIFY(!window.findChild<QPushButton*>("placeInTwoViews")->isChecked());
   }
 
