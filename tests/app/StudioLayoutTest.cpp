@@ -31,6 +31,7 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QRegularExpression>
+#include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSpinBox>
@@ -425,6 +426,13 @@ class StudioLayoutTest : public QObject {
                                   .arg(window.height())
                                   .arg(n)
                                   .arg(teaching ? " teaching" : "");
+        // Full screen is the screen: a window that grew past it for its docks hides their bottom edge.
+        if (window.size() != window.screen()->geometry().size())
+          problem(where, QString("the full-screen window is %1×%2 on a %3×%4 screen")
+                             .arg(window.width())
+                             .arg(window.height())
+                             .arg(window.screen()->geometry().width())
+                             .arg(window.screen()->geometry().height()));
         checkWindow(window, where);
         if (qEnvironmentVariableIsSet("HV_LAYOUT_SHOTS")) {
           window.grab().save(QString("%1/layout-%2-presenter-n%3%4.png")
