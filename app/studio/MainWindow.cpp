@@ -92,7 +92,9 @@ MainWindow::MainWindow(QWidget* parent)
   createAnnotationDock();
   createTeachingDock();
   windowState_ = new WindowStateBehavior(this, {1200, 800});
-  new DockShareBehavior(this, findChild<QDockWidget*>("galleryDock"));
+  // A first start takes the gallery's share of the default window (its 420 px of 1280) at any size.
+  new DockShareBehavior(this, findChild<QDockWidget*>("galleryDock"),
+                        windowState_->restoredLayout() ? 0 : 420.0 / 1280);
   new TeachingModeReaction(teachingAction_, findChild<QDockWidget*>("pipelineDock"), windowState_);
   QAction* presenter = viewMenu_->addAction(tr("&Presenter Mode"));
   presenter->setObjectName("presenterMode");

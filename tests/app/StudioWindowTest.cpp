@@ -207,6 +207,18 @@ class StudioWindowTest : public QObject {
     QCOMPARE(resized({1280, 800}), dragged);
   }
 
+  // A first start (no saved layout) on a large screen gives the gallery the share it has in the default
+  // window, not the 420 pixels of its size hint: at 1920x1200 it was a narrow strip of tiny pictures.
+  void firstStartGivesTheGalleryItsShare() {
+    QSettings().clear();
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("first", 3), {1920, 1200}));
+    QTest::qWait(20);
+    settle();
+    const int width = dockSize(window, "galleryDock").width();
+    QVERIFY2(std::abs(width - 420 * 1920 / 1280) <= 4, qPrintable(QString("%1 px").arg(width)));
+  }
+
   // The autosaved annotations are offered back over the window with the recording in it: the question
   // once came over a Frame dock still saying that no recording was open.
   void recoveryIsOfferedOverTheOpenedRecording() {

@@ -10,8 +10,8 @@
 
 namespace hv::studio {
 
-DockShareBehavior::DockShareBehavior(QMainWindow* window, QDockWidget* dock)
-    : QObject(dock), window_(window), dock_(dock) {
+DockShareBehavior::DockShareBehavior(QMainWindow* window, QDockWidget* dock, double firstShare)
+    : QObject(dock), window_(window), dock_(dock), share_(firstShare) {
   window_->installEventFilter(this);
   dock_->installEventFilter(this);
 }

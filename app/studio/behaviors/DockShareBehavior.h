@@ -14,7 +14,9 @@ class DockShareBehavior : public QObject {
   Q_OBJECT
 
  public:
-  DockShareBehavior(QMainWindow* window, QDockWidget* dock);
+  // `firstShare`: the share of a first layout (no saved one), whatever width the window starts at; 0
+  // takes the first layout's own.
+  DockShareBehavior(QMainWindow* window, QDockWidget* dock, double firstShare = 0);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

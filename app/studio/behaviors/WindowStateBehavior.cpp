@@ -10,7 +10,7 @@ namespace hv::studio {
 WindowStateBehavior::WindowStateBehavior(QMainWindow* window, QSize firstSize) : QObject(window), window_(window) {
   QSettings settings;
   if (!window_->restoreGeometry(settings.value("window/geometry").toByteArray())) window_->resize(firstSize);
-  window_->restoreState(settings.value("window/state").toByteArray());
+  restored_ = window_->restoreState(settings.value("window/state").toByteArray());
   window_->installEventFilter(this);
 }
 

@@ -25,6 +25,7 @@ class WindowStateBehavior : public QObject {
   QByteArray beginTemporaryLayout();
   void endTemporaryLayout(const QByteArray& layout);
   bool inTemporaryLayout() const { return temporaries_ > 0; }
+  bool restoredLayout() const { return restored_; }  // a saved layout was found at start
   // What would be saved now: the user's layout, also while a temporary one is shown.
   QByteArray userState() const;
   QByteArray userGeometry() const;
@@ -40,6 +41,7 @@ class WindowStateBehavior : public QObject {
  private:
   QMainWindow* window_;
   int temporaries_ = 0;
+  bool restored_ = false;
   QByteArray savedState_, savedGeometry_;
 };
 
