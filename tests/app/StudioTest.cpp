@@ -749,6 +749,11 @@ class StudioTest : public QObject {
     const std::vector<int> t = hv::select(a, teacher).views, s = hv::select(a, student).views;
     vtkRenderer* renderer = window.sceneView()->renderer();
     const Eigen::Vector3d c = a.crop.centreXyzMm;
+    // The skeletons are drawn over the rig (and camera 12 is right in front of the hand from here): the
+    // cameras alone.
+    using Skeleton = hv::widgets::SceneView::Skeleton;
+    for (Skeleton k : {Skeleton::Truth, Skeleton::Fused, Skeleton::Picked, Skeleton::Corrected, Skeleton::SecondRun})
+      window.sceneView()->setSkeletonVisible(k, false);
     // From behind the original camera, on the line through the hand: no rig camera hides another (the
     // default overview looks across the cap, where neighbours overlap).
     const Eigen::Vector3d eye = -3 * c;

@@ -95,6 +95,14 @@ class SceneViewTest : public QObject {
     hv::FrameResults::writeJson(path.toStdString(), results);
     return path;
   }
+  // Frame 0's joints corrected, every one 4 mm off the ground truth on each axis: the corrected skeleton.
+  static Eigen::MatrixX3d correctEveryJoint(Fixture& f) {
+    hv::FrameAnnotation corrected = f.document.annotations()->frame(0);
+    corrected.jointsXyzMm = *f.document.groundTruth() + Eigen::MatrixX3d::Constant(21, 3, 4.0);
+    corrected.visible.assign(21, true);
+    f.document.annotations()->change(0, corrected, "correct");
+    return *corrected.jointsXyzMm;
+  }
   // From behind the original camera, on the line through the hand centre: every rig camera lies between
   // the eye and the hand, none hiding another.
   static void lookFromBehind(Fixture& f) {
@@ -701,10 +709,7 @@ class SceneViewTest : public QObject {
     QVERIFY(setUp(f));
     hideSkeletons(f.scene);
     f.document.setPickedView(5);
-    hv::FrameAnnotation corrected = f.document.annotations()->frame(0);
-    corrected.jointsXyzMm = *f.document.groundTruth() + Eigen::MatrixX3d::Constant(21, 3, 4.0);
-    corrected.visible.assign(21, true);
-    f.document.annotations()->change(0, corrected, "correct");
+    const Eigen::MatrixX3d corrected = correctEveryJoint(f);
     f.scene.lookThroughOriginalCamera();
     using hv::widgets::SkeletonRole;
     const hv::FrameAnalysis& a = *f.document.currentAnalysis();
@@ -715,7 +720,7 @@ class SceneViewTest : public QObject {
       Eigen::MatrixX3d joints;
     } cases[] = {{Skeleton::Truth, SkeletonRole::Truth, *f.document.groundTruth()},
                  {Skeleton::Picked, SkeletonRole::Picked, a.views[5].xyzMm},
-                 {Skeleton::Corrected, SkeletonRole::Corrected, *corrected.jointsXyzMm},
+                 {Skeleton::Corrected, SkeletonRole::Corrected, corrected},
                  {Skeleton::Fused, SkeletonRole::Fused, f.document.currentEstimate()->xyzMm}};
     for (const auto& k : cases) {
       f.scene.setSkeletonVisible(k.skeleton, true);
@@ -755,10 +760,7 @@ class SceneViewTest : public QObject {
     Fixture f;
     QVERIFY(setUp(f));
     hideSkeletons(f.scene);
-    hv::FrameAnnotation corrected = f.document.annotations()->frame(0);
-    corrected.jointsXyzMm = *f.document.groundTruth() + Eigen::MatrixX3d::Constant(21, 3, 4.0);
-    corrected.visible.assign(21, true);
-    f.document.annotations()->change(0, corrected, "correct");
+    const Eigen::MatrixX3d corrected = correctEveryJoint(f);
     f.scene.lookThroughOriginalCamera();
     using hv::widgets::SkeletonRole;
     const hv::JointLayout& layout = hv::JointLayout::handView21();
@@ -767,7 +769,7 @@ class SceneViewTest : public QObject {
       SkeletonRole role;
       Eigen::MatrixX3d joints;
     } cases[] = {{Skeleton::Truth, SkeletonRole::Truth, *f.document.groundTruth()},
-                 {Skeleton::Corrected, SkeletonRole::Corrected, *corrected.jointsXyzMm}};
+                 {Skeleton::Corrected, SkeletonRole::Corrected, corrected}};
     // (The random weights' estimates may put their joints on top of one another: no bone to look across.)
     for (const auto& k : cases) {
       f.scene.setSkeletonVisible(k.skeleton, true);
