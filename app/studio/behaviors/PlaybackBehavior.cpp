@@ -51,6 +51,7 @@ void PlaybackBehavior::start() {
   play_->setText(tr("Pause"));
   play_->setShortcut(key_);
   shownAtMs_.clear();
+  waitedAt_.clear();
   clock_.start();
   if (!document_->isOpen()) {
     play_->setChecked(false);
@@ -112,9 +113,10 @@ void PlaybackBehavior::arrived(int index) {
   if (index != awaiting_ || index != document_->frameIndex()) return;
   awaiting_ = -1;
   shownAtMs_.push_back(clock_.elapsed());
-  while (shownAtMs_.size() > kRateWindow) shownAtMs_.pop_front();
+  waitedAt_.push_back(waited_);
+  while (shownAtMs_.size() > kRateWindow) shownAtMs_.pop_front(), waitedAt_.pop_front();
+  showRate();  // before the news: what hears of the frame reads the rate it was shown at
   emit frameShown(index);
-  showRate();
   scheduleNext();
   // The next frame is read and its views drawn on a worker while this one is painted.
   if (const int next = nextFrame(); next >= 0) document_->prepareFrame(next);
@@ -133,9 +135,10 @@ void PlaybackBehavior::showRate() {
   if (fps <= 0) return;
   const QString number = QString::number(fps, 'f', fps < 10 ? 1 : 0);
   // One analysed frame in the window is enough to say so: its wait dominates the rate.
-  rate_->setText(waited_ ? tr("analysing as it plays, %1 fps").arg(number) : tr("playing %1 fps").arg(number));
-  rate_->setToolTip(waited_ ? tr("Frames not analysed yet are analysed as playback reaches them; none is skipped.")
-                            : tr("Every frame is shown with its kept analysis."));
+  const bool waited = std::count(waitedAt_.begin(), waitedAt_.end(), true) > 0;
+  rate_->setText(waited ? tr("analysing as it plays, %1 fps").arg(number) : tr("playing %1 fps").arg(number));
+  rate_->setToolTip(waited ? tr("Frames not analysed yet are analysed as playback reaches them; none is skipped.")
+                           : tr("Every frame is shown with its kept analysis."));
 }
 
 }  // namespace hv::studio

@@ -28,7 +28,6 @@ class PlaybackBehavior : public QObject {
   PlaybackBehavior(QAbstractButton* play, QAbstractButton* loop, QLabel* rate, widgets::StudioDocument* document);
   bool playing() const;
   double framesPerSecond() const;  // over the last frames shown; 0 before two
-  bool waitedForAnalysis() const { return waited_; }
 
  signals:
   void frameShown(int index);  // playback moved on to `index`, its analysis (or its failure) drawn
@@ -50,9 +49,10 @@ class PlaybackBehavior : public QObject {
   QKeySequence key_;  // the button's shortcut, which a new text would drop
   QElapsedTimer clock_;
   std::deque<qint64> shownAtMs_;
-  int awaiting_ = -1;  // the frame whose analysis playback waits for, shown
-  int ahead_ = -1;     // the frame analysed before it is shown
-  bool waited_ = false;
+  std::deque<bool> waitedAt_;  // whether each of them waited for its analysis
+  int awaiting_ = -1;          // the frame whose analysis playback waits for, shown
+  int ahead_ = -1;             // the frame analysed before it is shown
+  bool waited_ = false;        // the frame being shown did
   bool inStep_ = false;
 };
 
