@@ -117,7 +117,7 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(document_, &StudioDocument::analysingChanged, this, [this](bool busy) {
     if (busy)
-      statusBar()->showMessage(tr("Analysing frame %1\u2026").arg(document_->frameIndex() + 1));
+      statusBar()->showMessage(tr("Analysing frame %1\u2026").arg(document_->analysingFrame() + 1));
     else
       statusBar()->clearMessage();
   });

@@ -350,7 +350,7 @@ class StudioWindowTest : public QObject {
         });
     const QMetaObject::Connection waiting =
         connect(document, &hv::widgets::StudioDocument::analysingChanged, this, [&](bool busy) {
-          if (busy && play->isChecked()) waitingRates << rate->text();
+          if (busy && play->isChecked()) waitingRates << rate->text() + " / " + window.statusBar()->currentMessage();
         });
     play->click();
     QVERIFY(play->isChecked());
@@ -362,8 +362,10 @@ class StudioWindowTest : public QObject {
       QVERIFY(analysed[k]);  // shown with its analysis, never before it
     }
     QVERIFY2(blank.empty(), qPrintable(QString("%1 frames shown before their analysis").arg(blank.size())));
-    // While the next frame is analysed, the rate label says which.
-    QVERIFY2(waitingRates.contains("analysing frame 3\u2026"), qPrintable(waitingRates.join(" | ")));
+    // While the next frame is analysed, the rate label says which, and so does the status bar (which once
+    // named the frame shown, the one before).
+    QVERIFY2(waitingRates.contains("analysing frame 3\u2026 / Analysing frame 3\u2026"),
+             qPrintable(waitingRates.join(" | ")));
     QVERIFY2(rates.last().startsWith("analysing as it plays"), qPrintable(rates.join(" | ")));
     // Round again (Loop is on): now every frame is kept.
     shown.clear();

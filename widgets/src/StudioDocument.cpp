@@ -471,6 +471,8 @@ bool StudioDocument::analysed(int index) const { return store_->has(index); }
 
 bool StudioDocument::analysing() const { return queue_->busy(); }
 
+int StudioDocument::analysingFrame() const { return queue_->running(); }
+
 void StudioDocument::analyseAllFrames() {
   if (!isOpen()) return;
   sweep_->start(pipeline_, recording_, queue_->options());

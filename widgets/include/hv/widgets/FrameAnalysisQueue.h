@@ -54,6 +54,7 @@ class FrameAnalysisQueue : public QObject {
   void reseed(int index, int u, int v, const DepthFrame* frame = nullptr);
   bool seeded(int index) const { return seeded_.count(index) > 0; }
   bool busy() const { return watcher_.isRunning(); }
+  int running() const { return busy() ? running_ : -1; }  // the frame the worker analyses, or -1
   const RecordingAnalyzerOptions& options() const { return options_; }
   // The options the next reset() analyses with (by default the command line's).
   void setOptions(const RecordingAnalyzerOptions& options) { chosen_ = options; }

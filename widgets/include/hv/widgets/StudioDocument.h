@@ -85,6 +85,8 @@ class StudioDocument : public QObject {
   QString analysisFailure(int index) const;
   bool analysed(int index) const;  // kept, as an analysis or a failure
   bool analysing() const;
+  // The frame being analysed (not always the one shown: playback's next, analysed first), or -1.
+  int analysingFrame() const;
   const AnalysisStore& store() const { return *store_; }
   // The options every analysis of the studio runs with (the command line's defaults).
   const RecordingAnalyzerOptions& analyzerOptions() const;
