@@ -916,7 +916,7 @@ class StudioTest : public QObject {
       QCOMPARE(gallery->jointName(4), QString("拇指指尖"));
       auto* metrics = window.findChild<hv::widgets::MetricsWidget*>();
       QTRY_VERIFY(metrics && !metrics->series().empty());
-      vtkStringArray* ticks = metrics->jointChart()->GetAxis(vtkAxis::LEFT)->GetTickLabels();
+      vtkStringArray* ticks = metrics->jointNameAxis()->GetTickLabels();
       QVERIFY(ticks && ticks->GetNumberOfValues() > 0);
       QVERIFY2(QString::fromStdString(ticks->GetValue(0)).contains(han), ticks->GetValue(0).c_str());
     }

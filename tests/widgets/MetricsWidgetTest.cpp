@@ -131,45 +131,55 @@ class MetricsWidgetTest : public QObject {
   }
 
   // One bar per joint, the model's joint names on the axis beside them, each as long as the evaluation's
-  // mean error of its joint (read in the pixels along its row); another N re-evaluates and the bars follow.
+  // mean error of its joint (read in the pixels along its row, or up its column); another N re-evaluates
+  // and the bars follow. Rows where they are tall enough for the names, columns in a wide, low chart.
   void barsPerJointWithTheirNames() {
     Fixture f;
     QVERIFY(setUp(f, true));
-    QVERIFY(f.metrics.tabs()->isVisible());
     const hv::JointLayout& layout = hv::JointLayout::handView21();
     hv::VtkViewWidget* view = f.metrics.jointView();
     vtkChartXY* chart = f.metrics.jointChart();
-    for (int n : {3, 25}) {
-      hv::SelectionOptions options = f.document.selectionOptions();
-      options.views = n;
-      f.document.setSelectionOptions(options);
-      const std::vector<double> errors = f.document.sweep()->evaluation(options)->perJointErrorMm;
-      QCOMPARE(chart->GetNumberOfPlots(), 1);
-      const QImage image = view->grabImage();
-      QStringList names;
-      for (const std::string& name : layout.jointNames) names << QString::fromStdString(name);
-      QCOMPARE(tickLabels(chart->GetAxis(vtkAxis::LEFT)), names);  // tall enough for every name
-      vtkAxis* value = chart->GetAxis(vtkAxis::BOTTOM);
-      vtkAxis* category = chart->GetAxis(vtkAxis::LEFT);
-      const double zero = along(value, 0, false);
-      int checked = 0;
-      for (int j = 0; j < layout.jointCount(); ++j) {
-        const double y = along(category, layout.jointCount() - 1 - j, true);
-        const double end = along(value, errors[size_t(j)], false);
-        const QPoint inside = widgetPoint(view, (zero + end) / 2, y), beyond = widgetPoint(view, end + 4, y);
-        const double ratio = view->devicePixelRatioF();
-        const QColor in = image.pixelColor((QPointF(inside) * ratio).toPoint());
-        const QColor out = image.pixelColor((QPointF(beyond) * ratio).toPoint());
-        QVERIFY2(t::near(in, MetricsWidget::oursColour(), 8) && !t::near(out, MetricsWidget::oursColour(), 40),
-                 qPrintable(QString("N=%1 joint %2 (%3 mm): %4 inside, %5 beyond the bar's end")
-                                .arg(n)
-                                .arg(j)
-                                .arg(errors[size_t(j)])
-                                .arg(in.name())
-                                .arg(out.name())));
-        ++checked;
+    QStringList names;
+    for (const std::string& name : layout.jointNames) names << QString::fromStdString(name);
+    for (const QSize size : {QSize(360, 420), QSize(560, 300)}) {
+      f.metrics.resize(size);
+      QTRY_COMPARE(f.metrics.size(), size);
+      for (int n : {3, 25}) {
+        hv::SelectionOptions options = f.document.selectionOptions();
+        options.views = n;
+        f.document.setSelectionOptions(options);
+        const std::vector<double> errors = f.document.sweep()->evaluation(options)->perJointErrorMm;
+        QCOMPARE(chart->GetNumberOfPlots(), 1);
+        const QImage image = view->grabImage();
+        const bool columns = f.metrics.jointsInColumns();
+        QCOMPARE(columns, size.height() < size.width());
+        QCOMPARE(tickLabels(f.metrics.jointNameAxis()), names);  // room for every name
+        vtkAxis* value = f.metrics.jointErrorAxis();
+        vtkAxis* category = f.metrics.jointNameAxis();
+        const double zero = along(value, 0, columns);
+        int checked = 0;
+        for (int j = 0; j < layout.jointCount(); ++j) {
+          const double at = along(category, f.metrics.jointPosition(j), !columns);
+          const double end = along(value, errors[size_t(j)], columns);
+          const double mid = (zero + end) / 2;
+          const QPoint inside = columns ? widgetPoint(view, at, mid) : widgetPoint(view, mid, at);
+          const QPoint beyond = columns ? widgetPoint(view, at, end + 4) : widgetPoint(view, end + 4, at);
+          const double ratio = view->devicePixelRatioF();
+          const QColor in = image.pixelColor((QPointF(inside) * ratio).toPoint());
+          const QColor out = image.pixelColor((QPointF(beyond) * ratio).toPoint());
+          QVERIFY2(t::near(in, MetricsWidget::oursColour(), 8) && !t::near(out, MetricsWidget::oursColour(), 40),
+                   qPrintable(QString("%1x%2, N=%3 joint %4 (%5 mm): %6 inside, %7 beyond the bar's end")
+                                  .arg(size.width())
+                                  .arg(size.height())
+                                  .arg(n)
+                                  .arg(j)
+                                  .arg(errors[size_t(j)])
+                                  .arg(in.name())
+                                  .arg(out.name())));
+          ++checked;
+        }
+        QCOMPARE(checked, 21);
       }
-      QCOMPARE(checked, 21);
     }
   }
 
@@ -178,16 +188,16 @@ class MetricsWidgetTest : public QObject {
   void axesHaveTicksAndUnits() {
     Fixture f;
     QVERIFY(setUp(f, true));
-    vtkChartXY* joints = f.metrics.jointChart();
     vtkChartXY* success = f.metrics.successChart();
     f.metrics.tabs()->setCurrentIndex(1);
     QVERIFY(QTest::qWaitForWindowExposed(f.metrics.successView()));
     f.metrics.successView()->grabImage();
     f.metrics.tabs()->setCurrentIndex(0);
     f.metrics.jointView()->grabImage();
-    QVERIFY(QString::fromStdString(joints->GetAxis(vtkAxis::BOTTOM)->GetTitle()).contains("mm"));
-    QVERIFY2(tickLabels(joints->GetAxis(vtkAxis::BOTTOM)).size() >= 3,
-             qPrintable(tickLabels(joints->GetAxis(vtkAxis::BOTTOM)).join(", ")));
+    QVERIFY(QString::fromStdString(f.metrics.jointErrorAxis()->GetTitle()).contains("mm"));
+    QVERIFY(f.metrics.jointNameAxis()->GetTitle().empty());  // the names say what they are
+    QVERIFY2(tickLabels(f.metrics.jointErrorAxis()).size() >= 3,
+             qPrintable(tickLabels(f.metrics.jointErrorAxis()).join(", ")));
     QVERIFY(QString::fromStdString(success->GetAxis(vtkAxis::BOTTOM)->GetTitle()).contains("mm"));
     QVERIFY(QString::fromStdString(success->GetAxis(vtkAxis::LEFT)->GetTitle()).contains("%"));
     QCOMPARE(tickLabels(success->GetAxis(vtkAxis::BOTTOM)), QStringList({"0", "20", "40", "60", "80"}));
@@ -253,6 +263,7 @@ class MetricsWidgetTest : public QObject {
     QString wrong = expectSizes(int(std::lround(typePx * ratio)), "the studio's type");
     QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
     // Where the bars begin (right of the joints' names) and their axis runs (above its labels and title).
+    QVERIFY(!f.metrics.jointsInColumns());
     const float left = joints->GetAxis(vtkAxis::BOTTOM)->GetPoint1()[0];
     const float bottom = joints->GetAxis(vtkAxis::BOTTOM)->GetPoint1()[1];
     QFont larger = f.metrics.font();
@@ -261,6 +272,7 @@ class MetricsWidgetTest : public QObject {
     f.metrics.jointView()->grabImage();
     wrong = expectSizes(int(std::lround(2 * typePx * ratio)), "twice the type");
     QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
+    QVERIFY(!f.metrics.jointsInColumns());
     const float* now = joints->GetAxis(vtkAxis::BOTTOM)->GetPoint1();
     QVERIFY2(
         now[0] > left + 20 * ratio && now[1] > bottom + 10 * ratio,
@@ -344,8 +356,9 @@ class MetricsWidgetTest : public QObject {
     vtkChartXY* chart = f.metrics.jointChart();
     view->grabImage();
     const int joint = 5;
-    const double y = along(chart->GetAxis(vtkAxis::LEFT), layout.jointCount() - 1 - joint, true);
-    const double x = along(chart->GetAxis(vtkAxis::BOTTOM), errors[joint] / 2, false);
+    QVERIFY(!f.metrics.jointsInColumns());
+    const double y = along(f.metrics.jointNameAxis(), f.metrics.jointPosition(joint), true);
+    const double x = along(f.metrics.jointErrorAxis(), errors[joint] / 2, false);
     int frames = 0;
     QObject::connect(view, &QOpenGLWidget::frameSwapped, [&frames] { ++frames; });
     QTest::qWait(300);  // what was asked before
@@ -431,6 +444,7 @@ class MetricsWidgetTest : public QObject {
       } uninstall{&translator};
       Fixture f;
       if (!setUp(f, true)) return -1;
+      if (f.metrics.jointsInColumns()) return -3;  // the title under the bars, as below
       if (QString::fromStdString(f.metrics.jointChart()->GetAxis(vtkAxis::BOTTOM)->GetTitle()) != title) return -2;
       hv::VtkViewWidget* view = f.metrics.jointView();
       const QImage image = view->grabImage();
@@ -454,29 +468,56 @@ class MetricsWidgetTest : public QObject {
                                              .arg(thin)));
   }
 
-  // In the dock's sizes at 1024x640 and 1280x800 the bars keep a row each, wide enough to read, and the
-  // joints' names never overlap.
+  // In the dock's sizes at 1024x640 (300x200) and 1280x800 (350x310) the bars keep a row or a column each,
+  // long enough to read, and the joints' names never overlap; at 1280x800 every joint is named, upright
+  // under its column, with the room its name needs between the axis and the chart's bottom edge.
   void readsInTheDocksSize() {
     Fixture f;
     QVERIFY(setUp(f, true, {300, 200}));
+    const int typePx = QFontInfo(f.metrics.font()).pixelSize();
     for (const QSize size : {QSize(300, 200), QSize(350, 310)}) {
       f.metrics.resize(size);
       QTRY_COMPARE(f.metrics.size(), size);
-      f.metrics.jointView()->grabImage();
-      vtkAxis* category = f.metrics.jointChart()->GetAxis(vtkAxis::LEFT);
-      const double row = std::abs(along(category, 1, true) - along(category, 0, true));
-      vtkAxis* value = f.metrics.jointChart()->GetAxis(vtkAxis::BOTTOM);
-      const double width = std::abs(value->GetPoint2()[0] - value->GetPoint1()[0]);
-      // Names only where they do not overlap: every k-th when the rows are lower than a line.
+      const QImage image = f.metrics.jointView()->grabImage();
+      const bool columns = f.metrics.jointsInColumns();
+      vtkAxis* category = f.metrics.jointNameAxis();
+      const double slot = std::abs(along(category, 1, !columns) - along(category, 0, !columns));
+      vtkAxis* value = f.metrics.jointErrorAxis();
+      const double length = columns ? std::abs(value->GetPoint2()[1] - value->GetPoint1()[1])
+                                    : std::abs(value->GetPoint2()[0] - value->GetPoint1()[0]);
+      const double ratio = f.metrics.jointView()->devicePixelRatioF();
+      // Names only where they do not overlap: every k-th when the rows (columns) are narrower than a line.
       const QStringList names = tickLabels(category);
       QVERIFY(names.size() >= 5 && names.first() == "wrist");
-      const double labelGap = row * (21.0 - 1) / std::max(1, int(names.size()) - 1);
-      QVERIFY2(labelGap >= 12, qPrintable(QString("%1 names %2 pixels apart").arg(names.size()).arg(labelGap)));
-      QVERIFY2(row >= 4 && width > 100, qPrintable(QString("%1x%2: rows of %3 pixels, bars up to %4 pixels")
-                                                       .arg(size.width())
-                                                       .arg(size.height())
-                                                       .arg(row)
-                                                       .arg(width)));
+      const double labelGap = slot * (21.0 - 1) / std::max(1, int(names.size()) - 1);
+      QVERIFY2(labelGap >= (typePx + 1) * ratio,
+               qPrintable(QString("%1 names %2 pixels apart").arg(names.size()).arg(labelGap)));
+      QVERIFY2(slot >= 4 * ratio && length > 100 * ratio,
+               qPrintable(QString("%1x%2: %3 of %4 pixels, bars up to %5 pixels")
+                              .arg(size.width())
+                              .arg(size.height())
+                              .arg(columns ? "columns" : "rows")
+                              .arg(slot)
+                              .arg(length)));
+      if (size.width() != 350) continue;
+      QCOMPARE(names.size(), 21);
+      QVERIFY(columns);
+      // The upright names: below the axis, from its line down to the longest name's length, is where
+      // they are drawn; that room must be in the chart, and it has their ink.
+      const QFontMetrics metrics(f.metrics.font());
+      int longest = 0;
+      for (const QString& name : names) longest = std::max(longest, metrics.horizontalAdvance(name));
+      const double axisY = category->GetPoint1()[1];  // scene pixels from the bottom
+      QVERIFY2(axisY >= (longest + 4) * ratio,
+               qPrintable(QString("the names' axis is %1 pixels above the bottom; the longest name is %2 long")
+                              .arg(axisY)
+                              .arg(longest * ratio)));
+      int ink = 0;
+      const int top = image.height() - int(axisY) + int(6 * ratio);
+      for (int y = top; y < image.height(); ++y)
+        for (int x = int(category->GetPoint1()[0]); x < int(category->GetPoint2()[0]); ++x)
+          ink += qGray(image.pixel(x, y)) > 150;
+      QVERIFY2(ink > 21 * 20, qPrintable(QString("%1 light pixels under the columns").arg(ink)));
     }
   }
 };

@@ -31,6 +31,7 @@
 #include <vtkTooltipItem.h>
 #include <QEvent>
 #include <QFontInfo>
+#include <QFontMetrics>
 #include <QLabel>
 #include <QStackedWidget>
 #include <QTabWidget>
@@ -169,8 +170,6 @@ MetricsWidget::MetricsWidget(StudioDocument* document, QWidget* parent) : QWidge
   host(jointView_, jointActor_, joints_, jointStyle_);
   jointView_->installEventFilter(this);
   host(successView_, successActor_, success_, successStyle_);
-  // Horizontal bars: the joints' names read on the vertical axis even in a narrow dock.
-  joints_->GetAxis(vtkAxis::LEFT)->SetGridVisible(false);
   joints_->SetBarWidthFraction(0.8f);
   styleTexts();
   success_->SetShowLegend(true);
@@ -222,7 +221,8 @@ int MetricsWidget::chartTextPx() const {
 }
 
 void MetricsWidget::styleTexts() {
-  const QString jointAxis = tr("mean error (mm)"), thresholdAxis = tr("error threshold (mm)"),
+  errorAxisTitle_ = tr("mean error (mm)");
+  const QString jointAxis = errorAxisTitle_, thresholdAxis = tr("error threshold (mm)"),
                 shareAxis = tr("frames with every joint within it (%)");
   QString names;
   for (const Series& series : series_) names += series.name;
@@ -234,8 +234,7 @@ void MetricsWidget::styleTexts() {
   textPx_ = px;
   styleChart(joints_, cjk, px);
   styleChart(success_, cjk, px);
-  styleAxis(joints_->GetAxis(vtkAxis::LEFT), QString(), cjk, px);
-  styleAxis(joints_->GetAxis(vtkAxis::BOTTOM), jointAxis, cjk, px);
+  for (int a : {vtkAxis::LEFT, vtkAxis::BOTTOM}) styleAxis(joints_->GetAxis(a), QString(), cjk, px);
   styleAxis(success_->GetAxis(vtkAxis::BOTTOM), thresholdAxis, cjk, px);
   styleAxis(success_->GetAxis(vtkAxis::LEFT), shareAxis, cjk, px);
 }
@@ -288,7 +287,7 @@ void MetricsWidget::refresh() {
 bool MetricsWidget::eventFilter(QObject* watched, QEvent* event) {
   if (watched == jointView_ && event->type() == QEvent::Resize) {
     styleTexts();  // a window moved to a screen of another pixel ratio is resized there
-    jointTicks();
+    arrangeJoints();
   }
   return QWidget::eventFilter(watched, event);
 }
@@ -297,25 +296,69 @@ void MetricsWidget::changeEvent(QEvent* event) {
   QWidget::changeEvent(event);
   if (event->type() != QEvent::FontChange) return;
   styleTexts();
-  jointTicks();
+  arrangeJoints();
   joints_->Update();
   success_->Update();
   jointView_->update();
   successView_->update();
 }
 
-void MetricsWidget::jointTicks() {
-  // Every joint named where the rows are tall enough; else every k-th (the tooltip names them all).
+vtkAxis* MetricsWidget::jointNameAxis() const { return joints_->GetAxis(columns_ ? vtkAxis::BOTTOM : vtkAxis::LEFT); }
+vtkAxis* MetricsWidget::jointErrorAxis() const { return joints_->GetAxis(columns_ ? vtkAxis::LEFT : vtkAxis::BOTTOM); }
+
+double MetricsWidget::jointPosition(int joint) const {
+  return columns_ ? joint : static_cast<double>(jointNames_.size()) - 1 - joint;
+}
+
+void MetricsWidget::arrangeJoints() {
   const int count = static_cast<int>(jointNames_.size());
   if (count == 0) return;
+  // Rows (names beside the bars, read without turning the head) where every row is a line tall; else
+  // columns with their names turned upright where every column is a line wide and the bars keep room
+  // above the names; else every k-th name, whichever way names more joints (the tooltip names them all).
+  const QFontMetrics metrics(font());
+  int longest = 0;
+  for (const std::string& name : jointNames_)
+    longest = std::max(longest, metrics.horizontalAdvance(QString::fromStdString(name)));
+  const int line = typePx() + 1;
   const double rowPx = std::max(1.0, (jointView_->height() - 3.5 * typePx()) / count);
-  const int step = std::max(1, static_cast<int>(std::ceil((typePx() + 1) / rowPx)));
+  const double columnPx = std::max(1.0, (jointView_->width() - 4.5 * typePx()) / count);
+  const int rowStep = std::max(1, static_cast<int>(std::ceil(line / rowPx)));
+  const int columnStep = std::max(1, static_cast<int>(std::ceil(line / columnPx)));
+  const bool roomAboveNames = jointView_->height() - longest - 2 * typePx() >= 6 * line;
+  const bool columns = columnStep < rowStep && roomAboveNames;
+  const int step = columns ? columnStep : rowStep;
+  columns_ = columns;
+  vtkAxis* names = jointNameAxis();
+  vtkAxis* errors = jointErrorAxis();
+  names->SetTitle("");
+  errors->SetTitle(errorAxisTitle_.toStdString());
+  names->SetGridVisible(false);
+  errors->SetGridVisible(true);
+  // Upright names (turned a quarter anticlockwise) end at their column's tick, under the axis, as the
+  // rows' names end at theirs.
+  names->GetLabelProperties()->SetOrientation(columns_ ? 90 : 0);
+  names->GetLabelProperties()->SetJustificationToRight();
+  names->GetLabelProperties()->SetVerticalJustificationToCentered();
+  errors->GetLabelProperties()->SetOrientation(0);
+  errors->GetLabelProperties()->SetJustificationToCentered();
+  if (columns_) errors->GetLabelProperties()->SetJustificationToRight();
+  errors->GetLabelProperties()->SetVerticalJustification(columns_ ? VTK_TEXT_CENTERED : VTK_TEXT_TOP);
+  errors->SetCustomTickPositions(nullptr, nullptr);
   vtkNew<vtkDoubleArray> at;
   vtkNew<vtkStringArray> labels;
   for (int j = 0; j < count; j += step)
-    at->InsertNextValue(static_cast<double>(count - 1 - j)),
-        labels->InsertNextValue(jointNames_[static_cast<size_t>(j)]);
-  joints_->GetAxis(vtkAxis::LEFT)->SetCustomTickPositions(at, labels);
+    at->InsertNextValue(jointPosition(j)), labels->InsertNextValue(jointNames_[static_cast<size_t>(j)]);
+  names->SetCustomTickPositions(at, labels);
+  names->SetRange(-0.6, static_cast<double>(count) - 0.4);
+  errors->SetRange(0, worstJointErrorMm_ * 1.08);
+  // The plots' positions are the rows' (joint 0 at the top) or the columns' (joint 0 at the left).
+  for (vtkIdType p = 0; p < joints_->GetNumberOfPlots(); ++p) {
+    auto* plot = vtkPlotBar::SafeDownCast(joints_->GetPlot(p));
+    plot->SetOrientation(columns_ ? vtkPlotBar::VERTICAL : vtkPlotBar::HORIZONTAL);
+    plot->SetInputData(plot->GetInput(), columns_ ? "column" : "row", ("series" + std::to_string(p)).c_str());
+  }
+  joints_->Update();
   jointView_->update();
 }
 
@@ -323,12 +366,15 @@ void MetricsWidget::rebuild() {
   joints_->ClearPlots();
   success_->ClearPlots();
   if (series_.empty()) return;
-  // Per joint: joint 0 at the top, one column per series (vtkChartXY sets bar plots side by side).
+  // Per joint: a bar per series (vtkChartXY sets bar plots side by side), at the joint's row (joint 0 at
+  // the top) or column (joint 0 at the left), as arrangeJoints() chooses.
   const vtkIdType count = static_cast<vtkIdType>(jointNames_.size());
   vtkNew<vtkTable> bars;
-  auto position = column("joint", count);
-  for (vtkIdType j = 0; j < count; ++j) position->SetValue(j, static_cast<float>(count - 1 - j));
-  bars->AddColumn(position);
+  auto row = column("row", count), atColumn = column("column", count);
+  for (vtkIdType j = 0; j < count; ++j)
+    row->SetValue(j, static_cast<float>(count - 1 - j)), atColumn->SetValue(j, static_cast<float>(j));
+  bars->AddColumn(row);
+  bars->AddColumn(atColumn);
   vtkNew<vtkStringArray> names;
   for (const std::string& n : jointNames_) names->InsertNextValue(n);
   double worst = 1;
@@ -344,8 +390,7 @@ void MetricsWidget::rebuild() {
   }
   for (size_t s = 0; s < series_.size(); ++s) {
     auto* plot = vtkPlotBar::SafeDownCast(joints_->AddPlot(vtkChart::BAR));
-    plot->SetOrientation(vtkPlotBar::HORIZONTAL);
-    plot->SetInputData(bars, "joint", ("series" + std::to_string(s)).c_str());
+    plot->SetInputData(bars, "row", ("series" + std::to_string(s)).c_str());
     const QColor c = series_[s].colour;
     plot->SetColor(static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
                    static_cast<unsigned char>(c.blue()), 255);
@@ -355,9 +400,8 @@ void MetricsWidget::rebuild() {
     plot->SetTooltipNotation(vtkAxis::FIXED_NOTATION);
     plot->SetTooltipPrecision(1);
   }
-  jointTicks();
-  joints_->GetAxis(vtkAxis::LEFT)->SetRange(-0.6, static_cast<double>(count) - 0.4);
-  joints_->GetAxis(vtkAxis::BOTTOM)->SetRange(0, worst * 1.08);
+  worstJointErrorMm_ = worst;
+  arrangeJoints();
 
   // Success curves: t = 0..80 mm, per cent of frames.
   vtkNew<vtkTable> curves;

@@ -1,5 +1,5 @@
 // Metrics of the analysed recording under the current options, beside the results imported for
-// comparison: the mean error of each joint (horizontal bars, the model's joint names on the axis) and the
+// comparison: the mean error of each joint (a bar each, the model's joint names on the axis) and the
 // success curves (share of frames whose every joint is within a threshold, 0-80 mm, in per cent), drawn
 // with VTK's Charts module in our VtkViewWidget, with axes, units, legends and values on hover.
 #pragma once
@@ -16,6 +16,7 @@
 class QLabel;
 class QStackedWidget;
 class QTabWidget;
+class vtkAxis;
 class vtkChartXY;
 class vtkContextActor;
 class vtkContextInteractorStyle;
@@ -49,6 +50,13 @@ class MetricsWidget : public QWidget {
   const std::vector<Series>& series() const { return series_; }
   vtkChartXY* jointChart() const;
   vtkChartXY* successChart() const;
+  // The joint chart's axes: its names run down the left (bars in rows) where the rows are tall enough for
+  // them, else along the bottom, upright (bars in columns), where the columns are wide enough.
+  vtkAxis* jointNameAxis() const;
+  vtkAxis* jointErrorAxis() const;
+  bool jointsInColumns() const { return columns_; }
+  // Where `joint`'s bars are on jointNameAxis().
+  double jointPosition(int joint) const;
   VtkViewWidget* jointView() const { return jointView_; }
   VtkViewWidget* successView() const { return successView_; }
   QTabWidget* tabs() const { return tabs_; }
@@ -65,7 +73,8 @@ class MetricsWidget : public QWidget {
  private:
   void refresh();
   void rebuild();
-  void jointTicks();
+  // Bars in rows or columns (whichever names more joints), the names on their axis, both axes' ranges.
+  void arrangeJoints();
   // The charts' fonts and axis titles; a font with Chinese glyphs where the titles or the series' names need one.
   void styleTexts();
   int typePx() const;       // the widget's type, in widget pixels
@@ -83,6 +92,9 @@ class MetricsWidget : public QWidget {
   vtkNew<vtkContextActor> jointActor_, successActor_;
   vtkNew<vtkChartXY> joints_, success_;
   vtkNew<vtkContextInteractorStyle> jointStyle_, successStyle_;
+  QString errorAxisTitle_;
+  double worstJointErrorMm_ = 1;
+  bool columns_ = false;
   bool cjk_ = false;
   int textPx_ = 0;  // the size the charts' text was last given (0: not yet)
 };
