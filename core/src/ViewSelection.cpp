@@ -102,8 +102,8 @@ Estimate select(const FrameAnalysis& analysis, const SelectionOptions& options) 
       const auto it = analysis.uniformTeacherLogits.find(n);
       if (it == analysis.uniformTeacherLogits.end())
         throw Error("the analysis has no teacher logits for uniform-" + std::to_string(n) +
-                    " (results written as JSON keep the teacher over all 25 views only): choose N = 25 or "
-                    "another selector, or analyse the frame again");
+                    " (JSON results written before 2026-12-18 keep the teacher over all 25 views only): choose "
+                    "N = 25 or another selector, or write the results again with handview analyze --full");
       subsetLogits = it->second;
       break;
     }

@@ -48,11 +48,18 @@ AnalysedFrame AnalysedFrame::fromResult(const FrameResult& r, const CameraIntrin
   a.crop.centreXyzMm = camera.uvdToXyz(r.centreUvd);
   a.crop.cubeMm = cubeMm;
   a.teacherLogits = r.teacherLogits;
+  a.uniformTeacherLogits = r.uniformTeacherLogits;
   a.uniformTeacherLogits[static_cast<int>(views)] = r.teacherLogits;  // the teacher over all 25 is uniform-25
   if (r.studentLogits.size() == views) a.studentLogits = r.studentLogits;
   for (const Eigen::MatrixX3d& m : r.viewXyzMm) a.views.push_back(ViewJoints{Eigen::MatrixX3d(), m});
   f.truthXyzMm = std::move(truthXyzMm);
   return f;
+}
+
+std::map<int, std::vector<double>> AnalysedFrame::uniformBelow25(const FrameAnalysis& analysis) {
+  std::map<int, std::vector<double>> below = analysis.uniformTeacherLogits;
+  below.erase(VirtualCameraRig::kGridViews);
+  return below;
 }
 
 FrameResult AnalysedFrame::result(const SelectionOptions& selection, bool full) const {
@@ -73,6 +80,7 @@ FrameResult AnalysedFrame::result(const SelectionOptions& selection, bool full) 
   if (full) {
     r.teacherLogits = analysis.teacherLogits;
     r.studentLogits = analysis.studentLogits;
+    r.uniformTeacherLogits = uniformBelow25(analysis);
     for (const ViewJoints& v : analysis.views) r.viewXyzMm.push_back(v.xyzMm);
   }
   return r;

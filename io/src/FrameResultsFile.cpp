@@ -95,6 +95,10 @@ void FrameResults::writeJson(const std::string& path, const FrameResults& r) {
     if (f.errorMm) j["error_mm"] = *f.errorMm;
     if (!f.teacherLogits.empty()) j["teacher_logits"] = f.teacherLogits;
     if (!f.studentLogits.empty()) j["student_logits"] = f.studentLogits;
+    if (!f.uniformTeacherLogits.empty()) {
+      Json& uniform = j["uniform_teacher_logits"] = Json::object();
+      for (const auto& [n, logits] : f.uniformTeacherLogits) uniform[std::to_string(n)] = logits;
+    }
     if (!f.viewXyzMm.empty()) {
       Json& perView = j["view_xyz_mm"] = Json::array();
       for (const Eigen::MatrixX3d& m : f.viewXyzMm) perView.push_back(joints(m));
@@ -174,7 +178,7 @@ FrameResults FrameResults::readJson(const std::string& path) {
       const std::string what = who + ": frame";
       checkKeys(j,
                 {"frame", "name", "error", "centre_uvd", "views", "weights", "xyz_mm", "uvd", "error_mm",
-                 "teacher_logits", "student_logits", "view_xyz_mm"},
+                 "teacher_logits", "student_logits", "uniform_teacher_logits", "view_xyz_mm"},
                 what);
       f.frame = static_cast<int>(jsonField<std::int64_t>(j, "frame"));
       const std::string at = who + ": frame " + std::to_string(f.frame);
@@ -195,6 +199,22 @@ FrameResults FrameResults::readJson(const std::string& path) {
       if (j.contains("error_mm")) f.errorMm = jsonField<double>(j, "error_mm");
       if (j.contains("teacher_logits")) f.teacherLogits = jsonField<std::vector<double>>(j, "teacher_logits");
       if (j.contains("student_logits")) f.studentLogits = jsonField<std::vector<double>>(j, "student_logits");
+      if (j.contains("uniform_teacher_logits")) {
+        const Json& uniform = j.at("uniform_teacher_logits");
+        if (!uniform.is_object()) throw Error(at + ": uniform_teacher_logits must be a JSON object");
+        for (const auto& [key, logits] : uniform.items()) {
+          const int n = key == "1" ? 1 : key == "3" ? 3 : key == "9" ? 9 : key == "15" ? 15 : 0;
+          if (n == 0)
+            throw Error(at + ": uniform_teacher_logits: '" + key +
+                        "' is not a uniform subset of fewer than 25 views "
+                        "(1, 3, 9 or 15)");
+          std::vector<double> values = jsonField<std::vector<double>>(uniform, key);
+          if (values.size() != static_cast<size_t>(n))
+            throw Error(at + ": uniform_teacher_logits: '" + key + "' must hold one logit per view of the subset (" +
+                        key + "), not " + std::to_string(values.size()));
+          f.uniformTeacherLogits[n] = std::move(values);
+        }
+      }
       if (j.contains("view_xyz_mm")) {
         const Json& perView = j.at("view_xyz_mm");
         if (!perView.is_array()) throw Error(at + ": view_xyz_mm must be an array");

@@ -223,6 +223,7 @@ void RecordingAnalyzer::estimateOne(FrameResult& result, const DepthFrame& frame
       if (options_.fullAnalysis) {
         result.teacherLogits = a.teacherLogits;
         result.studentLogits = a.studentLogits;
+        result.uniformTeacherLogits = AnalysedFrame::uniformBelow25(a);
         for (const ViewJoints& v : a.views) result.viewXyzMm.push_back(v.xyzMm);
       }
       if (analysisOut) *analysisOut = std::move(a);

@@ -1,13 +1,18 @@
 // RecordingAnalyzer reads the next batch's frames while it estimates the current one: whatever batches
-// are asked for, in whatever order, each frame must get the result that analyze() gives it alone.
+// are asked for, in whatever order, each frame must get the result that analyze() gives it alone. Its
+// full results, written as JSON and read again, still select as the analysis did, uniform subsets too.
+#include "../core/TestData.h"
 #include "hv/core/Error.h"
 #include "hv/core/JointLayout.h"
 #include "hv/core/ModelBundle.h"
 #include "hv/core/Pipeline.h"
+#include "hv/io/AnalysedFrame.h"
 #include "hv/io/RecordingAnalyzer.h"
 #include "hv/io/RecordingSource.h"
 
 #include <gtest/gtest.h>
+#include <fstream>
+#include <sstream>
 
 using namespace hv;
 
@@ -84,4 +89,63 @@ TEST(RecordingAnalyzer, BatchesReadAheadGiveTheFrameByFrameResults) {
     for (FrameResult& r : other.analyzeBatch({5, 6}, {0})) got.push_back(std::move(r));
     expectSame(got, oneByOne({0, 1, 2, 5, 6}));
   }
+}
+
+// `analyze --full` JSON keeps the teacher over each uniform subset, so that the studio opening it offers
+// UNIFORM-N for every N (before, only N = 25); a subset that is not one, or logits of the wrong count,
+// are refused naming the file and the frame.
+TEST(RecordingAnalyzer, FullJsonResultsSelectEveryUniformSubsetAsTheAnalysisDid) {
+  ModelBundleInfo info;
+  info.backbone = "resnet18-tiny";
+  info.jointLayout = JointLayout::handView21().name;
+  const auto bundle = ModelBundle::createRandom(info, 5);
+  const Pipeline pipeline(bundle);
+  const auto recording = openRecording("synth:1000003:2");
+  RecordingAnalyzerOptions options;
+  options.fullAnalysis = true;
+  RecordingAnalyzer analyzer(pipeline, *recording, options);
+  FrameResults results = analyzer.header();
+  FrameAnalysis analysis;
+  results.frames.push_back(analyzer.analyze(0, &analysis));
+  ASSERT_TRUE(results.frames[0].ok()) << results.frames[0].error;
+  const test::TempDir dir("hv_full_results");
+  const std::string path = dir.file("full.json");
+  FrameResults::writeJson(path, results);
+  const FrameResults read = FrameResults::readJson(path);
+  const AnalysedFrame opened =
+      AnalysedFrame::fromResult(read.frames.at(0), recording->intrinsics(), bundle->info().cubeMm, std::nullopt);
+  for (int n : {1, 3, 9, 15, 25}) {
+    SCOPED_TRACE("UNIFORM-" + std::to_string(n));
+    SelectionOptions uniform;
+    uniform.selector = Selector::Uniform;
+    uniform.views = n;
+    const Estimate fresh = select(analysis, uniform), again = select(opened.analysis, uniform);
+    EXPECT_EQ(again.views, fresh.views);
+    ASSERT_EQ(again.weights.size(), fresh.weights.size());
+    for (size_t k = 0; k < fresh.weights.size(); ++k) EXPECT_NEAR(again.weights[k], fresh.weights[k], 1e-12);
+    EXPECT_LT((again.xyzMm - fresh.xyzMm).cwiseAbs().maxCoeff(), 1e-9);
+  }
+
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string good = text.str();
+  const auto refused = [&](const std::string& from, const std::string& to, const std::string& reason) {
+    std::string bad = good;
+    const size_t at = bad.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    bad.replace(at, from.size(), to);
+    const std::string badPath = dir.file("bad.json");
+    std::ofstream(badPath) << bad;
+    try {
+      FrameResults::readJson(badPath);
+      ADD_FAILURE() << "accepted: " << to;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(badPath + ": frame 0: uniform_teacher_logits"), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+  };
+  refused("\"9\":", "\"8\":", "'8' is not a uniform subset");
+  refused("\"1\": [", "\"1\": [0.5, ", "one logit per view of the subset (1), not 2");
 }

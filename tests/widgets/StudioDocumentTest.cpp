@@ -24,6 +24,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
+#include <array>
 #include <cmath>
 #include <random>
 #include <thread>
@@ -337,7 +338,8 @@ class StudioDocumentTest : public QObject {
   }
 
   // analyze --full output, JSON or .h5, fills the store: every frame known without a network, the same
-  // numbers as the analysis that wrote it; another recording's, layout's or camera's file is refused.
+  // numbers as the analysis that wrote it, under every selector (uniform subsets too); another
+  // recording's, layout's or camera's file is refused.
   void openedResultsFillTheStoreAndOthersAreRefused() {
     StudioDocument document;
     QVERIFY(t::openOnTinyModel(document, dir_, t::synthRecording(dir_, "opened", 5)));
@@ -356,10 +358,18 @@ class StudioDocumentTest : public QObject {
     header.recordingFrames = 5;
     header.joints = document.bundle().jointCount();
     const QString h5 = dir_.filePath("opened.h5"), jsonPath = dir_.filePath("opened.json");
+    hv::SelectionOptions uniform;
+    uniform.selector = hv::Selector::Uniform;
+    std::vector<std::optional<double>> uniformErrors;  // UNIFORM-3, -9 and -15 of each frame
     {
       hv::AnalysisFileWriter writer(h5.toStdString(), header);
       for (int i = 0; i < 5; ++i) {
         const hv::AnalysedFrame kept = analyzer.analyzeAndKeep(i);
+        for (int n : {3, 9, 15}) {
+          uniform.views = n;
+          uniformErrors.push_back(kept.errorMm(uniform));
+          QVERIFY(uniformErrors.back().has_value());
+        }
         writer.append(kept);
         json.frames.push_back(kept.result(options.selection, true));
       }
@@ -382,6 +392,12 @@ class StudioDocumentTest : public QObject {
         QCOMPARE(r.views, written.frames[static_cast<size_t>(i)].views);
         QVERIFY((r.xyzMm - written.frames[static_cast<size_t>(i)].xyzMm).cwiseAbs().maxCoeff() < 1e-9);
         QVERIFY(std::abs(*r.errorMm - *written.frames[static_cast<size_t>(i)].errorMm) < 1e-9);
+        for (int k = 0; k < 3; ++k) {
+          uniform.views = std::array{3, 9, 15}[k];
+          const std::optional<double> e = document.store().get(i)->errorMm(uniform);
+          QVERIFY2(e && std::abs(*e - *uniformErrors[size_t(3 * i + k)]) < 1e-9,
+                   qPrintable(QString("%1, frame %2: UNIFORM-%3").arg(path).arg(i).arg(uniform.views)));
+        }
       }
       document.goToFrame(3);
       QVERIFY(!document.analysing());  // nothing to run: the frame's numbers are known
@@ -395,10 +411,6 @@ class StudioDocumentTest : public QObject {
               document.store().get(4)->result(options.selection, true).xyzMm);
       document.goToFrame(0);
     }
-    hv::SelectionOptions uniform;
-    uniform.selector = hv::Selector::Uniform;
-    uniform.views = 9;
-    QVERIFY(document.store().get(2)->errorMm(uniform).has_value());  // the .h5 has the subsets' logits
     auto refusedWith = [&](hv::FrameResults r, const char* reason) {
       const QString path = dir_.filePath("refused.json");
       hv::FrameResults::writeJson(path.toStdString(), r);

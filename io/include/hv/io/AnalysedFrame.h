@@ -28,7 +28,8 @@ struct AnalysedFrame {
                             std::optional<Eigen::MatrixX3d> truthXyzMm);
   static AnalysedFrame failed(int frame, std::string name, std::string error);
   // A frame of `handview analyze --full` JSON output (its logits and per-view joints; the crop around its
-  // centre with `cubeMm`). Without the teacher's subset logits, uniform selection is not offered for it.
+  // centre with `cubeMm`). Without the teacher's subset logits (files written before 2026-12-18), uniform
+  // selection of fewer than 25 views is not offered for it.
   // hv::Error when the result holds no full analysis.
   static AnalysedFrame fromResult(const FrameResult& result, const CameraIntrinsics& camera,
                                   const Eigen::Vector3d& cubeMm, std::optional<Eigen::MatrixX3d> truthXyzMm);
@@ -36,6 +37,9 @@ struct AnalysedFrame {
   // The result `RecordingAnalyzer::analyze` gives for this frame under `selection` (with `full`: the
   // logits and per-view joints too). Throws hv::Error when the selection cannot follow the analysis.
   FrameResult result(const SelectionOptions& selection, bool full) const;
+  // The teacher's logits over the uniform subsets of fewer than 25 views (a result's
+  // uniformTeacherLogits: the 25-view ones are its teacherLogits).
+  static std::map<int, std::vector<double>> uniformBelow25(const FrameAnalysis& analysis);
   // The fused error (mm) under `selection`, or nothing without ground truth, analysis or a valid selection.
   std::optional<double> errorMm(const SelectionOptions& selection) const;
 

@@ -6,6 +6,7 @@
 #include "hv/core/Json.h"
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct FrameResult {
   std::optional<double> errorMm;                  // mean joint error against ground truth
   // Filled when the full analysis ran (all 25 views): both nets' logits and each view's joints.
   std::vector<double> teacherLogits, studentLogits;
+  // The teacher over each official uniform subset of N < 25 views, by N (UNIFORM-N's confidences; over
+  // 25 they are teacherLogits).
+  std::map<int, std::vector<double>> uniformTeacherLogits;
   std::vector<Eigen::MatrixX3d> viewXyzMm;
   bool ok() const { return error.empty(); }
 };
