@@ -28,6 +28,7 @@
 #include <QGroupBox>
 #include <QImage>
 #include <QLabel>
+#include <QMainWindow>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QRegularExpression>
@@ -288,6 +289,34 @@ class StudioLayoutTest : public QObject {
                          .arg(need));
   }
 
+  // The selection dock, seen whole, keeps no blank room under its panel while a dock below it in its
+  // column could use it (the annotation tools scrolled at 1920x1200 beside 80 blank pixels): it is as
+  // tall as its panel. (Alone in its column, as in teaching mode, it has the column's height.)
+  void checkSelectionDock(QMainWindow& window, const QString& where) {
+    auto* dock = window.findChild<QDockWidget*>("selectionDock");
+    auto* scroll = dock ? qobject_cast<QScrollArea*>(dock->widget()) : nullptr;
+    // (visible, not shown(): its viewport and scroll bar cover every pixel of it)
+    if (!scroll || !scroll->isVisible() || !scroll->widget()) return;
+    bool below = false;
+    for (QDockWidget* d : window.findChildren<QDockWidget*>())
+      below |= d != dock && d->isVisible() && !d->isFloating() &&
+               window.dockWidgetArea(d) == window.dockWidgetArea(dock) &&
+               d->geometry().top() > dock->geometry().bottom() && d->geometry().left() < dock->geometry().right() &&
+               d->geometry().right() > dock->geometry().left();
+    if (!below) return;
+    QWidget* panel = scroll->widget();
+    if (qEnvironmentVariableIsSet("HV_DEBUG_HUG"))
+      qDebug() << where << "viewport" << scroll->viewport()->size() << "scroll" << scroll->size() << "min"
+               << scroll->minimumHeight() << "panel" << panel->size() << panel->heightForWidth(329)
+               << panel->heightForWidth(343) << panel->minimumSizeHint() << "bar"
+               << scroll->verticalScrollBar()->isVisible() << dock->height() << dock->minimumSizeHint();
+    const int need =
+        panel->hasHeightForWidth() ? panel->heightForWidth(scroll->viewport()->width()) : panel->sizeHint().height();
+    const int blank = scroll->viewport()->height() - need;
+    if (blank > 2)
+      problem(where, QString("the selection dock keeps %1 blank px under its panel above another dock").arg(blank));
+  }
+
   // Teaching mode's strip shows every stage's buttons, text and picture whole, unscrolled: a lecturer
   // reads it to the room.
   void checkTeachingStrip(QWidget& window, const QString& where) {
@@ -391,6 +420,7 @@ class StudioLayoutTest : public QObject {
           }
           checkWindow(window, where);
           checkFrameDock(window, where);
+          checkSelectionDock(window, where);
           if (!teaching) checkRigInView(window, where);
           if (teaching) checkTeachingStrip(window, where);
           if (qEnvironmentVariableIsSet("HV_LAYOUT_SHOTS")) {
@@ -434,6 +464,7 @@ class StudioLayoutTest : public QObject {
                              .arg(window.screen()->geometry().width())
                              .arg(window.screen()->geometry().height()));
         checkWindow(window, where);
+        checkSelectionDock(window, where);
         if (qEnvironmentVariableIsSet("HV_LAYOUT_SHOTS")) {
           window.grab().save(QString("%1/layout-%2-presenter-n%3%4.png")
                                  .arg(qEnvironmentVariable("HV_LAYOUT_SHOTS"), name)

@@ -3,6 +3,7 @@
 
 #include <QDockWidget>
 #include <QEvent>
+#include <QGuiApplication>
 #include <QMainWindow>
 #include <QScrollArea>
 
@@ -44,6 +45,11 @@ void WholePanelBehavior::fit() {
   if (height < 0) height = panel->sizeHint().height();
   height += scroll_->height() - scroll_->contentsRect().height();
   if (height != scroll_->minimumHeight()) scroll_->setMinimumHeight(height);
+  // Where it fits without a scroll bar it has none: QScrollArea decides at the width it has, and a bar
+  // shown for a moment (while the docks settle) narrows the panel until it needs the bar, and keeps it.
+  const Qt::ScrollBarPolicy bar = scroll_->height() >= height ? Qt::ScrollBarAlwaysOff : Qt::ScrollBarAsNeeded;
+  if (scroll_->verticalScrollBarPolicy() != bar) scroll_->setVerticalScrollBarPolicy(bar);
+  giveUpSpareRoom(height);
   // Nor is it cut at the side, where it never scrolls: its controls' width (presenter mode's larger type
   // widens them) is the dock's least.
   const int least = panel->minimumSizeHint().width() + scroll_->width() - scroll_->contentsRect().width();
@@ -61,6 +67,39 @@ void WholePanelBehavior::fitPart(int width) {
   if (missing <= 0) return;
   resizing_ = true;
   window->resizeDocks({dock}, {dock->height() + missing}, Qt::Vertical);
+  resizing_ = false;
+}
+
+void WholePanelBehavior::giveUpSpareRoom(int panelHeight) {
+  // Not while a separator is dragged: the user's hand decides there (what they leave is kept until the
+  // window or the panel changes).
+  auto* dock = qobject_cast<QDockWidget*>(scroll_->parentWidget());
+  auto* window = dock ? qobject_cast<QMainWindow*>(dock->parentWidget()) : nullptr;
+  if (!window || !scroll_->isVisible() || dock->isFloating() || resizing_ ||
+      QGuiApplication::mouseButtons() != Qt::NoButton)
+    return;
+  const int spare = scroll_->height() - panelHeight;
+  if (spare <= 0) return;
+  // The docks of its column (the current tab of a tabbed group) and the one right below it.
+  const QRect at = dock->geometry();
+  QList<QDockWidget*> column;
+  QDockWidget* below = nullptr;
+  for (QDockWidget* d : window->findChildren<QDockWidget*>()) {
+    const QRect g = d->geometry();
+    if (!d->isVisible() || d->isFloating() || window->dockWidgetArea(d) != window->dockWidgetArea(dock) ||
+        g.left() >= at.right() || g.right() <= at.left())
+      continue;
+    column << d;
+    if (g.top() > at.bottom() && (!below || g.top() < below->geometry().top())) below = d;
+  }
+  if (!below) return;
+  // The others keep their heights, so the spare room can go to the one below alone (its tab bar, where
+  // it has one, is not in its height: it is not resized itself).
+  QList<int> heights;
+  column.removeOne(below);
+  for (QDockWidget* d : column) heights << (d == dock ? d->height() - spare : d->height());
+  resizing_ = true;
+  window->resizeDocks(column, heights, Qt::Vertical);
   resizing_ = false;
 }
 
