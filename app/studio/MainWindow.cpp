@@ -91,7 +91,9 @@ MainWindow::MainWindow(QWidget* parent)
   createTimelineDock();
   createAnnotationDock();
   createTeachingDock();
-  windowState_ = new WindowStateBehavior(this, {1200, 800});
+  // The first window is the size the user guide's pictures and the look baselines are of, where the
+  // screen has the room.
+  windowState_ = new WindowStateBehavior(this, {1280, 800});
   // A first start takes the gallery's share of the default window (its 420 px of 1280) at any size.
   new DockShareBehavior(this, findChild<QDockWidget*>("galleryDock"),
                         windowState_->restoredLayout() ? 0 : 420.0 / 1280);

@@ -44,6 +44,7 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
@@ -209,7 +210,24 @@ class StudioWindowTest : public QObject {
 
   // A first start (no saved layout) on a large screen gives the gallery the share it has in the default
   // window, not the 420 pixels of its size hint: at 1920x1200 it was a narrow strip of tiny pictures.
+  // The default window itself is the pictures' and baselines' 1280x800 where the screen has the room
+  // (it was 1200x800, and the gallery 394 px there, under its size hint).
   void firstStartGivesTheGalleryItsShare() {
+    QSettings().clear();
+    {
+      hv::studio::MainWindow first;
+      const QSize screen = first.screen()->availableGeometry().size();
+      QCOMPARE(first.size(), QSize(1280, 800).boundedTo(screen));
+      first.setBatchMode(true);
+      first.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&first));
+      settle();
+      if (screen.width() >= 1280) {
+        const int width = dockSize(first, "galleryDock").width();
+        QVERIFY2(std::abs(width - 420) <= 2, qPrintable(QString("%1 px").arg(width)));
+      }
+      first.hide();
+    }
     QSettings().clear();
     hv::studio::MainWindow window;
     QVERIFY(open(window, recording("first", 3), {1920, 1200}));

@@ -3,13 +3,17 @@
 
 #include <QEvent>
 #include <QMainWindow>
+#include <QScreen>
 #include <QSettings>
 
 namespace hv::studio {
 
 WindowStateBehavior::WindowStateBehavior(QMainWindow* window, QSize firstSize) : QObject(window), window_(window) {
   QSettings settings;
-  if (!window_->restoreGeometry(settings.value("window/geometry").toByteArray())) window_->resize(firstSize);
+  if (!window_->restoreGeometry(settings.value("window/geometry").toByteArray())) {
+    const QScreen* screen = window_->screen();
+    window_->resize(screen ? firstSize.boundedTo(screen->availableGeometry().size()) : firstSize);
+  }
   restored_ = window_->restoreState(settings.value("window/state").toByteArray());
   window_->installEventFilter(this);
 }

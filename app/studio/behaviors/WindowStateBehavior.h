@@ -15,7 +15,8 @@ class WindowStateBehavior : public QObject {
   Q_OBJECT
 
  public:
-  // Restores the saved state now (the docks must exist); `firstSize` when nothing was saved.
+  // Restores the saved state now (the docks must exist); `firstSize` (at most the screen's free area)
+  // when nothing was saved.
   WindowStateBehavior(QMainWindow* window, QSize firstSize);
 
   // Before a temporary layout changes the docks: returns the layout as it is now, which the closing
