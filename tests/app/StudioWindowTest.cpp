@@ -137,6 +137,7 @@ class StudioWindowTest : public QObject {
     hv::studio::MainWindow window;
     QVERIFY(open(window, recording("presented", 3), {1200, 800}));
     settle();
+    const QRect placed = window.geometry();
     const QFont font = QApplication::font();
     QAction* presenter = action(window, "presenterMode");
     QVERIFY(presenter);
@@ -157,6 +158,8 @@ class StudioWindowTest : public QObject {
     QCOMPARE(QApplication::font(), font);
     QVERIFY(!(window.windowState() & Qt::WindowFullScreen));
     QVERIFY(window.findChild<QDockWidget*>("frameDock")->isVisible());
+    // Where it was, too (it once came back 20 px lower).
+    QTRY_COMPARE(window.geometry().topLeft(), placed.topLeft());
     QTRY_VERIFY2(window.size() == QSize(1200, 800), qPrintable(QString("%1x%2, at least %3x%4")
                                                                    .arg(window.width())
                                                                    .arg(window.height())

@@ -22,8 +22,9 @@ void PresenterModeReaction::setOn(bool on) {
   on_ = on;
   if (on) {
     windowState_->beginTemporaryLayout();
-    geometry_ = window_->saveGeometry();
-    normalSize_ = window_->size();
+    // Where the window was, as the window itself knows it: restoreGeometry() places a window by its frame,
+    // which it guesses (a title bar's height) where the window manager has not said, 20 px too low.
+    normalGeometry_ = window_->normalGeometry();
     windowStates_ = window_->windowState();
     font_ = QApplication::font();
     QFont larger = font_;
@@ -58,8 +59,7 @@ void PresenterModeReaction::setOn(bool on) {
     // in force it would come back taller than it was.
     QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
     window_->setWindowState(windowStates_);
-    window_->restoreGeometry(geometry_);
-    if (!(windowStates_ & (Qt::WindowMaximized | Qt::WindowFullScreen))) window_->resize(normalSize_);
+    if (!(windowStates_ & (Qt::WindowMaximized | Qt::WindowFullScreen))) window_->setGeometry(normalGeometry_);
     windowState_->endTemporaryLayout({});
   }
 }

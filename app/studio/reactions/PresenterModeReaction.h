@@ -8,6 +8,7 @@
 #include <QList>
 #include <QObject>
 #include <QPointer>
+#include <QRect>
 #include <QSize>
 
 class QAction;
@@ -30,8 +31,7 @@ class PresenterModeReaction : public QObject {
   QMainWindow* window_;
   WindowStateBehavior* windowState_;
   bool on_ = false;
-  QByteArray geometry_;
-  QSize normalSize_;
+  QRect normalGeometry_;
   QList<QPointer<QDockWidget>> hidden_;
   Qt::WindowStates windowStates_;
   QFont font_;
