@@ -157,7 +157,7 @@ class StudioWindowTest : public QObject {
     settle();
     QCOMPARE(QApplication::font(), font);
     QVERIFY(!(window.windowState() & Qt::WindowFullScreen));
-    QVERIFY(window.findChild<QDockWidget*>("frameDock")->isVisible());
+    QVERIFY(!window.findChild<QDockWidget*>("frameDock")->isVisible());  // teaching mode, still on, puts it aside
     // Where it was, too (it once came back 20 px lower).
     QTRY_COMPARE(window.geometry().topLeft(), placed.topLeft());
     QTRY_VERIFY2(window.size() == QSize(1200, 800), qPrintable(QString("%1x%2, at least %3x%4")
@@ -315,10 +315,24 @@ class StudioWindowTest : public QObject {
     };
     const QString before = docks();
     const QByteArray state = window.saveState();
-    for (const QChar key : keys) {
-      QAction* mode = action(window, key == 'P' ? "presenterMode" : "teachingMode");
+    // (the metrics and the annotation tools share a tabbed dock: one of them is shown)
+    const bool metricsShown = window.findChild<QDockWidget*>("metricsDock")->isVisible(),
+               annotationShown = window.findChild<QDockWidget*>("annotationDock")->isVisible();
+    // Meanwhile each step shows the docks of the modes then on: presenter mode puts the frame's details
+    // and the annotation tools aside, teaching mode those and the metrics, for its strip.
+    for (int k = 0; k < keys.size(); ++k) {
+      QAction* mode = action(window, keys[k] == 'P' ? "presenterMode" : "teachingMode");
       mode->setChecked(!mode->isChecked());
       settle();
+      const bool presenting = action(window, "presenterMode")->isChecked(),
+                 teaching = action(window, "teachingMode")->isChecked();
+      const QString at = QString("after %1").arg(keys.left(k + 1));
+      auto visible = [&](const char* name) { return window.findChild<QDockWidget*>(name)->isVisible(); };
+      QVERIFY2(visible("frameDock") == !(presenting || teaching), qPrintable(at));
+      QVERIFY2(visible("annotationDock") == (annotationShown && !presenting && !teaching), qPrintable(at));
+      QVERIFY2(visible("metricsDock") == (metricsShown && !teaching), qPrintable(at));
+      QVERIFY2(visible("pipelineDock") == teaching, qPrintable(at));
+      QVERIFY2(visible("galleryDock") && visible("selectionDock"), qPrintable(at));
     }
     QVERIFY(!window.windowStateBehavior()->inTemporaryLayout());
     QTRY_COMPARE(window.size(), size);

@@ -1,6 +1,7 @@
 // Saving and restoring the window layout.
 #include "behaviors/WindowStateBehavior.h"
 
+#include <QDockWidget>
 #include <QEvent>
 #include <QMainWindow>
 #include <QScreen>
@@ -27,14 +28,35 @@ QByteArray WindowStateBehavior::beginTemporaryLayout() {
   return now;
 }
 
-void WindowStateBehavior::endTemporaryLayout(const QByteArray& layout) {
+void WindowStateBehavior::putAside(const QObject* owner, const QList<QDockWidget*>& docks) {
+  QList<QPointer<QDockWidget>>& mine = aside_[owner];
+  for (QDockWidget* dock : docks) {
+    if (!dock) continue;
+    mine << dock;
+    dock->hide();
+  }
+}
+
+bool WindowStateBehavior::putAsideByAnother(const QObject* owner, const QDockWidget* dock) const {
+  for (const auto& [other, docks] : aside_) {
+    if (other != owner && docks.contains(dock)) return true;
+  }
+  return false;
+}
+
+void WindowStateBehavior::endTemporaryLayout(const QObject* owner, const QByteArray& layout) {
+  aside_.erase(owner);
   if (temporaries_ == 0) return;
   // The last to end gives back the user's layout, whichever began first: a layout that one of them saved
   // was laid out for the other (presenter mode's larger type, a dock it hid), and giving the docks back by
   // hand leaves them at the sizes that the larger type asked for.
   const QByteArray back = --temporaries_ == 0 ? savedState_ : layout;
   if (!back.isEmpty()) window_->restoreState(back);
-  emit layoutRestored(back);
+  for (const auto& [other, docks] : aside_) {
+    for (QDockWidget* dock : docks) {
+      if (dock) dock->hide();
+    }
+  }
 }
 
 QByteArray WindowStateBehavior::userState() const { return inTemporaryLayout() ? savedState_ : window_->saveState(); }

@@ -4,9 +4,14 @@
 #pragma once
 
 #include <QByteArray>
+#include <QList>
 #include <QObject>
+#include <QPointer>
 #include <QSize>
 
+#include <map>
+
+class QDockWidget;
 class QMainWindow;
 
 namespace hv::studio {
@@ -24,17 +29,17 @@ class WindowStateBehavior : public QObject {
   // The first of several nested ones keeps it as the user's, and the last of them to end, whichever it
   // is, puts the user's back instead of its own.
   QByteArray beginTemporaryLayout();
-  void endTemporaryLayout(const QByteArray& layout);
+  // The docks the temporary layout that `owner` began puts aside while it lasts: hidden now, and kept
+  // hidden when another temporary layout ends while this one lasts (teaching mode ending inside presenter
+  // mode once brought the frame's details back onto the projector).
+  void putAside(const QObject* owner, const QList<QDockWidget*>& docks);
+  bool putAsideByAnother(const QObject* owner, const QDockWidget* dock) const;
+  void endTemporaryLayout(const QObject* owner, const QByteArray& layout);
   bool inTemporaryLayout() const { return temporaries_ > 0; }
   bool restoredLayout() const { return restored_; }  // a saved layout was found at start
   // What would be saved now: the user's layout, also while a temporary one is shown.
   QByteArray userState() const;
   QByteArray userGeometry() const;
-
- signals:
-  // After endTemporaryLayout() put `layout` back (empty: the temporary layout gave back the docks itself;
-  // the user's layout when the last one ended).
-  void layoutRestored(const QByteArray& layout);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -42,6 +47,7 @@ class WindowStateBehavior : public QObject {
  private:
   QMainWindow* window_;
   int temporaries_ = 0;
+  std::map<const QObject*, QList<QPointer<QDockWidget>>> aside_;
   bool restored_ = false;
   QByteArray savedState_, savedGeometry_;
 };

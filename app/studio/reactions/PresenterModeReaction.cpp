@@ -38,13 +38,13 @@ void PresenterModeReaction::setOn(bool on) {
     // mode may outlast presenter mode: restoring a saved state with its strip shown crashed Qt 6.4 inside
     // QMainWindow::restoreState. Ending last, presenter mode has the user's layout put back whole.
     hidden_.clear();
+    QList<QDockWidget*> aside;
     for (const char* name : {"frameDock", "annotationDock"}) {
       auto* dock = window_->findChild<QDockWidget*>(name);
-      if (dock && !dock->isHidden()) {
-        hidden_ << dock;
-        dock->hide();
-      }
+      aside << dock;
+      if (dock && !dock->isHidden()) hidden_ << dock;
     }
+    windowState_->putAside(this, aside);
     window_->showFullScreen();
   } else {
     // The type first: the docks shown again then ask for the room of normal type, not of large. The
@@ -52,7 +52,7 @@ void PresenterModeReaction::setOn(bool on) {
     QApplication::setFont(font_);
     QCoreApplication::sendPostedEvents(nullptr, QEvent::ApplicationFontChange);
     for (QDockWidget* dock : hidden_) {
-      if (dock) dock->show();
+      if (dock && !windowState_->putAsideByAnother(this, dock)) dock->show();
     }
     hidden_.clear();
     // The layouts take the normal type before the window is sized: with the large type's minimum still
@@ -60,7 +60,7 @@ void PresenterModeReaction::setOn(bool on) {
     QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
     window_->setWindowState(windowStates_);
     if (!(windowStates_ & (Qt::WindowMaximized | Qt::WindowFullScreen))) window_->setGeometry(normalGeometry_);
-    windowState_->endTemporaryLayout({});
+    windowState_->endTemporaryLayout(this, {});
   }
 }
 

@@ -18,24 +18,6 @@ TeachingModeReaction::TeachingModeReaction(QAction* action, QDockWidget* dock, W
   connect(dock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
     if (!visible && on_ && dock_->isHidden()) action_->setChecked(false);
   });
-  // Another temporary layout (presenter mode) that began before teaching mode ended: the layout to
-  // return to is now the one it left, without the strip.
-  connect(windowState_, &WindowStateBehavior::layoutRestored, this, [this](const QByteArray& layout) {
-    if (!on_) return;
-    if (!layout.isEmpty() && dock_->isHidden()) {
-      before_ = layout;
-      showKeepingWindowSize();
-    } else if (layout.isEmpty()) {
-      QWidget* window = dock_->window();
-      const QSize size = window->size();
-      const QSignalBlocker quiet(dock_);
-      dock_->hide();
-      before_ = qobject_cast<QMainWindow*>(window)->saveState();
-      dock_->show();
-      if (window->layout()) window->layout()->activate();
-      window->resize(size);
-    }
-  });
   dock_->hide();  // a layout saved by an older studio with the strip open is the user's without it
 }
 
@@ -59,13 +41,14 @@ void TeachingModeReaction::setOn(bool on) {
     // The method's stages are taught on the scene, the views and the selection; the frame's details, the
     // metrics and the annotation tools wait (as in presenter mode). On a 640-pixel screen the strip, read
     // to the room, takes their room, not the selection's, which must be seen whole.
-    for (const char* name : {"frameDock", "metricsDock", "annotationDock"}) {
-      if (auto* dock = dock_->window()->findChild<QDockWidget*>(name)) dock->hide();
-    }
+    QList<QDockWidget*> aside;
+    for (const char* name : {"frameDock", "metricsDock", "annotationDock"})
+      aside << dock_->window()->findChild<QDockWidget*>(name);
+    windowState_->putAside(this, aside);
     showKeepingWindowSize();
   } else {
     dock_->hide();
-    windowState_->endTemporaryLayout(before_);
+    windowState_->endTemporaryLayout(this, before_);
   }
 }
 
