@@ -37,6 +37,14 @@ class RecordingWithABadFrame : public RecordingSource {
   int bad_;
 };
 
+// A small model of random weights: what is compared is the analyzer against itself.
+std::shared_ptr<ModelBundle> tinyModel(std::uint64_t seed) {
+  ModelBundleInfo info;
+  info.backbone = "resnet18-tiny";
+  info.jointLayout = JointLayout::handView21().name;
+  return ModelBundle::createRandom(info, seed);
+}
+
 void expectSame(const std::vector<FrameResult>& got, const std::vector<FrameResult>& expected) {
   ASSERT_EQ(got.size(), expected.size());
   for (size_t k = 0; k < got.size(); ++k) {
@@ -55,11 +63,7 @@ void expectSame(const std::vector<FrameResult>& got, const std::vector<FrameResu
 }  // namespace
 
 TEST(RecordingAnalyzer, BatchesReadAheadGiveTheFrameByFrameResults) {
-  ModelBundleInfo info;
-  info.backbone = "resnet18-tiny";
-  info.jointLayout = JointLayout::handView21().name;
-  const auto bundle = ModelBundle::createRandom(info, 3);
-  const Pipeline pipeline(bundle);
+  const Pipeline pipeline(tinyModel(3));
   const RecordingWithABadFrame recording(7, 4);
   RecordingAnalyzerOptions options;
   options.selection.selector = Selector::Student;
@@ -95,10 +99,7 @@ TEST(RecordingAnalyzer, BatchesReadAheadGiveTheFrameByFrameResults) {
 // UNIFORM-N for every N (before, only N = 25); a subset that is not one, or logits of the wrong count,
 // are refused naming the file and the frame.
 TEST(RecordingAnalyzer, FullJsonResultsSelectEveryUniformSubsetAsTheAnalysisDid) {
-  ModelBundleInfo info;
-  info.backbone = "resnet18-tiny";
-  info.jointLayout = JointLayout::handView21().name;
-  const auto bundle = ModelBundle::createRandom(info, 5);
+  const auto bundle = tinyModel(5);
   const Pipeline pipeline(bundle);
   const auto recording = openRecording("synth:1000003:2");
   RecordingAnalyzerOptions options;
