@@ -25,6 +25,15 @@ target_compile_definitions(hv_app_layout_test PRIVATE HV_SOURCE_DIR="${PROJECT_S
 hv_program_defaults(hv_app_layout_test)
 add_test(NAME hv_app_layout_test COMMAND hv_app_layout_test)
 set_tests_properties(hv_app_layout_test PROPERTIES LABELS "app;gui;layout" TIMEOUT 300)
+# ... and again with the studio's --scale 2, on a screen of its own: the suite's 1280x800 one would be
+# 640x400 in the window's pixels, smaller than the sizes walked (presenter mode fills the screen).
+find_program(HV_XVFB_RUN xvfb-run)
+if(HV_XVFB_RUN)
+  add_test(NAME hv_app_layout_scale2_test
+           COMMAND ${HV_XVFB_RUN} -a -s "-screen 0 2560x1600x24" $<TARGET_FILE:hv_app_layout_test>)
+  set_tests_properties(hv_app_layout_scale2_test PROPERTIES LABELS "app;gui;layout" TIMEOUT 400
+                       ENVIRONMENT "QT_SCALE_FACTOR=2;QT_QPA_PLATFORM=xcb")
+endif()
 
 # The studio's window: teaching and presenter modes, playback, status, help and the small defects.
 add_executable(hv_app_window_test StudioWindowTest.cpp)

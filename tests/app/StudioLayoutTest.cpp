@@ -43,6 +43,7 @@
 #include <QTest>
 #include <QTextDocument>
 #include <QToolButton>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -271,6 +272,8 @@ class StudioLayoutTest : public QObject {
     if (scroll->verticalScrollBar()->value() != 0) problem(where, "the frame dock is scrolled");
     const QImage panel = info->grab().toImage();
     const QRgb paper = panel.pixel(panel.width() - 2, panel.height() - 1);
+    // (the grab is in device pixels: twice the widget's at --scale 2)
+    const double ratio = panel.devicePixelRatio();
     auto ink = [&](int y) {
       if (y < 0 || y >= panel.height()) return false;
       for (int x = 0; x < panel.width(); ++x) {
@@ -279,7 +282,8 @@ class StudioLayoutTest : public QObject {
       }
       return false;
     };
-    if (have < panel.height() && ink(have - 1) && ink(have))
+    const int edge = int(std::lround(have * ratio));
+    if (edge < panel.height() && ink(edge - 1) && ink(edge))
       problem(where, QString("the frame dock's view ends %1 px down its panel, through a line of text").arg(have));
     if (window.height() < 700) return;  // a small screen: the column has no room for more than two lines
     const int need = info->essentialHeightForWidth(info->width());
