@@ -45,6 +45,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QScreen>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
@@ -238,6 +239,27 @@ class StudioWindowTest : public QObject {
     settle();
     const int width = dockSize(window, "galleryDock").width();
     QVERIFY2(std::abs(width - 420 * 1920 / 1280) <= 4, qPrintable(QString("%1 px").arg(width)));
+  }
+
+  // A window made larger by the user (as a window manager resizes it, the events as they come) leaves no
+  // blank room under the selection's panel: it goes to the metrics below. It once stayed, 140 px of it
+  // at 1920x1200, while the annotation tools below scrolled.
+  void aLargerWindowGivesTheSelectionsSpareRoomBelow() {
+    QSettings().clear();
+    hv::studio::MainWindow window;
+    QVERIFY(open(window, recording("larger", 3), {1280, 800}));
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentAnalysis() != nullptr, 120000);
+    QTest::qWait(200);
+    auto* scroll = qobject_cast<QScrollArea*>(window.findChild<QDockWidget*>("selectionDock")->widget());
+    QVERIFY(scroll && scroll->widget());
+    auto blank = [&] {
+      QWidget* panel = scroll->widget();
+      return scroll->viewport()->height() - panel->heightForWidth(scroll->viewport()->width());
+    };
+    window.resize(1920, 1200);
+    QTRY_COMPARE(window.size(), QSize(1920, 1200));
+    QTest::qWait(300);
+    QVERIFY2(blank() <= 2, qPrintable(QString("%1 blank px under the selection").arg(blank())));
   }
 
   // The autosaved annotations are offered back over the window with the recording in it: the question

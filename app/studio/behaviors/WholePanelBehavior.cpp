@@ -6,6 +6,7 @@
 #include <QGuiApplication>
 #include <QMainWindow>
 #include <QScrollArea>
+#include <QTimer>
 
 namespace hv::studio {
 
@@ -49,7 +50,15 @@ void WholePanelBehavior::fit() {
   // shown for a moment (while the docks settle) narrows the panel until it needs the bar, and keeps it.
   const Qt::ScrollBarPolicy bar = scroll_->height() >= height ? Qt::ScrollBarAlwaysOff : Qt::ScrollBarAsNeeded;
   if (scroll_->verticalScrollBarPolicy() != bar) scroll_->setVerticalScrollBarPolicy(bar);
-  giveUpSpareRoom(height);
+  // Once the dock layout has finished what resized it (a resize asked for in the middle of its layout
+  // is undone by the rest of it: a window made larger kept the blank room).
+  if (!spareQueued_) {
+    spareQueued_ = true;
+    QTimer::singleShot(0, this, [this] {
+      spareQueued_ = false;
+      giveUpSpareRoom(scroll_->minimumHeight());  // the panel's height, as fit() last measured it
+    });
+  }
   // Nor is it cut at the side, where it never scrolls: its controls' width (presenter mode's larger type
   // widens them) is the dock's least.
   const int least = panel->minimumSizeHint().width() + scroll_->width() - scroll_->contentsRect().width();

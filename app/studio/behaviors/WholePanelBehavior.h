@@ -35,6 +35,7 @@ class WholePanelBehavior : public QObject {
   QPointer<QWidget> viewport_, panel_;
   std::function<int(int)> height_;
   bool resizing_ = false;
+  bool spareQueued_ = false;
 };
 
 }  // namespace hv::studio
