@@ -222,11 +222,10 @@ int MetricsWidget::chartTextPx() const {
 
 void MetricsWidget::styleTexts() {
   errorAxisTitle_ = tr("mean error (mm)");
-  const QString jointAxis = errorAxisTitle_, thresholdAxis = tr("error threshold (mm)"),
-                shareAxis = tr("frames with every joint within it (%)");
+  const QString thresholdAxis = tr("error threshold (mm)"), shareAxis = tr("frames with every joint within it (%)");
   QString names;
   for (const Series& series : series_) names += series.name;
-  const bool cjk = hasCjk(jointAxis + thresholdAxis + shareAxis + tr("%l\n%y % of frames within %x mm") +
+  const bool cjk = hasCjk(errorAxisTitle_ + thresholdAxis + shareAxis + tr("%l\n%y % of frames within %x mm") +
                           tr("%i\n%l: %y mm") + names);
   const int px = chartTextPx();
   if (cjk == cjk_ && px == textPx_) return;
@@ -341,8 +340,7 @@ void MetricsWidget::arrangeJoints() {
   names->GetLabelProperties()->SetJustificationToRight();
   names->GetLabelProperties()->SetVerticalJustificationToCentered();
   errors->GetLabelProperties()->SetOrientation(0);
-  errors->GetLabelProperties()->SetJustificationToCentered();
-  if (columns_) errors->GetLabelProperties()->SetJustificationToRight();
+  errors->GetLabelProperties()->SetJustification(columns_ ? VTK_TEXT_RIGHT : VTK_TEXT_CENTERED);
   errors->GetLabelProperties()->SetVerticalJustification(columns_ ? VTK_TEXT_CENTERED : VTK_TEXT_TOP);
   errors->SetCustomTickPositions(nullptr, nullptr);
   vtkNew<vtkDoubleArray> at;
